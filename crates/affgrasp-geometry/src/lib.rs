@@ -2,20 +2,28 @@
 //!
 //! * [`TriMesh`]: a welded, validated triangle mesh in metres.
 //! * [`PointCloud`]: points with optional normals (the dense cloud `O`, or a partial view).
-//! * [`load_mesh`] / [`load_point_cloud`]: OBJ, STL and PLY meshes; PLY, XYZ and `.npy` clouds.
+//! * [`io::load_mesh`] / [`io::load_point_cloud`]: OBJ, STL and PLY meshes; PLY, XYZ and `.npy` clouds.
 //! * [`sample_surface`]: area-weighted dense sampling with normals.
 //! * [`partial_view`]: what a virtual depth camera sees from a viewpoint on a sphere.
+//! * [`rotate_about_z`]: the rotation by an orientation bin.
 //!
 //! All math is nalgebra; [`parry_bridge`] is the one place that converts to parry's types.
 
 mod error;
+pub mod io;
 mod mesh;
-mod point_cloud;
 pub mod parry_bridge;
+mod partial_view;
+mod point_cloud;
+mod sampling;
+mod transform;
 
 pub use error::GeometryError;
 pub use mesh::TriMesh;
+pub use partial_view::{partial_view, viewpoint_on_sphere, CameraParams, PartialView};
 pub use point_cloud::PointCloud;
+pub use sampling::{sample_surface, SurfaceSamples};
+pub use transform::{recentre, rotate_about_z};
 
 /// Scalar type of all geometry (metres).
 pub type Real = f64;

@@ -64,15 +64,19 @@ impl TriMesh {
 
     /// Merges vertices closer than `tolerance` (metres) and drops faces that collapse.
     /// Loaders that return one vertex per triangle corner need this before topology or normals.
-    pub fn welded(&self, tolerance: Real) -> TriMesh {
+    /// Fails when every face collapses.
+    pub fn welded(&self, tolerance: Real) -> Result<TriMesh, GeometryError> {
         let (vertices, remap) = weld_points(&self.vertices, tolerance);
         let faces = self
             .faces
             .iter()
             .map(|f| [remap[f[0] as usize], remap[f[1] as usize], remap[f[2] as usize]])
             .filter(|f| f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
-            .collect();
-        TriMesh { vertices, faces }
+            .collect::<Vec<_>>();
+        if faces.is_empty() {
+            return Err(GeometryError::TooSmall { what: "welded mesh", count: 0, unit: "non-degenerate faces", min: 1 });
+        }
+        Ok(TriMesh { vertices, faces })
     }
 
     /// True when every edge is shared by exactly two faces with opposite orientation: the mesh

@@ -1,0 +1,40 @@
+//! Small shared fixtures for the geometry tests.
+#![allow(dead_code)]
+
+use affgrasp_geometry::{Point, TriMesh};
+use std::path::PathBuf;
+
+/// A closed axis-aligned box centred at the origin, outward-facing triangles.
+pub fn cube(half: [f64; 3]) -> TriMesh {
+    let [a, b, c] = half;
+    let v: Vec<Point> = (0..8)
+        .map(|i| Point::new(if i & 1 == 0 { -a } else { a }, if i & 2 == 0 { -b } else { b }, if i & 4 == 0 { -c } else { c }))
+        .collect();
+    let faces = vec![
+        [0, 2, 1], [1, 2, 3], // -z
+        [4, 5, 6], [5, 7, 6], // +z
+        [0, 1, 4], [1, 5, 4], // -y
+        [2, 6, 3], [3, 6, 7], // +y
+        [0, 4, 2], [2, 4, 6], // -x
+        [1, 3, 5], [3, 7, 5], // +x
+    ];
+    TriMesh::new(v, faces).unwrap()
+}
+
+/// A fresh temporary directory for one test.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("affgrasp-geom-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `../shared/meshes` beside the repository, when present.
+pub fn shared_meshes() -> Option<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!("note: ../shared/meshes not found; skipping real-mesh checks");
+        None
+    }
+}
