@@ -1,0 +1,66 @@
+//! Rust errors as Python exceptions: every affgrasp error is an `affgrasp.AffgraspError`
+//! (a `ValueError`), with one subclass per domain; missing files are `FileNotFoundError`.
+
+use affgrasp_core::VocabularyError;
+use affgrasp_geometry::GeometryError;
+use affgrasp_voxel::VoxelError;
+use pyo3::create_exception;
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::prelude::*;
+
+create_exception!(affgrasp, AffgraspError, PyValueError, "Base class of every affgrasp error.");
+create_exception!(affgrasp, GeometryInputError, AffgraspError, "A mesh or point cloud that cannot be used.");
+create_exception!(affgrasp, VoxelGridError, AffgraspError, "A voxel grid, window or crop that cannot be built.");
+create_exception!(affgrasp, VocabularyInputError, AffgraspError, "An unknown class, task, label or orientation bin.");
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("AffgraspError", py.get_type::<AffgraspError>())?;
+    m.add("GeometryInputError", py.get_type::<GeometryInputError>())?;
+    m.add("VoxelGridError", py.get_type::<VoxelGridError>())?;
+    m.add("VocabularyInputError", py.get_type::<VocabularyInputError>())?;
+    Ok(())
+}
+
+/// Converts a library error into the matching Python exception.
+pub(crate) trait IntoPyErr {
+    fn into_py_err(self) -> PyErr;
+}
+
+impl IntoPyErr for GeometryError {
+    fn into_py_err(self) -> PyErr {
+        match &self {
+            GeometryError::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+                PyFileNotFoundError::new_err(self.to_string())
+            }
+            GeometryError::Io { .. } => PyOSError::new_err(self.to_string()),
+            _ => GeometryInputError::new_err(self.to_string()),
+        }
+    }
+}
+
+impl IntoPyErr for VoxelError {
+    fn into_py_err(self) -> PyErr {
+        match self {
+            VoxelError::Geometry(g) => g.into_py_err(),
+            other => VoxelGridError::new_err(other.to_string()),
+        }
+    }
+}
+
+impl IntoPyErr for VocabularyError {
+    fn into_py_err(self) -> PyErr {
+        VocabularyInputError::new_err(self.to_string())
+    }
+}
+
+/// `result.map_err(IntoPyErr::into_py_err)` for short.
+pub(crate) trait OrPyErr<T> {
+    fn py_err(self) -> PyResult<T>;
+}
+
+impl<T, E: IntoPyErr> OrPyErr<T> for Result<T, E> {
+    fn py_err(self) -> PyResult<T> {
+        self.map_err(IntoPyErr::into_py_err)
+    }
+}

@@ -1,0 +1,20 @@
+//! The compiled core of the `affgrasp` Python package (`affgrasp._affgrasp`).
+//!
+//! Arrays cross the boundary without copies where numpy allows: inputs are read in place as
+//! C-contiguous views, outputs hand their Rust buffers to numpy. Heavy calls release the GIL.
+
+mod convert;
+mod errors;
+mod geometry;
+mod voxel;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    errors::register(m)?;
+    geometry::register(m)?;
+    voxel::register(m)?;
+    Ok(())
+}

@@ -1,0 +1,24 @@
+"""affgrasp: affordance detection and task-specific grasping on numpy arrays.
+
+The heavy lifting happens in the compiled module ``affgrasp._affgrasp`` (Rust); this package
+re-exports it with a few conveniences. Units are metres; voxel grids are ``(50, 50, 50)`` uint8
+arrays indexed ``[x, y, z]``.
+"""
+
+from ._affgrasp import (  # noqa: F401
+    GRID,
+    AffgraspError,
+    GeometryInputError,
+    VocabularyInputError,
+    VoxelGridError,
+    __version__,
+    extract_windows,
+    load_mesh,
+    load_point_cloud,
+    partial_view,
+    sample_surface,
+    sliding_windows,
+    viewpoint_on_sphere,
+    voxel_of,
+    voxelize,
+)
