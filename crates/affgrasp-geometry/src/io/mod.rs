@@ -13,7 +13,7 @@ mod obj_stl;
 mod ply;
 mod xyz;
 
-pub use npy::{read_npy_points, write_npy, NpyArray, NpyDtype};
+pub use npy::{read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
 pub use ply::{read_ply, write_ply, PlyData};
 
 use crate::{GeometryError, PointCloud, TriMesh};

@@ -95,7 +95,8 @@ pub fn write_npy(path: impl AsRef<Path>, array: &NpyArray) -> Result<(), Geometr
 }
 
 /// Reads an `.npy` file.
-pub fn read_npy(path: &Path) -> Result<NpyArray, GeometryError> {
+pub fn read_npy(path: impl AsRef<Path>) -> Result<NpyArray, GeometryError> {
+    let path = path.as_ref();
     let bytes = read_file(path)?;
     let bad = |reason: &str| malformed(path, "NPY", reason);
     if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {

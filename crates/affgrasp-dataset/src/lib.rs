@@ -1,0 +1,13 @@
+#![doc = include_str!("../README.md")]
+
+mod crops;
+mod error;
+mod sample;
+mod shards;
+mod split;
+
+pub use crops::{part_crops, PartCrop};
+pub use error::DatasetError;
+pub use sample::{make_sample, Sample, SampleParams, SampleSpec, View};
+pub use shards::{write_shards, ShardIndex, ShardOptions};
+pub use split::{dataset_specs, instances, split_of, DatasetPlan, Split};

@@ -1,0 +1,126 @@
+use crate::{dataset_specs, make_sample, part_crops, DatasetError, DatasetPlan, SampleParams, SampleSpec, Split, View};
+use affgrasp_geometry::io::{write_npy, NpyArray};
+use affgrasp_voxel::{CropAugmentation, GRID};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// What to write.
+#[derive(Debug, Clone, Copy)]
+pub struct ShardOptions {
+    pub objects_per_class: u64,
+    /// Samples per shard file.
+    pub shard_size: usize,
+    /// Augmented crops per part (besides the plain one); 0 writes no crops at all.
+    pub augmented_crops: usize,
+    pub params: SampleParams,
+}
+
+/// `index.json`: what the directory holds.
+#[derive(Debug, Clone, Serialize)]
+pub struct ShardIndex {
+    pub format: &'static str,
+    pub objects_per_class: u64,
+    pub grid: usize,
+    pub classes: Vec<&'static str>,
+    pub tasks: Vec<&'static str>,
+    pub shards: Vec<ShardEntry>,
+}
+
+/// One shard's files.
+#[derive(Debug, Clone, Serialize)]
+pub struct ShardEntry {
+    pub split: Split,
+    pub partial: bool,
+    pub samples: usize,
+    pub crops: usize,
+    pub prefix: String,
+}
+
+/// Writes the train and test splits, full and partial, as shards under `dir`, calling
+/// `progress(samples_done, samples_total)` as it goes. Samples are made in parallel; the files
+/// are identical at any thread count.
+pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<ShardIndex, DatasetError> {
+    if options.shard_size == 0 {
+        return Err(DatasetError::Parameter { name: "shard_size", reason: "must be at least 1".into() });
+    }
+    std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io { path: dir.to_path_buf(), source })?;
+    let mut groups = Vec::new();
+    for split in [Split::Train, Split::Test] {
+        for partial in [false, true] {
+            let plan = DatasetPlan { objects_per_class: options.objects_per_class, split, partial, epoch: 0 };
+            groups.push((split, partial, dataset_specs(&plan)));
+        }
+    }
+    let total: usize = groups.iter().map(|g| g.2.len()).sum();
+    let mut done = 0;
+    let mut index = ShardIndex {
+        format: "affgrasp-dataset-1",
+        objects_per_class: options.objects_per_class,
+        grid: GRID,
+        classes: affgrasp_core::ObjectClass::ALL.iter().map(|c| c.name()).collect(),
+        tasks: affgrasp_core::Task::ALL.iter().map(|t| t.name()).collect(),
+        shards: Vec::new(),
+    };
+    for (split, partial, specs) in groups {
+        for (k, chunk) in specs.chunks(options.shard_size).enumerate() {
+            let prefix = format!("{}-{}-{:05}", match split { Split::Train => "train", Split::Test => "test" }, if partial { "partial" } else { "full" }, k);
+            let entry = write_shard(dir, &prefix, chunk, options)?;
+            index.shards.push(ShardEntry { split, partial, ..entry });
+            done += chunk.len();
+            progress(done, total);
+        }
+    }
+    let path = dir.join("index.json");
+    let json = serde_json::to_string_pretty(&index).expect("index serialises");
+    std::fs::write(&path, json).map_err(|source| DatasetError::Io { path, source })?;
+    Ok(index)
+}
+
+fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOptions) -> Result<ShardEntry, DatasetError> {
+    let made: Vec<_> = specs
+        .par_iter()
+        .map(|spec| {
+            let sample = make_sample(spec, &options.params)?;
+            let crops = if options.augmented_crops > 0 {
+                part_crops(&sample, options.augmented_crops, &CropAugmentation::default(), 0)?
+            } else {
+                Vec::new()
+            };
+            Ok((sample, crops))
+        })
+        .collect::<Result<_, DatasetError>>()?;
+    let cells = GRID * GRID * GRID;
+    let n = made.len();
+    let mut grids = Vec::with_capacity(n * cells);
+    let mut labels = Vec::with_capacity(n * cells);
+    let mut meta = Vec::with_capacity(n * 5);
+    let mut crop_grids = Vec::new();
+    let mut crop_meta = Vec::new();
+    for (sample, crops) in &made {
+        grids.extend_from_slice(sample.grid.cells());
+        labels.extend_from_slice(&sample.labels);
+        let (partial, view_seed) = match sample.spec.view {
+            View::Full => (0, 0),
+            View::Partial { view_seed } => (1, view_seed as i64),
+        };
+        meta.extend_from_slice(&[sample.spec.class.index() as i64, sample.spec.instance as i64, sample.spec.orientation.index() as i64, partial, view_seed]);
+        for c in crops {
+            crop_grids.extend_from_slice(c.grid.cells());
+            crop_meta.extend_from_slice(&[c.task.index() as i64, sample.spec.class.index() as i64, sample.spec.instance as i64]);
+        }
+    }
+    let write = |name: String, array: NpyArray| -> Result<(), DatasetError> {
+        let path: PathBuf = dir.join(name);
+        write_npy(&path, &array).map_err(DatasetError::from)
+    };
+    write(format!("{prefix}.grids.npy"), NpyArray::from_u8(vec![n, GRID, GRID, GRID], &grids))?;
+    write(format!("{prefix}.labels.npy"), NpyArray::from_u8(vec![n, GRID, GRID, GRID], &labels))?;
+    write(format!("{prefix}.meta.npy"), NpyArray::from_i64(vec![n, 5], &meta))?;
+    let m = crop_meta.len() / 3;
+    if options.augmented_crops > 0 {
+        write(format!("{prefix}.crops.npy"), NpyArray::from_u8(vec![m, GRID, GRID, GRID], &crop_grids))?;
+        write(format!("{prefix}.crops_meta.npy"), NpyArray::from_i64(vec![m, 3], &crop_meta))?;
+    }
+    Ok(ShardEntry { split: Split::Train, partial: false, samples: n, crops: m, prefix: prefix.to_string() })
+}

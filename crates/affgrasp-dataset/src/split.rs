@@ -1,0 +1,82 @@
+use crate::{SampleSpec, View};
+use affgrasp_core::{ObjectClass, OrientationBin};
+
+/// Which side of the 70/30 instance split an object belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Split {
+    Train,
+    Test,
+}
+
+/// SplitMix64: a fixed, well-mixed hash so the split and the drawn orientations never change.
+pub(crate) fn mix(mut x: u64) -> u64 {
+    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    x ^ (x >> 31)
+}
+
+/// The split of instance `seed` of `class`: 70 % train, 30 % test, by a hash of both.
+pub fn split_of(class: ObjectClass, seed: u64) -> Split {
+    if mix(seed ^ mix(class.index() as u64 + 1)) % 100 < 70 {
+        Split::Train
+    } else {
+        Split::Test
+    }
+}
+
+/// The instance seeds `0..objects_per_class` of `class` that fall in `split`.
+pub fn instances(class: ObjectClass, objects_per_class: u64, split: Split) -> Vec<u64> {
+    (0..objects_per_class).filter(|&s| split_of(class, s) == split).collect()
+}
+
+/// Which samples to make: instances `0..objects_per_class` of every class in `split`, each seen
+/// at an orientation drawn from `epoch` (so every epoch sees new rotations), fully or partially.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DatasetPlan {
+    pub objects_per_class: u64,
+    pub split: Split,
+    pub partial: bool,
+    pub epoch: u64,
+}
+
+/// The samples of a plan, class by class, instance ascending.
+pub fn dataset_specs(plan: &DatasetPlan) -> Vec<SampleSpec> {
+    let mut out = Vec::new();
+    for class in ObjectClass::ALL {
+        for seed in instances(class, plan.objects_per_class, plan.split) {
+            let h = mix(seed ^ mix(class.index() as u64 + 101) ^ mix(plan.epoch + 7));
+            let ort = OrientationBin::new((h % OrientationBin::COUNT as u64) as u32).expect("in range");
+            let view = if plan.partial { View::Partial { view_seed: mix(h) } } else { View::Full };
+            out.push(SampleSpec { class, instance: seed, orientation: ort, view });
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn split_is_seventy_thirty_and_disjoint() {
+        for class in ObjectClass::ALL {
+            let train = instances(class, 1000, Split::Train);
+            let test = instances(class, 1000, Split::Test);
+            assert_eq!(train.len() + test.len(), 1000);
+            assert!((650..=750).contains(&train.len()), "{class}: {} train", train.len());
+            assert!(train.iter().all(|s| !test.contains(s)));
+        }
+    }
+
+    #[test]
+    fn epochs_draw_new_orientations() {
+        let plan = DatasetPlan { objects_per_class: 50, split: Split::Train, partial: false, epoch: 0 };
+        let a = dataset_specs(&plan);
+        let b = dataset_specs(&DatasetPlan { epoch: 1, ..plan });
+        assert_eq!(a.len(), b.len());
+        assert!(a.iter().zip(&b).any(|(x, y)| x.orientation != y.orientation));
+        assert_eq!(a, dataset_specs(&plan));
+    }
+}

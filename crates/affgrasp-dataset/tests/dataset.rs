@@ -1,0 +1,52 @@
+use affgrasp_core::{ObjectClass, Task};
+use affgrasp_dataset::*;
+use affgrasp_voxel::CropAugmentation;
+
+#[test]
+fn samples_are_reproducible_and_labelled() {
+    for class in ObjectClass::ALL {
+        let spec = SampleSpec::new(class, 3, 7, View::Full).unwrap();
+        let a = make_sample(&spec, &SampleParams::default()).unwrap();
+        let b = make_sample(&spec, &SampleParams::default()).unwrap();
+        assert_eq!(a.grid, b.grid, "{class}: same spec, same grid");
+        assert_eq!(a.labels, b.labels);
+        // Every occupied voxel is labelled only where occupied.
+        for (i, &l) in a.labels.iter().enumerate() {
+            assert!(l == 0 || a.grid.cells()[i] == 1, "{class}: label on an empty voxel");
+        }
+        assert!(a.grid.occupied_count() > 200, "{class}: only {} voxels", a.grid.occupied_count());
+    }
+}
+
+#[test]
+fn partial_views_see_less_than_the_whole() {
+    let full = make_sample(&SampleSpec::new(ObjectClass::Knife, 1, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
+    let part = make_sample(&SampleSpec::new(ObjectClass::Knife, 1, 0, View::Partial { view_seed: 5 }).unwrap(), &SampleParams::default()).unwrap();
+    assert!(part.points.len() < full.points.len());
+    assert!(part.grid.occupied_count() > 100);
+}
+
+#[test]
+fn crops_carry_the_part_tasks() {
+    let s = make_sample(&SampleSpec::new(ObjectClass::Knife, 2, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
+    let crops = part_crops(&s, 2, &CropAugmentation::default(), 0).unwrap();
+    let tasks: Vec<Task> = crops.iter().map(|c| c.task).collect();
+    assert!(tasks.contains(&Task::Cut) && tasks.contains(&Task::Pound), "{tasks:?}");
+    assert_eq!(crops.len(), 6, "two parts × (1 plain + 2 augmented)");
+    let mug = make_sample(&SampleSpec::new(ObjectClass::Mug, 2, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
+    let mug_crops = part_crops(&mug, 0, &CropAugmentation::default(), 0).unwrap();
+    assert!(mug_crops.iter().all(|c| c.task == Task::Pour), "the handle affords nothing and is not cropped");
+}
+
+#[test]
+fn shards_round_trip_through_npy() {
+    let dir = std::env::temp_dir().join(format!("affgrasp-shards-{}", std::process::id()));
+    let options = ShardOptions { objects_per_class: 4, shard_size: 8, augmented_crops: 1, params: SampleParams { surface_points: 5000, ..Default::default() } };
+    let index = write_shards(&dir, &options, &|_, _| {}).unwrap();
+    let total: usize = index.shards.iter().map(|s| s.samples).sum();
+    assert_eq!(total, 4 * 10 * 2, "every instance, full and partial");
+    let first = &index.shards[0];
+    let meta = affgrasp_geometry::io::read_npy(&dir.join(format!("{}.meta.npy", first.prefix))).unwrap();
+    assert_eq!(meta.shape, vec![first.samples, 5]);
+    assert!(dir.join("index.json").exists());
+}
