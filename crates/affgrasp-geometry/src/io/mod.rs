@@ -9,10 +9,12 @@
 //! | `.npy` | – | an N×3 float32 or float64 array |
 
 mod npy;
+mod obj;
 mod obj_stl;
 mod ply;
 mod xyz;
 
+pub use obj::write_obj;
 pub use npy::{read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
 pub use ply::{read_ply, write_ply, PlyData};
 

@@ -1,0 +1,36 @@
+//! Turning an input file into the point cloud O that the pipeline starts from.
+
+use super::CliError;
+use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
+use affgrasp_geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, PointCloud};
+use std::path::Path;
+
+/// How to see the input.
+#[derive(Debug, Clone, Copy)]
+pub struct ViewOptions {
+    /// Render a partial view (meshes only) from the viewpoint drawn from `view_seed`.
+    pub partial: bool,
+    pub view_seed: u64,
+    /// Points sampled on a mesh's surface for a full view.
+    pub surface_points: usize,
+    pub seed: u64,
+}
+
+/// The dense cloud of a mesh (or its partial view), or the points of a cloud file.
+pub fn object_points(path: &Path, view: &ViewOptions) -> Result<PointCloud, CliError> {
+    if is_mesh_file(path)? {
+        let mesh = load_mesh(path)?;
+        if view.partial {
+            let v = partial_view(&mesh, &viewpoint_on_sphere(view.view_seed), &CameraParams::default(), view.view_seed)?;
+            Ok(v.cloud)
+        } else {
+            Ok(sample_surface(&mesh, view.surface_points, view.seed)?.cloud)
+        }
+    } else if view.partial {
+        Err(CliError::Usage(format!("--partial needs a mesh to render; {} is a point cloud", path.display())))
+    } else {
+        let cloud = load_point_cloud(path)?;
+        cloud.validate_object()?;
+        Ok(cloud)
+    }
+}

@@ -1,0 +1,47 @@
+//! Subcommands of the `affgrasp` tool, one file each.
+
+mod dataset;
+mod demo;
+mod error;
+mod input;
+mod synth;
+mod voxelize;
+
+pub use error::CliError;
+
+use clap::{Parser, Subcommand};
+
+/// Affordance detection and task-specific grasping (Kokic et al.).
+#[derive(Debug, Parser)]
+#[command(name = "affgrasp", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Generate a procedural object of a class (PLY with per-vertex affordance labels, or OBJ).
+    Synth(synth::Args),
+    /// Voxelize a mesh or point cloud into a 50³ grid (.npy).
+    Voxelize(voxelize::Args),
+    /// Write the training/test dataset as NumPy shards.
+    Dataset(dataset::Args),
+    /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
+    Demo(demo::Args),
+}
+
+/// Runs one parsed command line.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Synth(a) => synth::run(a),
+        Command::Voxelize(a) => voxelize::run(a),
+        Command::Dataset(a) => dataset::run(a),
+        Command::Demo(a) => demo::run(a),
+    }
+}
+
+/// Prints `value` as one line of JSON.
+fn print_json(value: &serde_json::Value) {
+    println!("{}", serde_json::to_string(value).expect("JSON values serialise"));
+}

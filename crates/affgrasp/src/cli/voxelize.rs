@@ -1,0 +1,56 @@
+use super::input::{object_points, ViewOptions};
+use super::{print_json, CliError};
+use affgrasp_geometry::io::{write_npy, NpyArray};
+use affgrasp_voxel::{sliding_windows, voxelize, GRID};
+use std::path::PathBuf;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres.
+    input: PathBuf,
+    /// Render a partial view from a virtual depth camera instead of the whole surface (meshes only).
+    #[arg(long)]
+    partial: bool,
+    /// Seed of the partial view's viewpoint on the sphere.
+    #[arg(long, default_value_t = 0, requires = "partial")]
+    view_seed: u64,
+    /// Points sampled on a mesh surface for a full view.
+    #[arg(long, default_value_t = 30_000)]
+    points: usize,
+    /// Seed of the surface sampling.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Output grid: a (50, 50, 50) uint8 .npy indexed [x, y, z].
+    #[arg(long)]
+    out: PathBuf,
+    /// Print a JSON summary.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: a.points, seed: a.seed };
+    let cloud = object_points(&a.input, &view)?;
+    let v = voxelize(&cloud)?;
+    write_npy(&a.out, &NpyArray::from_u8(vec![GRID, GRID, GRID], v.grid.cells()))?;
+    let windows = sliding_windows();
+    let occupied_windows = windows.iter().filter(|w| !w.is_empty_in(&v.grid)).count();
+    let o = v.transform.origin;
+    if a.json {
+        print_json(&serde_json::json!({
+            "input": a.input, "out": a.out, "points": cloud.len(), "partial": a.partial,
+            "occupied_voxels": v.grid.occupied_count(), "voxel_size_m": v.transform.voxel_size,
+            "origin_m": [o.x, o.y, o.z], "windows": windows.len(), "non_empty_windows": occupied_windows,
+        }));
+    } else {
+        println!(
+            "{} points → {} occupied voxels of {GRID}³ ({:.2} mm voxels); {occupied_windows} of {} windows hold points → {}",
+            cloud.len(),
+            v.grid.occupied_count(),
+            v.transform.voxel_size * 1000.0,
+            windows.len(),
+            a.out.display()
+        );
+    }
+    Ok(())
+}

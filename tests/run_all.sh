@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Every test of affgrasp, Rust and Python, with all set-up done on the way:
+#   bash tests/run_all.sh
+# Needs only the Rust toolchain and Python ≥ 3.10 with pip; makes .venv/ in the repository.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+echo "== Python environment (.venv)"
+[ -x .venv/bin/python ] || python3 -m venv .venv
+# shellcheck disable=SC1091
+. .venv/bin/activate
+python -m pip install --quiet --disable-pip-version-check -r python/requirements-test.txt
+
+echo "== Rust tests"
+cargo test --workspace --quiet
+
+echo "== Python module (release build)"
+(cd python && maturin develop --release --quiet)
+
+echo "== Python tests"
+python -m pytest python/tests -q
+
+echo "== .pyi stub matches the compiled module"
+python -m mypy.stubtest affgrasp._affgrasp --ignore-missing-stub --allowlist python/stubtest-allowlist.txt
