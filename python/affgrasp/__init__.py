@@ -6,9 +6,15 @@ arrays indexed ``[x, y, z]``.
 """
 
 from ._affgrasp import (  # noqa: F401
+    CLASSES,
     GRID,
+    TASKS,
     AffgraspError,
+    Dataset,
+    DatasetGenerationError,
     GeometryInputError,
+    PartCrops,
+    SynthesisError,
     VocabularyInputError,
     VoxelGridError,
     __version__,
@@ -18,6 +24,7 @@ from ._affgrasp import (  # noqa: F401
     partial_view,
     sample_surface,
     sliding_windows,
+    synth,
     viewpoint_on_sphere,
     voxel_of,
     voxelize,

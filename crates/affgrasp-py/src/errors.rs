@@ -11,6 +11,8 @@ use pyo3::prelude::*;
 create_exception!(affgrasp, AffgraspError, PyValueError, "Base class of every affgrasp error.");
 create_exception!(affgrasp, GeometryInputError, AffgraspError, "A mesh or point cloud that cannot be used.");
 create_exception!(affgrasp, VoxelGridError, AffgraspError, "A voxel grid, window or crop that cannot be built.");
+create_exception!(affgrasp, SynthesisError, AffgraspError, "A procedural object that could not be generated.");
+create_exception!(affgrasp, DatasetGenerationError, AffgraspError, "A dataset request that cannot be served.");
 create_exception!(affgrasp, VocabularyInputError, AffgraspError, "An unknown class, task, label or orientation bin.");
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -19,6 +21,8 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("GeometryInputError", py.get_type::<GeometryInputError>())?;
     m.add("VoxelGridError", py.get_type::<VoxelGridError>())?;
     m.add("VocabularyInputError", py.get_type::<VocabularyInputError>())?;
+    m.add("SynthesisError", py.get_type::<SynthesisError>())?;
+    m.add("DatasetGenerationError", py.get_type::<DatasetGenerationError>())?;
     Ok(())
 }
 

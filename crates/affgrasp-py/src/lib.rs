@@ -4,8 +4,10 @@
 //! C-contiguous views, outputs hand their Rust buffers to numpy. Heavy calls release the GIL.
 
 mod convert;
+mod dataset;
 mod errors;
 mod geometry;
+mod synth;
 mod voxel;
 
 use pyo3::prelude::*;
@@ -16,5 +18,7 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     geometry::register(m)?;
     voxel::register(m)?;
+    synth::register(m)?;
+    dataset::register(m)?;
     Ok(())
 }

@@ -1,0 +1,175 @@
+//! `Dataset` and `PartCrops`: batches of training or test data generated on demand in parallel,
+//! by the same voxelizer that inference uses.
+
+use crate::errors::DatasetGenerationError;
+use affgrasp_dataset::{dataset_specs, make_sample, part_crops, DatasetPlan, SampleParams, SampleSpec, Split};
+use affgrasp_voxel::{CropAugmentation, GRID};
+use numpy::ndarray::{Array1, Array4};
+use numpy::IntoPyArray;
+use pyo3::exceptions::PyStopIteration;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rayon::prelude::*;
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Dataset>()?;
+    m.add_class::<PartCrops>()?;
+    Ok(())
+}
+
+fn parse_split(split: &str) -> PyResult<Split> {
+    match split {
+        "train" => Ok(Split::Train),
+        "test" => Ok(Split::Test),
+        other => Err(DatasetGenerationError::new_err(format!("split must be 'train' or 'test', not {other:?}"))),
+    }
+}
+
+fn plan_specs(split: &str, objects_per_class: u64, partial: bool, epoch: u64, shuffle: bool) -> PyResult<Vec<SampleSpec>> {
+    let plan = DatasetPlan { objects_per_class, split: parse_split(split)?, partial, epoch };
+    let mut specs = dataset_specs(&plan);
+    if shuffle {
+        specs.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(epoch ^ 0x5EED));
+    }
+    Ok(specs)
+}
+
+fn check_batch(batch_size: usize) -> PyResult<()> {
+    if batch_size == 0 {
+        return Err(DatasetGenerationError::new_err("batch_size must be at least 1"));
+    }
+    Ok(())
+}
+
+/// Whole-object samples: each batch is a dict of `grids` (B,50,50,50) uint8, `labels`
+/// (B,50,50,50) uint8 per-voxel affordance ids, `classes`, `orientations`, `instances` (B,) int64.
+#[pyclass(module = "affgrasp")]
+pub struct Dataset {
+    specs: Vec<SampleSpec>,
+    next: usize,
+    batch_size: usize,
+    params: SampleParams,
+}
+
+#[pymethods]
+impl Dataset {
+    #[new]
+    #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=30000))]
+    fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_size: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
+        check_batch(batch_size)?;
+        let specs = plan_specs(split, objects_per_class, partial, epoch, shuffle)?;
+        Ok(Self { specs, next: 0, batch_size, params: SampleParams { surface_points, ..Default::default() } })
+    }
+
+    /// Number of samples in one pass.
+    fn __len__(&self) -> usize {
+        self.specs.len()
+    }
+
+    fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        slf
+    }
+
+    fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        if self.next >= self.specs.len() {
+            return Err(PyStopIteration::new_err(()));
+        }
+        let end = (self.next + self.batch_size).min(self.specs.len());
+        let chunk = &self.specs[self.next..end];
+        self.next = end;
+        let params = self.params;
+        let samples = py
+            .detach(|| chunk.par_iter().map(|s| make_sample(s, &params)).collect::<Result<Vec<_>, _>>())
+            .map_err(|e| DatasetGenerationError::new_err(e.to_string()))?;
+        let n = samples.len();
+        let mut grids = Vec::with_capacity(n * GRID * GRID * GRID);
+        let mut labels = Vec::with_capacity(n * GRID * GRID * GRID);
+        for s in &samples {
+            grids.extend_from_slice(s.grid.cells());
+            labels.extend_from_slice(&s.labels);
+        }
+        let shape = (n, GRID, GRID, GRID);
+        let d = PyDict::new(py);
+        d.set_item("grids", Array4::from_shape_vec(shape, grids).expect("shape").into_pyarray(py))?;
+        d.set_item("labels", Array4::from_shape_vec(shape, labels).expect("shape").into_pyarray(py))?;
+        let col = |f: &dyn Fn(&affgrasp_dataset::Sample) -> i64| samples.iter().map(f).collect::<Array1<i64>>();
+        d.set_item("classes", col(&|s| s.spec.class.index() as i64).into_pyarray(py))?;
+        d.set_item("orientations", col(&|s| s.spec.orientation.index() as i64).into_pyarray(py))?;
+        d.set_item("instances", col(&|s| s.spec.instance as i64).into_pyarray(py))?;
+        Ok(d)
+    }
+}
+
+/// AFF-CNN part crops: each batch is a dict of `grids` (B,50,50,50) uint8 and `tasks` (B,)
+/// int64 (0 cut … 4 support), `classes` (B,) int64. Batches hold the crops of `batch_objects`
+/// objects (every part that affords a task: one plain crop and `augmented` augmented ones).
+#[pyclass(module = "affgrasp")]
+pub struct PartCrops {
+    specs: Vec<SampleSpec>,
+    next: usize,
+    batch_objects: usize,
+    augmented: usize,
+    epoch: u64,
+    params: SampleParams,
+}
+
+#[pymethods]
+impl PartCrops {
+    #[new]
+    #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=30000))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_objects: usize, augmented: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
+        check_batch(batch_objects)?;
+        let specs = plan_specs(split, objects_per_class, partial, epoch, shuffle)?;
+        Ok(Self { specs, next: 0, batch_objects, augmented, epoch, params: SampleParams { surface_points, ..Default::default() } })
+    }
+
+    /// Number of objects in one pass.
+    fn __len__(&self) -> usize {
+        self.specs.len()
+    }
+
+    fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+        slf
+    }
+
+    fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        if self.next >= self.specs.len() {
+            return Err(PyStopIteration::new_err(()));
+        }
+        let end = (self.next + self.batch_objects).min(self.specs.len());
+        let chunk = &self.specs[self.next..end];
+        self.next = end;
+        let (params, augmented, epoch) = (self.params, self.augmented, self.epoch);
+        let made = py
+            .detach(|| {
+                chunk
+                    .par_iter()
+                    .map(|s| {
+                        let sample = make_sample(s, &params)?;
+                        let crops = part_crops(&sample, augmented, &CropAugmentation::default(), epoch)?;
+                        Ok::<_, affgrasp_dataset::DatasetError>((s.class.index() as i64, crops))
+                    })
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .map_err(|e| DatasetGenerationError::new_err(e.to_string()))?;
+        let mut grids = Vec::new();
+        let mut tasks = Vec::new();
+        let mut classes = Vec::new();
+        for (class, crops) in &made {
+            for c in crops {
+                grids.extend_from_slice(c.grid.cells());
+                tasks.push(c.task.index() as i64);
+                classes.push(*class);
+            }
+        }
+        let n = tasks.len();
+        let d = PyDict::new(py);
+        d.set_item("grids", Array4::from_shape_vec((n, GRID, GRID, GRID), grids).expect("shape").into_pyarray(py))?;
+        d.set_item("tasks", Array1::from(tasks).into_pyarray(py))?;
+        d.set_item("classes", Array1::from(classes).into_pyarray(py))?;
+        Ok(d)
+    }
+}

@@ -1,0 +1,45 @@
+"""Procedural objects and the training-data iterators."""
+
+import numpy as np
+import pytest
+
+import affgrasp
+
+
+@pytest.mark.parametrize("name", affgrasp.CLASSES)
+def test_synth_gives_labelled_objects_in_the_nominal_frame(name):
+    v, f, labels, parts, names = affgrasp.synth(name, 5)
+    assert v.shape[1] == 3 and f.shape[1] == 3 and len(labels) == len(f) == len(parts)
+    assert np.allclose((v.min(0) + v.max(0)) / 2, 0, atol=1e-9), "bounding box centred at the origin"
+    assert set(np.unique(parts)) <= set(range(len(names)))
+    assert labels.max() <= 5
+    v2, *_ = affgrasp.synth(name, 5)
+    assert np.array_equal(v, v2), "same seed, same object"
+
+
+def test_unknown_class_is_an_error():
+    with pytest.raises(affgrasp.VocabularyInputError, match="teapot"):
+        affgrasp.synth("teapot", 0)
+
+
+def test_dataset_batches():
+    ds = affgrasp.Dataset("train", objects_per_class=3, batch_size=8, surface_points=5000)
+    batches = list(ds)
+    total = sum(len(b["classes"]) for b in batches)
+    assert total == len(ds) > 0
+    b = batches[0]
+    assert b["grids"].shape[1:] == (50, 50, 50) and b["grids"].dtype == np.uint8
+    assert ((b["labels"] > 0) <= (b["grids"] > 0)).all(), "labels only on occupied voxels"
+    assert b["orientations"].max() < 36 and b["classes"].max() < 10
+    again = next(iter(affgrasp.Dataset("train", objects_per_class=3, batch_size=8, surface_points=5000)))
+    assert np.array_equal(again["grids"], b["grids"]), "deterministic"
+    test = affgrasp.Dataset("test", objects_per_class=3, batch_size=8, partial=True)
+    assert len(test) + len(ds) == 30
+
+
+def test_part_crops_batches():
+    crops = next(iter(affgrasp.PartCrops("train", objects_per_class=2, batch_objects=4, augmented=1, surface_points=5000)))
+    assert crops["grids"].shape[0] == len(crops["tasks"]) > 0
+    assert crops["tasks"].max() < 5
+    with pytest.raises(affgrasp.DatasetGenerationError, match="split"):
+        affgrasp.Dataset("validation", objects_per_class=1)
