@@ -18,7 +18,7 @@ PI = math.pi
 
 
 def fmt(*values):
-    return " ".join(f"{v:.10g}" if abs(v) > 1e-12 else "0" for v in values)
+    return " ".join(f"{v:.17g}" if abs(v) > 1e-12 else "0" for v in values)
 
 
 def box_inertia(mass, sx, sy, sz):

@@ -7,12 +7,12 @@
   <material name="sdh_blue"><color rgba="0.25 0.4 0.8 1"/></material>
   <link name="kr5_base_link">
     <visual>
-      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <origin xyz="0 0 0.050000000000000003" rpy="0 0 0"/>
       <geometry><cylinder radius="0.11" length="0.1"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <origin xyz="0 0 0.050000000000000003" rpy="0 0 0"/>
       <geometry><cylinder radius="0.11" length="0.1"/></geometry>
     </collision>
   </link>
@@ -25,26 +25,26 @@
   </joint>
   <link name="kr5_link_1">
     <visual>
-      <origin xyz="0 0 0.2" rpy="0 0 0"/>
+      <origin xyz="0 0 0.20000000000000001" rpy="0 0 0"/>
       <geometry><cylinder radius="0.09" length="0.2"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.2" rpy="0 0 0"/>
+      <origin xyz="0 0 0.20000000000000001" rpy="0 0 0"/>
       <geometry><cylinder radius="0.09" length="0.2"/></geometry>
     </collision>
     <visual>
-      <origin xyz="0.075 0 0.335" rpy="0 0 0"/>
-      <geometry><box size="0.14 0.2 0.12"/></geometry>
+      <origin xyz="0.074999999999999997 0 0.33500000000000002" rpy="0 0 0"/>
+      <geometry><box size="0.14000000000000001 0.20000000000000001 0.12"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0.075 0 0.335" rpy="0 0 0"/>
-      <geometry><box size="0.14 0.2 0.12"/></geometry>
+      <origin xyz="0.074999999999999997 0 0.33500000000000002" rpy="0 0 0"/>
+      <geometry><box size="0.14000000000000001 0.20000000000000001 0.12"/></geometry>
     </collision>
   </link>
   <joint name="kr5_joint_a2" type="revolute">
-    <origin xyz="0.075 0 0.335" rpy="0 0 0"/>
+    <origin xyz="0.074999999999999997 0 0.33500000000000002" rpy="0 0 0"/>
     <parent link="kr5_link_1"/>
     <child link="kr5_link_2"/>
     <axis xyz="0 1 0"/>
@@ -53,16 +53,16 @@
   <link name="kr5_link_2">
     <visual>
       <origin xyz="0 0 0.1825" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.1 0.465"/></geometry>
+      <geometry><box size="0.080000000000000002 0.10000000000000001 0.46500000000000002"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0.1825" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.1 0.465"/></geometry>
+      <geometry><box size="0.080000000000000002 0.10000000000000001 0.46500000000000002"/></geometry>
     </collision>
   </link>
   <joint name="kr5_joint_a3" type="revolute">
-    <origin xyz="0 0 0.365" rpy="0 0 0"/>
+    <origin xyz="0 0 0.36499999999999994" rpy="0 0 0"/>
     <parent link="kr5_link_2"/>
     <child link="kr5_link_3"/>
     <axis xyz="0 1 0"/>
@@ -70,17 +70,17 @@
   </joint>
   <link name="kr5_link_3">
     <visual>
-      <origin xyz="0.075 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.29 0.12 0.2"/></geometry>
+      <origin xyz="0.074999999999999997 0 0.040000000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.28999999999999998 0.12 0.20000000000000001"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0.075 0 0.04" rpy="0 0 0"/>
-      <geometry><box size="0.29 0.12 0.2"/></geometry>
+      <origin xyz="0.074999999999999997 0 0.040000000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.28999999999999998 0.12 0.20000000000000001"/></geometry>
     </collision>
   </link>
   <joint name="kr5_joint_a4" type="revolute">
-    <origin xyz="0.218 0 0.09" rpy="0 0 0"/>
+    <origin xyz="0.21799999999999997 0 0.09000000000000008" rpy="0 0 0"/>
     <parent link="kr5_link_3"/>
     <child link="kr5_link_4"/>
     <axis xyz="-1 0 0"/>
@@ -88,12 +88,12 @@
   </joint>
   <link name="kr5_link_4">
     <visual>
-      <origin xyz="0.075 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0.074999999999999997 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.045" length="0.15"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0.075 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="0.074999999999999997 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.045" length="0.15"/></geometry>
     </collision>
   </link>
@@ -107,16 +107,16 @@
   <link name="kr5_link_5">
     <visual>
       <origin xyz="0.02 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.1 0.09"/></geometry>
+      <geometry><box size="0.089999999999999997 0.10000000000000001 0.089999999999999997"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0.02 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.09 0.1 0.09"/></geometry>
+      <geometry><box size="0.089999999999999997 0.10000000000000001 0.089999999999999997"/></geometry>
     </collision>
   </link>
   <joint name="kr5_joint_a6" type="revolute">
-    <origin xyz="0.08 0 0" rpy="0 0 0"/>
+    <origin xyz="0.080000000000000071 0 0" rpy="0 0 0"/>
     <parent link="kr5_link_5"/>
     <child link="kr5_link_6"/>
     <axis xyz="-1 0 0"/>
@@ -124,18 +124,18 @@
   </joint>
   <link name="kr5_link_6">
     <visual>
-      <origin xyz="-0.0075 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="-0.0074999999999999997 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="-0.0075 0 0" rpy="0 1.570796327 0"/>
+      <origin xyz="-0.0074999999999999997 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.04" length="0.015"/></geometry>
     </collision>
   </link>
   <!-- flange frame: z out of the flange (world +x at q = 0), x = world -z at q = 0 -->
   <joint name="kr5_flange_joint" type="fixed">
-    <origin xyz="0 0 0" rpy="0 1.570796327 0"/>
+    <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
     <parent link="kr5_link_6"/>
     <child link="kr5_flange"/>
   </joint>
@@ -147,40 +147,40 @@
   </joint>
   <link name="sdh_adapter">
     <visual>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <origin xyz="0 0 0.040000000000000001" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.08"/></geometry>
       <material name="sdh_grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <origin xyz="0 0 0.040000000000000001" rpy="0 0 0"/>
       <geometry><cylinder radius="0.04" length="0.08"/></geometry>
     </collision>
   </link>
   <!-- the SDH sits 0.08 m beyond the flange, palm z along the flange axis -->
   <joint name="sdh_mount_joint" type="fixed">
-    <origin xyz="0 0 0.08" rpy="0 0 0"/>
+    <origin xyz="0 0 0.080000000000000002" rpy="0 0 0"/>
     <parent link="sdh_adapter"/>
     <child link="sdh_palm"/>
   </joint>
   <link name="sdh_palm">
     <inertial>
-      <origin xyz="0 0 0.0386" rpy="0 0 0"/>
+      <origin xyz="0 0 0.038600000000000002" rpy="0 0 0"/>
       <mass value="1.0288"/>
       <inertia ixx="0.00178437" ixy="0" ixz="0" iyy="0.00160304" iyz="0" izz="0.00237078"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.03565" rpy="0 0 0"/>
-      <geometry><box size="0.113 0.122 0.077"/></geometry>
+      <origin xyz="0 0 0.035650000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.113 0.122 0.076999999999999999"/></geometry>
       <material name="sdh_grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.03565" rpy="0 0 0"/>
-      <geometry><box size="0.113 0.122 0.077"/></geometry>
+      <origin xyz="0 0 0.035650000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.113 0.122 0.076999999999999999"/></geometry>
     </collision>
   </link>
   <!-- knuckle: the one swivel DOF -->
   <joint name="sdh_knuckle_joint" type="revolute">
-    <origin xyz="0.01905 0.033 0.0745" rpy="0 0 3.141592654"/>
+    <origin xyz="0.019050000000000001 0.033000000000000002 0.074499999999999997" rpy="0 0 3.1415926535897931"/>
     <parent link="sdh_palm"/>
     <child link="sdh_finger_1_knuckle"/>
     <axis xyz="0 0 1"/>
@@ -203,7 +203,7 @@
     </collision>
   </link>
   <joint name="sdh_finger_1_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_finger_1_knuckle"/>
     <child link="sdh_finger_1_proximal"/>
     <axis xyz="0 1 0"/>
@@ -211,22 +211,22 @@
   </joint>
   <link name="sdh_finger_1_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_finger_1_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_finger_1_proximal"/>
     <child link="sdh_finger_1_distal"/>
     <axis xyz="0 1 0"/>
@@ -234,30 +234,30 @@
   </joint>
   <link name="sdh_finger_1_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_1_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_1_distal"/>
     <child link="sdh_finger_1_pad"/>
   </joint>
   <link name="sdh_finger_1_pad"/>
   <!-- finger 2 swivel mimics the knuckle (x1) -->
   <joint name="sdh_finger_2_swivel_joint" type="revolute">
-    <origin xyz="0.01905 -0.033 0.0745" rpy="0 0 3.141592654"/>
+    <origin xyz="0.019050000000000001 -0.033000000000000002 0.074499999999999997" rpy="0 0 3.1415926535897931"/>
     <parent link="sdh_palm"/>
     <child link="sdh_finger_2_knuckle"/>
     <axis xyz="0 0 -1"/>
@@ -281,7 +281,7 @@
     </collision>
   </link>
   <joint name="sdh_finger_2_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_finger_2_knuckle"/>
     <child link="sdh_finger_2_proximal"/>
     <axis xyz="0 1 0"/>
@@ -289,22 +289,22 @@
   </joint>
   <link name="sdh_finger_2_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_finger_2_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_finger_2_proximal"/>
     <child link="sdh_finger_2_distal"/>
     <axis xyz="0 1 0"/>
@@ -312,30 +312,30 @@
   </joint>
   <link name="sdh_finger_2_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_2_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_2_distal"/>
     <child link="sdh_finger_2_pad"/>
   </joint>
   <link name="sdh_finger_2_pad"/>
   <!-- the thumb does not swivel -->
   <joint name="sdh_thumb_base_joint" type="fixed">
-    <origin xyz="-0.03811 0 0.0745" rpy="0 0 0"/>
+    <origin xyz="-0.038109999999999998 0 0.074499999999999997" rpy="0 0 0"/>
     <parent link="sdh_palm"/>
     <child link="sdh_thumb_knuckle"/>
   </joint>
@@ -356,7 +356,7 @@
     </collision>
   </link>
   <joint name="sdh_thumb_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_thumb_knuckle"/>
     <child link="sdh_thumb_proximal"/>
     <axis xyz="0 1 0"/>
@@ -364,22 +364,22 @@
   </joint>
   <link name="sdh_thumb_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_thumb_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_thumb_proximal"/>
     <child link="sdh_thumb_distal"/>
     <axis xyz="0 1 0"/>
@@ -387,23 +387,23 @@
   </joint>
   <link name="sdh_thumb_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_thumb_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_thumb_distal"/>
     <child link="sdh_thumb_pad"/>
   </joint>

@@ -7,23 +7,23 @@
   <material name="sdh_blue"><color rgba="0.25 0.4 0.8 1"/></material>
   <link name="sdh_palm">
     <inertial>
-      <origin xyz="0 0 0.0386" rpy="0 0 0"/>
+      <origin xyz="0 0 0.038600000000000002" rpy="0 0 0"/>
       <mass value="1.0288"/>
       <inertia ixx="0.00178437" ixy="0" ixz="0" iyy="0.00160304" iyz="0" izz="0.00237078"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.03565" rpy="0 0 0"/>
-      <geometry><box size="0.113 0.122 0.077"/></geometry>
+      <origin xyz="0 0 0.035650000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.113 0.122 0.076999999999999999"/></geometry>
       <material name="sdh_grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.03565" rpy="0 0 0"/>
-      <geometry><box size="0.113 0.122 0.077"/></geometry>
+      <origin xyz="0 0 0.035650000000000001" rpy="0 0 0"/>
+      <geometry><box size="0.113 0.122 0.076999999999999999"/></geometry>
     </collision>
   </link>
   <!-- knuckle: the one swivel DOF -->
   <joint name="sdh_knuckle_joint" type="revolute">
-    <origin xyz="0.01905 0.033 0.0745" rpy="0 0 3.141592654"/>
+    <origin xyz="0.019050000000000001 0.033000000000000002 0.074499999999999997" rpy="0 0 3.1415926535897931"/>
     <parent link="sdh_palm"/>
     <child link="sdh_finger_1_knuckle"/>
     <axis xyz="0 0 1"/>
@@ -46,7 +46,7 @@
     </collision>
   </link>
   <joint name="sdh_finger_1_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_finger_1_knuckle"/>
     <child link="sdh_finger_1_proximal"/>
     <axis xyz="0 1 0"/>
@@ -54,22 +54,22 @@
   </joint>
   <link name="sdh_finger_1_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_finger_1_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_finger_1_proximal"/>
     <child link="sdh_finger_1_distal"/>
     <axis xyz="0 1 0"/>
@@ -77,30 +77,30 @@
   </joint>
   <link name="sdh_finger_1_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_1_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_1_distal"/>
     <child link="sdh_finger_1_pad"/>
   </joint>
   <link name="sdh_finger_1_pad"/>
   <!-- finger 2 swivel mimics the knuckle (x1) -->
   <joint name="sdh_finger_2_swivel_joint" type="revolute">
-    <origin xyz="0.01905 -0.033 0.0745" rpy="0 0 3.141592654"/>
+    <origin xyz="0.019050000000000001 -0.033000000000000002 0.074499999999999997" rpy="0 0 3.1415926535897931"/>
     <parent link="sdh_palm"/>
     <child link="sdh_finger_2_knuckle"/>
     <axis xyz="0 0 -1"/>
@@ -124,7 +124,7 @@
     </collision>
   </link>
   <joint name="sdh_finger_2_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_finger_2_knuckle"/>
     <child link="sdh_finger_2_proximal"/>
     <axis xyz="0 1 0"/>
@@ -132,22 +132,22 @@
   </joint>
   <link name="sdh_finger_2_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_finger_2_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_finger_2_proximal"/>
     <child link="sdh_finger_2_distal"/>
     <axis xyz="0 1 0"/>
@@ -155,30 +155,30 @@
   </joint>
   <link name="sdh_finger_2_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_2_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_2_distal"/>
     <child link="sdh_finger_2_pad"/>
   </joint>
   <link name="sdh_finger_2_pad"/>
   <!-- the thumb does not swivel -->
   <joint name="sdh_thumb_base_joint" type="fixed">
-    <origin xyz="-0.03811 0 0.0745" rpy="0 0 0"/>
+    <origin xyz="-0.038109999999999998 0 0.074499999999999997" rpy="0 0 0"/>
     <parent link="sdh_palm"/>
     <child link="sdh_thumb_knuckle"/>
   </joint>
@@ -199,7 +199,7 @@
     </collision>
   </link>
   <joint name="sdh_thumb_proximal_joint" type="revolute">
-    <origin xyz="0 0 0.0165" rpy="0 0 0"/>
+    <origin xyz="0 0 0.016500000000000001" rpy="0 0 0"/>
     <parent link="sdh_thumb_knuckle"/>
     <child link="sdh_thumb_proximal"/>
     <axis xyz="0 1 0"/>
@@ -207,22 +207,22 @@
   </joint>
   <link name="sdh_thumb_proximal">
     <inertial>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
       <mass value="0.167"/>
       <inertia ixx="0.000191772" ixy="0" ixz="0" iyy="0.000192565" iyz="0" izz="2.26146e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.04325" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.028 0.114"/></geometry>
+      <origin xyz="0 0 0.043250000000000004" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.028000000000000001 0.114"/></geometry>
     </collision>
   </link>
   <joint name="sdh_thumb_distal_joint" type="revolute">
-    <origin xyz="0 0 0.0865" rpy="0 0 0"/>
+    <origin xyz="0 0 0.086499999999999994" rpy="0 0 0"/>
     <parent link="sdh_thumb_proximal"/>
     <child link="sdh_thumb_distal"/>
     <axis xyz="0 1 0"/>
@@ -230,23 +230,23 @@
   </joint>
   <link name="sdh_thumb_distal">
     <inertial>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
       <mass value="0.0929"/>
       <inertia ixx="6.01315e-05" ixy="0" ixz="0" iyy="5.92025e-05" iyz="0" izz="1.39505e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
       <material name="sdh_blue"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.02725" rpy="0 0 0"/>
-      <geometry><box size="0.029 0.031 0.0825"/></geometry>
+      <origin xyz="0 0 0.027250000000000003" rpy="0 0 0"/>
+      <geometry><box size="0.029000000000000001 0.031 0.082500000000000004"/></geometry>
     </collision>
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_thumb_pad_joint" type="fixed">
-    <origin xyz="0.0145 0 0.054" rpy="3.141592654 -1.570796327 0"/>
+    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_thumb_distal"/>
     <child link="sdh_thumb_pad"/>
   </joint>

@@ -22,7 +22,11 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let r_foot = uniform(rng, 0.025, 0.045);
     let foot_t = uniform(rng, 0.0025, 0.006);
     let r_stem = uniform(rng, 0.0028, 0.0055);
-    let knop = if rng.random_bool(0.4) { uniform(rng, 1.3, 2.0) } else { 1.0 };
+    let knop = if rng.random_bool(0.4) {
+        uniform(rng, 1.3, 2.0)
+    } else {
+        1.0
+    };
     let knop_at = uniform(rng, 0.2, 0.8);
 
     let z_bowl = height - bowl_h;
@@ -81,15 +85,30 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         (knop_z + knop_half, r_stem),
         (stem_hi, r_stem * 1.2),
     ]);
-    let m: Vec<(f64, f64)> = steps(stem_lo, stem_hi, 16).map(|z| (stem_profile.eval(z), z)).collect();
+    let m: Vec<(f64, f64)> = steps(stem_lo, stem_hi, 16)
+        .map(|z| (stem_profile.eval(z), z))
+        .collect();
     revolve(&mut b, stem, stem_lo, &m, stem_hi, 20, upright);
 
     // Foot: a low cone with a rounded edge.
     let edge = 0.45 * foot_t;
     let m: Vec<(f64, f64)> = [(0.5 * r_foot, 0.0), (r_foot - edge, 0.0)]
         .into_iter()
-        .chain(arc((r_foot - edge, edge), (edge, edge), -FRAC_PI_2, FRAC_PI_2, 4).skip(1))
-        .chain([(0.6 * r_foot, 0.6 * foot_t + edge), (2.2 * r_stem, foot_t + edge), (1.4 * r_stem, foot_t + 1.5 * edge)])
+        .chain(
+            arc(
+                (r_foot - edge, edge),
+                (edge, edge),
+                -FRAC_PI_2,
+                FRAC_PI_2,
+                4,
+            )
+            .skip(1),
+        )
+        .chain([
+            (0.6 * r_foot, 0.6 * foot_t + edge),
+            (2.2 * r_stem, foot_t + edge),
+            (1.4 * r_stem, foot_t + 1.5 * edge),
+        ])
         .collect();
     revolve(&mut b, foot, 0.0, &m, foot_t + 1.5 * edge, AROUND, upright);
     b

@@ -1,0 +1,24 @@
+#![doc = include_str!("../README.md")]
+
+mod error;
+mod load;
+pub mod model;
+mod palm_frame;
+pub mod shapes;
+
+pub use error::RobotError;
+pub use model::{Joint, JointKind, JointLimits, KinematicModel, Link, Mimic};
+pub use shapes::{LinkShape, Primitive};
+pub mod bundled;
+pub mod fingertip_ik;
+pub mod sdh;
+
+pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
+pub use sdh::{Finger, FingertipContact, HandJoints, Sdh};
+pub mod collision;
+pub mod kr5;
+pub mod workcell;
+
+pub use collision::{CollisionModel, ObjectCollider, Proximity};
+pub use kr5::{ArmIkOptions, ArmIkOutcome, Kr5Arm};
+pub use workcell::Workcell;

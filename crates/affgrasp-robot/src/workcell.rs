@@ -1,0 +1,54 @@
+//! The documented world frame the planner works in.
+//!
+//! World frame = the KR5's base frame: origin on the A1 axis at the foot of the robot, z up, x
+//! forward (the direction the arm points at q = 0). The robot stands on the table-top plane
+//! z = `table_top_z` and objects are placed on that plane in front of it, inside
+//! `object_x` × `object_y`. The default region x ∈ [0.35, 0.65] m keeps a top-down grasp's wrist
+//! centre (≈ 0.39 m above the contacts) well inside the arm's 0.85 m reach from A2.
+
+use crate::RobotError;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+/// Table and object placement relative to the robot base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Workcell {
+    /// Height of the table-top plane the robot and the object stand on (metres).
+    pub table_top_z: f64,
+    /// Range of object positions in front of the robot along world x (metres).
+    pub object_x: (f64, f64),
+    /// Range of object positions along world y (metres).
+    pub object_y: (f64, f64),
+}
+
+impl Default for Workcell {
+    fn default() -> Self {
+        Workcell { table_top_z: 0.0, object_x: (0.35, 0.65), object_y: (-0.25, 0.25) }
+    }
+}
+
+impl Workcell {
+    /// The default object position: the centre of the object region, on the table.
+    pub fn default_object_xy(&self) -> (f64, f64) {
+        (0.5 * (self.object_x.0 + self.object_x.1), 0.5 * (self.object_y.0 + self.object_y.1))
+    }
+
+    /// Pose of an object's nominal frame (see the class-frame convention: origin at the AABB
+    /// centre) standing on the table at (x, y), turned by `yaw` about +z. `lowest_z` is the
+    /// lowest vertex height in the object's own frame (negative, −half height for a centred box).
+    pub fn object_pose(&self, x: f64, y: f64, yaw: f64, lowest_z: f64) -> Result<Isometry3<f64>, RobotError> {
+        let inside = x >= self.object_x.0 && x <= self.object_x.1 && y >= self.object_y.0 && y <= self.object_y.1;
+        if !(inside && yaw.is_finite() && lowest_z.is_finite()) {
+            return Err(RobotError::InvalidInput {
+                name: "object placement",
+                reason: format!(
+                    "({x}, {y}) must lie in x {:?}, y {:?} with finite yaw ({yaw}) and lowest_z ({lowest_z})",
+                    self.object_x, self.object_y
+                ),
+            });
+        }
+        Ok(Isometry3::from_parts(
+            Translation3::new(x, y, self.table_top_z - lowest_z),
+            UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw),
+        ))
+    }
+}
