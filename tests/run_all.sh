@@ -21,4 +21,4 @@ echo "== Python tests"
 python -m pytest python/tests -q
 
 echo "== .pyi stub matches the compiled module"
-python -m mypy.stubtest affgrasp._affgrasp --allowlist python/stubtest-allowlist.txt
+python -m mypy.stubtest affgrasp._affgrasp

@@ -2,8 +2,34 @@
 ``mypy.stubtest`` in the test suite."""
 
 import numpy as np
+from typing import final
 import numpy.typing as npt
 from os import PathLike
+
+__all__ = [
+    "AffgraspError",
+    "CLASSES",
+    "Dataset",
+    "DatasetGenerationError",
+    "GRID",
+    "GeometryInputError",
+    "PartCrops",
+    "SynthesisError",
+    "TASKS",
+    "VocabularyInputError",
+    "VoxelGridError",
+    "__version__",
+    "extract_windows",
+    "load_mesh",
+    "load_point_cloud",
+    "partial_view",
+    "sample_surface",
+    "sliding_windows",
+    "synth",
+    "viewpoint_on_sphere",
+    "voxel_of",
+    "voxelize",
+]
 
 __version__: str
 GRID: int
@@ -13,27 +39,27 @@ class GeometryInputError(AffgraspError): ...
 class VoxelGridError(AffgraspError): ...
 class VocabularyInputError(AffgraspError): ...
 
-F64Array = npt.NDArray[np.float64]
-I64Array = npt.NDArray[np.int64]
-U8Array = npt.NDArray[np.uint8]
+_F64 = npt.NDArray[np.float64]
+_I64 = npt.NDArray[np.int64]
+_U8 = npt.NDArray[np.uint8]
 
-def load_mesh(path: str | PathLike[str]) -> tuple[F64Array, I64Array]: ...
-def load_point_cloud(path: str | PathLike[str]) -> tuple[F64Array, F64Array | None]: ...
-def sample_surface(vertices: F64Array, faces: I64Array, count: int, seed: int = 0) -> tuple[F64Array, F64Array, I64Array]: ...
+def load_mesh(path: str | PathLike[str]) -> tuple[_F64, _I64]: ...
+def load_point_cloud(path: str | PathLike[str]) -> tuple[_F64, _F64 | None]: ...
+def sample_surface(vertices: _F64, faces: _I64, count: int, seed: int = 0) -> tuple[_F64, _F64, _I64]: ...
 def partial_view(
-    vertices: F64Array,
-    faces: I64Array,
+    vertices: _F64,
+    faces: _I64,
     viewpoint: tuple[float, float, float] | list[float],
     resolution: int = 160,
     distance_radii: float = 3.0,
     depth_noise_std: float = 0.0,
     noise_seed: int = 0,
-) -> tuple[F64Array, F64Array, I64Array, list[float]]: ...
+) -> tuple[_F64, _F64, _I64, list[float]]: ...
 def viewpoint_on_sphere(seed: int) -> list[float]: ...
-def voxelize(points: F64Array) -> tuple[U8Array, list[float], float]: ...
-def voxel_of(points: F64Array, origin: tuple[float, float, float] | list[float], voxel_size: float) -> I64Array: ...
-def sliding_windows() -> tuple[I64Array, I64Array]: ...
-def extract_windows(grid: U8Array) -> tuple[U8Array, npt.NDArray[np.bool_]]: ...
+def voxelize(points: _F64) -> tuple[_U8, list[float], float]: ...
+def voxel_of(points: _F64, origin: tuple[float, float, float] | list[float], voxel_size: float) -> _I64: ...
+def sliding_windows() -> tuple[_I64, _I64]: ...
+def extract_windows(grid: _U8) -> tuple[_U8, npt.NDArray[np.bool_]]: ...
 
 class SynthesisError(AffgraspError): ...
 class DatasetGenerationError(AffgraspError): ...
@@ -41,8 +67,9 @@ class DatasetGenerationError(AffgraspError): ...
 CLASSES: list[str]
 TASKS: list[str]
 
-def synth(class_name: str, seed: int) -> tuple[F64Array, I64Array, U8Array, I64Array, list[str]]: ...
+def synth(class_name: str, seed: int) -> tuple[_F64, _I64, _U8, _I64, list[str]]: ...
 
+@final
 class Dataset:
     def __new__(
         cls,
@@ -58,6 +85,7 @@ class Dataset:
     def __iter__(self) -> Dataset: ...
     def __next__(self) -> dict[str, npt.NDArray[np.generic]]: ...
 
+@final
 class PartCrops:
     def __new__(
         cls,
