@@ -1,0 +1,91 @@
+//! The `affgrasp` binary end to end: outputs, JSON, one-line errors and exit codes.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn affgrasp(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_affgrasp")).args(args).output().expect("the binary runs")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("affgrasp-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn synth_writes_a_labelled_ply_that_voxelizes() {
+    let ply = temp("knife.ply");
+    let out = affgrasp(&["synth", "--class", "knife", "--seed", "3", "--out", ply.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["class"], "knife");
+    let data = affgrasp_geometry::io::read_ply(&ply).unwrap();
+    let labels = data.labels.unwrap();
+    assert!(labels.contains(&1) && labels.contains(&3), "knife has cut (blade) and pound (handle) vertices");
+
+    let grid = temp("knife.npy");
+    let out = affgrasp(&["voxelize", ply.to_str().unwrap(), "--out", grid.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["windows"], 240);
+    let array = affgrasp_geometry::io::read_npy(&grid).unwrap();
+    assert_eq!(array.shape, vec![50, 50, 50]);
+
+    let partial = temp("knife-partial.npy");
+    let out = affgrasp(&["voxelize", ply.to_str().unwrap(), "--partial", "--view-seed", "2", "--out", partial.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+}
+
+#[test]
+fn obj_output_has_no_labels_but_loads() {
+    let obj = temp("mug.obj");
+    let out = affgrasp(&["synth", "--class", "mug", "--out", obj.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(affgrasp_geometry::io::load_mesh(&obj).unwrap().is_closed());
+}
+
+#[test]
+fn errors_are_one_line_with_exit_code_one() {
+    let out = affgrasp(&["synth", "--class", "teapot", "--out", temp("t.ply").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let msg = stderr(&out);
+    assert_eq!(msg.trim().lines().count(), 1, "{msg}");
+    assert!(msg.starts_with("error: unknown object class `teapot`"), "{msg}");
+
+    let out = affgrasp(&["voxelize", "/no/such/file.obj", "--out", temp("x.npy").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("/no/such/file.obj"));
+
+    let nan = temp("nan.xyz");
+    std::fs::write(&nan, "0 0 0\n1 nan 0\n").unwrap();
+    let out = affgrasp(&["voxelize", nan.to_str().unwrap(), "--out", temp("y.npy").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("non-finite"), "{}", stderr(&out));
+}
+
+#[test]
+fn usage_errors_exit_with_two() {
+    let cloud = temp("cloud.xyz");
+    std::fs::write(&cloud, "0 0 0\n0.1 0.1 0.1\n").unwrap();
+    let out = affgrasp(&["voxelize", cloud.to_str().unwrap(), "--partial", "--out", temp("z.npy").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert_eq!(affgrasp(&["frobnicate"]).status.code(), Some(2));
+    let out = affgrasp(&["synth", "--class", "mug", "--out", temp("mug.stl").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn demo_runs_on_the_bundled_examples() {
+    let out_dir = temp("demo");
+    let out = affgrasp(&["demo", "--out", out_dir.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let results = doc["results"].as_array().unwrap();
+    assert_eq!(results.len(), 20, "ten example objects, full and partial");
+    assert!(results.iter().all(|r| r["occupied_voxels"].as_u64().unwrap() > 100));
+}
