@@ -13,6 +13,7 @@ __all__ = [
     "DatasetGenerationError",
     "GRID",
     "GeometryInputError",
+    "GraspQualityError",
     "PartCrops",
     "SynthesisError",
     "TASKS",
@@ -20,6 +21,7 @@ __all__ = [
     "VoxelGridError",
     "__version__",
     "extract_windows",
+    "ferrari_canny",
     "load_mesh",
     "load_point_cloud",
     "partial_view",
@@ -101,3 +103,14 @@ class PartCrops:
     def __len__(self) -> int: ...
     def __iter__(self) -> PartCrops: ...
     def __next__(self) -> dict[str, npt.NDArray[np.generic]]: ...
+
+class GraspQualityError(AffgraspError): ...
+
+def ferrari_canny(
+    points: _F64,
+    normals: _F64,
+    mu: float = 0.5,
+    edges: int = 8,
+    torque_scale: float | None = None,
+    center: tuple[float, float, float] | list[float] | None = None,
+) -> float: ...

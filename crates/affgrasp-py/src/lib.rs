@@ -7,6 +7,7 @@ mod convert;
 mod dataset;
 mod errors;
 mod geometry;
+mod quality;
 mod synth;
 mod voxel;
 
@@ -20,5 +21,6 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     voxel::register(m)?;
     synth::register(m)?;
     dataset::register(m)?;
+    quality::register(m)?;
     Ok(())
 }

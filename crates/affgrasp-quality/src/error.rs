@@ -1,0 +1,67 @@
+use thiserror::Error;
+
+/// Everything that can go wrong when rating a grasp.
+///
+/// Bad input is always reported, never repaired silently; solver trouble names the solver's status.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum QualityError {
+    /// No contacts were given.
+    #[error("a grasp needs at least one contact, got none")]
+    NoContacts,
+    /// A contact position or normal has a NaN or infinite coordinate.
+    #[error("contact {index}: the {field} has a non-finite coordinate")]
+    NonFiniteContact { index: usize, field: &'static str },
+    /// A contact normal is (numerically) zero, so it has no direction.
+    #[error("contact {index}: the outward normal is zero (length {length:e})")]
+    ZeroNormal { index: usize, length: f64 },
+    /// A contact normal is not of unit length (tolerance [`crate::NORMAL_LENGTH_TOLERANCE`]).
+    #[error(
+        "contact {index}: the outward normal has length {length}, expected 1 (normalise it first)"
+    )]
+    NonUnitNormal { index: usize, length: f64 },
+    /// The friction coefficient is not a positive finite number.
+    #[error("friction coefficient must be positive and finite, got {0}")]
+    InvalidFriction(f64),
+    /// The linearised friction cone needs at least three edges to be a cone.
+    #[error("a linearised friction cone needs at least 3 edges, got {0}")]
+    TooFewConeEdges(usize),
+    /// The torque scale is not a positive finite number.
+    #[error("torque scale must be positive and finite, got {0}")]
+    InvalidTorqueScale(f64),
+    /// The centre of mass has a non-finite coordinate.
+    #[error("the centre of mass has a non-finite coordinate")]
+    NonFiniteCenter,
+    /// Computing a torque scale needs at least one surface point away from the centre.
+    #[error("cannot derive a torque scale: {0}")]
+    NoTorqueRadius(&'static str),
+    /// The L∞ wrench space of this grasp would have too many Minkowski-sum points.
+    #[error("the L-infinity wrench space would have {count} Minkowski-sum points, more than the limit of {limit}")]
+    TooManyMinkowskiPoints { count: usize, limit: usize },
+    /// A wrench or direction given directly has a non-finite coordinate, or the set is empty.
+    #[error("invalid wrench input: {0}")]
+    InvalidWrenches(&'static str),
+    /// A ray-shooting direction is zero or not finite.
+    #[error("the ray direction must be a finite non-zero wrench")]
+    InvalidDirection,
+    /// The object mass is not a positive finite number.
+    #[error("object mass must be positive and finite, got {0}")]
+    InvalidMass(f64),
+    /// The gravity vector has a non-finite coordinate.
+    #[error("the gravity vector has a non-finite coordinate")]
+    NonFiniteGravity,
+    /// The 6-D convex hull lost its topology (numerically inconsistent input).
+    #[error("wrench convex hull failed: {0}")]
+    HullFailed(&'static str),
+    /// Clarabel could not be set up for a wrench program.
+    #[error("clarabel rejected the {problem} problem: {message}")]
+    SolverSetup {
+        problem: &'static str,
+        message: String,
+    },
+    /// Clarabel stopped without a usable answer.
+    #[error("clarabel did not solve the {problem} problem (status {status})")]
+    SolverFailed {
+        problem: &'static str,
+        status: String,
+    },
+}
