@@ -1,0 +1,97 @@
+//! The approach-direction constraint: a = R_z(10°·ort)·a_n(c, t) and the cone
+//! D = {d ∈ S² | ∠(a, d) ≤ θ}.
+//!
+//! **Convention.** An approach direction is the unit vector along which the hand *moves* toward
+//! the object, which is the hand's approach axis e: the palm normal pointing from the palm
+//! toward the fingers. A hand that comes down from above has direction −z. The planner's
+//! a·e (Eq. 5) is 1 for a perfectly aligned hand.
+
+use crate::{psi, ConstraintError};
+use affgrasp_core::{ObjectClass, OrientationBin, Task};
+use nalgebra::{Rotation3, Unit, Vector3};
+
+/// The nominal approach direction a_n(c, t) in the nominal class frame, for every pair with ψ
+/// defined ([`ConstraintError::UndefinedPair`] otherwise). See `docs/constraints.md` for the
+/// reasoning and a picture of each.
+///
+/// * Containers (bottle, can, mug, wine glass) for pour: +x, horizontally from the −x side
+///   (the paper's "x on a mug"; on the mug this is the side opposite the handle, so the palm
+///   meets the body and the handle does not block it).
+/// * Hammer for pound, knife for cut and pound, pan for support: −z, down onto the handle
+///   (the paper's "−z on a pan"). The palm normal is then perpendicular to both the handle and
+///   the working direction (striking face +y, cutting edge −y), as in a power grip.
+/// * Pen and screwdriver for poke, screwdriver for pound, spoon for poke and support: −y,
+///   horizontally across the long axis (the paper's "−y on a screwdriver" and "−y on a spoon").
+pub fn nominal_approach(
+    class: ObjectClass,
+    task: Task,
+) -> Result<Unit<Vector3<f64>>, ConstraintError> {
+    psi(task, class)?;
+    use ObjectClass as C;
+    let v = match class {
+        C::Bottle | C::Can | C::Mug | C::WineGlass => Vector3::x(),
+        C::Hammer | C::Knife | C::Pan => -Vector3::z(),
+        C::Pen | C::Screwdriver | C::Spoon => -Vector3::y(),
+    };
+    Ok(Unit::new_unchecked(v))
+}
+
+/// The set D of valid approach directions: a cone of half-angle θ about a.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ApproachConstraint {
+    /// The preferred approach direction a (unit, object frame as observed).
+    pub direction: Unit<Vector3<f64>>,
+    /// The cone half-angle θ in degrees.
+    pub tolerance_deg: f64,
+}
+
+impl ApproachConstraint {
+    /// Default θ: 30°, the hand may deviate from a by at most a third of a right angle.
+    pub const DEFAULT_TOLERANCE_DEG: f64 = 30.0;
+
+    /// a = R_z(10°·ort)·a_n(c, t) with half-angle `tolerance_deg` ∈ (0, 180].
+    pub fn new(
+        class: ObjectClass,
+        task: Task,
+        orientation: OrientationBin,
+        tolerance_deg: f64,
+    ) -> Result<Self, ConstraintError> {
+        let nominal = nominal_approach(class, task)?;
+        let rotation = Rotation3::from_axis_angle(&Vector3::z_axis(), orientation.angle_rad());
+        Self::from_direction(rotation * nominal.into_inner(), tolerance_deg)
+    }
+
+    /// The cone about an arbitrary direction (normalised here).
+    pub fn from_direction(
+        direction: Vector3<f64>,
+        tolerance_deg: f64,
+    ) -> Result<Self, ConstraintError> {
+        if !(tolerance_deg.is_finite() && tolerance_deg > 0.0 && tolerance_deg <= 180.0) {
+            return Err(ConstraintError::InvalidTolerance(tolerance_deg));
+        }
+        Ok(Self {
+            direction: unit(&direction)?,
+            tolerance_deg,
+        })
+    }
+
+    /// ∠(a, d) in degrees, in [0, 180].
+    pub fn angle_error_deg(&self, d: &Vector3<f64>) -> Result<f64, ConstraintError> {
+        let d = unit(d)?;
+        // atan2 of |a × d| and a·d is accurate at every angle, unlike acos near 0 and 180°.
+        let a = self.direction.into_inner();
+        Ok(a.cross(&d).norm().atan2(a.dot(&d)).to_degrees())
+    }
+
+    /// Whether d ∈ D, i.e. ∠(a, d) ≤ θ.
+    pub fn contains(&self, d: &Vector3<f64>) -> Result<bool, ConstraintError> {
+        Ok(self.angle_error_deg(d)? <= self.tolerance_deg)
+    }
+}
+
+fn unit(v: &Vector3<f64>) -> Result<Unit<Vector3<f64>>, ConstraintError> {
+    if !v.iter().all(|x| x.is_finite()) {
+        return Err(ConstraintError::InvalidDirection);
+    }
+    Unit::try_new(*v, 1e-12).ok_or(ConstraintError::InvalidDirection)
+}
