@@ -7,6 +7,8 @@ arrays indexed ``[x, y, z]``.
 
 from ._affgrasp import (  # noqa: F401
     CLASSES,
+    CnnModel,
+    CnnModelError,
     GRID,
     TASKS,
     AffgraspError,

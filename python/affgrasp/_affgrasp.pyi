@@ -9,6 +9,8 @@ from os import PathLike
 __all__ = [
     "AffgraspError",
     "CLASSES",
+    "CnnModel",
+    "CnnModelError",
     "Dataset",
     "DatasetGenerationError",
     "GRID",
@@ -114,3 +116,15 @@ def ferrari_canny(
     torque_scale: float | None = None,
     center: tuple[float, float, float] | list[float] | None = None,
 ) -> float: ...
+
+class CnnModelError(AffgraspError): ...
+
+@final
+class CnnModel:
+    @staticmethod
+    def load(path: str | PathLike[str]) -> CnnModel: ...
+    @property
+    def grid_size(self) -> int: ...
+    @property
+    def heads(self) -> list[tuple[str, list[str]]]: ...
+    def forward(self, grids: _U8) -> dict[str, npt.NDArray[np.float32]]: ...

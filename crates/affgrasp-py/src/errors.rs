@@ -14,6 +14,7 @@ create_exception!(affgrasp, VoxelGridError, AffgraspError, "A voxel grid, window
 create_exception!(affgrasp, SynthesisError, AffgraspError, "A procedural object that could not be generated.");
 create_exception!(affgrasp, DatasetGenerationError, AffgraspError, "A dataset request that cannot be served.");
 create_exception!(affgrasp, GraspQualityError, AffgraspError, "Contacts or parameters for which grasp quality is undefined.");
+create_exception!(affgrasp, CnnModelError, AffgraspError, "A model file, card or input grid that the CNN engine cannot use.");
 create_exception!(affgrasp, VocabularyInputError, AffgraspError, "An unknown class, task, label or orientation bin.");
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -23,6 +24,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("VoxelGridError", py.get_type::<VoxelGridError>())?;
     m.add("VocabularyInputError", py.get_type::<VocabularyInputError>())?;
     m.add("SynthesisError", py.get_type::<SynthesisError>())?;
+    m.add("CnnModelError", py.get_type::<CnnModelError>())?;
     m.add("GraspQualityError", py.get_type::<GraspQualityError>())?;
     m.add("DatasetGenerationError", py.get_type::<DatasetGenerationError>())?;
     Ok(())

@@ -3,6 +3,7 @@
 //! Arrays cross the boundary without copies where numpy allows: inputs are read in place as
 //! C-contiguous views, outputs hand their Rust buffers to numpy. Heavy calls release the GIL.
 
+mod cnn;
 mod convert;
 mod dataset;
 mod errors;
@@ -22,5 +23,6 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     synth::register(m)?;
     dataset::register(m)?;
     quality::register(m)?;
+    cnn::register(m)?;
     Ok(())
 }

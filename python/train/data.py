@@ -1,0 +1,162 @@
+"""Training batches from the Rust generator (``affgrasp.Dataset`` / ``affgrasp.PartCrops``), so
+that training and inference share one voxelizer.
+
+A ``BatchStream`` turns the generator's per-epoch iterators into an endless sequence of fixed-size
+batches and knows its position ``(epoch, samples consumed in that epoch)``, which is stored in the
+checkpoint: resuming rebuilds the epoch's iterator (deterministic for a given epoch) and drops the
+samples already trained on. A background thread generates the next batch while the network trains
+(the Rust side releases the GIL).
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from dataclasses import dataclass
+from typing import Callable, Iterable, Iterator
+
+import numpy as np
+import torch
+
+import affgrasp
+
+
+@dataclass(frozen=True)
+class Source:
+    """Which generator to draw from. ``kind`` is ``"objects"`` (whole objects: grid, class,
+    orientation) or ``"crops"`` (AFF-CNN part crops: grid, task)."""
+
+    kind: str
+    split: str
+    objects_per_class: int
+    partial: bool = False
+    surface_points: int = 30000
+    crop_objects_per_batch: int = 16
+    crop_augmented: int = 2
+
+    def epoch_batches(self, epoch: int, shuffle: bool = True) -> Iterable[dict]:
+        if self.kind == "objects":
+            return affgrasp.Dataset(
+                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                batch_size=50, shuffle=shuffle, surface_points=self.surface_points,
+            )
+        if self.kind == "crops":
+            return affgrasp.PartCrops(
+                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                batch_objects=self.crop_objects_per_batch, augmented=self.crop_augmented,
+                shuffle=shuffle, surface_points=self.surface_points,
+            )
+        raise ValueError(f"unknown source kind {self.kind!r} (expected 'objects' or 'crops')")
+
+    def targets(self) -> tuple[str, ...]:
+        """The per-sample target arrays a batch of this source carries."""
+        return ("classes", "orientations") if self.kind == "objects" else ("tasks",)
+
+
+def _shuffled(raw: dict, keys: tuple[str, ...], rng: np.random.Generator) -> dict:
+    """Part crops come grouped by object; mixing them within a generator batch keeps one object's
+    crops from filling a training batch."""
+    order = rng.permutation(len(raw[keys[0]]))
+    return {k: raw[k][order] for k in ("grids", *keys)}
+
+
+def _fixed_batches(source: Source, batch_size: int, epoch: int, skip: int, seed: int) -> Iterator[tuple[dict, tuple[int, int]]]:
+    """Endless batches of exactly ``batch_size`` samples starting ``skip`` samples into ``epoch``,
+    each with the stream position after it."""
+    keys = source.targets()
+    while True:
+        rng = np.random.default_rng([seed, epoch])
+        pending: list[dict] = []
+        held = 0
+        consumed = 0
+        for raw in source.epoch_batches(epoch):
+            if source.kind == "crops":
+                raw = _shuffled(raw, keys, rng)
+            n = len(raw[keys[0]])
+            if consumed + n <= skip:
+                consumed += n
+                continue
+            start = max(0, skip - consumed)
+            consumed += n
+            pending.append({k: raw[k][start:] for k in ("grids", *keys)})
+            held += n - start
+            while held >= batch_size:
+                merged = {k: np.concatenate([p[k] for p in pending]) for k in pending[0]}
+                batch = {k: v[:batch_size] for k, v in merged.items()}
+                rest = {k: v[batch_size:] for k, v in merged.items()}
+                pending = [rest]
+                held -= batch_size
+                yield batch, (epoch, consumed - held)
+        # The tail of an epoch that does not fill a batch is dropped.
+        epoch += 1
+        skip = 0
+
+
+class BatchStream:
+    """Fixed-size training batches, generated one ahead in a background thread."""
+
+    def __init__(self, source: Source, batch_size: int, epoch: int = 0, skip: int = 0, seed: int = 0):
+        self.source = source
+        self.position = (epoch, skip)
+        self._queue: queue.Queue = queue.Queue(maxsize=2)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(
+            target=self._produce, args=(_fixed_batches(source, batch_size, epoch, skip, seed),), daemon=True
+        )
+        self._thread.start()
+
+    def _produce(self, batches: Iterator) -> None:
+        try:
+            for item in batches:
+                while not self._stop.is_set():
+                    try:
+                        self._queue.put(item, timeout=0.5)
+                        break
+                    except queue.Full:
+                        continue
+                if self._stop.is_set():
+                    return
+        except BaseException as error:  # handed to the consumer, which re-raises it
+            self._queue.put(error)
+
+    def next(self) -> dict:
+        item = self._queue.get()
+        if isinstance(item, BaseException):
+            raise RuntimeError(f"data generation failed for {self.source}") from item
+        batch, self.position = item
+        return batch
+
+    def close(self) -> None:
+        self._stop.set()
+        while self._thread.is_alive():
+            try:
+                self._queue.get(timeout=0.1)
+            except queue.Empty:
+                pass
+
+
+def grids_tensor(grids: np.ndarray) -> torch.Tensor:
+    """(B, 50, 50, 50) uint8 grid indexed [x, y, z] → (B, 1, 50, 50, 50) float32, channels_last_3d."""
+    x = torch.from_numpy(np.ascontiguousarray(grids)).unsqueeze(1).float()
+    return x.contiguous(memory_format=torch.channels_last_3d)
+
+
+def test_samples(source: Source, limit: int) -> Iterator[dict]:
+    """At most ``limit`` samples of the held-out split, in the generator's fixed epoch-0 order
+    (shuffled, so a prefix covers all classes)."""
+    keys = source.targets()
+    left = limit
+    for raw in source.epoch_batches(0):
+        if left <= 0:
+            return
+        n = min(left, len(raw[keys[0]]))
+        left -= n
+        yield {k: raw[k][:n] for k in ("grids", *keys)}
+
+
+def mix(streams: list[tuple[BatchStream, int]]) -> Callable[[int], BatchStream]:
+    """Interleaves streams by step: ``[(a, 3), (b, 1)]`` takes steps 0-2 of every 4 from ``a``, step 3
+    from ``b``. Deterministic in the step, so a resumed run sees the same sequence."""
+    period = sum(w for _, w in streams)
+    table = [s for s, w in streams for _ in range(w)]
+    return lambda step: table[step % period]

@@ -1,0 +1,68 @@
+"""Loss curves from the stages' JSON-lines logs: CO-CNN class and orientation loss over iterations
+(the paper's Fig. 11; the partial-view fine-tune continues the full-view curve), and the AFF-CNN loss."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+SMOOTHING = 25  # steps in the moving average drawn over the raw per-step losses
+
+
+def read_log(path: Path) -> list[dict]:
+    return [json.loads(line) for line in path.read_text().splitlines() if line]
+
+
+def _smooth(values: np.ndarray) -> np.ndarray:
+    k = min(SMOOTHING, len(values))
+    return np.convolve(values, np.ones(k) / k, mode="valid") if k else values
+
+
+def _curve(ax, steps: np.ndarray, values: np.ndarray, label: str, color: str) -> None:
+    ax.plot(steps, values, color=color, alpha=0.25, linewidth=0.8)
+    smooth = _smooth(values)
+    ax.plot(steps[len(steps) - len(smooth):], smooth, color=color, label=label, linewidth=1.6)
+
+
+def plot_co(full_log: Path, partial_log: Path | None, out: Path) -> None:
+    fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    stages = [("full views", full_log, "tab:blue")]
+    if partial_log is not None and partial_log.exists():
+        stages.append(("partial-view fine-tune", partial_log, "tab:orange"))
+    offset = 0
+    for label, log, color in stages:
+        rows = read_log(log)
+        steps = np.array([r["step"] for r in rows]) + offset
+        _curve(axes[0], steps, np.array([r["class_loss"] for r in rows]), label, color)
+        _curve(axes[1], steps, np.array([r["orientation_loss"] for r in rows]), label, color)
+        offset = steps[-1] + 1 if len(steps) else offset
+    axes[0].set_ylabel("class loss (cross entropy)")
+    axes[1].set_ylabel("orientation loss (cross entropy)")
+    axes[1].set_xlabel("iteration")
+    axes[0].set_title("CO-CNN training loss")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_aff(log: Path, out: Path) -> None:
+    rows = read_log(log)
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    _curve(ax, np.array([r["step"] for r in rows]), np.array([r["affordance_loss"] for r in rows]), "part crops", "tab:green")
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("affordance loss (cross entropy)")
+    ax.set_title("AFF-CNN training loss")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)

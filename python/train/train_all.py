@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Trains CO-CNN and AFF-CNN end to end and exports them for the Rust engine.
+
+    python python/train/train_all.py --out assets/weights            # fresh run
+    python python/train/train_all.py --out assets/weights --resume   # continue after an interruption
+
+Stages (each checkpointed in RUNS/<stage>/, resumable):
+  1. co_full     CO-CNN from scratch on full views, L = L_class + L_ort (symmetric classes masked)
+  2. co_partial  a copy of co_full fine-tuned on partial views (3 of every 4 batches; 1 full batch
+                 keeps the full-view skill)
+  3. aff         AFF-CNN, convolutions initialised from co_full, on augmented part crops
+Then: test-split evaluation of both CO-CNN candidates on full and partial views, the one with the
+best mean of the four accuracies exported as co_cnn.*, AFF-CNN as aff_cnn.*, loss curves, and
+eval.json. The sample budget (--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split
+45 / 25 / 30 % between the stages.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+
+from data import Source, test_samples  # noqa: E402
+from evaluate import evaluate_aff, evaluate_co  # noqa: E402
+from export import export  # noqa: E402
+from models import Net, architecture  # noqa: E402
+from plot import plot_aff, plot_co  # noqa: E402
+from stage import StageConfig, run_stage  # noqa: E402
+
+SHARES = {"co_full": 0.45, "co_partial": 0.25, "aff": 0.30}
+LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a stage
+
+
+def parse_args() -> argparse.Namespace:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", type=Path, required=True, help="where the weights, cards, curves and eval.json go")
+    p.add_argument("--runs", type=Path, default=HERE / "runs", help="checkpoints and logs (default python/train/runs)")
+    p.add_argument("--resume", action="store_true", help="continue the runs in --runs")
+    p.add_argument("--budget-samples", type=int, default=130_000, help="training samples over all stages")
+    p.add_argument("--co-partial-samples", type=int, help="override co_partial's share of the budget")
+    p.add_argument("--aff-samples", type=int, help="override aff's share of the budget")
+    p.add_argument("--batch-size", type=int, default=32)
+    p.add_argument("--objects-per-class", type=int, default=1000, help="instances per class before the 70/30 split")
+    p.add_argument("--optimizer", choices=["adam", "sgd"], default="adam")
+    p.add_argument("--lr", type=float, default=1e-3, help="base learning rate (co_full and aff; co_partial uses 0.3×)")
+    p.add_argument("--gamma", type=float, default=0.95)
+    p.add_argument("--fp32", action="store_true", help="train in float32 instead of bfloat16 autocast")
+    p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seed", type=int, default=20170)
+    return p.parse_args()
+
+
+def stage_samples(a: argparse.Namespace, stage: str) -> int:
+    override = {"co_partial": a.co_partial_samples, "aff": a.aff_samples}.get(stage)
+    return override if override is not None else int(a.budget_samples * SHARES[stage])
+
+
+def lr_step(a: argparse.Namespace, stage: str) -> int:
+    return max(1, stage_samples(a, stage) // a.batch_size // LR_DECAYS_PER_STAGE)
+
+
+def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
+    objects = lambda partial: Source("objects", "train", a.objects_per_class, partial=partial)
+    crops = Source("crops", "train", a.objects_per_class)
+    common = dict(batch_size=a.batch_size, optimizer=a.optimizer, gamma=a.gamma, bf16=not a.fp32)
+
+    full = StageConfig(
+        name="co_full", kind="co-cnn", sources=[(objects(False), 1)], samples=stage_samples(a, "co_full"),
+        lr=a.lr, lr_step=lr_step(a, "co_full"), seed=a.seed, **common,
+    )
+    partial = StageConfig(
+        name="co_partial", kind="co-cnn", sources=[(objects(True), 3), (objects(False), 1)],
+        samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
+        seed=a.seed + 1, init_from=str(a.runs / "co_full" / "final.pt"), init_mode="all", **common,
+    )
+    aff = StageConfig(
+        name="aff", kind="aff-cnn", sources=[(crops, 1)], samples=stage_samples(a, "aff"),
+        lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
+        init_from=str(a.runs / "co_full" / "final.pt"), init_mode="trunk", **common,
+    )
+    # AFF-CNN needs only co_full, so it runs second: both networks are exported as early as possible.
+    return [full, aff, partial]
+
+
+def load(kind: str, path: Path) -> Net:
+    net = Net(architecture(kind))
+    net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    return net.to(memory_format=torch.channels_last_3d).eval()
+
+
+def check_grids(a: argparse.Namespace, kind: str) -> np.ndarray:
+    """A few held-out inputs on which the ONNX export is compared with PyTorch."""
+    source = Source("crops", "test", a.objects_per_class, crop_augmented=0) if kind == "aff-cnn" else Source("objects", "test", a.objects_per_class, partial=True)
+    return next(test_samples(source, 8))["grids"]
+
+
+def cached_eval(run_dir: Path, compute) -> dict:
+    """A stage's test results, computed once per final.pt (a resumed invocation reuses them)."""
+    path = run_dir / "eval.json"
+    if path.exists() and path.stat().st_mtime >= (run_dir / "final.pt").stat().st_mtime:
+        return json.loads(path.read_text())
+    result = compute()
+    path.write_text(json.dumps(result, indent=2) + "\n")
+    return result
+
+
+def evaluate_co_stage(a: argparse.Namespace, run_dir: Path) -> dict:
+    def compute() -> dict:
+        net = load("co-cnn", run_dir / "final.pt")
+        test = lambda partial: Source("objects", "test", a.objects_per_class, partial=partial)
+        result = {"full": evaluate_co(net, test(False), a.eval_samples), "partial": evaluate_co(net, test(True), a.eval_samples)}
+        result["mean_accuracy"] = float(np.mean([result[v][m] for v in ("full", "partial") for m in ("class_accuracy", "orientation_accuracy")]))
+        return result
+
+    result = cached_eval(run_dir, compute)
+    print(f"[eval] {run_dir.name}: " + ", ".join(f"{v} class {result[v]['class_accuracy']:.3f} ort {result[v]['orientation_accuracy']:.3f}" for v in ("full", "partial")), flush=True)
+    return result
+
+
+def evaluate_aff_stage(a: argparse.Namespace, run_dir: Path) -> dict:
+    compute = lambda: evaluate_aff(load("aff-cnn", run_dir / "final.pt"), Source("crops", "test", a.objects_per_class, crop_augmented=0), a.eval_samples)
+    result = cached_eval(run_dir, compute)
+    print(f"[eval] {run_dir.name}: crop accuracy {result['crop_accuracy']:.3f}", flush=True)
+    return result
+
+
+def main() -> None:
+    a = parse_args()
+    torch.set_num_threads(a.threads)
+    a.runs.mkdir(parents=True, exist_ok=True)
+    a.out.mkdir(parents=True, exist_ok=True)
+    configs = stage_configs(a)
+    report: dict = {
+        "command": " ".join(["python", "python/train/train_all.py", *sys.argv[1:]]),
+        "stages": {},
+        "co_cnn_candidates": {},
+        "exported": {},
+        "test_split": {"objects_per_class": a.objects_per_class, "samples_per_set": a.eval_samples, "epoch": 0},
+        "environment": {"torch": torch.__version__, "python": platform.python_version(), "threads": a.threads},
+    }
+
+    def write_report() -> None:
+        (a.out / "eval.json").write_text(json.dumps(report, indent=2) + "\n")
+
+    # Each network is exported as soon as its stage is done (and CO-CNN again if the fine-tune
+    # beats it), so an interrupted run still leaves usable weights.
+    for cfg in configs:
+        t0 = time.time()
+        final = run_stage(cfg, a.runs / cfg.name, resume=a.resume)
+        report["stages"][cfg.name] = {
+            "steps": cfg.steps, "samples": cfg.steps * cfg.batch_size, "optimizer": cfg.optimizer, "lr": cfg.lr,
+            "lr_step": cfg.lr_step, "gamma": cfg.gamma, "batch_size": cfg.batch_size, "bf16": cfg.bf16,
+            "wall_s_this_invocation": round(time.time() - t0, 1),
+        }
+        if cfg.kind == "co-cnn":
+            report["co_cnn_candidates"][cfg.name] = evaluate_co_stage(a, final.parent)
+            chosen = max(report["co_cnn_candidates"], key=lambda n: report["co_cnn_candidates"][n]["mean_accuracy"])
+            if report.get("co_cnn_shipped") != chosen:
+                report["exported"]["co_cnn"] = export(load("co-cnn", a.runs / chosen / "final.pt"), a.out, "co_cnn", check_grids(a, "co-cnn"))
+                report["co_cnn_shipped"] = chosen
+            plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png")
+        else:
+            report["aff_cnn"] = evaluate_aff_stage(a, final.parent)
+            report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))
+            plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png")
+        write_report()
+    print(f"[done] shipped {report['co_cnn_shipped']} as co_cnn; wrote {a.out}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
