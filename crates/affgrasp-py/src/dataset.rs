@@ -36,20 +36,37 @@ fn plan_specs(split: &str, objects_per_class: u64, partial: bool, epoch: u64, sh
     Ok(specs)
 }
 
-fn check_batch(batch_size: usize) -> PyResult<()> {
-    if batch_size == 0 {
-        return Err(DatasetGenerationError::new_err("batch_size must be at least 1"));
+/// The specs of one pass and how far the iteration has got.
+struct SpecCursor {
+    specs: Vec<SampleSpec>,
+    next: usize,
+    batch: usize,
+}
+
+impl SpecCursor {
+    fn new(specs: Vec<SampleSpec>, batch: usize) -> PyResult<Self> {
+        if batch == 0 {
+            return Err(DatasetGenerationError::new_err("the batch size must be at least 1"));
+        }
+        Ok(Self { specs, next: 0, batch })
     }
-    Ok(())
+
+    /// The next batch of specs, or Python's `StopIteration` at the end of the pass.
+    fn next_chunk(&mut self) -> PyResult<&[SampleSpec]> {
+        if self.next >= self.specs.len() {
+            return Err(PyStopIteration::new_err(()));
+        }
+        let start = self.next;
+        self.next = (start + self.batch).min(self.specs.len());
+        Ok(&self.specs[start..self.next])
+    }
 }
 
 /// Whole-object samples: each batch is a dict of `grids` (B,50,50,50) uint8, `labels`
 /// (B,50,50,50) uint8 per-voxel affordance ids, `classes`, `orientations`, `instances` (B,) int64.
 #[pyclass(module = "affgrasp")]
 pub struct Dataset {
-    specs: Vec<SampleSpec>,
-    next: usize,
-    batch_size: usize,
+    cursor: SpecCursor,
     params: SampleParams,
 }
 
@@ -58,14 +75,13 @@ impl Dataset {
     #[new]
     #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=30000))]
     fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_size: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
-        check_batch(batch_size)?;
-        let specs = plan_specs(split, objects_per_class, partial, epoch, shuffle)?;
-        Ok(Self { specs, next: 0, batch_size, params: SampleParams { surface_points, ..Default::default() } })
+        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_size)?;
+        Ok(Self { cursor, params: SampleParams { surface_points, ..Default::default() } })
     }
 
     /// Number of samples in one pass.
     fn __len__(&self) -> usize {
-        self.specs.len()
+        self.cursor.specs.len()
     }
 
     fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
@@ -73,13 +89,8 @@ impl Dataset {
     }
 
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        if self.next >= self.specs.len() {
-            return Err(PyStopIteration::new_err(()));
-        }
-        let end = (self.next + self.batch_size).min(self.specs.len());
-        let chunk = &self.specs[self.next..end];
-        self.next = end;
         let params = self.params;
+        let chunk = self.cursor.next_chunk()?;
         let samples = py
             .detach(|| chunk.par_iter().map(|s| make_sample(s, &params)).collect::<Result<Vec<_>, _>>())
             .map_err(|e| DatasetGenerationError::new_err(e.to_string()))?;
@@ -107,9 +118,7 @@ impl Dataset {
 /// objects (every part that affords a task: one plain crop and `augmented` augmented ones).
 #[pyclass(module = "affgrasp")]
 pub struct PartCrops {
-    specs: Vec<SampleSpec>,
-    next: usize,
-    batch_objects: usize,
+    cursor: SpecCursor,
     augmented: usize,
     epoch: u64,
     params: SampleParams,
@@ -121,14 +130,13 @@ impl PartCrops {
     #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=30000))]
     #[allow(clippy::too_many_arguments)]
     fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_objects: usize, augmented: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
-        check_batch(batch_objects)?;
-        let specs = plan_specs(split, objects_per_class, partial, epoch, shuffle)?;
-        Ok(Self { specs, next: 0, batch_objects, augmented, epoch, params: SampleParams { surface_points, ..Default::default() } })
+        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_objects)?;
+        Ok(Self { cursor, augmented, epoch, params: SampleParams { surface_points, ..Default::default() } })
     }
 
     /// Number of objects in one pass.
     fn __len__(&self) -> usize {
-        self.specs.len()
+        self.cursor.specs.len()
     }
 
     fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
@@ -136,13 +144,8 @@ impl PartCrops {
     }
 
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        if self.next >= self.specs.len() {
-            return Err(PyStopIteration::new_err(()));
-        }
-        let end = (self.next + self.batch_objects).min(self.specs.len());
-        let chunk = &self.specs[self.next..end];
-        self.next = end;
         let (params, augmented, epoch) = (self.params, self.augmented, self.epoch);
+        let chunk = self.cursor.next_chunk()?;
         let made = py
             .detach(|| {
                 chunk

@@ -35,7 +35,10 @@ pub struct ObjectCollider {
 
 impl std::fmt::Debug for ObjectCollider {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ObjectCollider").field("pose", &self.pose).field("closed_mesh", &self.closed_mesh).finish()
+        f.debug_struct("ObjectCollider")
+            .field("pose", &self.pose)
+            .field("closed_mesh", &self.closed_mesh)
+            .finish()
     }
 }
 
@@ -46,12 +49,18 @@ impl ObjectCollider {
         let mut parry_mesh = trimesh_to_parry(mesh)?;
         let closed_mesh = mesh.is_closed();
         if closed_mesh {
-            parry_mesh.set_flags(TriMeshFlags::ORIENTED).map_err(|e| RobotError::InvalidInput {
-                name: "mesh",
-                reason: format!("closed mesh has inconsistent topology: {e:?}"),
-            })?;
+            parry_mesh
+                .set_flags(TriMeshFlags::ORIENTED)
+                .map_err(|e| RobotError::InvalidInput {
+                    name: "mesh",
+                    reason: format!("closed mesh has inconsistent topology: {e:?}"),
+                })?;
         }
-        Ok(ObjectCollider { shape: SharedShape::new(parry_mesh), pose, closed_mesh })
+        Ok(ObjectCollider {
+            shape: SharedShape::new(parry_mesh),
+            pose,
+            closed_mesh,
+        })
     }
 
     /// The convex hull of the mesh's vertices at `pose`: exact signed distances, conservative shape.
@@ -61,7 +70,11 @@ impl ObjectCollider {
             name: "mesh",
             reason: "the vertices span no volume, so they have no convex hull".into(),
         })?;
-        Ok(ObjectCollider { shape, pose, closed_mesh: false })
+        Ok(ObjectCollider {
+            shape,
+            pose,
+            closed_mesh: false,
+        })
     }
 }
 
@@ -77,7 +90,10 @@ pub struct CollisionModel {
 
 impl std::fmt::Debug for CollisionModel {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("CollisionModel").field("links", &self.link_names).field("shapes", &self.shapes.len()).finish()
+        f.debug_struct("CollisionModel")
+            .field("links", &self.link_names)
+            .field("shapes", &self.shapes.len())
+            .finish()
     }
 }
 
@@ -140,12 +156,18 @@ impl CollisionModel {
             .links()
             .iter()
             .enumerate()
-            .flat_map(|(i, l)| l.collision.iter().map(move |s| {
-                let (pose, shape) = s.to_parry();
-                (i, pose, shape)
-            }))
+            .flat_map(|(i, l)| {
+                l.collision.iter().map(move |s| {
+                    let (pose, shape) = s.to_parry();
+                    (i, pose, shape)
+                })
+            })
             .collect();
-        CollisionModel { link_names: model.links().iter().map(|l| l.name.clone()).collect(), shapes, ignored }
+        CollisionModel {
+            link_names: model.links().iter().map(|l| l.name.clone()).collect(),
+            shapes,
+            ignored,
+        }
     }
 
     /// Whether self-collision checks the pair of links (by index).
@@ -157,21 +179,38 @@ impl CollisionModel {
         if link_poses.len() != self.link_names.len() {
             return Err(RobotError::InvalidInput {
                 name: "link_poses",
-                reason: format!("{} poses for {} links", link_poses.len(), self.link_names.len()),
+                reason: format!(
+                    "{} poses for {} links",
+                    link_poses.len(),
+                    self.link_names.len()
+                ),
             });
         }
         Ok(())
     }
 
-    fn world_shapes<'a>(&'a self, link_poses: &'a [Isometry3<f64>], links: Option<&'a [usize]>) -> impl Iterator<Item = (usize, parry3d::math::Pose, &'a dyn Shape)> + 'a {
+    fn world_shapes<'a>(
+        &'a self,
+        link_poses: &'a [Isometry3<f64>],
+        links: Option<&'a [usize]>,
+    ) -> impl Iterator<Item = (usize, parry3d::math::Pose, &'a dyn Shape)> + 'a {
         self.shapes
             .iter()
             .filter(move |(l, _, _)| links.is_none_or(|set| set.contains(l)))
-            .map(move |(l, pose, shape)| (*l, isometry_to_parry(&(link_poses[*l] * pose)), shape.as_ref()))
+            .map(move |(l, pose, shape)| {
+                (
+                    *l,
+                    isometry_to_parry(&(link_poses[*l] * pose)),
+                    shape.as_ref(),
+                )
+            })
     }
 
     /// Smallest signed distance between two checked links (`None` if no pair is checked).
-    pub fn self_collision(&self, link_poses: &[Isometry3<f64>]) -> Result<Option<Proximity>, RobotError> {
+    pub fn self_collision(
+        &self,
+        link_poses: &[Isometry3<f64>],
+    ) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
         let placed: Vec<_> = self.world_shapes(link_poses, None).collect();
         let mut best: Option<(f64, usize, usize)> = None;
@@ -186,12 +225,21 @@ impl CollisionModel {
                 }
             }
         }
-        Ok(best.map(|(d, a, b)| Proximity { distance: d, link: self.link_names[a].clone(), other_link: Some(self.link_names[b].clone()) }))
+        Ok(best.map(|(d, a, b)| Proximity {
+            distance: d,
+            link: self.link_names[a].clone(),
+            other_link: Some(self.link_names[b].clone()),
+        }))
     }
 
     /// Smallest signed distance from the plane z = `table_z` (solid below) to any link shape,
     /// skipping the links in `skip` (e.g. the robot base standing on the table).
-    pub fn table_distance(&self, link_poses: &[Isometry3<f64>], table_z: f64, skip: &[&str]) -> Result<Option<Proximity>, RobotError> {
+    pub fn table_distance(
+        &self,
+        link_poses: &[Isometry3<f64>],
+        table_z: f64,
+        skip: &[&str],
+    ) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
         let plane = HalfSpace::new(parry3d::math::Vector::Z);
         let plane_pose = isometry_to_parry(&Isometry3::translation(0.0, 0.0, table_z));
@@ -205,38 +253,70 @@ impl CollisionModel {
                 best = Some((d, l));
             }
         }
-        Ok(best.map(|(d, l)| Proximity { distance: d, link: self.link_names[l].clone(), other_link: None }))
+        Ok(best.map(|(d, l)| Proximity {
+            distance: d,
+            link: self.link_names[l].clone(),
+            other_link: None,
+        }))
     }
 
     /// Smallest signed distance between the object and the links named in `links` (all links if
     /// empty), e.g. the hand's links.
-    pub fn object_distance(&self, link_poses: &[Isometry3<f64>], object: &ObjectCollider, links: &[&str]) -> Result<Option<Proximity>, RobotError> {
+    pub fn object_distance(
+        &self,
+        link_poses: &[Isometry3<f64>],
+        object: &ObjectCollider,
+        links: &[&str],
+    ) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
-        let selected: Vec<usize> = links.iter().filter_map(|name| self.link_names.iter().position(|l| l == name)).collect();
+        let selected: Vec<usize> = links
+            .iter()
+            .filter_map(|name| self.link_names.iter().position(|l| l == name))
+            .collect();
         if selected.len() != links.len() {
-            return Err(RobotError::InvalidInput { name: "links", reason: format!("unknown link among {links:?}") });
+            return Err(RobotError::InvalidInput {
+                name: "links",
+                reason: format!("unknown link among {links:?}"),
+            });
         }
         let filter = (!links.is_empty()).then_some(selected.as_slice());
         let object_pose = isometry_to_parry(&object.pose);
         let mut best: Option<(f64, usize)> = None;
         for (l, pose, shape) in self.world_shapes(link_poses, filter) {
             let mut d = signed_distance(&object_pose, object.shape.as_ref(), &pose, shape)?;
-            if d > 0.0 && object.closed_mesh && object.shape.contains_point(&object_pose, pose.translation) {
+            if d > 0.0
+                && object.closed_mesh
+                && object.shape.contains_point(&object_pose, pose.translation)
+            {
                 d = -d;
             }
             if best.is_none_or(|b| d < b.0) {
                 best = Some((d, l));
             }
         }
-        Ok(best.map(|(d, l)| Proximity { distance: d, link: self.link_names[l].clone(), other_link: None }))
+        Ok(best.map(|(d, l)| Proximity {
+            distance: d,
+            link: self.link_names[l].clone(),
+            other_link: None,
+        }))
     }
 }
 
 /// Signed distance between two placed shapes: parry's distance when apart, minus the contact
 /// depth when they overlap.
-fn signed_distance(p1: &parry3d::math::Pose, s1: &dyn Shape, p2: &parry3d::math::Pose, s2: &dyn Shape) -> Result<f64, RobotError> {
-    let unsupported = || RobotError::InvalidInput { name: "shapes", reason: "parry has no distance query for this shape pair".into() };
-    let d = query::distance(p1, s1, p2, s2).map_err(|_| unsupported())?.distance;
+fn signed_distance(
+    p1: &parry3d::math::Pose,
+    s1: &dyn Shape,
+    p2: &parry3d::math::Pose,
+    s2: &dyn Shape,
+) -> Result<f64, RobotError> {
+    let unsupported = || RobotError::InvalidInput {
+        name: "shapes",
+        reason: "parry has no distance query for this shape pair".into(),
+    };
+    let d = query::distance(p1, s1, p2, s2)
+        .map_err(|_| unsupported())?
+        .distance;
     if d > 0.0 {
         return Ok(d as f64);
     }

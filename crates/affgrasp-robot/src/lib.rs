@@ -1,9 +1,9 @@
 #![doc = include_str!("../README.md")]
 
+mod best_k;
 mod error;
 mod load;
 pub mod model;
-mod palm_frame;
 pub mod shapes;
 
 pub use error::RobotError;

@@ -77,7 +77,9 @@ impl Joint {
             JointKind::Revolute | JointKind::Continuous => {
                 self.origin * UnitQuaternion::from_axis_angle(&self.axis, value)
             }
-            JointKind::Prismatic => self.origin * Translation3::from(self.axis.into_inner() * value),
+            JointKind::Prismatic => {
+                self.origin * Translation3::from(self.axis.into_inner() * value)
+            }
         }
     }
 }
@@ -137,16 +139,26 @@ impl KinematicModel {
 
     /// Index of the link called `name`.
     pub fn link_index(&self, name: &str) -> Result<usize, RobotError> {
-        self.links.iter().position(|l| l.name == name).ok_or_else(|| self.unknown("link", name))
+        self.links
+            .iter()
+            .position(|l| l.name == name)
+            .ok_or_else(|| self.unknown("link", name))
     }
 
     /// Index of the joint called `name`.
     pub fn joint_index(&self, name: &str) -> Result<usize, RobotError> {
-        self.joints.iter().position(|j| j.name == name).ok_or_else(|| self.unknown("joint", name))
+        self.joints
+            .iter()
+            .position(|j| j.name == name)
+            .ok_or_else(|| self.unknown("joint", name))
     }
 
     fn unknown(&self, what: &'static str, name: &str) -> RobotError {
-        RobotError::UnknownName { model: self.name.clone(), what, name: name.to_string() }
+        RobotError::UnknownName {
+            model: self.name.clone(),
+            what,
+            name: name.to_string(),
+        }
     }
 
     /// Number of independent joint values.
@@ -156,7 +168,10 @@ impl KinematicModel {
 
     /// Names of the independent joints, in `q` order.
     pub fn dof_names(&self) -> Vec<&str> {
-        self.dofs.iter().map(|&j| self.joints[j].name.as_str()).collect()
+        self.dofs
+            .iter()
+            .map(|&j| self.joints[j].name.as_str())
+            .collect()
     }
 
     /// Joint index of each entry of `q`.
@@ -168,7 +183,11 @@ impl KinematicModel {
     pub fn dof_limits(&self) -> Vec<(f64, f64)> {
         self.dofs
             .iter()
-            .map(|&j| self.joints[j].limits.map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper)))
+            .map(|&j| {
+                self.joints[j]
+                    .limits
+                    .map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper))
+            })
             .collect()
     }
 
@@ -176,7 +195,11 @@ impl KinematicModel {
     /// after checking the length of `q` and every joint's limits (mimic joints included).
     pub fn joint_values(&self, q: &[f64]) -> Result<Vec<f64>, RobotError> {
         if q.len() != self.dofs.len() {
-            return Err(RobotError::DofMismatch { model: self.name.clone(), expected: self.dofs.len(), got: q.len() });
+            return Err(RobotError::DofMismatch {
+                model: self.name.clone(),
+                expected: self.dofs.len(),
+                got: q.len(),
+            });
         }
         let values = self.joint_values_unchecked(q);
         for (joint, &value) in self.joints.iter().zip(&values) {
@@ -185,8 +208,15 @@ impl KinematicModel {
                 None => value.is_finite(),
             };
             if !within || !value.is_finite() {
-                let (lower, upper) = joint.limits.map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper));
-                return Err(RobotError::JointOutOfLimits { joint: joint.name.clone(), value, lower, upper });
+                let (lower, upper) = joint
+                    .limits
+                    .map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper));
+                return Err(RobotError::JointOutOfLimits {
+                    joint: joint.name.clone(),
+                    value,
+                    lower,
+                    upper,
+                });
             }
         }
         Ok(values)
