@@ -1,7 +1,10 @@
 #![doc = include_str!("../README.md")]
 
+pub use affgrasp_cnn as cnn;
+pub use affgrasp_constraints as constraints;
 pub use affgrasp_core as core;
 pub use affgrasp_dataset as dataset;
+pub use affgrasp_detect as detect;
 pub use affgrasp_geometry as geometry;
 pub use affgrasp_quality as quality;
 pub use affgrasp_robot as robot;

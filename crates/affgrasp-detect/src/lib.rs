@@ -1,0 +1,10 @@
+#![doc = include_str!("../README.md")]
+
+mod classify;
+mod error;
+mod heads;
+mod scores;
+
+pub use classify::{classify, Classification};
+pub use error::DetectError;
+pub use scores::{accumulate_scores, affordance_scores, window_probabilities, AffordanceScores, WindowVote};
