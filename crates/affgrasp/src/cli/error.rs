@@ -13,6 +13,11 @@ pub enum CliError {
     Dataset(#[from] affgrasp_dataset::DatasetError),
     #[error(transparent)]
     Vocabulary(#[from] affgrasp_core::VocabularyError),
+    #[error(transparent)]
+    Eval(#[from] affgrasp_eval::EvalError),
+    /// A model file that cannot be loaded.
+    #[error("cannot load model {0}")]
+    Model(String),
     /// The arguments make no sense together (exit code 2).
     #[error("{0}")]
     Usage(String),

@@ -3,6 +3,7 @@
 mod dataset;
 mod demo;
 mod error;
+mod eval;
 mod input;
 mod synth;
 mod voxelize;
@@ -27,6 +28,8 @@ enum Command {
     Voxelize(voxelize::Args),
     /// Write the training/test dataset as NumPy shards.
     Dataset(dataset::Args),
+    /// The paper's evaluation with the bundled weights (test split and real meshes).
+    Eval(eval::Args),
     /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
     Demo(demo::Args),
 }
@@ -38,6 +41,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Voxelize(a) => voxelize::run(a),
         Command::Dataset(a) => dataset::run(a),
         Command::Demo(a) => demo::run(a),
+        Command::Eval(a) => eval::run(a),
     }
 }
 

@@ -1,0 +1,144 @@
+//! Affordance detection on whole objects (Algorithm 1, lines 1–11): per-voxel F1 per task and
+//! overall, and the ROC over the threshold ε (paper Figs. 12 and 16).
+//!
+//! Each object is scored for every task that one of its parts affords (its ground-truth voxel
+//! labels contain the task). Over the object's occupied voxels, a voxel is predicted positive when
+//! `score(v, t) > ε` and is actually positive when its majority label is `t`; counts are pooled
+//! over objects. "Overall" pools the counts of all five tasks (micro average); the unweighted
+//! mean of the five F1 values is reported beside it.
+
+use crate::metrics::BinaryCounts;
+use crate::EvalError;
+use affgrasp_cnn::CnnModel;
+use affgrasp_core::Task;
+use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
+use affgrasp_detect::{affordance_scores, AffordanceScores};
+use affgrasp_voxel::VoxelGrid;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// The thresholds of the paper's ROC: ε ∈ {0, 0.1, …, 1.0}.
+pub const THRESHOLDS: [f32; 11] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
+
+/// Counts per task and threshold.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AffordanceCounts {
+    counts: [[BinaryCounts; THRESHOLDS.len()]; 5],
+    pub objects: usize,
+}
+
+impl AffordanceCounts {
+    /// Counts one object's voxels (`labels`: majority affordance id per voxel).
+    pub fn add_object(&mut self, scores: &AffordanceScores, grid: &VoxelGrid, labels: &[u8]) {
+        self.objects += 1;
+        for task in Task::ALL {
+            let id = task.affordance().id();
+            if !labels.contains(&id) {
+                continue;
+            }
+            for v in grid.occupied() {
+                let actual = labels[VoxelGrid::index(v)] == id;
+                let s = scores.score(v, task);
+                for (k, &eps) in THRESHOLDS.iter().enumerate() {
+                    self.counts[task.index()][k].add(s > eps, actual);
+                }
+            }
+        }
+    }
+
+    /// Both sets of counts together.
+    pub fn merged(mut self, other: &Self) -> Self {
+        for t in 0..5 {
+            for k in 0..THRESHOLDS.len() {
+                self.counts[t][k] = self.counts[t][k].merged(other.counts[t][k]);
+            }
+        }
+        self.objects += other.objects;
+        self
+    }
+
+    /// The pooled counts of all tasks at threshold index `k`.
+    fn pooled(&self, k: usize) -> BinaryCounts {
+        self.counts.iter().fold(BinaryCounts::default(), |acc, t| acc.merged(t[k]))
+    }
+
+    /// The threshold with the largest Youden's J on the pooled counts (the first on ties).
+    pub fn youden_threshold(&self) -> f32 {
+        let j: Vec<f64> = (0..THRESHOLDS.len()).map(|k| self.pooled(k).youden_j()).collect();
+        let best = (1..j.len()).fold(0, |b, k| if j[k] > j[b] { k } else { b });
+        THRESHOLDS[best]
+    }
+
+    /// The report at threshold `epsilon` (one of [`THRESHOLDS`]).
+    pub fn report(&self, epsilon: f32) -> AffordanceReport {
+        let k = THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).unwrap_or(5);
+        let per_task: BTreeMap<String, TaskScore> = Task::ALL
+            .iter()
+            .map(|t| {
+                let c = self.counts[t.index()][k];
+                (t.name().to_string(), TaskScore { f1: c.f1(), precision: c.precision(), recall: c.recall(), voxels: c.tp + c.fn_ })
+            })
+            .collect();
+        let present: Vec<f64> = per_task.values().filter(|s| s.voxels > 0).map(|s| s.f1).collect();
+        let roc = (0..THRESHOLDS.len())
+            .map(|k| {
+                let c = self.pooled(k);
+                RocPoint { threshold: THRESHOLDS[k], tpr: c.recall(), fpr: c.false_positive_rate(), youden_j: c.youden_j() }
+            })
+            .collect();
+        AffordanceReport {
+            threshold: THRESHOLDS[k],
+            overall_f1: self.pooled(k).f1(),
+            mean_task_f1: present.iter().sum::<f64>() / present.len().max(1) as f64,
+            per_task,
+            roc,
+            objects: self.objects,
+        }
+    }
+}
+
+/// F1, precision and recall of one task, and how many voxels truly afford it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TaskScore {
+    pub f1: f64,
+    pub precision: f64,
+    pub recall: f64,
+    pub voxels: u64,
+}
+
+/// One point of the ROC.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RocPoint {
+    pub threshold: f32,
+    pub tpr: f64,
+    pub fpr: f64,
+    pub youden_j: f64,
+}
+
+/// Affordance detection results at one threshold.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AffordanceReport {
+    pub threshold: f32,
+    /// F1 of the counts pooled over all tasks.
+    pub overall_f1: f64,
+    /// Mean of the F1 of the tasks that occur.
+    pub mean_task_f1: f64,
+    pub per_task: BTreeMap<String, TaskScore>,
+    pub roc: Vec<RocPoint>,
+    pub objects: usize,
+}
+
+/// Runs the AFF-CNN pipeline on every sample and counts (samples in parallel).
+pub fn count_affordances(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<AffordanceCounts, EvalError> {
+    specs
+        .par_iter()
+        .map(|spec| {
+            let sample = make_sample(spec, params)?;
+            let scores = affordance_scores(model, &sample.grid)?;
+            let mut c = AffordanceCounts::default();
+            c.add_object(&scores, &sample.grid, &sample.labels);
+            Ok(c)
+        })
+        .try_reduce(AffordanceCounts::default, |a, b| Ok(a.merged(&b)))
+}

@@ -1,0 +1,74 @@
+//! Object classification and orientation estimation (paper Figs. 17 and 18).
+//!
+//! Orientation is scored only on classes that have one: bottle, can and wine glass are
+//! rotationally symmetric, so their orientation bin is undefined and they are left out of the
+//! orientation metrics. The error in degrees is the smallest angle between the true and the
+//! predicted bin.
+
+use crate::metrics::{ClassScores, Confusion};
+use crate::EvalError;
+use affgrasp_cnn::CnnModel;
+use affgrasp_core::{ObjectClass, OrientationBin};
+use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
+use affgrasp_detect::classify;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Class and orientation results over a set of samples.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassificationReport {
+    pub class: ClassScores,
+    pub class_confusion: Confusion,
+    pub orientation: ClassScores,
+    pub orientation_confusion: Confusion,
+    pub orientation_error_deg_mean: f64,
+    pub orientation_error_deg_median: f64,
+    /// Share of orientation estimates within one bin (10°) of the truth.
+    pub orientation_within_10_deg: f64,
+}
+
+/// One sample's truth and prediction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prediction {
+    pub class: ObjectClass,
+    pub orientation: OrientationBin,
+    pub predicted_class: ObjectClass,
+    pub predicted_orientation: OrientationBin,
+}
+
+/// Classifies every sample (in parallel).
+pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<Vec<Prediction>, EvalError> {
+    specs
+        .par_iter()
+        .map(|spec| {
+            let sample = make_sample(spec, params)?;
+            let c = classify(model, &sample.grid)?;
+            Ok(Prediction { class: spec.class, orientation: spec.orientation, predicted_class: c.class, predicted_orientation: c.orientation })
+        })
+        .collect()
+}
+
+/// The metrics of a set of predictions.
+pub fn report(predictions: &[Prediction]) -> ClassificationReport {
+    let mut classes = Confusion::new(ObjectClass::ALL.iter().map(|c| c.name().to_string()).collect());
+    let mut bins = Confusion::new((0..OrientationBin::COUNT).map(|b| format!("{}", b * 10)).collect());
+    let mut errors = Vec::new();
+    for p in predictions {
+        classes.add(p.class.index(), p.predicted_class.index());
+        if let Some(e) = p.orientation.error_deg(p.predicted_orientation, p.class) {
+            bins.add(p.orientation.index(), p.predicted_orientation.index());
+            errors.push(e);
+        }
+    }
+    errors.sort_by(f64::total_cmp);
+    let n = errors.len().max(1) as f64;
+    ClassificationReport {
+        class: classes.scores(),
+        class_confusion: classes,
+        orientation: bins.scores(),
+        orientation_confusion: bins,
+        orientation_error_deg_mean: errors.iter().sum::<f64>() / n,
+        orientation_error_deg_median: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
+        orientation_within_10_deg: errors.iter().filter(|&&e| e <= 10.0).count() as f64 / n,
+    }
+}

@@ -1,0 +1,20 @@
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// Why an evaluation could not run.
+#[derive(Debug, Error)]
+pub enum EvalError {
+    #[error(transparent)]
+    Dataset(#[from] affgrasp_dataset::DatasetError),
+    #[error(transparent)]
+    Detect(#[from] affgrasp_detect::DetectError),
+    #[error(transparent)]
+    Geometry(#[from] affgrasp_geometry::GeometryError),
+    #[error(transparent)]
+    Voxel(#[from] affgrasp_voxel::VoxelError),
+    #[error(transparent)]
+    Vocabulary(#[from] affgrasp_core::VocabularyError),
+    /// The real-mesh manifest is missing or malformed.
+    #[error("bad mesh manifest {path}: {reason}")]
+    Manifest { path: PathBuf, reason: String },
+}

@@ -1,0 +1,15 @@
+//! The paper's evaluation, on held-out generated objects (the 30 % test split) and on real meshes.
+//!
+//! * [`affordance`]: per-voxel F1 per task and overall, and the ROC over ε (Figs. 12, 16).
+//! * [`classification`]: precision, recall, F1, accuracy and confusion of class and orientation
+//!   (Figs. 17, 18), orientation scored only on classes that have one.
+//! * [`real_meshes`]: the same on the meshes of `../shared/meshes/`.
+//! * [`metrics`]: the counting behind them.
+
+pub mod affordance;
+pub mod classification;
+mod error;
+pub mod metrics;
+pub mod real_meshes;
+
+pub use error::EvalError;

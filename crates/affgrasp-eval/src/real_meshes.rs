@@ -1,0 +1,88 @@
+//! The pipeline on the real meshes of `../shared/meshes/` (never trained on), reported per mesh.
+//!
+//! Each mesh's PLY carries a per-vertex affordance label; a surface sample takes the majority
+//! label of its face's three vertices, and voxels take the majority label of their samples, as
+//! for generated objects.
+
+use crate::affordance::AffordanceCounts;
+use crate::EvalError;
+use affgrasp_cnn::CnnModel;
+use affgrasp_core::{ObjectClass, OrientationBin};
+use affgrasp_detect::{affordance_scores, classify};
+use affgrasp_geometry::io::read_ply;
+use affgrasp_geometry::{sample_surface, TriMesh};
+use affgrasp_voxel::{voxel_labels, voxelize};
+use serde::Serialize;
+use std::path::Path;
+
+/// Points sampled on each real mesh.
+pub const SURFACE_POINTS: usize = 30_000;
+
+/// One real mesh's results.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RealMeshResult {
+    pub file: String,
+    pub class: String,
+    pub predicted_class: String,
+    pub class_correct: bool,
+    /// `None` for rotationally symmetric classes.
+    pub orientation_bin: Option<usize>,
+    pub predicted_orientation_bin: usize,
+    pub orientation_error_deg: Option<f64>,
+    /// Pooled F1 over the tasks its parts afford, at the evaluation threshold.
+    pub affordance_f1: f64,
+}
+
+#[derive(serde::Deserialize)]
+struct Manifest {
+    meshes: Vec<Entry>,
+}
+
+#[derive(serde::Deserialize)]
+struct Entry {
+    labels: String,
+    class: String,
+    orientation_bin: Option<u32>,
+}
+
+/// Evaluates every mesh listed in `dir/manifest.json` at affordance threshold `epsilon`.
+pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<Vec<RealMeshResult>, EvalError> {
+    let path = dir.join("manifest.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
+    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
+    manifest.meshes.iter().map(|entry| evaluate_one(dir, entry, aff, co, epsilon)).collect()
+}
+
+fn evaluate_one(dir: &Path, entry: &Entry, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<RealMeshResult, EvalError> {
+    let class: ObjectClass = entry.class.parse()?;
+    let ply = read_ply(dir.join(&entry.labels))?;
+    let bad = |reason: &str| EvalError::Manifest { path: dir.join(&entry.labels), reason: reason.to_string() };
+    let vertex_labels = ply.labels.clone().ok_or_else(|| bad("no per-vertex label"))?;
+    let mesh = TriMesh::new(ply.points, ply.faces.ok_or_else(|| bad("no faces"))?)?;
+    let samples = sample_surface(&mesh, SURFACE_POINTS, 0)?;
+    let point_labels: Vec<u8> = samples
+        .faces
+        .iter()
+        .map(|&f| {
+            let [a, b, c] = mesh.faces()[f as usize].map(|v| vertex_labels[v as usize]);
+            if b == c { b } else { a }
+        })
+        .collect();
+    let v = voxelize(&samples.cloud)?;
+    let labels = voxel_labels(samples.cloud.points(), &point_labels, &v.transform)?;
+    let scores = affordance_scores(aff, &v.grid)?;
+    let mut counts = AffordanceCounts::default();
+    counts.add_object(&scores, &v.grid, &labels);
+    let c = classify(co, &v.grid)?;
+    let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
+    Ok(RealMeshResult {
+        file: entry.labels.clone(),
+        class: class.name().to_string(),
+        predicted_class: c.class.name().to_string(),
+        class_correct: c.class == class,
+        orientation_bin: truth.map(|b| b.index()),
+        predicted_orientation_bin: c.orientation.index(),
+        orientation_error_deg: truth.and_then(|b| b.error_deg(c.orientation, class)),
+        affordance_f1: counts.report(epsilon).overall_f1,
+    })
+}

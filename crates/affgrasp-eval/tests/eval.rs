@@ -1,0 +1,60 @@
+use affgrasp_cnn::{Architecture, CnnModel, NetworkWeights, PoolRounding};
+use affgrasp_core::{ObjectClass, Task};
+use affgrasp_dataset::{SampleParams, SampleSpec, View};
+use affgrasp_detect::{accumulate_scores, WindowVote};
+use affgrasp_eval::affordance::{count_affordances, AffordanceCounts, THRESHOLDS};
+use affgrasp_eval::classification::{report, Prediction};
+use affgrasp_core::OrientationBin;
+use affgrasp_voxel::{VoxelGrid, Window, GRID};
+
+#[test]
+fn affordance_counts_score_only_the_tasks_an_object_has() {
+    // A grid with two occupied voxels: one labelled pour, one labelled none.
+    let mut grid = VoxelGrid::empty();
+    grid.set([1, 1, 1]);
+    grid.set([30, 30, 30]);
+    let mut labels = vec![0u8; GRID * GRID * GRID];
+    labels[VoxelGrid::index([1, 1, 1])] = Task::Pour.affordance().id();
+    // One window votes pour over the first voxel only.
+    let votes = [WindowVote { window: Window { size: 15, start: [0, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.7, 0.1] }];
+    let mut c = AffordanceCounts::default();
+    c.add_object(&accumulate_scores(&votes), &grid, &labels);
+    let r = c.report(0.5);
+    assert_eq!(r.per_task["pour"].f1, 1.0, "the pour voxel found, the none voxel not");
+    assert_eq!(r.per_task["cut"].voxels, 0, "tasks the object lacks are not scored");
+    assert_eq!(r.overall_f1, 1.0);
+    assert_eq!(r.roc.len(), THRESHOLDS.len());
+    assert_eq!(r.roc[10].tpr, 0.0, "nothing exceeds ε = 1");
+}
+
+#[test]
+fn the_pipeline_counts_generated_objects() {
+    let arch = Architecture::aff_cnn(PoolRounding::Ceil);
+    let model = CnnModel::new(arch.clone(), NetworkWeights::random(&arch, 9).unwrap()).unwrap();
+    let specs = [SampleSpec::new(ObjectClass::Knife, 1, 3, View::Full).unwrap()];
+    let params = SampleParams { surface_points: 5000, ..Default::default() };
+    let counts = count_affordances(&model, &specs, &params).unwrap();
+    let r = counts.report(0.0);
+    assert_eq!(r.objects, 1);
+    assert!(r.per_task["cut"].voxels > 0 && r.per_task["pound"].voxels > 0);
+    for pair in r.roc.windows(2) {
+        assert!(pair[1].tpr <= pair[0].tpr && pair[1].fpr <= pair[0].fpr, "rates fall as ε rises");
+    }
+    assert!(THRESHOLDS.contains(&counts.youden_threshold()));
+}
+
+#[test]
+fn symmetric_classes_are_left_out_of_orientation() {
+    let bin = |b| OrientationBin::new(b).unwrap();
+    let preds = [
+        Prediction { class: ObjectClass::Can, orientation: bin(0), predicted_class: ObjectClass::Can, predicted_orientation: bin(18) },
+        Prediction { class: ObjectClass::Mug, orientation: bin(35), predicted_class: ObjectClass::Mug, predicted_orientation: bin(0) },
+        Prediction { class: ObjectClass::Mug, orientation: bin(4), predicted_class: ObjectClass::Pan, predicted_orientation: bin(4) },
+    ];
+    let r = report(&preds);
+    assert!((r.class.accuracy - 2.0 / 3.0).abs() < 1e-12);
+    assert_eq!(r.orientation.samples, 2, "the can's orientation does not count");
+    assert!((r.orientation.accuracy - 0.5).abs() < 1e-12);
+    assert!((r.orientation_error_deg_mean - 5.0).abs() < 1e-12);
+    assert_eq!(r.orientation_within_10_deg, 1.0);
+}

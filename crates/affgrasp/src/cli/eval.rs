@@ -1,0 +1,132 @@
+//! `affgrasp eval`: the paper's evaluation with the bundled weights, on the held-out test split
+//! of generated objects and on the real meshes. Writes `report.json` and `report.md`.
+
+use super::{print_json, CliError};
+use affgrasp_cnn::CnnModel;
+use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
+use affgrasp_eval::affordance::count_affordances;
+use affgrasp_eval::classification::{predict, report, ClassificationReport};
+use affgrasp_eval::real_meshes::evaluate_real_meshes;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Folder with aff_cnn.json, co_cnn_full.json (trained on full views), co_cnn_partial.json
+    /// (fine-tuned on partial views) and co_cnn.json (the one shipped for the pipeline).
+    #[arg(long, default_value = "assets/weights")]
+    weights: PathBuf,
+    /// Instances per class generated for classification (their 30 % test split is used).
+    #[arg(long, default_value_t = 1000)]
+    objects_per_class: u64,
+    /// Instances per class generated for affordance detection (slower: every sliding window).
+    #[arg(long, default_value_t = 100)]
+    affordance_objects_per_class: u64,
+    /// Real meshes with a manifest.json.
+    #[arg(long, default_value = "../shared/meshes")]
+    meshes: PathBuf,
+    /// Where the report goes.
+    #[arg(long, default_value = "out/eval")]
+    out: PathBuf,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+fn load(dir: &Path, name: &str) -> Result<CnnModel, CliError> {
+    let path = dir.join(name);
+    CnnModel::load(&path).map_err(|e| CliError::Model(format!("{}: {e}", path.display())))
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let aff = load(&a.weights, "aff_cnn.json")?;
+    let co_full = load(&a.weights, "co_cnn_full.json")?;
+    let co_partial = load(&a.weights, "co_cnn_partial.json")?;
+    let co = load(&a.weights, "co_cnn.json")?;
+    let params = SampleParams::default();
+    let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
+
+    // The threshold ε is chosen by Youden's J on training objects, never on the test split.
+    let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?;
+    let epsilon = train.youden_threshold();
+    let aff_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?.report(epsilon);
+    let aff_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?.report(epsilon);
+
+    let test_full = specs(a.objects_per_class, Split::Test, false);
+    let test_partial = specs(a.objects_per_class, Split::Test, true);
+    let rows: Vec<(&str, &str, ClassificationReport)> = vec![
+        ("full", "full", report(&predict(&co_full, &test_full, &params)?)),
+        ("full", "partial", report(&predict(&co_full, &test_partial, &params)?)),
+        ("partial", "partial", report(&predict(&co_partial, &test_partial, &params)?)),
+    ];
+    let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, epsilon)? } else { Vec::new() };
+
+    let summary = json!({
+        "version": 1,
+        "threshold": epsilon,
+        "affordance_f1_full": aff_full.overall_f1,
+        "affordance_f1_partial": aff_partial.overall_f1,
+        "class_accuracy_full": rows[0].2.class.accuracy,
+        "class_accuracy_partial": rows[2].2.class.accuracy,
+        "class_accuracy_full_on_partial": rows[1].2.class.accuracy,
+        "orientation_accuracy_full": rows[0].2.orientation.accuracy,
+        "orientation_accuracy_partial": rows[2].2.orientation.accuracy,
+        "orientation_accuracy_full_on_partial": rows[1].2.orientation.accuracy,
+        "real_meshes": real,
+    });
+    let full = json!({
+        "summary": summary,
+        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train.report(epsilon).roc},
+        "classification": rows.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
+        "settings": {"objects_per_class": a.objects_per_class, "affordance_objects_per_class": a.affordance_objects_per_class, "surface_points": params.surface_points},
+    });
+    std::fs::create_dir_all(&a.out).map_err(|source| affgrasp_geometry::GeometryError::Io { path: a.out.clone(), source })?;
+    let write = |name: &str, text: String| {
+        let path = a.out.join(name);
+        std::fs::write(&path, text).map_err(|source| affgrasp_geometry::GeometryError::Io { path, source })
+    };
+    write("report.json", serde_json::to_string_pretty(&full).expect("serialises"))?;
+    write("report.md", markdown(&full))?;
+    if a.json {
+        print_json(&summary);
+    } else {
+        println!("{}", markdown(&full));
+    }
+    Ok(())
+}
+
+fn markdown(r: &serde_json::Value) -> String {
+    let s = &r["summary"];
+    let f = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.3}"));
+    let mut md = String::from("# affgrasp evaluation\n\n");
+    md += &format!("Held-out test split of generated objects; affordance threshold ε = {} (Youden's J on training objects).\n\n", s["threshold"]);
+    md += "| metric | paper | ours |\n|---|---|---|\n";
+    md += &format!("| affordance F1, full | 0.846 | {} |\n", f(&s["affordance_f1_full"]));
+    md += &format!("| affordance F1, partial | 0.779 | {} |\n", f(&s["affordance_f1_partial"]));
+    md += &format!("| class accuracy, full/full | 0.850 | {} |\n", f(&s["class_accuracy_full"]));
+    md += &format!("| class accuracy, full/partial | 0.620 | {} |\n", f(&s["class_accuracy_full_on_partial"]));
+    md += &format!("| class accuracy, partial/partial | 0.780 | {} |\n", f(&s["class_accuracy_partial"]));
+    md += &format!("| orientation accuracy, full/full | 0.900 | {} |\n", f(&s["orientation_accuracy_full"]));
+    md += &format!("| orientation accuracy, full/partial | 0.770 | {} |\n", f(&s["orientation_accuracy_full_on_partial"]));
+    md += &format!("| orientation accuracy, partial/partial | 0.830 | {} |\n\n", f(&s["orientation_accuracy_partial"]));
+    md += "## Affordance F1 per task\n\n| task | full | partial |\n|---|---|---|\n";
+    for t in ["cut", "poke", "pound", "pour", "support"] {
+        md += &format!("| {t} | {} | {} |\n", f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
+    }
+    md += "\n## Classification and orientation (weighted averages)\n\n| train | test | class P | class R | class F1 | class acc | ort P | ort R | ort F1 | ort acc | ort error mean ° |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for row in r["classification"].as_array().into_iter().flatten() {
+        let c = &row["report"];
+        md += &format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            row["train"].as_str().unwrap_or(""), row["test"].as_str().unwrap_or(""),
+            f(&c["class"]["precision"]), f(&c["class"]["recall"]), f(&c["class"]["f1"]), f(&c["class"]["accuracy"]),
+            f(&c["orientation"]["precision"]), f(&c["orientation"]["recall"]), f(&c["orientation"]["f1"]), f(&c["orientation"]["accuracy"]),
+            f(&c["orientation_error_deg_mean"]),
+        );
+    }
+    md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 |\n|---|---|---|---|---|\n";
+    for m in s["real_meshes"].as_array().into_iter().flatten() {
+        md += &format!("| {} | {} | {} | {} | {} |\n", m["file"].as_str().unwrap_or(""), m["class"].as_str().unwrap_or(""), m["predicted_class"].as_str().unwrap_or(""), f(&m["orientation_error_deg"]), f(&m["affordance_f1"]));
+    }
+    md
+}
