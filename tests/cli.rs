@@ -89,3 +89,40 @@ fn demo_runs_on_the_bundled_examples() {
     assert_eq!(results.len(), 20, "ten example objects, full and partial");
     assert!(results.iter().all(|r| r["occupied_voxels"].as_u64().unwrap() > 100));
 }
+
+/// A weights folder laid out like assets/weights, made of the CNN engine's test fixtures (random
+/// weights: the numbers mean nothing, the plumbing is what is tested).
+fn fixture_weights() -> PathBuf {
+    let fixtures = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../affgrasp-cnn/tests/fixtures");
+    let dir = temp("weights");
+    std::fs::create_dir_all(&dir).unwrap();
+    for (card, name) in [("reduced_aff_floor", "aff_cnn"), ("reduced_co_ceil", "co_cnn")] {
+        std::fs::copy(fixtures.join(format!("{card}.json")), dir.join(format!("{name}.json"))).unwrap();
+        std::fs::copy(fixtures.join(format!("{card}.safetensors")), dir.join(format!("{card}.safetensors"))).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn detect_writes_per_point_scores_and_classify_reports_a_class() {
+    let weights = fixture_weights();
+    let mesh = temp("spoon.ply");
+    assert!(affgrasp(&["synth", "--class", "spoon", "--out", mesh.to_str().unwrap()]).status.success());
+    let scores = temp("scores.npy");
+    let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let array = affgrasp_geometry::io::read_npy(&scores).unwrap();
+    assert_eq!(array.shape, vec![30_000, 5]);
+    let ply = temp("scores.ply");
+    let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+
+    let out = affgrasp(&["classify", mesh.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(doc["class"].is_string() && doc["class_probability"].as_f64().unwrap() > 0.0);
+
+    let out = affgrasp(&["classify", mesh.to_str().unwrap(), "--weights", "/nowhere"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("/nowhere/co_cnn.json"), "{}", stderr(&out));
+}

@@ -15,6 +15,8 @@ pub enum CliError {
     Vocabulary(#[from] affgrasp_core::VocabularyError),
     #[error(transparent)]
     Eval(#[from] affgrasp_eval::EvalError),
+    #[error(transparent)]
+    Detect(#[from] affgrasp_detect::DetectError),
     /// A model file that cannot be loaded.
     #[error("cannot load model {0}")]
     Model(String),

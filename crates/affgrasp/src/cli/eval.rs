@@ -1,21 +1,21 @@
 //! `affgrasp eval`: the paper's evaluation with the bundled weights, on the held-out test split
 //! of generated objects and on the real meshes. Writes `report.json` and `report.md`.
 
+use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
-use affgrasp_cnn::CnnModel;
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
 use affgrasp_eval::affordance::count_affordances;
 use affgrasp_eval::classification::{predict, report, ClassificationReport};
 use affgrasp_eval::real_meshes::evaluate_real_meshes;
 use serde_json::json;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Folder with aff_cnn.json, co_cnn_full.json (trained on full views), co_cnn_partial.json
     /// (fine-tuned on partial views) and co_cnn.json (the one shipped for the pipeline).
-    #[arg(long, default_value = "assets/weights")]
-    weights: PathBuf,
+    #[arg(long)]
+    weights: Option<PathBuf>,
     /// Instances per class generated for classification (their 30 % test split is used).
     #[arg(long, default_value_t = 1000)]
     objects_per_class: u64,
@@ -33,16 +33,12 @@ pub struct Args {
     json: bool,
 }
 
-fn load(dir: &Path, name: &str) -> Result<CnnModel, CliError> {
-    let path = dir.join(name);
-    CnnModel::load(&path).map_err(|e| CliError::Model(format!("{}: {e}", path.display())))
-}
-
 pub fn run(a: Args) -> Result<(), CliError> {
-    let aff = load(&a.weights, "aff_cnn.json")?;
-    let co_full = load(&a.weights, "co_cnn_full.json")?;
-    let co_partial = load(&a.weights, "co_cnn_partial.json")?;
-    let co = load(&a.weights, "co_cnn.json")?;
+    let dir = a.weights.clone().unwrap_or_else(default_weights_dir);
+    let aff = load(&dir, "aff_cnn.json")?;
+    let co_full = load(&dir, "co_cnn_full.json")?;
+    let co_partial = load(&dir, "co_cnn_partial.json")?;
+    let co = load(&dir, "co_cnn.json")?;
     let params = SampleParams::default();
     let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
 

@@ -1,10 +1,13 @@
 //! Subcommands of the `affgrasp` tool, one file each.
 
+mod classify;
 mod dataset;
+mod detect;
 mod demo;
 mod error;
 mod eval;
 mod input;
+mod models;
 mod synth;
 mod voxelize;
 
@@ -28,6 +31,10 @@ enum Command {
     Voxelize(voxelize::Args),
     /// Write the training/test dataset as NumPy shards.
     Dataset(dataset::Args),
+    /// Per-point affordance scores of every task (AFF-CNN over the sliding windows).
+    Detect(detect::Args),
+    /// Object class and orientation about z (CO-CNN).
+    Classify(classify::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
     /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
@@ -42,6 +49,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Dataset(a) => dataset::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::Detect(a) => detect::run(a),
+        Command::Classify(a) => classify::run(a),
     }
 }
 

@@ -1,0 +1,47 @@
+use super::input::{object_points, ViewOptions};
+use super::models::{default_weights_dir, load};
+use super::{print_json, CliError};
+use affgrasp_detect::classify;
+use affgrasp_voxel::voxelize;
+use std::path::PathBuf;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up.
+    input: PathBuf,
+    /// Classify a partial view from a virtual depth camera (meshes only).
+    #[arg(long)]
+    partial: bool,
+    /// Seed of the partial view's viewpoint.
+    #[arg(long, default_value_t = 0, requires = "partial")]
+    view_seed: u64,
+    /// Weights folder (uses its co_cnn.json).
+    #[arg(long)]
+    weights: Option<PathBuf>,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let co = load(&a.weights.unwrap_or_else(default_weights_dir), "co_cnn.json")?;
+    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: 30_000, seed: 0 };
+    let cloud = object_points(&a.input, &view)?;
+    let v = voxelize(&cloud)?;
+    let c = classify(&co, &v.grid)?;
+    let p = c.class_probabilities[c.class.index()];
+    if a.json {
+        print_json(&serde_json::json!({
+            "class": c.class.name(),
+            "class_probability": p,
+            "orientation_bin": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index()) },
+            "orientation_deg": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index() * 10) },
+            "class_probabilities": affgrasp_core::ObjectClass::ALL.iter().zip(&c.class_probabilities).map(|(k, p)| (k.name(), *p)).collect::<std::collections::BTreeMap<_, _>>(),
+        }));
+    } else if c.class.is_rotationally_symmetric() {
+        println!("{} (p = {p:.3}); rotationally symmetric, no orientation", c.class);
+    } else {
+        println!("{} (p = {p:.3}), rotated {}° about z from its nominal frame (bin {})", c.class, c.orientation.index() * 10, c.orientation.index());
+    }
+    Ok(())
+}

@@ -1,0 +1,56 @@
+use super::input::{object_points, ViewOptions};
+use super::models::{default_weights_dir, load};
+use super::{print_json, CliError};
+use affgrasp_core::Task;
+use affgrasp_detect::affordance_scores;
+use affgrasp_geometry::io::{write_npy, write_ply, NpyArray, PlyData};
+use affgrasp_voxel::voxelize;
+use std::path::PathBuf;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres.
+    input: PathBuf,
+    /// Output: .ply (points with float properties score_cut … score_support) or .npy (N×5 float32 in task order).
+    #[arg(long)]
+    out: PathBuf,
+    /// Detect on a partial view from a virtual depth camera (meshes only).
+    #[arg(long)]
+    partial: bool,
+    /// Seed of the partial view's viewpoint.
+    #[arg(long, default_value_t = 0, requires = "partial")]
+    view_seed: u64,
+    /// Weights folder (uses its aff_cnn.json).
+    #[arg(long)]
+    weights: Option<PathBuf>,
+    /// Print one JSON summary.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let ext = a.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("ply" | "npy")) {
+        return Err(CliError::Usage(format!("--out {} must end in .ply or .npy", a.out.display())));
+    }
+    let aff = load(&a.weights.unwrap_or_else(default_weights_dir), "aff_cnn.json")?;
+    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: 30_000, seed: 0 };
+    let cloud = object_points(&a.input, &view)?;
+    let v = voxelize(&cloud)?;
+    let scores = affordance_scores(&aff, &v.grid)?.point_scores(&v.transform, cloud.points());
+    if ext.as_deref() == Some("npy") {
+        let flat: Vec<f32> = scores.iter().flatten().copied().collect();
+        write_npy(&a.out, &NpyArray::from_f32(vec![scores.len(), 5], &flat))?;
+    } else {
+        let scalars = Task::ALL.iter().map(|t| (format!("score_{}", t.name()), scores.iter().map(|s| s[t.index()]).collect())).collect();
+        write_ply(&a.out, &PlyData { points: cloud.points().to_vec(), normals: cloud.normals().map(<[_]>::to_vec), scalars, ..Default::default() })?;
+    }
+    let mean: Vec<f32> = (0..5).map(|t| scores.iter().map(|s| s[t]).sum::<f32>() / scores.len().max(1) as f32).collect();
+    if a.json {
+        print_json(&serde_json::json!({"points": scores.len(), "out": a.out, "mean_scores": Task::ALL.iter().zip(&mean).map(|(t, m)| (t.name(), *m)).collect::<std::collections::BTreeMap<_, _>>()}));
+    } else {
+        let parts: Vec<String> = Task::ALL.iter().zip(&mean).map(|(t, m)| format!("{t} {m:.2}")).collect();
+        println!("{} points scored (mean: {}) → {}", scores.len(), parts.join(", "), a.out.display());
+    }
+    Ok(())
+}
