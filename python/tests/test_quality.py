@@ -147,5 +147,6 @@ def test_speed_against_scipy(grasps):
     t_scipy = (time.perf_counter() - start) / len(sample)
     ratio = t_scipy / t_ours
     print(f"\nferrari_canny per grasp: ours {t_ours * 1e6:.1f} us, scipy {t_scipy * 1e6:.1f} us, ratio {ratio:.1f}x (target 20x)")
-    # A shared CI machine makes timings noisy: fail only on a clear regression.
-    assert ratio >= 5.0
+    # The requirement. Measured 39-96x on a heavily loaded 2-core machine, so a noisy
+    # CI run keeps a margin.
+    assert ratio >= 20.0

@@ -43,7 +43,7 @@ impl Triplets {
 pub(crate) type Solution = Option<Vec<f64>>;
 
 /// Tight tolerances: ε comparisons are made at 1e-7, clarabel's defaults are 1e-8.
-fn settings() -> DefaultSettings<f64> {
+pub(crate) fn settings() -> DefaultSettings<f64> {
     DefaultSettingsBuilder::default()
         .verbose(false)
         .tol_gap_abs(1e-10)

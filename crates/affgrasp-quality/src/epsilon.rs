@@ -1,11 +1,11 @@
 //! The Ferrari–Canny ε: exact, from the facets of the 6-D wrench hull.
 
-use crate::gilbert::gilbert;
 use crate::hull::{HullShape, HullWorkspace};
-use crate::linalg::{dot, norm, W6};
+use crate::linalg::{norm, W6};
+use crate::wolfe::{wolfe, MinNormPoint};
 use crate::wrench::{fill_generators, Wrench};
 use crate::wrench_programs::{
-    balancing_weight, hull_distance, to_w6, FORCE_CLOSURE_WEIGHT_TOLERANCE,
+    balancing_weight, hull_distance_from, to_w6, FORCE_CLOSURE_WEIGHT_TOLERANCE,
 };
 use crate::{Contact, QualityError, QualityParams};
 use std::cell::RefCell;
@@ -82,7 +82,9 @@ pub fn epsilon_if_force_closure(
         let mut ws = cell.borrow_mut();
         let Workspace { generators, hull } = &mut *ws;
         fill_generators(contacts, params, generators)?;
-        inner_radius(generators, hull)
+        let scale = largest_norm(generators);
+        let nearest = nearest_point(generators, scale)?;
+        inner_radius(generators, &nearest, hull, scale)
     })
 }
 
@@ -144,69 +146,38 @@ fn largest_norm(w: &[W6]) -> f64 {
 }
 
 fn epsilon_of(w: &[W6], hull: &mut HullWorkspace) -> Result<f64, QualityError> {
-    if let Some(eps) = inner_radius(w, hull)? {
+    let scale = largest_norm(w);
+    let nearest = nearest_point(w, scale)?;
+    if let Some(eps) = inner_radius(w, &nearest, hull, scale)? {
         return Ok(eps);
     }
-    let distance = hull_distance(w)?;
-    Ok(if distance <= BOUNDARY_TOLERANCE * largest_norm(w) {
-        0.0
-    } else {
-        -distance
-    })
+    // Any distance at most the boundary tolerance gives ε = 0, so an upper bound that small
+    // is all the boundary case needs.
+    let boundary = BOUNDARY_TOLERANCE * scale;
+    let distance = hull_distance_from(w, &nearest, boundary)?;
+    Ok(if distance <= boundary { 0.0 } else { -distance })
+}
+
+/// Wolfe's minimum-norm point of conv(w), with the hull tolerance as its zero.
+fn nearest_point(w: &[W6], scale: f64) -> Result<MinNormPoint, QualityError> {
+    wolfe(w, HULL_TOLERANCE * scale).ok_or(QualityError::InvalidWrenches("the wrench set is empty"))
 }
 
 /// The radius of the largest origin-centred ball in conv(w) when the origin is inside by more
-/// than the hull tolerance, else `None`.
-fn inner_radius(w: &[W6], hull: &mut HullWorkspace) -> Result<Option<f64>, QualityError> {
-    let scale = largest_norm(w);
-    if scale == 0.0 {
-        return Ok(None);
-    }
+/// than the hull tolerance, else `None`. When Wolfe's nearest point already certifies the
+/// origin outside, the hull is not built.
+fn inner_radius(
+    w: &[W6],
+    nearest: &MinNormPoint,
+    hull: &mut HullWorkspace,
+    scale: f64,
+) -> Result<Option<f64>, QualityError> {
     let tolerance = HULL_TOLERANCE * scale;
-    if separated_from_origin(w, tolerance) {
+    if scale == 0.0 || nearest.separates {
         return Ok(None);
     }
-    if let HullShape::Full = hull.build(w, tolerance).map_err(QualityError::HullFailed)? {
-        let inner = smallest_support(w, hull);
-        if inner > tolerance {
-            return Ok(Some(inner));
-        }
-    }
-    Ok(None)
-}
-
-/// Iterations of the separation search that may spare the hull.
-const SEPARATION_ITERATIONS: usize = 16;
-
-/// A cheap, sound certificate that the origin is outside conv(w): a direction x with
-/// x·w_i > tolerance·|x| for every i, searched for with a few steps of Gilbert's
-/// minimum-norm iteration, which finds one quickly when the origin is clearly outside. `false`
-/// only means none was found, and the hull decides. It spares the hull for most grasps that
-/// are far from force closure.
-fn separated_from_origin(w: &[W6], tolerance: f64) -> bool {
-    gilbert(w, SEPARATION_ITERATIONS, tolerance, 1.0).is_some_and(|g| g.separates)
-}
-
-/// min over facets of the support function h(n_f) = max_i n_f·w_i.
-///
-/// For an exact hull h(n_f) is the facet's offset; taking the support value instead of the
-/// offset guarantees that a facet whose normal came out inaccurately can only overestimate,
-/// never underestimate, its distance (h(u) ≥ ε for every unit u). h(n_f) ≥ offset_f, so
-/// facets whose offset is already above the best value found are skipped.
-fn smallest_support(w: &[W6], hull: &HullWorkspace) -> f64 {
-    let support = |normal: &W6| {
-        w.iter()
-            .map(|p| dot(normal, p))
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
-    let Some(nearest) = hull.facets().min_by(|a, b| a.offset.total_cmp(&b.offset)) else {
-        return f64::NEG_INFINITY;
-    };
-    let mut best = support(&nearest.normal);
-    for f in hull.facets() {
-        if f.offset < best {
-            best = best.min(support(&f.normal));
-        }
-    }
-    best
+    let inner = hull
+        .nearest_facet_support(w, tolerance)
+        .map_err(QualityError::HullFailed)?;
+    Ok(inner.filter(|&h| h > tolerance))
 }

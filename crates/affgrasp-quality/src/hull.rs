@@ -1,5 +1,9 @@
 //! Facets of the convex hull of a 6-D point set: incremental quickhull over simplicial facets.
 //!
+//! [`HullWorkspace::build`] builds the whole hull (for [`crate::wrench_hull`]);
+//! [`HullWorkspace::nearest_facet_support`] adds only the points that lie beyond the facet
+//! nearest the origin, which is all ε needs. Both share the point insertion below.
+//!
 //! * Start from a full-dimensional simplex of 7 input points ([`spanning_simplex`]).
 //! * Every remaining point is assigned to the simplex facet it lies farthest above (its
 //!   "owner"), or dropped when it is above none by more than the tolerance.
@@ -106,6 +110,50 @@ impl HullWorkspace {
             self.add_point(points, apex, tolerance)?;
         }
         Ok(HullShape::Full)
+    }
+
+    /// The exact inner radius min_f h(n_f) of conv(`points`) without building the whole hull.
+    ///
+    /// Grows the hull of a subset S from the start simplex, each time adding the point that
+    /// lies farthest beyond the facet F of conv(S) nearest the origin (lowest offset). It stops
+    /// when F supports every point: h(n_F) = max_i n_F·w_i ≤ offset_F + tolerance. Then, with
+    /// the origin inside, conv(S) ⊆ conv(points) gives ε ≥ offset_F and F's hyperplane gives
+    /// ε ≤ h(n_F), so ε = h(n_F) to the tolerance; with the origin outside, F separates it (a
+    /// negative value). Points that never lie beyond the nearest facet are never added, which
+    /// saves most of the hull for grasps whose nearest facet is found early.
+    ///
+    /// Returns `None` for a flat point set, else `Some(h(n_F))`.
+    pub fn nearest_facet_support(
+        &mut self,
+        points: &[W6],
+        tolerance: f64,
+    ) -> Result<Option<f64>, &'static str> {
+        self.reset(points.len());
+        let (simplex, count) = spanning_simplex(points, tolerance);
+        if count < 7 {
+            return Ok(None);
+        }
+        self.start_simplex(points, &simplex)?;
+        loop {
+            let (nearest, facet) = self
+                .facets
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| f.alive)
+                .min_by(|a, b| a.1.offset.total_cmp(&b.1.offset))
+                .ok_or("the hull has no facets")?;
+            let (beyond, support) = points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (i, dot(&facet.normal, p)))
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .ok_or("the point set is empty")?;
+            if support <= facet.offset + tolerance {
+                return Ok(Some(support));
+            }
+            self.owner[beyond] = nearest as u32;
+            self.add_point(points, beyond as u32, tolerance)?;
+        }
     }
 
     fn reset(&mut self, n: usize) {

@@ -216,3 +216,57 @@ fn many_points_stay_consistent() {
     ws.build(&points, 1e-11).unwrap();
     check_invariants(&ws, &points, 1e-11);
 }
+
+/// min over the full hull's facets of the support value h(n_f).
+fn full_min_support(points: &[W6]) -> f64 {
+    let mut ws = HullWorkspace::default();
+    assert_eq!(ws.build(points, 1e-11).unwrap(), HullShape::Full);
+    ws.facets()
+        .map(|f| {
+            points
+                .iter()
+                .map(|p| dot(&f.normal, p))
+                .fold(f64::NEG_INFINITY, f64::max)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn nearest_facet_support_equals_the_full_hulls_minimum() {
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    for trial in 0..40 {
+        // origin inside for small shifts, outside for large ones
+        let shift = if trial % 2 == 0 { 0.1 } else { 1.5 };
+        let offset: W6 = std::array::from_fn(|_| shift * rng.random_range(-1.0..1.0));
+        let points: Vec<W6> = (0..30)
+            .map(|_| std::array::from_fn(|i| offset[i] + rng.random_range(-1.0..1.0)))
+            .collect();
+        let lazy = HullWorkspace::default()
+            .nearest_facet_support(&points, 1e-11)
+            .unwrap()
+            .unwrap();
+        let full = full_min_support(&points);
+        if full > 0.0 {
+            assert!(
+                (lazy - full).abs() < 1e-10,
+                "trial {trial}: lazy {lazy}, full {full}"
+            );
+        } else {
+            // outside: both are negative (the separating facet may differ)
+            assert!(lazy < 1e-10, "trial {trial}: lazy {lazy}, full {full}");
+        }
+    }
+}
+
+#[test]
+fn nearest_facet_support_of_a_flat_set_is_none() {
+    let points: Vec<W6> = (0..10)
+        .map(|i| [i as f64, (i * i) as f64, 1.0, 0.0, 0.0, 0.0])
+        .collect();
+    assert_eq!(
+        HullWorkspace::default()
+            .nearest_facet_support(&points, 1e-11)
+            .unwrap(),
+        None
+    );
+}

@@ -3,11 +3,12 @@
 mod conic;
 mod epsilon;
 mod error;
-mod gilbert;
 mod grip_force;
 mod hull;
 mod linalg;
 mod params;
+mod support_program;
+mod wolfe;
 mod wrench;
 mod wrench_programs;
 

@@ -3,8 +3,9 @@
 //! `W` is the n×6 matrix whose rows are the generator wrenches w_i.
 
 use crate::conic::{solve, Triplets};
-use crate::gilbert::gilbert;
 use crate::linalg::{dot, norm, W6};
+use crate::support_program::support_min_norm;
+use crate::wolfe::{wolfe, MinNormPoint};
 use crate::wrench::Wrench;
 use crate::QualityError;
 use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
@@ -104,38 +105,73 @@ pub(crate) fn ray_length(w: &[W6], u: &W6) -> Result<f64, QualityError> {
 /// along). Strong duality makes t* the distance when the origin is outside and 0 (at u = 0)
 /// when it is inside.
 ///
-/// Clarabel's time grows with the number of wrenches, and only the few on the face nearest the
-/// origin matter. So the program is first solved over the wrenches that Gilbert's iteration
-/// finds near its supporting hyperplane, and that answer is kept only if its direction u is
-/// feasible for **all** wrenches: then t is a lower bound for the full distance and, being the
-/// distance to a sub-hull, an upper bound, hence exact. Otherwise the full program is solved.
-pub(crate) fn hull_distance(w: &[W6]) -> Result<f64, QualityError> {
+/// Clarabel's time grows with the number of wrenches, and only the few that support the
+/// nearest point matter, so the program is first solved on the support `nearest` found by
+/// Wolfe's algorithm (at most 7 wrenches): as the primal QP of [`support_min_norm`] when Wolfe
+/// separated the origin, in the dual form above when it did not (distance about zero). Its
+/// value t is the distance to a sub-hull, hence an upper bound of the full distance. It is kept when it is at most `accept_below` (a caller that
+/// only needs to know the distance is that small), or when its direction u is feasible for
+/// **all** wrenches, which makes t also a lower bound, hence exact. Otherwise the full program
+/// is solved.
+pub(crate) fn hull_distance_from(
+    w: &[W6],
+    nearest: &MinNormPoint,
+    accept_below: f64,
+) -> Result<f64, QualityError> {
     let scale = w.iter().map(norm).fold(0.0, f64::max);
-    if let Some(g) = gilbert(w, SUPPORT_SEARCH_ITERATIONS, 1e-12 * scale, 1e-3) {
-        let len = norm(&g.point);
-        if g.separates {
-            let dir = g.point.map(|v| v / len);
-            let lowest = w.iter().map(|p| dot(&dir, p)).fold(f64::INFINITY, f64::min);
-            let band = lowest + 2.0 * (len - lowest).max(0.0) + SUPPORT_BAND * len;
-            let support: Vec<W6> = w.iter().filter(|p| dot(&dir, p) <= band).copied().collect();
-            if support.len() < w.len() {
-                let (u, t) = dual_min_norm(&support)?;
-                let feasible = w
-                    .iter()
-                    .all(|p| dot(&u, p) <= -t + CERTIFICATE_TOLERANCE * scale);
-                if t > 0.0 && feasible {
-                    return Ok(t);
-                }
-            }
+    let support = nearest.support();
+    if support.len() < w.len() {
+        if let Some(t) = support_distance(w, nearest, accept_below, scale) {
+            return Ok(t);
         }
     }
     Ok(dual_min_norm(w)?.1.max(0.0))
 }
 
-/// Steps of Gilbert's iteration that pick the candidate support of the nearest point.
-const SUPPORT_SEARCH_ITERATIONS: usize = 200;
-/// Extra width (relative to the distance) of the band of candidate support wrenches.
-const SUPPORT_BAND: f64 = 0.05;
+/// The distance to the hull of the support when it is accepted (see [`hull_distance_from`]),
+/// `None` when the full program is needed: the answer is not certified, or clarabel did not
+/// solve the small program.
+fn support_distance(
+    w: &[W6],
+    nearest: &MinNormPoint,
+    accept_below: f64,
+    scale: f64,
+) -> Option<f64> {
+    let support = nearest.support();
+    let mut sub = [[0.0; 6]; 7];
+    for (s, &i) in sub.iter_mut().zip(support) {
+        *s = w[i];
+    }
+    let sub = &sub[..support.len()];
+    if nearest.separates {
+        // Solved on the support scaled to a distance of about 1, so that clarabel's absolute
+        // tolerances are relative to the distance.
+        let x = support_min_norm(sub, norm(&nearest.point)).ok()??;
+        let t = norm(&x);
+        let lowest = w.iter().map(|p| dot(&x, p)).fold(f64::INFINITY, f64::min);
+        (t <= accept_below || lowest / t >= t - CERTIFICATE_TOLERANCE * scale).then_some(t)
+    } else {
+        // The origin is on (or within the tolerance of) the hull: the distance is about zero,
+        // which the dual program gives to clarabel's absolute accuracy.
+        let (u, t) = dual_min_norm(sub).ok()?;
+        let t = t.max(0.0);
+        let feasible = || {
+            w.iter()
+                .all(|p| dot(&u, p) <= -t + CERTIFICATE_TOLERANCE * scale)
+        };
+        (t <= accept_below || feasible()).then_some(t)
+    }
+}
+
+/// [`hull_distance_from`] with its own Wolfe iteration, accepting only exact answers.
+pub(crate) fn hull_distance(w: &[W6]) -> Result<f64, QualityError> {
+    let scale = w.iter().map(norm).fold(0.0, f64::max);
+    match wolfe(w, 1e-12 * scale) {
+        Some(nearest) => hull_distance_from(w, &nearest, f64::NEG_INFINITY),
+        None => Err(QualityError::InvalidWrenches("the wrench set is empty")),
+    }
+}
+
 /// How far (relative to the largest wrench norm) a wrench may violate the sub-problem's
 /// certificate and still count as satisfying it: clarabel's own accuracy.
 const CERTIFICATE_TOLERANCE: f64 = 1e-9;
@@ -199,20 +235,30 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    /// Random sets pushed away from the origin: the support-restricted solve must agree with
-    /// the full program whenever it is accepted.
+    /// Random sets pushed away from the origin: the program on Wolfe's support must be
+    /// accepted (certified against every wrench) and agree with the full program.
     #[test]
-    fn restricted_distance_equals_the_full_program() {
+    fn support_distance_is_accepted_and_equals_the_full_program() {
         let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let mut separated = 0;
         for _ in 0..30 {
             let shift: W6 = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
             let w: Vec<W6> = (0..24)
                 .map(|_| std::array::from_fn(|i| shift[i] + 0.6 * rng.random_range(-1.0..1.0)))
                 .collect();
+            let scale = w.iter().map(norm).fold(0.0, f64::max);
+            let nearest = wolfe(&w, 1e-12 * scale).unwrap();
+            separated += usize::from(nearest.separates);
             let full = dual_min_norm(&w).unwrap().1.max(0.0);
-            let fast = hull_distance(&w).unwrap();
+            let fast = support_distance(&w, &nearest, f64::NEG_INFINITY, scale)
+                .expect("the support program is certified");
             assert!((full - fast).abs() < 1e-8, "full {full}, restricted {fast}");
+            assert!((hull_distance(&w).unwrap() - full).abs() < 1e-8);
         }
+        assert!(
+            separated > 10,
+            "only {separated} sets with the origin outside"
+        );
     }
 
     /// The nearest point of a segment from (1, −1, 0…) to (1, 1, 0…) is (1, 0, 0…).

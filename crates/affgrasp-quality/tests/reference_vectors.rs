@@ -89,3 +89,22 @@ fn linf_space_is_at_least_the_l1_space() {
         "L∞ {linf} should be clearly larger than L1 {l1}"
     );
 }
+
+/// A generic grasp (no symmetry) on an ellipsoid with semi-axes 4, 6, 10 cm, torque scale 10:
+/// scipy's qhull gives ε = 0.0704655827969647 for the same wrenches.
+#[test]
+fn generic_ellipsoid_grasp_matches_qhull() {
+    let axes = Vector3::new(0.04, 0.06, 0.1);
+    let contacts: Vec<Contact> = [[0.1, -0.3, -2.0], [1.4, -0.3, 0.6], [-0.7, 0.0, 0.7]]
+        .iter()
+        .map(|d| {
+            let d = Vector3::from(*d).normalize();
+            Contact::new(
+                Point3::from(axes.component_mul(&d)),
+                d.component_div(&axes).normalize(),
+            )
+        })
+        .collect();
+    let eps = ferrari_canny(&contacts, &QualityParams::new(Point3::origin(), 10.0)).unwrap();
+    assert!((eps - 0.0704655827969647).abs() < 1e-9, "ε = {eps}");
+}

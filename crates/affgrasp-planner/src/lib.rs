@@ -1,0 +1,22 @@
+#![doc = include_str!("../README.md")]
+
+mod arm;
+pub mod bench;
+mod error;
+mod hierarchy;
+mod objective;
+mod params;
+mod plan;
+mod problem;
+mod robot;
+mod search;
+mod validate;
+
+pub use arm::ArmReach;
+pub use error::PlannerError;
+pub use objective::SearchStats;
+pub use params::PlannerParams;
+pub use plan::{plan, Grasp, PlanOutcome, PlanReport, PlanStats};
+pub use problem::GraspProblem;
+pub use robot::PlannerRobot;
+pub use validate::{Rejection, RejectionCounts};

@@ -1,0 +1,112 @@
+//! The planner's documented parameters.
+
+use crate::PlannerError;
+use std::time::Duration;
+
+/// Everything that tunes [`crate::plan`]. The defaults are the values the benchmark reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannerParams {
+    /// α of Eq. 5 (metres): keeps O(γ) finite for a perfect fit and sets how much a residual
+    /// matters. 5 mm: a fit 5 mm off halves the objective of an otherwise equal grasp.
+    pub alpha: f64,
+    /// β of Eq. 5 (metres per unit of 1 − a·e): 0.1 makes an approach 30° off (1 − cos 30° ≈ 0.134)
+    /// cost as much as a 13 mm residual, so the search is pulled into D without ignoring ε.
+    pub beta: f64,
+    /// Children per node of the contact hierarchy (recursive k-means).
+    pub branching: usize,
+    /// Weight of the unit normal against the position (divided by the object's size) in the
+    /// k-means features; 0.5 clusters by position first, splitting faces of opposite normals.
+    pub normal_feature_weight: f64,
+    /// The search starts at the shallowest hierarchy level with at least this many nodes.
+    pub min_start_nodes: usize,
+    /// Proposals per hierarchy level in one restart.
+    pub iterations_per_level: usize,
+    /// At the start level, the probability that a proposal jumps to any node of the level
+    /// rather than a sibling.
+    pub global_jump_probability: f64,
+    /// Restarts run (in parallel) per batch; the batch's candidates are validated together.
+    pub restarts_per_batch: usize,
+    /// Candidates each restart hands to validation (its best distinct force-closure triples).
+    pub candidates_per_restart: usize,
+    /// Batches tried before giving up.
+    pub max_batches: usize,
+    /// Wall-clock budget, checked between batches (so results are deterministic unless it runs out).
+    pub time_budget: Duration,
+    /// Contacts closer than this (metres) are one contact, not two.
+    pub min_contact_separation: f64,
+    /// Largest fingertip-IK residual R (metres) accepted for the final grasp.
+    pub max_residual: f64,
+    /// Allowed penetration (metres) of the palm, knuckles and proximal links into the object (the
+    /// distal links carry the pads and touch it), and of the arm and hand into the table in the
+    /// reachability check.
+    pub collision_tolerance: f64,
+    /// Restarts of the KR5 arm IK in the reachability check.
+    pub arm_ik_restarts: usize,
+    /// The seed; the same seed gives the same grasp at any thread count.
+    pub seed: u64,
+}
+
+impl Default for PlannerParams {
+    fn default() -> Self {
+        PlannerParams {
+            alpha: 0.005,
+            beta: 0.1,
+            branching: 6,
+            normal_feature_weight: 0.5,
+            min_start_nodes: 12,
+            iterations_per_level: 30,
+            global_jump_probability: 0.5,
+            restarts_per_batch: 8,
+            candidates_per_restart: 3,
+            max_batches: 8,
+            time_budget: Duration::from_secs(1),
+            min_contact_separation: 0.01,
+            max_residual: 0.005,
+            collision_tolerance: 0.001,
+            arm_ik_restarts: 8,
+            seed: 0,
+        }
+    }
+}
+
+impl PlannerParams {
+    /// Checks every parameter, naming the first bad one.
+    pub fn validate(&self) -> Result<(), PlannerError> {
+        let bad = |name: &'static str, reason: String| Err(PlannerError::InvalidInput { name, reason });
+        let non_negative = [
+            ("alpha", self.alpha),
+            ("beta", self.beta),
+            ("normal_feature_weight", self.normal_feature_weight),
+            ("min_contact_separation", self.min_contact_separation),
+            ("collision_tolerance", self.collision_tolerance),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(name, format!("must be finite and ≥ 0, got {v}"));
+            }
+        }
+        if self.alpha < 1e-4 {
+            return bad("alpha", format!("must be ≥ 1e-4 m so that O(γ) stays finite and below the search's score tiers, got {}", self.alpha));
+        }
+        if !(self.max_residual.is_finite() && self.max_residual > 0.0) {
+            return bad("max_residual", format!("must be finite and > 0, got {}", self.max_residual));
+        }
+        if !(0.0..=1.0).contains(&self.global_jump_probability) {
+            return bad("global_jump_probability", format!("must be in [0, 1], got {}", self.global_jump_probability));
+        }
+        let positive = [
+            ("branching", self.branching.saturating_sub(1)),
+            ("min_start_nodes", self.min_start_nodes),
+            ("restarts_per_batch", self.restarts_per_batch),
+            ("candidates_per_restart", self.candidates_per_restart),
+            ("max_batches", self.max_batches),
+            ("arm_ik_restarts", self.arm_ik_restarts),
+        ];
+        for (name, v) in positive {
+            if v == 0 {
+                return bad(name, "must be at least 1 (branching at least 2)".into());
+            }
+        }
+        Ok(())
+    }
+}

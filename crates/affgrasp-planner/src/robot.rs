@@ -1,0 +1,50 @@
+//! The robot the planner plans for, loaded once and shared by every query.
+
+use crate::PlannerError;
+use affgrasp_robot::collision::SDH_ALLOWED_PAIRS;
+use affgrasp_robot::{CollisionModel, Kr5Arm, Sdh, Workcell};
+
+/// The SDH (fingertip IK, collision shapes), the KR5 carrying it, and the workcell.
+#[derive(Debug, Clone)]
+pub struct PlannerRobot {
+    pub sdh: Sdh,
+    pub arm: Kr5Arm,
+    pub workcell: Workcell,
+    pub(crate) hand_collision: CollisionModel,
+    pub(crate) arm_collision: CollisionModel,
+    /// Hand links with collision shapes: (name, is a distal link).
+    hand_links: Vec<(String, bool)>,
+}
+
+impl PlannerRobot {
+    /// The bundled SDH and KR5 in the default workcell.
+    pub fn new() -> Result<Self, PlannerError> {
+        Self::with_workcell(Workcell::default())
+    }
+
+    /// The bundled robot in `workcell`.
+    pub fn with_workcell(workcell: Workcell) -> Result<Self, PlannerError> {
+        let sdh = Sdh::new()?;
+        let arm = Kr5Arm::new()?;
+        let hand_collision = CollisionModel::new(sdh.model(), &SDH_ALLOWED_PAIRS);
+        let arm_collision = CollisionModel::new(arm.model(), &SDH_ALLOWED_PAIRS);
+        let hand_links = sdh
+            .model()
+            .links()
+            .iter()
+            .filter(|l| !l.collision.is_empty())
+            .map(|l| (l.name.clone(), l.name.ends_with("_distal")))
+            .collect();
+        Ok(PlannerRobot { sdh, arm, workcell, hand_collision, arm_collision, hand_links })
+    }
+
+    /// Palm, knuckles, proximal links: must not touch the object.
+    pub(crate) fn body_links(&self) -> Vec<&str> {
+        self.hand_links.iter().filter(|(_, distal)| !distal).map(|(n, _)| n.as_str()).collect()
+    }
+
+    /// The distal links carrying the pads.
+    pub(crate) fn distal_links(&self) -> Vec<&str> {
+        self.hand_links.iter().filter(|(_, distal)| *distal).map(|(n, _)| n.as_str()).collect()
+    }
+}

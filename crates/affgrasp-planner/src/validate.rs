@@ -1,0 +1,118 @@
+//! Post-optimisation checks of a candidate hand pose: fit residual, approach cone, joint
+//! limits, and collisions with the object and the table.
+//!
+//! **Pad contact.** The fingertips must touch the object, and the pads span the distal links'
+//! whole inner faces, so the distal links are excluded from the object check (the option the
+//! issue allows: exclude the pads' contact region). Their distance is still measured and
+//! reported ([`crate::Grasp::pad_clearance`]). Every other hand link (palm, knuckles, proximal
+//! links) must stay out of the object to within [`crate::PlannerParams::collision_tolerance`].
+//! `docs/planner.md` records why the distal links are not checked with a penetration tolerance.
+//!
+//! **Table.** The hand's clearance from the table plane is measured and reported, not required
+//! here: a fingertip grasp of a thin object lying on the table (a knife handle 15 mm high, with
+//! the pad 14.5 mm from the fingertip) always puts the fingertip ends at the table. The arm
+//! check ([`crate::ArmReach`]) counts arm and hand links below the table as unreachable.
+
+use crate::search::Candidate;
+use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
+use affgrasp_robot::ObjectCollider;
+use serde::Serialize;
+
+/// Why a candidate was rejected.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Rejection {
+    /// The fingertip IK residual R exceeds [`PlannerParams::max_residual`].
+    Residual,
+    /// ∠(a, e) > θ.
+    ApproachAngle,
+    /// A joint left its limits.
+    JointLimits,
+    /// A hand link penetrates the object beyond the tolerances.
+    HandObjectCollision,
+}
+
+/// How many candidates each check rejected.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct RejectionCounts {
+    pub residual: usize,
+    pub approach_angle: usize,
+    pub joint_limits: usize,
+    pub hand_object_collision: usize,
+}
+
+impl RejectionCounts {
+    pub(crate) fn count(&mut self, r: Rejection) {
+        match r {
+            Rejection::Residual => self.residual += 1,
+            Rejection::ApproachAngle => self.approach_angle += 1,
+            Rejection::JointLimits => self.joint_limits += 1,
+            Rejection::HandObjectCollision => self.hand_object_collision += 1,
+        }
+    }
+
+    /// Candidates rejected in all.
+    pub fn total(&self) -> usize {
+        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision
+    }
+}
+
+/// The clearances of an accepted hand pose (metres, negative = penetration).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Clearances {
+    pub approach_angle_deg: Option<f64>,
+    /// Palm, knuckles and proximal links vs the object.
+    pub object: f64,
+    /// Distal links vs the object (reported, not checked: the pads touch it).
+    pub pads: f64,
+    /// All hand links vs the table plane (reported).
+    pub table: f64,
+}
+
+/// Joint-limit slack: the fit clamps into the limits, so only rounding can exceed them.
+const LIMIT_TOLERANCE: f64 = 1e-9;
+
+pub(crate) fn validate(
+    candidate: &Candidate,
+    problem: &GraspProblem,
+    params: &PlannerParams,
+    robot: &PlannerRobot,
+    collider: &ObjectCollider,
+) -> Result<Result<Clearances, Rejection>, PlannerError> {
+    let fit = &candidate.fit;
+    if fit.residual > params.max_residual {
+        return Ok(Err(Rejection::Residual));
+    }
+    let approach_angle_deg = match &problem.approach {
+        Some(a) => {
+            let angle = a.angle_error_deg(&fit.approach().into_inner())?;
+            if angle > a.tolerance_deg {
+                return Ok(Err(Rejection::ApproachAngle));
+            }
+            Some(angle)
+        }
+        None => None,
+    };
+    let sdh = &robot.sdh;
+    let joints = fit.joints.to_array();
+    let mut within = sdh.swivel_limits().contains(joints[0], LIMIT_TOLERANCE);
+    for finger in affgrasp_robot::Finger::ALL {
+        let limits = sdh.flexion_limits(finger);
+        let i = finger.index();
+        within &= limits[0].contains(joints[1 + 2 * i], LIMIT_TOLERANCE) && limits[1].contains(joints[2 + 2 * i], LIMIT_TOLERANCE);
+    }
+    if !within {
+        return Ok(Err(Rejection::JointLimits));
+    }
+    let poses = sdh.link_poses(&fit.palm_pose, &fit.joints)?;
+    let hand = &robot.hand_collision;
+    let distance = |links: &[&str]| -> Result<f64, PlannerError> {
+        Ok(hand.object_distance(&poses, collider, links)?.map_or(f64::INFINITY, |p| p.distance))
+    };
+    let object = distance(&robot.body_links())?;
+    let pads = distance(&robot.distal_links())?;
+    if object < -params.collision_tolerance {
+        return Ok(Err(Rejection::HandObjectCollision));
+    }
+    let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
+    Ok(Ok(Clearances { approach_angle_deg, object, pads, table }))
+}
