@@ -126,3 +126,15 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("/nowhere/co_cnn.json"), "{}", stderr(&out));
 }
+
+#[test]
+fn bench_planner_reports_success_rate_and_times() {
+    let out = affgrasp(&["bench-planner", "--instances", "1", "--rotations", "1", "--no-ablations", "--json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["runs"], 13, "one run per defined (class, task) pair");
+    for key in ["success_rate", "median_s", "p95_s"] {
+        assert!(r[key].as_f64().is_some(), "{key} missing");
+    }
+    assert!(r["success_rate"].as_f64().unwrap() >= 0.8, "{}", r["success_rate"]);
+}

@@ -6,6 +6,7 @@ pub use affgrasp_core as core;
 pub use affgrasp_dataset as dataset;
 pub use affgrasp_detect as detect;
 pub use affgrasp_geometry as geometry;
+pub use affgrasp_planner as planner;
 pub use affgrasp_quality as quality;
 pub use affgrasp_robot as robot;
 pub use affgrasp_synth as synth;

@@ -17,6 +17,8 @@ pub enum CliError {
     Eval(#[from] affgrasp_eval::EvalError),
     #[error(transparent)]
     Detect(#[from] affgrasp_detect::DetectError),
+    #[error(transparent)]
+    Planner(#[from] affgrasp_planner::PlannerError),
     /// A model file that cannot be loaded.
     #[error("cannot load model {0}")]
     Model(String),

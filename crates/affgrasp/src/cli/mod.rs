@@ -1,5 +1,6 @@
 //! Subcommands of the `affgrasp` tool, one file each.
 
+mod bench_planner;
 mod classify;
 mod dataset;
 mod detect;
@@ -35,6 +36,8 @@ enum Command {
     Detect(detect::Args),
     /// Object class and orientation about z (CO-CNN).
     Classify(classify::Args),
+    /// The grasp planner alone on generated objects with true constraints, and the Fig. 19 ablations.
+    BenchPlanner(bench_planner::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
     /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
@@ -49,6 +52,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Dataset(a) => dataset::run(a),
         Command::Demo(a) => demo::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::BenchPlanner(a) => bench_planner::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
     }
