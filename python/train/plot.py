@@ -30,22 +30,29 @@ def _curve(ax, steps: np.ndarray, values: np.ndarray, label: str, color: str) ->
     ax.plot(steps[len(steps) - len(smooth):], smooth, color=color, label=label, linewidth=1.6)
 
 
-def plot_co(full_log: Path, partial_log: Path | None, out: Path) -> None:
+def plot_co(full_log: Path, partial_log: Path | None, out: Path, fine_tune_mix: tuple[int, int]) -> None:
+    """``fine_tune_mix`` = (partial, full) batches per period of the fine-tune (its first steps of
+    each period are partial views), so its two kinds of batch are drawn as separate curves."""
     fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    stages = [("full views", full_log, "tab:blue")]
+    curves = []
+    full_rows = read_log(full_log)
+    curves.append(("full views", full_rows, 0, "tab:blue"))
     if partial_log is not None and partial_log.exists():
-        stages.append(("partial-view fine-tune", partial_log, "tab:orange"))
-    offset = 0
-    for label, log, color in stages:
-        rows = read_log(log)
+        rows = read_log(partial_log)
+        period = sum(fine_tune_mix)
+        offset = len(full_rows)
+        curves.append(("fine-tune: partial-view batches", [r for r in rows if r["step"] % period < fine_tune_mix[0]], offset, "tab:orange"))
+        curves.append(("fine-tune: full-view batches", [r for r in rows if r["step"] % period >= fine_tune_mix[0]], offset, "tab:purple"))
+    for label, rows, offset, color in curves:
+        if not rows:
+            continue
         steps = np.array([r["step"] for r in rows]) + offset
         _curve(axes[0], steps, np.array([r["class_loss"] for r in rows]), label, color)
         _curve(axes[1], steps, np.array([r["orientation_loss"] for r in rows]), label, color)
-        offset = steps[-1] + 1 if len(steps) else offset
     axes[0].set_ylabel("class loss (cross entropy)")
     axes[1].set_ylabel("orientation loss (cross entropy)")
     axes[1].set_xlabel("iteration")
-    axes[0].set_title("CO-CNN training loss")
+    axes[0].set_title("CO-CNN training loss (faint: per step; bold: moving average)")
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend()
@@ -60,7 +67,7 @@ def plot_aff(log: Path, out: Path) -> None:
     _curve(ax, np.array([r["step"] for r in rows]), np.array([r["affordance_loss"] for r in rows]), "part crops", "tab:green")
     ax.set_xlabel("iteration")
     ax.set_ylabel("affordance loss (cross entropy)")
-    ax.set_title("AFF-CNN training loss")
+    ax.set_title("AFF-CNN training loss (faint: per step; bold: moving average)")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()

@@ -4,15 +4,16 @@
     python python/train/train_all.py --out assets/weights            # fresh run
     python python/train/train_all.py --out assets/weights --resume   # continue after an interruption
 
-Stages (each checkpointed in RUNS/<stage>/, resumable):
+Stages (each checkpointed in RUNS/<stage>/, resumable), in this order:
   1. co_full     CO-CNN from scratch on full views, L = L_class + L_ort (symmetric classes masked)
-  2. co_partial  a copy of co_full fine-tuned on partial views (3 of every 4 batches; 1 full batch
+  2. aff         AFF-CNN, convolutions initialised from co_full, on augmented part crops
+  3. co_partial  a copy of co_full fine-tuned on partial views (3 of every 4 batches; 1 full batch
                  keeps the full-view skill)
-  3. aff         AFF-CNN, convolutions initialised from co_full, on augmented part crops
-Then: test-split evaluation of both CO-CNN candidates on full and partial views, the one with the
-best mean of the four accuracies exported as co_cnn.*, AFF-CNN as aff_cnn.*, loss curves, and
-eval.json. The sample budget (--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split
-45 / 25 / 30 % between the stages.
+Each network is evaluated on the test split and exported as soon as its stage ends: aff_cnn.*,
+and co_cnn.* from whichever CO-CNN has the best mean of its four accuracies (class and
+orientation, full and partial views); with loss curves and eval.json. The sample budget
+(--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split 45 / 25 / 30 % between co_full,
+co_partial and aff unless --co-partial-samples / --aff-samples say otherwise.
 """
 
 from __future__ import annotations
@@ -21,7 +22,6 @@ import argparse
 import json
 import platform
 import sys
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -34,11 +34,12 @@ from data import Source, test_samples  # noqa: E402
 from evaluate import evaluate_aff, evaluate_co  # noqa: E402
 from export import export  # noqa: E402
 from models import Net, architecture  # noqa: E402
-from plot import plot_aff, plot_co  # noqa: E402
+from plot import plot_aff, plot_co, read_log  # noqa: E402
 from stage import StageConfig, run_stage  # noqa: E402
 
 SHARES = {"co_full": 0.45, "co_partial": 0.25, "aff": 0.30}
 LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a stage
+FINE_TUNE_MIX = (3, 1)  # co_partial: partial-view batches, then full-view batches, per period
 
 
 def parse_args() -> argparse.Namespace:
@@ -80,7 +81,7 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
         lr=a.lr, lr_step=lr_step(a, "co_full"), seed=a.seed, **common,
     )
     partial = StageConfig(
-        name="co_partial", kind="co-cnn", sources=[(objects(True), 3), (objects(False), 1)],
+        name="co_partial", kind="co-cnn", sources=[(objects(True), FINE_TUNE_MIX[0]), (objects(False), FINE_TUNE_MIX[1])],
         samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
         seed=a.seed + 1, init_from=str(a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
@@ -142,7 +143,8 @@ def main() -> None:
     a.out.mkdir(parents=True, exist_ok=True)
     configs = stage_configs(a)
     report: dict = {
-        "command": " ".join(["python", "python/train/train_all.py", *sys.argv[1:]]),
+        # A fresh run with these arguments reproduces the files (--resume only continues one).
+        "command": " ".join(["python", "python/train/train_all.py", *(x for x in sys.argv[1:] if x != "--resume")]),
         "stages": {},
         "co_cnn_candidates": {},
         "exported": {},
@@ -156,20 +158,24 @@ def main() -> None:
     # Each network is exported as soon as its stage is done (and CO-CNN again if the fine-tune
     # beats it), so an interrupted run still leaves usable weights.
     for cfg in configs:
-        t0 = time.time()
         final = run_stage(cfg, a.runs / cfg.name, resume=a.resume)
         report["stages"][cfg.name] = {
             "steps": cfg.steps, "samples": cfg.steps * cfg.batch_size, "optimizer": cfg.optimizer, "lr": cfg.lr,
             "lr_step": cfg.lr_step, "gamma": cfg.gamma, "batch_size": cfg.batch_size, "bf16": cfg.bf16,
-            "wall_s_this_invocation": round(time.time() - t0, 1),
+            # Over every invocation (a resumed stage logs only the steps it ran).
+            "train_s_logged": round(sum(r["s_per_step"] for r in read_log(a.runs / cfg.name / "log.jsonl")), 1),
         }
         if cfg.kind == "co-cnn":
             report["co_cnn_candidates"][cfg.name] = evaluate_co_stage(a, final.parent)
+            # Every CO-CNN stage is also kept under its own name: `affgrasp eval` reports the
+            # paper's three rows (trained full / tested full, full / partial, partial / partial).
+            stem = {"co_full": "co_cnn_full", "co_partial": "co_cnn_partial"}[cfg.name]
+            report["exported"][stem] = export(load("co-cnn", final), a.out, stem, check_grids(a, "co-cnn"))
             chosen = max(report["co_cnn_candidates"], key=lambda n: report["co_cnn_candidates"][n]["mean_accuracy"])
             if report.get("co_cnn_shipped") != chosen:
                 report["exported"]["co_cnn"] = export(load("co-cnn", a.runs / chosen / "final.pt"), a.out, "co_cnn", check_grids(a, "co-cnn"))
                 report["co_cnn_shipped"] = chosen
-            plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png")
+            plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png", FINE_TUNE_MIX)
         else:
             report["aff_cnn"] = evaluate_aff_stage(a, final.parent)
             report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))

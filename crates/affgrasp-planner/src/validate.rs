@@ -11,7 +11,8 @@
 //! **Table.** The hand's clearance from the table plane is measured and reported, not required
 //! here: a fingertip grasp of a thin object lying on the table (a knife handle 15 mm high, with
 //! the pad 14.5 mm from the fingertip) always puts the fingertip ends at the table. The arm
-//! check ([`crate::ArmReach`]) counts arm and hand links below the table as unreachable.
+//! check ([`crate::ArmReach`]) counts arm links and the palm, knuckle and proximal links below
+//! the table as unreachable; only the fingertip (distal) links may touch it.
 
 use crate::search::Candidate;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};

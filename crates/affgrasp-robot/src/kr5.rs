@@ -4,7 +4,7 @@
 use crate::model::{JointKind, KinematicModel};
 use crate::sdh::HandJoints;
 use crate::RobotError;
-use nalgebra::{Isometry3, Matrix6, Rotation3, SMatrix, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix6, SMatrix, UnitQuaternion, Vector3, Vector6};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -322,9 +322,17 @@ impl Kr5Arm {
     }
 
     /// Pose error (linear; angular as a rotation vector) from `pose` to `target`.
+    ///
+    /// The rotation vector comes from the quaternion (its vector part), taken in the hemisphere
+    /// w ≥ 0: a rotation matrix's axis is read from its antisymmetric part, which vanishes at
+    /// 180°, so a palm turned half a turn from the target read as zero error.
     fn error(pose: &Isometry3<f64>, target: &Isometry3<f64>) -> Vector6<f64> {
         let linear = target.translation.vector - pose.translation.vector;
-        let angular = Rotation3::from(target.rotation * pose.rotation.inverse()).scaled_axis();
+        let mut delta = (target.rotation * pose.rotation.inverse()).into_inner();
+        if delta.w < 0.0 {
+            delta = -delta;
+        }
+        let angular = UnitQuaternion::new_unchecked(delta).scaled_axis();
         Vector6::new(
             linear.x, linear.y, linear.z, angular.x, angular.y, angular.z,
         )

@@ -39,6 +39,27 @@ impl Workcell {
         )
     }
 
+    /// Object positions to try, in a fixed order: a `columns` × `rows` grid over the object
+    /// region (corners included), nearest the default position first, ties in grid order (x
+    /// rows, then y). With `columns` or `rows` below 2 that axis holds only the region's centre.
+    pub fn placements(&self, columns: usize, rows: usize) -> Vec<(f64, f64)> {
+        let axis = |(lo, hi): (f64, f64), n: usize| -> Vec<f64> {
+            if n < 2 {
+                return vec![0.5 * (lo + hi)];
+            }
+            (0..n).map(|i| (lo + (hi - lo) * i as f64 / (n - 1) as f64).clamp(lo, hi)).collect()
+        };
+        let (xs, ys) = (axis(self.object_x, columns), axis(self.object_y, rows));
+        let mut grid: Vec<(f64, f64)> = xs.iter().flat_map(|&x| ys.iter().map(move |&y| (x, y))).collect();
+        let (cx, cy) = self.default_object_xy();
+        // A stable sort keeps grid order among equal distances, so the order is deterministic.
+        grid.sort_by(|a, b| {
+            let d = |p: &(f64, f64)| (p.0 - cx).hypot(p.1 - cy);
+            d(a).total_cmp(&d(b))
+        });
+        grid
+    }
+
     /// Pose of an object's nominal frame (see the class-frame convention: origin at the AABB
     /// centre) standing on the table at (x, y), turned by `yaw` about +z. `lowest_z` is the
     /// lowest vertex height in the object's own frame (negative, −half height for a centred box).

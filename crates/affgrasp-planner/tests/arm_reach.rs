@@ -1,0 +1,20 @@
+//! The KR5 reachability check of planned grasps.
+
+use affgrasp_core::{ObjectClass, OrientationBin, Task};
+use affgrasp_planner::bench::scene;
+use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
+
+/// Regression: the arm check counted the fingertips' own table contact (a fingertip grasp of a
+/// knife lying on the table puts the distal links at the table plane wherever the arm is) as an
+/// arm–table collision, so top-down knife grasps the KR5 reaches were reported unreachable.
+#[test]
+fn arm_check_ignores_the_fingertips_table_contact() {
+    let robot = PlannerRobot::new().unwrap();
+    let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::nearest(180.0), 1024, 30.0).unwrap();
+    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
+    let grasp = report.outcome.grasp().expect("a knife/cut grasp");
+    assert!(grasp.table_clearance < 0.0, "the fingertips reach the table plane: {}", grasp.table_clearance);
+    assert!(grasp.approach.z < -0.9, "top-down approach");
+    assert!(grasp.arm.reachable, "{:?}", grasp.arm);
+    assert!(grasp.arm.table_clearance.is_some_and(|c| c > 0.0), "{:?}", grasp.arm);
+}

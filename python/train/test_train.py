@@ -1,0 +1,104 @@
+"""Checks of the training code: the model imports the Rust engine's fixture weights (same module
+layout), the orientation loss ignores symmetric classes, a resumed data stream continues exactly
+where it stopped, and an export is a card the engine's format describes.
+
+    python -m pytest python/train/test_train.py
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from models import CLASSES, Net, architecture, copy_trunk  # noqa: E402
+from stage import orientation_loss  # noqa: E402
+
+FIXTURES = HERE.parents[1] / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
+
+
+@pytest.mark.parametrize("name", ["tiny_co_floor", "reduced_co_ceil", "tiny_aff_ceil", "reduced_aff_floor"])
+def test_net_loads_the_engine_fixtures_and_matches_their_outputs(name):
+    from safetensors.torch import load_file
+
+    card = json.loads((FIXTURES / f"{name}.json").read_text())
+    net = Net(card["architecture"]).eval()
+    net.load_state_dict(load_file(str(FIXTURES / f"{name}.safetensors")))  # strict: same names and shapes
+    n = card["architecture"]["grid_size"]
+    grids = np.unpackbits(np.load(FIXTURES / f"{name}.inputs.npy"), axis=-1)[..., :n]
+    with torch.no_grad():
+        outputs = net(torch.from_numpy(grids).unsqueeze(1).float())
+    for head, probs in zip(net.head_names, outputs):
+        expected = np.load(FIXTURES / f"{name}.expected.{head}.npy")
+        np.testing.assert_allclose(probs.numpy(), expected, atol=1e-5)
+
+
+def test_paper_architecture_has_4096_features_with_ceil_pooling():
+    assert Net(architecture("co-cnn")).features == 64 * 4**3
+    assert Net(architecture("aff-cnn")).head_names == ["affordance"]
+
+
+def test_orientation_loss_ignores_symmetric_classes():
+    logits = torch.zeros(3, 36)
+    logits[0, 5] = 10.0  # a confident, correct mug
+    classes = torch.tensor([CLASSES.index("mug"), CLASSES.index("bottle"), CLASSES.index("can")])
+    wrong_bins = torch.tensor([5, 20, 30])  # the bottle's and can's bins are not what the logits say
+    masked = orientation_loss(logits, wrong_bins, classes)
+    alone = torch.nn.functional.cross_entropy(logits[:1], wrong_bins[:1])
+    assert torch.isclose(masked, alone)
+    only_symmetric = orientation_loss(logits[1:], wrong_bins[1:], classes[1:])
+    assert only_symmetric.item() == 0.0
+
+
+def test_copy_trunk_copies_convolutions_only():
+    co, aff = Net(architecture("co-cnn")), Net(architecture("aff-cnn"))
+    before = aff.affordance.fc1.weight.clone()
+    copy_trunk(co, aff)
+    assert torch.equal(aff.conv1.weight, co.conv1.weight) and torch.equal(aff.conv2.bias, co.conv2.bias)
+    assert torch.equal(aff.affordance.fc1.weight, before)
+
+
+def test_resumed_stream_continues_at_its_position():
+    pytest.importorskip("affgrasp")
+    from data import BatchStream, Source
+
+    source = Source("crops", "train", 3, surface_points=3000)
+    stream = BatchStream(source, batch_size=16, seed=1)
+    first = [stream.next() for _ in range(3)]
+    position = stream.position
+    stream.close()
+    resumed = BatchStream(source, batch_size=16, epoch=position[0], skip=position[1], seed=1)
+    uninterrupted = BatchStream(source, batch_size=16, seed=1)
+    for _ in range(3):
+        uninterrupted.next()
+    for _ in range(4):
+        a, b = resumed.next(), uninterrupted.next()
+        assert np.array_equal(a["grids"], b["grids"]) and np.array_equal(a["tasks"], b["tasks"])
+    assert resumed.position[0] > position[0], "the comparison should cross into the next epoch"
+    assert not np.array_equal(first[0]["grids"], first[1]["grids"])
+    resumed.close()
+    uninterrupted.close()
+
+
+def test_export_writes_a_card_with_the_weights_hash(tmp_path):
+    pytest.importorskip("onnxruntime")
+    import hashlib
+
+    from export import export
+
+    torch.manual_seed(0)
+    net = Net(architecture("aff-cnn"))
+    grids = (np.random.default_rng(0).random((2, 50, 50, 50)) < 0.05).astype(np.uint8)
+    written = export(net, tmp_path, "aff_cnn", grids)
+    card = json.loads((tmp_path / "aff_cnn.json").read_text())
+    assert card["card_version"] == 1 and card["architecture"]["pool_rounding"] == "ceil"
+    assert card["weights"] == {
+        "file": "aff_cnn.safetensors", "format": "safetensors",
+        "sha256": hashlib.sha256((tmp_path / "aff_cnn.safetensors").read_bytes()).hexdigest(),
+    }
+    assert written["onnx_max_abs_difference"] <= 1e-5
