@@ -4,8 +4,9 @@
 //! Each object is scored for every task that one of its parts affords (its ground-truth voxel
 //! labels contain the task). Over the object's occupied voxels, a voxel is predicted positive when
 //! `score(v, t) > ε` and is actually positive when its majority label is `t`; counts are pooled
-//! over objects. "Overall" pools the counts of all five tasks (micro average); the unweighted
-//! mean of the five F1 values is reported beside it.
+//! over objects. Two summaries: the unweighted mean of the per-task F1 values (the headline:
+//! every task counts the same, however many voxels its parts have) and the F1 of the counts
+//! pooled over all tasks (dominated by the many voxels of containers).
 
 use crate::metrics::BinaryCounts;
 use crate::EvalError;

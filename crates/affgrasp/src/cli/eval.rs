@@ -60,8 +60,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let summary = json!({
         "version": 1,
         "threshold": epsilon,
-        "affordance_f1_full": aff_full.overall_f1,
-        "affordance_f1_partial": aff_partial.overall_f1,
+        // The headline is the mean over tasks: pooling voxels lets the many voxels of containers
+        // (pour) hide a failure on the small parts of tools.
+        "affordance_f1_full": aff_full.mean_task_f1,
+        "affordance_f1_partial": aff_partial.mean_task_f1,
+        "affordance_f1_pooled_full": aff_full.overall_f1,
+        "affordance_f1_pooled_partial": aff_partial.overall_f1,
         "class_accuracy_full": rows[0].2.class.accuracy,
         "class_accuracy_partial": rows[2].2.class.accuracy,
         "class_accuracy_full_on_partial": rows[1].2.class.accuracy,
@@ -95,10 +99,13 @@ fn markdown(r: &serde_json::Value) -> String {
     let s = &r["summary"];
     let f = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.3}"));
     let mut md = String::from("# affgrasp evaluation\n\n");
-    md += &format!("Held-out test split of generated objects; affordance threshold ε = {} (Youden's J on training objects).\n\n", s["threshold"]);
+    md += &format!(
+        "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
+        s["threshold"].as_f64().unwrap_or(f64::NAN)
+    );
     md += "| metric | paper | ours |\n|---|---|---|\n";
-    md += &format!("| affordance F1, full | 0.846 | {} |\n", f(&s["affordance_f1_full"]));
-    md += &format!("| affordance F1, partial | 0.779 | {} |\n", f(&s["affordance_f1_partial"]));
+    md += &format!("| affordance F1, full | 0.846 | {} ({}) |\n", f(&s["affordance_f1_full"]), f(&s["affordance_f1_pooled_full"]));
+    md += &format!("| affordance F1, partial | 0.779 | {} ({}) |\n", f(&s["affordance_f1_partial"]), f(&s["affordance_f1_pooled_partial"]));
     md += &format!("| class accuracy, full/full | 0.850 | {} |\n", f(&s["class_accuracy_full"]));
     md += &format!("| class accuracy, full/partial | 0.620 | {} |\n", f(&s["class_accuracy_full_on_partial"]));
     md += &format!("| class accuracy, partial/partial | 0.780 | {} |\n", f(&s["class_accuracy_partial"]));
