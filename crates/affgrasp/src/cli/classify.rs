@@ -9,12 +9,8 @@ use std::path::PathBuf;
 pub struct Args {
     /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up.
     input: PathBuf,
-    /// Classify a partial view from a virtual depth camera (meshes only).
-    #[arg(long)]
-    partial: bool,
-    /// Seed of the partial view's viewpoint.
-    #[arg(long, default_value_t = 0, requires = "partial")]
-    view_seed: u64,
+    #[command(flatten)]
+    view: ViewOptions,
     /// Weights folder (uses its co_cnn.json).
     #[arg(long)]
     weights: Option<PathBuf>,
@@ -25,8 +21,7 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let co = load(&a.weights.unwrap_or_else(default_weights_dir), "co_cnn.json")?;
-    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: 30_000, seed: 0 };
-    let cloud = object_points(&a.input, &view)?;
+    let cloud = object_points(&a.input, &a.view)?;
     let v = voxelize(&cloud)?;
     let c = classify(&co, &v.grid)?;
     let p = c.class_probabilities[c.class.index()];

@@ -14,12 +14,8 @@ pub struct Args {
     /// Output: .ply (points with float properties score_cut … score_support) or .npy (N×5 float32 in task order).
     #[arg(long)]
     out: PathBuf,
-    /// Detect on a partial view from a virtual depth camera (meshes only).
-    #[arg(long)]
-    partial: bool,
-    /// Seed of the partial view's viewpoint.
-    #[arg(long, default_value_t = 0, requires = "partial")]
-    view_seed: u64,
+    #[command(flatten)]
+    view: ViewOptions,
     /// Weights folder (uses its aff_cnn.json).
     #[arg(long)]
     weights: Option<PathBuf>,
@@ -34,8 +30,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Err(CliError::Usage(format!("--out {} must end in .ply or .npy", a.out.display())));
     }
     let aff = load(&a.weights.unwrap_or_else(default_weights_dir), "aff_cnn.json")?;
-    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: 30_000, seed: 0 };
-    let cloud = object_points(&a.input, &view)?;
+    let cloud = object_points(&a.input, &a.view)?;
     let v = voxelize(&cloud)?;
     let scores = affordance_scores(&aff, &v.grid)?.point_scores(&v.transform, cloud.points());
     if ext.as_deref() == Some("npy") {

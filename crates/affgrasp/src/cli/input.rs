@@ -5,14 +5,20 @@ use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, PointCloud};
 use std::path::Path;
 
-/// How to see the input.
-#[derive(Debug, Clone, Copy)]
+/// How to see the input (shared by every command that reads an object).
+#[derive(Debug, Clone, Copy, clap::Args)]
 pub struct ViewOptions {
-    /// Render a partial view (meshes only) from the viewpoint drawn from `view_seed`.
+    /// Render a partial view from a virtual depth camera instead of the whole surface (meshes only).
+    #[arg(long)]
     pub partial: bool,
+    /// Seed of the partial view's viewpoint on the sphere.
+    #[arg(long, default_value_t = 0, requires = "partial")]
     pub view_seed: u64,
-    /// Points sampled on a mesh's surface for a full view.
+    /// Points sampled on a mesh surface for a full view.
+    #[arg(long = "points", default_value_t = 30_000)]
     pub surface_points: usize,
+    /// Seed of the surface sampling.
+    #[arg(long, default_value_t = 0)]
     pub seed: u64,
 }
 

@@ -8,18 +8,8 @@ use std::path::PathBuf;
 pub struct Args {
     /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres.
     input: PathBuf,
-    /// Render a partial view from a virtual depth camera instead of the whole surface (meshes only).
-    #[arg(long)]
-    partial: bool,
-    /// Seed of the partial view's viewpoint on the sphere.
-    #[arg(long, default_value_t = 0, requires = "partial")]
-    view_seed: u64,
-    /// Points sampled on a mesh surface for a full view.
-    #[arg(long, default_value_t = 30_000)]
-    points: usize,
-    /// Seed of the surface sampling.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    #[command(flatten)]
+    view: ViewOptions,
     /// Output grid: a (50, 50, 50) uint8 .npy indexed [x, y, z].
     #[arg(long)]
     out: PathBuf,
@@ -29,8 +19,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let view = ViewOptions { partial: a.partial, view_seed: a.view_seed, surface_points: a.points, seed: a.seed };
-    let cloud = object_points(&a.input, &view)?;
+    let cloud = object_points(&a.input, &a.view)?;
     let v = voxelize(&cloud)?;
     write_npy(&a.out, &NpyArray::from_u8(vec![GRID, GRID, GRID], v.grid.cells()))?;
     let windows = sliding_windows();
@@ -38,7 +27,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let o = v.transform.origin;
     if a.json {
         print_json(&serde_json::json!({
-            "input": a.input, "out": a.out, "points": cloud.len(), "partial": a.partial,
+            "input": a.input, "out": a.out, "points": cloud.len(), "partial": a.view.partial,
             "occupied_voxels": v.grid.occupied_count(), "voxel_size_m": v.transform.voxel_size,
             "origin_m": [o.x, o.y, o.z], "windows": windows.len(), "non_empty_windows": occupied_windows,
         }));
