@@ -24,7 +24,8 @@ import affgrasp
 @dataclass(frozen=True)
 class Source:
     """Which generator to draw from. ``kind`` is ``"objects"`` (whole objects: grid, class,
-    orientation) or ``"crops"`` (AFF-CNN part crops: grid, task)."""
+    orientation), ``"crops"`` (AFF-CNN part crops: grid, task) or ``"windows"`` (AFF-CNN sliding
+    windows of whole objects: grid, label; see ``window_samples``)."""
 
     kind: str
     split: str
@@ -33,6 +34,7 @@ class Source:
     surface_points: int = 30000
     crop_objects_per_batch: int = 16
     crop_augmented: int = 2
+    windows_per_object: int = 4
 
     def epoch_batches(self, epoch: int, shuffle: bool = True) -> Iterable[dict]:
         if self.kind == "objects":
@@ -46,11 +48,49 @@ class Source:
                 batch_objects=self.crop_objects_per_batch, augmented=self.crop_augmented,
                 shuffle=shuffle, surface_points=self.surface_points,
             )
-        raise ValueError(f"unknown source kind {self.kind!r} (expected 'objects' or 'crops')")
+        if self.kind == "windows":
+            objects = affgrasp.Dataset(
+                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                batch_size=self.crop_objects_per_batch, shuffle=shuffle, surface_points=self.surface_points,
+            )
+            return (window_samples(raw, self.windows_per_object, epoch) for raw in objects)
+        raise ValueError(f"unknown source kind {self.kind!r} (expected 'objects', 'crops' or 'windows')")
 
     def targets(self) -> tuple[str, ...]:
         """The per-sample target arrays a batch of this source carries."""
         return ("classes", "orientations") if self.kind == "objects" else ("tasks",)
+
+
+# The AFF-CNN's outputs: the five tasks, then "none" (a window of parts that afford nothing, such
+# as a hammer's or a pan's handle; see docs/training.md).
+NONE_LABEL = 5
+_SIZES, _STARTS = affgrasp.sliding_windows()
+
+
+def window_label(grid: np.ndarray, labels: np.ndarray, size: int, start: np.ndarray) -> int:
+    """The majority affordance of the occupied voxels inside a window, as an AFF-CNN target: task
+    index 0-4 for affordance ids 1-5, ``NONE_LABEL`` for id 0. Ties go to the lower id."""
+    x, y, z = (slice(int(s), int(s) + int(size)) for s in start)
+    ids = labels[x, y, z][grid[x, y, z] > 0]
+    counts = np.bincount(ids, minlength=6)
+    best = int(np.argmax(counts))
+    return NONE_LABEL if best == 0 else best - 1
+
+
+def window_samples(raw: dict, per_object: int, epoch: int) -> dict:
+    """``per_object`` of the 240 sliding windows of every object in a ``Dataset`` batch, drawn
+    uniformly from its non-empty ones (what inference sees), extracted and resized by the Rust
+    engine's own ``extract_windows``, each labelled by ``window_label``. Reproducible from the
+    objects' (class, instance) and ``epoch``."""
+    grids, tasks = [], []
+    for grid, labels, cls, instance in zip(raw["grids"], raw["labels"], raw["classes"], raw["instances"]):
+        cells, empty = affgrasp.extract_windows(grid)
+        candidates = np.flatnonzero(~empty)
+        rng = np.random.default_rng([int(cls), int(instance), int(epoch), 0xAFF])
+        for w in rng.choice(candidates, size=min(per_object, len(candidates)), replace=False):
+            grids.append(cells[w])
+            tasks.append(window_label(grid, labels, _SIZES[w], _STARTS[w]))
+    return {"grids": np.stack(grids), "tasks": np.asarray(tasks, dtype=np.int64)}
 
 
 def _shuffled(raw: dict, keys: tuple[str, ...], rng: np.random.Generator) -> dict:
@@ -70,7 +110,7 @@ def _fixed_batches(source: Source, batch_size: int, epoch: int, skip: int, seed:
         held = 0
         consumed = 0
         for raw in source.epoch_batches(epoch):
-            if source.kind == "crops":
+            if source.kind in ("crops", "windows"):
                 raw = _shuffled(raw, keys, rng)
             n = len(raw[keys[0]])
             if consumed + n <= skip:

@@ -1,6 +1,6 @@
 """Sanity evaluation on the held-out test split (instances never seen in training), in float32 as
 the Rust engine runs it: CO-CNN class accuracy and orientation accuracy (symmetric classes
-excluded), AFF-CNN accuracy on plain (unaugmented) part crops."""
+excluded), AFF-CNN accuracy on plain (unaugmented) part crops and on sliding windows of whole objects."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import torch
 
 from data import Source, grids_tensor, test_samples
-from models import CLASSES, SYMMETRIC_CLASSES, TASKS, Net
+from models import AFF_LABELS, CLASSES, SYMMETRIC_CLASSES, Net
 
 SYMMETRIC_IDS = [CLASSES.index(c) for c in SYMMETRIC_CLASSES]
 CHUNK = 25
@@ -56,11 +56,11 @@ def evaluate_aff(net: Net, source: Source, limit: int) -> dict:
         (p,) = _predict(net, batch["grids"])
         tasks.append(batch["tasks"]); predicted.append(p)
     tasks, predicted = np.concatenate(tasks), np.concatenate(predicted)
-    confusion = np.zeros((len(TASKS), len(TASKS)), dtype=int)
+    confusion = np.zeros((len(AFF_LABELS), len(AFF_LABELS)), dtype=int)
     np.add.at(confusion, (tasks, predicted), 1)
     return {
         "samples": int(len(tasks)),
-        "crop_accuracy": float((predicted == tasks).mean()),
-        "per_task_accuracy": {t: float(confusion[i, i] / confusion[i].sum()) for i, t in enumerate(TASKS) if confusion[i].sum()},
-        "confusion_rows_true_cols_predicted": {"labels": TASKS, "counts": confusion.tolist()},
+        "accuracy": float((predicted == tasks).mean()),
+        "per_label_accuracy": {t: float(confusion[i, i] / confusion[i].sum()) for i, t in enumerate(AFF_LABELS) if confusion[i].sum()},
+        "confusion_rows_true_cols_predicted": {"labels": AFF_LABELS, "counts": confusion.tolist()},
     }

@@ -14,6 +14,8 @@ import torch
 import torch.nn as nn
 
 TASKS = ["cut", "poke", "pound", "pour", "support"]
+# AFF-CNN outputs: the tasks and "none" (windows whose parts afford nothing; docs/training.md).
+AFF_LABELS = [*TASKS, "none"]
 CLASSES = ["bottle", "can", "hammer", "knife", "mug", "pan", "pen", "screwdriver", "spoon", "wine_glass"]
 ORIENTATION_BINS = [str(10 * b) for b in range(36)]
 # Rotationally symmetric about z: their orientation bin is undefined, so its loss is masked.
@@ -26,7 +28,7 @@ def architecture(kind: str) -> dict:
     """The paper's architecture as a model-card ``architecture`` entry (Caffe's ceil rounding:
     50 → conv 52 → pool 13 → conv 15 → pool 4, so the towers see 64·4³ = 4096 features)."""
     if kind == "aff-cnn":
-        heads = [{"name": "affordance", "hidden": HIDDEN, "labels": TASKS}]
+        heads = [{"name": "affordance", "hidden": HIDDEN, "labels": AFF_LABELS}]
     elif kind == "co-cnn":
         heads = [
             {"name": "class", "hidden": HIDDEN, "labels": CLASSES},

@@ -10,6 +10,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
+import safetensors.torch
 import torch
 import torch.nn.functional as F
 
@@ -32,7 +33,7 @@ class StageConfig:
     lr_step: int  # step policy: lr *= gamma every lr_step steps
     gamma: float
     seed: int
-    init_from: str | None = None  # final.pt of an earlier stage
+    init_from: str | None = None  # final.pt of an earlier stage, or exported .safetensors weights
     init_mode: str = "all"  # "all" (fine-tune) or "trunk" (convolutions only)
     bf16: bool = True
     momentum: float = 0.9
@@ -95,7 +96,10 @@ def set_rng_state(state: dict) -> None:
 def build_net(cfg: StageConfig) -> Net:
     net = Net(architecture(cfg.kind))
     if cfg.init_from is not None:
-        source_state = torch.load(cfg.init_from, map_location="cpu", weights_only=True)
+        if cfg.init_from.endswith(".safetensors"):
+            source_state = safetensors.torch.load_file(cfg.init_from)
+        else:
+            source_state = torch.load(cfg.init_from, map_location="cpu", weights_only=True)
         if cfg.init_mode == "all":
             net.load_state_dict(source_state)
         elif cfg.init_mode == "trunk":

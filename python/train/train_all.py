@@ -6,14 +6,15 @@
 
 Stages (each checkpointed in RUNS/<stage>/, resumable), in this order:
   1. co_full     CO-CNN from scratch on full views, L = L_class + L_ort (symmetric classes masked)
-  2. aff         AFF-CNN, convolutions initialised from co_full, on augmented part crops
+  2. aff         AFF-CNN (tasks + "none"), convolutions initialised from co_full, on augmented
+                 part crops and sliding windows of whole full and partial objects
   3. co_partial  a copy of co_full fine-tuned on partial views (3 of every 4 batches; 1 full batch
                  keeps the full-view skill)
 Each network is evaluated on the test split and exported as soon as its stage ends: aff_cnn.*,
 and co_cnn.* from whichever CO-CNN has the best mean of its four accuracies (class and
 orientation, full and partial views); with loss curves and eval.json. The sample budget
 (--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split 45 / 25 / 30 % between co_full,
-co_partial and aff unless --co-partial-samples / --aff-samples say otherwise.
+co_partial and aff unless --co-full-samples / --co-partial-samples / --aff-samples say otherwise.
 """
 
 from __future__ import annotations
@@ -39,7 +40,10 @@ from stage import StageConfig, run_stage  # noqa: E402
 
 SHARES = {"co_full": 0.45, "co_partial": 0.25, "aff": 0.30}
 LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a stage
-FINE_TUNE_MIX = (3, 1)  # co_partial: partial-view batches, then full-view batches, per period
+FINE_TUNE_MIX = (3, 1)
+# aff: batches of part crops (the paper's data), then of full-view windows, then of partial-view
+# windows, per period: crops alone do not teach what a window over several parts looks like.
+AFF_MIX = (1, 1, 1)  # co_partial: partial-view batches, then full-view batches, per period
 
 
 def parse_args() -> argparse.Namespace:
@@ -48,6 +52,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--runs", type=Path, default=HERE / "runs", help="checkpoints and logs (default python/train/runs)")
     p.add_argument("--resume", action="store_true", help="continue the runs in --runs")
     p.add_argument("--budget-samples", type=int, default=130_000, help="training samples over all stages")
+    p.add_argument("--co-full-samples", type=int, help="override co_full's share of the budget")
     p.add_argument("--co-partial-samples", type=int, help="override co_partial's share of the budget")
     p.add_argument("--aff-samples", type=int, help="override aff's share of the budget")
     p.add_argument("--batch-size", type=int, default=32)
@@ -56,6 +61,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--lr", type=float, default=1e-3, help="base learning rate (co_full and aff; co_partial uses 0.3×)")
     p.add_argument("--gamma", type=float, default=0.95)
     p.add_argument("--fp32", action="store_true", help="train in float32 instead of bfloat16 autocast")
+    p.add_argument("--init-co", type=Path, help="start co_full from these CO-CNN weights (safetensors) instead of from scratch; aff then takes its trunk from them and runs first")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=20170)
@@ -63,7 +69,7 @@ def parse_args() -> argparse.Namespace:
 
 
 def stage_samples(a: argparse.Namespace, stage: str) -> int:
-    override = {"co_partial": a.co_partial_samples, "aff": a.aff_samples}.get(stage)
+    override = {"co_full": a.co_full_samples, "co_partial": a.co_partial_samples, "aff": a.aff_samples}.get(stage)
     return override if override is not None else int(a.budget_samples * SHARES[stage])
 
 
@@ -74,11 +80,13 @@ def lr_step(a: argparse.Namespace, stage: str) -> int:
 def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
     objects = lambda partial: Source("objects", "train", a.objects_per_class, partial=partial)
     crops = Source("crops", "train", a.objects_per_class)
+    windows = lambda partial: Source("windows", "train", a.objects_per_class, partial=partial)
+    co_init = str(a.init_co) if a.init_co else None
     common = dict(batch_size=a.batch_size, optimizer=a.optimizer, gamma=a.gamma, bf16=not a.fp32)
 
     full = StageConfig(
         name="co_full", kind="co-cnn", sources=[(objects(False), 1)], samples=stage_samples(a, "co_full"),
-        lr=a.lr, lr_step=lr_step(a, "co_full"), seed=a.seed, **common,
+        lr=a.lr, lr_step=lr_step(a, "co_full"), seed=a.seed, init_from=co_init, init_mode="all", **common,
     )
     partial = StageConfig(
         name="co_partial", kind="co-cnn", sources=[(objects(True), FINE_TUNE_MIX[0]), (objects(False), FINE_TUNE_MIX[1])],
@@ -86,12 +94,13 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
         seed=a.seed + 1, init_from=str(a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
     aff = StageConfig(
-        name="aff", kind="aff-cnn", sources=[(crops, 1)], samples=stage_samples(a, "aff"),
-        lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
-        init_from=str(a.runs / "co_full" / "final.pt"), init_mode="trunk", **common,
+        name="aff", kind="aff-cnn", sources=[(crops, AFF_MIX[0]), (windows(False), AFF_MIX[1]), (windows(True), AFF_MIX[2])],
+        samples=stage_samples(a, "aff"), lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
+        init_from=co_init or str(a.runs / "co_full" / "final.pt"), init_mode="trunk", **common,
     )
-    # AFF-CNN needs only co_full, so it runs second: both networks are exported as early as possible.
-    return [full, aff, partial]
+    # AFF-CNN needs only a CO-CNN trunk, so it runs as early as it can: both networks are
+    # exported as early as possible.
+    return [aff, full, partial] if co_init else [full, aff, partial]
 
 
 def load(kind: str, path: Path) -> Net:
@@ -130,9 +139,17 @@ def evaluate_co_stage(a: argparse.Namespace, run_dir: Path) -> dict:
 
 
 def evaluate_aff_stage(a: argparse.Namespace, run_dir: Path) -> dict:
-    compute = lambda: evaluate_aff(load("aff-cnn", run_dir / "final.pt"), Source("crops", "test", a.objects_per_class, crop_augmented=0), a.eval_samples)
+    def compute() -> dict:
+        net = load("aff-cnn", run_dir / "final.pt")
+        test = lambda kind, partial: Source(kind, "test", a.objects_per_class, partial=partial, crop_augmented=0)
+        return {
+            "crops": evaluate_aff(net, test("crops", False), a.eval_samples),
+            "windows_full": evaluate_aff(net, test("windows", False), a.eval_samples),
+            "windows_partial": evaluate_aff(net, test("windows", True), a.eval_samples),
+        }
+
     result = cached_eval(run_dir, compute)
-    print(f"[eval] {run_dir.name}: crop accuracy {result['crop_accuracy']:.3f}", flush=True)
+    print(f"[eval] {run_dir.name}: " + ", ".join(f"{k} accuracy {v['accuracy']:.3f}" for k, v in result.items()), flush=True)
     return result
 
 

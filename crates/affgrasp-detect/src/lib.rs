@@ -7,4 +7,4 @@ mod scores;
 
 pub use classify::{classify, Classification};
 pub use error::DetectError;
-pub use scores::{accumulate_scores, affordance_scores, window_probabilities, AffordanceScores, WindowVote};
+pub use scores::{accumulate_scores, affordance_scores, window_probabilities, AffordanceScores, WindowVote, NONE_LABEL};

@@ -5,32 +5,45 @@ use affgrasp_core::Task;
 use affgrasp_geometry::Point;
 use affgrasp_voxel::{sliding_windows, GridTransform, VoxelGrid, Window, GRID};
 
+/// The label of the AFF-CNN's optional sixth output: a window of parts that afford no task.
+pub const NONE_LABEL: &str = "none";
+
 /// One window's AFF-CNN output.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindowVote {
     pub window: Window,
-    /// `p(t | Ṽ)` in task order.
-    pub probabilities: [f32; 5],
+    /// `p(t | Ṽ)` in task order, then `p(none | Ṽ)` (0 for a five-output AFF-CNN).
+    pub probabilities: [f32; 6],
 }
 
 impl WindowVote {
-    /// The most probable task (ties go to the earlier task) and its probability.
-    pub fn winner(&self) -> (Task, f32) {
+    /// The most probable output (ties go to the earlier one) and its probability: `Some(task)`,
+    /// or `None` when the window most likely shows parts that afford nothing.
+    pub fn winner(&self) -> (Option<Task>, f32) {
         let mut best = 0;
-        for t in 1..5 {
+        for t in 1..6 {
             if self.probabilities[t] > self.probabilities[best] {
                 best = t;
             }
         }
-        (Task::ALL[best], self.probabilities[best])
+        (Task::ALL.get(best).copied(), self.probabilities[best])
     }
+}
+
+/// The AFF-CNN head's labels: the five tasks, optionally followed by [`NONE_LABEL`]. Returns
+/// whether the model has the "none" output.
+fn require_affordance_head(model: &CnnModel) -> Result<bool, DetectError> {
+    let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
+    let with_none: Vec<String> = tasks.iter().cloned().chain([NONE_LABEL.to_string()]).collect();
+    let has_none = model.architecture().heads.iter().any(|h| h.name == "affordance" && h.labels == with_none);
+    require_head(model, "an AFF-CNN", "affordance", if has_none { &with_none } else { &tasks })?;
+    Ok(has_none)
 }
 
 /// FORWARD-PASS of the AFF-CNN on every non-empty sliding window of `grid` (Algorithm 1,
 /// lines 2–5), in window order.
 pub fn window_probabilities(model: &CnnModel, grid: &VoxelGrid) -> Result<Vec<WindowVote>, DetectError> {
-    let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
-    require_head(model, "an AFF-CNN", "affordance", &tasks)?;
+    let outputs = if require_affordance_head(model)? { 6 } else { 5 };
     let windows: Vec<Window> = sliding_windows().into_iter().filter(|w| !w.is_empty_in(grid)).collect();
     let cells: Vec<Vec<u8>> = windows.iter().map(|w| w.extract(grid)).collect();
     let out = model.forward_batch(&cells)?;
@@ -43,7 +56,9 @@ pub fn window_probabilities(model: &CnnModel, grid: &VoxelGrid) -> Result<Vec<Wi
             if !row.iter().all(|p| p.is_finite()) {
                 return Err(DetectError::NonFinite { head: "affordance" });
             }
-            Ok(WindowVote { window, probabilities: [row[0], row[1], row[2], row[3], row[4]] })
+            let mut probabilities = [0.0; 6];
+            probabilities[..outputs].copy_from_slice(&row[..outputs]);
+            Ok(WindowVote { window, probabilities })
         })
         .collect()
 }
@@ -54,17 +69,19 @@ pub struct AffordanceScores {
     scores: Vec<[f32; 5]>,
 }
 
-/// Eq. 3–4: every window adds its winning probability to its winning task at every voxel it
-/// contains; each voxel's five sums are then divided by their total.
+/// Eq. 3–4: every window adds its winning probability to its winning output at every voxel it
+/// contains; each voxel's sums (five tasks and "none") are then divided by their total, and the
+/// five task shares are kept.
 pub fn accumulate_scores(votes: &[WindowVote]) -> AffordanceScores {
-    let mut sums = vec![[0f64; 5]; GRID * GRID * GRID];
+    let mut sums = vec![[0f64; 6]; GRID * GRID * GRID];
     for vote in votes {
         let (task, p) = vote.winner();
+        let slot = task.map_or(5, Task::index);
         let w = vote.window;
         for x in w.start[0]..w.start[0] + w.size {
             for y in w.start[1]..w.start[1] + w.size {
                 for z in w.start[2]..w.start[2] + w.size {
-                    sums[VoxelGrid::index([x, y, z])][task.index()] += p as f64;
+                    sums[VoxelGrid::index([x, y, z])][slot] += p as f64;
                 }
             }
         }
@@ -73,7 +90,7 @@ pub fn accumulate_scores(votes: &[WindowVote]) -> AffordanceScores {
         .iter()
         .map(|s| {
             let total: f64 = s.iter().sum();
-            if total > 0.0 { s.map(|v| (v / total) as f32) } else { [0.0; 5] }
+            if total > 0.0 { [0, 1, 2, 3, 4].map(|t| (s[t] / total) as f32) } else { [0.0; 5] }
         })
         .collect();
     AffordanceScores { scores }

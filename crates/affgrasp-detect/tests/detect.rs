@@ -10,7 +10,15 @@ fn model(arch: Architecture, seed: u64) -> CnnModel {
 }
 
 fn vote(size: usize, start: [usize; 3], probabilities: [f32; 5]) -> WindowVote {
-    WindowVote { window: Window { size, start }, probabilities }
+    let [a, b, c, d, e] = probabilities;
+    WindowVote { window: Window { size, start }, probabilities: [a, b, c, d, e, 0.0] }
+}
+
+/// An AFF-CNN with the sixth output "none" (what `python/train` trains).
+fn aff_with_none(seed: u64) -> CnnModel {
+    let mut arch = Architecture::aff_cnn(PoolRounding::Ceil);
+    arch.heads[0].labels.push(NONE_LABEL.to_string());
+    model(arch, seed)
 }
 
 #[test]
@@ -25,6 +33,46 @@ fn scores_follow_eq_3_and_4_and_are_shares_per_voxel() {
     assert!((shared[Task::Pour.index()] - 0.6 / 1.1).abs() < 1e-6);
     assert!((shared[Task::Poke.index()] - 0.5 / 1.1).abs() < 1e-6);
     assert_eq!(s.voxel([40, 40, 40]), [0.0; 5], "no window voted here");
+}
+
+#[test]
+fn none_votes_take_their_share_of_a_voxel() {
+    let votes = [
+        vote(15, [0, 0, 0], [0.1, 0.1, 0.1, 0.6, 0.1]),
+        WindowVote { window: Window { size: 15, start: [10, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.1, 0.0, 0.7] },
+    ];
+    assert_eq!(votes[1].winner(), (None, 0.7));
+    let s = accumulate_scores(&votes);
+    let shared = s.voxel([12, 3, 3]);
+    assert!((shared[Task::Pour.index()] - 0.6 / 1.3).abs() < 1e-6, "{shared:?}");
+    assert!((shared.iter().sum::<f32>() - 0.6 / 1.3).abs() < 1e-6, "the rest of the evidence says none");
+    assert_eq!(s.voxel([20, 3, 3]), [0.0; 5], "voted only none: no task");
+}
+
+#[test]
+fn a_six_output_aff_cnn_is_accepted_and_its_none_share_is_used() {
+    let aff = aff_with_none(4);
+    let mut grid = VoxelGrid::empty();
+    for i in 5..45 {
+        grid.set([i, 25, 25]);
+    }
+    let votes = window_probabilities(&aff, &grid).unwrap();
+    assert!(!votes.is_empty());
+    for v in &votes {
+        assert!((v.probabilities.iter().sum::<f32>() - 1.0).abs() < 1e-5, "six softmax outputs");
+    }
+    let scores = accumulate_scores(&votes);
+    let none_won = votes.iter().any(|v| v.winner().0.is_none());
+    let all_voxels_sum_to_one = grid.occupied().all(|v| (scores.voxel(v).iter().sum::<f32>() - 1.0).abs() < 1e-5);
+    assert_eq!(all_voxels_sum_to_one, !none_won, "task shares fall short of 1 exactly where none won somewhere");
+}
+
+#[test]
+fn an_aff_cnn_with_unknown_extra_labels_is_refused() {
+    let mut arch = Architecture::aff_cnn(PoolRounding::Ceil);
+    arch.heads[0].labels.push("grasp".to_string());
+    let e = affordance_scores(&model(arch, 2), &VoxelGrid::empty()).unwrap_err();
+    assert!(e.to_string().contains("grasp"), "{e}");
 }
 
 #[test]

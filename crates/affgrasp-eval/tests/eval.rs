@@ -16,7 +16,7 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     let mut labels = vec![0u8; GRID * GRID * GRID];
     labels[VoxelGrid::index([1, 1, 1])] = Task::Pour.affordance().id();
     // One window votes pour over the first voxel only.
-    let votes = [WindowVote { window: Window { size: 15, start: [0, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.7, 0.1] }];
+    let votes = [WindowVote { window: Window { size: 15, start: [0, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.7, 0.1, 0.0] }];
     let mut c = AffordanceCounts::default();
     c.add_object(&accumulate_scores(&votes), &grid, &labels);
     let r = c.report(0.5);
