@@ -16,7 +16,7 @@ pub use arm::ArmReach;
 pub use error::PlannerError;
 pub use objective::SearchStats;
 pub use params::PlannerParams;
-pub use plan::{plan, Grasp, PlanOutcome, PlanReport, PlanStats};
+pub use plan::{plan, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};
 pub use problem::GraspProblem;
 pub use robot::PlannerRobot;
 pub use validate::{Rejection, RejectionCounts};

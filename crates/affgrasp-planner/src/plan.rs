@@ -103,11 +103,26 @@ pub struct PlanStats {
     pub total_s: f64,
 }
 
+/// The search's state after one iteration, over the restarts running together.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PlanProgress {
+    /// Proposal index, counted on across batches.
+    pub iteration: usize,
+    /// The best O(γ) of a feasible force-closure triple found so far (0 before the first).
+    pub best_objective: f64,
+    /// Its Ferrari–Canny ε.
+    pub best_epsilon: f64,
+    /// Triples evaluated so far, over all restarts.
+    pub evaluations: usize,
+}
+
 /// A run's outcome and statistics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanReport {
     pub outcome: PlanOutcome,
     pub stats: PlanStats,
+    /// The search's progress (one entry per iteration; validation does not add entries).
+    pub progress: Vec<PlanProgress>,
 }
 
 /// Plans a grasp for `problem`. Restarts run on the current rayon pool; the result is the same
@@ -118,18 +133,19 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     let started = Instant::now();
     let mut stats = PlanStats::default();
     let allowed: Vec<usize> = (0..problem.points.len()).filter(|&i| problem.allowed[i]).collect();
-    let finish = |outcome, mut stats: PlanStats| {
+    let mut progress: Vec<PlanProgress> = Vec::new();
+    let finish = |outcome, mut stats: PlanStats, progress: Vec<PlanProgress>| {
         stats.total_s = started.elapsed().as_secs_f64();
-        Ok(PlanReport { outcome, stats })
+        Ok(PlanReport { outcome, stats, progress })
     };
     if allowed.len() < 3 {
-        return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats);
+        return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats, progress);
     }
     let hierarchy = ContactHierarchy::build(&features(problem, params), &allowed, params.branching, params.seed);
     stats.hierarchy_nodes = hierarchy.nodes.len();
     let Some(start_depth) = start_depth(&hierarchy, params.min_start_nodes) else {
         // Three or more allowed points, but fewer than three distinct ones.
-        return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats);
+        return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats, progress);
     };
     let collider = ObjectCollider::from_mesh(&problem.mesh, Isometry3::identity())?;
     stats.setup_s = started.elapsed().as_secs_f64();
@@ -137,7 +153,7 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     for batch in 0..params.max_batches {
         if batch > 0 && started.elapsed() > params.time_budget {
             let elapsed_s = started.elapsed().as_secs_f64();
-            return finish(PlanOutcome::OutOfTime { elapsed_s, rejections: stats.rejections }, stats);
+            return finish(PlanOutcome::OutOfTime { elapsed_s, rejections: stats.rejections }, stats, progress);
         }
         let search_start = Instant::now();
         let first = (batch * params.restarts_per_batch) as u64;
@@ -145,9 +161,10 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
             .into_par_iter()
             .map(|r| run_restart(&objective, &hierarchy, start_depth, r, params.candidates_per_restart))
             .collect();
+        let results = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+        merge_progress(&mut progress, &results.iter().map(|r| r.trace.as_slice()).collect::<Vec<_>>());
         let mut candidates: Vec<Candidate> = Vec::new();
         for result in results {
-            let result = result?;
             stats.search.add(&result.stats);
             candidates.extend(result.candidates);
         }
@@ -181,7 +198,7 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
                         table_clearance: clearances.table,
                         arm,
                     };
-                    return finish(PlanOutcome::Found(Box::new(grasp)), stats);
+                    return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
                 }
             }
         }
@@ -194,7 +211,26 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     } else {
         PlanOutcome::NoForceClosure
     };
-    finish(outcome, stats)
+    finish(outcome, stats, progress)
+}
+
+/// Appends one batch's restart traces to `progress`: at each iteration the best over the
+/// restarts (and the batches before), with the evaluations summed. A restart that ended
+/// earlier keeps its last state.
+fn merge_progress(progress: &mut Vec<PlanProgress>, traces: &[&[(f64, f64, usize)]]) {
+    let (first, mut best, before) = progress.last().map_or((0, (0.0, 0.0), 0), |p| (p.iteration + 1, (p.best_objective, p.best_epsilon), p.evaluations));
+    let len = traces.iter().map(|t| t.len()).max().unwrap_or(0);
+    for i in 0..len {
+        let mut evaluations = before;
+        for t in traces {
+            let Some(&(objective, epsilon, evals)) = t.get(i).or(t.last()) else { continue };
+            evaluations += evals;
+            if objective > best.0 {
+                best = (objective, epsilon);
+            }
+        }
+        progress.push(PlanProgress { iteration: first + i, best_objective: best.0, best_epsilon: best.1, evaluations });
+    }
 }
 
 /// k-means features: position over the object's size (bounding-box diagonal of the cloud), and

@@ -34,6 +34,10 @@ pub(crate) fn sort_candidates(candidates: &mut Vec<Candidate>) {
 pub(crate) struct RestartResult {
     pub candidates: Vec<Candidate>,
     pub stats: SearchStats,
+    /// After each evaluated triple (the first: the start triple; a proposal that repeats a
+    /// contact is skipped unevaluated): the best feasible
+    /// candidate's (objective, ε) so far, (0, 0) before the first, and the evaluations so far.
+    pub trace: Vec<(f64, f64, usize)>,
 }
 
 /// Runs restart number `restart` (its own ChaCha8 stream of `seed`) from hierarchy level
@@ -51,6 +55,8 @@ pub(crate) fn run_restart(
     let mut stats = SearchStats::default();
     let mut cache: HashMap<[usize; 3], Verdict> = HashMap::new();
     let mut candidates: Vec<Candidate> = Vec::new();
+    let mut trace: Vec<(f64, f64, usize)> = Vec::new();
+    let mut best = (0.0, 0.0);
     let mut evaluate = |nodes: [usize; 3], stats: &mut SearchStats| -> Result<f64, PlannerError> {
         let triple = nodes.map(|n| hierarchy.nodes[n].representative);
         let verdict = match cache.get(&triple) {
@@ -63,10 +69,14 @@ pub(crate) fn run_restart(
                 cache.insert(triple, v);
                 if let Verdict::Scored { epsilon, fit, objective, feasible: true } = v {
                     candidates.push(Candidate { triple, epsilon, fit, objective });
+                    if objective > best.0 {
+                        best = (objective, epsilon);
+                    }
                 }
                 v
             }
         };
+        trace.push((best.0, best.1, stats.evaluations));
         Ok(verdict.score())
     };
 
@@ -112,5 +122,5 @@ pub(crate) fn run_restart(
     }
     sort_candidates(&mut candidates);
     candidates.truncate(keep);
-    Ok(RestartResult { candidates, stats })
+    Ok(RestartResult { candidates, stats, trace })
 }

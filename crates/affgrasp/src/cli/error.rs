@@ -19,6 +19,13 @@ pub enum CliError {
     Detect(#[from] affgrasp_detect::DetectError),
     #[error(transparent)]
     Planner(#[from] affgrasp_planner::PlannerError),
+    #[error(transparent)]
+    Pipeline(#[from] affgrasp_pipeline::PipelineError),
+    #[error(transparent)]
+    Log(#[from] affgrasp_log::LogError),
+    /// The pipeline ran but found no grasp (exit code 3); the reason.
+    #[error("no grasp: {0}")]
+    NoGrasp(String),
     /// A model file that cannot be loaded.
     #[error("cannot load model {0}")]
     Model(String),
@@ -28,11 +35,20 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// 2 for usage errors, 1 for everything else.
+    /// 2 for usage errors, 3 for a run that found no grasp, 1 for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
             CliError::Usage(_) => 2,
+            CliError::NoGrasp(_) => 3,
             _ => 1,
+        }
+    }
+
+    /// The one line shown on stderr: `error: …`, or `no grasp: …` (not an error of the tool).
+    pub fn message(&self) -> String {
+        match self {
+            CliError::NoGrasp(_) => self.to_string(),
+            _ => format!("error: {self}"),
         }
     }
 }

@@ -7,6 +7,7 @@ mod detect;
 mod demo;
 mod error;
 mod eval;
+mod grasp;
 mod input;
 mod models;
 mod synth;
@@ -40,6 +41,8 @@ enum Command {
     BenchPlanner(bench_planner::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
+    /// The whole pipeline on a mesh or cloud: class, orientation, grasp, physics check, timings.
+    Grasp(grasp::Args),
     /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
     Demo(demo::Args),
 }
@@ -55,6 +58,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::BenchPlanner(a) => bench_planner::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
+        Command::Grasp(a) => grasp::run(a),
     }
 }
 

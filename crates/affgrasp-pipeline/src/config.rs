@@ -1,0 +1,89 @@
+//! The pipeline's parameters, and the affordance threshold that ships with the weights.
+
+use crate::PipelineError;
+use affgrasp_constraints::ApproachConstraint;
+use affgrasp_planner::PlannerParams;
+use affgrasp_sim::SettleParams;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The file next to the weights that holds the affordance threshold ε chosen by `affgrasp eval`.
+pub const THRESHOLD_FILE: &str = "affordance_threshold.json";
+
+/// [`THRESHOLD_FILE`]: ε and how it was chosen (so a reader can regenerate it).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ThresholdFile {
+    /// ε of Algorithm 1, line 10: a point affords t when `score(GET-VOXEL(p), t) > ε`.
+    pub epsilon: f32,
+    /// How ε was chosen, e.g. "Youden's J on the training split".
+    pub chosen_by: String,
+    /// The command that chose it.
+    pub command: String,
+}
+
+impl ThresholdFile {
+    /// Reads and checks `path`.
+    pub fn read(path: &Path) -> Result<Self, PipelineError> {
+        let bad = |reason: String| PipelineError::File { path: path.to_path_buf(), reason };
+        let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+        let file: ThresholdFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+        if !(file.epsilon.is_finite() && (0.0..1.0).contains(&file.epsilon)) {
+            return Err(bad(format!("epsilon must lie in [0, 1), got {}", file.epsilon)));
+        }
+        Ok(file)
+    }
+}
+
+/// Everything that tunes a [`crate::Pipeline`] run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PipelineConfig {
+    /// ε (see [`ThresholdFile`]); [`crate::Pipeline::load`] reads it from the weights folder.
+    pub epsilon: f32,
+    /// Points of the observation handed to the planner (an even subsample of the observed
+    /// cloud): the planner's contact candidates. 1024, as in the planner benchmark.
+    pub planner_points: usize,
+    /// θ, the half-angle of the approach cone D (degrees).
+    pub approach_tolerance_deg: f64,
+    /// Planner parameters; `seed` is overwritten by each call's seed.
+    pub planner: PlannerParams,
+    /// Edge of the voxel shell that stands in for the surface when only points are known
+    /// (metres; see [`crate::voxel_shell`]).
+    pub shell_voxel: f64,
+    /// The physics check of [`crate::Pipeline::grasp`].
+    pub settle: SettleParams,
+}
+
+impl Default for PipelineConfig {
+    fn default() -> Self {
+        PipelineConfig {
+            epsilon: 0.5,
+            planner_points: 1024,
+            approach_tolerance_deg: ApproachConstraint::DEFAULT_TOLERANCE_DEG,
+            planner: PlannerParams::default(),
+            shell_voxel: 0.004,
+            settle: SettleParams::default(),
+        }
+    }
+}
+
+impl PipelineConfig {
+    /// Checks every parameter, the planner's and the physics check's included.
+    pub fn validate(&self) -> Result<(), PipelineError> {
+        let bad = |name, reason: String| Err(PipelineError::InvalidInput { name, reason });
+        if !(self.epsilon.is_finite() && (0.0..1.0).contains(&self.epsilon)) {
+            return bad("epsilon", format!("must lie in [0, 1), got {}", self.epsilon));
+        }
+        if self.planner_points < 3 {
+            return bad("planner_points", format!("the three fingertips need at least 3, got {}", self.planner_points));
+        }
+        if !(self.approach_tolerance_deg.is_finite() && self.approach_tolerance_deg > 0.0 && self.approach_tolerance_deg <= 180.0) {
+            return bad("approach_tolerance_deg", format!("must lie in (0, 180], got {}", self.approach_tolerance_deg));
+        }
+        if !(self.shell_voxel.is_finite() && self.shell_voxel > 0.0) {
+            return bad("shell_voxel", format!("must be positive, got {}", self.shell_voxel));
+        }
+        self.planner.validate()?;
+        self.settle.validate()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,17 @@
+#![doc = include_str!("../README.md")]
+
+mod config;
+mod error;
+mod log;
+mod normals;
+mod observation;
+mod pipeline;
+mod shell;
+
+pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
+pub use error::PipelineError;
+pub use log::{log_run, settle_start_ns};
+pub use normals::estimate_normals;
+pub use observation::{CollisionSource, Observation, View};
+pub use pipeline::{Detection, GraspRun, Pipeline, StageTimings};
+pub use shell::voxel_shell;

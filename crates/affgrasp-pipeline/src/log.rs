@@ -1,0 +1,201 @@
+//! A grasp run as an MCAP log for Foxglove: one topic per stage, all in the frame `object`.
+//!
+//! | topic | message | content |
+//! |---|---|---|
+//! | `/object/points` | `foxglove.PointCloud` | O with fields `score_<task>` and `afforded` (A_t of the asked task) |
+//! | `/object/voxels` | `foxglove.VoxelGrid` | VOXELIZE(O), field `occupancy` |
+//! | `/detect/classification` | `affgrasp.Classification` | CO-CNN class scores and orientation bin |
+//! | `/constraints/allowed` | `foxglove.PointCloud` | the planner's points with field `allowed` (O_t) |
+//! | `/constraints/approach` | `foxglove.SceneUpdate` | a and the cone D; the grasp's approach e |
+//! | `/planner/progress` | `affgrasp.PlannerProgress` | best O(γ) and its ε per iteration (at most 500 messages) |
+//! | `/tf` | `foxglove.FrameTransforms` | `object` → every SDH link of the planned grasp; during settling `object` → `sim/object` and `sim/<link>` |
+//! | `/hand/links` | `foxglove.SceneUpdate` | the links' collision primitives as boxes, each in its link frame |
+//! | `/grasp/contacts` | `foxglove.SceneUpdate` | the three contacts and their normals |
+//! | `/sim/object` | `foxglove.PointCloud` | the object's points in the moving frame `sim/object` |
+//! | `/sim/settling` | `foxglove.SceneUpdate` | the simulated hand's links, in the moving frames `sim/<link>` |
+//! | `/sim/verdict` | `foxglove.SceneUpdate` | held or dropped, with the drift, at the end |
+//!
+//! Stages are stamped one after another (0.1 s apart, progress 1 ms per message, settling in
+//! simulated time) so Foxglove's timeline plays the run in order.
+
+use crate::{GraspRun, Observation, PipelineError};
+use affgrasp_core::Task;
+use affgrasp_log::{Arrow, Classification as ClassMsg, Color, Cuboid, FrameTransform, Label, McapLogger, PlannerProgress, Polyline, SceneEntity, VoxelGridLayout};
+use affgrasp_robot::{Primitive, Sdh};
+use affgrasp_voxel::GRID;
+use nalgebra::{Isometry3, Vector3};
+use std::io::{Seek, Write};
+
+const STAGE_NS: u64 = 100_000_000;
+const PROGRESS_NS: u64 = 1_000_000;
+const MAX_PROGRESS_MESSAGES: usize = 500;
+const FRAME: &str = "object";
+
+/// Writes everything `run` holds about `observation` into `log` (the caller finishes it).
+pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, run: &GraspRun, sdh: &Sdh) -> Result<(), PipelineError> {
+    let points = observation.cloud.points();
+    let afforded: Vec<f64> = run.detection.point_scores.iter().map(|s| f64::from(u8::from(s[run.task.index()] > run.epsilon))).collect();
+    let scores: Vec<(String, Vec<f64>)> = Task::ALL
+        .iter()
+        .map(|t| (format!("score_{}", t.name()), run.detection.point_scores.iter().map(|s| f64::from(s[t.index()])).collect()))
+        .collect();
+    let mut fields: Vec<(&str, &[f64])> = scores.iter().map(|(n, s)| (n.as_str(), s.as_slice())).collect();
+    fields.push(("afforded", &afforded));
+    log.log_point_cloud("/object/points", 0, FRAME, points, &fields)?;
+
+    let t = &run.detection.voxels.transform;
+    let layout = VoxelGridLayout {
+        corner: Isometry3::translation(t.origin.x, t.origin.y, t.origin.z),
+        cell_size: Vector3::repeat(t.voxel_size),
+        dims: [GRID; 3],
+    };
+    let mut occupancy = vec![0.0; layout.cell_count()];
+    for v in run.detection.voxels.grid.occupied() {
+        occupancy[layout.index(v)] = 1.0;
+    }
+    log.log_voxel_grid("/object/voxels", 0, FRAME, &layout, &[("occupancy", &occupancy)])?;
+
+    let c = &run.classification;
+    let class_msg = ClassMsg { class: c.class, class_scores: c.class_probabilities.iter().map(|&p| f64::from(p)).collect(), orientation: c.orientation };
+    log.log_classification("/detect/classification", STAGE_NS, &class_msg)?;
+
+    let planner_points: Vec<_> = run.planner_points.iter().map(|&i| points[i]).collect();
+    if !run.allowed.is_empty() {
+        let allowed: Vec<f64> = run.allowed.iter().map(|&a| f64::from(u8::from(a))).collect();
+        log.log_point_cloud("/constraints/allowed", 2 * STAGE_NS, FRAME, &planner_points, &[("allowed", &allowed)])?;
+    }
+    if let Some(d) = &run.approach {
+        log.log_scene("/constraints/approach", 2 * STAGE_NS, &[approach_entity(observation, run, d)?])?;
+    }
+    if let Some(plan) = &run.plan {
+        let stride = plan.progress.len().div_ceil(MAX_PROGRESS_MESSAGES).max(1);
+        for (k, p) in plan.progress.iter().step_by(stride).enumerate() {
+            let msg = PlannerProgress { iteration: p.iteration as u64, best_objective: p.best_objective, best_quality: p.best_epsilon, evaluations: p.evaluations as u64 };
+            log.log_planner_progress("/planner/progress", 3 * STAGE_NS + k as u64 * PROGRESS_NS, &msg)?;
+        }
+    }
+    if let Some(g) = run.grasp() {
+        let t_hand = 3 * STAGE_NS + MAX_PROGRESS_MESSAGES as u64 * PROGRESS_NS + STAGE_NS;
+        let poses = sdh.link_poses(&g.palm_pose, &g.joints)?;
+        log.log_frame_transforms("/tf", t_hand, &link_transforms(sdh, &poses, ""))?;
+        log.log_scene("/hand/links", t_hand, &hand_entities(sdh, ""))?;
+        log.log_scene("/grasp/contacts", t_hand, &[contacts_entity(g)])?;
+    }
+    if let Some(report) = &run.settle {
+        log_settling(log, observation, sdh, report)?;
+    }
+    Ok(())
+}
+
+/// The settling simulation over simulated time: the hand links and the object as frames under
+/// `sim/`, the object's points drawn in `sim/object`, and the verdict as a label.
+fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, sdh: &Sdh, report: &affgrasp_sim::SettleReport) -> Result<(), PipelineError> {
+    let start = settle_start_ns();
+    let stamp = |t_s: f64| start + (t_s.max(0.0) * 1e9).round() as u64;
+    for (k, frame) in report.frames.iter().enumerate() {
+        let t = stamp(frame.t_s);
+        let mut transforms = vec![FrameTransform { parent: FRAME.into(), child: "sim/object".into(), pose: frame.object }];
+        transforms.extend(frame.links.iter().map(|l| FrameTransform { parent: FRAME.into(), child: format!("sim/{}", l.name), pose: l.pose }));
+        log.log_frame_transforms("/tf", t, &transforms)?;
+        if k == 0 {
+            log.log_point_cloud("/sim/object", t, "sim/object", observation.cloud.points(), &[])?;
+            log.log_scene("/sim/settling", t, &hand_entities(sdh, "sim/"))?;
+        }
+    }
+    let end = stamp(report.frames.last().map_or(0.0, |f| f.t_s));
+    let verdict = SceneEntity {
+        id: "verdict".into(),
+        frame_id: "sim/object".into(),
+        labels: vec![Label {
+            position: nalgebra::Point3::new(0.0, 0.0, 0.0),
+            text: format!("{}: drift {:.1} mm, rotation {:.1}°", if report.success { "held" } else { "dropped" }, report.drift_m * 1e3, report.rotation_deg),
+            font_size: 0.02,
+            color: if report.success { Color::rgb(0.2, 1.0, 0.2) } else { Color::rgb(1.0, 0.2, 0.2) },
+        }],
+        ..SceneEntity::default()
+    };
+    log.log_scene("/sim/verdict", end, &[verdict])?;
+    Ok(())
+}
+
+/// The stamp after which the settling simulation is logged.
+pub fn settle_start_ns() -> u64 {
+    3 * STAGE_NS + MAX_PROGRESS_MESSAGES as u64 * PROGRESS_NS + 2 * STAGE_NS
+}
+
+/// `object` → `<prefix><link>` for every link.
+pub(crate) fn link_transforms(sdh: &Sdh, poses: &[Isometry3<f64>], prefix: &str) -> Vec<FrameTransform> {
+    sdh.model()
+        .links()
+        .iter()
+        .zip(poses)
+        .map(|(l, p)| FrameTransform { parent: FRAME.into(), child: format!("{prefix}{}", l.name), pose: *p })
+        .collect()
+}
+
+/// Each link's collision primitives as boxes in the link's frame `<prefix><link>`.
+pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
+    let grey = Color { r: 0.7, g: 0.7, b: 0.75, a: 0.8 };
+    sdh.model()
+        .links()
+        .iter()
+        .filter(|l| !l.collision.is_empty())
+        .map(|l| SceneEntity {
+            id: format!("{prefix}{}", l.name),
+            frame_id: format!("{prefix}{}", l.name),
+            cuboids: l
+                .collision
+                .iter()
+                .map(|s| {
+                    let size = match s.primitive {
+                        Primitive::Box { half_extents } => 2.0 * half_extents,
+                        Primitive::Cylinder { radius, half_length } => Vector3::new(2.0 * radius, 2.0 * radius, 2.0 * half_length),
+                        Primitive::Capsule { radius, half_length } => Vector3::new(2.0 * radius, 2.0 * radius, 2.0 * (half_length + radius)),
+                        Primitive::Sphere { radius } => Vector3::repeat(2.0 * radius),
+                    };
+                    Cuboid { pose: s.origin, size, color: grey }
+                })
+                .collect(),
+            ..SceneEntity::default()
+        })
+        .collect()
+}
+
+fn approach_entity(observation: &Observation, run: &GraspRun, d: &affgrasp_constraints::ApproachConstraint) -> Result<SceneEntity, PipelineError> {
+    let (lo, hi) = observation.cloud.aabb().unwrap_or((nalgebra::Point3::origin(), nalgebra::Point3::origin()));
+    let centre = nalgebra::center(&lo, &hi);
+    let size = (hi - lo).norm().max(0.05);
+    let a = d.direction.into_inner();
+    // The hand comes from outside along a: the arrow ends at the object's centre.
+    let tail = centre - a * size;
+    let orange = Color::rgb(1.0, 0.5, 0.0);
+    let mut entity = SceneEntity {
+        id: "approach".into(),
+        frame_id: FRAME.into(),
+        arrows: vec![Arrow { tail, direction: a * size * 0.8, shaft_diameter: size * 0.02, head_length: size * 0.1, head_diameter: size * 0.05, color: orange }],
+        lines: vec![Polyline::cone(tail, a, d.tolerance_deg.to_radians(), size * 0.6, 24, size * 0.005, Color { a: 0.5, ..orange })?],
+        labels: vec![Label { position: tail, text: format!("a, D (θ = {:.0}°)", d.tolerance_deg), font_size: size * 0.05, color: Color::rgb(1.0, 1.0, 1.0) }],
+        ..SceneEntity::default()
+    };
+    if let Some(g) = run.grasp() {
+        let e = g.approach.into_inner();
+        let palm = nalgebra::Point3::from(g.palm_pose.translation.vector);
+        entity.arrows.push(Arrow { tail: palm - e * size * 0.5, direction: e * size * 0.5, shaft_diameter: size * 0.015, head_length: size * 0.08, head_diameter: size * 0.04, color: Color::rgb(0.2, 0.8, 1.0) });
+    }
+    Ok(entity)
+}
+
+fn contacts_entity(g: &affgrasp_planner::Grasp) -> SceneEntity {
+    let green = Color::rgb(0.1, 0.9, 0.2);
+    SceneEntity {
+        id: "contacts".into(),
+        frame_id: FRAME.into(),
+        arrows: g
+            .targets
+            .iter()
+            .map(|c| Arrow { tail: c.position, direction: c.normal.into_inner() * 0.03, shaft_diameter: 0.002, head_length: 0.008, head_diameter: 0.005, color: green })
+            .collect(),
+        cuboids: g.targets.iter().map(|c| Cuboid { pose: Isometry3::translation(c.position.x, c.position.y, c.position.z), size: Vector3::repeat(0.006), color: green }).collect(),
+        ..SceneEntity::default()
+    }
+}

@@ -1,0 +1,245 @@
+//! The pipeline: load once, then observe → detect and classify → constrain → plan → settle.
+
+use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
+use affgrasp_cnn::CnnModel;
+use affgrasp_constraints::{psi, ApproachConstraint};
+use affgrasp_core::Task;
+use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
+use affgrasp_geometry::{Point, PointCloud};
+use affgrasp_planner::{plan, Grasp, GraspProblem, PlanReport, PlannerRobot};
+use affgrasp_sim::{settle, SettleReport};
+use affgrasp_voxel::{voxelize, Voxelization};
+use serde::Serialize;
+use std::path::Path;
+use std::time::Instant;
+
+/// The loaded networks, robot and parameters. Load once, query many times; every query is
+/// deterministic in its seed.
+pub struct Pipeline {
+    aff: CnnModel,
+    co: CnnModel,
+    robot: PlannerRobot,
+    config: PipelineConfig,
+}
+
+/// Algorithm 1, lines 1–11 on one cloud.
+#[derive(Debug, Clone)]
+pub struct Detection {
+    /// VOXELIZE(O): the grid and the transform GET-VOXEL uses.
+    pub voxels: Voxelization,
+    /// `score(v, t)` per voxel.
+    pub scores: AffordanceScores,
+    /// `score(GET-VOXEL(p), ·)` per point of the cloud, in task order.
+    pub point_scores: Vec<[f32; 5]>,
+}
+
+impl Detection {
+    /// A_t(p) = score(GET-VOXEL(p), t) > ε, per point of the detected cloud.
+    pub fn afforded(&self, task: Task, epsilon: f32) -> Vec<bool> {
+        self.point_scores.iter().map(|s| s[task.index()] > epsilon).collect()
+    }
+}
+
+/// Seconds spent in each stage of [`Pipeline::grasp`].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct StageTimings {
+    pub voxelize_s: f64,
+    pub detect_s: f64,
+    pub classify_s: f64,
+    pub constraints_s: f64,
+    pub plan_s: f64,
+    /// 0 when nothing was settled.
+    pub settle_s: f64,
+    pub total_s: f64,
+}
+
+/// Everything one grasp query produced.
+#[derive(Debug, Clone)]
+pub struct GraspRun {
+    pub task: Task,
+    /// The affordance threshold ε used for A_t.
+    pub epsilon: f32,
+    pub detection: Detection,
+    pub classification: Classification,
+    /// Indices into the observed cloud of the points handed to the planner.
+    pub planner_points: Vec<usize>,
+    /// A_t per planner point.
+    pub affords: Vec<bool>,
+    /// O_t per planner point (empty when the class does not afford the task).
+    pub allowed: Vec<bool>,
+    /// D (`None` when the class does not afford the task).
+    pub approach: Option<ApproachConstraint>,
+    /// The planner's report (`None` when the class does not afford the task).
+    pub plan: Option<PlanReport>,
+    /// The physics check of the grasp ([`Pipeline::grasp`] with a grasp found; else `None`).
+    pub settle: Option<SettleReport>,
+    pub timings: StageTimings,
+}
+
+impl GraspRun {
+    /// The planned grasp, if one was found.
+    pub fn grasp(&self) -> Option<&Grasp> {
+        self.plan.as_ref().and_then(|p| p.outcome.grasp())
+    }
+
+    /// `found`, or why no grasp came out.
+    pub fn reason(&self) -> String {
+        match &self.plan {
+            None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
+            Some(p) => p.outcome.reason().to_string(),
+        }
+    }
+
+    /// Whether every contact of the grasp lies in O_t.
+    pub fn contacts_in_allowed_region(&self) -> Option<bool> {
+        self.grasp().map(|g| g.contacts.iter().all(|&i| self.allowed[i]))
+    }
+
+    /// ∠(a, e) in degrees between D's axis and the grasp's approach.
+    pub fn approach_error_deg(&self) -> Option<f64> {
+        let (g, d) = (self.grasp()?, self.approach.as_ref()?);
+        d.angle_error_deg(&g.approach.into_inner()).ok()
+    }
+}
+
+impl Pipeline {
+    /// Loads `aff_cnn.json`, `co_cnn.json` and [`THRESHOLD_FILE`] from `weights_dir`, and the
+    /// bundled robot.
+    pub fn load(weights_dir: &Path) -> Result<Self, PipelineError> {
+        let model = |name: &str| {
+            let path = weights_dir.join(name);
+            CnnModel::load(&path).map_err(|e| PipelineError::File { path, reason: e.to_string() })
+        };
+        let threshold = ThresholdFile::read(&weights_dir.join(THRESHOLD_FILE))?;
+        let config = PipelineConfig { epsilon: threshold.epsilon, ..PipelineConfig::default() };
+        Self::new(model("aff_cnn.json")?, model("co_cnn.json")?, config)
+    }
+
+    /// A pipeline over the given networks (checked when first used) and parameters.
+    pub fn new(aff: CnnModel, co: CnnModel, config: PipelineConfig) -> Result<Self, PipelineError> {
+        config.validate()?;
+        Ok(Pipeline { aff, co, robot: PlannerRobot::new()?, config })
+    }
+
+    pub fn config(&self) -> &PipelineConfig {
+        &self.config
+    }
+
+    /// Replaces the parameters (checked).
+    pub fn set_config(&mut self, config: PipelineConfig) -> Result<(), PipelineError> {
+        config.validate()?;
+        self.config = config;
+        Ok(())
+    }
+
+    pub fn robot(&self) -> &PlannerRobot {
+        &self.robot
+    }
+
+    /// VOXELIZE(O) (Algorithm 1, line 1), with the cloud checked first.
+    pub fn voxelize(&self, cloud: &PointCloud) -> Result<Voxelization, PipelineError> {
+        cloud.validate_object()?;
+        Ok(voxelize(cloud)?)
+    }
+
+    /// Affordance scores of every point of `cloud` (Algorithm 1, lines 1–8).
+    pub fn detect(&self, cloud: &PointCloud) -> Result<Detection, PipelineError> {
+        let voxels = self.voxelize(cloud)?;
+        self.detect_voxels(cloud.points(), voxels)
+    }
+
+    fn detect_voxels(&self, points: &[Point], voxels: Voxelization) -> Result<Detection, PipelineError> {
+        let scores = affordance_scores(&self.aff, &voxels.grid)?;
+        let point_scores = scores.point_scores(&voxels.transform, points);
+        Ok(Detection { voxels, scores, point_scores })
+    }
+
+    /// The CO-CNN's class and z-orientation of `cloud` (Algorithm 1, lines 12–13).
+    pub fn classify(&self, cloud: &PointCloud) -> Result<Classification, PipelineError> {
+        Ok(classify(&self.co, &self.voxelize(cloud)?.grid)?)
+    }
+
+    /// [`Self::plan`], then the physics check of the grasp (if one was found) on the
+    /// observation's physical mesh.
+    pub fn grasp(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
+        let mut run = self.plan(observation, task, seed)?;
+        if let Some(g) = run.grasp() {
+            let clock = Instant::now();
+            let report = settle(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &self.config.settle)?;
+            run.settle = Some(report);
+            run.timings.settle_s = clock.elapsed().as_secs_f64();
+            run.timings.total_s += run.timings.settle_s;
+        }
+        Ok(run)
+    }
+
+    /// Algorithm 1 end to end on `observation` for `task`: detection, classification, O_t and
+    /// D, and the planner (seeded by `seed`). A class that does not afford the task, or a
+    /// planner that finds nothing, is a run without a grasp ([`GraspRun::reason`]), not an error.
+    pub fn plan(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
+        let started = Instant::now();
+        let mut timings = StageTimings::default();
+        let cloud = &observation.cloud;
+        let clock = Instant::now();
+        let voxels = self.voxelize(cloud)?;
+        timings.voxelize_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let detection = self.detect_voxels(cloud.points(), voxels)?;
+        timings.detect_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let classification = classify(&self.co, &detection.voxels.grid)?;
+        timings.classify_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let planner_points = even_subsample(cloud.len(), self.config.planner_points);
+        let afforded = detection.afforded(task, self.config.epsilon);
+        let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();
+        let class = classification.class;
+        let mut run = GraspRun {
+            task,
+            epsilon: self.config.epsilon,
+            detection,
+            classification,
+            planner_points,
+            affords,
+            allowed: Vec::new(),
+            approach: None,
+            plan: None,
+            settle: None,
+            timings,
+        };
+        if psi(task, class).is_err() {
+            run.timings.constraints_s = clock.elapsed().as_secs_f64();
+            run.timings.total_s = started.elapsed().as_secs_f64();
+            return Ok(run);
+        }
+        run.allowed = GraspProblem::allowed_from_affordances(task, class, &run.affords)?;
+        let approach = ApproachConstraint::new(class, task, run.classification.orientation, self.config.approach_tolerance_deg)?;
+        run.approach = Some(approach);
+        let normals = cloud.normals().ok_or(PipelineError::InvalidInput {
+            name: "observation",
+            reason: "the observed cloud has no normals (build it with Observation::of_mesh / of_cloud)".into(),
+        })?;
+        let points: Vec<Point> = run.planner_points.iter().map(|&i| cloud.points()[i]).collect();
+        let point_normals = run.planner_points.iter().map(|&i| normals[i]).collect();
+        let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), Some(approach), observation.collision_mesh.clone())?;
+        run.timings.constraints_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
+        run.plan = Some(plan(&problem, &params, &self.robot)?);
+        run.timings.plan_s = clock.elapsed().as_secs_f64();
+        run.timings.total_s = started.elapsed().as_secs_f64();
+        Ok(run)
+    }
+}
+
+/// `count` indices spread evenly over `0..len` (all of them when `len ≤ count`).
+fn even_subsample(len: usize, count: usize) -> Vec<usize> {
+    if len <= count {
+        return (0..len).collect();
+    }
+    (0..count).map(|k| k * len / count).collect()
+}

@@ -1,0 +1,223 @@
+//! The SDH as rapier bodies: a kinematic palm (with the knuckles welded on at the planned
+//! swivel) and one dynamic body per flexion link, joined by motorised revolute impulse joints
+//! along the URDF axes.
+//!
+//! Impulse joints rather than multibody joints: the palm is a kinematic body that moves during
+//! the shake, and an impulse joint hands the palm's velocity to the finger links through the
+//! constraint, so the object sees fingers that move with the palm (a multibody's kinematic root
+//! is re-posed instead). The mass ratio is mild (links of 0.05–0.17 kg on an infinitely heavy
+//! palm), which the iterative joint solver handles at the default step.
+
+use crate::{SettleParams, SimError};
+use affgrasp_geometry::parry_bridge::isometry_to_parry;
+use affgrasp_robot::{Finger, HandJoints, JointKind, Sdh};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+
+/// Collision group of every hand collider; hand links never collide with each other (the URDF
+/// boxes of adjacent links overlap at the joints).
+pub(crate) const HAND_GROUP: Group = Group::GROUP_1;
+/// Collision group of the object.
+pub(crate) const OBJECT_GROUP: Group = Group::GROUP_2;
+
+/// One motorised flexion joint: its target moves open → planned → planned + squeeze.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Motor {
+    pub joint: ImpulseJointHandle,
+    pub open: f64,
+    pub planned: f64,
+}
+
+/// The hand in the world: bodies, colliders by finger, motors, and where each URDF link sits.
+pub(crate) struct HandBodies {
+    pub palm: RigidBodyHandle,
+    /// Palm pose T (world = object frame).
+    pub palm_pose: Isometry3<f64>,
+    /// Per model link: its body and the link frame in that body's frame.
+    pub links: Vec<(RigidBodyHandle, Isometry3<f64>)>,
+    pub link_names: Vec<String>,
+    /// Colliders of each finger's proximal and distal links, in [`Finger::ALL`] order.
+    pub finger_colliders: [Vec<ColliderHandle>; 3],
+    pub motors: Vec<Motor>,
+}
+
+/// The names of the flexion joints of `finger`: `[proximal, distal]`.
+fn flexion_joint_names(finger: Finger) -> [String; 2] {
+    let name = finger.name();
+    [format!("sdh_{name}_proximal_joint"), format!("sdh_{name}_distal_joint")]
+}
+
+/// Rotation taking rapier's joint axis (local x) onto `axis`.
+fn align_x(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between(&Vector3::x(), axis)
+        .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI))
+}
+
+/// Builds the hand at `palm_pose` with the swivel at its planned value and the flexion joints
+/// open, into `world`.
+pub(crate) fn build_hand(
+    world: &mut PhysicsWorld,
+    sdh: &Sdh,
+    palm_pose: &Isometry3<f64>,
+    joints: &HandJoints,
+    params: &SettleParams,
+) -> Result<HandBodies, SimError> {
+    let model = sdh.model();
+    // Planned values of every joint (mimic included); this also checks the limits.
+    let planned = model.joint_values(&sdh.model_q(joints))?;
+    let mut open = *joints;
+    let mut flexion_joints = Vec::with_capacity(6);
+    for finger in Finger::ALL {
+        let limits = sdh.flexion_limits(finger);
+        for (k, name) in flexion_joint_names(finger).into_iter().enumerate() {
+            let index = model
+                .joint_index(&name)
+                .map_err(|_| SimError::MissingModelPart { what: "joint", name: name.clone() })?;
+            let value = &mut open.flexion[finger.index()][k];
+            *value = (*value - params.open_rad).max(limits[k].lower);
+            flexion_joints.push((index, *value));
+        }
+    }
+    let open_poses = sdh.link_poses(&Isometry3::identity(), &open)?;
+
+    let links = model.links();
+    let root = model.root();
+    // Parent-first order: by depth in the tree (stable, so ties keep URDF order).
+    let mut order: Vec<usize> = (0..links.len()).filter(|&l| l != root).collect();
+    order.sort_by_key(|&l| model.chain_to(l).len());
+
+    let palm = world.insert_body(
+        RigidBodyBuilder::kinematic_position_based()
+            .pose(isometry_to_parry(palm_pose))
+            .can_sleep(false),
+    );
+    let mut placed: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> = vec![None; links.len()];
+    placed[root] = Some((palm, Isometry3::identity()));
+    let mut motors = Vec::new();
+    for &link in &order {
+        let joint_index = links[link].parent_joint.ok_or_else(|| SimError::UnsupportedModel {
+            reason: format!("link `{}` is a second root", links[link].name),
+        })?;
+        let joint = &model.joints()[joint_index];
+        let (parent_body, parent_in_body) = placed[joint.parent].ok_or_else(|| SimError::UnsupportedModel {
+            reason: format!("joint `{}` is reached before its parent link", joint.name),
+        })?;
+        let flexion = flexion_joints.iter().find(|(j, _)| *j == joint_index).map(|&(_, open)| open);
+        match (joint.kind, flexion) {
+            (JointKind::Fixed, _) => placed[link] = Some((parent_body, parent_in_body * joint.origin)),
+            // The swivel and its mimic do not move while the hand grasps: their links are welded
+            // to the parent at the planned value (the mimic's value is multiplier · swivel + offset,
+            // from the model).
+            (JointKind::Revolute | JointKind::Continuous, None) => {
+                placed[link] = Some((parent_body, parent_in_body * joint.transform(planned[joint_index])))
+            }
+            (JointKind::Revolute | JointKind::Continuous, Some(open_value)) => {
+                let pose = palm_pose * open_poses[link];
+                let body = world.insert_body(
+                    RigidBodyBuilder::dynamic()
+                        .pose(isometry_to_parry(&pose))
+                        .can_sleep(false),
+                );
+                placed[link] = Some((body, Isometry3::identity()));
+                let align = align_x(&joint.axis);
+                let frame1 = parent_in_body * joint.origin * align;
+                let frame2 = Isometry3::from_parts(Default::default(), align);
+                let mut builder = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+                    .local_frame1(isometry_to_parry(&frame1))
+                    .local_frame2(isometry_to_parry(&frame2))
+                    .contacts_enabled(false)
+                    .motor_model(JointAxis::AngX, MotorModel::ForceBased)
+                    .motor_position(
+                        JointAxis::AngX,
+                        open_value as f32,
+                        params.finger_stiffness as f32,
+                        params.finger_damping as f32,
+                    )
+                    .motor_max_force(JointAxis::AngX, params.finger_max_torque as f32);
+                if let (JointKind::Revolute, Some(l)) = (joint.kind, joint.limits) {
+                    builder = builder.limits(JointAxis::AngX, [l.lower as f32, l.upper as f32]);
+                }
+                let handle = world.insert_impulse_joint(parent_body, body, builder.build());
+                motors.push(Motor { joint: handle, open: open_value, planned: planned[joint_index] });
+            }
+            (JointKind::Prismatic, _) => {
+                return Err(SimError::UnsupportedModel {
+                    reason: format!("prismatic joint `{}` (the hand is simulated with revolute motors only)", joint.name),
+                })
+            }
+        }
+    }
+    let placed: Vec<(RigidBodyHandle, Isometry3<f64>)> = placed.into_iter().flatten().collect();
+    if placed.len() != links.len() {
+        return Err(SimError::UnsupportedModel { reason: "some links are not connected to the palm".into() });
+    }
+
+    // Colliders, with the URDF masses on the moving links.
+    let groups = InteractionGroups::new(HAND_GROUP, OBJECT_GROUP, InteractionTestMode::And);
+    let mut link_colliders: Vec<Vec<ColliderHandle>> = vec![Vec::new(); links.len()];
+    for (index, link) in links.iter().enumerate() {
+        let (body, link_in_body) = placed[index];
+        let shapes = link.collision.len();
+        let mass = link.mass.unwrap_or(0.0);
+        if shapes == 0 && mass > 0.0 && body != palm {
+            // A massive link without geometry: a small solid ball's inertia at its centre of mass.
+            let com = link_in_body * link.center_of_mass;
+            let inertia = 0.4 * mass * 0.01f64.powi(2);
+            let props = MassProperties::new(
+                affgrasp_geometry::parry_bridge::point_to_parry(&com),
+                mass as f32,
+                Vector::splat(inertia as f32),
+            );
+            if let Some(rb) = world.bodies.get_mut(body) {
+                rb.set_additional_mass_properties(props, false);
+            }
+        }
+        for shape in &link.collision {
+            let (offset, parry_shape) = shape.to_parry();
+            let collider = ColliderBuilder::new(parry_shape)
+                .position(isometry_to_parry(&(link_in_body * offset)))
+                .friction(params.friction as f32)
+                .restitution(0.0)
+                .collision_groups(groups)
+                .mass((mass / shapes as f64) as f32);
+            link_colliders[index].push(world.insert_collider(collider, Some(body)));
+        }
+    }
+    // Every moving body needs a mass: sum the URDF masses of the links merged into it.
+    for (index, link) in links.iter().enumerate() {
+        let (body, _) = placed[index];
+        let mass: f64 = placed
+            .iter()
+            .zip(links)
+            .filter(|((b, _), _)| *b == body)
+            .filter_map(|(_, l)| l.mass)
+            .sum();
+        if body != palm && !(mass > 0.0) {
+            return Err(SimError::UnsupportedModel {
+                reason: format!("moving link `{}` has no mass (URDF inertial)", link.name),
+            });
+        }
+    }
+
+    let mut finger_colliders: [Vec<ColliderHandle>; 3] = Default::default();
+    for finger in Finger::ALL {
+        for part in ["proximal", "distal"] {
+            let name = format!("sdh_{}_{part}", finger.name());
+            let index = model
+                .link_index(&name)
+                .map_err(|_| SimError::MissingModelPart { what: "link", name: name.clone() })?;
+            if link_colliders[index].is_empty() {
+                return Err(SimError::UnsupportedModel { reason: format!("finger link `{name}` has no collision shape") });
+            }
+            finger_colliders[finger.index()].extend(&link_colliders[index]);
+        }
+    }
+    Ok(HandBodies {
+        palm,
+        palm_pose: *palm_pose,
+        links: placed,
+        link_names: links.iter().map(|l| l.name.clone()).collect(),
+        finger_colliders,
+        motors,
+    })
+}

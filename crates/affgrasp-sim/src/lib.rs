@@ -1,0 +1,25 @@
+//! Physics check of a planned grasp (issue #7): does the grasp hold the object?
+//!
+//! [`settle`] builds a rapier world with the object as a dynamic body (a coarse VHACD convex
+//! decomposition of its mesh, mass from [`SettleParams::density`]) and the Schunk SDH as a
+//! kinematic palm at the planned pose T with motorised revolute finger joints along the URDF
+//! axes. The fingers start open, close along the planned configuration with gravity off and
+//! squeeze with bounded torque; then gravity acts along ±x, ±y, ±z in turn and the palm shakes.
+//! The grasp succeeds when the object's centre of mass stays within
+//! [`SettleParams::max_drift_m`] of where it was after closing (in the palm frame) and its
+//! orientation within [`SettleParams::max_rotation_deg`]. See `docs/sim.md`.
+//!
+//! Friction is μ = 0.5 everywhere, the μ the quality crate scores ε with.
+
+mod error;
+mod hand;
+mod object;
+mod params;
+mod report;
+mod schedule;
+mod settle;
+
+pub use error::SimError;
+pub use params::SettleParams;
+pub use report::{LinkPose, PhaseResult, SettleReport, SimFrame};
+pub use settle::settle;

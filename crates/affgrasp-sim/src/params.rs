@@ -1,0 +1,170 @@
+//! The settling parameters and their documented defaults (reasons in `docs/sim.md`).
+
+use crate::SimError;
+use serde::Serialize;
+
+/// Everything [`crate::settle`] can be tuned with. Units: SI (kg, m, s, rad, N·m).
+///
+/// The defaults are chosen so that a good planned grasp of a household object (0.05–0.5 kg)
+/// passes and a grasp that does not enclose the object fails by a wide margin; the whole run
+/// takes well under 0.5 s in release.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SettleParams {
+    /// Object density over the volume of its convex decomposition (kg/m³). 500: between wood and
+    /// plastic; the hulls fill the cavities of mugs, pans and glasses, so a solid-material
+    /// density would make those objects several times too heavy.
+    pub density: f64,
+    /// Coulomb friction coefficient of every hand–object contact; 0.5, the μ the quality crate
+    /// uses for ε, so the simulation checks the grasp the planner scored.
+    pub friction: f64,
+    /// Physics step (s).
+    pub timestep_s: f64,
+    /// Velocity-solver iterations per step (rapier's default is 4; grasps are stiff contact
+    /// loops and hold better with more).
+    pub solver_iterations: usize,
+    /// Approach: the flexion joints move from open to the planned values along a smoothstep
+    /// (zero speed at both ends, so the pads arrive gently and all at the same time).
+    pub close_s: f64,
+    /// Squeeze: the flexion targets then move `squeeze_rad` past the planned values, so the
+    /// pads press with the torque the motors can give (bounded by `finger_max_torque`).
+    pub squeeze_s: f64,
+    /// How far past the planned flexion the motors aim (rad).
+    pub squeeze_rad: f64,
+    /// Settling with the final targets before the reference pose for the drift is taken (s).
+    pub settle_s: f64,
+    /// Linear and angular damping of the object while the hand closes (1/s), removed after
+    /// closing. It stands in for the table the object rests on while a real hand closes: without
+    /// it, the first pad to touch a light object (a 10 g knife) flings it out of the hand in
+    /// zero gravity before the others arrive.
+    pub close_damping: f64,
+    /// How far the flexion joints start before the planned values (rad), clamped at the open
+    /// limit. The default, π, is the full flexion range of the SDH: the fingers start at the
+    /// open limit.
+    pub open_rad: f64,
+    /// Duration of each of the six gravity directions ±x, ±y, ±z (s).
+    pub hold_s: f64,
+    /// Gravity magnitude during the holds and the shake (m/s²).
+    pub gravity: f64,
+    /// Peak palm displacement of the shake along each world axis (m).
+    pub shake_amplitude_m: f64,
+    /// Shake frequency (Hz).
+    pub shake_frequency_hz: f64,
+    /// Shake duration (s); the sinusoid is faded in and out by a sin² window.
+    pub shake_s: f64,
+    /// Flexion motor stiffness (N·m/rad) and damping (N·m·s/rad), force-based.
+    pub finger_stiffness: f64,
+    pub finger_damping: f64,
+    /// Largest torque a flexion motor gives (N·m); this bounds the squeeze.
+    pub finger_max_torque: f64,
+    /// Success thresholds: the object's centre of mass may move at most this far in the palm
+    /// frame after closing (m) ...
+    pub max_drift_m: f64,
+    /// ... and turn at most this much relative to the palm (degrees).
+    pub max_rotation_deg: f64,
+    /// VHACD voxel resolution along the object's longest side (coarse: speed matters more
+    /// than a tight fit at the pads, see `docs/sim.md`).
+    pub decomposition_resolution: u32,
+    /// Most convex parts the decomposition may produce.
+    pub max_convex_parts: u32,
+    /// Interval between recorded [`crate::SimFrame`]s (s).
+    pub frame_interval_s: f64,
+}
+
+impl Default for SettleParams {
+    fn default() -> Self {
+        SettleParams {
+            density: 500.0,
+            friction: 0.5,
+            timestep_s: 1.0 / 400.0,
+            solver_iterations: 8,
+            close_s: 0.4,
+            squeeze_s: 0.1,
+            squeeze_rad: 0.15,
+            settle_s: 0.1,
+            close_damping: 10.0,
+            open_rad: std::f64::consts::PI,
+            hold_s: 0.3,
+            gravity: 9.81,
+            shake_amplitude_m: 0.01,
+            shake_frequency_hz: 4.0,
+            shake_s: 0.5,
+            finger_stiffness: 10.0,
+            finger_damping: 0.3,
+            finger_max_torque: 1.0,
+            max_drift_m: 0.02,
+            max_rotation_deg: 15.0,
+            decomposition_resolution: 20,
+            max_convex_parts: 16,
+            frame_interval_s: 1.0 / 30.0,
+        }
+    }
+}
+
+impl SettleParams {
+    /// Checks every field: finite, and positive where zero makes no sense (the squeeze may be 0).
+    pub fn validate(&self) -> Result<(), SimError> {
+        let positive = [
+            ("density", self.density),
+            ("friction", self.friction),
+            ("timestep_s", self.timestep_s),
+            ("close_s", self.close_s),
+            ("squeeze_s", self.squeeze_s),
+            ("settle_s", self.settle_s),
+            ("open_rad", self.open_rad),
+            ("hold_s", self.hold_s),
+            ("gravity", self.gravity),
+            ("shake_amplitude_m", self.shake_amplitude_m),
+            ("shake_frequency_hz", self.shake_frequency_hz),
+            ("shake_s", self.shake_s),
+            ("finger_stiffness", self.finger_stiffness),
+            ("finger_damping", self.finger_damping),
+            ("finger_max_torque", self.finger_max_torque),
+            ("max_drift_m", self.max_drift_m),
+            ("max_rotation_deg", self.max_rotation_deg),
+            ("frame_interval_s", self.frame_interval_s),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(name, format!("must be finite and > 0, got {value}")));
+            }
+        }
+        if !(self.close_damping.is_finite() && self.close_damping >= 0.0) {
+            return Err(invalid("close_damping", format!("must be finite and ≥ 0, got {}", self.close_damping)));
+        }
+        if !(self.squeeze_rad.is_finite() && self.squeeze_rad >= 0.0) {
+            return Err(invalid("squeeze_rad", format!("must be finite and ≥ 0, got {}", self.squeeze_rad)));
+        }
+        if self.timestep_s > 0.02 {
+            return Err(invalid("timestep_s", format!("{} s is too coarse for finger contacts (at most 0.02 s)", self.timestep_s)));
+        }
+        if self.max_rotation_deg > 180.0 {
+            return Err(invalid("max_rotation_deg", format!("an angle between orientations is at most 180°, got {}", self.max_rotation_deg)));
+        }
+        if self.solver_iterations == 0 || self.solver_iterations > 100 {
+            return Err(invalid("solver_iterations", format!("must be in 1..=100, got {}", self.solver_iterations)));
+        }
+        if !(4..=256).contains(&self.decomposition_resolution) {
+            return Err(invalid("decomposition_resolution", format!("must be in 4..=256, got {}", self.decomposition_resolution)));
+        }
+        if self.max_convex_parts == 0 || self.max_convex_parts > 1024 {
+            return Err(invalid("max_convex_parts", format!("must be in 1..=1024, got {}", self.max_convex_parts)));
+        }
+        let steps = self.total_s() / self.timestep_s;
+        if steps > MAX_STEPS {
+            return Err(invalid("timestep_s", format!("the run would take {steps:.0} steps (at most {MAX_STEPS})")));
+        }
+        Ok(())
+    }
+
+    /// Simulated time of the whole run (s).
+    pub fn total_s(&self) -> f64 {
+        self.close_s + self.squeeze_s + self.settle_s + 6.0 * self.hold_s + self.shake_s
+    }
+}
+
+/// Bound on the step count, so a parameter typo cannot make one call run for hours.
+const MAX_STEPS: f64 = 1.0e6;
+
+fn invalid(name: &'static str, reason: String) -> SimError {
+    SimError::InvalidParam { name, reason }
+}

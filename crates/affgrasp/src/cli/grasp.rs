@@ -1,0 +1,159 @@
+//! `affgrasp grasp`: the whole pipeline on one mesh or cloud file — class and orientation, O_t
+//! and D, the planned grasp, its physics check, the time of every stage — and optionally an
+//! MCAP log for Foxglove. Exit codes: 0 grasp found, 1 error, 2 usage, 3 no grasp.
+
+use super::models::default_weights_dir;
+use super::{print_json, CliError};
+use affgrasp_core::Task;
+use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
+use affgrasp_log::McapLogger;
+use affgrasp_pipeline::{log_run, GraspRun, Observation, Pipeline, View};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Version of the `--json` document (bump on any change of its keys or their meaning).
+pub const GRASP_JSON_VERSION: u32 = 1;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up, resting on the table.
+    input: PathBuf,
+    /// The task: cut, poke, pound, pour or support.
+    #[arg(long)]
+    task: Task,
+    /// Observe a partial view from a virtual depth camera instead of the whole surface (meshes only).
+    #[arg(long)]
+    partial: bool,
+    /// Seed of the partial view's viewpoint.
+    #[arg(long, default_value_t = 0, requires = "partial")]
+    view_seed: u64,
+    /// Seed of the surface sampling and of the planner.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Write every stage to this MCAP file (open it in Foxglove).
+    #[arg(long)]
+    log: Option<PathBuf>,
+    /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json).
+    #[arg(long)]
+    weights: Option<PathBuf>,
+    /// Print one JSON document (see docs/grasp-json.md).
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(a: Args) -> Result<(), CliError> {
+    let started = Instant::now();
+    let pipeline = Pipeline::load(&a.weights.clone().unwrap_or_else(default_weights_dir))?;
+    let load_s = started.elapsed().as_secs_f64();
+
+    let clock = Instant::now();
+    let shell = pipeline.config().shell_voxel;
+    let observation = if is_mesh_file(&a.input)? {
+        let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::Full { points: 30_000, seed: a.seed } };
+        Observation::of_mesh(&load_mesh(&a.input)?, view, shell)?
+    } else if a.partial {
+        return Err(CliError::Usage(format!("--partial needs a mesh to render; {} is a point cloud", a.input.display())));
+    } else {
+        Observation::of_cloud(load_point_cloud(&a.input)?, shell)?
+    };
+    let observe_s = clock.elapsed().as_secs_f64();
+
+    let run = pipeline.grasp(&observation, a.task, a.seed)?;
+
+    let clock = Instant::now();
+    if let Some(path) = &a.log {
+        let mut log = McapLogger::create(path)?;
+        log_run(&mut log, &observation, &run, &pipeline.robot().sdh)?;
+        log.finish()?;
+    }
+    let log_s = clock.elapsed().as_secs_f64();
+    let total_s = started.elapsed().as_secs_f64();
+
+    let doc = document(&a, &run, json!({
+        "load": load_s, "observe": observe_s, "voxelize": run.timings.voxelize_s, "detect": run.timings.detect_s,
+        "classify": run.timings.classify_s, "constraints": run.timings.constraints_s, "plan": run.timings.plan_s,
+        "settle": run.timings.settle_s, "log": log_s, "total": total_s,
+    }));
+    if a.json {
+        print_json(&doc);
+    } else {
+        print_summary(&doc);
+    }
+    match run.grasp() {
+        Some(_) => Ok(()),
+        None => Err(CliError::NoGrasp(run.reason())),
+    }
+}
+
+fn document(a: &Args, run: &GraspRun, timings: Value) -> Value {
+    let c = &run.classification;
+    let g = run.grasp();
+    let v3 = |v: &nalgebra::Vector3<f64>| json!([v.x, v.y, v.z]);
+    let grasp = g.map(|g| {
+        let q = g.palm_pose.rotation.quaternion();
+        json!({
+            "joints_rad": g.joints.to_array(),
+            "joint_names": ["swivel", "finger1_proximal", "finger1_distal", "finger2_proximal", "finger2_distal", "thumb_proximal", "thumb_distal"],
+            "palm_position_m": v3(&g.palm_pose.translation.vector),
+            "palm_quaternion_xyzw": [q.i, q.j, q.k, q.w],
+            "approach": v3(&g.approach.into_inner()),
+            "contacts": g.targets.iter().zip(g.contacts).map(|(t, i)| json!({"point_index": run.planner_points[i], "position_m": v3(&t.position.coords), "normal": v3(&t.normal.into_inner())})).collect::<Vec<_>>(),
+            "ik_residual_m": g.residual,
+            "objective": g.objective,
+            "arm_joints_rad": g.arm.joints,
+        })
+    });
+    json!({
+        "version": GRASP_JSON_VERSION,
+        "input": a.input,
+        "task": a.task.name(),
+        "partial": a.partial,
+        "view_seed": a.partial.then_some(a.view_seed),
+        "seed": a.seed,
+        "found": g.is_some(),
+        "reason": run.reason(),
+        "class": c.class.name(),
+        "class_probability": c.class_probabilities[c.class.index()],
+        "orientation_bin": c.orientation.index(),
+        "orientation_deg": c.orientation.index() as f64 * 10.0,
+        "affordance_threshold": run.epsilon,
+        "afforded_points": run.affords.iter().filter(|&&x| x).count(),
+        "allowed_points": run.allowed.iter().filter(|&&x| x).count(),
+        "planner_points": run.planner_points.len(),
+        "epsilon": g.map(|g| g.epsilon),
+        "contacts_in_allowed_region": run.contacts_in_allowed_region(),
+        "approach_error_deg": run.approach_error_deg(),
+        "arm_reachable": g.map(|g| g.arm.reachable),
+        "grasp": grasp,
+        "settle": run.settle.as_ref().map(|s| json!({
+            "success": s.success, "drift_m": s.drift_m, "rotation_deg": s.rotation_deg,
+            "fingers_in_contact": s.fingers_in_contact, "object_mass_kg": s.object_mass_kg, "phases": s.phases,
+        })),
+        "log": a.log,
+        "timings_s": timings,
+    })
+}
+
+fn print_summary(d: &Value) {
+    let f = |v: &Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
+    println!("class {} (p = {}), orientation bin {} ({}°)", d["class"].as_str().unwrap_or("?"), f(&d["class_probability"], 2), d["orientation_bin"], d["orientation_deg"]);
+    println!("O_t: {} of {} planner points allowed ({} afford {})", d["allowed_points"], d["planner_points"], d["afforded_points"], d["task"].as_str().unwrap_or("?"));
+    if d["found"].as_bool() == Some(true) {
+        println!(
+            "grasp: ε = {}, approach error {}°, contacts in O_t: {}, arm reachable: {}",
+            f(&d["epsilon"], 4),
+            f(&d["approach_error_deg"], 1),
+            d["contacts_in_allowed_region"],
+            d["arm_reachable"]
+        );
+        let s = &d["settle"];
+        println!("settling: {} (drift {} mm, rotation {}°)", if s["success"].as_bool() == Some(true) { "held" } else { "dropped" }, f(&(s["drift_m"].as_f64().unwrap_or(f64::NAN) * 1e3).into(), 1), f(&s["rotation_deg"], 1));
+    } else {
+        println!("no grasp: {}", d["reason"].as_str().unwrap_or("?"));
+    }
+    let t = &d["timings_s"];
+    let stages = ["load", "observe", "voxelize", "detect", "classify", "constraints", "plan", "settle", "log"];
+    let parts: Vec<String> = stages.iter().map(|s| format!("{s} {}", f(&t[*s], 3))).collect();
+    println!("time: {} s ({})", f(&t["total"], 2), parts.join(", "));
+}
