@@ -138,3 +138,51 @@ fn bench_planner_reports_success_rate_and_times() {
     }
     assert!(r["success_rate"].as_f64().unwrap() >= 0.8, "{}", r["success_rate"]);
 }
+
+/// The keys the grasp JSON document promises (docs/grasp-json.md).
+const GRASP_KEYS: [&str; 10] = ["version", "found", "class", "orientation_bin", "epsilon", "contacts_in_allowed_region", "approach_error_deg", "arm_reachable", "settle", "timings_s"];
+
+#[test]
+fn grasp_prints_the_versioned_document_and_writes_a_log() {
+    let log = temp("mug.mcap");
+    let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
+    let code = out.status.code();
+    assert!(code == Some(0) || code == Some(3), "exit {code:?}: {}", stderr(&out));
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in GRASP_KEYS {
+        assert!(d.get(key).is_some(), "missing {key}: {d}");
+    }
+    assert_eq!(d["version"], 1);
+    assert_eq!(d["found"].as_bool(), Some(code == Some(0)), "exit 0 exactly when a grasp was found");
+    if code == Some(0) {
+        assert!(d["epsilon"].as_f64().unwrap() > 0.0);
+        assert!(d["settle"]["drift_m"].as_f64().is_some());
+        assert_eq!(d["grasp"]["contacts"].as_array().unwrap().len(), 3);
+    } else {
+        assert!(stderr(&out).starts_with("no grasp: "), "{}", stderr(&out));
+    }
+    for stage in ["detect", "classify", "plan", "settle", "total"] {
+        assert!(d["timings_s"][stage].as_f64().is_some(), "timing of {stage}");
+    }
+    let bytes = std::fs::read(&log).unwrap();
+    assert!(bytes.starts_with(b"\x89MCAP0\r\n"), "an MCAP file");
+}
+
+#[test]
+fn grasp_rejects_bad_arguments_with_clear_messages() {
+    let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "stab"]);
+    assert_eq!(out.status.code(), Some(2), "clap rejects an unknown task: {}", stderr(&out));
+    assert!(stderr(&out).contains("stab"));
+
+    let cloud = temp("cloud.xyz");
+    std::fs::write(&cloud, "0 0 0\n0.1 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();
+    let out = affgrasp(&["grasp", cloud.to_str().unwrap(), "--task", "pour", "--partial"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("--partial needs a mesh"), "{}", stderr(&out));
+
+    let nan = temp("nan.xyz");
+    std::fs::write(&nan, "0 0 0\nnan 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();
+    let out = affgrasp(&["grasp", nan.to_str().unwrap(), "--task", "pour"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(stderr(&out).trim().lines().count(), 1);
+}

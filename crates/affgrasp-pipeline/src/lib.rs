@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 
+mod bundled;
 mod config;
 mod error;
 mod log;

@@ -115,6 +115,12 @@ impl Pipeline {
         Self::new(model("aff_cnn.json")?, model("co_cnn.json")?, config)
     }
 
+    /// The weights compiled into the library (those of `assets/weights` at build time).
+    pub fn bundled() -> Result<Self, PipelineError> {
+        let (aff, co, config) = crate::bundled::bundled_parts()?;
+        Self::new(aff, co, config)
+    }
+
     /// A pipeline over the given networks (checked when first used) and parameters.
     pub fn new(aff: CnnModel, co: CnnModel, config: PipelineConfig) -> Result<Self, PipelineError> {
         config.validate()?;

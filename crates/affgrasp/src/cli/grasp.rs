@@ -2,7 +2,6 @@
 //! and D, the planned grasp, its physics check, the time of every stage — and optionally an
 //! MCAP log for Foxglove. Exit codes: 0 grasp found, 1 error, 2 usage, 3 no grasp.
 
-use super::models::default_weights_dir;
 use super::{print_json, CliError};
 use affgrasp_core::Task;
 use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
@@ -34,7 +33,8 @@ pub struct Args {
     /// Write every stage to this MCAP file (open it in Foxglove).
     #[arg(long)]
     log: Option<PathBuf>,
-    /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json).
+    /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json); default: the
+    /// weights compiled into the tool (assets/weights at build time).
     #[arg(long)]
     weights: Option<PathBuf>,
     /// Print one JSON document (see docs/grasp-json.md).
@@ -44,7 +44,10 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let started = Instant::now();
-    let pipeline = Pipeline::load(&a.weights.clone().unwrap_or_else(default_weights_dir))?;
+    let pipeline = match &a.weights {
+        Some(dir) => Pipeline::load(dir)?,
+        None => Pipeline::bundled()?,
+    };
     let load_s = started.elapsed().as_secs_f64();
 
     let clock = Instant::now();

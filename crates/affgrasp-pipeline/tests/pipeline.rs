@@ -1,0 +1,118 @@
+//! The pipeline on generated objects with the bundled weights.
+
+use affgrasp_core::{ObjectClass, Task};
+use affgrasp_geometry::{sample_surface, Point, PointCloud};
+use affgrasp_pipeline::*;
+use std::sync::OnceLock;
+
+fn pipeline() -> &'static Pipeline {
+    static P: OnceLock<Pipeline> = OnceLock::new();
+    P.get_or_init(|| {
+        let mut p = Pipeline::bundled().expect("the bundled weights load");
+        // Results are deterministic unless the planner's wall-clock budget runs out, which a
+        // loaded test machine must not decide.
+        let mut config = p.config().clone();
+        config.planner.time_budget = std::time::Duration::from_secs(120);
+        p.set_config(config).unwrap();
+        p
+    })
+}
+
+fn mug() -> affgrasp_geometry::TriMesh {
+    affgrasp_synth::generate(ObjectClass::Mug, 11).unwrap().mesh
+}
+
+#[test]
+fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
+    let p = pipeline();
+    let obs = Observation::of_mesh(&mug(), View::Full { points: 30_000, seed: 1 }, p.config().shell_voxel).unwrap();
+    let run = p.grasp(&obs, Task::Pour, 4).unwrap();
+    assert_eq!(run.classification.class, ObjectClass::Mug);
+    let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
+    assert!(g.epsilon > 0.0);
+    assert_eq!(run.contacts_in_allowed_region(), Some(true));
+    let error = run.approach_error_deg().unwrap();
+    assert!(error <= p.config().approach_tolerance_deg + 1e-9, "approach {error}° outside D");
+    let settled = run.settle.as_ref().expect("a found grasp is settled");
+    assert_eq!(settled.phases.len(), 8, "close, six gravity directions, shake");
+    assert!(run.plan.as_ref().unwrap().progress.len() > 10, "the planner's progress is recorded");
+
+    let again = p.grasp(&obs, Task::Pour, 4).unwrap();
+    assert_eq!(again.grasp(), run.grasp());
+    assert_eq!(again.settle.as_ref().map(|s| (s.success, s.drift_m)), Some((settled.success, settled.drift_m)));
+}
+
+#[test]
+fn a_task_the_detected_class_does_not_afford_is_a_reason_not_an_error() {
+    let p = pipeline();
+    let obs = Observation::of_mesh(&mug(), View::Full { points: 30_000, seed: 1 }, p.config().shell_voxel).unwrap();
+    let run = p.plan(&obs, Task::Cut, 0).unwrap();
+    assert!(run.grasp().is_none() && run.plan.is_none() && run.allowed.is_empty());
+    assert_eq!(run.reason(), "the detected class mug does not afford cut");
+}
+
+#[test]
+fn a_bare_cloud_and_a_partial_view_are_planned_on_what_was_seen() {
+    let p = pipeline();
+    let mesh = mug();
+    let points = sample_surface(&mesh, 20_000, 3).unwrap().cloud.points().to_vec();
+    let obs = Observation::of_cloud(PointCloud::new(points).unwrap(), p.config().shell_voxel).unwrap();
+    assert_eq!(obs.collision_source, CollisionSource::VoxelShell);
+    assert!(obs.cloud.normals().is_some(), "normals estimated");
+    let run = p.plan(&obs, Task::Pour, 0).unwrap();
+    assert_eq!(run.planner_points.len(), p.config().planner_points);
+    assert!(run.grasp().is_some() || !run.reason().is_empty());
+
+    let partial = Observation::of_mesh(&mesh, View::Partial { view_seed: 2 }, p.config().shell_voxel).unwrap();
+    assert!(partial.camera.is_some());
+    assert_eq!(partial.physical_mesh.faces().len(), mesh.faces().len(), "physics holds the real mug");
+    let run = p.plan(&partial, Task::Pour, 0).unwrap();
+    if let Some(g) = run.grasp() {
+        assert!(g.contacts.iter().all(|&i| i < run.planner_points.len()));
+    }
+}
+
+#[test]
+fn bad_clouds_are_errors_naming_the_problem() {
+    let p = pipeline();
+    let e = PointCloud::new(vec![]).map_err(PipelineError::from).and_then(|c| Observation::of_cloud(c, 0.004)).unwrap_err();
+    assert!(e.to_string().contains("empty") || e.to_string().contains("point"), "{e}");
+    let nan = vec![Point::new(0.0, 0.0, 0.0), Point::new(f64::NAN, 0.0, 0.0), Point::new(0.0, 0.1, 0.0), Point::new(0.0, 0.0, 0.1)];
+    let e = PointCloud::new(nan).map_err(PipelineError::from).and_then(|c| p.detect(&c).map(|_| ())).unwrap_err();
+    assert!(e.to_string().to_lowercase().contains("finite") || e.to_string().contains("NaN"), "{e}");
+    let mut config = p.config().clone();
+    config.epsilon = 1.5;
+    assert!(config.validate().unwrap_err().to_string().contains("epsilon"));
+}
+
+#[test]
+fn estimated_normals_of_a_sphere_point_outwards() {
+    let points: Vec<Point> = (0..2000)
+        .map(|i| {
+            let z = 1.0 - 2.0 * (i as f64 + 0.5) / 2000.0;
+            let phi = i as f64 * 2.399_963;
+            let r = (1.0 - z * z).sqrt();
+            Point::new(0.05 * r * phi.cos(), 0.05 * r * phi.sin(), 0.05 * z)
+        })
+        .collect();
+    let normals = estimate_normals(&points, None).unwrap();
+    for (p, n) in points.iter().zip(&normals) {
+        assert!(n.dot(&p.coords.normalize()) > 0.98, "{p:?} {n:?}");
+    }
+}
+
+#[test]
+fn the_voxel_shell_of_a_solid_block_is_closed() {
+    let mut points = Vec::new();
+    for x in 0..10 {
+        for y in 0..6 {
+            for z in 0..4 {
+                points.push(Point::new(x as f64 * 0.004 + 0.002, y as f64 * 0.004 + 0.002, z as f64 * 0.004 + 0.002));
+            }
+        }
+    }
+    let shell = voxel_shell(&points, 0.004).unwrap();
+    assert!(shell.is_closed());
+    assert_eq!(shell.faces().len(), 2 * 2 * (10 * 6 + 10 * 4 + 6 * 4), "two triangles per boundary square");
+    assert!((shell.signed_volume() - 0.04 * 0.024 * 0.016).abs() < 1e-9, "outward and the block's volume");
+}
