@@ -86,8 +86,14 @@ fn demo_runs_on_the_bundled_examples() {
     assert!(out.status.success(), "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let results = doc["results"].as_array().unwrap();
-    assert_eq!(results.len(), 20, "ten example objects, full and partial");
-    assert!(results.iter().all(|r| r["occupied_voxels"].as_u64().unwrap() > 100));
+    assert_eq!(results.len(), 10, "one grasp per bundled example");
+    for r in results {
+        for key in GRASP_KEYS {
+            assert!(r.get(key).is_some(), "missing {key}: {r}");
+        }
+        assert!(std::fs::metadata(r["log"].as_str().unwrap()).unwrap().len() > 1000, "a log per object");
+    }
+    assert_eq!(doc["grasped"].as_u64().unwrap() as usize, results.iter().filter(|r| r["found"] == true).count());
 }
 
 /// A weights folder laid out like assets/weights, made of the CNN engine's test fixtures (random

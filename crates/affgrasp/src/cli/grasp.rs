@@ -8,7 +8,7 @@ use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_log::McapLogger;
 use affgrasp_pipeline::{log_run, GraspRun, Observation, Pipeline, View};
 use serde_json::{json, Value};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Version of the `--json` document (bump on any change of its keys or their meaning).
@@ -42,6 +42,16 @@ pub struct Args {
     json: bool,
 }
 
+/// One grasp query as the command runs it.
+pub struct Query<'a> {
+    pub input: &'a Path,
+    pub task: Task,
+    /// `Some(view_seed)` for a partial view.
+    pub partial: Option<u64>,
+    pub seed: u64,
+    pub log: Option<&'a Path>,
+}
+
 pub fn run(a: Args) -> Result<(), CliError> {
     let started = Instant::now();
     let pipeline = match &a.weights {
@@ -49,35 +59,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         None => Pipeline::bundled()?,
     };
     let load_s = started.elapsed().as_secs_f64();
-
-    let clock = Instant::now();
-    let shell = pipeline.config().shell_voxel;
-    let observation = if is_mesh_file(&a.input)? {
-        let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::Full { points: 30_000, seed: a.seed } };
-        Observation::of_mesh(&load_mesh(&a.input)?, view, shell)?
-    } else if a.partial {
-        return Err(CliError::Usage(format!("--partial needs a mesh to render; {} is a point cloud", a.input.display())));
-    } else {
-        Observation::of_cloud(load_point_cloud(&a.input)?, shell)?
-    };
-    let observe_s = clock.elapsed().as_secs_f64();
-
-    let run = pipeline.grasp(&observation, a.task, a.seed)?;
-
-    let clock = Instant::now();
-    if let Some(path) = &a.log {
-        let mut log = McapLogger::create(path)?;
-        log_run(&mut log, &observation, &run, &pipeline.robot().sdh)?;
-        log.finish()?;
-    }
-    let log_s = clock.elapsed().as_secs_f64();
-    let total_s = started.elapsed().as_secs_f64();
-
-    let doc = document(&a, &run, json!({
-        "load": load_s, "observe": observe_s, "voxelize": run.timings.voxelize_s, "detect": run.timings.detect_s,
-        "classify": run.timings.classify_s, "constraints": run.timings.constraints_s, "plan": run.timings.plan_s,
-        "settle": run.timings.settle_s, "log": log_s, "total": total_s,
-    }));
+    let query = Query { input: &a.input, task: a.task, partial: a.partial.then_some(a.view_seed), seed: a.seed, log: a.log.as_deref() };
+    let (run, mut doc) = grasp_file(&pipeline, &query)?;
+    doc["timings_s"]["load"] = json!(load_s);
+    doc["timings_s"]["total"] = json!(started.elapsed().as_secs_f64());
     if a.json {
         print_json(&doc);
     } else {
@@ -89,7 +74,43 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
 }
 
-fn document(a: &Args, run: &GraspRun, timings: Value) -> Value {
+/// Observes the file, runs the pipeline with settling, writes the log if asked, and returns the
+/// run with its JSON document (`timings_s.total` covers observation to log, not loading).
+pub fn grasp_file(pipeline: &Pipeline, q: &Query<'_>) -> Result<(GraspRun, Value), CliError> {
+    let started = Instant::now();
+    let shell = pipeline.config().shell_voxel;
+    let observation = if is_mesh_file(q.input)? {
+        let view = match q.partial {
+            Some(view_seed) => View::Partial { view_seed },
+            None => View::Full { points: 30_000, seed: q.seed },
+        };
+        Observation::of_mesh(&load_mesh(q.input)?, view, shell)?
+    } else if q.partial.is_some() {
+        return Err(CliError::Usage(format!("--partial needs a mesh to render; {} is a point cloud", q.input.display())));
+    } else {
+        Observation::of_cloud(load_point_cloud(q.input)?, shell)?
+    };
+    let observe_s = started.elapsed().as_secs_f64();
+
+    let run = pipeline.grasp(&observation, q.task, q.seed)?;
+
+    let clock = Instant::now();
+    if let Some(path) = q.log {
+        let mut log = McapLogger::create(path)?;
+        log_run(&mut log, &observation, &run, &pipeline.robot().sdh)?;
+        log.finish()?;
+    }
+    let log_s = clock.elapsed().as_secs_f64();
+    let timings = json!({
+        "load": 0.0, "observe": observe_s, "voxelize": run.timings.voxelize_s, "detect": run.timings.detect_s,
+        "classify": run.timings.classify_s, "constraints": run.timings.constraints_s, "plan": run.timings.plan_s,
+        "settle": run.timings.settle_s, "log": log_s, "total": started.elapsed().as_secs_f64(),
+    });
+    let doc = document(q, &run, timings);
+    Ok((run, doc))
+}
+
+fn document(q: &Query<'_>, run: &GraspRun, timings: Value) -> Value {
     let c = &run.classification;
     let g = run.grasp();
     let v3 = |v: &nalgebra::Vector3<f64>| json!([v.x, v.y, v.z]);
@@ -109,11 +130,11 @@ fn document(a: &Args, run: &GraspRun, timings: Value) -> Value {
     });
     json!({
         "version": GRASP_JSON_VERSION,
-        "input": a.input,
-        "task": a.task.name(),
-        "partial": a.partial,
-        "view_seed": a.partial.then_some(a.view_seed),
-        "seed": a.seed,
+        "input": q.input,
+        "task": q.task.name(),
+        "partial": q.partial.is_some(),
+        "view_seed": q.partial,
+        "seed": q.seed,
         "found": g.is_some(),
         "reason": run.reason(),
         "class": c.class.name(),
@@ -133,12 +154,12 @@ fn document(a: &Args, run: &GraspRun, timings: Value) -> Value {
             "success": s.success, "drift_m": s.drift_m, "rotation_deg": s.rotation_deg,
             "fingers_in_contact": s.fingers_in_contact, "object_mass_kg": s.object_mass_kg, "phases": s.phases,
         })),
-        "log": a.log,
+        "log": q.log,
         "timings_s": timings,
     })
 }
 
-fn print_summary(d: &Value) {
+pub fn print_summary(d: &Value) {
     let f = |v: &Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
     println!("class {} (p = {}), orientation bin {} ({}°)", d["class"].as_str().unwrap_or("?"), f(&d["class_probability"], 2), d["orientation_bin"], d["orientation_deg"]);
     println!("O_t: {} of {} planner points allowed ({} afford {})", d["allowed_points"], d["planner_points"], d["afforded_points"], d["task"].as_str().unwrap_or("?"));

@@ -43,7 +43,7 @@ enum Command {
     Eval(eval::Args),
     /// The whole pipeline on a mesh or cloud: class, orientation, grasp, physics check, timings.
     Grasp(grasp::Args),
-    /// The main job on bundled defaults: voxelize the bundled example objects, full and partial.
+    /// The main job on bundled defaults: grasp every bundled example object for a task it affords, with logs.
     Demo(demo::Args),
 }
 
