@@ -51,6 +51,9 @@ pub struct PipelineConfig {
     pub shell_voxel: f64,
     /// The physics check of [`crate::Pipeline::grasp`].
     pub settle: SettleParams,
+    /// Plan with O_t and D (the paper's task constraints). `false` runs the same planner with
+    /// every point allowed and no approach cone: the baseline of the benchmarks.
+    pub constrained: bool,
 }
 
 impl Default for PipelineConfig {
@@ -62,6 +65,7 @@ impl Default for PipelineConfig {
             planner: PlannerParams::default(),
             shell_voxel: 0.004,
             settle: SettleParams::default(),
+            constrained: true,
         }
     }
 }

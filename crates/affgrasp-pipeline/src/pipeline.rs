@@ -65,9 +65,10 @@ pub struct GraspRun {
     pub planner_points: Vec<usize>,
     /// A_t per planner point.
     pub affords: Vec<bool>,
-    /// O_t per planner point (empty when the class does not afford the task).
+    /// O_t per planner point (empty when the class does not afford the task; all `true`
+    /// without constraints).
     pub allowed: Vec<bool>,
-    /// D (`None` when the class does not afford the task).
+    /// D (`None` when the class does not afford the task, or without constraints).
     pub approach: Option<ApproachConstraint>,
     /// The planner's report (`None` when the class does not afford the task).
     pub plan: Option<PlanReport>,
@@ -216,21 +217,27 @@ impl Pipeline {
             settle: None,
             timings,
         };
-        if psi(task, class).is_err() {
+        if psi(task, class).is_err() && self.config.constrained {
             run.timings.constraints_s = clock.elapsed().as_secs_f64();
             run.timings.total_s = started.elapsed().as_secs_f64();
             return Ok(run);
         }
-        run.allowed = GraspProblem::allowed_from_affordances(task, class, &run.affords)?;
-        let approach = ApproachConstraint::new(class, task, run.classification.orientation, self.config.approach_tolerance_deg)?;
-        run.approach = Some(approach);
+        let approach = if self.config.constrained {
+            run.allowed = GraspProblem::allowed_from_affordances(task, class, &run.affords)?;
+            let approach = ApproachConstraint::new(class, task, run.classification.orientation, self.config.approach_tolerance_deg)?;
+            run.approach = Some(approach);
+            Some(approach)
+        } else {
+            run.allowed = vec![true; run.planner_points.len()];
+            None
+        };
         let normals = cloud.normals().ok_or(PipelineError::InvalidInput {
             name: "observation",
             reason: "the observed cloud has no normals (build it with Observation::of_mesh / of_cloud)".into(),
         })?;
         let points: Vec<Point> = run.planner_points.iter().map(|&i| cloud.points()[i]).collect();
         let point_normals = run.planner_points.iter().map(|&i| normals[i]).collect();
-        let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), Some(approach), observation.collision_mesh.clone())?;
+        let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?;
         run.timings.constraints_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();

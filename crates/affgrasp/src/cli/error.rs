@@ -20,6 +20,8 @@ pub enum CliError {
     #[error(transparent)]
     Planner(#[from] affgrasp_planner::PlannerError),
     #[error(transparent)]
+    Constraints(#[from] affgrasp_constraints::ConstraintError),
+    #[error(transparent)]
     Pipeline(#[from] affgrasp_pipeline::PipelineError),
     #[error(transparent)]
     Log(#[from] affgrasp_log::LogError),

@@ -1,5 +1,6 @@
 //! Subcommands of the `affgrasp` tool, one file each.
 
+mod bench_grasp;
 mod bench_planner;
 mod classify;
 mod dataset;
@@ -39,6 +40,8 @@ enum Command {
     Classify(classify::Args),
     /// The grasp planner alone on generated objects with true constraints, and the Fig. 19 ablations.
     BenchPlanner(bench_planner::Args),
+    /// The pipeline with the physics check on the real meshes and on generated objects, with and without the task constraints.
+    BenchGrasp(bench_grasp::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
     /// The whole pipeline on a mesh or cloud: class, orientation, grasp, physics check, timings.
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Demo(a) => demo::run(a),
         Command::Eval(a) => eval::run(a),
         Command::BenchPlanner(a) => bench_planner::run(a),
+        Command::BenchGrasp(a) => bench_grasp::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Grasp(a) => grasp::run(a),
