@@ -7,6 +7,7 @@ use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
 use affgrasp_eval::affordance::count_affordances;
 use affgrasp_eval::classification::{predict, report, ClassificationReport};
 use affgrasp_eval::real_meshes::evaluate_real_meshes;
+use affgrasp_pipeline::{ThresholdFile, THRESHOLD_FILE};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -86,6 +87,13 @@ pub fn run(a: Args) -> Result<(), CliError> {
         std::fs::write(&path, text).map_err(|source| affgrasp_geometry::GeometryError::Io { path, source })
     };
     write("report.json", serde_json::to_string_pretty(&full).expect("serialises"))?;
+    // The pipeline's ε: copy this file into the weights folder to ship it (docs/training.md).
+    let threshold = ThresholdFile {
+        epsilon,
+        chosen_by: "Youden's J over ε ∈ {0, 0.1, …, 1} on the training split (affgrasp eval)".into(),
+        command: format!("cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}", a.objects_per_class, a.affordance_objects_per_class),
+    };
+    write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
     write("report.md", markdown(&full))?;
     if a.json {
         print_json(&summary);
