@@ -102,6 +102,10 @@ pub struct Label {
 pub struct SceneEntity {
     pub id: String,
     pub frame_id: String,
+    /// Follow later changes of `frame_id`'s pose (Foxglove's `frame_locked`): for bodies that
+    /// move, such as the simulated hand's links. `false` fixes the entity where its frame was
+    /// at the message's time.
+    pub frame_locked: bool,
     pub arrows: Vec<Arrow>,
     pub cuboids: Vec<Cuboid>,
     pub lines: Vec<Polyline>,
@@ -257,7 +261,7 @@ fn entity(t_ns: u64, e: &SceneEntity) -> Result<EntityMsg, LogError> {
         frame_id: e.frame_id.clone(),
         id: e.id.clone(),
         lifetime: Stamp::ZERO,
-        frame_locked: false,
+        frame_locked: e.frame_locked,
         metadata: Vec::new(),
         arrows: e.arrows.iter().map(ArrowMsg::new).collect::<Result<_, _>>()?,
         cubes,

@@ -11,7 +11,7 @@
 //! | `/tf` | `foxglove.FrameTransforms` | `object` → every SDH link of the planned grasp; during settling `object` → `sim/object` and `sim/<link>` |
 //! | `/hand/links` | `foxglove.SceneUpdate` | the links' collision primitives as boxes, each in its link frame |
 //! | `/grasp/contacts` | `foxglove.SceneUpdate` | the three contacts and their normals |
-//! | `/sim/object` | `foxglove.PointCloud` | the object's points in the moving frame `sim/object` |
+//! | `/sim/object` | `foxglove.PointCloud` | 2000 of the object's points in the moving frame `sim/object`, per frame |
 //! | `/sim/settling` | `foxglove.SceneUpdate` | the simulated hand's links, in the moving frames `sim/<link>` |
 //! | `/sim/verdict` | `foxglove.SceneUpdate` | held or dropped, with the drift, at the end |
 //!
@@ -30,6 +30,8 @@ const STAGE_NS: u64 = 100_000_000;
 const PROGRESS_NS: u64 = 1_000_000;
 const MAX_PROGRESS_MESSAGES: usize = 500;
 const FRAME: &str = "object";
+/// Points of the object drawn per settling frame.
+const SIM_POINTS: usize = 2000;
 
 /// Writes everything `run` holds about `observation` into `log` (the caller finishes it).
 pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, run: &GraspRun, sdh: &Sdh) -> Result<(), PipelineError> {
@@ -92,13 +94,17 @@ pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observati
 fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, sdh: &Sdh, report: &affgrasp_sim::SettleReport) -> Result<(), PipelineError> {
     let start = settle_start_ns();
     let stamp = |t_s: f64| start + (t_s.max(0.0) * 1e9).round() as u64;
+    let all = observation.cloud.points();
+    let stride = all.len().div_ceil(SIM_POINTS).max(1);
+    let shown: Vec<_> = all.iter().step_by(stride).copied().collect();
     for (k, frame) in report.frames.iter().enumerate() {
         let t = stamp(frame.t_s);
         let mut transforms = vec![FrameTransform { parent: FRAME.into(), child: "sim/object".into(), pose: frame.object }];
         transforms.extend(frame.links.iter().map(|l| FrameTransform { parent: FRAME.into(), child: format!("sim/{}", l.name), pose: l.pose }));
         log.log_frame_transforms("/tf", t, &transforms)?;
+        // Re-sent with every frame: a point cloud is drawn where its frame was at its stamp.
+        log.log_point_cloud("/sim/object", t, "sim/object", &shown, &[])?;
         if k == 0 {
-            log.log_point_cloud("/sim/object", t, "sim/object", observation.cloud.points(), &[])?;
             log.log_scene("/sim/settling", t, &hand_entities(sdh, "sim/"))?;
         }
     }
@@ -106,6 +112,7 @@ fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observat
     let verdict = SceneEntity {
         id: "verdict".into(),
         frame_id: "sim/object".into(),
+        frame_locked: true,
         labels: vec![Label {
             position: nalgebra::Point3::new(0.0, 0.0, 0.0),
             text: format!("{}: drift {:.1} mm, rotation {:.1}°", if report.success { "held" } else { "dropped" }, report.drift_m * 1e3, report.rotation_deg),
@@ -143,6 +150,7 @@ pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
         .map(|l| SceneEntity {
             id: format!("{prefix}{}", l.name),
             frame_id: format!("{prefix}{}", l.name),
+            frame_locked: true,
             cuboids: l
                 .collision
                 .iter()
