@@ -7,6 +7,8 @@ arrays indexed ``[x, y, z]``.
 
 from ._affgrasp import (  # noqa: F401
     CLASSES,
+    JOINT_NAMES,
+    Classification,
     CnnModel,
     CnnModelError,
     GRID,
@@ -14,9 +16,14 @@ from ._affgrasp import (  # noqa: F401
     AffgraspError,
     Dataset,
     DatasetGenerationError,
+    Detection,
     GeometryInputError,
     GraspQualityError,
+    GraspResult,
     PartCrops,
+    Pipeline,
+    PipelineError,
+    SettleResult,
     SynthesisError,
     VocabularyInputError,
     VoxelGridError,

@@ -2,21 +2,28 @@
 ``mypy.stubtest`` in the test suite."""
 
 import numpy as np
-from typing import final
+from typing import Any, final
 import numpy.typing as npt
 from os import PathLike
 
 __all__ = [
     "AffgraspError",
     "CLASSES",
+    "Classification",
     "CnnModel",
     "CnnModelError",
     "Dataset",
     "DatasetGenerationError",
+    "Detection",
     "GRID",
     "GeometryInputError",
     "GraspQualityError",
+    "GraspResult",
+    "JOINT_NAMES",
     "PartCrops",
+    "Pipeline",
+    "PipelineError",
+    "SettleResult",
     "SynthesisError",
     "TASKS",
     "VocabularyInputError",
@@ -128,3 +135,161 @@ class CnnModel:
     @property
     def heads(self) -> list[tuple[str, list[str]]]: ...
     def forward(self, grids: _U8) -> dict[str, npt.NDArray[np.float32]]: ...
+
+class PipelineError(AffgraspError): ...
+
+JOINT_NAMES: list[str]
+
+_Object = _F64 | tuple[_F64, _I64] | str | PathLike[str]
+
+@final
+class Detection:
+    @property
+    def task(self) -> str: ...
+    @property
+    def threshold(self) -> float: ...
+    @property
+    def points(self) -> _F64: ...
+    @property
+    def scores(self) -> npt.NDArray[np.float32]: ...
+    @property
+    def afforded(self) -> npt.NDArray[np.bool_]: ...
+    def __len__(self) -> int: ...
+
+@final
+class Classification:
+    @property
+    def class_name(self) -> str: ...
+    @property
+    def class_probabilities(self) -> npt.NDArray[np.float32]: ...
+    @property
+    def orientation_bin(self) -> int: ...
+    @property
+    def orientation_deg(self) -> float: ...
+    @property
+    def orientation_probabilities(self) -> npt.NDArray[np.float32]: ...
+
+@final
+class SettleResult:
+    @property
+    def success(self) -> bool: ...
+    @property
+    def drift_m(self) -> float: ...
+    @property
+    def rotation_deg(self) -> float: ...
+    @property
+    def fingers_in_contact(self) -> int: ...
+    @property
+    def finger_forces_n(self) -> _F64: ...
+    @property
+    def object_mass_kg(self) -> float: ...
+    @property
+    def phases(self) -> list[dict[str, Any]]: ...
+
+@final
+class GraspResult:
+    @property
+    def found(self) -> bool: ...
+    @property
+    def reason(self) -> str: ...
+    @property
+    def task(self) -> str: ...
+    @property
+    def class_name(self) -> str: ...
+    @property
+    def orientation_bin(self) -> int: ...
+    @property
+    def classification(self) -> Classification: ...
+    @property
+    def detection(self) -> Detection: ...
+    @property
+    def affordance_threshold(self) -> float: ...
+    @property
+    def epsilon(self) -> float | None: ...
+    @property
+    def contacts(self) -> _F64 | None: ...
+    @property
+    def contact_normals(self) -> _F64 | None: ...
+    @property
+    def contact_indices(self) -> _I64 | None: ...
+    @property
+    def joints(self) -> _F64 | None: ...
+    @property
+    def palm_pose(self) -> _F64 | None: ...
+    @property
+    def approach(self) -> _F64 | None: ...
+    @property
+    def approach_error_deg(self) -> float | None: ...
+    @property
+    def preferred_approach(self) -> _F64 | None: ...
+    @property
+    def approach_tolerance_deg(self) -> float | None: ...
+    @property
+    def contacts_in_allowed_region(self) -> bool | None: ...
+    @property
+    def arm_reachable(self) -> bool | None: ...
+    @property
+    def arm_joints(self) -> _F64 | None: ...
+    @property
+    def ik_residual_m(self) -> float | None: ...
+    @property
+    def planner_points(self) -> _F64: ...
+    @property
+    def planner_indices(self) -> _I64: ...
+    @property
+    def affords(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def allowed(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def collision_source(self) -> str: ...
+    @property
+    def timings(self) -> dict[str, float]: ...
+    @property
+    def settle(self) -> SettleResult | None: ...
+
+@final
+class Pipeline:
+    def __new__(cls, weights: str | PathLike[str] | None = None, affordance_threshold: float | None = None) -> Pipeline: ...
+    @property
+    def affordance_threshold(self) -> float: ...
+    def detect(
+        self,
+        mesh_or_points: _Object,
+        task: str,
+        normals: _F64 | None = None,
+        *,
+        seed: int = 0,
+        partial: bool = False,
+        view_seed: int = 0,
+    ) -> Detection: ...
+    def classify(
+        self,
+        mesh_or_points: _Object,
+        normals: _F64 | None = None,
+        *,
+        seed: int = 0,
+        partial: bool = False,
+        view_seed: int = 0,
+    ) -> Classification: ...
+    def plan(
+        self,
+        mesh_or_points: _Object,
+        task: str,
+        seed: int = 0,
+        normals: _F64 | None = None,
+        *,
+        log: str | PathLike[str] | None = None,
+        partial: bool = False,
+        view_seed: int = 0,
+    ) -> GraspResult: ...
+    def grasp(
+        self,
+        mesh_or_points: _Object,
+        task: str,
+        seed: int = 0,
+        log: str | PathLike[str] | None = None,
+        partial: bool = False,
+        view_seed: int = 0,
+        *,
+        normals: _F64 | None = None,
+    ) -> GraspResult: ...

@@ -16,6 +16,7 @@ create_exception!(affgrasp, DatasetGenerationError, AffgraspError, "A dataset re
 create_exception!(affgrasp, GraspQualityError, AffgraspError, "Contacts or parameters for which grasp quality is undefined.");
 create_exception!(affgrasp, CnnModelError, AffgraspError, "A model file, card or input grid that the CNN engine cannot use.");
 create_exception!(affgrasp, VocabularyInputError, AffgraspError, "An unknown class, task, label or orientation bin.");
+create_exception!(affgrasp, PipelineError, AffgraspError, "A pipeline that cannot be loaded or configured, or a stage that failed on usable input.");
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -27,6 +28,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CnnModelError", py.get_type::<CnnModelError>())?;
     m.add("GraspQualityError", py.get_type::<GraspQualityError>())?;
     m.add("DatasetGenerationError", py.get_type::<DatasetGenerationError>())?;
+    m.add("PipelineError", py.get_type::<PipelineError>())?;
     Ok(())
 }
 
@@ -59,6 +61,24 @@ impl IntoPyErr for VoxelError {
 impl IntoPyErr for VocabularyError {
     fn into_py_err(self) -> PyErr {
         VocabularyInputError::new_err(self.to_string())
+    }
+}
+
+/// Input problems keep their domain's exception (a bad cloud is a `GeometryInputError` whichever
+/// stage found it, an unwritable log an `OSError`); everything else is a `PipelineError`.
+impl IntoPyErr for affgrasp_pipeline::PipelineError {
+    fn into_py_err(self) -> PyErr {
+        use affgrasp_pipeline::PipelineError as E;
+        match self {
+            E::Geometry(g) => g.into_py_err(),
+            E::Voxel(v) => v.into_py_err(),
+            E::InvalidInput { name: "points", .. } => GeometryInputError::new_err(self.to_string()),
+            E::Log(affgrasp_log::LogError::Io { ref source, .. }) if source.kind() == std::io::ErrorKind::NotFound => {
+                PyFileNotFoundError::new_err(self.to_string())
+            }
+            E::Log(affgrasp_log::LogError::Io { .. }) => PyOSError::new_err(self.to_string()),
+            other => PipelineError::new_err(other.to_string()),
+        }
     }
 }
 

@@ -8,6 +8,7 @@ mod convert;
 mod dataset;
 mod errors;
 mod geometry;
+mod pipeline;
 mod quality;
 mod synth;
 mod voxel;
@@ -24,5 +25,6 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     dataset::register(m)?;
     quality::register(m)?;
     cnn::register(m)?;
+    pipeline::register(m)?;
     Ok(())
 }

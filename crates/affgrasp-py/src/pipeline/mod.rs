@@ -1,0 +1,210 @@
+//! `Pipeline`: the whole of Algorithm 1 (`affgrasp_pipeline`) on numpy arrays, meshes and files.
+//! Every heavy step (reading, observing, the networks, the planner, physics, the log) runs with
+//! the GIL released.
+
+mod detection;
+mod input;
+mod result;
+
+use crate::errors::OrPyErr;
+use affgrasp_core::Task;
+use affgrasp_log::McapLogger;
+use affgrasp_pipeline::{log_run, GraspRun, Observation};
+use detection::{Classification, Detection};
+use input::{Object, ViewRequest};
+use pyo3::exceptions::PyFileNotFoundError;
+use pyo3::prelude::*;
+use result::{CallTimings, GraspResult, SettleResult, JOINT_NAMES};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Pipeline>()?;
+    m.add_class::<Detection>()?;
+    m.add_class::<Classification>()?;
+    m.add_class::<GraspResult>()?;
+    m.add_class::<SettleResult>()?;
+    m.add("JOINT_NAMES", JOINT_NAMES.to_vec())?;
+    Ok(())
+}
+
+/// The loaded AFF-CNN and CO-CNN, the SDH/KR5 robot and the pipeline's parameters. Load once,
+/// query many times; each query is deterministic in its seeds.
+#[pyclass(module = "affgrasp", frozen)]
+pub struct Pipeline {
+    inner: affgrasp_pipeline::Pipeline,
+}
+
+fn task_of(name: &str) -> PyResult<Task> {
+    name.parse::<Task>().py_err()
+}
+
+/// `Pipeline.plan` or `Pipeline.grasp`.
+#[derive(Clone, Copy, PartialEq)]
+enum Physics {
+    No,
+    Settle,
+}
+
+#[pymethods]
+impl Pipeline {
+    /// The bundled weights (compiled into the module), or those of the folder `weights`
+    /// (`aff_cnn.json`, `co_cnn.json`, `affordance_threshold.json`). `affordance_threshold`
+    /// replaces the ε that ships with the weights.
+    #[new]
+    #[pyo3(signature = (weights=None, affordance_threshold=None))]
+    fn new(py: Python<'_>, weights: Option<PathBuf>, affordance_threshold: Option<f32>) -> PyResult<Self> {
+        if let Some(dir) = &weights {
+            if !dir.is_dir() {
+                return Err(PyFileNotFoundError::new_err(format!("weights folder {} does not exist", dir.display())));
+            }
+        }
+        let mut inner = py
+            .detach(|| match &weights {
+                Some(dir) => affgrasp_pipeline::Pipeline::load(dir),
+                None => affgrasp_pipeline::Pipeline::bundled(),
+            })
+            .py_err()?;
+        if let Some(epsilon) = affordance_threshold {
+            let config = affgrasp_pipeline::PipelineConfig { epsilon, ..inner.config().clone() };
+            inner.set_config(config).py_err()?;
+        }
+        Ok(Pipeline { inner })
+    }
+
+    /// ε: a point affords a task when its score exceeds it.
+    #[getter]
+    fn affordance_threshold(&self) -> f32 {
+        self.inner.config().epsilon
+    }
+
+    /// Affordance scores of every observed point. `mesh_or_points`: an (N, 3) float64 array, a
+    /// `(vertices, faces)` pair or a mesh/cloud file; a mesh is observed by `seed`-ed surface
+    /// samples, or from a virtual camera at `viewpoint_on_sphere(view_seed)` with `partial`.
+    #[pyo3(signature = (mesh_or_points, task, normals=None, *, seed=0, partial=false, view_seed=0))]
+    #[allow(clippy::too_many_arguments)]
+    fn detect(
+        &self,
+        py: Python<'_>,
+        mesh_or_points: &Bound<'_, PyAny>,
+        task: &str,
+        normals: Option<&Bound<'_, PyAny>>,
+        seed: u64,
+        partial: bool,
+        view_seed: u64,
+    ) -> PyResult<Detection> {
+        let task = task_of(task)?;
+        let object = Object::from_py(mesh_or_points, normals)?;
+        let view = ViewRequest { seed, partial, view_seed };
+        let shell = self.inner.config().shell_voxel;
+        let (cloud, detection) = py.detach(|| {
+            let cloud = object.load()?.observed_cloud(view, shell)?;
+            let detection = self.inner.detect(&cloud).py_err()?;
+            Ok::<_, PyErr>((cloud, detection))
+        })?;
+        Ok(Detection::new(task, self.inner.config().epsilon, cloud.points().to_vec(), detection.point_scores))
+    }
+
+    /// The CO-CNN's class and z-orientation of the object (inputs as for `detect`).
+    #[pyo3(signature = (mesh_or_points, normals=None, *, seed=0, partial=false, view_seed=0))]
+    fn classify(
+        &self,
+        py: Python<'_>,
+        mesh_or_points: &Bound<'_, PyAny>,
+        normals: Option<&Bound<'_, PyAny>>,
+        seed: u64,
+        partial: bool,
+        view_seed: u64,
+    ) -> PyResult<Classification> {
+        let object = Object::from_py(mesh_or_points, normals)?;
+        let view = ViewRequest { seed, partial, view_seed };
+        let shell = self.inner.config().shell_voxel;
+        let classification = py.detach(|| {
+            let cloud = object.load()?.observed_cloud(view, shell)?;
+            self.inner.classify(&cloud).py_err()
+        })?;
+        Ok(Classification::new(classification))
+    }
+
+    /// Algorithm 1 without physics: detection, classification, O_t and D, the fingertip
+    /// planner seeded by `seed` (also the surface sampling's seed for a mesh). A class that does
+    /// not afford the task, or no grasp found, is a result with `found == False` and a `reason`.
+    /// `log` writes the run as an MCAP file.
+    #[pyo3(signature = (mesh_or_points, task, seed=0, normals=None, *, log=None, partial=false, view_seed=0))]
+    #[allow(clippy::too_many_arguments)]
+    fn plan(
+        &self,
+        py: Python<'_>,
+        mesh_or_points: &Bound<'_, PyAny>,
+        task: &str,
+        seed: u64,
+        normals: Option<&Bound<'_, PyAny>>,
+        log: Option<PathBuf>,
+        partial: bool,
+        view_seed: u64,
+    ) -> PyResult<GraspResult> {
+        self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::No)
+    }
+
+    /// `plan`, then the rapier settling check of the grasp when one was found (`settle`).
+    #[pyo3(signature = (mesh_or_points, task, seed=0, log=None, partial=false, view_seed=0, *, normals=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn grasp(
+        &self,
+        py: Python<'_>,
+        mesh_or_points: &Bound<'_, PyAny>,
+        task: &str,
+        seed: u64,
+        log: Option<PathBuf>,
+        partial: bool,
+        view_seed: u64,
+        normals: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<GraspResult> {
+        self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::Settle)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Pipeline(affordance_threshold={})", self.inner.config().epsilon)
+    }
+}
+
+impl Pipeline {
+    #[allow(clippy::too_many_arguments)]
+    fn run(
+        &self,
+        py: Python<'_>,
+        mesh_or_points: &Bound<'_, PyAny>,
+        task: &str,
+        normals: Option<&Bound<'_, PyAny>>,
+        view: ViewRequest,
+        log: Option<PathBuf>,
+        physics: Physics,
+    ) -> PyResult<GraspResult> {
+        let task = task_of(task)?;
+        let object = Object::from_py(mesh_or_points, normals)?;
+        py.detach(|| {
+            let started = Instant::now();
+            let observation = object.load()?.observe(view, self.inner.config().shell_voxel)?;
+            let observe_s = started.elapsed().as_secs_f64();
+            let run = match physics {
+                Physics::No => self.inner.plan(&observation, task, view.seed),
+                Physics::Settle => self.inner.grasp(&observation, task, view.seed),
+            }
+            .py_err()?;
+            let clock = Instant::now();
+            if let Some(path) = &log {
+                self.write_log(path, &observation, &run).py_err()?;
+            }
+            let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
+            let call = CallTimings { observe_s, log_s, total_s: started.elapsed().as_secs_f64() };
+            Ok(GraspResult::new(run, observation.cloud.points().to_vec(), observation.collision_source, call))
+        })
+    }
+
+    fn write_log(&self, path: &Path, observation: &Observation, run: &GraspRun) -> Result<(), affgrasp_pipeline::PipelineError> {
+        let mut logger = McapLogger::create(path)?;
+        log_run(&mut logger, observation, run, &self.inner.robot().sdh)?;
+        logger.finish()?;
+        Ok(())
+    }
+}
