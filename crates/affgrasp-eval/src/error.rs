@@ -17,4 +17,14 @@ pub enum EvalError {
     /// The real-mesh manifest is missing or malformed.
     #[error("bad mesh manifest {path}: {reason}")]
     Manifest { path: PathBuf, reason: String },
+    /// A plot's data cannot be drawn: empty, not finite, out of its axis range, or of sizes
+    /// that disagree.
+    #[error("cannot plot {plot}: {reason}")]
+    PlotData { plot: String, reason: String },
+    /// A plot could not be encoded as PNG.
+    #[error("cannot encode {plot} as PNG: {source}")]
+    PlotEncode { plot: String, source: png::EncodingError },
+    /// A plot could not be written.
+    #[error("cannot write plot {path}: {source}")]
+    PlotWrite { path: PathBuf, source: std::io::Error },
 }

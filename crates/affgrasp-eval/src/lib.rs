@@ -10,6 +10,7 @@ pub mod affordance;
 pub mod classification;
 mod error;
 pub mod metrics;
+pub mod plots;
 pub mod real_meshes;
 
 pub use error::EvalError;

@@ -5,13 +5,14 @@
 //! Impulse joints rather than multibody joints: the palm is a kinematic body that moves during
 //! the shake, and an impulse joint hands the palm's velocity to the finger links through the
 //! constraint, so the object sees fingers that move with the palm (a multibody's kinematic root
-//! is re-posed instead). The mass ratio is mild (links of 0.05–0.17 kg on an infinitely heavy
-//! palm), which the iterative joint solver handles at the default step.
+//! is re-posed instead). Light links between a kinematic palm and the object let the iterative
+//! solver creep; each flexion link carries the drive's reflected rotor inertia
+//! ([`SettleParams::joint_armature`]), which stops that (measurements in `docs/sim.md`).
 
 use crate::{SettleParams, SimError};
 use affgrasp_geometry::parry_bridge::isometry_to_parry;
 use affgrasp_robot::{Finger, HandJoints, JointKind, Sdh};
-use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
 /// Collision group of every hand collider; hand links never collide with each other (the URDF
@@ -113,13 +114,22 @@ pub(crate) fn build_hand(
             }
             (JointKind::Revolute | JointKind::Continuous, Some(open_value)) => {
                 let pose = palm_pose * open_poses[link];
+                let align = align_x(&joint.axis);
+                // The drive's reflected rotor inertia: a rotational inertia about the joint axis
+                // (the body frame is the joint frame), with no mass of its own.
+                let armature = MassProperties::with_principal_inertia_frame(
+                    Vector::ZERO,
+                    0.0,
+                    Vector::new(params.joint_armature as f32, 0.0, 0.0),
+                    isometry_to_parry(&Isometry3::from_parts(Default::default(), align)).rotation,
+                );
                 let body = world.insert_body(
                     RigidBodyBuilder::dynamic()
                         .pose(isometry_to_parry(&pose))
+                        .additional_mass_properties(armature)
                         .can_sleep(false),
                 );
                 placed[link] = Some((body, Isometry3::identity()));
-                let align = align_x(&joint.axis);
                 let frame1 = parent_in_body * joint.origin * align;
                 let frame2 = Isometry3::from_parts(Default::default(), align);
                 let mut builder = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
@@ -152,52 +162,8 @@ pub(crate) fn build_hand(
         return Err(SimError::UnsupportedModel { reason: "some links are not connected to the palm".into() });
     }
 
-    // Colliders, with the URDF masses on the moving links.
-    let groups = InteractionGroups::new(HAND_GROUP, OBJECT_GROUP, InteractionTestMode::And);
-    let mut link_colliders: Vec<Vec<ColliderHandle>> = vec![Vec::new(); links.len()];
-    for (index, link) in links.iter().enumerate() {
-        let (body, link_in_body) = placed[index];
-        let shapes = link.collision.len();
-        let mass = link.mass.unwrap_or(0.0);
-        if shapes == 0 && mass > 0.0 && body != palm {
-            // A massive link without geometry: a small solid ball's inertia at its centre of mass.
-            let com = link_in_body * link.center_of_mass;
-            let inertia = 0.4 * mass * 0.01f64.powi(2);
-            let props = MassProperties::new(
-                affgrasp_geometry::parry_bridge::point_to_parry(&com),
-                mass as f32,
-                Vector::splat(inertia as f32),
-            );
-            if let Some(rb) = world.bodies.get_mut(body) {
-                rb.set_additional_mass_properties(props, false);
-            }
-        }
-        for shape in &link.collision {
-            let (offset, parry_shape) = shape.to_parry();
-            let collider = ColliderBuilder::new(parry_shape)
-                .position(isometry_to_parry(&(link_in_body * offset)))
-                .friction(params.friction as f32)
-                .restitution(0.0)
-                .collision_groups(groups)
-                .mass((mass / shapes as f64) as f32);
-            link_colliders[index].push(world.insert_collider(collider, Some(body)));
-        }
-    }
-    // Every moving body needs a mass: sum the URDF masses of the links merged into it.
-    for (index, link) in links.iter().enumerate() {
-        let (body, _) = placed[index];
-        let mass: f64 = placed
-            .iter()
-            .zip(links)
-            .filter(|((b, _), _)| *b == body)
-            .filter_map(|(_, l)| l.mass)
-            .sum();
-        if body != palm && !(mass > 0.0) {
-            return Err(SimError::UnsupportedModel {
-                reason: format!("moving link `{}` has no mass (URDF inertial)", link.name),
-            });
-        }
-    }
+    check_masses(model.links(), &placed, palm)?;
+    let link_colliders = attach_colliders(world, model.links(), &placed, params);
 
     let mut finger_colliders: [Vec<ColliderHandle>; 3] = Default::default();
     for finger in Finger::ALL {
@@ -220,4 +186,58 @@ pub(crate) fn build_hand(
         finger_colliders,
         motors,
     })
+}
+
+/// Every moving body needs a mass: the URDF masses of the links merged into it must add up to
+/// more than zero.
+fn check_masses(
+    links: &[affgrasp_robot::Link],
+    placed: &[(RigidBodyHandle, Isometry3<f64>)],
+    palm: RigidBodyHandle,
+) -> Result<(), SimError> {
+    for (link, &(body, _)) in links.iter().zip(placed) {
+        if body == palm {
+            continue;
+        }
+        let mass: f64 = placed.iter().zip(links).filter(|((b, _), _)| *b == body).filter_map(|(_, l)| l.mass).sum();
+        if mass.is_nan() || mass <= 0.0 {
+            return Err(SimError::UnsupportedModel { reason: format!("moving link `{}` has no mass (URDF inertial)", link.name) });
+        }
+    }
+    Ok(())
+}
+
+/// The links' collision primitives on their bodies, each carrying its share of the link's URDF
+/// mass; a link with a mass but no primitive gets a massive ball that touches nothing.
+fn attach_colliders(
+    world: &mut PhysicsWorld,
+    links: &[affgrasp_robot::Link],
+    placed: &[(RigidBodyHandle, Isometry3<f64>)],
+    params: &SettleParams,
+) -> Vec<Vec<ColliderHandle>> {
+    let groups = InteractionGroups::new(HAND_GROUP, OBJECT_GROUP, InteractionTestMode::And);
+    let mut out = vec![Vec::new(); links.len()];
+    for ((link, &(body, link_in_body)), colliders) in links.iter().zip(placed).zip(&mut out) {
+        let mass = link.mass.unwrap_or(0.0);
+        if link.collision.is_empty() && mass > 0.0 {
+            let at = Isometry3::from_parts(Translation3::from(link.center_of_mass.coords), Default::default());
+            let ball = ColliderBuilder::ball(0.01)
+                .position(isometry_to_parry(&(link_in_body * at)))
+                .collision_groups(InteractionGroups::none())
+                .solver_groups(InteractionGroups::none())
+                .mass(mass as f32);
+            world.insert_collider(ball, Some(body));
+        }
+        for shape in &link.collision {
+            let (offset, parry_shape) = shape.to_parry();
+            let collider = ColliderBuilder::new(parry_shape)
+                .position(isometry_to_parry(&(link_in_body * offset)))
+                .friction(params.friction as f32)
+                .restitution(0.0)
+                .collision_groups(groups)
+                .mass((mass / link.collision.len() as f64) as f32);
+            colliders.push(world.insert_collider(collider, Some(body)));
+        }
+    }
+    out
 }

@@ -67,3 +67,70 @@ pub(crate) fn decompose(mesh: &TriMesh, params: &SettleParams) -> Result<ObjectS
     }
     Ok(ObjectShape { shape, parts, volume })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use affgrasp_geometry::Point;
+
+    /// The 12 triangles of an axis-aligned box, outward-facing, optionally without its top.
+    fn box_mesh(h: [f64; 3], open_top: bool) -> TriMesh {
+        let v: Vec<Point> = (0..8)
+            .map(|i| Point::new(if i & 1 == 0 { -h[0] } else { h[0] }, if i & 2 == 0 { -h[1] } else { h[1] }, if i & 4 == 0 { -h[2] } else { h[2] }))
+            .collect();
+        let mut f = vec![
+            [0, 2, 1], [1, 2, 3], [0, 1, 4], [1, 5, 4], [2, 6, 3],
+            [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5],
+        ];
+        if !open_top {
+            f.extend([[4, 5, 6], [5, 7, 6]]);
+        }
+        TriMesh::new(v, f).unwrap()
+    }
+
+    #[test]
+    fn a_closed_box_decomposes_to_about_its_volume() {
+        let mesh = box_mesh([0.03, 0.02, 0.05], false);
+        let shape = decompose(&mesh, &SettleParams::default()).unwrap();
+        let exact = mesh.signed_volume();
+        assert!((shape.volume - exact).abs() < 0.15 * exact, "{} vs {exact}", shape.volume);
+    }
+
+    #[test]
+    fn an_open_box_still_decomposes() {
+        // Not closed: the flood fill leaks, yet the hulls must still wrap the surface.
+        let mesh = box_mesh([0.03, 0.02, 0.05], true);
+        assert!(!mesh.is_closed());
+        let shape = decompose(&mesh, &SettleParams::default()).unwrap();
+        assert!(shape.parts >= 1);
+        assert!(shape.volume > 0.0 && shape.volume < 2.0 * 0.06 * 0.04 * 0.1, "{}", shape.volume);
+    }
+
+    /// The real scans beside the repository (`../shared/meshes`), when present: each decomposes,
+    /// and the hulls hold at least the solid's volume (they fill cavities, so they may hold more).
+    #[test]
+    fn real_scans_decompose() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            eprintln!("note: {} not found; skipping real-mesh decomposition", dir.display());
+            return;
+        };
+        let mut files: Vec<_> = entries
+            .flatten()
+            .flat_map(|d| std::fs::read_dir(d.path()).into_iter().flatten().flatten())
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "obj"))
+            .collect();
+        files.sort();
+        assert!(!files.is_empty());
+        for file in files {
+            let mesh = affgrasp_geometry::io::load_mesh(&file).unwrap();
+            let shape = decompose(&mesh, &SettleParams::default()).unwrap();
+            let (lo, hi) = mesh.aabb();
+            let bbox = (hi - lo).product();
+            let solid = mesh.signed_volume().abs();
+            assert!(shape.parts >= 1 && shape.parts <= 16, "{}: {} parts", file.display(), shape.parts);
+            assert!(shape.volume > 0.9 * solid && shape.volume < 1.5 * bbox, "{}: {} m³, solid {solid}, box {bbox}", file.display(), shape.volume);
+        }
+    }
+}

@@ -10,33 +10,29 @@ use serde::Serialize;
 /// takes well under 0.5 s in release.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SettleParams {
-    /// Object density over the volume of its convex decomposition (kg/m³). 500: between wood and
-    /// plastic; the hulls fill the cavities of mugs, pans and glasses, so a solid-material
-    /// density would make those objects several times too heavy.
+    /// Object density over the volume of its convex decomposition (kg/m³). 500: the hulls fill
+    /// the cavities of mugs, pans and glasses, so a solid material's density (plastic ≈ 1000,
+    /// ceramic ≈ 2300) would make those objects several times too heavy; with 500 the generated
+    /// mug weighs about 0.15 kg.
     pub density: f64,
     /// Coulomb friction coefficient of every hand–object contact; 0.5, the μ the quality crate
     /// uses for ε, so the simulation checks the grasp the planner scored.
     pub friction: f64,
     /// Physics step (s).
     pub timestep_s: f64,
-    /// Velocity-solver iterations per step (rapier's default is 4; grasps are stiff contact
-    /// loops and hold better with more).
+    /// Velocity-solver iterations per step (rapier's default is 4; a grasp is a stiff loop of
+    /// contacts and joints that needs more).
     pub solver_iterations: usize,
-    /// Approach: the flexion joints move from open to the planned values along a smoothstep
-    /// (zero speed at both ends, so the pads arrive gently and all at the same time).
+    /// Approach (s): the flexion joints move from open to the planned values along a smoothstep,
+    /// so every finger reaches its planned values at the same instant and at zero speed.
     pub close_s: f64,
-    /// Squeeze: the flexion targets then move `squeeze_rad` past the planned values, so the
+    /// Squeeze (s): the flexion targets then move `squeeze_rad` past the planned values, so the
     /// pads press with the torque the motors can give (bounded by `finger_max_torque`).
     pub squeeze_s: f64,
     /// How far past the planned flexion the motors aim (rad).
     pub squeeze_rad: f64,
     /// Settling with the final targets before the reference pose for the drift is taken (s).
     pub settle_s: f64,
-    /// Linear and angular damping of the object while the hand closes (1/s), removed after
-    /// closing. It stands in for the table the object rests on while a real hand closes: without
-    /// it, the first pad to touch a light object (a 10 g knife) flings it out of the hand in
-    /// zero gravity before the others arrive.
-    pub close_damping: f64,
     /// How far the flexion joints start before the planned values (rad), clamped at the open
     /// limit. The default, π, is the full flexion range of the SDH: the fingers start at the
     /// open limit.
@@ -56,6 +52,12 @@ pub struct SettleParams {
     pub finger_damping: f64,
     /// Largest torque a flexion motor gives (N·m); this bounds the squeeze.
     pub finger_max_torque: f64,
+    /// Reflected rotor inertia of each flexion drive (kg·m²), added to the link's inertia about
+    /// its joint axis. Geared finger drives have one of the order of 10⁻³ kg·m² (a rotor of
+    /// ~10⁻⁷ kg·m² times a gear ratio of ~100 squared), several times the links' own inertia; it
+    /// also keeps rapier's iterative solver from letting a squeezed object creep between light
+    /// finger links (`docs/sim.md` has the measurements).
+    pub joint_armature: f64,
     /// Success thresholds: the object's centre of mass may move at most this far in the palm
     /// frame after closing (m) ...
     pub max_drift_m: f64,
@@ -66,7 +68,7 @@ pub struct SettleParams {
     pub decomposition_resolution: u32,
     /// Most convex parts the decomposition may produce.
     pub max_convex_parts: u32,
-    /// Interval between recorded [`crate::SimFrame`]s (s).
+    /// Interval between recorded [`crate::SimFrame`]s (s), rounded to whole steps.
     pub frame_interval_s: f64,
 }
 
@@ -79,18 +81,18 @@ impl Default for SettleParams {
             solver_iterations: 8,
             close_s: 0.4,
             squeeze_s: 0.1,
-            squeeze_rad: 0.15,
+            squeeze_rad: 0.1,
             settle_s: 0.1,
-            close_damping: 10.0,
             open_rad: std::f64::consts::PI,
             hold_s: 0.3,
             gravity: 9.81,
             shake_amplitude_m: 0.01,
             shake_frequency_hz: 4.0,
             shake_s: 0.5,
-            finger_stiffness: 10.0,
-            finger_damping: 0.3,
-            finger_max_torque: 1.0,
+            finger_stiffness: 20.0,
+            finger_damping: 0.5,
+            finger_max_torque: 2.0,
+            joint_armature: 3.0e-3,
             max_drift_m: 0.02,
             max_rotation_deg: 15.0,
             decomposition_resolution: 20,
@@ -119,6 +121,7 @@ impl SettleParams {
             ("finger_stiffness", self.finger_stiffness),
             ("finger_damping", self.finger_damping),
             ("finger_max_torque", self.finger_max_torque),
+            ("joint_armature", self.joint_armature),
             ("max_drift_m", self.max_drift_m),
             ("max_rotation_deg", self.max_rotation_deg),
             ("frame_interval_s", self.frame_interval_s),
@@ -127,9 +130,6 @@ impl SettleParams {
             if !(value.is_finite() && value > 0.0) {
                 return Err(invalid(name, format!("must be finite and > 0, got {value}")));
             }
-        }
-        if !(self.close_damping.is_finite() && self.close_damping >= 0.0) {
-            return Err(invalid("close_damping", format!("must be finite and ≥ 0, got {}", self.close_damping)));
         }
         if !(self.squeeze_rad.is_finite() && self.squeeze_rad >= 0.0) {
             return Err(invalid("squeeze_rad", format!("must be finite and ≥ 0, got {}", self.squeeze_rad)));

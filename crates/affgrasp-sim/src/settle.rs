@@ -11,6 +11,10 @@ use affgrasp_robot::{HandJoints, Sdh};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
+/// A finger whose contact force on the object exceeds this counts as touching it (N); smaller
+/// forces are solver noise of speculative contacts.
+const CONTACT_FORCE_N: f64 = 0.01;
+
 /// Simulates the grasp (`palm_pose` = T and `joints` = φ, both in the object frame, as the
 /// planner returns them) on the object `mesh` and reports whether it holds.
 ///
@@ -35,23 +39,8 @@ pub fn settle(
     world.gravity = Vector::ZERO;
     world.integration_parameters.dt = dt as f32;
     world.integration_parameters.num_solver_iterations = params.solver_iterations;
-    {
-        let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f32>().ok());
-        let ip = &mut world.integration_parameters;
-        if let Some(f) = env("SOFT_F") { ip.contact_softness.natural_frequency = f; }
-        if let Some(z) = env("SOFT_Z") { ip.contact_softness.damping_ratio = z; }
-        if let Some(r) = env("RECYCLE") { ip.contact_recycling = r > 0.0; }
-        if let Some(r) = env("COULOMB") { if r > 0.0 { ip.friction_model = FrictionModel::Coulomb; } }
-        if let Some(r) = env("WARMJ") { ip.warmstart_joints = r > 0.0; }
-        if let Some(r) = env("PGS") { ip.num_internal_pgs_iterations = r as usize; }
-    }
 
-    let object = world.insert_body(
-        RigidBodyBuilder::dynamic()
-            .linear_damping(params.close_damping as f32)
-            .angular_damping(params.close_damping as f32)
-            .can_sleep(false),
-    );
+    let object = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
     let object_collider = world.insert_collider(
         ColliderBuilder::new(object_shape.shape.clone())
             .density(params.density as f32)
@@ -65,6 +54,7 @@ pub fn settle(
 
     let frame_every = ((params.frame_interval_s / dt).round() as usize).max(1);
     let mut frames = vec![frame(&world, &hand, object, 0.0)];
+    let mut next_frame = frame_every;
     let mut recorder = Recorder::new(&world, &hand, object);
     let mut results = Vec::new();
     let mut step = 0usize;
@@ -97,44 +87,17 @@ pub fn settle(
             }
             world.step();
             step += 1;
-            if std::env::var("SIM_DEBUG").is_ok() && (step < 5 || step % 20 == 0) {
-                let o = body_pose(&world, object);
-                let mut touching = Vec::new();
-                for pair in world.narrow_phase.contact_pairs_with(object_collider) {
-                    let other = if pair.collider1 == object_collider { pair.collider2 } else { pair.collider1 };
-                    let imp = pair.total_impulse_magnitude();
-                    if pair.has_any_active_contact() {
-                        let body = world.colliders.get(other).and_then(|c| c.parent());
-                        let name = hand.links.iter().position(|(b, _)| Some(*b) == body).map(|i| hand.link_names[i].clone()).unwrap_or_default();
-                        touching.push(format!("{name}:{:.2}", imp as f64 / dt));
-                    }
-                }
-                let angles: Vec<String> = hand.motors.iter().filter_map(|m| {
-                    let j = world.impulse_joints.get(m.joint)?;
-                    let b1 = world.bodies.get(j.body1())?; let b2 = world.bodies.get(j.body2())?;
-                    let a1 = b1.position().rotation * j.data.local_frame1.rotation;
-                    let a2 = b2.position().rotation * j.data.local_frame2.rotation;
-                    let rel = a1.inverse() * a2;
-                    let ang = 2.0 * rel.x.clamp(-1.0, 1.0).asin() * if a1.dot(a2) < 0.0 { -1.0 } else { 1.0 };
-                    let tgt = j.data.motor(JointAxis::AngX).map_or(0.0, |m| m.target_pos);
-                    Some(format!("{:.2}/{:.2}", ang, tgt))
-                }).collect();
-                eprintln!("{step} {} obj {:.3?} [{}] {}", phase.name, o.translation.vector.as_slice(), touching.join(" "), angles.join(" "));
-            }
             recorder.measure(&world, &hand, object);
-            if step % frame_every == 0 {
+            if step == next_frame {
                 frames.push(frame(&world, &hand, object, step as f64 * dt));
+                next_frame += frame_every;
             }
         }
         if phase.kind == PhaseKind::Close {
             finger_forces_n = finger_forces(&world, &hand, object_collider, dt);
-            fingers_in_contact = finger_forces_n.iter().filter(|&&f| f > 0.0).count();
+            fingers_in_contact = finger_forces_n.iter().filter(|&&f| f > CONTACT_FORCE_N).count();
             let close = recorder.phase_result(phase.name, fingers_in_contact >= 2);
             results.push(close);
-            if let Some(rb) = world.bodies.get_mut(object) {
-                rb.set_linear_damping(0.0);
-                rb.set_angular_damping(0.0);
-            }
             // Drift after closing is measured from here.
             recorder.rebase_to(relative(&world, &hand, object));
         } else {
@@ -143,12 +106,11 @@ pub fn settle(
             results.push(recorder.phase_result(phase.name, held));
         }
     }
-    if step % frame_every != 0 {
+    if step + frame_every != next_frame {
         frames.push(frame(&world, &hand, object, step as f64 * dt));
     }
-    let after_close = &results[1..];
-    let drift_m = after_close.iter().map(|r| r.max_drift_m).fold(0.0, f64::max);
-    let rotation_deg = after_close.iter().map(|r| r.max_rotation_deg).fold(0.0, f64::max);
+    let drift_m = results.iter().skip(1).map(|r| r.max_drift_m).fold(0.0, f64::max);
+    let rotation_deg = results.iter().skip(1).map(|r| r.max_rotation_deg).fold(0.0, f64::max);
     Ok(SettleReport {
         success: results.iter().all(|r| r.held),
         drift_m,
@@ -250,8 +212,10 @@ impl Recorder {
 
     fn measure(&mut self, world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle) {
         let (com, rotation) = relative(world, hand, object);
-        let drift = (com - self.reference.0).norm();
-        let angle = self.reference.1.angle_to(&rotation).to_degrees();
+        // A state rapier could not keep finite (it quarantines such bodies) counts as lost.
+        let finite = |v: f64| if v.is_finite() { v } else { f64::INFINITY };
+        let drift = finite((com - self.reference.0).norm());
+        let angle = finite(self.reference.1.angle_to(&rotation).to_degrees());
         self.current = (drift, angle);
         self.phase_max = (self.phase_max.0.max(drift), self.phase_max.1.max(angle));
     }

@@ -1,11 +1,13 @@
 //! `affgrasp eval`: the paper's evaluation with the bundled weights, on the held-out test split
-//! of generated objects and on the real meshes. Writes `report.json` and `report.md`.
+//! of generated objects and on the real meshes. Writes `report.json`, `report.md` and the PNG
+//! plots the Markdown shows (ROC, per-task F1, class and orientation confusion).
 
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
 use affgrasp_eval::affordance::count_affordances;
 use affgrasp_eval::classification::{predict, report, ClassificationReport};
+use affgrasp_eval::plots::{write_report_plots, PlotFile, ReportPlots};
 use affgrasp_eval::real_meshes::evaluate_real_meshes;
 use affgrasp_pipeline::{ThresholdFile, THRESHOLD_FILE};
 use serde_json::json;
@@ -46,6 +48,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     // The threshold ε is chosen by Youden's J on training objects, never on the test split.
     let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?;
     let epsilon = train.youden_threshold();
+    let train_roc = train.report(epsilon).roc;
     let aff_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?.report(epsilon);
     let aff_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?.report(epsilon);
 
@@ -77,7 +80,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     });
     let full = json!({
         "summary": summary,
-        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train.report(epsilon).roc},
+        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_roc},
         "classification": rows.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
         "settings": {"objects_per_class": a.objects_per_class, "affordance_objects_per_class": a.affordance_objects_per_class, "surface_points": params.surface_points},
     });
@@ -94,7 +97,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         command: format!("cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}", a.objects_per_class, a.affordance_objects_per_class),
     };
     write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
-    write("report.md", markdown(&full))?;
+    let plots = write_report_plots(
+        &a.out,
+        &ReportPlots { affordance_full: &aff_full, affordance_partial: &aff_partial, threshold_roc_train: &train_roc, epsilon, classification: &rows },
+    )?;
+    write("report.md", markdown(&full) + &plots_markdown(&plots))?;
     if a.json {
         print_json(&summary);
     } else {
@@ -138,6 +145,15 @@ fn markdown(r: &serde_json::Value) -> String {
     md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 |\n|---|---|---|---|---|\n";
     for m in s["real_meshes"].as_array().into_iter().flatten() {
         md += &format!("| {} | {} | {} | {} | {} |\n", m["file"].as_str().unwrap_or(""), m["class"].as_str().unwrap_or(""), m["predicted_class"].as_str().unwrap_or(""), f(&m["orientation_error_deg"]), f(&m["affordance_f1"]));
+    }
+    md
+}
+
+/// The report's plots section: each PNG (written next to `report.md`) under its caption.
+fn plots_markdown(plots: &[PlotFile]) -> String {
+    let mut md = String::from("\n## Plots\n\n");
+    for p in plots {
+        md += &format!("### {}\n\n![{}]({})\n\n", p.caption, p.caption, p.file);
     }
     md
 }

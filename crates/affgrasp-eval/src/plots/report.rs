@@ -1,0 +1,83 @@
+//! The plots of the `affgrasp eval` report, written next to `report.md` from the results the
+//! evaluation already computed.
+
+use super::bars::{bars_png, Bars};
+use super::confusion::{confusion_png, ConfusionStyle};
+use super::frame::bad;
+use super::roc::roc_png;
+use crate::affordance::{AffordanceReport, RocPoint};
+use crate::classification::ClassificationReport;
+use crate::EvalError;
+use affgrasp_core::Task;
+use std::path::Path;
+
+/// What the report's plots are drawn from.
+#[derive(Debug, Clone, Copy)]
+pub struct ReportPlots<'a> {
+    pub affordance_full: &'a AffordanceReport,
+    pub affordance_partial: &'a AffordanceReport,
+    /// The training split's ROC, on which ε was chosen.
+    pub threshold_roc_train: &'a [RocPoint],
+    pub epsilon: f32,
+    /// `(training views, test views, results)`, e.g. `("full", "partial", …)`; the view names
+    /// go into file names, so they may hold only ASCII letters, digits, `-` and `_`.
+    pub classification: &'a [(&'a str, &'a str, ClassificationReport)],
+}
+
+/// One written plot: its file name (inside the folder) and a caption for the report.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PlotFile {
+    pub file: String,
+    pub caption: String,
+}
+
+/// Orientation bins are 10° wide: name every third, i.e. every 30°.
+const ORIENTATION_LABEL_EVERY: usize = 3;
+
+fn file_part(name: &str) -> Result<&str, EvalError> {
+    if !name.is_empty() && name.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_') {
+        Ok(name)
+    } else {
+        Err(bad("report plots", format!("view name {name:?} cannot be part of a file name")))
+    }
+}
+
+/// Writes `roc.png`, `affordance_f1.png`, and `confusion_class_<train>_<test>.png` and
+/// `confusion_orientation_<train>_<test>.png` for each classification row into `dir` (which
+/// must exist), and returns them in that order.
+pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile>, EvalError> {
+    let mut files = Vec::new();
+
+    let curves: [(&str, &[RocPoint]); 3] = [
+        ("test, full views", &data.affordance_full.roc),
+        ("test, partial views", &data.affordance_partial.roc),
+        ("training, full views (chooses ε)", data.threshold_roc_train),
+    ];
+    roc_png(&dir.join("roc.png"), &curves, data.epsilon)?;
+    files.push(PlotFile { file: "roc.png".into(), caption: "ROC over ε (cf. paper Fig. 12)".into() });
+
+    let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
+    // A task no test object affords has no F1: drawn as "n/a", not as a zero.
+    let f1 = |r: &AffordanceReport| -> Vec<Option<f64>> { tasks.iter().map(|t| r.per_task.get(t).filter(|s| s.voxels > 0).map(|s| s.f1)).collect() };
+    let (full, partial) = (f1(data.affordance_full), f1(data.affordance_partial));
+    let title = format!("Affordance F1 per task at ε = {:.1} (Fig. 16)", data.epsilon);
+    let series: [(&str, &[Option<f64>]); 2] = [("full views", &full), ("partial views", &partial)];
+    bars_png(&dir.join("affordance_f1.png"), &Bars { title: &title, y_label: "F1", categories: &tasks, series: &series })?;
+    files.push(PlotFile { file: "affordance_f1.png".into(), caption: "Affordance F1 per task, full against partial views (cf. paper Fig. 16)".into() });
+
+    for (train, test, r) in data.classification {
+        let (train, test) = (file_part(train)?, file_part(test)?);
+        let file = format!("confusion_class_{train}_{test}.png");
+        let title = format!("Class confusion, train {train} / test {test} views (Fig. 17)");
+        let c = &r.class_confusion;
+        confusion_png(&dir.join(&file), &title, &c.labels, &c.counts, ConfusionStyle { numbers: true, label_every: 1 })?;
+        files.push(PlotFile { caption: format!("Class confusion, train {train} / test {test} (cf. paper Fig. 17)"), file });
+
+        let file = format!("confusion_orientation_{train}_{test}.png");
+        let title = format!("Orientation (°) confusion, train {train} / test {test} (Fig. 18)");
+        let o = &r.orientation_confusion;
+        confusion_png(&dir.join(&file), &title, &o.labels, &o.counts, ConfusionStyle { numbers: false, label_every: ORIENTATION_LABEL_EVERY })?;
+        files.push(PlotFile { caption: format!("Orientation confusion, train {train} / test {test} (cf. paper Fig. 18)"), file });
+    }
+    Ok(files)
+}
