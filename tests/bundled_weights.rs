@@ -2,9 +2,10 @@
 //! held-out test split.
 
 use affgrasp::cnn::CnnModel;
-use affgrasp::core::ObjectClass;
+use affgrasp::core::{ObjectClass, Task};
 use affgrasp::dataset::{instances, make_sample, SampleParams, SampleSpec, Split, View};
 use affgrasp::detect::{affordance_scores, classify};
+use affgrasp::voxel::VoxelGrid;
 use std::path::PathBuf;
 
 fn weights(name: &str) -> CnnModel {
@@ -35,13 +36,26 @@ fn bundled_co_cnn_classifies_test_objects_of_every_class() {
 }
 
 #[test]
-fn bundled_aff_cnn_scores_every_occupied_voxel() {
+fn bundled_aff_cnn_scores_the_functional_part_above_the_rest() {
     let aff = weights("aff_cnn.json");
-    let seed = instances(ObjectClass::Mug, 20, Split::Test)[0];
-    let sample = make_sample(&SampleSpec::new(ObjectClass::Mug, seed, 4, View::Full).unwrap(), &SampleParams::default()).unwrap();
-    let scores = affordance_scores(&aff, &sample.grid).unwrap();
-    for v in sample.grid.occupied() {
-        let total: f32 = scores.voxel(v).iter().sum();
-        assert!((total - 1.0).abs() < 1e-4, "voxel {v:?}: scores sum to {total}");
+    // (class, task): the part affording the task against the object's other parts. (A mug's
+    // handle is too small for any window to show it without the body: it scores as pour.)
+    for (class, task) in [(ObjectClass::Hammer, Task::Pound), (ObjectClass::Pan, Task::Support), (ObjectClass::Knife, Task::Cut)] {
+        let (mut on, mut off) = ((0.0f64, 0usize), (0.0f64, 0usize));
+        for seed in instances(class, 20, Split::Test).into_iter().take(2) {
+            let sample = make_sample(&SampleSpec::new(class, seed, 4, View::Full).unwrap(), &SampleParams::default()).unwrap();
+            let scores = affordance_scores(&aff, &sample.grid).unwrap();
+            for v in sample.grid.occupied() {
+                let voxel = scores.voxel(v);
+                let total: f32 = voxel.iter().sum();
+                assert!(voxel.iter().all(|s| (0.0..=1.0).contains(s)) && total <= 1.0 + 1e-4, "voxel {v:?}: {voxel:?}");
+                let s = f64::from(voxel[task.index()]);
+                let slot = if sample.labels[VoxelGrid::index(v)] == task.affordance().id() { &mut on } else { &mut off };
+                slot.0 += s;
+                slot.1 += 1;
+            }
+        }
+        let (mean_on, mean_off) = (on.0 / on.1 as f64, off.0 / off.1 as f64);
+        assert!(mean_on > mean_off + 0.2, "{class} {task}: mean score {mean_on:.2} on the part, {mean_off:.2} elsewhere");
     }
 }
