@@ -6,7 +6,8 @@
 //! `score(v, t) > ε` and is actually positive when its majority label is `t`; counts are pooled
 //! over objects. Two summaries: the unweighted mean of the per-task F1 values (the headline:
 //! every task counts the same, however many voxels its parts have) and the F1 of the counts
-//! pooled over all tasks (dominated by the many voxels of containers).
+//! pooled over all tasks (dominated by the many voxels of containers). The ROC is macro-averaged
+//! over the tasks in the same spirit, and ε is chosen by its Youden's J.
 
 use crate::metrics::BinaryCounts;
 use crate::EvalError;
@@ -64,9 +65,24 @@ impl AffordanceCounts {
         self.counts.iter().fold(BinaryCounts::default(), |acc, t| acc.merged(t[k]))
     }
 
-    /// The threshold with the largest Youden's J on the pooled counts (the first on ties).
+    /// The ROC point at threshold index `k`, macro-averaged over the tasks that occur: the mean
+    /// of their true-positive rates and of their false-positive rates (so J is the mean of
+    /// their Youden's J). Macro, like the headline F1: pooled counts are dominated by the many
+    /// voxels of containers, and a threshold chosen on them (0.8 on our data) suits pour and
+    /// misses the small tool parts whose window votes are split (a blade's mean cut score is
+    /// about 0.4).
+    fn macro_roc(&self, k: usize) -> RocPoint {
+        let present: Vec<BinaryCounts> = self.counts.iter().map(|t| t[k]).filter(|c| c.tp + c.fn_ > 0).collect();
+        let n = present.len().max(1) as f64;
+        let tpr = present.iter().map(|c| c.recall()).sum::<f64>() / n;
+        let fpr = present.iter().map(|c| c.false_positive_rate()).sum::<f64>() / n;
+        RocPoint { threshold: THRESHOLDS[k], tpr, fpr, youden_j: tpr - fpr }
+    }
+
+    /// The threshold with the largest macro-averaged Youden's J ([`Self::macro_roc`]; the first
+    /// on ties).
     pub fn youden_threshold(&self) -> f32 {
-        let j: Vec<f64> = (0..THRESHOLDS.len()).map(|k| self.pooled(k).youden_j()).collect();
+        let j: Vec<f64> = (0..THRESHOLDS.len()).map(|k| self.macro_roc(k).youden_j).collect();
         let best = (1..j.len()).fold(0, |b, k| if j[k] > j[b] { k } else { b });
         THRESHOLDS[best]
     }
@@ -82,12 +98,7 @@ impl AffordanceCounts {
             })
             .collect();
         let present: Vec<f64> = per_task.values().filter(|s| s.voxels > 0).map(|s| s.f1).collect();
-        let roc = (0..THRESHOLDS.len())
-            .map(|k| {
-                let c = self.pooled(k);
-                RocPoint { threshold: THRESHOLDS[k], tpr: c.recall(), fpr: c.false_positive_rate(), youden_j: c.youden_j() }
-            })
-            .collect();
+        let roc = (0..THRESHOLDS.len()).map(|k| self.macro_roc(k)).collect();
         AffordanceReport {
             threshold: THRESHOLDS[k],
             overall_f1: self.pooled(k).f1(),

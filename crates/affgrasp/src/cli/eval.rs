@@ -45,7 +45,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let params = SampleParams::default();
     let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
 
-    // The threshold ε is chosen by Youden's J on training objects, never on the test split.
+    // The threshold ε is chosen by the macro-averaged Youden's J on training objects, never on the test split.
     let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?;
     let epsilon = train.youden_threshold();
     let train_roc = train.report(epsilon).roc;
@@ -93,7 +93,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     // The pipeline's ε: copy this file into the weights folder to ship it (docs/training.md).
     let threshold = ThresholdFile {
         epsilon,
-        chosen_by: "Youden's J over ε ∈ {0, 0.1, …, 1} on the training split (affgrasp eval)".into(),
+        chosen_by: "macro-averaged (mean over tasks) Youden's J over ε ∈ {0, 0.1, …, 1} on the training split (affgrasp eval)".into(),
         command: format!("cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}", a.objects_per_class, a.affordance_objects_per_class),
     };
     write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
@@ -115,7 +115,7 @@ fn markdown(r: &serde_json::Value) -> String {
     let f = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.3}"));
     let mut md = String::from("# affgrasp evaluation\n\n");
     md += &format!(
-        "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
+        "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J of the ROC macro-averaged over tasks, on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
         s["threshold"].as_f64().unwrap_or(f64::NAN)
     );
     md += "| metric | paper | ours |\n|---|---|---|\n";
