@@ -51,6 +51,12 @@ pub struct PipelineConfig {
     pub shell_voxel: f64,
     /// The physics check of [`crate::Pipeline::grasp`].
     pub settle: SettleParams,
+    /// For a part the fingers must avoid (ψ = −1): when A_t at ε covers so much of the object
+    /// that less than this fraction of the planner's points is left to hold, the threshold for
+    /// A_t is raised in steps of 0.1 until it is not (or reaches 0.95). ε is chosen for
+    /// detection quality over all voxels; a low ε that marks a whole pan as "support" would leave
+    /// no handle to grasp, while the pan's own handle still scores lower than its body. 0.1.
+    pub min_allowed_fraction: f64,
     /// Plan with O_t and D (the paper's task constraints). `false` runs the same planner with
     /// every point allowed and no approach cone: the baseline of the benchmarks.
     pub constrained: bool,
@@ -66,6 +72,7 @@ impl Default for PipelineConfig {
             shell_voxel: 0.004,
             settle: SettleParams::default(),
             constrained: true,
+            min_allowed_fraction: 0.1,
         }
     }
 }
@@ -85,6 +92,9 @@ impl PipelineConfig {
         }
         if !(self.shell_voxel.is_finite() && self.shell_voxel > 0.0) {
             return bad("shell_voxel", format!("must be positive, got {}", self.shell_voxel));
+        }
+        if !(0.0..1.0).contains(&self.min_allowed_fraction) {
+            return bad("min_allowed_fraction", format!("must lie in [0, 1), got {}", self.min_allowed_fraction));
         }
         self.planner.validate()?;
         self.settle.validate()?;

@@ -2,7 +2,7 @@
 
 use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use affgrasp_cnn::CnnModel;
-use affgrasp_constraints::{psi, ApproachConstraint};
+use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
@@ -57,7 +57,8 @@ pub struct StageTimings {
 #[derive(Debug, Clone)]
 pub struct GraspRun {
     pub task: Task,
-    /// The affordance threshold ε used for A_t.
+    /// The affordance threshold used for A_t: the configured ε, or higher where an avoided part
+    /// would otherwise cover the object (see [`PipelineConfig::min_allowed_fraction`]).
     pub epsilon: f32,
     pub detection: Detection,
     pub classification: Classification,
@@ -201,12 +202,14 @@ impl Pipeline {
 
         let clock = Instant::now();
         let planner_points = even_subsample(cloud.len(), self.config.planner_points);
-        let afforded = detection.afforded(task, self.config.epsilon);
-        let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();
         let class = classification.class;
+        let avoid = psi(task, class).is_ok_and(|p| p == Preference::Avoid) && self.config.constrained;
+        let epsilon = constraint_threshold(&detection, &planner_points, task, self.config.epsilon, avoid.then_some(self.config.min_allowed_fraction));
+        let afforded = detection.afforded(task, epsilon);
+        let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();
         let mut run = GraspRun {
             task,
-            epsilon: self.config.epsilon,
+            epsilon,
             detection,
             classification,
             planner_points,
@@ -246,6 +249,21 @@ impl Pipeline {
         run.timings.plan_s = clock.elapsed().as_secs_f64();
         run.timings.total_s = started.elapsed().as_secs_f64();
         Ok(run)
+    }
+}
+
+/// ε, raised in steps of 0.1 while the points to avoid leave fewer than `min_allowed` (a
+/// fraction) of the planner's points to hold, for ψ = −1 pairs (`None` otherwise).
+fn constraint_threshold(detection: &Detection, planner_points: &[usize], task: Task, epsilon: f32, min_allowed: Option<f64>) -> f32 {
+    let Some(fraction) = min_allowed else { return epsilon };
+    let needed = (fraction * planner_points.len() as f64).ceil() as usize;
+    let mut eps = epsilon;
+    loop {
+        let free = planner_points.iter().filter(|&&i| detection.point_scores[i][task.index()] <= eps).count();
+        if free >= needed || eps >= 0.95 {
+            return eps;
+        }
+        eps = ((eps * 10.0).round() + 1.0) / 10.0;
     }
 }
 

@@ -116,3 +116,16 @@ fn the_voxel_shell_of_a_solid_block_is_closed() {
     assert_eq!(shell.faces().len(), 2 * 2 * (10 * 6 + 10 * 4 + 6 * 4), "two triangles per boundary square");
     assert!((shell.signed_volume() - 0.04 * 0.024 * 0.016).abs() < 1e-9, "outward and the block's volume");
 }
+
+#[test]
+fn an_avoided_part_never_leaves_the_hand_nothing_to_hold() {
+    let p = pipeline();
+    let pan = affgrasp_synth::generate(ObjectClass::Pan, 5).unwrap().mesh;
+    let obs = Observation::of_mesh(&pan, View::Full { points: 30_000, seed: 2 }, p.config().shell_voxel).unwrap();
+    let run = p.plan(&obs, Task::Support, 0).unwrap();
+    assert_eq!(run.classification.class, ObjectClass::Pan);
+    let allowed = run.allowed.iter().filter(|&&a| a).count();
+    assert!(run.epsilon >= p.config().epsilon);
+    assert!(allowed as f64 >= p.config().min_allowed_fraction * run.planner_points.len() as f64 || run.epsilon >= 0.95, "{allowed} allowed at ε = {}", run.epsilon);
+    assert!(run.allowed.iter().zip(&run.affords).all(|(a, f)| a != f), "ψ = −1: O_t is exactly the points that do not afford support");
+}
