@@ -40,6 +40,13 @@ pub struct PlannerParams {
     /// distal links carry the pads and touch it), and of the arm and hand into the table in the
     /// reachability check.
     pub collision_tolerance: f64,
+    /// Largest depth (metres) the distal links, which carry the pads, may reach into the object.
+    /// Their flat 31 mm boxes against a curved or thin surface read as 1–2 cm "inside" even for
+    /// a fit with R < 1 mm, so no small tolerance works (docs/planner.md); but in the physics
+    /// check grasps deeper than 12 mm mostly fail (the first pad to touch pushes the object out):
+    /// 14 of the 17 such grasps of the settling benchmark dropped their object, against 20 of
+    /// the other 42 (`cargo run --release -p affgrasp-sim --example settle_bench`, docs/sim.md).
+    pub max_pad_penetration: f64,
     /// Restarts of the KR5 arm IK in the reachability check.
     pub arm_ik_restarts: usize,
     /// The seed; the same seed gives the same grasp at any thread count.
@@ -63,6 +70,7 @@ impl Default for PlannerParams {
             min_contact_separation: 0.01,
             max_residual: 0.005,
             collision_tolerance: 0.001,
+            max_pad_penetration: 0.012,
             arm_ik_restarts: 8,
             seed: 0,
         }
@@ -79,6 +87,7 @@ impl PlannerParams {
             ("normal_feature_weight", self.normal_feature_weight),
             ("min_contact_separation", self.min_contact_separation),
             ("collision_tolerance", self.collision_tolerance),
+            ("max_pad_penetration", self.max_pad_penetration),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

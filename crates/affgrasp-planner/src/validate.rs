@@ -4,7 +4,8 @@
 //! **Pad contact.** The fingertips must touch the object, and the pads span the distal links'
 //! whole inner faces, so the distal links are excluded from the object check (the option the
 //! issue allows: exclude the pads' contact region). Their distance is still measured and
-//! reported ([`crate::Grasp::pad_clearance`]). Every other hand link (palm, knuckles, proximal
+//! reported ([`crate::Grasp::pad_clearance`]) and bounded by the much looser
+//! [`crate::PlannerParams::max_pad_penetration`]. Every other hand link (palm, knuckles, proximal
 //! links) must stay out of the object to within [`crate::PlannerParams::collision_tolerance`].
 //! `docs/planner.md` records why the distal links are not checked with a penetration tolerance.
 //!
@@ -30,6 +31,8 @@ pub enum Rejection {
     JointLimits,
     /// A hand link penetrates the object beyond the tolerances.
     HandObjectCollision,
+    /// The distal links reach deeper into the object than [`PlannerParams::max_pad_penetration`].
+    PadPenetration,
 }
 
 /// How many candidates each check rejected.
@@ -39,6 +42,7 @@ pub struct RejectionCounts {
     pub approach_angle: usize,
     pub joint_limits: usize,
     pub hand_object_collision: usize,
+    pub pad_penetration: usize,
 }
 
 impl RejectionCounts {
@@ -48,12 +52,13 @@ impl RejectionCounts {
             Rejection::ApproachAngle => self.approach_angle += 1,
             Rejection::JointLimits => self.joint_limits += 1,
             Rejection::HandObjectCollision => self.hand_object_collision += 1,
+            Rejection::PadPenetration => self.pad_penetration += 1,
         }
     }
 
     /// Candidates rejected in all.
     pub fn total(&self) -> usize {
-        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision
+        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision + self.pad_penetration
     }
 }
 
@@ -113,6 +118,9 @@ pub(crate) fn validate(
     let pads = distance(&robot.distal_links())?;
     if object < -params.collision_tolerance {
         return Ok(Err(Rejection::HandObjectCollision));
+    }
+    if pads < -params.max_pad_penetration {
+        return Ok(Err(Rejection::PadPenetration));
     }
     let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
     Ok(Ok(Clearances { approach_angle_deg, object, pads, table }))
