@@ -61,10 +61,17 @@ def plot_co(full_log: Path, partial_log: Path | None, out: Path, fine_tune_mix: 
     plt.close(fig)
 
 
-def plot_aff(log: Path, out: Path) -> None:
+def plot_aff(log: Path, out: Path, sources: list[tuple[str, int]]) -> None:
+    """``sources`` = (label, batches per period) in the stage's interleaving order, so each
+    kind of batch (part crops, full-view windows, partial-view windows) is its own curve."""
     rows = read_log(log)
     fig, ax = plt.subplots(figsize=(7, 3.2))
-    _curve(ax, np.array([r["step"] for r in rows]), np.array([r["affordance_loss"] for r in rows]), "part crops", "tab:green")
+    period = sum(w for _, w in sources)
+    slot_of = [i for i, (_, w) in enumerate(sources) for _ in range(w)]
+    for i, ((label, _), color) in enumerate(zip(sources, ["tab:green", "tab:blue", "tab:orange", "tab:purple"])):
+        mine = [r for r in rows if slot_of[r["step"] % period] == i]
+        if mine:
+            _curve(ax, np.array([r["step"] for r in mine]), np.array([r["affordance_loss"] for r in mine]), label, color)
     ax.set_xlabel("iteration")
     ax.set_ylabel("affordance loss (cross entropy)")
     ax.set_title("AFF-CNN training loss (faint: per step; bold: moving average)")

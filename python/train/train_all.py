@@ -43,7 +43,8 @@ LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a st
 FINE_TUNE_MIX = (3, 1)
 # aff: batches of part crops (the paper's data), then of full-view windows, then of partial-view
 # windows, per period: crops alone do not teach what a window over several parts looks like.
-AFF_MIX = (1, 1, 1)  # co_partial: partial-view batches, then full-view batches, per period
+AFF_MIX = (1, 1, 1)
+AFF_SOURCE_LABELS = ("part crops", "windows, full views", "windows, partial views")  # co_partial: partial-view batches, then full-view batches, per period
 
 
 def parse_args() -> argparse.Namespace:
@@ -196,7 +197,7 @@ def main() -> None:
         else:
             report["aff_cnn"] = evaluate_aff_stage(a, final.parent)
             report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))
-            plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png")
+            plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png", list(zip(AFF_SOURCE_LABELS, AFF_MIX)))
         write_report()
     print(f"[done] shipped {report['co_cnn_shipped']} as co_cnn; wrote {a.out}", flush=True)
 
