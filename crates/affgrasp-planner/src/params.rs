@@ -40,6 +40,10 @@ pub struct PlannerParams {
     /// distal links carry the pads and touch it), and of the arm and hand into the table in the
     /// reachability check.
     pub collision_tolerance: f64,
+    /// Smallest Ferrari–Canny ε accepted for the final grasp. Force closure alone (ε > 0) lets
+    /// through grasps a disturbance of a few percent of the grip breaks; in the physics check
+    /// grasps below 0.005 mostly drop their object.
+    pub min_epsilon: f64,
     /// Largest depth (metres) the distal links, which carry the pads, may reach into the object.
     /// Their flat 31 mm boxes against a curved or thin surface read as 1–2 cm "inside" even for
     /// a fit with R < 1 mm, so no small tolerance works (docs/planner.md); but in the physics
@@ -71,6 +75,7 @@ impl Default for PlannerParams {
             max_residual: 0.005,
             collision_tolerance: 0.001,
             max_pad_penetration: 0.012,
+            min_epsilon: 0.005,
             arm_ik_restarts: 8,
             seed: 0,
         }
@@ -88,6 +93,7 @@ impl PlannerParams {
             ("min_contact_separation", self.min_contact_separation),
             ("collision_tolerance", self.collision_tolerance),
             ("max_pad_penetration", self.max_pad_penetration),
+            ("min_epsilon", self.min_epsilon),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

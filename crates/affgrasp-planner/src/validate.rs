@@ -33,6 +33,8 @@ pub enum Rejection {
     HandObjectCollision,
     /// The distal links reach deeper into the object than [`PlannerParams::max_pad_penetration`].
     PadPenetration,
+    /// ε below [`PlannerParams::min_epsilon`].
+    LowQuality,
 }
 
 /// How many candidates each check rejected.
@@ -43,6 +45,7 @@ pub struct RejectionCounts {
     pub joint_limits: usize,
     pub hand_object_collision: usize,
     pub pad_penetration: usize,
+    pub low_quality: usize,
 }
 
 impl RejectionCounts {
@@ -53,12 +56,13 @@ impl RejectionCounts {
             Rejection::JointLimits => self.joint_limits += 1,
             Rejection::HandObjectCollision => self.hand_object_collision += 1,
             Rejection::PadPenetration => self.pad_penetration += 1,
+            Rejection::LowQuality => self.low_quality += 1,
         }
     }
 
     /// Candidates rejected in all.
     pub fn total(&self) -> usize {
-        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision + self.pad_penetration
+        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision + self.pad_penetration + self.low_quality
     }
 }
 
@@ -87,6 +91,9 @@ pub(crate) fn validate(
     let fit = &candidate.fit;
     if fit.residual > params.max_residual {
         return Ok(Err(Rejection::Residual));
+    }
+    if candidate.epsilon < params.min_epsilon {
+        return Ok(Err(Rejection::LowQuality));
     }
     let approach_angle_deg = match &problem.approach {
         Some(a) => {
