@@ -35,25 +35,35 @@ pub struct RealMeshResult {
 
 #[derive(serde::Deserialize)]
 struct Manifest {
-    meshes: Vec<Entry>,
+    meshes: Vec<ManifestEntry>,
 }
 
-#[derive(serde::Deserialize)]
-struct Entry {
-    labels: String,
-    class: String,
-    orientation_bin: Option<u32>,
+/// One mesh of `manifest.json`; paths are relative to its folder.
+#[derive(Debug, Clone, serde::Deserialize)]
+pub struct ManifestEntry {
+    /// The mesh (OBJ).
+    pub file: String,
+    /// The same mesh as PLY with a per-vertex affordance label.
+    pub labels: String,
+    pub class: String,
+    /// `None` for rotationally symmetric classes.
+    pub orientation_bin: Option<u32>,
+}
+
+/// The entries of `dir/manifest.json`.
+pub fn read_manifest(dir: &Path) -> Result<Vec<ManifestEntry>, EvalError> {
+    let path = dir.join("manifest.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
+    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
+    Ok(manifest.meshes)
 }
 
 /// Evaluates every mesh listed in `dir/manifest.json` at affordance threshold `epsilon`.
 pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<Vec<RealMeshResult>, EvalError> {
-    let path = dir.join("manifest.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
-    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
-    manifest.meshes.iter().map(|entry| evaluate_one(dir, entry, aff, co, epsilon)).collect()
+    read_manifest(dir)?.iter().map(|entry| evaluate_one(dir, entry, aff, co, epsilon)).collect()
 }
 
-fn evaluate_one(dir: &Path, entry: &Entry, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<RealMeshResult, EvalError> {
+fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<RealMeshResult, EvalError> {
     let class: ObjectClass = entry.class.parse()?;
     let ply = read_ply(dir.join(&entry.labels))?;
     let bad = |reason: &str| EvalError::Manifest { path: dir.join(&entry.labels), reason: reason.to_string() };

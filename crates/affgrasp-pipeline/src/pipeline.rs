@@ -203,7 +203,8 @@ impl Pipeline {
         let clock = Instant::now();
         let planner_points = even_subsample(cloud.len(), self.config.planner_points);
         let class = classification.class;
-        let avoid = psi(task, class).is_ok_and(|p| p == Preference::Avoid) && self.config.constrained;
+        let preference = psi(task, class).ok();
+        let avoid = preference == Some(Preference::Avoid) && self.config.constrained;
         let epsilon = constraint_threshold(&detection, &planner_points, task, self.config.epsilon, avoid.then_some(self.config.min_allowed_fraction));
         let afforded = detection.afforded(task, epsilon);
         let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();
@@ -220,7 +221,7 @@ impl Pipeline {
             settle: None,
             timings,
         };
-        if psi(task, class).is_err() && self.config.constrained {
+        if preference.is_none() && self.config.constrained {
             run.timings.constraints_s = clock.elapsed().as_secs_f64();
             run.timings.total_s = started.elapsed().as_secs_f64();
             return Ok(run);

@@ -8,6 +8,7 @@ use super::{print_json, CliError};
 use affgrasp_constraints::{afforded_tasks, psi, ApproachConstraint, Preference};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_dataset::{dataset_specs, DatasetPlan, Split};
+use affgrasp_eval::real_meshes::read_manifest;
 use affgrasp_geometry::{rotate_about_z, sample_surface, GeometryError};
 use affgrasp_pipeline::{CollisionSource, Observation, Pipeline};
 use serde_json::{json, Value};
@@ -30,18 +31,6 @@ pub struct Args {
     /// Print the summary as one JSON object.
     #[arg(long)]
     json: bool,
-}
-
-#[derive(serde::Deserialize)]
-struct Manifest {
-    meshes: Vec<Entry>,
-}
-
-#[derive(serde::Deserialize)]
-struct Entry {
-    file: String,
-    class: String,
-    orientation_bin: Option<u32>,
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
@@ -76,15 +65,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
 }
 
 fn real_meshes(pipeline: &Pipeline, a: &Args) -> Result<Vec<Value>, CliError> {
-    let path = a.meshes.join("manifest.json");
-    if !path.exists() {
+    if !a.meshes.join("manifest.json").exists() {
         return Ok(Vec::new());
     }
-    let bad = |reason: String| CliError::Usage(format!("{}: {reason}", path.display()));
-    let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
-    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
     let mut rows = Vec::new();
-    for entry in &manifest.meshes {
+    for entry in &read_manifest(&a.meshes)? {
         let class: ObjectClass = entry.class.parse()?;
         let task = afforded_tasks(class)[0];
         let file = a.meshes.join(&entry.file);
@@ -128,13 +113,10 @@ fn generated(constrained: &Pipeline, unconstrained: &Pipeline, a: &Args) -> Resu
     let mut per_class = serde_json::Map::new();
     let mut totals = [[0usize; 3]; 2];
     let mut objects = 0;
+    let test = dataset_specs(&DatasetPlan { objects_per_class: 1000, split: Split::Test, partial: false, epoch: 0 });
     for class in ObjectClass::ALL {
         let task = afforded_tasks(class)[0];
-        let specs: Vec<_> = dataset_specs(&DatasetPlan { objects_per_class: 1000, split: Split::Test, partial: false, epoch: 0 })
-            .into_iter()
-            .filter(|s| s.class == class)
-            .take(a.instances)
-            .collect();
+        let specs: Vec<_> = test.iter().filter(|s| s.class == class).take(a.instances).collect();
         let mut counts = [[0usize; 3]; 2];
         for spec in &specs {
             for (k, pipeline) in [constrained, unconstrained].into_iter().enumerate() {
