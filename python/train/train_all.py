@@ -63,10 +63,19 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--gamma", type=float, default=0.95)
     p.add_argument("--fp32", action="store_true", help="train in float32 instead of bfloat16 autocast")
     p.add_argument("--init-co", type=Path, help="start co_full from these CO-CNN weights (safetensors) instead of from scratch; aff then takes its trunk from them and runs first")
+    p.add_argument("--init-aff", type=Path, help="continue aff from these AFF-CNN weights (safetensors, all layers) instead of from a CO-CNN trunk")
+    p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops, full-view windows, partial-view windows (default 1,1,1)")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=20170)
     return p.parse_args()
+
+
+def parse_mix(text: str) -> tuple[int, int, int]:
+    weights = tuple(int(w) for w in text.split(","))
+    if len(weights) != 3 or min(weights) < 0 or sum(weights) == 0:
+        raise argparse.ArgumentTypeError(f"--aff-mix wants three non-negative weights, not all zero (got {text!r})")
+    return weights
 
 
 def stage_samples(a: argparse.Namespace, stage: str) -> int:
@@ -94,10 +103,12 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
         samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
         seed=a.seed + 1, init_from=str(a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
+    aff_sources = [(crops, a.aff_mix[0]), (windows(False), a.aff_mix[1]), (windows(True), a.aff_mix[2])]
     aff = StageConfig(
-        name="aff", kind="aff-cnn", sources=[(crops, AFF_MIX[0]), (windows(False), AFF_MIX[1]), (windows(True), AFF_MIX[2])],
+        name="aff", kind="aff-cnn", sources=[(s, w) for s, w in aff_sources if w > 0],
         samples=stage_samples(a, "aff"), lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
-        init_from=co_init or str(a.runs / "co_full" / "final.pt"), init_mode="trunk", **common,
+        init_from=str(a.init_aff) if a.init_aff else co_init or str(a.runs / "co_full" / "final.pt"),
+        init_mode="all" if a.init_aff else "trunk", **common,
     )
     # AFF-CNN needs only a CO-CNN trunk, so it runs as early as it can: both networks are
     # exported as early as possible.
@@ -197,7 +208,7 @@ def main() -> None:
         else:
             report["aff_cnn"] = evaluate_aff_stage(a, final.parent)
             report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))
-            plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png", list(zip(AFF_SOURCE_LABELS, AFF_MIX)))
+            plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png", [(l, w) for l, w in zip(AFF_SOURCE_LABELS, a.aff_mix) if w > 0])
         write_report()
     print(f"[done] shipped {report['co_cnn_shipped']} as co_cnn; wrote {a.out}", flush=True)
 
