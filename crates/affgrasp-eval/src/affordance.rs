@@ -9,12 +9,13 @@
 //! pooled over all tasks (dominated by the many voxels of containers). The ROC is macro-averaged
 //! over the tasks in the same spirit, and ε is chosen by its Youden's J.
 
-use crate::metrics::BinaryCounts;
+use crate::metrics::{BinaryCounts, Confusion};
+use crate::windows::{add_windows, true_votes, window_labels};
 use crate::EvalError;
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
-use affgrasp_detect::{affordance_scores, AffordanceScores};
+use affgrasp_detect::{accumulate_scores, window_probabilities, AffordanceScores};
 use affgrasp_voxel::VoxelGrid;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -141,16 +142,44 @@ pub struct AffordanceReport {
     pub objects: usize,
 }
 
+/// Everything counted on one set of objects.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DetectionCounts {
+    /// Voxel counts of the AFF-CNN's scores.
+    pub affordances: AffordanceCounts,
+    /// Voxel counts of a perfect window classifier's scores ([`crate::windows`]).
+    pub ceiling: AffordanceCounts,
+    /// The AFF-CNN's winner against each window's true label.
+    pub windows: Confusion,
+}
+
+impl DetectionCounts {
+    fn empty() -> Self {
+        Self { affordances: AffordanceCounts::default(), ceiling: AffordanceCounts::default(), windows: Confusion::new(window_labels()) }
+    }
+
+    fn merged(self, other: &Self) -> Self {
+        Self {
+            affordances: self.affordances.merged(&other.affordances),
+            ceiling: self.ceiling.merged(&other.ceiling),
+            windows: self.windows.merged(&other.windows),
+        }
+    }
+}
+
 /// Runs the AFF-CNN pipeline on every sample and counts (samples in parallel).
-pub fn count_affordances(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<AffordanceCounts, EvalError> {
+pub fn count_affordances(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<DetectionCounts, EvalError> {
     specs
         .par_iter()
         .map(|spec| {
             let sample = make_sample(spec, params)?;
-            let scores = affordance_scores(model, &sample.grid)?;
-            let mut c = AffordanceCounts::default();
-            c.add_object(&scores, &sample.grid, &sample.labels);
+            let votes = window_probabilities(model, &sample.grid)?;
+            let truth = true_votes(&votes, &sample.grid, &sample.labels)?;
+            let mut c = DetectionCounts::empty();
+            c.affordances.add_object(&accumulate_scores(&votes), &sample.grid, &sample.labels);
+            c.ceiling.add_object(&accumulate_scores(&truth), &sample.grid, &sample.labels);
+            add_windows(&mut c.windows, &votes, &truth);
             Ok(c)
         })
-        .try_reduce(AffordanceCounts::default, |a, b| Ok(a.merged(&b)))
+        .try_reduce(DetectionCounts::empty, |a, b| Ok(a.merged(&b)))
 }

@@ -92,6 +92,17 @@ impl Confusion {
         self.counts[actual][predicted] += 1;
     }
 
+    /// The element-wise sum of two matrices over the same labels.
+    pub fn merged(mut self, other: &Self) -> Self {
+        debug_assert_eq!(self.labels, other.labels, "merging confusion matrices over different labels");
+        for (row, other_row) in self.counts.iter_mut().zip(&other.counts) {
+            for (c, o) in row.iter_mut().zip(other_row) {
+                *c += o;
+            }
+        }
+        self
+    }
+
     /// Accuracy and the averaged scores.
     pub fn scores(&self) -> ClassScores {
         let n = self.labels.len();

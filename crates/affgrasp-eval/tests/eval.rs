@@ -4,6 +4,8 @@ use affgrasp_dataset::{SampleParams, SampleSpec, View};
 use affgrasp_detect::{accumulate_scores, WindowVote};
 use affgrasp_eval::affordance::{count_affordances, AffordanceCounts, THRESHOLDS};
 use affgrasp_eval::classification::{report, Prediction};
+use affgrasp_eval::metrics::Confusion;
+use affgrasp_eval::windows::{add_windows, true_votes, window_labels};
 use affgrasp_core::OrientationBin;
 use affgrasp_voxel::{VoxelGrid, Window, GRID};
 
@@ -34,13 +36,45 @@ fn the_pipeline_counts_generated_objects() {
     let specs = [SampleSpec::new(ObjectClass::Knife, 1, 3, View::Full).unwrap()];
     let params = SampleParams { surface_points: 5000, ..Default::default() };
     let counts = count_affordances(&model, &specs, &params).unwrap();
-    let r = counts.report(0.0);
+    let r = counts.affordances.report(0.0);
     assert_eq!(r.objects, 1);
     assert!(r.per_task["cut"].voxels > 0 && r.per_task["pound"].voxels > 0);
     for pair in r.roc.windows(2) {
         assert!(pair[1].tpr <= pair[0].tpr && pair[1].fpr <= pair[0].fpr, "rates fall as ε rises");
     }
-    assert!(THRESHOLDS.contains(&counts.youden_threshold()));
+    assert!(THRESHOLDS.contains(&counts.affordances.youden_threshold()));
+
+    // Every non-empty window is counted once; a knife's windows show its blade (cut), its
+    // handle (pound) and, for the windows over both, whichever has more voxels.
+    let windows = &counts.windows;
+    let truth: Vec<u64> = windows.counts.iter().map(|row| row.iter().sum()).collect();
+    assert!(truth.iter().sum::<u64>() > 0 && truth.iter().sum::<u64>() <= 240);
+    assert!(truth[Task::Cut.index()] > 0 && truth[Task::Pound.index()] > 0, "{truth:?}");
+    assert_eq!(truth[Task::Pour.index()] + truth[5], 0, "{truth:?}");
+    // A perfect window classifier separates the blade from the handle.
+    let ceiling = counts.ceiling.report(0.5);
+    for task in ["cut", "pound"] {
+        assert!(ceiling.per_task[task].f1 > 0.8, "ceiling {task} F1 {}", ceiling.per_task[task].f1);
+    }
+}
+
+#[test]
+fn true_votes_cast_the_majority_label_with_probability_one() {
+    let mut grid = VoxelGrid::empty();
+    let mut labels = vec![0u8; GRID * GRID * GRID];
+    for x in 0..3 {
+        grid.set([x, 0, 0]);
+        labels[VoxelGrid::index([x, 0, 0])] = Task::Poke.affordance().id();
+    }
+    grid.set([45, 45, 45]);
+    let window = |start| Window { size: 15, start };
+    let votes = [WindowVote { window: window([0, 0, 0]), probabilities: [0.0; 6] }, WindowVote { window: window([35, 35, 35]), probabilities: [0.0; 6] }];
+    let truth = true_votes(&votes, &grid, &labels).unwrap();
+    assert_eq!(truth[0].probabilities, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(truth[1].probabilities, [0.0, 0.0, 0.0, 0.0, 0.0, 1.0], "a window of unlabelled voxels is \"none\"");
+    let mut confusion = Confusion::new(window_labels());
+    add_windows(&mut confusion, &truth, &truth);
+    assert_eq!(confusion.scores().accuracy, 1.0);
 }
 
 #[test]

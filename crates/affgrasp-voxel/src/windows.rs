@@ -1,4 +1,4 @@
-use crate::{VoxelGrid, GRID};
+use crate::{VoxelError, VoxelGrid, GRID};
 
 /// The window side lengths λ of the paper's sliding-window pass.
 pub const WINDOW_SIZES: [usize; 6] = [15, 20, 25, 30, 35, 40];
@@ -66,5 +66,27 @@ impl Window {
             }
         }
         out
+    }
+
+    /// The most frequent label id among the window's occupied voxels (ties go to the smaller
+    /// id), or `None` for an empty window: the AFF-CNN's training target for the window
+    /// (docs/training.md). `labels` holds one id per voxel of the grid ([`crate::voxel_labels`]).
+    pub fn majority_label(&self, grid: &VoxelGrid, labels: &[u8]) -> Result<Option<u8>, VoxelError> {
+        if labels.len() != GRID * GRID * GRID {
+            return Err(VoxelError::Length { what: "voxel labels", got: labels.len(), expected: GRID * GRID * GRID });
+        }
+        let mut counts = [0u32; 256];
+        let r = |a: usize| self.start[a]..self.start[a] + self.size;
+        for x in r(0) {
+            for y in r(1) {
+                for z in r(2) {
+                    if grid.get([x, y, z]) {
+                        counts[labels[VoxelGrid::index([x, y, z])] as usize] += 1;
+                    }
+                }
+            }
+        }
+        let best = (1..256).fold(0, |b, id| if counts[id] > counts[b] { id } else { b });
+        Ok((counts[best] > 0).then_some(best as u8))
     }
 }

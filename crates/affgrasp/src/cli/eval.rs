@@ -46,11 +46,18 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
 
     // The threshold ε is chosen by the macro-averaged Youden's J on training objects, never on the test split.
-    let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?;
+    let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?.affordances;
     let epsilon = train.youden_threshold();
     let train_roc = train.report(epsilon).roc;
-    let aff_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?.report(epsilon);
-    let aff_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?.report(epsilon);
+    let detect_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?;
+    let detect_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?;
+    let aff_full = detect_full.affordances.report(epsilon);
+    let aff_partial = detect_partial.affordances.report(epsilon);
+    // What limits the F1: the AFF-CNN on single windows, and a perfect window classifier's F1.
+    let ceiling_full = detect_full.ceiling.report(epsilon);
+    let ceiling_partial = detect_partial.ceiling.report(epsilon);
+    let windows_full = detect_full.windows.scores();
+    let windows_partial = detect_partial.windows.scores();
 
     let test_full = specs(a.objects_per_class, Split::Test, false);
     let test_partial = specs(a.objects_per_class, Split::Test, true);
@@ -76,11 +83,19 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "orientation_accuracy_full": rows[0].2.orientation.accuracy,
         "orientation_accuracy_partial": rows[2].2.orientation.accuracy,
         "orientation_accuracy_full_on_partial": rows[1].2.orientation.accuracy,
+        "window_accuracy_full": windows_full.accuracy,
+        "window_accuracy_partial": windows_partial.accuracy,
+        "affordance_f1_ceiling_full": ceiling_full.mean_task_f1,
+        "affordance_f1_ceiling_partial": ceiling_partial.mean_task_f1,
         "real_meshes": real,
     });
     let full = json!({
         "summary": summary,
         "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_roc},
+        "windows": {
+            "full": {"scores": windows_full, "confusion": detect_full.windows, "ceiling": ceiling_full},
+            "partial": {"scores": windows_partial, "confusion": detect_partial.windows, "ceiling": ceiling_partial},
+        },
         "classification": rows.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
         "settings": {"objects_per_class": a.objects_per_class, "affordance_objects_per_class": a.affordance_objects_per_class, "surface_points": params.surface_points},
     });
@@ -130,6 +145,16 @@ fn markdown(r: &serde_json::Value) -> String {
     md += "## Affordance F1 per task\n\n| task | full | partial |\n|---|---|---|\n";
     for t in ["cut", "poke", "pound", "pour", "support"] {
         md += &format!("| {t} | {} | {} |\n", f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
+    }
+    md += "\n## Sliding windows: what limits the affordance F1\n\n";
+    md += "Every non-empty window of the test objects, its true label the majority affordance of its occupied voxels (\"none\" for parts that afford nothing; the AFF-CNN's training target). The ceiling is the F1 of Eq. 3–4 when every window votes its true label with probability 1: what a perfect window classifier would reach at the same ε.\n\n";
+    md += "| view | windows | window accuracy | window recall, mean over labels | affordance F1 | F1 ceiling |\n|---|---|---|---|---|---|\n";
+    for v in ["full", "partial"] {
+        let w = &r["windows"][v];
+        md += &format!(
+            "| {v} | {} | {} | {} | {} | {} |\n",
+            w["scores"]["samples"], f(&w["scores"]["accuracy"]), f(&w["scores"]["macro_recall"]), f(&r["affordance"][v]["mean_task_f1"]), f(&w["ceiling"]["mean_task_f1"]),
+        );
     }
     md += "\n## Classification and orientation (weighted averages)\n\n| train | test | class P | class R | class F1 | class acc | ort P | ort R | ort F1 | ort acc | ort error mean ° |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for row in r["classification"].as_array().into_iter().flatten() {
