@@ -39,4 +39,5 @@ from ._affgrasp import (  # noqa: F401
     viewpoint_on_sphere,
     voxel_of,
     voxelize,
+    window_labels,
 )

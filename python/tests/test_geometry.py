@@ -50,6 +50,25 @@ def test_windows_enumeration_and_extraction():
     assert (~empty == holds_origin).all()
 
 
+def test_window_labels_are_the_majority_of_occupied_voxels():
+    rng = np.random.default_rng(7)
+    grid = (rng.random((50, 50, 50)) < 0.02).astype(np.uint8)
+    grid[:20, :20, :20] = 0  # windows at the origin corner are empty
+    labels = rng.integers(0, 6, size=(50, 50, 50), dtype=np.uint8)
+    labels[30:, :, :] = 3  # a region where one label dominates
+    sizes, starts = affgrasp.sliding_windows()
+    ids = affgrasp.window_labels(grid, labels)
+    assert ids.shape == (240,) and ids.dtype == np.int64
+    for i, (size, start) in enumerate(zip(sizes, starts)):
+        x, y, z = (slice(s, s + size) for s in start)
+        inside = labels[x, y, z][grid[x, y, z] > 0]
+        expected = -1 if inside.size == 0 else int(np.argmax(np.bincount(inside, minlength=6)))  # ties: lower id
+        assert ids[i] == expected, (i, size, start)
+    assert (ids == -1).any() and (ids == 3).any()
+    with pytest.raises(affgrasp.VoxelGridError, match="labels must have shape"):
+        affgrasp.window_labels(grid, labels[:10])
+
+
 def test_errors_are_python_exceptions_with_clear_messages(tmp_path):
     with pytest.raises(affgrasp.GeometryInputError, match="empty or too small"):
         affgrasp.voxelize(np.zeros((0, 3)))

@@ -64,32 +64,23 @@ class Source:
 # The AFF-CNN's outputs: the five tasks, then "none" (a window of parts that afford nothing, such
 # as a hammer's or a pan's handle; see docs/training.md).
 NONE_LABEL = 5
-_SIZES, _STARTS = affgrasp.sliding_windows()
-
-
-def window_label(grid: np.ndarray, labels: np.ndarray, size: int, start: np.ndarray) -> int:
-    """The majority affordance of the occupied voxels inside a window, as an AFF-CNN target: task
-    index 0-4 for affordance ids 1-5, ``NONE_LABEL`` for id 0. Ties go to the lower id."""
-    x, y, z = (slice(int(s), int(s) + int(size)) for s in start)
-    ids = labels[x, y, z][grid[x, y, z] > 0]
-    counts = np.bincount(ids, minlength=6)
-    best = int(np.argmax(counts))
-    return NONE_LABEL if best == 0 else best - 1
 
 
 def window_samples(raw: dict, per_object: int, epoch: int) -> dict:
     """``per_object`` of the 240 sliding windows of every object in a ``Dataset`` batch, drawn
     uniformly from its non-empty ones (what inference sees), extracted and resized by the Rust
-    engine's own ``extract_windows``, each labelled by ``window_label``. Reproducible from the
-    objects' (class, instance) and ``epoch``."""
+    engine's own ``extract_windows``, each labelled by the engine's ``window_labels`` (the
+    majority affordance of the window's occupied voxels: task index 0-4 for affordance ids 1-5,
+    ``NONE_LABEL`` for id 0). Reproducible from the objects' (class, instance) and ``epoch``."""
     grids, tasks = [], []
     for grid, labels, cls, instance in zip(raw["grids"], raw["labels"], raw["classes"], raw["instances"]):
         cells, empty = affgrasp.extract_windows(grid)
+        ids = affgrasp.window_labels(grid, labels)
         candidates = np.flatnonzero(~empty)
         rng = np.random.default_rng([int(cls), int(instance), int(epoch), 0xAFF])
         for w in rng.choice(candidates, size=min(per_object, len(candidates)), replace=False):
             grids.append(cells[w])
-            tasks.append(window_label(grid, labels, _SIZES[w], _STARTS[w]))
+            tasks.append(NONE_LABEL if ids[w] == 0 else int(ids[w]) - 1)
     return {"grids": np.stack(grids), "tasks": np.asarray(tasks, dtype=np.int64)}
 
 

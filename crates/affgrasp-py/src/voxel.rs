@@ -1,4 +1,4 @@
-//! `voxelize`, `voxel_of`, `sliding_windows`, `extract_windows`.
+//! `voxelize`, `voxel_of`, `sliding_windows`, `extract_windows`, `window_labels`.
 
 use crate::convert::points_from;
 use crate::errors::{OrPyErr, VoxelGridError};
@@ -15,6 +15,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(voxel_of, m)?)?;
     m.add_function(wrap_pyfunction!(sliding_windows, m)?)?;
     m.add_function(wrap_pyfunction!(extract_windows, m)?)?;
+    m.add_function(wrap_pyfunction!(window_labels, m)?)?;
     Ok(())
 }
 
@@ -93,4 +94,25 @@ fn extract_windows<'py>(
     let n = empty.len();
     let arr = Array4::from_shape_vec((n, GRID, GRID, GRID), cells).expect("W×GRID³");
     Ok((arr.into_pyarray(py), Array1::from(empty).into_pyarray(py)))
+}
+
+/// The majority affordance id of each window's occupied voxels (`Window::majority_label`, the
+/// AFF-CNN's window target), −1 for empty windows: a `(W,)` int64 array in `sliding_windows` order.
+/// `labels` holds one affordance id per voxel of `grid`.
+#[pyfunction]
+fn window_labels<'py>(
+    py: Python<'py>,
+    grid: PyReadonlyArray3<'py, u8>,
+    labels: PyReadonlyArray3<'py, u8>,
+) -> PyResult<Bound<'py, PyArray1<i64>>> {
+    let grid = grid_from(&grid)?;
+    let view = labels.as_array();
+    if view.shape() != [GRID, GRID, GRID] {
+        return Err(VoxelGridError::new_err(format!("labels must have shape (50, 50, 50), got {:?}", view.shape())));
+    }
+    let labels: Vec<u8> = view.iter().copied().collect();
+    let ids = py
+        .detach(|| windows().iter().map(|w| w.majority_label(&grid, &labels).map(|id| id.map_or(-1, i64::from))).collect::<Result<Vec<_>, _>>())
+        .py_err()?;
+    Ok(Array1::from(ids).into_pyarray(py))
 }
