@@ -3,7 +3,9 @@
 //!
 //! The object's observed frame is placed on the table unturned (the observed frame already
 //! carries the object's rotation); its position is free within the workcell region, so a few
-//! placements are tried in a fixed order and the first the arm reaches is reported.
+//! placements are tried in a fixed order and the first the arm reaches is reported. At each
+//! placement every closed-form arm configuration is tried (elbow up or down, wrist flipped or
+//! not, ...): the first clear of the table counts.
 
 use crate::{PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_robot::{ArmIkOptions, ArmIkOutcome, HandJoints};
@@ -79,34 +81,47 @@ fn reach_at(
     let object_pose = robot.workcell.object_pose(x, y, 0.0, lowest_z)?;
     let target = object_pose * palm_pose;
     let options = ArmIkOptions { restarts: params.arm_ik_restarts, seed: params.seed, ..ArmIkOptions::default() };
-    let outcome = robot.arm.solve_ik(&target, &options)?;
-    Ok(match outcome {
-        ArmIkOutcome::Reached { joints, position_error, orientation_error } => {
-            let poses = robot.arm.link_poses(&joints, hand)?;
-            let mut skip: Vec<&str> = robot.distal_links();
-            skip.extend(TABLE_MOUNTED_LINKS);
-            let clearance = robot
-                .arm_collision
-                .table_distance(&poses, robot.workcell.table_top_z, &skip)?
-                .map_or(f64::INFINITY, |p| p.distance);
-            ArmReach {
-                reachable: clearance >= -params.collision_tolerance,
-                joints,
-                position_error,
-                orientation_error,
-                table_clearance: Some(clearance),
-                object_xy: (x, y),
-                placements_tried: 1,
+    let mut solutions = robot.arm.ik_solutions(&target, &options)?;
+    if solutions.is_empty() {
+        // No closed-form configuration within the limits: the restarts get their chance.
+        match robot.arm.solve_ik(&target, &options)? {
+            ArmIkOutcome::Reached { joints, .. } => solutions.push(joints),
+            ArmIkOutcome::Unreachable { closest, position_error, orientation_error } => {
+                return Ok(ArmReach {
+                    reachable: false,
+                    joints: closest,
+                    position_error,
+                    orientation_error,
+                    table_clearance: None,
+                    object_xy: (x, y),
+                    placements_tried: 1,
+                })
             }
         }
-        ArmIkOutcome::Unreachable { closest, position_error, orientation_error } => ArmReach {
-            reachable: false,
-            joints: closest,
-            position_error,
-            orientation_error,
-            table_clearance: None,
+    }
+    let mut skip: Vec<&str> = robot.distal_links();
+    skip.extend(TABLE_MOUNTED_LINKS);
+    let mut first: Option<ArmReach> = None;
+    for joints in solutions {
+        let poses = robot.arm.link_poses(&joints, hand)?;
+        let clearance = robot
+            .arm_collision
+            .table_distance(&poses, robot.workcell.table_top_z, &skip)?
+            .map_or(f64::INFINITY, |p| p.distance);
+        let palm = poses[robot.arm.model().link_index("sdh_palm")?];
+        let reach = ArmReach {
+            reachable: clearance >= -params.collision_tolerance,
+            joints,
+            position_error: (palm.translation.vector - target.translation.vector).norm(),
+            orientation_error: palm.rotation.angle_to(&target.rotation),
+            table_clearance: Some(clearance),
             object_xy: (x, y),
             placements_tried: 1,
-        },
-    })
+        };
+        if reach.reachable {
+            return Ok(reach);
+        }
+        first.get_or_insert(reach);
+    }
+    Ok(first.expect("at least one solution"))
 }

@@ -11,8 +11,10 @@ use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
 fn arm_check_ignores_the_fingertips_table_contact() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::nearest(180.0), 1024, 30.0).unwrap();
-    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
-    let grasp = report.outcome.grasp().expect("a knife/cut grasp");
+    // The search stops on batches, not on the wall clock, so a loaded machine gives the same grasp.
+    let params = PlannerParams { time_budget: std::time::Duration::from_secs(600), ..PlannerParams::default() };
+    let report = plan(&s.problem, &params, &robot).unwrap();
+    let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("a knife/cut grasp: {:?}", report.outcome));
     assert!(grasp.table_clearance < 0.0, "the fingertips reach the table plane: {}", grasp.table_clearance);
     assert!(grasp.approach.z < -0.9, "top-down approach");
     assert!(grasp.arm.reachable, "{:?}", grasp.arm);

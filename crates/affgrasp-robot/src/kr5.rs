@@ -1,6 +1,9 @@
 //! The KUKA KR5 sixx R850 carrying the SDH: arm forward kinematics to the flange and palm, and
-//! arm inverse kinematics for a palm pose (damped least squares, seeded restarts, joint limits).
+//! arm inverse kinematics for a palm pose: the closed-form configurations of its spherical-wrist
+//! structure ([`crate::kr5_closed_form`]), polished and limit-checked by damped least squares,
+//! which also searches from seeded restarts when the closed form has no answer within the limits.
 
+use crate::kr5_closed_form::{within_limits, ClosedFormKr5};
 use crate::model::{JointKind, KinematicModel};
 use crate::sdh::HandJoints;
 use crate::RobotError;
@@ -34,8 +37,9 @@ const DAMPING_FADE: f64 = 0.05;
 /// Tuning of [`Kr5Arm::solve_ik`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ArmIkOptions {
-    /// Starts tried in turn: the first from the target's direction, the rest random within the
-    /// limits (ChaCha8 seeded with `seed`), stopping at the first that converges.
+    /// Starts tried after the closed-form configurations: the first from the target's
+    /// direction, the rest random within the limits (ChaCha8 seeded with `seed`), stopping at
+    /// the first that converges.
     pub restarts: usize,
     pub max_iterations: usize,
     /// Damping λ of the least-squares step far from the target (metres); fades near it.
@@ -87,13 +91,13 @@ impl ArmIkOutcome {
     }
 }
 
-/// One movable joint on the base → palm chain, for the fast chain kinematics.
+/// One joint on the base → palm chain, for the fast chain kinematics.
 #[derive(Debug, Clone, Copy)]
-struct ChainStep {
-    origin: Isometry3<f64>,
-    axis: Vector3<f64>,
+pub(crate) struct ChainStep {
+    pub(crate) origin: Isometry3<f64>,
+    pub(crate) axis: Vector3<f64>,
     /// Which arm joint drives it (`None`: fixed).
-    arm_index: Option<usize>,
+    pub(crate) arm_index: Option<usize>,
 }
 
 /// The KR5 + SDH model (normally [`crate::bundled::KR5_SDH_URDF`]).
@@ -104,6 +108,8 @@ pub struct Kr5Arm {
     hand_q: [usize; 7],
     limits: [(f64, f64); 6],
     palm_chain: Vec<ChainStep>,
+    /// `None` when the model is not of the KR5's structure.
+    closed_form: Option<ClosedFormKr5>,
     flange: usize,
     palm: usize,
 }
@@ -170,12 +176,14 @@ impl Kr5Arm {
                 arm_index,
             });
         }
+        let closed_form = ClosedFormKr5::from_chain(&palm_chain);
         Ok(Kr5Arm {
             model,
             arm_q,
             hand_q,
             limits,
             palm_chain,
+            closed_form,
             flange,
             palm,
         })
@@ -222,6 +230,18 @@ impl Kr5Arm {
         Ok(self.link_poses(arm, &HandJoints::default())?[self.palm])
     }
 
+    /// The closed-form solver, if the model has the KR5's structure.
+    #[cfg(test)]
+    pub(crate) fn closed_form(&self) -> Option<&ClosedFormKr5> {
+        self.closed_form.as_ref()
+    }
+
+    /// The palm pose without limit checks.
+    #[cfg(test)]
+    pub(crate) fn palm_pose_unchecked(&self, arm: &[f64; 6]) -> Isometry3<f64> {
+        self.palm_kinematics(arm).0
+    }
+
     /// Palm pose and the 6×6 Jacobian (rows: linear, angular; world frame) without limit checks.
     fn palm_kinematics(&self, arm: &[f64; 6]) -> (Isometry3<f64>, SMatrix<f64, 6, 6>) {
         let mut pose = Isometry3::identity();
@@ -247,31 +267,20 @@ impl Kr5Arm {
         (pose, jacobian)
     }
 
-    /// Arm joints that put the palm at `target` (world frame), honouring the joint limits.
+    /// Arm joints that put the palm at `target` (world frame), honouring the joint limits: the
+    /// first of [`Kr5Arm::ik_solutions`], else the first restart that converges.
     pub fn solve_ik(
         &self,
         target: &Isometry3<f64>,
         options: &ArmIkOptions,
     ) -> Result<ArmIkOutcome, RobotError> {
-        let finite = target
-            .translation
-            .vector
-            .iter()
-            .chain(target.rotation.coords.iter())
-            .all(|v| v.is_finite());
-        if !finite {
-            return Err(RobotError::InvalidInput {
-                name: "target",
-                reason: "the palm target pose is not finite".into(),
-            });
-        }
-        if options.restarts == 0 || !(options.damping.is_finite() && options.damping > 0.0) {
-            return Err(RobotError::InvalidInput {
-                name: "options",
-                reason: format!(
-                    "need at least one restart and a positive damping (got {}, {})",
-                    options.restarts, options.damping
-                ),
+        Self::check_request(target, options)?;
+        if let Some(&joints) = self.closed_form_solutions(target, options).first() {
+            let (position_error, orientation_error) = self.errors_at(&joints, target);
+            return Ok(ArmIkOutcome::Reached {
+                joints,
+                position_error,
+                orientation_error,
             });
         }
         let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
@@ -303,6 +312,69 @@ impl Kr5Arm {
             position_error,
             orientation_error,
         })
+    }
+
+    /// Every distinct configuration within the joint limits that the closed form gives for
+    /// `target` (up to eight: A1 toward or away from the wrist, elbow up or down, wrist flipped
+    /// or not, in that fixed order), each polished to the tolerances of `options`. Empty when the
+    /// pose is out of reach, every branch violates a limit, or the model has no closed form.
+    pub fn ik_solutions(
+        &self,
+        target: &Isometry3<f64>,
+        options: &ArmIkOptions,
+    ) -> Result<Vec<[f64; 6]>, RobotError> {
+        Self::check_request(target, options)?;
+        Ok(self.closed_form_solutions(target, options))
+    }
+
+    fn check_request(target: &Isometry3<f64>, options: &ArmIkOptions) -> Result<(), RobotError> {
+        let finite = target
+            .translation
+            .vector
+            .iter()
+            .chain(target.rotation.coords.iter())
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err(RobotError::InvalidInput {
+                name: "target",
+                reason: "the palm target pose is not finite".into(),
+            });
+        }
+        if options.restarts == 0 || !(options.damping.is_finite() && options.damping > 0.0) {
+            return Err(RobotError::InvalidInput {
+                name: "options",
+                reason: format!(
+                    "need at least one restart and a positive damping (got {}, {})",
+                    options.restarts, options.damping
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    fn closed_form_solutions(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Vec<[f64; 6]> {
+        let Some(closed) = &self.closed_form else { return Vec::new() };
+        let mut out: Vec<[f64; 6]> = Vec::new();
+        for raw in closed.solve(target) {
+            let wrapped: Option<Vec<f64>> = (0..6).map(|i| within_limits(raw[i], self.limits[i])).collect();
+            let Some(wrapped) = wrapped else { continue };
+            // The closed form is exact for the model; the descent only removes rounding.
+            let (q, position_error, orientation_error) =
+                self.descend(std::array::from_fn(|i| wrapped[i]), target, options);
+            let converged = position_error <= options.position_tolerance
+                && orientation_error <= options.orientation_tolerance;
+            let new = out.iter().all(|s| s.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-6));
+            if converged && new {
+                out.push(q);
+            }
+        }
+        out
+    }
+
+    /// Position and orientation error of the palm at `q` from `target`.
+    fn errors_at(&self, q: &[f64; 6], target: &Isometry3<f64>) -> (f64, f64) {
+        let error = Self::error(&self.palm_kinematics(q).0, target);
+        (error.fixed_rows::<3>(0).norm(), error.fixed_rows::<3>(3).norm())
     }
 
     /// A1 turned toward the target, the other joints in a bent, non-singular posture.

@@ -17,6 +17,7 @@ pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
 pub use sdh::{Finger, FingertipContact, HandJoints, Sdh};
 pub mod collision;
 pub mod kr5;
+mod kr5_closed_form;
 pub mod workcell;
 
 pub use collision::{CollisionModel, ObjectCollider, Proximity};

@@ -46,8 +46,7 @@ fn ik_reaches_top_down_grasps_above_the_table() {
 #[test]
 fn ik_reaches_side_grasps_from_the_robot_side() {
     let arm = Kr5Arm::new().unwrap();
-    // Objects at the region's far edge: nearer ones put the wrist centre (0.16 m behind the
-    // palm) close to A2, where the damped least squares does not converge (see docs/planner.md).
+    // Objects at the region's far edge: nearer ones are out of reach (next test).
     for x in [0.65] {
         for y in [-0.2, 0.0, 0.2] {
             for roll in [0.0, std::f64::consts::FRAC_PI_2] {
@@ -58,4 +57,40 @@ fn ik_reaches_side_grasps_from_the_robot_side() {
             }
         }
     }
+}
+
+#[test]
+fn side_grasps_toward_the_robot_near_its_base_are_beyond_the_joint_limits() {
+    // These were once put down to the damped least squares not converging with the wrist centre
+    // near A2. The closed form enumerates every configuration: each breaks a limit (A1 ±170°
+    // for the wrist centre behind A1, A5 ±120° or A2/A3 for the others).
+    let arm = Kr5Arm::new().unwrap();
+    for x in [0.35, 0.5] {
+        let target = palm_target(Vector3::new(x - 0.2, 0.0, 0.15), Vector3::x(), 0.0);
+        assert!(arm.ik_solutions(&target, &ArmIkOptions::default()).unwrap().is_empty(), "x = {x}");
+        assert!(arm.solve_ik(&target, &ArmIkOptions::default()).unwrap().joints().is_none(), "x = {x}");
+    }
+}
+
+#[test]
+fn ik_solutions_are_distinct_within_limits_and_reach_the_target() {
+    let arm = Kr5Arm::new().unwrap();
+    let limits = arm.arm_limits();
+    let target = palm_target(Vector3::new(0.5, 0.1, 0.25), -Vector3::z(), 0.7);
+    let solutions = arm.ik_solutions(&target, &ArmIkOptions::default()).unwrap();
+    // A top-down grasp in front of the robot: elbow up and down, wrist flipped or not, and with
+    // A1 turned away (reaching over the back) if the limits allow it.
+    assert!((4..=8).contains(&solutions.len()), "{} solutions", solutions.len());
+    for (k, q) in solutions.iter().enumerate() {
+        for i in 0..6 {
+            assert!(q[i] >= limits[i].0 && q[i] <= limits[i].1, "solution {k}, A{}", i + 1);
+        }
+        let palm = arm.palm_pose(q).unwrap();
+        assert!((palm.translation.vector - target.translation.vector).norm() < 1e-5);
+        assert!(palm.rotation.angle_to(&target.rotation) < 1e-4);
+        for other in &solutions[..k] {
+            assert!(q.iter().zip(other).any(|(a, b)| (a - b).abs() > 1e-3), "solution {k} repeats one");
+        }
+    }
+    assert!(arm.ik_solutions(&Isometry3::translation(2.0, 0.0, 0.5), &ArmIkOptions::default()).unwrap().is_empty());
 }
