@@ -44,7 +44,7 @@ FINE_TUNE_MIX = (3, 1)
 # aff: batches of part crops (the paper's data), then of full-view windows, then of partial-view
 # windows, per period: crops alone do not teach what a window over several parts looks like.
 AFF_MIX = (1, 1, 1)
-AFF_SOURCE_LABELS = ("part crops", "windows, full views", "windows, partial views")  # co_partial: partial-view batches, then full-view batches, per period
+AFF_SOURCE_LABELS = ("part crops", "windows, full views", "windows, partial views")  # in --aff-mix order
 
 
 def parse_args() -> argparse.Namespace:

@@ -20,13 +20,13 @@ impl WindowVote {
     /// The most probable output (ties go to the earlier one) and its probability: `Some(task)`,
     /// or `None` when the window most likely shows parts that afford nothing.
     pub fn winner(&self) -> (Option<Task>, f32) {
-        let mut best = 0;
-        for t in 1..6 {
-            if self.probabilities[t] > self.probabilities[best] {
-                best = t;
-            }
-        }
+        let best = self.winning_output();
         (Task::ALL.get(best).copied(), self.probabilities[best])
+    }
+
+    /// The index of the most probable output (task index, 5 for "none"; ties go to the earlier).
+    pub fn winning_output(&self) -> usize {
+        (1..6).fold(0, |best, t| if self.probabilities[t] > self.probabilities[best] { t } else { best })
     }
 }
 
@@ -75,8 +75,8 @@ pub struct AffordanceScores {
 pub fn accumulate_scores(votes: &[WindowVote]) -> AffordanceScores {
     let mut sums = vec![[0f64; 6]; GRID * GRID * GRID];
     for vote in votes {
-        let (task, p) = vote.winner();
-        let slot = task.map_or(5, Task::index);
+        let slot = vote.winning_output();
+        let p = vote.probabilities[slot];
         let w = vote.window;
         for x in w.start[0]..w.start[0] + w.size {
             for y in w.start[1]..w.start[1] + w.size {

@@ -37,8 +37,7 @@ pub fn true_votes(votes: &[WindowVote], grid: &VoxelGrid, labels: &[u8]) -> Resu
 
 /// Counts each window's winner (`votes`) against its true label (`truth`, from [`true_votes`]).
 pub fn add_windows(confusion: &mut Confusion, votes: &[WindowVote], truth: &[WindowVote]) {
-    let output = |v: &WindowVote| v.winner().0.map_or(5, Task::index);
     for (v, t) in votes.iter().zip(truth) {
-        confusion.add(output(t), output(v));
+        confusion.add(t.winning_output(), v.winning_output());
     }
 }

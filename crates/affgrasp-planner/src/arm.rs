@@ -8,7 +8,7 @@
 //! not, ...): the first clear of the table counts.
 
 use crate::{PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_robot::{ArmIkOptions, ArmIkOutcome, HandJoints};
+use affgrasp_robot::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, HandJoints};
 use nalgebra::Isometry3;
 use serde::Serialize;
 
@@ -85,7 +85,9 @@ fn reach_at(
     if solutions.is_empty() {
         // No closed-form configuration within the limits: the restarts get their chance.
         match robot.arm.solve_ik(&target, &options)? {
-            ArmIkOutcome::Reached { joints, .. } => solutions.push(joints),
+            ArmIkOutcome::Reached { joints, position_error, orientation_error } => {
+                solutions.push(ArmIkSolution { joints, position_error, orientation_error })
+            }
             ArmIkOutcome::Unreachable { closest, position_error, orientation_error } => {
                 return Ok(ArmReach {
                     reachable: false,
@@ -102,18 +104,17 @@ fn reach_at(
     let mut skip: Vec<&str> = robot.distal_links();
     skip.extend(TABLE_MOUNTED_LINKS);
     let mut first: Option<ArmReach> = None;
-    for joints in solutions {
-        let poses = robot.arm.link_poses(&joints, hand)?;
+    for s in solutions {
+        let poses = robot.arm.link_poses(&s.joints, hand)?;
         let clearance = robot
             .arm_collision
             .table_distance(&poses, robot.workcell.table_top_z, &skip)?
             .map_or(f64::INFINITY, |p| p.distance);
-        let palm = poses[robot.arm.model().link_index("sdh_palm")?];
         let reach = ArmReach {
             reachable: clearance >= -params.collision_tolerance,
-            joints,
-            position_error: (palm.translation.vector - target.translation.vector).norm(),
-            orientation_error: palm.rotation.angle_to(&target.rotation),
+            joints: s.joints,
+            position_error: s.position_error,
+            orientation_error: s.orientation_error,
             table_clearance: Some(clearance),
             object_xy: (x, y),
             placements_tried: 1,

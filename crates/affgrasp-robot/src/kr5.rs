@@ -91,6 +91,16 @@ impl ArmIkOutcome {
     }
 }
 
+/// One arm configuration that reaches a palm pose ([`Kr5Arm::ik_solutions`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmIkSolution {
+    /// A1 … A6, within limits.
+    pub joints: [f64; 6],
+    /// Palm position (m) and orientation (rad) error, within the requested tolerances.
+    pub position_error: f64,
+    pub orientation_error: f64,
+}
+
 /// One joint on the base → palm chain, for the fast chain kinematics.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct ChainStep {
@@ -275,12 +285,11 @@ impl Kr5Arm {
         options: &ArmIkOptions,
     ) -> Result<ArmIkOutcome, RobotError> {
         Self::check_request(target, options)?;
-        if let Some(&joints) = self.closed_form_solutions(target, options).first() {
-            let (position_error, orientation_error) = self.errors_at(&joints, target);
+        if let Some(s) = self.closed_form_solutions(target, options).first() {
             return Ok(ArmIkOutcome::Reached {
-                joints,
-                position_error,
-                orientation_error,
+                joints: s.joints,
+                position_error: s.position_error,
+                orientation_error: s.orientation_error,
             });
         }
         let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
@@ -322,7 +331,7 @@ impl Kr5Arm {
         &self,
         target: &Isometry3<f64>,
         options: &ArmIkOptions,
-    ) -> Result<Vec<[f64; 6]>, RobotError> {
+    ) -> Result<Vec<ArmIkSolution>, RobotError> {
         Self::check_request(target, options)?;
         Ok(self.closed_form_solutions(target, options))
     }
@@ -352,9 +361,9 @@ impl Kr5Arm {
         Ok(())
     }
 
-    fn closed_form_solutions(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Vec<[f64; 6]> {
+    fn closed_form_solutions(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Vec<ArmIkSolution> {
         let Some(closed) = &self.closed_form else { return Vec::new() };
-        let mut out: Vec<[f64; 6]> = Vec::new();
+        let mut out: Vec<ArmIkSolution> = Vec::new();
         for raw in closed.solve(target) {
             let wrapped: Option<Vec<f64>> = (0..6).map(|i| within_limits(raw[i], self.limits[i])).collect();
             let Some(wrapped) = wrapped else { continue };
@@ -363,18 +372,12 @@ impl Kr5Arm {
                 self.descend(std::array::from_fn(|i| wrapped[i]), target, options);
             let converged = position_error <= options.position_tolerance
                 && orientation_error <= options.orientation_tolerance;
-            let new = out.iter().all(|s| s.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-6));
+            let new = out.iter().all(|s| s.joints.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-6));
             if converged && new {
-                out.push(q);
+                out.push(ArmIkSolution { joints: q, position_error, orientation_error });
             }
         }
         out
-    }
-
-    /// Position and orientation error of the palm at `q` from `target`.
-    fn errors_at(&self, q: &[f64; 6], target: &Isometry3<f64>) -> (f64, f64) {
-        let error = Self::error(&self.palm_kinematics(q).0, target);
-        (error.fixed_rows::<3>(0).norm(), error.fixed_rows::<3>(3).norm())
     }
 
     /// A1 turned toward the target, the other joints in a bent, non-singular posture.

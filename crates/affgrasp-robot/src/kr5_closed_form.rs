@@ -7,7 +7,7 @@
 //! of another structure gets no closed form (the damped least squares still runs).
 
 use crate::kr5::ChainStep;
-use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector2, Vector3};
 use std::f64::consts::PI;
 
 /// Geometric tolerance (metres, or unit-vector components) for the structure checks.
@@ -134,7 +134,7 @@ impl ClosedFormKr5 {
                 let upper = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn)
                     * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), theta2 + theta3);
                 let wrist_rotation = (upper.inverse() * target.rotation * self.palm_rotation.inverse()).to_rotation_matrix();
-                for [a4, a5, a6] in xyx_angles(Rotation3::matrix(&wrist_rotation)) {
+                for [a4, a5, a6] in xyx_angles(wrist_rotation.matrix()) {
                     let s = self.signs;
                     out.push([s[0] * turn, s[1] * theta2, s[2] * theta3, s[3] * a4, s[4] * a5, s[5] * a6]);
                 }

@@ -21,5 +21,5 @@ mod kr5_closed_form;
 pub mod workcell;
 
 pub use collision::{CollisionModel, ObjectCollider, Proximity};
-pub use kr5::{ArmIkOptions, ArmIkOutcome, Kr5Arm};
+pub use kr5::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, Kr5Arm};
 pub use workcell::Workcell;

@@ -77,7 +77,7 @@ fn ik_solutions_are_distinct_within_limits_and_reach_the_target() {
     let arm = Kr5Arm::new().unwrap();
     let limits = arm.arm_limits();
     let target = palm_target(Vector3::new(0.5, 0.1, 0.25), -Vector3::z(), 0.7);
-    let solutions = arm.ik_solutions(&target, &ArmIkOptions::default()).unwrap();
+    let solutions: Vec<[f64; 6]> = arm.ik_solutions(&target, &ArmIkOptions::default()).unwrap().iter().map(|s| s.joints).collect();
     // A top-down grasp in front of the robot: elbow up and down, wrist flipped or not, and with
     // A1 turned away (reaching over the back) if the limits allow it.
     assert!((4..=8).contains(&solutions.len()), "{} solutions", solutions.len());
