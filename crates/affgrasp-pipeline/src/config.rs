@@ -57,6 +57,14 @@ pub struct PipelineConfig {
     /// detection quality over all voxels; a low ε that marks a whole pan as "support" would leave
     /// no handle to grasp, while the pan's own handle still scores lower than its body. 0.1.
     pub min_allowed_fraction: f64,
+    /// The mirror of [`Self::min_allowed_fraction`]: when A_t at ε covers less than this
+    /// fraction of the planner's points, the detector has missed a part that every object of a
+    /// ψ = −1 class has (a knife's blade, a screwdriver's tip), and the threshold is lowered in
+    /// steps of 0.1 until it does (down to 0.1, and never below the point where less than
+    /// `min_allowed_fraction` is left to hold). 0.05: on the generated training objects the
+    /// smallest such part, a screwdriver's tip, covers at least 8 % of the surface (pinned by the
+    /// test `every_avoided_part_is_larger_than_min_avoided_fraction`).
+    pub min_avoided_fraction: f64,
     /// Plan with O_t and D (the paper's task constraints). `false` runs the same planner with
     /// every point allowed and no approach cone: the baseline of the benchmarks.
     pub constrained: bool,
@@ -73,6 +81,7 @@ impl Default for PipelineConfig {
             settle: SettleParams::default(),
             constrained: true,
             min_allowed_fraction: 0.1,
+            min_avoided_fraction: 0.05,
         }
     }
 }
@@ -95,6 +104,15 @@ impl PipelineConfig {
         }
         if !(0.0..1.0).contains(&self.min_allowed_fraction) {
             return bad("min_allowed_fraction", format!("must lie in [0, 1), got {}", self.min_allowed_fraction));
+        }
+        if !(0.0..1.0).contains(&self.min_avoided_fraction) {
+            return bad("min_avoided_fraction", format!("must lie in [0, 1), got {}", self.min_avoided_fraction));
+        }
+        if self.min_allowed_fraction + self.min_avoided_fraction > 1.0 {
+            return bad(
+                "min_avoided_fraction",
+                format!("with min_allowed_fraction {} it asks for more than every point, got {}", self.min_allowed_fraction, self.min_avoided_fraction),
+            );
         }
         self.planner.validate()?;
         self.settle.validate()?;

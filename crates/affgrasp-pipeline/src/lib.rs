@@ -8,6 +8,7 @@ mod normals;
 mod observation;
 mod pipeline;
 mod shell;
+mod threshold;
 
 pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
 pub use error::PipelineError;

@@ -1,6 +1,7 @@
 //! The pipeline: load once, then observe → detect and classify → constrain → plan → settle.
 
 use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
+use crate::threshold::{avoid_threshold, AvoidFractions};
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;
@@ -57,8 +58,9 @@ pub struct StageTimings {
 #[derive(Debug, Clone)]
 pub struct GraspRun {
     pub task: Task,
-    /// The affordance threshold used for A_t: the configured ε, or higher where an avoided part
-    /// would otherwise cover the object (see [`PipelineConfig::min_allowed_fraction`]).
+    /// The affordance threshold used for A_t: the configured ε, or for ψ = −1 higher where an
+    /// avoided part would otherwise cover the object and lower where it would be missing (see
+    /// [`PipelineConfig::min_allowed_fraction`] and [`PipelineConfig::min_avoided_fraction`]).
     pub epsilon: f32,
     pub detection: Detection,
     pub classification: Classification,
@@ -205,7 +207,13 @@ impl Pipeline {
         let class = classification.class;
         let preference = psi(task, class).ok();
         let avoid = preference == Some(Preference::Avoid) && self.config.constrained;
-        let epsilon = constraint_threshold(&detection, &planner_points, task, self.config.epsilon, avoid.then_some(self.config.min_allowed_fraction));
+        let epsilon = if avoid {
+            let scores: Vec<f32> = planner_points.iter().map(|&i| detection.point_scores[i][task.index()]).collect();
+            let fractions = AvoidFractions { allowed: self.config.min_allowed_fraction, avoided: self.config.min_avoided_fraction };
+            avoid_threshold(&scores, self.config.epsilon, fractions)
+        } else {
+            self.config.epsilon
+        };
         let afforded = detection.afforded(task, epsilon);
         let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();
         let mut run = GraspRun {
@@ -250,21 +258,6 @@ impl Pipeline {
         run.timings.plan_s = clock.elapsed().as_secs_f64();
         run.timings.total_s = started.elapsed().as_secs_f64();
         Ok(run)
-    }
-}
-
-/// ε, raised in steps of 0.1 while the points to avoid leave fewer than `min_allowed` (a
-/// fraction) of the planner's points to hold, for ψ = −1 pairs (`None` otherwise).
-fn constraint_threshold(detection: &Detection, planner_points: &[usize], task: Task, epsilon: f32, min_allowed: Option<f64>) -> f32 {
-    let Some(fraction) = min_allowed else { return epsilon };
-    let needed = (fraction * planner_points.len() as f64).ceil() as usize;
-    let mut eps = epsilon;
-    loop {
-        let free = planner_points.iter().filter(|&&i| detection.point_scores[i][task.index()] <= eps).count();
-        if free >= needed || eps >= 0.95 {
-            return eps;
-        }
-        eps = ((eps * 10.0).round() + 1.0) / 10.0;
     }
 }
 

@@ -129,3 +129,25 @@ fn an_avoided_part_never_leaves_the_hand_nothing_to_hold() {
     assert!(allowed as f64 >= p.config().min_allowed_fraction * run.planner_points.len() as f64 || run.epsilon >= 0.95, "{allowed} allowed at ε = {}", run.epsilon);
     assert!(run.allowed.iter().zip(&run.affords).all(|(a, f)| a != f), "ψ = −1: O_t is exactly the points that do not afford support");
 }
+
+/// The premise of `min_avoided_fraction`: on every generated training object of a class with a
+/// part to avoid, that part covers more of the surface than the fraction below which the
+/// threshold is lowered.
+#[test]
+fn every_avoided_part_is_larger_than_min_avoided_fraction() {
+    use affgrasp_constraints::{psi, Preference};
+    use affgrasp_dataset::{split_of, Split};
+    let fraction = PipelineConfig::default().min_avoided_fraction;
+    for class in ObjectClass::ALL {
+        for task in Task::ALL.into_iter().filter(|&t| psi(t, class) == Ok(Preference::Avoid)) {
+            let seeds = (0..60).filter(|&s| split_of(class, s) == Split::Train);
+            for seed in seeds {
+                let object = affgrasp_synth::generate(class, seed).unwrap();
+                let labels = object.face_affordances();
+                let area = |keep: &dyn Fn(usize) -> bool| (0..labels.len()).filter(|&f| keep(f)).map(|f| object.mesh.face_area(f)).sum::<f64>();
+                let part = area(&|f| labels[f].task() == Some(task)) / area(&|_| true);
+                assert!(part > fraction, "{class} {seed}: its {task} part covers {part:.3} of the surface");
+            }
+        }
+    }
+}
