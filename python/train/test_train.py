@@ -102,3 +102,19 @@ def test_export_writes_a_card_with_the_weights_hash(tmp_path):
         "sha256": hashlib.sha256((tmp_path / "aff_cnn.safetensors").read_bytes()).hexdigest(),
     }
     assert written["onnx_max_abs_difference"] <= 1e-5
+
+
+def test_stages_are_checked_and_a_subset_keeps_the_earlier_records(tmp_path):
+    import argparse
+
+    import train_all
+
+    with pytest.raises(argparse.ArgumentTypeError, match="unknown stage"):
+        train_all.parse_stages("aff,co_half")
+    assert train_all.parse_stages("aff, co_partial") == ["aff", "co_partial"]
+    a = argparse.Namespace(out=tmp_path, stages=["aff"])
+    with pytest.raises(SystemExit, match="does not exist"):
+        train_all.previous_report(a)
+    (tmp_path / "eval.json").write_text('{"command": "python old", "stages": {"co_full": {}, "aff": {}}}')
+    report = train_all.previous_report(a)
+    assert report["stage_commands"] == {"co_full": "python old", "aff": "python old"}

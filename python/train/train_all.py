@@ -15,6 +15,9 @@ and co_cnn.* from whichever CO-CNN has the best mean of its four accuracies (cla
 orientation, full and partial views); with loss curves and eval.json. The sample budget
 (--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split 45 / 25 / 30 % between co_full,
 co_partial and aff unless --co-full-samples / --co-partial-samples / --aff-samples say otherwise.
+--stages trains some of the stages only (e.g. `--stages aff --init-aff W` continues one network):
+the other networks' files in --out stay, and eval.json keeps their records, with the command
+that produced each stage under `stage_commands`.
 """
 
 from __future__ import annotations
@@ -47,6 +50,14 @@ AFF_MIX = (1, 1, 1)
 AFF_SOURCE_LABELS = ("part crops", "windows, full views", "windows, partial views")  # in --aff-mix order
 
 
+def parse_stages(text: str) -> list[str]:
+    stages = [s.strip() for s in text.split(",") if s.strip()]
+    unknown = [s for s in stages if s not in SHARES]
+    if unknown or not stages:
+        raise argparse.ArgumentTypeError(f"unknown stage(s) {unknown or text!r}; choose from {', '.join(SHARES)}")
+    return stages
+
+
 def parse_args() -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", type=Path, required=True, help="where the weights, cards, curves and eval.json go")
@@ -68,6 +79,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=20170)
+    p.add_argument("--stages", type=parse_stages, default=list(SHARES), help="which stages to run (comma list, default all); the other networks' files and records in --out are kept")
     return p.parse_args()
 
 
@@ -165,21 +177,36 @@ def evaluate_aff_stage(a: argparse.Namespace, run_dir: Path) -> dict:
     return result
 
 
+def previous_report(a: argparse.Namespace) -> dict:
+    """The records of an earlier run in --out, which a run of some stages only updates.
+
+    `stage_commands` then says which command produced each network (runs before this flag
+    recorded one `command` for all stages)."""
+    path = a.out / "eval.json"
+    if not path.exists():
+        raise SystemExit(f"--stages {','.join(a.stages)} keeps the other networks of an earlier run, but {path} does not exist")
+    report = json.loads(path.read_text())
+    report.setdefault("stage_commands", {name: report["command"] for name in report.get("stages", {})})
+    return report
+
+
 def main() -> None:
     a = parse_args()
     torch.set_num_threads(a.threads)
     a.runs.mkdir(parents=True, exist_ok=True)
     a.out.mkdir(parents=True, exist_ok=True)
-    configs = stage_configs(a)
-    report: dict = {
-        # A fresh run with these arguments reproduces the files (--resume only continues one).
-        "command": " ".join(["python", "python/train/train_all.py", *(x for x in sys.argv[1:] if x != "--resume")]),
-        "stages": {},
-        "co_cnn_candidates": {},
-        "exported": {},
+    configs = [c for c in stage_configs(a) if c.name in a.stages]
+    missing = [f"{c.name} starts from {c.init_from}" for c in configs if c.init_from and c.init_from not in {str(a.runs / d.name / "final.pt") for d in configs} and not Path(c.init_from).exists()]
+    if missing:
+        raise SystemExit("cannot start: " + "; ".join(missing) + ", which does not exist (run that stage too, or pass --init-co / --init-aff)")
+    # A fresh run with these arguments reproduces the files (--resume only continues one).
+    command = " ".join(["python", "python/train/train_all.py", *(x for x in sys.argv[1:] if x != "--resume")])
+    report = previous_report(a) if set(a.stages) != set(SHARES) else {"stages": {}, "co_cnn_candidates": {}, "exported": {}, "stage_commands": {}}
+    report.update({
+        "command": command,
         "test_split": {"objects_per_class": a.objects_per_class, "samples_per_set": a.eval_samples, "epoch": 0},
         "environment": {"torch": torch.__version__, "python": platform.python_version(), "threads": a.threads},
-    }
+    })
 
     def write_report() -> None:
         (a.out / "eval.json").write_text(json.dumps(report, indent=2) + "\n")
@@ -194,6 +221,7 @@ def main() -> None:
             # Over every invocation (a resumed stage logs only the steps it ran).
             "train_s_logged": round(sum(r["s_per_step"] for r in read_log(a.runs / cfg.name / "log.jsonl")), 1),
         }
+        report["stage_commands"][cfg.name] = command
         if cfg.kind == "co-cnn":
             report["co_cnn_candidates"][cfg.name] = evaluate_co_stage(a, final.parent)
             # Every CO-CNN stage is also kept under its own name: `affgrasp eval` reports the
@@ -210,7 +238,7 @@ def main() -> None:
             report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))
             plot_aff(a.runs / "aff" / "log.jsonl", a.out / "aff_cnn_loss.png", [(l, w) for l, w in zip(AFF_SOURCE_LABELS, a.aff_mix) if w > 0])
         write_report()
-    print(f"[done] shipped {report['co_cnn_shipped']} as co_cnn; wrote {a.out}", flush=True)
+    print(f"[done] shipped {report.get('co_cnn_shipped', '(no CO-CNN)')} as co_cnn; wrote {a.out}", flush=True)
 
 
 if __name__ == "__main__":
