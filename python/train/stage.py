@@ -37,6 +37,9 @@ class StageConfig:
     init_mode: str = "all"  # "all" (fine-tune) or "trunk" (convolutions only)
     bf16: bool = True
     momentum: float = 0.9
+    # The data epoch every stream starts at: a run that continues trained weights starts past the
+    # epochs they were trained on, so it sees new views and windows of the training objects.
+    first_epoch: int = 0
     extra: dict = field(default_factory=dict)
 
     @property
@@ -142,7 +145,7 @@ def run_stage(cfg: StageConfig, run_dir: Path, resume: bool) -> Path:
     optimizer = make_optimizer(cfg, net)
     scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=cfg.lr_step, gamma=cfg.gamma)
     step = 0
-    positions = [(0, 0)] * len(cfg.sources)
+    positions = [(cfg.first_epoch, 0)] * len(cfg.sources)
     if resume and checkpoint.exists():
         state = torch.load(checkpoint, map_location="cpu", weights_only=False)
         net.load_state_dict(state["model"])

@@ -79,6 +79,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=20170)
+    p.add_argument("--first-epoch", type=int, default=0, help="data epoch the streams start at; a run continuing trained weights should start past the epochs they saw")
     p.add_argument("--stages", type=parse_stages, default=list(SHARES), help="which stages to run (comma list, default all); the other networks' files and records in --out are kept")
     return p.parse_args()
 
@@ -104,7 +105,7 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
     crops = Source("crops", "train", a.objects_per_class)
     windows = lambda partial: Source("windows", "train", a.objects_per_class, partial=partial)
     co_init = str(a.init_co) if a.init_co else None
-    common = dict(batch_size=a.batch_size, optimizer=a.optimizer, gamma=a.gamma, bf16=not a.fp32)
+    common = dict(batch_size=a.batch_size, optimizer=a.optimizer, gamma=a.gamma, bf16=not a.fp32, first_epoch=a.first_epoch)
 
     full = StageConfig(
         name="co_full", kind="co-cnn", sources=[(objects(False), 1)], samples=stage_samples(a, "co_full"),
