@@ -13,8 +13,9 @@ Stages (each checkpointed in RUNS/<stage>/, resumable), in this order:
 Each network is evaluated on the test split and exported as soon as its stage ends: aff_cnn.*,
 and co_cnn.* from whichever CO-CNN has the best mean of its four accuracies (class and
 orientation, full and partial views); with loss curves and eval.json. The sample budget
-(--budget-samples, default 130k ≈ 2 h on 2 idle cores) is split 45 / 25 / 30 % between co_full,
-co_partial and aff unless --co-full-samples / --co-partial-samples / --aff-samples say otherwise.
+(--budget-samples, default 100k: about 2 h on 2 idle cores at the measured ~70 ms per sample,
+data generation included) is split 45 / 25 / 30 % between co_full, co_partial and aff unless
+--co-full-samples / --co-partial-samples / --aff-samples say otherwise.
 --stages trains some of the stages only (e.g. `--stages aff --init-aff W` continues one network):
 the other networks' files in --out stay, and eval.json keeps their records, with the command
 that produced each stage under `stage_commands`.
@@ -63,7 +64,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--out", type=Path, required=True, help="where the weights, cards, curves and eval.json go")
     p.add_argument("--runs", type=Path, default=HERE / "runs", help="checkpoints and logs (default python/train/runs)")
     p.add_argument("--resume", action="store_true", help="continue the runs in --runs")
-    p.add_argument("--budget-samples", type=int, default=130_000, help="training samples over all stages")
+    p.add_argument("--budget-samples", type=int, default=100_000, help="training samples over all stages (about 2 h on 2 idle cores)")
     p.add_argument("--co-full-samples", type=int, help="override co_full's share of the budget")
     p.add_argument("--co-partial-samples", type=int, help="override co_partial's share of the budget")
     p.add_argument("--aff-samples", type=int, help="override aff's share of the budget")
