@@ -179,6 +179,15 @@ def evaluate_aff_stage(a: argparse.Namespace, run_dir: Path) -> dict:
     return result
 
 
+def check_starting_weights(a: argparse.Namespace, configs: list[StageConfig]) -> None:
+    """Stops before training when a stage starts from weights that neither exist nor come from a
+    stage of this invocation (a subset of --stages whose predecessor is missing in --runs)."""
+    made_here = {str(a.runs / c.name / "final.pt") for c in configs}
+    missing = [f"{c.name} starts from {c.init_from}" for c in configs if c.init_from and c.init_from not in made_here and not Path(c.init_from).exists()]
+    if missing:
+        raise SystemExit("cannot start: " + "; ".join(missing) + ", which does not exist (run that stage too, or pass --init-co / --init-aff)")
+
+
 def previous_report(a: argparse.Namespace) -> dict:
     """The records of an earlier run in --out, which a run of some stages only updates.
 
@@ -198,9 +207,7 @@ def main() -> None:
     a.runs.mkdir(parents=True, exist_ok=True)
     a.out.mkdir(parents=True, exist_ok=True)
     configs = [c for c in stage_configs(a) if c.name in a.stages]
-    missing = [f"{c.name} starts from {c.init_from}" for c in configs if c.init_from and c.init_from not in {str(a.runs / d.name / "final.pt") for d in configs} and not Path(c.init_from).exists()]
-    if missing:
-        raise SystemExit("cannot start: " + "; ".join(missing) + ", which does not exist (run that stage too, or pass --init-co / --init-aff)")
+    check_starting_weights(a, configs)
     # A fresh run with these arguments reproduces the files (--resume only continues one).
     command = " ".join(["python", "python/train/train_all.py", *(x for x in sys.argv[1:] if x != "--resume")])
     report = previous_report(a) if set(a.stages) != set(SHARES) else {"stages": {}, "co_cnn_candidates": {}, "exported": {}, "stage_commands": {}}

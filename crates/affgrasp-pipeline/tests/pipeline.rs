@@ -143,9 +143,9 @@ fn every_avoided_part_is_larger_than_min_avoided_fraction() {
             let seeds = (0..60).filter(|&s| split_of(class, s) == Split::Train);
             for seed in seeds {
                 let object = affgrasp_synth::generate(class, seed).unwrap();
-                let labels = object.face_affordances();
-                let area = |keep: &dyn Fn(usize) -> bool| (0..labels.len()).filter(|&f| keep(f)).map(|f| object.mesh.face_area(f)).sum::<f64>();
-                let part = area(&|f| labels[f].task() == Some(task)) / area(&|_| true);
+                let areas: Vec<f64> = (0..object.mesh.faces().len()).map(|f| object.mesh.face_area(f)).collect();
+                let on_part: f64 = object.face_affordances().iter().zip(&areas).filter(|(l, _)| l.task() == Some(task)).map(|(_, a)| a).sum();
+                let part = on_part / areas.iter().sum::<f64>();
                 assert!(part > fraction, "{class} {seed}: its {task} part covers {part:.3} of the surface");
             }
         }
