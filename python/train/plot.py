@@ -32,10 +32,11 @@ def _curve(ax, steps: np.ndarray, values: np.ndarray, label: str, color: str) ->
 
 def plot_co(full_log: Path, partial_log: Path | None, out: Path, fine_tune_mix: tuple[int, int]) -> None:
     """``fine_tune_mix`` = (partial, full) batches per period of the fine-tune (its first steps of
-    each period are partial views), so its two kinds of batch are drawn as separate curves."""
+    each period are partial views), so its two kinds of batch are drawn as separate curves.
+    Either log may be missing (a run of the fine-tune alone has no ``co_full`` log)."""
     fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     curves = []
-    full_rows = read_log(full_log)
+    full_rows = read_log(full_log) if full_log.exists() else []
     curves.append(("full views", full_rows, 0, "tab:blue"))
     if partial_log is not None and partial_log.exists():
         rows = read_log(partial_log)

@@ -118,3 +118,23 @@ def test_stages_are_checked_and_a_subset_keeps_the_earlier_records(tmp_path):
     (tmp_path / "eval.json").write_text('{"command": "python old", "stages": {"co_full": {}, "aff": {}}}')
     report = train_all.previous_report(a)
     assert report["stage_commands"] == {"co_full": "python old", "aff": "python old"}
+
+
+def test_a_fine_tune_alone_starts_from_given_weights_and_finds_earlier_candidates_in_out(tmp_path, monkeypatch):
+    import sys
+
+    import train_all
+
+    monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", str(tmp_path / "out"), "--runs", str(tmp_path / "runs"),
+                                      "--stages", "co_partial", "--init-co-partial", str(tmp_path / "shipped.safetensors")])
+    a = train_all.parse_args()
+    (partial,) = [c for c in train_all.stage_configs(a) if c.name in a.stages]
+    assert partial.init_from == str(tmp_path / "shipped.safetensors")
+    with pytest.raises(SystemExit, match="shipped.safetensors, which does not exist"):
+        train_all.check_starting_weights(a, [partial])
+    assert train_all.co_candidate_weights(a, "co_partial", {"co_partial"}) == tmp_path / "runs" / "co_partial" / "final.pt"
+    with pytest.raises(SystemExit, match="co_cnn_full.safetensors does not exist"):
+        train_all.co_candidate_weights(a, "co_full", {"co_partial"})
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "co_cnn_full.safetensors").write_bytes(b"")
+    assert train_all.co_candidate_weights(a, "co_full", {"co_partial"}) == tmp_path / "out" / "co_cnn_full.safetensors"

@@ -18,7 +18,9 @@ data generation included) is split 45 / 25 / 30 % between co_full, co_partial an
 --co-full-samples / --co-partial-samples / --aff-samples say otherwise.
 --stages trains some of the stages only (e.g. `--stages aff --init-aff W` continues one network):
 the other networks' files in --out stay, and eval.json keeps their records, with the command
-that produced each stage under `stage_commands`.
+that produced each stage under `stage_commands`; `--stages co_partial --init-co-partial W`
+continues a fine-tune, and the shipped co_cnn is then picked among the new co_partial and the
+co_full exported earlier.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import numpy as np  # noqa: E402
+import safetensors.torch  # noqa: E402
 import torch  # noqa: E402
 
 from data import Source, test_samples  # noqa: E402
@@ -75,6 +78,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--gamma", type=float, default=0.95)
     p.add_argument("--fp32", action="store_true", help="train in float32 instead of bfloat16 autocast")
     p.add_argument("--init-co", type=Path, help="start co_full from these CO-CNN weights (safetensors) instead of from scratch; aff then takes its trunk from them and runs first")
+    p.add_argument("--init-co-partial", type=Path, help="start co_partial from these CO-CNN weights (safetensors) instead of this run's co_full, e.g. to continue the shipped co_cnn_partial with --stages co_partial")
     p.add_argument("--init-aff", type=Path, help="continue aff from these AFF-CNN weights (safetensors, all layers) instead of from a CO-CNN trunk")
     p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops, full-view windows, partial-view windows (default 1,1,1)")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
@@ -115,7 +119,7 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
     partial = StageConfig(
         name="co_partial", kind="co-cnn", sources=[(objects(True), FINE_TUNE_MIX[0]), (objects(False), FINE_TUNE_MIX[1])],
         samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
-        seed=a.seed + 1, init_from=str(a.runs / "co_full" / "final.pt"), init_mode="all", **common,
+        seed=a.seed + 1, init_from=str(a.init_co_partial or a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
     aff_sources = [(crops, a.aff_mix[0]), (windows(False), a.aff_mix[1]), (windows(True), a.aff_mix[2])]
     aff = StageConfig(
@@ -130,9 +134,26 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
 
 
 def load(kind: str, path: Path) -> Net:
+    """A network from a stage's final.pt or from exported .safetensors weights."""
     net = Net(architecture(kind))
-    net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    state = safetensors.torch.load_file(str(path)) if path.suffix == ".safetensors" else torch.load(path, map_location="cpu", weights_only=True)
+    net.load_state_dict(state)
     return net.to(memory_format=torch.channels_last_3d).eval()
+
+
+CO_STEMS = {"co_full": "co_cnn_full", "co_partial": "co_cnn_partial"}
+
+
+def co_candidate_weights(a: argparse.Namespace, name: str, trained_here: set[str]) -> Path:
+    """Where the weights of CO-CNN candidate ``name`` are: its final.pt if this invocation trained
+    it, else the copy an earlier run exported to --out (a run of some stages may find the best
+    candidate among networks it did not train, whose checkpoints are elsewhere or gone)."""
+    if name in trained_here:
+        return a.runs / name / "final.pt"
+    exported = a.out / f"{CO_STEMS[name]}.safetensors"
+    if not exported.exists():
+        raise SystemExit(f"the best CO-CNN is {name} of an earlier run, but {exported} does not exist")
+    return exported
 
 
 def check_grids(a: argparse.Namespace, kind: str) -> np.ndarray:
@@ -222,6 +243,7 @@ def main() -> None:
 
     # Each network is exported as soon as its stage is done (and CO-CNN again if the fine-tune
     # beats it), so an interrupted run still leaves usable weights.
+    trained_co: set[str] = set()
     for cfg in configs:
         final = run_stage(cfg, a.runs / cfg.name, resume=a.resume)
         report["stages"][cfg.name] = {
@@ -235,11 +257,13 @@ def main() -> None:
             report["co_cnn_candidates"][cfg.name] = evaluate_co_stage(a, final.parent)
             # Every CO-CNN stage is also kept under its own name: `affgrasp eval` reports the
             # paper's three rows (trained full / tested full, full / partial, partial / partial).
-            stem = {"co_full": "co_cnn_full", "co_partial": "co_cnn_partial"}[cfg.name]
+            stem = CO_STEMS[cfg.name]
             report["exported"][stem] = export(load("co-cnn", final), a.out, stem, check_grids(a, "co-cnn"))
+            trained_co.add(cfg.name)
             chosen = max(report["co_cnn_candidates"], key=lambda n: report["co_cnn_candidates"][n]["mean_accuracy"])
-            if report.get("co_cnn_shipped") != chosen:
-                report["exported"]["co_cnn"] = export(load("co-cnn", a.runs / chosen / "final.pt"), a.out, "co_cnn", check_grids(a, "co-cnn"))
+            # A retrained candidate is exported again even if it keeps its title.
+            if report.get("co_cnn_shipped") != chosen or chosen == cfg.name:
+                report["exported"]["co_cnn"] = export(load("co-cnn", co_candidate_weights(a, chosen, trained_co)), a.out, "co_cnn", check_grids(a, "co-cnn"))
                 report["co_cnn_shipped"] = chosen
             plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png", FINE_TUNE_MIX)
         else:
