@@ -1,16 +1,10 @@
 //! The `affgrasp` binary end to end: outputs, JSON, one-line errors and exit codes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn affgrasp(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_affgrasp")).args(args).output().expect("the binary runs")
-}
-
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("affgrasp-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
 }
 
 fn stderr(o: &Output) -> String {
@@ -19,7 +13,8 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn synth_writes_a_labelled_ply_that_voxelizes() {
-    let ply = temp("knife.ply");
+    let dir = tempfile::tempdir().unwrap();
+    let ply = dir.path().join("knife.ply");
     let out = affgrasp(&["synth", "--class", "knife", "--seed", "3", "--out", ply.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -28,7 +23,7 @@ fn synth_writes_a_labelled_ply_that_voxelizes() {
     let labels = data.labels.unwrap();
     assert!(labels.contains(&1) && labels.contains(&3), "knife has cut (blade) and pound (handle) vertices");
 
-    let grid = temp("knife.npy");
+    let grid = dir.path().join("knife.npy");
     let out = affgrasp(&["voxelize", ply.to_str().unwrap(), "--out", grid.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -36,14 +31,15 @@ fn synth_writes_a_labelled_ply_that_voxelizes() {
     let array = affgrasp_geometry::io::read_npy(&grid).unwrap();
     assert_eq!(array.shape, vec![50, 50, 50]);
 
-    let partial = temp("knife-partial.npy");
+    let partial = dir.path().join("knife-partial.npy");
     let out = affgrasp(&["voxelize", ply.to_str().unwrap(), "--partial", "--view-seed", "2", "--out", partial.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
 }
 
 #[test]
 fn obj_output_has_no_labels_but_loads() {
-    let obj = temp("mug.obj");
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("mug.obj");
     let out = affgrasp(&["synth", "--class", "mug", "--out", obj.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(affgrasp_geometry::io::load_mesh(&obj).unwrap().is_closed());
@@ -51,37 +47,40 @@ fn obj_output_has_no_labels_but_loads() {
 
 #[test]
 fn errors_are_one_line_with_exit_code_one() {
-    let out = affgrasp(&["synth", "--class", "teapot", "--out", temp("t.ply").to_str().unwrap()]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = affgrasp(&["synth", "--class", "teapot", "--out", dir.path().join("t.ply").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     let msg = stderr(&out);
     assert_eq!(msg.trim().lines().count(), 1, "{msg}");
     assert!(msg.starts_with("error: unknown object class `teapot`"), "{msg}");
 
-    let out = affgrasp(&["voxelize", "/no/such/file.obj", "--out", temp("x.npy").to_str().unwrap()]);
+    let out = affgrasp(&["voxelize", "/no/such/file.obj", "--out", dir.path().join("x.npy").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("/no/such/file.obj"));
 
-    let nan = temp("nan.xyz");
+    let nan = dir.path().join("nan.xyz");
     std::fs::write(&nan, "0 0 0\n1 nan 0\n").unwrap();
-    let out = affgrasp(&["voxelize", nan.to_str().unwrap(), "--out", temp("y.npy").to_str().unwrap()]);
+    let out = affgrasp(&["voxelize", nan.to_str().unwrap(), "--out", dir.path().join("y.npy").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("non-finite"), "{}", stderr(&out));
 }
 
 #[test]
 fn usage_errors_exit_with_two() {
-    let cloud = temp("cloud.xyz");
+    let dir = tempfile::tempdir().unwrap();
+    let cloud = dir.path().join("cloud.xyz");
     std::fs::write(&cloud, "0 0 0\n0.1 0.1 0.1\n").unwrap();
-    let out = affgrasp(&["voxelize", cloud.to_str().unwrap(), "--partial", "--out", temp("z.npy").to_str().unwrap()]);
+    let out = affgrasp(&["voxelize", cloud.to_str().unwrap(), "--partial", "--out", dir.path().join("z.npy").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert_eq!(affgrasp(&["frobnicate"]).status.code(), Some(2));
-    let out = affgrasp(&["synth", "--class", "mug", "--out", temp("mug.stl").to_str().unwrap()]);
+    let out = affgrasp(&["synth", "--class", "mug", "--out", dir.path().join("mug.stl").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
 }
 
 #[test]
 fn demo_runs_on_the_bundled_examples() {
-    let out_dir = temp("demo");
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("demo");
     let out = affgrasp(&["demo", "--out", out_dir.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -96,11 +95,11 @@ fn demo_runs_on_the_bundled_examples() {
     assert_eq!(doc["grasped"].as_u64().unwrap() as usize, results.iter().filter(|r| r["found"] == true).count());
 }
 
-/// A weights folder laid out like assets/weights, made of the CNN engine's test fixtures (random
-/// weights: the numbers mean nothing, the plumbing is what is tested).
-fn fixture_weights() -> PathBuf {
+/// A weights folder in `parent` laid out like assets/weights, made of the CNN engine's test
+/// fixtures (random weights: the numbers mean nothing, the plumbing is what is tested).
+fn fixture_weights(parent: &Path) -> PathBuf {
     let fixtures = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../affgrasp-cnn/tests/fixtures");
-    let dir = temp("weights");
+    let dir = parent.join("weights");
     std::fs::create_dir_all(&dir).unwrap();
     for (card, name) in [("reduced_aff_floor", "aff_cnn"), ("reduced_co_ceil", "co_cnn")] {
         std::fs::copy(fixtures.join(format!("{card}.json")), dir.join(format!("{name}.json"))).unwrap();
@@ -111,15 +110,16 @@ fn fixture_weights() -> PathBuf {
 
 #[test]
 fn detect_writes_per_point_scores_and_classify_reports_a_class() {
-    let weights = fixture_weights();
-    let mesh = temp("spoon.ply");
+    let dir = tempfile::tempdir().unwrap();
+    let weights = fixture_weights(dir.path());
+    let mesh = dir.path().join("spoon.ply");
     assert!(affgrasp(&["synth", "--class", "spoon", "--out", mesh.to_str().unwrap()]).status.success());
-    let scores = temp("scores.npy");
+    let scores = dir.path().join("scores.npy");
     let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let array = affgrasp_geometry::io::read_npy(&scores).unwrap();
     assert_eq!(array.shape, vec![30_000, 5]);
-    let ply = temp("scores.ply");
+    let ply = dir.path().join("scores.ply");
     let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
 
@@ -135,7 +135,9 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
 
 #[test]
 fn bench_planner_reports_success_rate_and_times() {
-    let out = affgrasp(&["bench-planner", "--instances", "1", "--rotations", "1", "--no-ablations", "--json"]);
+    // A budget no run reaches: each ends by its batch limit, so the rate does not depend on how
+    // busy the machine is (with the default 1 s, a debug build beside a training run found 9 of 13).
+    let out = affgrasp(&["bench-planner", "--instances", "1", "--rotations", "1", "--no-ablations", "--time-budget-s", "600", "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(r["runs"], 13, "one run per defined (class, task) pair");
@@ -143,6 +145,10 @@ fn bench_planner_reports_success_rate_and_times() {
         assert!(r[key].as_f64().is_some(), "{key} missing");
     }
     assert!(r["success_rate"].as_f64().unwrap() >= 0.8, "{}", r["success_rate"]);
+
+    let out = affgrasp(&["bench-planner", "--time-budget-s=-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--time-budget-s"), "{}", stderr(&out));
 }
 
 /// The keys the grasp JSON document promises (docs/grasp-json.md).
@@ -150,7 +156,8 @@ const GRASP_KEYS: [&str; 10] = ["version", "found", "class", "orientation_bin", 
 
 #[test]
 fn grasp_prints_the_versioned_document_and_writes_a_log() {
-    let log = temp("mug.mcap");
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("mug.mcap");
     let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
     let code = out.status.code();
     assert!(code == Some(0) || code == Some(3), "exit {code:?}: {}", stderr(&out));
@@ -176,17 +183,18 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
 
 #[test]
 fn grasp_rejects_bad_arguments_with_clear_messages() {
+    let dir = tempfile::tempdir().unwrap();
     let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "stab"]);
     assert_eq!(out.status.code(), Some(2), "clap rejects an unknown task: {}", stderr(&out));
     assert!(stderr(&out).contains("stab"));
 
-    let cloud = temp("cloud.xyz");
+    let cloud = dir.path().join("cloud.xyz");
     std::fs::write(&cloud, "0 0 0\n0.1 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();
     let out = affgrasp(&["grasp", cloud.to_str().unwrap(), "--task", "pour", "--partial"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).contains("--partial needs a mesh"), "{}", stderr(&out));
 
-    let nan = temp("nan.xyz");
+    let nan = dir.path().join("nan.xyz");
     std::fs::write(&nan, "0 0 0\nnan 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();
     let out = affgrasp(&["grasp", nan.to_str().unwrap(), "--task", "pour"]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));

@@ -40,7 +40,8 @@ fn crops_carry_the_part_tasks() {
 
 #[test]
 fn shards_round_trip_through_npy() {
-    let dir = std::env::temp_dir().join(format!("affgrasp-shards-{}", std::process::id()));
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("shards");
     let options = ShardOptions { objects_per_class: 4, shard_size: 8, augmented_crops: 1, params: SampleParams { surface_points: 5000, ..Default::default() } };
     let index = write_shards(&dir, &options, &|_, _| {}).unwrap();
     let total: usize = index.shards.iter().map(|s| s.samples).sum();

@@ -21,13 +21,6 @@ pub fn cube(half: [f64; 3]) -> TriMesh {
     TriMesh::new(v, faces).unwrap()
 }
 
-/// A fresh temporary directory for one test.
-pub fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("affgrasp-geom-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 /// `../shared/meshes` beside the repository, when present.
 pub fn shared_meshes() -> Option<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");

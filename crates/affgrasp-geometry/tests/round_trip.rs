@@ -2,12 +2,13 @@
 mod common;
 
 use affgrasp_geometry::io::{load_mesh, load_point_cloud, read_ply, write_ply, PlyData};
-use common::{cube, shared_meshes, temp_dir};
+use common::{cube, shared_meshes};
 
 #[test]
 fn ply_with_faces_and_labels_round_trips() {
     let mesh = cube([0.1, 0.05, 0.02]);
-    let path = temp_dir("ply").join("cube.ply");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("cube.ply");
     let labels: Vec<u8> = (0..8).map(|i| (i % 6) as u8).collect();
     write_ply(&path, &PlyData {
         points: mesh.vertices().to_vec(),

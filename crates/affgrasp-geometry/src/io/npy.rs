@@ -170,9 +170,8 @@ mod tests {
 
     #[test]
     fn round_trips_points() {
-        let dir = std::env::temp_dir().join(format!("affgrasp-npy-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("p.npy");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("p.npy");
         write_npy(&path, &NpyArray::from_f32(vec![2, 3], &[1., 2., 3., 4., 5., 6.])).unwrap();
         let pts = read_npy_points(&path).unwrap();
         assert_eq!(pts, vec![Point::new(1., 2., 3.), Point::new(4., 5., 6.)]);

@@ -4,6 +4,7 @@
 use super::{print_json, CliError};
 use affgrasp_planner::bench::{run_benchmark, BenchConfig};
 use affgrasp_planner::PlannerRobot;
+use std::time::Duration;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -19,13 +20,22 @@ pub struct Args {
     /// Skip the three ablations (no constraint, no approach, no contact constraint).
     #[arg(long)]
     no_ablations: bool,
+    /// The planner's wall-clock budget per run in seconds (default: the planner's own). A run
+    /// that has it all ends by its batch limit, so its result depends on the seed alone, however
+    /// busy the machine is.
+    #[arg(long)]
+    time_budget_s: Option<f64>,
     /// Print the whole report as one JSON object (with every run).
     #[arg(long)]
     json: bool,
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let config = BenchConfig { instances: a.instances, rotations: a.rotations, seed: a.seed, ablations: !a.no_ablations, ..BenchConfig::default() };
+    let mut config = BenchConfig { instances: a.instances, rotations: a.rotations, seed: a.seed, ablations: !a.no_ablations, ..BenchConfig::default() };
+    if let Some(seconds) = a.time_budget_s {
+        config.params.time_budget = Duration::try_from_secs_f64(seconds)
+            .map_err(|_| CliError::Usage(format!("--time-budget-s wants a non-negative number of seconds, not {seconds}")))?;
+    }
     let robot = PlannerRobot::new()?;
     let report = run_benchmark(&config, &robot)?;
     if a.json {
