@@ -2,7 +2,7 @@
 
 The ONNX files are the random-weight fixtures written by
 ``crates/affgrasp-cnn/tests/fixtures/make_fixtures.py`` (both pooling roundings, one network of
-the paper's full size). Inputs are made here: random grids and surface-like grids (shells and, when
+the paper's full size) and the trained networks in ``assets/weights/``. Inputs are made here: random grids and surface-like grids (shells and, when
 the voxeliser is available, sliding windows of a real object).
 """
 
@@ -17,6 +17,7 @@ import onnxruntime as ort
 
 FIXTURES = Path(__file__).resolve().parents[2] / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
 MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
+WEIGHTS = Path(__file__).resolve().parents[2] / "assets" / "weights"
 TOLERANCE = 1e-5
 
 # (fixture, pooling rounding) — both roundings, AFF-CNN and CO-CNN, reduced and paper-size channels.
@@ -96,6 +97,17 @@ def test_windows_of_a_real_object_match_onnxruntime(name):
     path = FIXTURES / f"{name}.onnx"
     session = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
     check(affgrasp.CnnModel.load(str(path)), session, windows)
+
+
+@pytest.mark.parametrize("name", ["aff_cnn", "co_cnn", "co_cnn_full", "co_cnn_partial"])
+def test_shipped_weights_from_their_cards_match_their_onnx_export_in_onnxruntime(name):
+    """The trained networks as the pipeline loads them (card + safetensors) against the ONNX file
+    PyTorch exported beside them, on windows of a real object."""
+    windows = object_windows(4)
+    if windows is None or len(windows) == 0:
+        pytest.skip("no meshes or no voxeliser here")
+    session = ort.InferenceSession(str(WEIGHTS / f"{name}.onnx"), providers=["CPUExecutionProvider"])
+    check(affgrasp.CnnModel.load(str(WEIGHTS / f"{name}.json")), session, windows)
 
 
 @pytest.mark.parametrize("name", ["tiny_aff_ceil", "reduced_co_ceil"])
