@@ -86,8 +86,12 @@ fn real_meshes(pipeline: &Pipeline, a: &Args) -> Result<Vec<Value>, CliError> {
     Ok(rows)
 }
 
+/// `count` of `of` as a rate; none (JSON null, "–" in the report) when there was nothing to count.
+fn rate(count: usize, of: usize) -> Option<f64> {
+    (of > 0).then(|| count as f64 / of as f64)
+}
+
 fn summarise(rows: &[Value]) -> Value {
-    let n = rows.len().max(1) as f64;
     let count = |f: &dyn Fn(&Value) -> bool| rows.iter().filter(|r| f(r)).count();
     let mut totals: Vec<f64> = rows.iter().filter_map(|r| r["timings_s"]["total"].as_f64()).collect();
     totals.sort_by(f64::total_cmp);
@@ -96,7 +100,7 @@ fn summarise(rows: &[Value]) -> Value {
         "class_correct": count(&|r| r["class_correct"] == true),
         "grasped": count(&|r| r["found"] == true),
         "grasped_and_held": count(&|r| r["settle"]["success"] == true),
-        "grasped_and_held_rate": count(&|r| r["settle"]["success"] == true) as f64 / n,
+        "grasped_and_held_rate": rate(count(&|r| r["settle"]["success"] == true), rows.len()),
         "median_total_s": totals.get(totals.len() / 2).copied(),
         "max_total_s": totals.last().copied(),
     })
@@ -128,12 +132,11 @@ fn generated(constrained: &Pipeline, unconstrained: &Pipeline, a: &Args) -> Resu
             }
         }
         objects += specs.len();
-        let rate = |c: usize| c as f64 / specs.len().max(1) as f64;
-        let side = |c: [usize; 3]| json!({"grasped": rate(c[0]), "held": rate(c[1]), "held_and_task_respected": rate(c[2])});
+        let n = specs.len();
+        let side = |c: [usize; 3]| json!({"grasped": rate(c[0], n), "held": rate(c[1], n), "held_and_task_respected": rate(c[2], n)});
         per_class.insert(class.name().into(), json!({"task": task.name(), "objects": specs.len(), "constrained": side(counts[0]), "unconstrained": side(counts[1])}));
     }
-    let rate = |c: usize| c as f64 / objects.max(1) as f64;
-    let side = |c: [usize; 3]| json!({"grasped": rate(c[0]), "held": rate(c[1]), "held_and_task_respected": rate(c[2])});
+    let side = |c: [usize; 3]| json!({"grasped": rate(c[0], objects), "held": rate(c[1], objects), "held_and_task_respected": rate(c[2], objects)});
     Ok(json!({"summary": {"objects": objects, "constrained": side(totals[0]), "unconstrained": side(totals[1])}, "per_class": per_class}))
 }
 
@@ -181,9 +184,14 @@ fn markdown(r: &Value) -> String {
         );
     }
     let s = &r["summary"]["real_meshes"];
-    md += &format!("\n{} of {} classified right, {} grasped, {} grasped and held ({:.0} %); median {} s, max {} s per object.\n", s["class_correct"], s["meshes"], s["grasped"], s["grasped_and_held"], 100.0 * s["grasped_and_held_rate"].as_f64().unwrap_or(0.0), f(&s["median_total_s"], 2), f(&s["max_total_s"], 2));
-    md += "\n## Generated held-out objects: with the task constraints vs without\n\nRates over the objects of each class: grasp found / held in settling / held with the task respected (true part labels, true approach cone).\n\n| class | task | objects | constrained | unconstrained |\n|---|---|---|---|---|\n";
+    let percent = s["grasped_and_held_rate"].as_f64().map_or("–".to_string(), |x| format!("{:.0}", 100.0 * x));
+    md += &format!("\n{} of {} classified right, {} grasped, {} grasped and held ({percent} %); median {} s, max {} s per object.\n", s["class_correct"], s["meshes"], s["grasped"], s["grasped_and_held"], f(&s["median_total_s"], 2), f(&s["max_total_s"], 2));
     let g = &r["generated"];
+    if g["summary"]["objects"] == 0 {
+        md += "\n## Generated held-out objects\n\nNone were run (`--instances 0`).\n";
+        return md;
+    }
+    md += "\n## Generated held-out objects: with the task constraints vs without\n\nRates over the objects of each class: grasp found / held in settling / held with the task respected (true part labels, true approach cone).\n\n| class | task | objects | constrained | unconstrained |\n|---|---|---|---|---|\n";
     let side = |v: &Value| format!("{} / {} / {}", f(&v["grasped"], 2), f(&v["held"], 2), f(&v["held_and_task_respected"], 2));
     for (class, row) in g["per_class"].as_object().into_iter().flatten() {
         md += &format!("| {class} | {} | {} | {} | {} |\n", row["task"].as_str().unwrap_or(""), row["objects"], side(&row["constrained"]), side(&row["unconstrained"]));
@@ -193,3 +201,24 @@ fn markdown(r: &Value) -> String {
     md
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn regression_a_run_without_generated_objects_reports_no_rates_instead_of_zeros() {
+        assert_eq!(rate(3, 4), Some(0.75));
+        assert_eq!(rate(0, 0), None);
+        let none = |n: usize| json!({"grasped": rate(0, n), "held": rate(0, n), "held_and_task_respected": rate(0, n)});
+        let report = json!({
+            "real_meshes": [],
+            "summary": {"real_meshes": summarise(&[])},
+            "generated": {"summary": {"objects": 0, "constrained": none(0), "unconstrained": none(0)}, "per_class": {}},
+        });
+        assert_eq!(report["summary"]["real_meshes"]["grasped_and_held_rate"], Value::Null);
+        let md = markdown(&report);
+        assert!(md.contains("0 grasped and held (– %)"), "{md}");
+        assert!(md.contains("None were run (`--instances 0`)") && !md.contains("0.00 / 0.00"), "{md}");
+    }
+}
