@@ -84,6 +84,23 @@ def window_samples(raw: dict, per_object: int, epoch: int) -> dict:
     return {"grids": np.stack(grids), "tasks": np.asarray(tasks, dtype=np.int64)}
 
 
+NUM_AFF_LABELS = NONE_LABEL + 1
+BALANCE_BATCHES_PER_WEIGHT = 12
+
+
+def label_counts(sources: list[tuple[Source, int]], batch_size: int, epoch: int, seed: int) -> np.ndarray:
+    """How often each AFF-CNN label occurs in the first batches a stage mixing ``sources`` trains
+    on: ``BALANCE_BATCHES_PER_WEIGHT`` batches per unit of each source's mix weight, drawn exactly
+    as the training streams draw them (same epoch, same per-source seeds)."""
+    counts = np.zeros(NUM_AFF_LABELS, dtype=np.int64)
+    for i, (source, weight) in enumerate(sources):
+        batches = _fixed_batches(source, batch_size, epoch, 0, seed + 1000 * i)
+        for _ in range(weight * BALANCE_BATCHES_PER_WEIGHT):
+            batch, _ = next(batches)
+            counts += np.bincount(batch["tasks"], minlength=NUM_AFF_LABELS)
+    return counts
+
+
 def _shuffled(raw: dict, keys: tuple[str, ...], rng: np.random.Generator) -> dict:
     """Part crops come grouped by object; mixing them within a generator batch keeps one object's
     crops from filling a training batch."""

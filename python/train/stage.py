@@ -14,7 +14,7 @@ import safetensors.torch
 import torch
 import torch.nn.functional as F
 
-from data import BatchStream, Source, grids_tensor, mix
+from data import BatchStream, Source, grids_tensor, label_counts, mix
 from models import CLASSES, SYMMETRIC_CLASSES, Net, architecture, copy_trunk
 
 SYMMETRIC_IDS = torch.tensor([CLASSES.index(c) for c in SYMMETRIC_CLASSES])
@@ -40,6 +40,10 @@ class StageConfig:
     # The data epoch every stream starts at: a run that continues trained weights starts past the
     # epochs they were trained on, so it sees new views and windows of the training objects.
     first_epoch: int = 0
+    # aff-cnn: each label's cross entropy is weighted by its training frequency to the power
+    # -task_balance (0: plain cross entropy; 1: every label counts as much as every other). The
+    # headline affordance F1 is a mean over tasks, while sliding windows are mostly pour and support.
+    task_balance: float = 0.0
     extra: dict = field(default_factory=dict)
 
     @property
@@ -56,7 +60,18 @@ def orientation_loss(logits: torch.Tensor, orientations: torch.Tensor, classes: 
     return F.cross_entropy(logits[keep], orientations[keep])
 
 
-def losses(net: Net, kind: str, batch: dict, bf16: bool) -> dict[str, torch.Tensor]:
+def task_weights(counts: np.ndarray, power: float) -> torch.Tensor:
+    """Cross-entropy weights ``f ** -power`` from label counts (frequencies ``f``, add-one smoothed
+    so a label the estimate missed gets a finite weight), scaled so that their mean over the
+    training distribution is 1: the loss keeps its scale and learning rate its meaning."""
+    f = (np.asarray(counts, dtype=np.float64) + 1.0) / (np.sum(counts) + len(counts))
+    w = f**-power
+    return torch.tensor(w / np.sum(f * w), dtype=torch.float32)
+
+
+def losses(net: Net, kind: str, batch: dict, bf16: bool, weights: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+    """The stage's loss (``"loss"``, what is minimised) and its parts; for aff-cnn with ``weights``
+    (per label, see :func:`task_weights`) also the unweighted cross entropy, comparable across runs."""
     x = grids_tensor(batch["grids"])
     with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
         out = net.logits(x)
@@ -68,8 +83,11 @@ def losses(net: Net, kind: str, batch: dict, bf16: bool) -> dict[str, torch.Tens
         lo = orientation_loss(out[1], orientations, classes)
         return {"loss": lc + lo, "class_loss": lc, "orientation_loss": lo}
     tasks = torch.from_numpy(batch["tasks"])
-    la = F.cross_entropy(out[0], tasks)
-    return {"loss": la, "affordance_loss": la}
+    la = F.cross_entropy(out[0], tasks, weight=weights)
+    parts = {"loss": la, "affordance_loss": la}
+    if weights is not None:
+        parts["unweighted_affordance_loss"] = F.cross_entropy(out[0].detach(), tasks)
+    return parts
 
 
 def make_optimizer(cfg: StageConfig, net: Net) -> torch.optim.Optimizer:
@@ -115,6 +133,22 @@ def build_net(cfg: StageConfig) -> Net:
     return net.to(memory_format=torch.channels_last_3d)
 
 
+def balance_weights(cfg: StageConfig, run_dir: Path) -> torch.Tensor | None:
+    """The label weights of a balanced aff stage, estimated once from the first training batches
+    it will see and kept in ``task_weights.json`` (a resumed run reads them back)."""
+    if cfg.kind != "aff-cnn" or cfg.task_balance == 0.0:
+        return None
+    path = run_dir / "task_weights.json"
+    if not path.exists():
+        counts = label_counts(cfg.sources, cfg.batch_size, cfg.first_epoch, cfg.seed)
+        weights = task_weights(counts, cfg.task_balance)
+        record = {"power": cfg.task_balance, "label_counts": counts.tolist(), "weights": [round(float(w), 6) for w in weights]}
+        path.write_text(json.dumps(record, indent=2) + "\n")
+    record = json.loads(path.read_text())
+    print(f"[{cfg.name}] label counts {record['label_counts']} -> cross-entropy weights {record['weights']}", flush=True)
+    return torch.tensor(record["weights"], dtype=torch.float32)
+
+
 def final_path(run_dir: Path) -> Path:
     return run_dir / "final.pt"
 
@@ -154,6 +188,7 @@ def run_stage(cfg: StageConfig, run_dir: Path, resume: bool) -> Path:
         set_rng_state(state["rng"])
         step, positions = state["step"], state["positions"]
         print(f"[{cfg.name}] resuming at step {step}/{cfg.steps}", flush=True)
+    weights = balance_weights(cfg, run_dir)
     _truncate_log(log, step)
     (run_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=2, default=str) + "\n")
 
@@ -179,7 +214,7 @@ def run_stage(cfg: StageConfig, run_dir: Path, resume: bool) -> Path:
             t0 = time.time()
             batch = pick(step).next()
             t_data = time.time() - t0
-            parts = losses(net, cfg.kind, batch, cfg.bf16)
+            parts = losses(net, cfg.kind, batch, cfg.bf16, weights)
             optimizer.zero_grad(set_to_none=True)
             parts["loss"].backward()
             optimizer.step()

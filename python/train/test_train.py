@@ -17,7 +17,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from models import CLASSES, Net, architecture, copy_trunk  # noqa: E402
-from stage import orientation_loss  # noqa: E402
+from stage import losses, orientation_loss, task_weights  # noqa: E402
 
 FIXTURES = HERE.parents[1] / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
 
@@ -138,3 +138,54 @@ def test_a_fine_tune_alone_starts_from_given_weights_and_finds_earlier_candidate
     (tmp_path / "out").mkdir()
     (tmp_path / "out" / "co_cnn_full.safetensors").write_bytes(b"")
     assert train_all.co_candidate_weights(a, "co_full", {"co_partial"}) == tmp_path / "out" / "co_cnn_full.safetensors"
+
+
+def test_task_weights_favour_rare_labels_and_keep_the_mean_loss_scale():
+    counts = np.array([40, 100, 60, 550, 200, 50])
+    f = (counts + 1) / (counts.sum() + len(counts))
+    assert torch.allclose(task_weights(counts, 0.0), torch.ones(6))
+    for power in (0.5, 1.0):
+        w = task_weights(counts, power).double().numpy()
+        assert np.isclose(np.sum(f * w), 1.0)
+        assert np.all(np.diff(w[np.argsort(counts)]) < 0), "the rarer the label, the larger its weight"
+    balanced = task_weights(counts, 1.0).double().numpy()
+    assert np.allclose(f * balanced, f[0] * balanced[0]), "power 1 gives every label the same total weight"
+    assert torch.isfinite(task_weights(np.array([0, 5, 5, 5, 5, 5]), 1.0)).all()
+
+
+def test_a_weighted_affordance_loss_counts_rare_labels_more_and_logs_the_plain_one():
+    torch.manual_seed(0)
+    net = Net(architecture("aff-cnn"))
+    grids = (np.random.default_rng(1).random((4, 50, 50, 50)) < 0.05).astype(np.uint8)
+    batch = {"grids": grids, "tasks": np.array([0, 3, 3, 3])}
+    plain = losses(net, "aff-cnn", batch, bf16=False)
+    assert "unweighted_affordance_loss" not in plain
+    weighted = losses(net, "aff-cnn", batch, bf16=False, weights=torch.tensor([3.0, 1, 1, 1, 1, 1]))
+    assert torch.isclose(weighted["unweighted_affordance_loss"], plain["loss"])
+    per_sample = torch.nn.functional.cross_entropy(net.logits(torch.from_numpy(grids).unsqueeze(1).float())[0], torch.from_numpy(batch["tasks"]), reduction="none")
+    expected = (3 * per_sample[0] + per_sample[1:].sum()) / 6
+    assert torch.isclose(weighted["loss"], expected, atol=1e-5)
+
+
+def test_aff_balance_must_be_a_non_negative_number(monkeypatch):
+    import train_all
+
+    for bad in ("-0.5", "nan"):
+        monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", "x", "--aff-balance", bad])
+        with pytest.raises(SystemExit):
+            train_all.parse_args()
+    monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", "x", "--aff-balance", "0.5"])
+    (aff,) = [c for c in train_all.stage_configs(train_all.parse_args()) if c.name == "aff"]
+    assert aff.task_balance == 0.5
+
+
+def test_label_counts_count_the_batches_training_starts_with():
+    pytest.importorskip("affgrasp")
+    from data import BALANCE_BATCHES_PER_WEIGHT, BatchStream, Source, label_counts
+
+    source = Source("crops", "train", 3, surface_points=3000)
+    counts = label_counts([(source, 1)], batch_size=8, epoch=0, seed=7)
+    stream = BatchStream(source, batch_size=8, seed=7)
+    seen = np.concatenate([stream.next()["tasks"] for _ in range(BALANCE_BATCHES_PER_WEIGHT)])
+    stream.close()
+    assert np.array_equal(counts, np.bincount(seen, minlength=6))

@@ -81,12 +81,20 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--init-co-partial", type=Path, help="start co_partial from these CO-CNN weights (safetensors) instead of this run's co_full, e.g. to continue the shipped co_cnn_partial with --stages co_partial")
     p.add_argument("--init-aff", type=Path, help="continue aff from these AFF-CNN weights (safetensors, all layers) instead of from a CO-CNN trunk")
     p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops, full-view windows, partial-view windows (default 1,1,1)")
+    p.add_argument("--aff-balance", type=non_negative, default=0.0, help="weight aff's cross entropy per label by its training frequency to this power, negated (0: unweighted, 1: fully balanced)")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=20170)
     p.add_argument("--first-epoch", type=int, default=0, help="data epoch the streams start at; a run continuing trained weights should start past the epochs they saw")
     p.add_argument("--stages", type=parse_stages, default=list(SHARES), help="which stages to run (comma list, default all); the other networks' files and records in --out are kept")
     return p.parse_args()
+
+
+def non_negative(text: str) -> float:
+    value = float(text)
+    if not value >= 0.0:  # also rejects nan
+        raise argparse.ArgumentTypeError(f"wants a number >= 0 (got {text!r})")
+    return value
 
 
 def parse_mix(text: str) -> tuple[int, int, int]:
@@ -126,7 +134,7 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
         name="aff", kind="aff-cnn", sources=[(s, w) for s, w in aff_sources if w > 0],
         samples=stage_samples(a, "aff"), lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
         init_from=str(a.init_aff) if a.init_aff else co_init or str(a.runs / "co_full" / "final.pt"),
-        init_mode="all" if a.init_aff else "trunk", **common,
+        init_mode="all" if a.init_aff else "trunk", task_balance=a.aff_balance, **common,
     )
     # AFF-CNN needs only a CO-CNN trunk, so it runs as early as it can: both networks are
     # exported as early as possible.
@@ -252,6 +260,9 @@ def main() -> None:
             # Over every invocation (a resumed stage logs only the steps it ran).
             "train_s_logged": round(sum(r["s_per_step"] for r in read_log(a.runs / cfg.name / "log.jsonl")), 1),
         }
+        balance = a.runs / cfg.name / "task_weights.json"
+        if cfg.kind == "aff-cnn" and balance.exists() and cfg.task_balance:
+            report["stages"][cfg.name]["task_weights"] = json.loads(balance.read_text())
         report["stage_commands"][cfg.name] = command
         if cfg.kind == "co-cnn":
             report["co_cnn_candidates"][cfg.name] = evaluate_co_stage(a, final.parent)
