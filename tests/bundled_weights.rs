@@ -4,7 +4,7 @@
 use affgrasp::cnn::CnnModel;
 use affgrasp::core::{ObjectClass, Task};
 use affgrasp::dataset::{instances, make_sample, SampleParams, SampleSpec, Split, View};
-use affgrasp::detect::{affordance_scores, classify};
+use affgrasp::detect::{affordance_scores, classify, classify_readings};
 use affgrasp::voxel::VoxelGrid;
 use std::path::PathBuf;
 
@@ -33,6 +33,30 @@ fn bundled_co_cnn_classifies_test_objects_of_every_class() {
     }
     assert_eq!(total, 30);
     assert!(correct >= 27, "{correct}/{total} held-out objects classified right");
+}
+
+/// Pins the direction of [`classify`]'s turn-back: a grid turned a quarter turn shows the object
+/// 9 bins further on, read by one forward pass of the bundled CO-CNN.
+#[test]
+fn bundled_co_cnn_reads_a_quarter_turned_object_nine_bins_further_on() {
+    let co = weights("co_cnn.json");
+    let (mut near, mut total) = (0, 0);
+    for class in [ObjectClass::Mug, ObjectClass::Hammer, ObjectClass::Pan] {
+        for &seed in instances(class, 20, Split::Test).iter().take(3) {
+            let spec = SampleSpec::new(class, seed, (seed * 5 % 36) as u32, View::Full).unwrap();
+            let sample = make_sample(&spec, &SampleParams::default()).unwrap();
+            let turned = classify_readings(&co, &sample.grid.quarter_turns(1)).unwrap().single_pass;
+            let expected = (spec.orientation.index() + 9) % 36;
+            let off = (turned.orientation.index() + 36 - expected) % 36;
+            total += 1;
+            if off <= 1 || off == 35 {
+                near += 1;
+            } else {
+                eprintln!("{class} #{seed} at bin {}: turned, read as bin {} (expected {expected})", spec.orientation.index(), turned.orientation.index());
+            }
+        }
+    }
+    assert!(near >= 8, "{near}/{total} turned objects read within one bin of 9 bins on");
 }
 
 #[test]

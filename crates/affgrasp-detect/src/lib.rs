@@ -5,6 +5,6 @@ mod error;
 mod heads;
 mod scores;
 
-pub use classify::{classify, Classification};
+pub use classify::{classify, classify_readings, Classification, Readings};
 pub use error::DetectError;
 pub use scores::{accumulate_scores, affordance_scores, window_probabilities, AffordanceScores, WindowVote, NONE_LABEL};

@@ -112,6 +112,30 @@ fn classify_reads_both_towers() {
 }
 
 #[test]
+fn classify_averages_four_quarter_turns_and_turns_orientation_back() {
+    let co = model(Architecture::co_cnn(PoolRounding::Ceil), 9);
+    let mut grid = VoxelGrid::empty();
+    for i in 0..GRID {
+        grid.set([i, GRID / 3, i / 2]);
+        grid.set([GRID / 4, i, 3]);
+    }
+    let r = classify_readings(&co, &grid).unwrap();
+    let out: Vec<Vec<Vec<f32>>> = (0..4).map(|k| co.forward(grid.quarter_turns(k).cells()).unwrap()).collect();
+    assert_eq!(r.single_pass.class_probabilities, out[0][0]);
+    assert_eq!(r.single_pass.orientation_probabilities, out[0][1]);
+    for c in 0..10 {
+        let mean = out.iter().map(|o| o[0][c]).sum::<f32>() / 4.0;
+        assert!((r.quarter_turns.class_probabilities[c] - mean).abs() < 1e-6);
+    }
+    for b in 0..36 {
+        // Turned k quarter turns, the object's bin b reads as bin b + 9k.
+        let mean = (0..4).map(|k| out[k][1][(b + 9 * k) % 36]).sum::<f32>() / 4.0;
+        assert!((r.quarter_turns.orientation_probabilities[b] - mean).abs() < 1e-6);
+    }
+    assert_eq!(classify(&co, &grid).unwrap(), r.quarter_turns);
+}
+
+#[test]
 fn the_wrong_network_is_a_clear_error() {
     let co = model(Architecture::co_cnn(PoolRounding::Floor), 1);
     let aff = model(Architecture::aff_cnn(PoolRounding::Floor), 1);

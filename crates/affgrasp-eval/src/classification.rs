@@ -4,13 +4,17 @@
 //! rotationally symmetric, so their orientation bin is undefined and they are left out of the
 //! orientation metrics. The error in degrees is the smallest angle between the true and the
 //! predicted bin.
+//!
+//! Every sample is read both ways the detector can: as the pipeline does ([`classify`]: the mean
+//! over four quarter turns of the grid) and by the paper's single forward pass, so that the gain
+//! of the quarter turns is measured and the paper's inference stays comparable.
 
 use crate::metrics::{ClassScores, Confusion};
 use crate::EvalError;
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
-use affgrasp_detect::classify;
+use affgrasp_detect::classify_readings;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -36,16 +40,33 @@ pub struct Prediction {
     pub predicted_orientation: OrientationBin,
 }
 
+/// The predictions of a set of samples, read both ways (same order).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Predictions {
+    /// As the pipeline classifies ([`affgrasp_detect::classify`]: four quarter turns).
+    pub quarter_turns: Vec<Prediction>,
+    /// One forward pass on the grid as it is (the paper's inference).
+    pub single_pass: Vec<Prediction>,
+}
+
 /// Classifies every sample (in parallel).
-pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<Vec<Prediction>, EvalError> {
-    specs
+pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<Predictions, EvalError> {
+    let pairs: Vec<(Prediction, Prediction)> = specs
         .par_iter()
         .map(|spec| {
             let sample = make_sample(spec, params)?;
-            let c = classify(model, &sample.grid)?;
-            Ok(Prediction { class: spec.class, orientation: spec.orientation, predicted_class: c.class, predicted_orientation: c.orientation })
+            let r = classify_readings(model, &sample.grid)?;
+            let prediction = |c: &affgrasp_detect::Classification| Prediction {
+                class: spec.class,
+                orientation: spec.orientation,
+                predicted_class: c.class,
+                predicted_orientation: c.orientation,
+            };
+            Ok((prediction(&r.quarter_turns), prediction(&r.single_pass)))
         })
-        .collect()
+        .collect::<Result<_, EvalError>>()?;
+    let (quarter_turns, single_pass) = pairs.into_iter().unzip();
+    Ok(Predictions { quarter_turns, single_pass })
 }
 
 /// The metrics of a set of predictions.

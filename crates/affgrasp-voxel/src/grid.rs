@@ -65,6 +65,22 @@ impl VoxelGrid {
         self.cells.iter().enumerate().filter(|(_, &c)| c != 0).map(|(i, _)| Self::voxel(i))
     }
 
+    /// The grid turned by `turns` quarter turns (90° each, counter-clockwise seen from +z) about
+    /// the vertical axis through its centre: voxel `(x, y, z)` of one turn moves to
+    /// `(GRID-1-y, x, z)`. The grid of a voxelized cloud is centred on the cloud's box, whose x and
+    /// y sides swap under a quarter turn, so this is exactly the grid of the turned cloud.
+    pub fn quarter_turns(&self, turns: u32) -> Self {
+        let mut turned = self.clone();
+        for _ in 0..turns % 4 {
+            let mut next = Self::empty();
+            for [x, y, z] in turned.occupied() {
+                next.set([GRID - 1 - y, x, z]);
+            }
+            turned = next;
+        }
+        turned
+    }
+
     /// Number of cells (always `GRID³`).
     pub fn len(&self) -> usize {
         self.cells.len()

@@ -31,6 +31,22 @@ proptest! {
         prop_assert!(((hi - lo).max() - s * GRID as f64).abs() < 1e-9);
     }
 
+    /// A quarter turn of a cloud's grid is the grid of the cloud turned by 90° about the vertical
+    /// axis through its box centre (what lets the CO-CNN read one object in four poses), and four
+    /// turns give the grid back.
+    #[test]
+    fn a_quarter_turn_of_the_grid_is_the_grid_of_the_turned_cloud(points in cloud_strategy()) {
+        let cloud = PointCloud::new(points.clone()).unwrap();
+        prop_assume!(cloud.validate_object().is_ok());
+        let (lo, hi) = cloud.aabb().unwrap();
+        let c = nalgebra::center(&lo, &hi);
+        let turned: Vec<Point> = points.iter().map(|p| Point::new(c.x - (p.y - c.y), c.y + (p.x - c.x), p.z)).collect();
+        let grid = voxelize(&cloud).unwrap().grid;
+        prop_assert_eq!(grid.quarter_turns(1), voxelize(&PointCloud::new(turned).unwrap()).unwrap().grid);
+        prop_assert_eq!(grid.quarter_turns(4), grid.clone());
+        prop_assert_eq!(grid.quarter_turns(1).quarter_turns(3), grid);
+    }
+
     /// The windows' nearest-neighbour rescale reads exactly the source voxels it should.
     #[test]
     fn extract_reads_the_window(seed in 0u64..1000, which in 0usize..240) {
@@ -51,6 +67,15 @@ proptest! {
         }
         prop_assert_eq!(w.is_empty_in(&grid), !grid.occupied().any(|v| w.contains(v)));
     }
+}
+
+#[test]
+fn a_quarter_turn_moves_x_towards_y() {
+    let mut grid = VoxelGrid::empty();
+    grid.set([GRID - 1, 3, 7]);
+    let turned = grid.quarter_turns(1);
+    assert_eq!(turned.occupied().collect::<Vec<_>>(), vec![[GRID - 4, GRID - 1, 7]]);
+    assert_eq!(grid.quarter_turns(2).occupied().collect::<Vec<_>>(), vec![[0, GRID - 4, 7]]);
 }
 
 #[test]

@@ -61,11 +61,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
 
     let test_full = specs(a.objects_per_class, Split::Test, false);
     let test_partial = specs(a.objects_per_class, Split::Test, true);
-    let rows: Vec<(&str, &str, ClassificationReport)> = vec![
-        ("full", "full", report(&predict(&co_full, &test_full, &params)?)),
-        ("full", "partial", report(&predict(&co_full, &test_partial, &params)?)),
-        ("partial", "partial", report(&predict(&co_partial, &test_partial, &params)?)),
+    let predictions = [
+        ("full", "full", predict(&co_full, &test_full, &params)?),
+        ("full", "partial", predict(&co_full, &test_partial, &params)?),
+        ("partial", "partial", predict(&co_partial, &test_partial, &params)?),
     ];
+    // The pipeline's reading (four quarter turns), and the paper's single forward pass beside it.
+    let rows: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.quarter_turns))).collect();
+    let single_pass: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.single_pass))).collect();
     let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, epsilon)? } else { Vec::new() };
 
     let summary = json!({
@@ -83,6 +86,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "orientation_accuracy_full": rows[0].2.orientation.accuracy,
         "orientation_accuracy_partial": rows[2].2.orientation.accuracy,
         "orientation_accuracy_full_on_partial": rows[1].2.orientation.accuracy,
+        "class_accuracy_full_single_pass": single_pass[0].2.class.accuracy,
+        "class_accuracy_partial_single_pass": single_pass[2].2.class.accuracy,
+        "class_accuracy_full_on_partial_single_pass": single_pass[1].2.class.accuracy,
+        "orientation_accuracy_full_single_pass": single_pass[0].2.orientation.accuracy,
+        "orientation_accuracy_partial_single_pass": single_pass[2].2.orientation.accuracy,
+        "orientation_accuracy_full_on_partial_single_pass": single_pass[1].2.orientation.accuracy,
         "window_accuracy_full": windows_full.accuracy,
         "window_accuracy_partial": windows_partial.accuracy,
         "affordance_f1_ceiling_full": ceiling_full.mean_task_f1,
@@ -97,6 +106,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "partial": {"scores": windows_partial, "confusion": detect_partial.windows, "ceiling": ceiling_partial},
         },
         "classification": rows.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
+        "classification_single_pass": single_pass.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
         "settings": {"objects_per_class": a.objects_per_class, "affordance_objects_per_class": a.affordance_objects_per_class, "surface_points": params.surface_points},
     });
     std::fs::create_dir_all(&a.out).map_err(|source| affgrasp_geometry::GeometryError::Io { path: a.out.clone(), source })?;
@@ -133,15 +143,21 @@ fn markdown(r: &serde_json::Value) -> String {
         "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J of the ROC macro-averaged over tasks, on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
         s["threshold"].as_f64().unwrap_or(f64::NAN)
     );
-    md += "| metric | paper | ours |\n|---|---|---|\n";
-    md += &format!("| affordance F1, full | 0.846 | {} ({}) |\n", f(&s["affordance_f1_full"]), f(&s["affordance_f1_pooled_full"]));
-    md += &format!("| affordance F1, partial | 0.779 | {} ({}) |\n", f(&s["affordance_f1_partial"]), f(&s["affordance_f1_pooled_partial"]));
-    md += &format!("| class accuracy, full/full | 0.850 | {} |\n", f(&s["class_accuracy_full"]));
-    md += &format!("| class accuracy, full/partial | 0.620 | {} |\n", f(&s["class_accuracy_full_on_partial"]));
-    md += &format!("| class accuracy, partial/partial | 0.780 | {} |\n", f(&s["class_accuracy_partial"]));
-    md += &format!("| orientation accuracy, full/full | 0.900 | {} |\n", f(&s["orientation_accuracy_full"]));
-    md += &format!("| orientation accuracy, full/partial | 0.770 | {} |\n", f(&s["orientation_accuracy_full_on_partial"]));
-    md += &format!("| orientation accuracy, partial/partial | 0.830 | {} |\n\n", f(&s["orientation_accuracy_partial"]));
+    md += "Class and orientation: \"ours\" is the pipeline's reading, the CO-CNN's distributions averaged over the grid and its three quarter turns about z; \"one pass\" is a single forward pass, the paper's inference.\n\n";
+    md += "| metric | paper | ours | ours, one pass |\n|---|---|---|---|\n";
+    md += &format!("| affordance F1, full | 0.846 | {} ({}) | |\n", f(&s["affordance_f1_full"]), f(&s["affordance_f1_pooled_full"]));
+    md += &format!("| affordance F1, partial | 0.779 | {} ({}) | |\n", f(&s["affordance_f1_partial"]), f(&s["affordance_f1_pooled_partial"]));
+    for (label, paper, key) in [
+        ("class accuracy, full/full", "0.850", "class_accuracy_full"),
+        ("class accuracy, full/partial", "0.620", "class_accuracy_full_on_partial"),
+        ("class accuracy, partial/partial", "0.780", "class_accuracy_partial"),
+        ("orientation accuracy, full/full", "0.900", "orientation_accuracy_full"),
+        ("orientation accuracy, full/partial", "0.770", "orientation_accuracy_full_on_partial"),
+        ("orientation accuracy, partial/partial", "0.830", "orientation_accuracy_partial"),
+    ] {
+        md += &format!("| {label} | {paper} | {} | {} |\n", f(&s[key]), f(&s[&format!("{key}_single_pass")]));
+    }
+    md += "\n";
     md += "## Affordance F1 per task\n\n| task | full | partial |\n|---|---|---|\n";
     for t in ["cut", "poke", "pound", "pour", "support"] {
         md += &format!("| {t} | {} | {} |\n", f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
@@ -156,7 +172,7 @@ fn markdown(r: &serde_json::Value) -> String {
             w["scores"]["samples"], f(&w["scores"]["accuracy"]), f(&w["scores"]["macro_recall"]), f(&r["affordance"][v]["mean_task_f1"]), f(&w["ceiling"]["mean_task_f1"]),
         );
     }
-    md += "\n## Classification and orientation (weighted averages)\n\n| train | test | class P | class R | class F1 | class acc | ort P | ort R | ort F1 | ort acc | ort error mean ° |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md += "\n## Classification and orientation (the pipeline's reading; weighted averages)\n\n| train | test | class P | class R | class F1 | class acc | ort P | ort R | ort F1 | ort acc | ort error mean ° |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for row in r["classification"].as_array().into_iter().flatten() {
         let c = &row["report"];
         md += &format!(
