@@ -164,7 +164,8 @@ impl Pipeline {
         Ok(Detection { voxels, scores, point_scores })
     }
 
-    /// The CO-CNN's class and z-orientation of `cloud` (Algorithm 1, lines 12–13).
+    /// The CO-CNN's class and z-orientation of `cloud` (Algorithm 1, lines 12–13), read in four
+    /// quarter turns of the grid ([`affgrasp_detect::classify`]).
     pub fn classify(&self, cloud: &PointCloud) -> Result<Classification, PipelineError> {
         Ok(classify(&self.co, &self.voxelize(cloud)?.grid)?)
     }

@@ -105,7 +105,8 @@ impl Pipeline {
         Ok(Detection::new(task, self.inner.config().epsilon, cloud.points().to_vec(), detection.point_scores))
     }
 
-    /// The CO-CNN's class and z-orientation of the object (inputs as for `detect`).
+    /// The CO-CNN's class and z-orientation of the object, the mean of four quarter turns of its
+    /// grid about z (inputs as for `detect`).
     #[pyo3(signature = (mesh_or_points, normals=None, *, seed=0, partial=false, view_seed=0))]
     fn classify(
         &self,
