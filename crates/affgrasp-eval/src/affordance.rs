@@ -88,6 +88,34 @@ impl AffordanceCounts {
         THRESHOLDS[best]
     }
 
+    /// Per task (in [`Task::ALL`] order), the threshold with the largest Youden's J of that task
+    /// alone (the first on ties); `fallback` for a task no object had. Not what the pipeline uses
+    /// (one ε for all tasks, [`Self::youden_threshold`]): `affgrasp eval` reports what a threshold
+    /// per task would give beside it.
+    pub fn youden_thresholds_per_task(&self, fallback: f32) -> [f32; 5] {
+        std::array::from_fn(|t| {
+            let counts = &self.counts[t];
+            if counts[0].tp + counts[0].fn_ == 0 {
+                return fallback;
+            }
+            let best = (1..THRESHOLDS.len()).fold(0, |b, k| if counts[k].youden_j() > counts[b].youden_j() { k } else { b });
+            THRESHOLDS[best]
+        })
+    }
+
+    /// The mean over the tasks that occur of their F1, each at its own threshold (one of
+    /// [`THRESHOLDS`] per task, in [`Task::ALL`] order).
+    pub fn mean_task_f1_at(&self, thresholds: &[f32; 5]) -> f64 {
+        let f1: Vec<f64> = (0..5)
+            .filter(|&t| self.counts[t][0].tp + self.counts[t][0].fn_ > 0)
+            .map(|t| {
+                let k = THRESHOLDS.iter().position(|&e| (e - thresholds[t]).abs() < 1e-6).unwrap_or(5);
+                self.counts[t][k].f1()
+            })
+            .collect();
+        f1.iter().sum::<f64>() / f1.len().max(1) as f64
+    }
+
     /// The report at threshold `epsilon` (one of [`THRESHOLDS`]).
     pub fn report(&self, epsilon: f32) -> AffordanceReport {
         let k = THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).unwrap_or(5);
@@ -100,12 +128,25 @@ impl AffordanceCounts {
             .collect();
         let present: Vec<f64> = per_task.values().filter(|s| s.voxels > 0).map(|s| s.f1).collect();
         let roc = (0..THRESHOLDS.len()).map(|k| self.macro_roc(k)).collect();
+        let per_task_curves = Task::ALL
+            .iter()
+            .map(|t| {
+                let curve = (0..THRESHOLDS.len())
+                    .map(|k| {
+                        let c = self.counts[t.index()][k];
+                        TaskPoint { threshold: THRESHOLDS[k], f1: c.f1(), tpr: c.recall(), fpr: c.false_positive_rate() }
+                    })
+                    .collect();
+                (t.name().to_string(), curve)
+            })
+            .collect();
         AffordanceReport {
             threshold: THRESHOLDS[k],
             overall_f1: self.pooled(k).f1(),
             mean_task_f1: present.iter().sum::<f64>() / present.len().max(1) as f64,
             per_task,
             roc,
+            per_task_curves,
             objects: self.objects,
         }
     }
@@ -129,6 +170,16 @@ pub struct RocPoint {
     pub youden_j: f64,
 }
 
+/// One task's F1 and ROC point at one threshold: the curves behind the macro-averaged ROC, from
+/// which a threshold per task could be chosen.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TaskPoint {
+    pub threshold: f32,
+    pub f1: f64,
+    pub tpr: f64,
+    pub fpr: f64,
+}
+
 /// Affordance detection results at one threshold.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AffordanceReport {
@@ -139,6 +190,8 @@ pub struct AffordanceReport {
     pub mean_task_f1: f64,
     pub per_task: BTreeMap<String, TaskScore>,
     pub roc: Vec<RocPoint>,
+    /// Per task, its F1 and ROC point at every threshold of [`THRESHOLDS`].
+    pub per_task_curves: BTreeMap<String, Vec<TaskPoint>>,
     pub objects: usize,
 }
 

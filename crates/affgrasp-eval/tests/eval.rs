@@ -27,6 +27,15 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     assert_eq!(r.overall_f1, 1.0);
     assert_eq!(r.roc.len(), THRESHOLDS.len());
     assert_eq!(r.roc[10].tpr, 0.0, "nothing exceeds ε = 1");
+    let pour = &r.per_task_curves["pour"];
+    assert_eq!(pour.len(), THRESHOLDS.len());
+    assert_eq!(pour[5].f1, r.per_task["pour"].f1, "the curve at ε = 0.5 is the report's");
+    assert_eq!((pour[10].f1, pour[10].tpr), (0.0, 0.0));
+    // Pour alone occurs; its own Youden's J is already 1 at ε = 0 (the first of the ties).
+    let per_task = c.youden_thresholds_per_task(0.7);
+    assert_eq!(per_task, [0.7, 0.7, 0.7, 0.0, 0.7]);
+    assert_eq!(c.mean_task_f1_at(&per_task), 1.0);
+    assert_eq!(c.mean_task_f1_at(&[0.7, 0.7, 0.7, 1.0, 0.7]), 0.0, "nothing exceeds ε = 1");
 }
 
 #[test]

@@ -48,9 +48,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     // The threshold ε is chosen by the macro-averaged Youden's J on training objects, never on the test split.
     let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?.affordances;
     let epsilon = train.youden_threshold();
-    let train_roc = train.report(epsilon).roc;
+    let train_report = train.report(epsilon);
+    let train_roc = train_report.roc.clone();
     let detect_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?;
     let detect_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?;
+    // Beside the pipeline's single ε: a threshold per task, each by its own Youden's J on the same training objects.
+    let per_task_epsilon = train.youden_thresholds_per_task(epsilon);
     let aff_full = detect_full.affordances.report(epsilon);
     let aff_partial = detect_partial.affordances.report(epsilon);
     // What limits the F1: the AFF-CNN on single windows, and a perfect window classifier's F1.
@@ -78,6 +81,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
         // (pour) hide a failure on the small parts of tools.
         "affordance_f1_full": aff_full.mean_task_f1,
         "affordance_f1_partial": aff_partial.mean_task_f1,
+        "affordance_f1_full_per_task_threshold": detect_full.affordances.mean_task_f1_at(&per_task_epsilon),
+        "affordance_f1_partial_per_task_threshold": detect_partial.affordances.mean_task_f1_at(&per_task_epsilon),
+        "per_task_thresholds": affgrasp_core::Task::ALL.iter().zip(per_task_epsilon).map(|(t, e)| (t.name().to_string(), json!((f64::from(e) * 10.0).round() / 10.0))).collect::<serde_json::Map<_, _>>(),
         "affordance_f1_pooled_full": aff_full.overall_f1,
         "affordance_f1_pooled_partial": aff_partial.overall_f1,
         "class_accuracy_full": rows[0].2.class.accuracy,
@@ -100,7 +106,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     });
     let full = json!({
         "summary": summary,
-        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_roc},
+        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_roc, "per_task_curves_train": train_report.per_task_curves},
         "windows": {
             "full": {"scores": windows_full, "confusion": detect_full.windows, "ceiling": ceiling_full},
             "partial": {"scores": windows_partial, "confusion": detect_partial.windows, "ceiling": ceiling_partial},
@@ -138,6 +144,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
 fn markdown(r: &serde_json::Value) -> String {
     let s = &r["summary"];
     let f = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.3}"));
+    let f1d = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.1}"));
     let mut md = String::from("# affgrasp evaluation\n\n");
     md += &format!(
         "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J of the ROC macro-averaged over tasks, on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
@@ -158,6 +165,12 @@ fn markdown(r: &serde_json::Value) -> String {
         md += &format!("| {label} | {paper} | {} | {} |\n", f(&s[key]), f(&s[&format!("{key}_single_pass")]));
     }
     md += "\n";
+    let eps = &s["per_task_thresholds"];
+    md += &format!(
+        "With a threshold per task instead, each chosen by that task's own Youden's J on the same training objects (cut {}, poke {}, pound {}, pour {}, support {}), the mean-over-tasks F1 would be {} full and {} partial; the pipeline uses the single ε.\n\n",
+        f1d(&eps["cut"]), f1d(&eps["poke"]), f1d(&eps["pound"]), f1d(&eps["pour"]), f1d(&eps["support"]),
+        f(&s["affordance_f1_full_per_task_threshold"]), f(&s["affordance_f1_partial_per_task_threshold"]),
+    );
     md += "## Affordance F1 per task\n\n| task | full | partial |\n|---|---|---|\n";
     for t in ["cut", "poke", "pound", "pour", "support"] {
         md += &format!("| {t} | {} | {} |\n", f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
