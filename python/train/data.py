@@ -84,6 +84,11 @@ def window_samples(raw: dict, per_object: int, epoch: int) -> dict:
     return {"grids": np.stack(grids), "tasks": np.asarray(tasks, dtype=np.int64)}
 
 
+def source_seed(stage_seed: int, index: int) -> int:
+    """The shuffling seed of a stage's ``index``-th source (its training stream and its label counts)."""
+    return stage_seed + 1000 * index
+
+
 NUM_AFF_LABELS = NONE_LABEL + 1
 BALANCE_BATCHES_PER_WEIGHT = 12
 
@@ -94,7 +99,7 @@ def label_counts(sources: list[tuple[Source, int]], batch_size: int, epoch: int,
     as the training streams draw them (same epoch, same per-source seeds)."""
     counts = np.zeros(NUM_AFF_LABELS, dtype=np.int64)
     for i, (source, weight) in enumerate(sources):
-        batches = _fixed_batches(source, batch_size, epoch, 0, seed + 1000 * i)
+        batches = _fixed_batches(source, batch_size, epoch, 0, source_seed(seed, i))
         for _ in range(weight * BALANCE_BATCHES_PER_WEIGHT):
             batch, _ = next(batches)
             counts += np.bincount(batch["tasks"], minlength=NUM_AFF_LABELS)

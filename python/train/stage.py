@@ -14,7 +14,7 @@ import safetensors.torch
 import torch
 import torch.nn.functional as F
 
-from data import BatchStream, Source, grids_tensor, label_counts, mix
+from data import BatchStream, Source, grids_tensor, label_counts, mix, source_seed
 from models import CLASSES, SYMMETRIC_CLASSES, Net, architecture, copy_trunk
 
 SYMMETRIC_IDS = torch.tensor([CLASSES.index(c) for c in SYMMETRIC_CLASSES])
@@ -193,7 +193,7 @@ def run_stage(cfg: StageConfig, run_dir: Path, resume: bool) -> Path:
     (run_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=2, default=str) + "\n")
 
     streams = [
-        BatchStream(src, cfg.batch_size, epoch=pos[0], skip=pos[1], seed=cfg.seed + 1000 * i)
+        BatchStream(src, cfg.batch_size, epoch=pos[0], skip=pos[1], seed=source_seed(cfg.seed, i))
         for i, ((src, _), pos) in enumerate(zip(cfg.sources, positions))
     ]
     pick = mix([(s, w) for s, (_, w) in zip(streams, cfg.sources)])

@@ -51,19 +51,25 @@ pub fn classify_readings(model: &CnnModel, grid: &VoxelGrid) -> Result<Readings,
     let poses: Vec<VoxelGrid> = (0..4).map(|turns| grid.quarter_turns(turns)).collect();
     let cells: Vec<&[u8]> = poses.iter().map(|g| g.cells()).collect();
     let out = model.forward_batch(&cells)?;
-    let head = |name: &'static str, pose: usize| -> Result<&[f32], DetectError> {
-        let p = out.head(name).expect("checked above").row(pose);
-        if p.iter().all(|v| v.is_finite()) { Ok(p) } else { Err(DetectError::NonFinite { head: name }) }
-    };
-    let single_pass = reading(head("class", 0)?.to_vec(), head("orientation", 0)?.to_vec());
+    // (class, orientation) probabilities of each pose, checked once.
+    let mut poses_out: Vec<(&[f32], &[f32])> = Vec::with_capacity(4);
+    for pose in 0..4 {
+        let [class, orientation] = ["class", "orientation"].map(|name| out.head(name).expect("checked above").row(pose));
+        for (name, p) in [("class", class), ("orientation", orientation)] {
+            if !p.iter().all(|v| v.is_finite()) {
+                return Err(DetectError::NonFinite { head: name });
+            }
+        }
+        poses_out.push((class, orientation));
+    }
+    let single_pass = reading(poses_out[0].0.to_vec(), poses_out[0].1.to_vec());
     let mut class_mean = vec![0.0f32; classes.len()];
     let mut orientation_mean = vec![0.0f32; bins.len()];
-    for pose in 0..4 {
-        for (m, p) in class_mean.iter_mut().zip(head("class", pose)?) {
+    for (pose, (class, turned)) in poses_out.iter().enumerate() {
+        for (m, p) in class_mean.iter_mut().zip(*class) {
             *m += p / 4.0;
         }
         // The object turned by `pose` quarter turns sits `pose × 9` bins further on.
-        let turned = head("orientation", pose)?;
         for (b, m) in orientation_mean.iter_mut().enumerate() {
             *m += turned[(b + pose * BINS_PER_QUARTER_TURN) % bins.len()] / 4.0;
         }

@@ -24,6 +24,11 @@ use std::collections::BTreeMap;
 /// The thresholds of the paper's ROC: ε ∈ {0, 0.1, …, 1.0}.
 pub const THRESHOLDS: [f32; 11] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
 
+/// The index of `epsilon` in [`THRESHOLDS`] (0.5's when it is none of them).
+fn threshold_index(epsilon: f32) -> usize {
+    THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).unwrap_or(5)
+}
+
 /// Counts per task and threshold.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AffordanceCounts {
@@ -88,16 +93,22 @@ impl AffordanceCounts {
         THRESHOLDS[best]
     }
 
+    /// Whether task `t` (index in [`Task::ALL`]) has truly affording voxels in any object.
+    fn occurs(&self, t: usize) -> bool {
+        let c = self.counts[t][0];
+        c.tp + c.fn_ > 0
+    }
+
     /// Per task (in [`Task::ALL`] order), the threshold with the largest Youden's J of that task
     /// alone (the first on ties); `fallback` for a task no object had. Not what the pipeline uses
     /// (one ε for all tasks, [`Self::youden_threshold`]): `affgrasp eval` reports what a threshold
     /// per task would give beside it.
     pub fn youden_thresholds_per_task(&self, fallback: f32) -> [f32; 5] {
         std::array::from_fn(|t| {
-            let counts = &self.counts[t];
-            if counts[0].tp + counts[0].fn_ == 0 {
+            if !self.occurs(t) {
                 return fallback;
             }
+            let counts = &self.counts[t];
             let best = (1..THRESHOLDS.len()).fold(0, |b, k| if counts[k].youden_j() > counts[b].youden_j() { k } else { b });
             THRESHOLDS[best]
         })
@@ -106,19 +117,13 @@ impl AffordanceCounts {
     /// The mean over the tasks that occur of their F1, each at its own threshold (one of
     /// [`THRESHOLDS`] per task, in [`Task::ALL`] order).
     pub fn mean_task_f1_at(&self, thresholds: &[f32; 5]) -> f64 {
-        let f1: Vec<f64> = (0..5)
-            .filter(|&t| self.counts[t][0].tp + self.counts[t][0].fn_ > 0)
-            .map(|t| {
-                let k = THRESHOLDS.iter().position(|&e| (e - thresholds[t]).abs() < 1e-6).unwrap_or(5);
-                self.counts[t][k].f1()
-            })
-            .collect();
+        let f1: Vec<f64> = (0..5).filter(|&t| self.occurs(t)).map(|t| self.counts[t][threshold_index(thresholds[t])].f1()).collect();
         f1.iter().sum::<f64>() / f1.len().max(1) as f64
     }
 
     /// The report at threshold `epsilon` (one of [`THRESHOLDS`]).
     pub fn report(&self, epsilon: f32) -> AffordanceReport {
-        let k = THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).unwrap_or(5);
+        let k = threshold_index(epsilon);
         let per_task: BTreeMap<String, TaskScore> = Task::ALL
             .iter()
             .map(|t| {

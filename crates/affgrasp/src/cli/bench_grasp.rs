@@ -91,6 +91,11 @@ fn rate(count: usize, of: usize) -> Option<f64> {
     (of > 0).then(|| count as f64 / of as f64)
 }
 
+/// Grasped / held / held with the task respected, as rates over `of` objects.
+fn rates(counts: [usize; 3], of: usize) -> Value {
+    json!({"grasped": rate(counts[0], of), "held": rate(counts[1], of), "held_and_task_respected": rate(counts[2], of)})
+}
+
 fn summarise(rows: &[Value]) -> Value {
     let count = |f: &dyn Fn(&Value) -> bool| rows.iter().filter(|r| f(r)).count();
     let mut totals: Vec<f64> = rows.iter().filter_map(|r| r["timings_s"]["total"].as_f64()).collect();
@@ -133,11 +138,9 @@ fn generated(constrained: &Pipeline, unconstrained: &Pipeline, a: &Args) -> Resu
         }
         objects += specs.len();
         let n = specs.len();
-        let side = |c: [usize; 3]| json!({"grasped": rate(c[0], n), "held": rate(c[1], n), "held_and_task_respected": rate(c[2], n)});
-        per_class.insert(class.name().into(), json!({"task": task.name(), "objects": specs.len(), "constrained": side(counts[0]), "unconstrained": side(counts[1])}));
+        per_class.insert(class.name().into(), json!({"task": task.name(), "objects": n, "constrained": rates(counts[0], n), "unconstrained": rates(counts[1], n)}));
     }
-    let side = |c: [usize; 3]| json!({"grasped": rate(c[0], objects), "held": rate(c[1], objects), "held_and_task_respected": rate(c[2], objects)});
-    Ok(json!({"summary": {"objects": objects, "constrained": side(totals[0]), "unconstrained": side(totals[1])}, "per_class": per_class}))
+    Ok(json!({"summary": {"objects": objects, "constrained": rates(totals[0], objects), "unconstrained": rates(totals[1], objects)}, "per_class": per_class}))
 }
 
 /// A held-out generated instance turned into its orientation bin, observed in full, grasped;
@@ -201,7 +204,6 @@ fn markdown(r: &Value) -> String {
     md
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -210,11 +212,10 @@ mod tests {
     fn regression_a_run_without_generated_objects_reports_no_rates_instead_of_zeros() {
         assert_eq!(rate(3, 4), Some(0.75));
         assert_eq!(rate(0, 0), None);
-        let none = |n: usize| json!({"grasped": rate(0, n), "held": rate(0, n), "held_and_task_respected": rate(0, n)});
         let report = json!({
             "real_meshes": [],
             "summary": {"real_meshes": summarise(&[])},
-            "generated": {"summary": {"objects": 0, "constrained": none(0), "unconstrained": none(0)}, "per_class": {}},
+            "generated": {"summary": {"objects": 0, "constrained": rates([0; 3], 0), "unconstrained": rates([0; 3], 0)}, "per_class": {}},
         });
         assert_eq!(report["summary"]["real_meshes"]["grasped_and_held_rate"], Value::Null);
         let md = markdown(&report);

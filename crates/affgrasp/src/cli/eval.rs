@@ -49,7 +49,6 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?.affordances;
     let epsilon = train.youden_threshold();
     let train_report = train.report(epsilon);
-    let train_roc = train_report.roc.clone();
     let detect_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?;
     let detect_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?;
     // Beside the pipeline's single ε: a threshold per task, each by its own Youden's J on the same training objects.
@@ -74,7 +73,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let single_pass: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.single_pass))).collect();
     let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, epsilon)? } else { Vec::new() };
 
-    let summary = json!({
+    let mut summary = json!({
         "version": 1,
         "threshold": epsilon,
         // The headline is the mean over tasks: pooling voxels lets the many voxels of containers
@@ -86,27 +85,23 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "per_task_thresholds": affgrasp_core::Task::ALL.iter().zip(per_task_epsilon).map(|(t, e)| (t.name().to_string(), json!((f64::from(e) * 10.0).round() / 10.0))).collect::<serde_json::Map<_, _>>(),
         "affordance_f1_pooled_full": aff_full.overall_f1,
         "affordance_f1_pooled_partial": aff_partial.overall_f1,
-        "class_accuracy_full": rows[0].2.class.accuracy,
-        "class_accuracy_partial": rows[2].2.class.accuracy,
-        "class_accuracy_full_on_partial": rows[1].2.class.accuracy,
-        "orientation_accuracy_full": rows[0].2.orientation.accuracy,
-        "orientation_accuracy_partial": rows[2].2.orientation.accuracy,
-        "orientation_accuracy_full_on_partial": rows[1].2.orientation.accuracy,
-        "class_accuracy_full_single_pass": single_pass[0].2.class.accuracy,
-        "class_accuracy_partial_single_pass": single_pass[2].2.class.accuracy,
-        "class_accuracy_full_on_partial_single_pass": single_pass[1].2.class.accuracy,
-        "orientation_accuracy_full_single_pass": single_pass[0].2.orientation.accuracy,
-        "orientation_accuracy_partial_single_pass": single_pass[2].2.orientation.accuracy,
-        "orientation_accuracy_full_on_partial_single_pass": single_pass[1].2.orientation.accuracy,
         "window_accuracy_full": windows_full.accuracy,
         "window_accuracy_partial": windows_partial.accuracy,
         "affordance_f1_ceiling_full": ceiling_full.mean_task_f1,
         "affordance_f1_ceiling_partial": ceiling_partial.mean_task_f1,
         "real_meshes": real,
     });
+    // The three rows' accuracies, as the pipeline reads (four quarter turns) and in one pass.
+    for (reports, suffix) in [(&rows, ""), (&single_pass, "_single_pass")] {
+        for (view, row) in [("full", 0), ("partial", 2), ("full_on_partial", 1)] {
+            let r = &reports[row].2;
+            summary[format!("class_accuracy_{view}{suffix}")] = json!(r.class.accuracy);
+            summary[format!("orientation_accuracy_{view}{suffix}")] = json!(r.orientation.accuracy);
+        }
+    }
     let full = json!({
         "summary": summary,
-        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_roc, "per_task_curves_train": train_report.per_task_curves},
+        "affordance": {"full": aff_full, "partial": aff_partial, "threshold_selection_roc_train": train_report.roc, "per_task_curves_train": train_report.per_task_curves},
         "windows": {
             "full": {"scores": windows_full, "confusion": detect_full.windows, "ceiling": ceiling_full},
             "partial": {"scores": windows_partial, "confusion": detect_partial.windows, "ceiling": ceiling_partial},
@@ -130,7 +125,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
     let plots = write_report_plots(
         &a.out,
-        &ReportPlots { affordance_full: &aff_full, affordance_partial: &aff_partial, threshold_roc_train: &train_roc, epsilon, classification: &rows },
+        &ReportPlots { affordance_full: &aff_full, affordance_partial: &aff_partial, threshold_roc_train: &train_report.roc, epsilon, classification: &rows },
     )?;
     write("report.md", markdown(&full) + &plots_markdown(&plots))?;
     if a.json {
