@@ -4,6 +4,7 @@
 import numpy as np
 from typing import Any, final
 import numpy.typing as npt
+from collections.abc import Mapping
 from os import PathLike
 
 __all__ = [
@@ -251,9 +252,11 @@ class GraspResult:
 
 @final
 class Pipeline:
-    def __new__(cls, weights: str | PathLike[str] | None = None, affordance_threshold: float | None = None) -> Pipeline: ...
+    def __new__(
+        cls, weights: str | PathLike[str] | None = None, affordance_thresholds: float | Mapping[str, float] | None = None
+    ) -> Pipeline: ...
     @property
-    def affordance_threshold(self) -> float: ...
+    def affordance_thresholds(self) -> dict[str, float]: ...
     def detect(
         self,
         mesh_or_points: _Object,

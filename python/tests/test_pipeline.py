@@ -5,6 +5,7 @@ determinism (same call, other thread count) and the GIL being released."""
 import base64
 import json
 import os
+import pathlib
 import subprocess
 import sys
 import threading
@@ -18,6 +19,7 @@ import pytest
 import affgrasp
 
 # A task each class affords (ψ, paper Fig. 3).
+ASSETS = pathlib.Path(__file__).resolve().parents[2] / "assets"
 TASK_OF = {
     "bottle": "pour", "can": "pour", "mug": "pour", "wine_glass": "pour", "hammer": "pound",
     "knife": "cut", "pan": "support", "pen": "poke", "screwdriver": "poke", "spoon": "support",
@@ -109,7 +111,7 @@ def test_detect_on_array_mesh_and_files_agree(pipeline, tmp_path):
     v, f = mesh_of("knife")
     points, normals, _ = affgrasp.sample_surface(v, f, 30000, seed=3)
     on_array = pipeline.detect(points, "cut")
-    assert on_array.task == "cut" and on_array.threshold == pipeline.affordance_threshold
+    assert on_array.task == "cut" and on_array.threshold == pipeline.affordance_thresholds["cut"]
     assert on_array.scores.shape == (30000, 5) and on_array.scores.dtype == np.float32
     assert ((on_array.scores >= 0) & (on_array.scores <= 1)).all()
     assert on_array.afforded.dtype == np.bool_
@@ -200,7 +202,10 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
         (lambda: pipeline.plan(points, "pour", log=tmp_path / "no" / "dir.mcap"), FileNotFoundError, "log file"),
         (lambda: affgrasp.Pipeline(weights=tmp_path / "none"), FileNotFoundError, "weights folder"),
         (lambda: affgrasp.Pipeline(weights=tmp_path), affgrasp.PipelineError, "affordance_threshold.json"),
-        (lambda: affgrasp.Pipeline(affordance_threshold=1.5), affgrasp.PipelineError, "epsilon"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds=1.5), affgrasp.PipelineError, "epsilon"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds={"cut": 0.5}), affgrasp.PipelineError, "no threshold for task poke"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds={t: 0.5 for t in [*affgrasp.TASKS, "stir"]}), affgrasp.PipelineError, "unknown task `stir`"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds="0.5"), TypeError, "float or a dict"),
     ]
     for call, exception, message in cases:
         with pytest.raises(exception, match=message):
@@ -208,11 +213,23 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
     assert issubclass(affgrasp.PipelineError, affgrasp.AffgraspError)
 
 
+def test_the_bundled_thresholds_are_those_eval_chose_per_task():
+    with open(ASSETS / "weights" / "affordance_threshold.json") as f:
+        shipped = json.load(f)["epsilon"]
+    assert affgrasp.Pipeline().affordance_thresholds == pytest.approx(shipped, abs=1e-6)
+    assert sorted(shipped) == sorted(affgrasp.TASKS)
+
+
 def test_affordance_threshold_override(mug):
-    p = affgrasp.Pipeline(affordance_threshold=0.25)
-    assert p.affordance_threshold == 0.25
+    p = affgrasp.Pipeline(affordance_thresholds=0.25)
+    assert p.affordance_thresholds == {t: 0.25 for t in affgrasp.TASKS}
     d = p.detect(mug, "pour")
     assert d.threshold == 0.25 and (d.afforded == (d.scores[:, affgrasp.TASKS.index("pour")] > 0.25)).all()
+    per_task = {"cut": 0.5, "poke": 0.25, "pound": 0.5, "pour": 0.75, "support": 0.125}
+    p = affgrasp.Pipeline(affordance_thresholds=per_task)
+    assert p.affordance_thresholds == per_task
+    assert p.detect(mug, "pour").threshold == 0.75 and p.detect(mug, "support").threshold == 0.125
+    assert "'poke': 0.25" in repr(p)
 
 
 def read_log(path):

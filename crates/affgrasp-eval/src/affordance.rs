@@ -7,7 +7,9 @@
 //! over objects. Two summaries: the unweighted mean of the per-task F1 values (the headline:
 //! every task counts the same, however many voxels its parts have) and the F1 of the counts
 //! pooled over all tasks (dominated by the many voxels of containers). The ROC is macro-averaged
-//! over the tasks in the same spirit, and ε is chosen by its Youden's J.
+//! over the tasks in the same spirit. Each task's ε is chosen on training objects by that task's
+//! F1 ([`AffordanceCounts::f1_thresholds_per_task`]); the single ε of the macro ROC's Youden's J
+//! ([`AffordanceCounts::youden_threshold`]) is reported beside it.
 
 use crate::metrics::{BinaryCounts, Confusion};
 use crate::windows::{add_windows, true_votes, window_labels};
@@ -66,11 +68,6 @@ impl AffordanceCounts {
         self
     }
 
-    /// The pooled counts of all tasks at threshold index `k`.
-    fn pooled(&self, k: usize) -> BinaryCounts {
-        self.counts.iter().fold(BinaryCounts::default(), |acc, t| acc.merged(t[k]))
-    }
-
     /// The ROC point at threshold index `k`, macro-averaged over the tasks that occur: the mean
     /// of their true-positive rates and of their false-positive rates (so J is the mean of
     /// their Youden's J). Macro, like the headline F1: pooled counts are dominated by the many
@@ -99,17 +96,28 @@ impl AffordanceCounts {
         c.tp + c.fn_ > 0
     }
 
-    /// Per task (in [`Task::ALL`] order), the threshold with the largest Youden's J of that task
-    /// alone (the first on ties); `fallback` for a task no object had. Not what the pipeline uses
-    /// (one ε for all tasks, [`Self::youden_threshold`]): `affgrasp eval` reports what a threshold
-    /// per task would give beside it.
+    /// Per task (in [`Task::ALL`] order), the threshold with the largest F1 of that task alone
+    /// (the first on ties); `fallback` for a task no object had. What `affgrasp eval` ships for
+    /// the pipeline: the detection is scored by F1, so its thresholds are chosen by F1. Youden's
+    /// J (TPR − FPR) weighs the two rates alike whatever share of the object's voxels the part
+    /// has; on our training objects it picks, for every task, a threshold 0.1 higher than F1 does.
+    pub fn f1_thresholds_per_task(&self, fallback: f32) -> [f32; 5] {
+        self.best_per_task(fallback, BinaryCounts::f1)
+    }
+
+    /// Per task, the threshold with the largest Youden's J of that task alone (the first on
+    /// ties); `fallback` for a task no object had. Reported beside [`Self::f1_thresholds_per_task`].
     pub fn youden_thresholds_per_task(&self, fallback: f32) -> [f32; 5] {
+        self.best_per_task(fallback, BinaryCounts::youden_j)
+    }
+
+    fn best_per_task(&self, fallback: f32, metric: fn(&BinaryCounts) -> f64) -> [f32; 5] {
         std::array::from_fn(|t| {
             if !self.occurs(t) {
                 return fallback;
             }
             let counts = &self.counts[t];
-            let best = (1..THRESHOLDS.len()).fold(0, |b, k| if counts[k].youden_j() > counts[b].youden_j() { k } else { b });
+            let best = (1..THRESHOLDS.len()).fold(0, |b, k| if metric(&counts[k]) > metric(&counts[b]) { k } else { b });
             THRESHOLDS[best]
         })
     }
@@ -121,16 +129,18 @@ impl AffordanceCounts {
         f1.iter().sum::<f64>() / f1.len().max(1) as f64
     }
 
-    /// The report at threshold `epsilon` (one of [`THRESHOLDS`]).
-    pub fn report(&self, epsilon: f32) -> AffordanceReport {
-        let k = threshold_index(epsilon);
+    /// The report with each task at its own threshold (one of [`THRESHOLDS`] per task, in
+    /// [`Task::ALL`] order; the same for all five gives the report at one ε).
+    pub fn report(&self, thresholds: &[f32; 5]) -> AffordanceReport {
+        let k: [usize; 5] = std::array::from_fn(|t| threshold_index(thresholds[t]));
         let per_task: BTreeMap<String, TaskScore> = Task::ALL
             .iter()
             .map(|t| {
-                let c = self.counts[t.index()][k];
+                let c = self.counts[t.index()][k[t.index()]];
                 (t.name().to_string(), TaskScore { f1: c.f1(), precision: c.precision(), recall: c.recall(), voxels: c.tp + c.fn_ })
             })
             .collect();
+        let pooled = (0..5).fold(BinaryCounts::default(), |acc, t| acc.merged(self.counts[t][k[t]]));
         let present: Vec<f64> = per_task.values().filter(|s| s.voxels > 0).map(|s| s.f1).collect();
         let roc = (0..THRESHOLDS.len()).map(|k| self.macro_roc(k)).collect();
         let per_task_curves = Task::ALL
@@ -146,8 +156,8 @@ impl AffordanceCounts {
             })
             .collect();
         AffordanceReport {
-            threshold: THRESHOLDS[k],
-            overall_f1: self.pooled(k).f1(),
+            thresholds: Task::ALL.iter().map(|t| (t.name().to_string(), THRESHOLDS[k[t.index()]])).collect(),
+            overall_f1: pooled.f1(),
             mean_task_f1: present.iter().sum::<f64>() / present.len().max(1) as f64,
             per_task,
             roc,
@@ -185,11 +195,12 @@ pub struct TaskPoint {
     pub fpr: f64,
 }
 
-/// Affordance detection results at one threshold.
+/// Affordance detection results, each task at its threshold.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AffordanceReport {
-    pub threshold: f32,
-    /// F1 of the counts pooled over all tasks.
+    /// Each task's threshold ε.
+    pub thresholds: BTreeMap<String, f32>,
+    /// F1 of the counts pooled over all tasks (each at its threshold).
     pub overall_f1: f64,
     /// Mean of the F1 of the tasks that occur.
     pub mean_task_f1: f64,

@@ -29,7 +29,7 @@ pub struct RealMeshResult {
     pub orientation_bin: Option<usize>,
     pub predicted_orientation_bin: usize,
     pub orientation_error_deg: Option<f64>,
-    /// Pooled F1 over the tasks its parts afford, at the evaluation threshold.
+    /// Pooled F1 over the tasks its parts afford, each at its evaluation threshold.
     pub affordance_f1: f64,
 }
 
@@ -58,12 +58,13 @@ pub fn read_manifest(dir: &Path) -> Result<Vec<ManifestEntry>, EvalError> {
     Ok(manifest.meshes)
 }
 
-/// Evaluates every mesh listed in `dir/manifest.json` at affordance threshold `epsilon`.
-pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<Vec<RealMeshResult>, EvalError> {
-    read_manifest(dir)?.iter().map(|entry| evaluate_one(dir, entry, aff, co, epsilon)).collect()
+/// Evaluates every mesh listed in `dir/manifest.json`, each task at its affordance threshold
+/// (in [`affgrasp_core::Task::ALL`] order).
+pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, thresholds: &[f32; 5]) -> Result<Vec<RealMeshResult>, EvalError> {
+    read_manifest(dir)?.iter().map(|entry| evaluate_one(dir, entry, aff, co, thresholds)).collect()
 }
 
-fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel, epsilon: f32) -> Result<RealMeshResult, EvalError> {
+fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel, thresholds: &[f32; 5]) -> Result<RealMeshResult, EvalError> {
     let class: ObjectClass = entry.class.parse()?;
     let ply = read_ply(dir.join(&entry.labels))?;
     let bad = |reason: &str| EvalError::Manifest { path: dir.join(&entry.labels), reason: reason.to_string() };
@@ -93,6 +94,6 @@ fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel
         orientation_bin: truth.map(|b| b.index()),
         predicted_orientation_bin: c.orientation.index(),
         orientation_error_deg: truth.and_then(|b| b.error_deg(c.orientation, class)),
-        affordance_f1: counts.report(epsilon).overall_f1,
+        affordance_f1: counts.report(thresholds).overall_f1,
     })
 }

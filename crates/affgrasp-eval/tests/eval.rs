@@ -21,7 +21,7 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     let votes = [WindowVote { window: Window { size: 15, start: [0, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.7, 0.1, 0.0] }];
     let mut c = AffordanceCounts::default();
     c.add_object(&accumulate_scores(&votes), &grid, &labels);
-    let r = c.report(0.5);
+    let r = c.report(&[0.5; 5]);
     assert_eq!(r.per_task["pour"].f1, 1.0, "the pour voxel found, the none voxel not");
     assert_eq!(r.per_task["cut"].voxels, 0, "tasks the object lacks are not scored");
     assert_eq!(r.overall_f1, 1.0);
@@ -38,6 +38,41 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     assert_eq!(c.mean_task_f1_at(&[0.7, 0.7, 0.7, 1.0, 0.7]), 0.0, "nothing exceeds ε = 1");
 }
 
+/// One window of edge 15 at `start`, its winning output `slot` (task index, 5 for none) with
+/// probability `p` (> 1/6), the rest shared by the other five.
+fn vote(start: usize, slot: usize, p: f32) -> WindowVote {
+    let mut probabilities = [(1.0 - p) / 5.0; 6];
+    probabilities[slot] = p;
+    WindowVote { window: Window { size: 15, start: [start; 3] }, probabilities }
+}
+
+#[test]
+fn each_task_is_scored_at_its_own_threshold_chosen_by_its_f1() {
+    // a: pour, scored pour 1. b: cut, scored cut 0.6 / (0.6 + 0.9) = 0.4. c: none, scored cut
+    // 0.2 / (0.2 + 0.8) = 0.2. Cut is found only for 0.2 ≤ ε < 0.4; pour for any ε < 1.
+    let mut grid = VoxelGrid::empty();
+    let mut labels = vec![0u8; GRID * GRID * GRID];
+    for (v, label) in [([1, 1, 1], Task::Pour.affordance().id()), ([20, 20, 20], Task::Cut.affordance().id()), ([40, 40, 40], 0)] {
+        grid.set(v);
+        labels[VoxelGrid::index(v)] = label;
+    }
+    let votes = [vote(0, Task::Pour.index(), 0.8), vote(17, Task::Cut.index(), 0.6), vote(17, 5, 0.9), vote(35, Task::Cut.index(), 0.2), vote(35, 5, 0.8)];
+    let mut c = AffordanceCounts::default();
+    c.add_object(&accumulate_scores(&votes), &grid, &labels);
+
+    let chosen = c.f1_thresholds_per_task(0.7);
+    assert_eq!(chosen, [0.2, 0.7, 0.7, 0.0, 0.7], "the first threshold of each task's best F1; the fallback where a task is absent");
+    let own = c.report(&chosen);
+    assert_eq!((own.per_task["cut"].f1, own.per_task["pour"].f1, own.mean_task_f1, own.overall_f1), (1.0, 1.0, 1.0, 1.0));
+    assert_eq!(own.thresholds["cut"], 0.2);
+    assert_eq!(own.thresholds["pour"], 0.0);
+    let one = c.report(&[0.5; 5]);
+    assert_eq!((one.per_task["cut"].f1, one.per_task["pour"].f1, one.mean_task_f1), (0.0, 1.0, 0.5), "at one ε = 0.5 the blade is missed");
+    assert_eq!(c.mean_task_f1_at(&chosen), own.mean_task_f1);
+    // At ε = 0 the none voxel c is a false cut: F1 2/3, not the best.
+    assert!((c.report(&[0.0; 5]).per_task["cut"].f1 - 2.0 / 3.0).abs() < 1e-12);
+}
+
 #[test]
 fn the_pipeline_counts_generated_objects() {
     let arch = Architecture::aff_cnn(PoolRounding::Ceil);
@@ -45,7 +80,7 @@ fn the_pipeline_counts_generated_objects() {
     let specs = [SampleSpec::new(ObjectClass::Knife, 1, 3, View::Full).unwrap()];
     let params = SampleParams { surface_points: 5000, ..Default::default() };
     let counts = count_affordances(&model, &specs, &params).unwrap();
-    let r = counts.affordances.report(0.0);
+    let r = counts.affordances.report(&[0.0; 5]);
     assert_eq!(r.objects, 1);
     assert!(r.per_task["cut"].voxels > 0 && r.per_task["pound"].voxels > 0);
     for pair in r.roc.windows(2) {
@@ -61,7 +96,7 @@ fn the_pipeline_counts_generated_objects() {
     assert!(truth[Task::Cut.index()] > 0 && truth[Task::Pound.index()] > 0, "{truth:?}");
     assert_eq!(truth[Task::Pour.index()] + truth[5], 0, "{truth:?}");
     // A perfect window classifier separates the blade from the handle.
-    let ceiling = counts.ceiling.report(0.5);
+    let ceiling = counts.ceiling.report(&[0.5; 5]);
     for task in ["cut", "pound"] {
         assert!(ceiling.per_task[task].f1 > 0.8, "ceiling {task} F1 {}", ceiling.per_task[task].f1);
     }

@@ -6,7 +6,7 @@ use affgrasp_eval::affordance::{AffordanceCounts, RocPoint};
 use affgrasp_eval::classification::{report, Prediction};
 use affgrasp_eval::plots::{
     bars_png, confusion_png, heat_colour, render_bars, render_confusion, render_roc, roc_png, write_report_plots, Bars, Canvas,
-    ConfusionStyle, ReportPlots, BARS_HEIGHT, MUTED, ROC_SIDE, SERIES,
+    ConfusionStyle, ReportPlots, Roc, RocCurve, BARS_HEIGHT, MUTED, ROC_SIDE, SERIES,
 };
 use affgrasp_eval::EvalError;
 use std::path::{Path, PathBuf};
@@ -44,6 +44,15 @@ fn good_curve() -> Vec<RocPoint> {
     vec![point(0.0, 1.0, 1.0), point(0.3, 0.3, 0.9), point(0.5, 0.1, 0.6), point(1.0, 0.0, 0.0)]
 }
 
+/// Curves all ringed at `chosen`.
+fn at<'a>(curves: &[(&'a str, &'a [RocPoint])], chosen: f32) -> Vec<RocCurve<'a>> {
+    curves.iter().map(|&(name, points)| RocCurve { name, points, chosen }).collect()
+}
+
+fn roc<'a>(curves: &'a [RocCurve<'a>]) -> Roc<'a> {
+    Roc { title: "ROC", curves, ring_label: "chosen ε" }
+}
+
 fn is_data_error(r: Result<impl std::fmt::Debug, EvalError>) -> bool {
     matches!(r, Err(EvalError::PlotData { .. }))
 }
@@ -54,12 +63,13 @@ fn roc_png_decodes_and_repeats_byte_for_byte() {
     let curve = good_curve();
     let other = vec![point(0.0, 0.9, 1.0), point(0.5, 0.2, 0.7), point(1.0, 0.0, 0.1)];
     let curves: [(&str, &[RocPoint]); 2] = [("a", &curve), ("b", &other)];
-    let chart = render_roc(&curves, 0.5).unwrap();
+    let curves = at(&curves, 0.5);
+    let chart = render_roc(&roc(&curves)).unwrap();
     assert_eq!((chart.area.width, chart.area.height), (ROC_SIDE, ROC_SIDE));
     assert!(chart.canvas.width() >= chart.area.right() as u32 && chart.canvas.height() > chart.area.bottom() as u32);
     let (p1, p2) = (dir.join("one.png"), dir.join("two.png"));
-    roc_png(&p1, &curves, 0.5).unwrap();
-    roc_png(&p2, &curves, 0.5).unwrap();
+    roc_png(&p1, &roc(&curves)).unwrap();
+    roc_png(&p2, &roc(&curves)).unwrap();
     assert_decodes_to(&p1, &chart.canvas);
     assert_eq!(std::fs::read(&p1).unwrap(), std::fs::read(&p2).unwrap());
 }
@@ -67,7 +77,8 @@ fn roc_png_decodes_and_repeats_byte_for_byte() {
 #[test]
 fn roc_draws_the_chance_diagonal_the_curve_and_the_chosen_ring() {
     let curve = good_curve();
-    let chart = render_roc(&[("a", &curve)], 0.5).unwrap();
+    let curves = at(&[("a", &curve)], 0.5);
+    let chart = render_roc(&roc(&curves)).unwrap();
     let (c, a) = (&chart.canvas, &chart.area);
     let at = |x: f64, y: f64| c.pixel(a.px(x) as u32, a.py(y) as u32).unwrap();
     // The diagonal, sampled off the grid lines and away from the curve's ends.
@@ -87,6 +98,23 @@ fn roc_draws_the_chance_diagonal_the_curve_and_the_chosen_ring() {
 }
 
 #[test]
+fn each_roc_curve_is_ringed_at_its_own_threshold() {
+    let curve = good_curve();
+    let curves = [RocCurve { name: "a", points: &curve, chosen: 0.5 }, RocCurve { name: "b", points: &curve, chosen: 0.3 }];
+    let chart = render_roc(&roc(&curves)).unwrap();
+    let (c, a) = (&chart.canvas, &chart.area);
+    // Rings (radius 7, 2 thick) around (0.1, 0.6) and (0.3, 0.9): 6 pixels left of each.
+    for (fpr, tpr) in [(0.1, 0.6), (0.3, 0.9)] {
+        assert_eq!(c.pixel((a.px(fpr) - 6) as u32, a.py(tpr) as u32), Some([0, 0, 0]), "ring at ({fpr}, {tpr})");
+    }
+    // No ring at ε = 0 (1, 1) or ε = 1 (0, 0) on either.
+    let single = at(&[("a", &curve)], 0.5);
+    let one = render_roc(&roc(&single)).unwrap();
+    let (x, y) = (one.area.px(0.3), one.area.py(0.9));
+    assert_ne!(one.canvas.pixel((x - 6) as u32, y as u32), Some([0, 0, 0]), "ringed only where chosen");
+}
+
+#[test]
 fn roc_rejects_bad_input() {
     let curve = good_curve();
     let mut nan = good_curve();
@@ -95,15 +123,17 @@ fn roc_rejects_bad_input() {
     out_of_range[2].fpr = 1.5;
     let mut bad_threshold = good_curve();
     bad_threshold[0].threshold = f32::INFINITY;
-    assert!(is_data_error(render_roc(&[], 0.5)));
-    assert!(is_data_error(render_roc(&[("empty", &[])], 0.5)));
-    assert!(is_data_error(render_roc(&[("nan", &nan)], 0.5)));
-    assert!(is_data_error(render_roc(&[("range", &out_of_range)], 0.5)));
-    assert!(is_data_error(render_roc(&[("threshold", &bad_threshold)], 0.5)));
-    assert!(is_data_error(render_roc(&[("a", &curve)], 0.4)), "no point at the chosen ε");
-    assert!(is_data_error(render_roc(&[("a", &curve)], f32::NAN)));
+    assert!(is_data_error(render_roc(&roc(&at(&[], 0.5)))));
+    assert!(is_data_error(render_roc(&roc(&at(&[("empty", &[])], 0.5)))));
+    assert!(is_data_error(render_roc(&roc(&at(&[("nan", &nan)], 0.5)))));
+    assert!(is_data_error(render_roc(&roc(&at(&[("range", &out_of_range)], 0.5)))));
+    assert!(is_data_error(render_roc(&roc(&at(&[("threshold", &bad_threshold)], 0.5)))));
+    assert!(is_data_error(render_roc(&roc(&at(&[("a", &curve)], 0.4)))), "no point at the chosen ε");
+    let other = [RocCurve { name: "a", points: &curve, chosen: 0.5 }, RocCurve { name: "b", points: &curve, chosen: 0.4 }];
+    assert!(is_data_error(render_roc(&roc(&other))), "the second curve has no point at its ε");
+    assert!(is_data_error(render_roc(&roc(&at(&[("a", &curve)], f32::NAN)))));
     let many: Vec<(&str, &[RocPoint])> = (0..7).map(|_| ("a", curve.as_slice())).collect();
-    assert!(is_data_error(render_roc(&many, 0.5)), "more curves than colours");
+    assert!(is_data_error(render_roc(&roc(&at(&many, 0.5)))), "more curves than colours");
 }
 
 #[test]
@@ -214,27 +244,36 @@ fn confusion_rejects_bad_input() {
 fn writing_into_a_missing_folder_is_an_io_error() {
     let curve = good_curve();
     let path = out_dir("missing").join("no/such/folder/roc.png");
-    assert!(matches!(roc_png(&path, &[("a", &curve)], 0.5), Err(EvalError::PlotWrite { .. })));
+    assert!(matches!(roc_png(&path, &roc(&at(&[("a", &curve)], 0.5))), Err(EvalError::PlotWrite { .. })));
 }
 
 #[test]
 fn the_report_plots_are_all_written() {
     let dir = out_dir("report");
     // No object: every task lacks voxels (n/a bars) and every ROC point is (0, 0).
-    let empty = AffordanceCounts::default().report(0.5);
+    let empty = AffordanceCounts::default().report(&[0.5; 5]);
     let bin = |b| OrientationBin::new(b).unwrap();
     let preds = [
         Prediction { class: ObjectClass::Mug, orientation: bin(3), predicted_class: ObjectClass::Mug, predicted_orientation: bin(3) },
         Prediction { class: ObjectClass::Knife, orientation: bin(20), predicted_class: ObjectClass::Pen, predicted_orientation: bin(21) },
     ];
     let rows = vec![("full", "full", report(&preds)), ("full", "partial", report(&preds[..1]))];
-    let data = ReportPlots { affordance_full: &empty, affordance_partial: &empty, threshold_roc_train: &empty.roc, epsilon: 0.5, classification: &rows };
+    let data = ReportPlots {
+        affordance_full: &empty,
+        affordance_partial: &empty,
+        threshold_roc_train: &empty.roc,
+        single_epsilon: 0.5,
+        per_task_curves_train: &empty.per_task_curves,
+        thresholds: &[0.5, 0.2, 0.5, 0.8, 0.8],
+        classification: &rows,
+    };
     let files = write_report_plots(&dir, &data).unwrap();
     let names: Vec<&str> = files.iter().map(|f| f.file.as_str()).collect();
     assert_eq!(
         names,
         [
             "roc.png",
+            "roc_per_task.png",
             "affordance_f1.png",
             "confusion_class_full_full.png",
             "confusion_orientation_full_full.png",
@@ -250,4 +289,6 @@ fn the_report_plots_are_all_written() {
     let bad_rows = vec![("full views", "full", report(&preds))];
     let bad = ReportPlots { classification: &bad_rows, ..data };
     assert!(is_data_error(write_report_plots(&dir, &bad)), "a view name with a space");
+    let bad = ReportPlots { thresholds: &[0.5, 0.25, 0.5, 0.8, 0.8], ..data };
+    assert!(is_data_error(write_report_plots(&dir, &bad)), "poke's ε is no point of its curve");
 }

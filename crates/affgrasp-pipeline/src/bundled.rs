@@ -22,6 +22,6 @@ fn model(name: &str, card: &str, weights: &[u8]) -> Result<CnnModel, PipelineErr
 pub(crate) fn bundled_parts() -> Result<(CnnModel, CnnModel, PipelineConfig), PipelineError> {
     let threshold: ThresholdFile = serde_json::from_str(THRESHOLD)
         .map_err(|e| PipelineError::File { path: "<bundled>/affordance_threshold.json".into(), reason: e.to_string() })?;
-    let config = PipelineConfig { epsilon: threshold.epsilon, ..PipelineConfig::default() };
+    let config = PipelineConfig { affordance_thresholds: threshold.epsilon, ..PipelineConfig::default() };
     Ok((model("aff_cnn.json", AFF_CARD, AFF_WEIGHTS)?, model("co_cnn.json", CO_CARD, CO_WEIGHTS)?, config))
 }

@@ -1,21 +1,22 @@
-//! The pipeline's parameters, and the affordance threshold that ships with the weights.
+//! The pipeline's parameters, and the affordance thresholds that ship with the weights.
 
-use crate::PipelineError;
+use crate::{PipelineError, TaskThresholds};
 use affgrasp_constraints::ApproachConstraint;
 use affgrasp_planner::PlannerParams;
 use affgrasp_sim::SettleParams;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// The file next to the weights that holds the affordance threshold ε chosen by `affgrasp eval`.
+/// The file next to the weights that holds the affordance thresholds chosen by `affgrasp eval`.
 pub const THRESHOLD_FILE: &str = "affordance_threshold.json";
 
-/// [`THRESHOLD_FILE`]: ε and how it was chosen (so a reader can regenerate it).
+/// [`THRESHOLD_FILE`]: ε per task and how they were chosen (so a reader can regenerate them).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ThresholdFile {
-    /// ε of Algorithm 1, line 10: a point affords t when `score(GET-VOXEL(p), t) > ε`.
-    pub epsilon: f32,
-    /// How ε was chosen, e.g. "Youden's J on the training split".
+    /// ε of Algorithm 1, line 10, per task: a point affords t when `score(GET-VOXEL(p), t) > ε_t`.
+    pub epsilon: TaskThresholds,
+    /// How they were chosen, e.g. "each task's F1 on the training split".
     pub chosen_by: String,
     /// The command that chose it.
     pub command: String,
@@ -26,19 +27,16 @@ impl ThresholdFile {
     pub fn read(path: &Path) -> Result<Self, PipelineError> {
         let bad = |reason: String| PipelineError::File { path: path.to_path_buf(), reason };
         let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-        let file: ThresholdFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-        if !(file.epsilon.is_finite() && (0.0..1.0).contains(&file.epsilon)) {
-            return Err(bad(format!("epsilon must lie in [0, 1), got {}", file.epsilon)));
-        }
-        Ok(file)
+        serde_json::from_str(&text).map_err(|e| bad(e.to_string()))
     }
 }
 
 /// Everything that tunes a [`crate::Pipeline`] run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PipelineConfig {
-    /// ε (see [`ThresholdFile`]); [`crate::Pipeline::load`] reads it from the weights folder.
-    pub epsilon: f32,
+    /// ε per task (see [`ThresholdFile`]); [`crate::Pipeline::load`] reads them from the
+    /// weights folder.
+    pub affordance_thresholds: TaskThresholds,
     /// Points of the observation handed to the planner (an even subsample of the observed
     /// cloud): the planner's contact candidates. 1024, as in the planner benchmark.
     pub planner_points: usize,
@@ -53,7 +51,7 @@ pub struct PipelineConfig {
     pub settle: SettleParams,
     /// For a part the fingers must avoid (ψ = −1): when A_t at ε covers so much of the object
     /// that less than this fraction of the planner's points is left to hold, the threshold for
-    /// A_t is raised in steps of 0.1 until it is not (or reaches 0.95). ε is chosen for
+    /// A_t is raised in steps of 0.1 until it is not (or reaches 0.95). ε_t is chosen for
     /// detection quality over all voxels; a low ε that marks a whole pan as "support" would leave
     /// no handle to grasp, while the pan's own handle still scores lower than its body. 0.1.
     pub min_allowed_fraction: f64,
@@ -73,7 +71,7 @@ pub struct PipelineConfig {
 impl Default for PipelineConfig {
     fn default() -> Self {
         PipelineConfig {
-            epsilon: 0.5,
+            affordance_thresholds: TaskThresholds::uniform(0.5).expect("0.5 lies in [0, 1)"),
             planner_points: 1024,
             approach_tolerance_deg: ApproachConstraint::DEFAULT_TOLERANCE_DEG,
             planner: PlannerParams::default(),
@@ -90,9 +88,6 @@ impl PipelineConfig {
     /// Checks every parameter, the planner's and the physics check's included.
     pub fn validate(&self) -> Result<(), PipelineError> {
         let bad = |name, reason: String| Err(PipelineError::InvalidInput { name, reason });
-        if !(self.epsilon.is_finite() && (0.0..1.0).contains(&self.epsilon)) {
-            return bad("epsilon", format!("must lie in [0, 1), got {}", self.epsilon));
-        }
         if self.planner_points < 3 {
             return bad("planner_points", format!("the three fingertips need at least 3, got {}", self.planner_points));
         }

@@ -9,6 +9,7 @@ mod observation;
 mod pipeline;
 mod shell;
 mod threshold;
+mod thresholds;
 
 pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
 pub use error::PipelineError;
@@ -17,3 +18,4 @@ pub use normals::estimate_normals;
 pub use observation::{CollisionSource, Observation, View};
 pub use pipeline::{Detection, GraspRun, Pipeline, StageTimings};
 pub use shell::voxel_shell;
+pub use thresholds::TaskThresholds;

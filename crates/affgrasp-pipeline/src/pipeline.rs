@@ -58,7 +58,7 @@ pub struct StageTimings {
 #[derive(Debug, Clone)]
 pub struct GraspRun {
     pub task: Task,
-    /// The affordance threshold used for A_t: the configured ε, or for ψ = −1 higher where an
+    /// The affordance threshold used for A_t: the task's configured ε, or for ψ = −1 higher where an
     /// avoided part would otherwise cover the object and lower where it would be missing (see
     /// [`PipelineConfig::min_allowed_fraction`] and [`PipelineConfig::min_avoided_fraction`]).
     pub epsilon: f32,
@@ -115,7 +115,7 @@ impl Pipeline {
             CnnModel::load(&path).map_err(|e| PipelineError::File { path, reason: e.to_string() })
         };
         let threshold = ThresholdFile::read(&weights_dir.join(THRESHOLD_FILE))?;
-        let config = PipelineConfig { epsilon: threshold.epsilon, ..PipelineConfig::default() };
+        let config = PipelineConfig { affordance_thresholds: threshold.epsilon, ..PipelineConfig::default() };
         Self::new(model("aff_cnn.json")?, model("co_cnn.json")?, config)
     }
 
@@ -211,9 +211,9 @@ impl Pipeline {
         let epsilon = if avoid {
             let scores: Vec<f32> = planner_points.iter().map(|&i| detection.point_scores[i][task.index()]).collect();
             let fractions = AvoidFractions { allowed: self.config.min_allowed_fraction, avoided: self.config.min_avoided_fraction };
-            avoid_threshold(&scores, self.config.epsilon, fractions)
+            avoid_threshold(&scores, self.config.affordance_thresholds.get(task), fractions)
         } else {
-            self.config.epsilon
+            self.config.affordance_thresholds.get(task)
         };
         let afforded = detection.afforded(task, epsilon);
         let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();

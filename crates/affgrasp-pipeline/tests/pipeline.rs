@@ -30,6 +30,7 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     assert_eq!(run.classification.class, ObjectClass::Mug);
     let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
     assert!(g.epsilon > 0.0);
+    assert_eq!(run.epsilon, p.config().affordance_thresholds.get(Task::Pour), "ψ = 0: A_t at pour's own ε");
     assert_eq!(run.contacts_in_allowed_region(), Some(true));
     let error = run.approach_error_deg().unwrap();
     assert!(error <= p.config().approach_tolerance_deg + 1e-9, "approach {error}° outside D");
@@ -40,6 +41,22 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let again = p.grasp(&obs, Task::Pour, 4).unwrap();
     assert_eq!(again.grasp(), run.grasp());
     assert_eq!(again.settle.as_ref().map(|s| (s.success, s.drift_m)), Some((settled.success, settled.drift_m)));
+}
+
+#[test]
+fn the_bundled_thresholds_are_those_of_the_shipped_file() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights").join(THRESHOLD_FILE);
+    let shipped = ThresholdFile::read(&path).unwrap();
+    assert_eq!(pipeline().config().affordance_thresholds, shipped.epsilon);
+    assert!(Task::ALL.iter().any(|&t| shipped.epsilon.get(t) != shipped.epsilon.get(Task::Cut)), "one ε per task, not one for all");
+}
+
+#[test]
+fn regression_a_threshold_file_with_one_epsilon_for_all_tasks_is_an_error_naming_it() {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("single_epsilon_threshold.json");
+    std::fs::write(&path, r#"{"epsilon": 0.7, "chosen_by": "Youden's J", "command": "affgrasp eval"}"#).unwrap();
+    let e = ThresholdFile::read(&path).unwrap_err().to_string();
+    assert!(e.contains("single_epsilon_threshold.json") && e.contains("expected a map"), "{e}");
 }
 
 #[test]
@@ -80,9 +97,8 @@ fn bad_clouds_are_errors_naming_the_problem() {
     let nan = vec![Point::new(0.0, 0.0, 0.0), Point::new(f64::NAN, 0.0, 0.0), Point::new(0.0, 0.1, 0.0), Point::new(0.0, 0.0, 0.1)];
     let e = PointCloud::new(nan).map_err(PipelineError::from).and_then(|c| p.detect(&c).map(|_| ())).unwrap_err();
     assert!(e.to_string().to_lowercase().contains("finite") || e.to_string().contains("NaN"), "{e}");
-    let mut config = p.config().clone();
-    config.epsilon = 1.5;
-    assert!(config.validate().unwrap_err().to_string().contains("epsilon"));
+    let e = TaskThresholds::uniform(1.5).unwrap_err().to_string();
+    assert!(e.contains("epsilon") && e.contains("cut: must lie in [0, 1), got 1.5"), "{e}");
 }
 
 #[test]
@@ -125,7 +141,7 @@ fn an_avoided_part_never_leaves_the_hand_nothing_to_hold() {
     let run = p.plan(&obs, Task::Support, 0).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Pan);
     let allowed = run.allowed.iter().filter(|&&a| a).count();
-    assert!(run.epsilon >= p.config().epsilon);
+    assert!(run.epsilon >= p.config().affordance_thresholds.get(Task::Support));
     assert!(allowed as f64 >= p.config().min_allowed_fraction * run.planner_points.len() as f64 || run.epsilon >= 0.95, "{allowed} allowed at ε = {}", run.epsilon);
     assert!(run.allowed.iter().zip(&run.affords).all(|(a, f)| a != f), "ψ = −1: O_t is exactly the points that do not afford support");
 }

@@ -21,4 +21,4 @@ pub use canvas::{Canvas, Rgb};
 pub use confusion::{confusion_png, heat_colour, render_confusion, ConfusionStyle, MAX_LABELS};
 pub use frame::{Area, Chart, GRID, INK, MUTED, SERIES};
 pub use report::{write_report_plots, PlotFile, ReportPlots};
-pub use roc::{render_roc, roc_png, ROC_SIDE};
+pub use roc::{render_roc, roc_png, Roc, RocCurve, ROC_SIDE};

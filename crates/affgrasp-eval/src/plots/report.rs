@@ -4,11 +4,12 @@
 use super::bars::{bars_png, Bars};
 use super::confusion::{confusion_png, ConfusionStyle};
 use super::frame::bad;
-use super::roc::roc_png;
-use crate::affordance::{AffordanceReport, RocPoint};
+use super::roc::{roc_png, Roc, RocCurve};
+use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
 use crate::classification::ClassificationReport;
 use crate::EvalError;
 use affgrasp_core::Task;
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// What the report's plots are drawn from.
@@ -16,9 +17,13 @@ use std::path::Path;
 pub struct ReportPlots<'a> {
     pub affordance_full: &'a AffordanceReport,
     pub affordance_partial: &'a AffordanceReport,
-    /// The training split's ROC, on which ε was chosen.
+    /// The training objects' ROC macro-averaged over tasks, and the one ε its Youden's J chose.
     pub threshold_roc_train: &'a [RocPoint],
-    pub epsilon: f32,
+    pub single_epsilon: f32,
+    /// The training objects' curves per task, and each task's ε chosen on them (in
+    /// [`Task::ALL`] order): the thresholds the report's F1 values use.
+    pub per_task_curves_train: &'a BTreeMap<String, Vec<TaskPoint>>,
+    pub thresholds: &'a [f32; 5],
     /// `(training views, test views, results)`, e.g. `("full", "partial", …)`; the view names
     /// go into file names, so they may hold only ASCII letters, digits, `-` and `_`.
     pub classification: &'a [(&'a str, &'a str, ClassificationReport)],
@@ -42,27 +47,40 @@ fn file_part(name: &str) -> Result<&str, EvalError> {
     }
 }
 
-/// Writes `roc.png`, `affordance_f1.png`, and `confusion_class_<train>_<test>.png` and
+/// Writes `roc.png`, `roc_per_task.png`, `affordance_f1.png`, and `confusion_class_<train>_<test>.png` and
 /// `confusion_orientation_<train>_<test>.png` for each classification row into `dir` (which
 /// must exist), and returns them in that order.
 pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile>, EvalError> {
     let mut files = Vec::new();
 
-    let curves: [(&str, &[RocPoint]); 3] = [
-        ("test, full views", &data.affordance_full.roc),
-        ("test, partial views", &data.affordance_partial.roc),
-        ("training, full views (chooses ε)", data.threshold_roc_train),
+    let one = |name, points| RocCurve { name, points, chosen: data.single_epsilon };
+    let curves = [
+        one("test, full views", &data.affordance_full.roc),
+        one("test, partial views", &data.affordance_partial.roc),
+        one("training, full views (chooses ε)", data.threshold_roc_train),
     ];
-    roc_png(&dir.join("roc.png"), &curves, data.epsilon)?;
-    files.push(PlotFile { file: "roc.png".into(), caption: "ROC over ε (cf. paper Fig. 12)".into() });
+    let ring_label = format!("one ε = {:.1} (max Youden's J)", data.single_epsilon);
+    roc_png(&dir.join("roc.png"), &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label })?;
+    files.push(PlotFile { file: "roc.png".into(), caption: "ROC over ε macro-averaged over tasks, ringed at the single ε of its largest Youden's J (cf. paper Fig. 12)".into() });
+
+    let mut per_task = Vec::new();
+    for task in Task::ALL {
+        let curve = data.per_task_curves_train.get(task.name()).ok_or_else(|| bad("report plots", format!("no training curve for task {}", task.name())))?;
+        let points: Vec<RocPoint> = curve.iter().map(|p| RocPoint { threshold: p.threshold, tpr: p.tpr, fpr: p.fpr, youden_j: p.tpr - p.fpr }).collect();
+        per_task.push((task, points));
+    }
+    let curves: Vec<RocCurve> = per_task.iter().map(|(task, points)| RocCurve { name: task.name(), points, chosen: data.thresholds[task.index()] }).collect();
+    let roc = Roc { title: "ROC over ε per task, training objects", curves: &curves, ring_label: "each task's ε (max F1)" };
+    roc_png(&dir.join("roc_per_task.png"), &roc)?;
+    files.push(PlotFile { file: "roc_per_task.png".into(), caption: "ROC over ε of each task on the training objects, ringed at the ε chosen for it (its largest F1)".into() });
 
     let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
     // A task no test object affords has no F1: drawn as "n/a", not as a zero.
     let f1 = |r: &AffordanceReport| -> Vec<Option<f64>> { tasks.iter().map(|t| r.per_task.get(t).filter(|s| s.voxels > 0).map(|s| s.f1)).collect() };
     let (full, partial) = (f1(data.affordance_full), f1(data.affordance_partial));
-    let title = format!("Affordance F1 per task at ε = {:.1} (Fig. 16)", data.epsilon);
+    let title = "Affordance F1 per task, each at its ε (Fig. 16)";
     let series: [(&str, &[Option<f64>]); 2] = [("full views", &full), ("partial views", &partial)];
-    bars_png(&dir.join("affordance_f1.png"), &Bars { title: &title, y_label: "F1", categories: &tasks, series: &series })?;
+    bars_png(&dir.join("affordance_f1.png"), &Bars { title, y_label: "F1", categories: &tasks, series: &series })?;
     files.push(PlotFile { file: "affordance_f1.png".into(), caption: "Affordance F1 per task, full against partial views (cf. paper Fig. 16)".into() });
 
     for (train, test, r) in data.classification {

@@ -1,5 +1,5 @@
 //! The ROC over the affordance threshold ε (paper Fig. 12): true against false positive rate
-//! for each curve, the chance diagonal, and the point at the chosen ε ringed on every curve.
+//! for each curve, the chance diagonal, and each curve's point at its chosen ε ringed.
 
 use super::canvas::{Canvas, BLACK, WHITE};
 use super::frame::{bad, draw_title, frame, legend, legend_size, title_width, unit, unit_x_axis, unit_y_axis, Area, Chart, Mark, MUTED, SERIES};
@@ -16,22 +16,36 @@ const TOP: u32 = 50;
 /// Two thresholds closer than this are the same ε.
 const SAME_THRESHOLD: f32 = 1e-6;
 
-/// Draws the ROC of each `(name, points)` curve; the point of each curve whose threshold is
-/// `chosen` is ringed. Errors when there is no curve, a curve has no point, a rate is not in
-/// [0, 1], a threshold is not finite, no curve has a point at `chosen`, or there are more
-/// curves than colours.
-pub fn render_roc(curves: &[(&str, &[RocPoint])], chosen: f32) -> Result<Chart, EvalError> {
+/// One curve of an ROC plot and the threshold ringed on it.
+#[derive(Debug, Clone, Copy)]
+pub struct RocCurve<'a> {
+    pub name: &'a str,
+    pub points: &'a [RocPoint],
+    pub chosen: f32,
+}
+
+/// What an ROC plot shows: its title, its curves, and the legend entry of the rings (how the
+/// thresholds were chosen).
+#[derive(Debug, Clone, Copy)]
+pub struct Roc<'a> {
+    pub title: &'a str,
+    pub curves: &'a [RocCurve<'a>],
+    pub ring_label: &'a str,
+}
+
+/// Draws the ROC of each curve, its point at its chosen threshold ringed. Errors when there is
+/// no curve, a curve has no point, a rate is not in [0, 1], a threshold is not finite, a curve
+/// has no point at its chosen threshold, or there are more curves than colours.
+pub fn render_roc(roc: &Roc) -> Result<Chart, EvalError> {
+    let curves = roc.curves;
     if curves.is_empty() {
         return Err(bad(PLOT, "no curve"));
     }
     if curves.len() > SERIES.len() {
         return Err(bad(PLOT, format!("{} curves, at most {} can be told apart", curves.len(), SERIES.len())));
     }
-    if !chosen.is_finite() {
-        return Err(bad(PLOT, format!("chosen threshold {chosen} is not finite")));
-    }
     let mut sorted = Vec::with_capacity(curves.len());
-    for (name, points) in curves {
+    for RocCurve { name, points, chosen } in curves {
         if points.is_empty() {
             return Err(bad(PLOT, format!("curve {name:?} has no point")));
         }
@@ -44,13 +58,13 @@ pub fn render_roc(curves: &[(&str, &[RocPoint])], chosen: f32) -> Result<Chart, 
         }
         // Ordered by threshold, so the polyline runs from (1, 1) towards (0, 0) whatever the input order.
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        sorted.push((*name, pts));
-    }
-    if !sorted.iter().any(|(_, pts)| pts.iter().any(|p| (p.0 - chosen).abs() < SAME_THRESHOLD)) {
-        return Err(bad(PLOT, format!("no curve has a point at the chosen threshold {chosen}")));
+        let Some(ring) = pts.iter().find(|p| (p.0 - chosen).abs() < SAME_THRESHOLD).map(|p| (p.1, p.2)) else {
+            return Err(bad(PLOT, format!("curve {name:?} has no point at its chosen threshold {chosen}")));
+        };
+        sorted.push((*name, pts, ring));
     }
 
-    let title = "ROC over the affordance threshold ε (Fig. 12)";
+    let title = roc.title;
     let content = LEFT + ROC_SIDE + 30;
     let width = content.max(title_width(title));
     let area = Area { left: LEFT + (width - content) / 2, top: TOP, width: ROC_SIDE, height: ROC_SIDE };
@@ -60,7 +74,7 @@ pub fn render_roc(curves: &[(&str, &[RocPoint])], chosen: f32) -> Result<Chart, 
     unit_x_axis(&mut canvas, &area, "false positive rate");
     canvas.line((area.px(0.0), area.py(0.0)), (area.px(1.0), area.py(1.0)), 1, MUTED);
 
-    for (k, (_, pts)) in sorted.iter().enumerate() {
+    for (k, (_, pts, _)) in sorted.iter().enumerate() {
         let c = SERIES[k];
         for pair in pts.windows(2) {
             canvas.line((area.px(pair[0].1), area.py(pair[0].2)), (area.px(pair[1].1), area.py(pair[1].2)), 2, c);
@@ -69,22 +83,20 @@ pub fn render_roc(curves: &[(&str, &[RocPoint])], chosen: f32) -> Result<Chart, 
             canvas.disc(area.px(p.1), area.py(p.2), 3, 0, c);
         }
     }
-    for (_, pts) in &sorted {
-        for p in pts.iter().filter(|p| (p.0 - chosen).abs() < SAME_THRESHOLD) {
-            canvas.disc(area.px(p.1), area.py(p.2), 7, 2, BLACK);
-        }
+    for (_, _, (fpr, tpr)) in &sorted {
+        canvas.disc(area.px(*fpr), area.py(*tpr), 7, 2, BLACK);
     }
     frame(&mut canvas, &area);
 
-    let mut entries: Vec<(String, Mark)> = sorted.iter().enumerate().map(|(k, (name, _))| (name.to_string(), Mark::Curve(SERIES[k]))).collect();
+    let mut entries: Vec<(String, Mark)> = sorted.iter().enumerate().map(|(k, (name, _, _))| (name.to_string(), Mark::Curve(SERIES[k]))).collect();
     entries.push(("chance".to_string(), Mark::Line(MUTED)));
-    entries.push((format!("chosen ε = {chosen:.1} (max Youden's J)"), Mark::Ring(BLACK)));
+    entries.push((roc.ring_label.to_string(), Mark::Ring(BLACK)));
     let (w, h) = legend_size(&entries);
     legend(&mut canvas, area.right() - w - 8, area.bottom() - h - 8, &entries);
     Ok(Chart { canvas, area })
 }
 
 /// [`render_roc`] written to `path` as PNG.
-pub fn roc_png(path: &Path, curves: &[(&str, &[RocPoint])], chosen: f32) -> Result<(), EvalError> {
-    render_roc(curves, chosen)?.canvas.write_png(path)
+pub fn roc_png(path: &Path, roc: &Roc) -> Result<(), EvalError> {
+    render_roc(roc)?.canvas.write_png(path)
 }

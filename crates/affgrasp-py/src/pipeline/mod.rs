@@ -9,12 +9,13 @@ mod result;
 use crate::errors::OrPyErr;
 use affgrasp_core::Task;
 use affgrasp_log::McapLogger;
-use affgrasp_pipeline::{log_run, GraspRun, Observation};
+use affgrasp_pipeline::{log_run, GraspRun, Observation, TaskThresholds};
 use detection::{Classification, Detection};
 use input::{Object, ViewRequest};
-use pyo3::exceptions::PyFileNotFoundError;
+use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
 use pyo3::prelude::*;
 use result::{CallTimings, GraspResult, SettleResult, JOINT_NAMES};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -39,6 +40,17 @@ fn task_of(name: &str) -> PyResult<Task> {
     name.parse::<Task>().py_err()
 }
 
+/// `affordance_thresholds`: a float for every task, or a dict of every task's ε.
+fn thresholds_of(value: &Bound<'_, PyAny>) -> PyResult<TaskThresholds> {
+    if let Ok(epsilon) = value.extract::<f32>() {
+        return TaskThresholds::uniform(epsilon).py_err();
+    }
+    let Ok(map) = value.extract::<BTreeMap<String, f32>>() else {
+        return Err(PyTypeError::new_err("affordance_thresholds must be a float or a dict from task name to float"));
+    };
+    TaskThresholds::try_from(map).py_err()
+}
+
 /// `Pipeline.plan` or `Pipeline.grasp`.
 #[derive(Clone, Copy, PartialEq)]
 enum Physics {
@@ -49,33 +61,36 @@ enum Physics {
 #[pymethods]
 impl Pipeline {
     /// The bundled weights (compiled into the module), or those of the folder `weights`
-    /// (`aff_cnn.json`, `co_cnn.json`, `affordance_threshold.json`). `affordance_threshold`
-    /// replaces the ε that ships with the weights.
+    /// (`aff_cnn.json`, `co_cnn.json`, `affordance_threshold.json`). `affordance_thresholds`
+    /// replaces the ε per task that ships with the weights: one float for every task, or a dict
+    /// from each of the five task names to its ε.
     #[new]
-    #[pyo3(signature = (weights=None, affordance_threshold=None))]
-    fn new(py: Python<'_>, weights: Option<PathBuf>, affordance_threshold: Option<f32>) -> PyResult<Self> {
+    #[pyo3(signature = (weights=None, affordance_thresholds=None))]
+    fn new(py: Python<'_>, weights: Option<PathBuf>, affordance_thresholds: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         if let Some(dir) = &weights {
             if !dir.is_dir() {
                 return Err(PyFileNotFoundError::new_err(format!("weights folder {} does not exist", dir.display())));
             }
         }
+        let thresholds = affordance_thresholds.map(thresholds_of).transpose()?;
         let mut inner = py
             .detach(|| match &weights {
                 Some(dir) => affgrasp_pipeline::Pipeline::load(dir),
                 None => affgrasp_pipeline::Pipeline::bundled(),
             })
             .py_err()?;
-        if let Some(epsilon) = affordance_threshold {
-            let config = affgrasp_pipeline::PipelineConfig { epsilon, ..inner.config().clone() };
+        if let Some(affordance_thresholds) = thresholds {
+            let config = affgrasp_pipeline::PipelineConfig { affordance_thresholds, ..inner.config().clone() };
             inner.set_config(config).py_err()?;
         }
         Ok(Pipeline { inner })
     }
 
-    /// ε: a point affords a task when its score exceeds it.
+    /// ε per task: a point affords a task when its score exceeds the task's ε.
     #[getter]
-    fn affordance_threshold(&self) -> f32 {
-        self.inner.config().epsilon
+    fn affordance_thresholds(&self) -> BTreeMap<&'static str, f32> {
+        let t = self.inner.config().affordance_thresholds;
+        Task::ALL.iter().map(|task| (task.name(), t.get(*task))).collect()
     }
 
     /// Affordance scores of every observed point. `mesh_or_points`: an (N, 3) float64 array, a
@@ -102,7 +117,7 @@ impl Pipeline {
             let detection = self.inner.detect(&cloud).py_err()?;
             Ok::<_, PyErr>((cloud, detection))
         })?;
-        Ok(Detection::new(task, self.inner.config().epsilon, cloud.points().to_vec(), detection.point_scores))
+        Ok(Detection::new(task, self.inner.config().affordance_thresholds.get(task), cloud.points().to_vec(), detection.point_scores))
     }
 
     /// The CO-CNN's class and z-orientation of the object, the mean of four quarter turns of its
@@ -165,7 +180,9 @@ impl Pipeline {
     }
 
     fn __repr__(&self) -> String {
-        format!("Pipeline(affordance_threshold={})", self.inner.config().epsilon)
+        let t = self.inner.config().affordance_thresholds;
+        let per_task: Vec<String> = Task::ALL.iter().map(|task| format!("'{}': {}", task.name(), t.get(*task))).collect();
+        format!("Pipeline(affordance_thresholds={{{}}})", per_task.join(", "))
     }
 }
 

@@ -9,7 +9,7 @@ use affgrasp_eval::affordance::count_affordances;
 use affgrasp_eval::classification::{predict, report, ClassificationReport};
 use affgrasp_eval::plots::{write_report_plots, PlotFile, ReportPlots};
 use affgrasp_eval::real_meshes::evaluate_real_meshes;
-use affgrasp_pipeline::{ThresholdFile, THRESHOLD_FILE};
+use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -45,19 +45,21 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let params = SampleParams::default();
     let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
 
-    // The threshold ε is chosen by the macro-averaged Youden's J on training objects, never on the test split.
+    // Thresholds are chosen on training objects, never on the test split: each task's ε by its
+    // own F1 (what the pipeline ships); beside it, one ε for every task by the macro-averaged
+    // Youden's J, and each task's by its own Youden's J.
     let train = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Train, false), &params)?.affordances;
-    let epsilon = train.youden_threshold();
-    let train_report = train.report(epsilon);
+    let single_epsilon = train.youden_threshold();
+    let thresholds = train.f1_thresholds_per_task(single_epsilon);
+    let youden_per_task = train.youden_thresholds_per_task(single_epsilon);
+    let train_report = train.report(&thresholds);
     let detect_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?;
     let detect_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?;
-    // Beside the pipeline's single ε: a threshold per task, each by its own Youden's J on the same training objects.
-    let per_task_epsilon = train.youden_thresholds_per_task(epsilon);
-    let aff_full = detect_full.affordances.report(epsilon);
-    let aff_partial = detect_partial.affordances.report(epsilon);
+    let aff_full = detect_full.affordances.report(&thresholds);
+    let aff_partial = detect_partial.affordances.report(&thresholds);
     // What limits the F1: the AFF-CNN on single windows, and a perfect window classifier's F1.
-    let ceiling_full = detect_full.ceiling.report(epsilon);
-    let ceiling_partial = detect_partial.ceiling.report(epsilon);
+    let ceiling_full = detect_full.ceiling.report(&thresholds);
+    let ceiling_partial = detect_partial.ceiling.report(&thresholds);
     let windows_full = detect_full.windows.scores();
     let windows_partial = detect_partial.windows.scores();
 
@@ -71,18 +73,21 @@ pub fn run(a: Args) -> Result<(), CliError> {
     // The pipeline's reading (four quarter turns), and the paper's single forward pass beside it.
     let rows: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.quarter_turns))).collect();
     let single_pass: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.single_pass))).collect();
-    let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, epsilon)? } else { Vec::new() };
+    let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, &thresholds)? } else { Vec::new() };
 
     let mut summary = json!({
         "version": 1,
-        "threshold": epsilon,
+        "thresholds": task_map(&thresholds),
         // The headline is the mean over tasks: pooling voxels lets the many voxels of containers
         // (pour) hide a failure on the small parts of tools.
         "affordance_f1_full": aff_full.mean_task_f1,
         "affordance_f1_partial": aff_partial.mean_task_f1,
-        "affordance_f1_full_per_task_threshold": detect_full.affordances.mean_task_f1_at(&per_task_epsilon),
-        "affordance_f1_partial_per_task_threshold": detect_partial.affordances.mean_task_f1_at(&per_task_epsilon),
-        "per_task_thresholds": affgrasp_core::Task::ALL.iter().zip(per_task_epsilon).map(|(t, e)| (t.name().to_string(), json!((f64::from(e) * 10.0).round() / 10.0))).collect::<serde_json::Map<_, _>>(),
+        "single_threshold": tenths(single_epsilon),
+        "affordance_f1_full_single_threshold": detect_full.affordances.mean_task_f1_at(&[single_epsilon; 5]),
+        "affordance_f1_partial_single_threshold": detect_partial.affordances.mean_task_f1_at(&[single_epsilon; 5]),
+        "youden_thresholds": task_map(&youden_per_task),
+        "affordance_f1_full_youden_thresholds": detect_full.affordances.mean_task_f1_at(&youden_per_task),
+        "affordance_f1_partial_youden_thresholds": detect_partial.affordances.mean_task_f1_at(&youden_per_task),
         "affordance_f1_pooled_full": aff_full.overall_f1,
         "affordance_f1_pooled_partial": aff_partial.overall_f1,
         "window_accuracy_full": windows_full.accuracy,
@@ -116,16 +121,24 @@ pub fn run(a: Args) -> Result<(), CliError> {
         std::fs::write(&path, text).map_err(|source| affgrasp_geometry::GeometryError::Io { path, source })
     };
     write("report.json", serde_json::to_string_pretty(&full).expect("serialises"))?;
-    // The pipeline's ε: copy this file into the weights folder to ship it (docs/training.md).
+    // The pipeline's thresholds: copy this file into the weights folder to ship them (docs/training.md).
     let threshold = ThresholdFile {
-        epsilon,
-        chosen_by: "macro-averaged (mean over tasks) Youden's J over ε ∈ {0, 0.1, …, 1} on the training split (affgrasp eval)".into(),
+        epsilon: TaskThresholds::new(thresholds)?,
+        chosen_by: "per task, the ε ∈ {0, 0.1, …, 1} of that task's largest per-voxel F1 on the training split (affgrasp eval)".into(),
         command: format!("cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}", a.objects_per_class, a.affordance_objects_per_class),
     };
     write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
     let plots = write_report_plots(
         &a.out,
-        &ReportPlots { affordance_full: &aff_full, affordance_partial: &aff_partial, threshold_roc_train: &train_report.roc, epsilon, classification: &rows },
+        &ReportPlots {
+            affordance_full: &aff_full,
+            affordance_partial: &aff_partial,
+            threshold_roc_train: &train_report.roc,
+            single_epsilon,
+            per_task_curves_train: &train_report.per_task_curves,
+            thresholds: &thresholds,
+            classification: &rows,
+        },
     )?;
     write("report.md", markdown(&full) + &plots_markdown(&plots))?;
     if a.json {
@@ -141,9 +154,13 @@ fn markdown(r: &serde_json::Value) -> String {
     let f = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.3}"));
     let f1d = |v: &serde_json::Value| v.as_f64().map_or("–".to_string(), |x| format!("{x:.1}"));
     let mut md = String::from("# affgrasp evaluation\n\n");
+    let eps = |key: &str| {
+        let e = &s[key];
+        format!("cut {}, poke {}, pound {}, pour {}, support {}", f1d(&e["cut"]), f1d(&e["poke"]), f1d(&e["pound"]), f1d(&e["pour"]), f1d(&e["support"]))
+    };
     md += &format!(
-        "Held-out test split of generated objects; affordance threshold ε = {:.1} (Youden's J of the ROC macro-averaged over tasks, on training objects). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
-        s["threshold"].as_f64().unwrap_or(f64::NAN)
+        "Held-out test split of generated objects. Each task has its own affordance threshold ε, the one of its largest per-voxel F1 on training objects ({}). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
+        eps("thresholds")
     );
     md += "Class and orientation: \"ours\" is the pipeline's reading, the CO-CNN's distributions averaged over the grid and its three quarter turns about z; \"one pass\" is a single forward pass, the paper's inference.\n\n";
     md += "| metric | paper | ours | ours, one pass |\n|---|---|---|---|\n";
@@ -160,18 +177,19 @@ fn markdown(r: &serde_json::Value) -> String {
         md += &format!("| {label} | {paper} | {} | {} |\n", f(&s[key]), f(&s[&format!("{key}_single_pass")]));
     }
     md += "\n";
-    let eps = &s["per_task_thresholds"];
     md += &format!(
-        "With a threshold per task instead, each chosen by that task's own Youden's J on the same training objects (cut {}, poke {}, pound {}, pour {}, support {}), the mean-over-tasks F1 would be {} full and {} partial; the pipeline uses the single ε.\n\n",
-        f1d(&eps["cut"]), f1d(&eps["poke"]), f1d(&eps["pound"]), f1d(&eps["pour"]), f1d(&eps["support"]),
-        f(&s["affordance_f1_full_per_task_threshold"]), f(&s["affordance_f1_partial_per_task_threshold"]),
+        "Other thresholds, chosen on the same training objects: one ε = {} for every task (the largest Youden's J of the ROC macro-averaged over tasks) gives a mean-over-tasks F1 of {} full and {} partial; each task's ε by its own Youden's J ({}) gives {} full and {} partial.\n\n",
+        f1d(&s["single_threshold"]),
+        f(&s["affordance_f1_full_single_threshold"]), f(&s["affordance_f1_partial_single_threshold"]),
+        eps("youden_thresholds"),
+        f(&s["affordance_f1_full_youden_thresholds"]), f(&s["affordance_f1_partial_youden_thresholds"]),
     );
-    md += "## Affordance F1 per task\n\n| task | full | partial |\n|---|---|---|\n";
+    md += "## Affordance F1 per task\n\n| task | ε | full | partial |\n|---|---|---|---|\n";
     for t in ["cut", "poke", "pound", "pour", "support"] {
-        md += &format!("| {t} | {} | {} |\n", f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
+        md += &format!("| {t} | {} | {} | {} |\n", f1d(&s["thresholds"][t]), f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
     }
     md += "\n## Sliding windows: what limits the affordance F1\n\n";
-    md += "Every non-empty window of the test objects, its true label the majority affordance of its occupied voxels (\"none\" for parts that afford nothing; the AFF-CNN's training target). The ceiling is the F1 of Eq. 3–4 when every window votes its true label with probability 1: what a perfect window classifier would reach at the same ε.\n\n";
+    md += "Every non-empty window of the test objects, its true label the majority affordance of its occupied voxels (\"none\" for parts that afford nothing; the AFF-CNN's training target). The ceiling is the F1 of Eq. 3–4 when every window votes its true label with probability 1: what a perfect window classifier would reach at the same thresholds.\n\n";
     md += "| view | windows | window accuracy | window recall, mean over labels | affordance F1 | F1 ceiling |\n|---|---|---|---|---|---|\n";
     for v in ["full", "partial"] {
         let w = &r["windows"][v];
@@ -205,4 +223,14 @@ fn plots_markdown(plots: &[PlotFile]) -> String {
         md += &format!("### {}\n\n![{}]({})\n\n", p.caption, p.caption, p.file);
     }
     md
+}
+
+/// A threshold of the ROC grid as JSON, to one decimal (f32 0.2 would print as 0.20000000298…).
+fn tenths(epsilon: f32) -> serde_json::Value {
+    json!((f64::from(epsilon) * 10.0).round() / 10.0)
+}
+
+/// Thresholds in [`affgrasp_core::Task::ALL`] order as a JSON object keyed by task name.
+fn task_map(thresholds: &[f32; 5]) -> serde_json::Value {
+    affgrasp_core::Task::ALL.iter().map(|t| (t.name().to_string(), tenths(thresholds[t.index()]))).collect::<serde_json::Map<_, _>>().into()
 }
