@@ -50,7 +50,7 @@ fn at<'a>(curves: &[(&'a str, &'a [RocPoint])], chosen: f32) -> Vec<RocCurve<'a>
 }
 
 fn roc<'a>(curves: &'a [RocCurve<'a>]) -> Roc<'a> {
-    Roc { title: "ROC", curves, ring_label: "chosen ε" }
+    Roc { title: "ROC", curves, ring_label: "chosen ε", mark_youden: false }
 }
 
 fn is_data_error(r: Result<impl std::fmt::Debug, EvalError>) -> bool {
@@ -112,6 +112,20 @@ fn each_roc_curve_is_ringed_at_its_own_threshold() {
     let one = render_roc(&roc(&single)).unwrap();
     let (x, y) = (one.area.px(0.3), one.area.py(0.9));
     assert_ne!(one.canvas.pixel((x - 6) as u32, y as u32), Some([0, 0, 0]), "ringed only where chosen");
+}
+
+#[test]
+fn the_largest_youden_j_is_marked_where_asked() {
+    // good_curve's J: 0, 0.6 at ε = 0.3 (0.3, 0.9), 0.5 at ε = 0.5, 0.
+    let curve = good_curve();
+    let curves = at(&[("a", &curve)], 0.5);
+    let centre = |mark_youden| {
+        let chart = render_roc(&Roc { mark_youden, ..roc(&curves) }).unwrap();
+        let (x, y) = (chart.area.px(0.3), chart.area.py(0.9));
+        (chart.canvas.pixel(x as u32, y as u32), chart.canvas.pixel((x + 3) as u32, (y - 3) as u32))
+    };
+    assert_eq!(centre(true), (Some([0, 0, 0]), Some([0, 0, 0])), "a black square over the curve's marker");
+    assert_eq!(centre(false).0, Some(SERIES[0]));
 }
 
 #[test]

@@ -60,7 +60,7 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         one("training, full views (chooses ε)", data.threshold_roc_train),
     ];
     let ring_label = format!("one ε = {:.1} (max Youden's J)", data.single_epsilon);
-    roc_png(&dir.join("roc.png"), &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label })?;
+    roc_png(&dir.join("roc.png"), &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label, mark_youden: false })?;
     files.push(PlotFile { file: "roc.png".into(), caption: "ROC over ε macro-averaged over tasks, ringed at the single ε of its largest Youden's J (cf. paper Fig. 12)".into() });
 
     let mut per_task = Vec::new();
@@ -70,9 +70,9 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         per_task.push((task, points));
     }
     let curves: Vec<RocCurve> = per_task.iter().map(|(task, points)| RocCurve { name: task.name(), points, chosen: data.thresholds[task.index()] }).collect();
-    let roc = Roc { title: "ROC over ε per task, training objects", curves: &curves, ring_label: "each task's ε (max F1)" };
+    let roc = Roc { title: "ROC over ε per task, training objects", curves: &curves, ring_label: "each task's ε (max F1)", mark_youden: true };
     roc_png(&dir.join("roc_per_task.png"), &roc)?;
-    files.push(PlotFile { file: "roc_per_task.png".into(), caption: "ROC over ε of each task on the training objects, ringed at the ε chosen for it (its largest F1)".into() });
+    files.push(PlotFile { file: "roc_per_task.png".into(), caption: "ROC over ε of each task on the training objects, ringed at the ε chosen for it (its largest F1), its largest Youden's J marked by a square".into() });
 
     let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
     // A task no test object affords has no F1: drawn as "n/a", not as a zero.

@@ -13,6 +13,9 @@ pub const ROC_SIDE: u32 = 500;
 const LEFT: u32 = 70;
 const TOP: u32 = 50;
 
+/// Half the side of the square at a curve's largest Youden's J, in pixels.
+const YOUDEN_HALF: i64 = 3;
+
 /// Two thresholds closer than this are the same ε.
 const SAME_THRESHOLD: f32 = 1e-6;
 
@@ -31,6 +34,9 @@ pub struct Roc<'a> {
     pub title: &'a str,
     pub curves: &'a [RocCurve<'a>],
     pub ring_label: &'a str,
+    /// Also mark each curve's point of largest Youden's J (the lowest threshold on ties) with a
+    /// black square, for plots whose rings were chosen otherwise.
+    pub mark_youden: bool,
 }
 
 /// Draws the ROC of each curve, its point at its chosen threshold ringed. Errors when there is
@@ -83,6 +89,12 @@ pub fn render_roc(roc: &Roc) -> Result<Chart, EvalError> {
             canvas.disc(area.px(p.1), area.py(p.2), 3, 0, c);
         }
     }
+    if roc.mark_youden {
+        for (_, pts, _) in &sorted {
+            let best = pts.iter().fold(&pts[0], |b, p| if p.2 - p.1 > b.2 - b.1 { p } else { b });
+            canvas.fill_rect(area.px(best.1) - YOUDEN_HALF, area.py(best.2) - YOUDEN_HALF, 2 * YOUDEN_HALF + 1, 2 * YOUDEN_HALF + 1, BLACK);
+        }
+    }
     for (_, _, (fpr, tpr)) in &sorted {
         canvas.disc(area.px(*fpr), area.py(*tpr), 7, 2, BLACK);
     }
@@ -91,6 +103,9 @@ pub fn render_roc(roc: &Roc) -> Result<Chart, EvalError> {
     let mut entries: Vec<(String, Mark)> = sorted.iter().enumerate().map(|(k, (name, _, _))| (name.to_string(), Mark::Curve(SERIES[k]))).collect();
     entries.push(("chance".to_string(), Mark::Line(MUTED)));
     entries.push((roc.ring_label.to_string(), Mark::Ring(BLACK)));
+    if roc.mark_youden {
+        entries.push(("max Youden's J".to_string(), Mark::Swatch(BLACK)));
+    }
     let (w, h) = legend_size(&entries);
     legend(&mut canvas, area.right() - w - 8, area.bottom() - h - 8, &entries);
     Ok(Chart { canvas, area })

@@ -1,0 +1,43 @@
+//! The three ways of choosing the affordance thresholds, checked on test objects that no
+//! evaluation had scored when one of them was picked to ship.
+//!
+//! `affgrasp eval` scores instances `0..100` of each class's test split, and the per-task F1
+//! criterion was chosen after its F1 and the per-task Youden's J had both been read there. This
+//! chooses all three threshold sets exactly as `affgrasp eval` does (on the training split's
+//! instances `0..100`) and scores them on the test split's instances `100..200`, full and partial
+//! views, which nothing had seen:
+//!
+//! `cargo run --release -p affgrasp-eval --example unseen_test_objects [-- WEIGHTS_DIR]`
+
+use affgrasp_cnn::CnnModel;
+use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, SampleSpec, Split};
+use affgrasp_eval::affordance::{count_affordances, AffordanceCounts};
+use std::path::PathBuf;
+
+/// `affgrasp eval`'s default `--affordance-objects-per-class`.
+const SCORED: u64 = 100;
+
+fn specs(split: Split, partial: bool, from: u64, to: u64) -> Vec<SampleSpec> {
+    let all = dataset_specs(&DatasetPlan { objects_per_class: to, split, partial, epoch: 0 });
+    all.into_iter().filter(|s| s.instance >= from).collect()
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let dir = std::env::args().nth(1).map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights"), PathBuf::from);
+    let aff = CnnModel::load(dir.join("aff_cnn.json"))?;
+    let params = SampleParams::default();
+    let train = count_affordances(&aff, &specs(Split::Train, false, 0, SCORED), &params)?.affordances;
+    let single = train.youden_threshold();
+    let choices = [("each task's F1 (shipped)", train.f1_thresholds_per_task(single)), ("each task's Youden's J", train.youden_thresholds_per_task(single)), ("one ε, macro Youden's J", [single; 5])];
+    let views: Vec<(&str, AffordanceCounts)> = [("full", false), ("partial", true)]
+        .into_iter()
+        .map(|(name, partial)| Ok((name, count_affordances(&aff, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params)?.affordances)))
+        .collect::<Result<_, affgrasp_eval::EvalError>>()?;
+    println!("test instances {SCORED}..{} of each class: {} full, {} partial objects", 2 * SCORED, views[0].1.objects, views[1].1.objects);
+    println!("| thresholds chosen by | cut, poke, pound, pour, support | F1 full | F1 partial |\n|---|---|---|---|");
+    for (name, thresholds) in &choices {
+        let eps: Vec<String> = thresholds.iter().map(|e| format!("{e:.1}")).collect();
+        println!("| {name} | {} | {:.3} | {:.3} |", eps.join(", "), views[0].1.mean_task_f1_at(thresholds), views[1].1.mean_task_f1_at(thresholds));
+    }
+    Ok(())
+}
