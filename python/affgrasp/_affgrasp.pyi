@@ -4,7 +4,6 @@
 import numpy as np
 from typing import Any, final
 import numpy.typing as npt
-from collections.abc import Mapping
 from os import PathLike
 
 __all__ = [
@@ -253,7 +252,7 @@ class GraspResult:
 @final
 class Pipeline:
     def __new__(
-        cls, weights: str | PathLike[str] | None = None, affordance_thresholds: float | Mapping[str, float] | None = None
+        cls, weights: str | PathLike[str] | None = None, affordance_thresholds: float | dict[str, float] | None = None
     ) -> Pipeline: ...
     @property
     def affordance_thresholds(self) -> dict[str, float]: ...

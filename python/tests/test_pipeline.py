@@ -9,6 +9,7 @@ import pathlib
 import subprocess
 import sys
 import threading
+import types
 from collections import Counter
 
 import jsonschema
@@ -202,7 +203,9 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
         (lambda: pipeline.plan(points, "pour", log=tmp_path / "no" / "dir.mcap"), FileNotFoundError, "log file"),
         (lambda: affgrasp.Pipeline(weights=tmp_path / "none"), FileNotFoundError, "weights folder"),
         (lambda: affgrasp.Pipeline(weights=tmp_path), affgrasp.PipelineError, "affordance_threshold.json"),
-        (lambda: affgrasp.Pipeline(affordance_thresholds=1.5), affgrasp.PipelineError, "epsilon"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds=1.5), affgrasp.PipelineError, r"affordance threshold: must lie in \[0, 1\), got 1.5"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds={t: 0.5 for t in affgrasp.TASKS} | {"pour": -0.1}), affgrasp.PipelineError, "pour: must lie"),
+        (lambda: affgrasp.Pipeline(affordance_thresholds=types.MappingProxyType({t: 0.5 for t in affgrasp.TASKS})), TypeError, "float or a dict"),
         (lambda: affgrasp.Pipeline(affordance_thresholds={"cut": 0.5}), affgrasp.PipelineError, "no threshold for task poke"),
         (lambda: affgrasp.Pipeline(affordance_thresholds={t: 0.5 for t in [*affgrasp.TASKS, "stir"]}), affgrasp.PipelineError, "unknown task `stir`"),
         (lambda: affgrasp.Pipeline(affordance_thresholds="0.5"), TypeError, "float or a dict"),

@@ -5,7 +5,8 @@
 //! criterion was chosen after its F1 and the per-task Youden's J had both been read there. This
 //! chooses all three threshold sets exactly as `affgrasp eval` does (on the training split's
 //! instances `0..100`) and scores them on the test split's instances `100..200`, full and partial
-//! views, which nothing had seen:
+//! views, which no per-voxel affordance evaluation had scored (the training script's window
+//! accuracies and `python/train/quarter_turn_windows.py` read windows of them, never thresholds):
 //!
 //! `cargo run --release -p affgrasp-eval --example unseen_test_objects [-- WEIGHTS_DIR]`
 
@@ -37,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| thresholds chosen by | cut, poke, pound, pour, support | F1 full | F1 partial |\n|---|---|---|---|");
     for (name, thresholds) in &choices {
         let eps: Vec<String> = thresholds.iter().map(|e| format!("{e:.1}")).collect();
-        println!("| {name} | {} | {:.3} | {:.3} |", eps.join(", "), views[0].1.mean_task_f1_at(thresholds), views[1].1.mean_task_f1_at(thresholds));
+        println!("| {name} | {} | {:.3} | {:.3} |", eps.join(", "), views[0].1.mean_task_f1_at(thresholds)?, views[1].1.mean_task_f1_at(thresholds)?);
     }
     Ok(())
 }

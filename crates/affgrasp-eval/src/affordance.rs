@@ -26,9 +26,13 @@ use std::collections::BTreeMap;
 /// The thresholds of the paper's ROC: ε ∈ {0, 0.1, …, 1.0}.
 pub const THRESHOLDS: [f32; 11] = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
 
-/// The index of `epsilon` in [`THRESHOLDS`] (0.5's when it is none of them).
-fn threshold_index(epsilon: f32) -> usize {
-    THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).unwrap_or(5)
+/// The index in [`THRESHOLDS`] of each task's threshold: the counts exist only there.
+fn threshold_indices(thresholds: &[f32; 5]) -> Result<[usize; 5], EvalError> {
+    let mut k = [0; 5];
+    for (k, &epsilon) in k.iter_mut().zip(thresholds) {
+        *k = THRESHOLDS.iter().position(|&t| (t - epsilon).abs() < 1e-6).ok_or(EvalError::Threshold(epsilon))?;
+    }
+    Ok(k)
 }
 
 /// Counts per task and threshold.
@@ -123,16 +127,18 @@ impl AffordanceCounts {
     }
 
     /// The mean over the tasks that occur of their F1, each at its own threshold (one of
-    /// [`THRESHOLDS`] per task, in [`Task::ALL`] order).
-    pub fn mean_task_f1_at(&self, thresholds: &[f32; 5]) -> f64 {
-        let f1: Vec<f64> = (0..5).filter(|&t| self.occurs(t)).map(|t| self.counts[t][threshold_index(thresholds[t])].f1()).collect();
-        f1.iter().sum::<f64>() / f1.len().max(1) as f64
+    /// [`THRESHOLDS`] per task, in [`Task::ALL`] order; any other is an error).
+    pub fn mean_task_f1_at(&self, thresholds: &[f32; 5]) -> Result<f64, EvalError> {
+        let k = threshold_indices(thresholds)?;
+        let f1: Vec<f64> = (0..5).filter(|&t| self.occurs(t)).map(|t| self.counts[t][k[t]].f1()).collect();
+        Ok(f1.iter().sum::<f64>() / f1.len().max(1) as f64)
     }
 
     /// The report with each task at its own threshold (one of [`THRESHOLDS`] per task, in
-    /// [`Task::ALL`] order; the same for all five gives the report at one ε).
-    pub fn report(&self, thresholds: &[f32; 5]) -> AffordanceReport {
-        let k: [usize; 5] = std::array::from_fn(|t| threshold_index(thresholds[t]));
+    /// [`Task::ALL`] order; the same for all five gives the report at one ε; any threshold not in
+    /// [`THRESHOLDS`] is an error).
+    pub fn report(&self, thresholds: &[f32; 5]) -> Result<AffordanceReport, EvalError> {
+        let k = threshold_indices(thresholds)?;
         let per_task: BTreeMap<String, TaskScore> = Task::ALL
             .iter()
             .map(|t| {
@@ -155,7 +161,7 @@ impl AffordanceCounts {
                 (t.name().to_string(), curve)
             })
             .collect();
-        AffordanceReport {
+        Ok(AffordanceReport {
             thresholds: Task::ALL.iter().map(|t| (t.name().to_string(), THRESHOLDS[k[t.index()]])).collect(),
             overall_f1: pooled.f1(),
             mean_task_f1: present.iter().sum::<f64>() / present.len().max(1) as f64,
@@ -163,7 +169,7 @@ impl AffordanceCounts {
             roc,
             per_task_curves,
             objects: self.objects,
-        }
+        })
     }
 }
 

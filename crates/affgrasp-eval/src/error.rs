@@ -14,6 +14,9 @@ pub enum EvalError {
     Voxel(#[from] affgrasp_voxel::VoxelError),
     #[error(transparent)]
     Vocabulary(#[from] affgrasp_core::VocabularyError),
+    /// An affordance threshold at which nothing was counted.
+    #[error("affordance threshold {0} is not one of the ROC's ε ∈ {{0, 0.1, …, 1}}")]
+    Threshold(f32),
     /// The real-mesh manifest is missing or malformed.
     #[error("bad mesh manifest {path}: {reason}")]
     Manifest { path: PathBuf, reason: String },

@@ -94,6 +94,6 @@ fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel
         orientation_bin: truth.map(|b| b.index()),
         predicted_orientation_bin: c.orientation.index(),
         orientation_error_deg: truth.and_then(|b| b.error_deg(c.orientation, class)),
-        affordance_f1: counts.report(thresholds).overall_f1,
+        affordance_f1: counts.report(thresholds)?.overall_f1,
     })
 }

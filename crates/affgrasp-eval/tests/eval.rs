@@ -6,6 +6,7 @@ use affgrasp_eval::affordance::{count_affordances, AffordanceCounts, THRESHOLDS}
 use affgrasp_eval::classification::{report, Prediction};
 use affgrasp_eval::metrics::Confusion;
 use affgrasp_eval::windows::{add_windows, true_votes, window_labels};
+use affgrasp_eval::EvalError;
 use affgrasp_core::OrientationBin;
 use affgrasp_voxel::{VoxelGrid, Window, GRID};
 
@@ -21,7 +22,7 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     let votes = [WindowVote { window: Window { size: 15, start: [0, 0, 0] }, probabilities: [0.0, 0.1, 0.1, 0.7, 0.1, 0.0] }];
     let mut c = AffordanceCounts::default();
     c.add_object(&accumulate_scores(&votes), &grid, &labels);
-    let r = c.report(&[0.5; 5]);
+    let r = c.report(&[0.5; 5]).unwrap();
     assert_eq!(r.per_task["pour"].f1, 1.0, "the pour voxel found, the none voxel not");
     assert_eq!(r.per_task["cut"].voxels, 0, "tasks the object lacks are not scored");
     assert_eq!(r.overall_f1, 1.0);
@@ -34,8 +35,8 @@ fn affordance_counts_score_only_the_tasks_an_object_has() {
     // Pour alone occurs; its own Youden's J is already 1 at ε = 0 (the first of the ties).
     let per_task = c.youden_thresholds_per_task(0.7);
     assert_eq!(per_task, [0.7, 0.7, 0.7, 0.0, 0.7]);
-    assert_eq!(c.mean_task_f1_at(&per_task), 1.0);
-    assert_eq!(c.mean_task_f1_at(&[0.7, 0.7, 0.7, 1.0, 0.7]), 0.0, "nothing exceeds ε = 1");
+    assert_eq!(c.mean_task_f1_at(&per_task).unwrap(), 1.0);
+    assert_eq!(c.mean_task_f1_at(&[0.7, 0.7, 0.7, 1.0, 0.7]).unwrap(), 0.0, "nothing exceeds ε = 1");
 }
 
 /// One window of edge 15 at `start`, its winning output `slot` (task index, 5 for none) with
@@ -62,15 +63,18 @@ fn each_task_is_scored_at_its_own_threshold_chosen_by_its_f1() {
 
     let chosen = c.f1_thresholds_per_task(0.7);
     assert_eq!(chosen, [0.2, 0.7, 0.7, 0.0, 0.7], "the first threshold of each task's best F1; the fallback where a task is absent");
-    let own = c.report(&chosen);
+    let own = c.report(&chosen).unwrap();
     assert_eq!((own.per_task["cut"].f1, own.per_task["pour"].f1, own.mean_task_f1, own.overall_f1), (1.0, 1.0, 1.0, 1.0));
     assert_eq!(own.thresholds["cut"], 0.2);
     assert_eq!(own.thresholds["pour"], 0.0);
-    let one = c.report(&[0.5; 5]);
+    let one = c.report(&[0.5; 5]).unwrap();
     assert_eq!((one.per_task["cut"].f1, one.per_task["pour"].f1, one.mean_task_f1), (0.0, 1.0, 0.5), "at one ε = 0.5 the blade is missed");
-    assert_eq!(c.mean_task_f1_at(&chosen), own.mean_task_f1);
+    assert_eq!(c.mean_task_f1_at(&chosen).unwrap(), own.mean_task_f1);
+    let off_grid = [0.5, 0.25, 0.5, 0.5, 0.5];
+    assert!(matches!(c.report(&off_grid), Err(EvalError::Threshold(e)) if e == 0.25), "nothing was counted at 0.25");
+    assert!(matches!(c.mean_task_f1_at(&off_grid), Err(EvalError::Threshold(_))));
     // At ε = 0 the none voxel c is a false cut: F1 2/3, not the best.
-    assert!((c.report(&[0.0; 5]).per_task["cut"].f1 - 2.0 / 3.0).abs() < 1e-12);
+    assert!((c.report(&[0.0; 5]).unwrap().per_task["cut"].f1 - 2.0 / 3.0).abs() < 1e-12);
 }
 
 #[test]
@@ -80,7 +84,7 @@ fn the_pipeline_counts_generated_objects() {
     let specs = [SampleSpec::new(ObjectClass::Knife, 1, 3, View::Full).unwrap()];
     let params = SampleParams { surface_points: 5000, ..Default::default() };
     let counts = count_affordances(&model, &specs, &params).unwrap();
-    let r = counts.affordances.report(&[0.0; 5]);
+    let r = counts.affordances.report(&[0.0; 5]).unwrap();
     assert_eq!(r.objects, 1);
     assert!(r.per_task["cut"].voxels > 0 && r.per_task["pound"].voxels > 0);
     for pair in r.roc.windows(2) {
@@ -96,7 +100,7 @@ fn the_pipeline_counts_generated_objects() {
     assert!(truth[Task::Cut.index()] > 0 && truth[Task::Pound.index()] > 0, "{truth:?}");
     assert_eq!(truth[Task::Pour.index()] + truth[5], 0, "{truth:?}");
     // A perfect window classifier separates the blade from the handle.
-    let ceiling = counts.ceiling.report(&[0.5; 5]);
+    let ceiling = counts.ceiling.report(&[0.5; 5]).unwrap();
     for task in ["cut", "pound"] {
         assert!(ceiling.per_task[task].f1 > 0.8, "ceiling {task} F1 {}", ceiling.per_task[task].f1);
     }

@@ -265,7 +265,7 @@ fn writing_into_a_missing_folder_is_an_io_error() {
 fn the_report_plots_are_all_written() {
     let dir = out_dir("report");
     // No object: every task lacks voxels (n/a bars) and every ROC point is (0, 0).
-    let empty = AffordanceCounts::default().report(&[0.5; 5]);
+    let empty = AffordanceCounts::default().report(&[0.5; 5]).unwrap();
     let bin = |b| OrientationBin::new(b).unwrap();
     let preds = [
         Prediction { class: ObjectClass::Mug, orientation: bin(3), predicted_class: ObjectClass::Mug, predicted_orientation: bin(3) },
@@ -303,6 +303,9 @@ fn the_report_plots_are_all_written() {
     let bad_rows = vec![("full views", "full", report(&preds))];
     let bad = ReportPlots { classification: &bad_rows, ..data };
     assert!(is_data_error(write_report_plots(&dir, &bad)), "a view name with a space");
+    let no_curves = std::collections::BTreeMap::new();
+    let bad_curves = ReportPlots { per_task_curves_train: &no_curves, ..data };
+    assert!(is_data_error(write_report_plots(&dir, &bad_curves)), "no training curve per task");
     let bad = ReportPlots { thresholds: &[0.5, 0.25, 0.5, 0.8, 0.8], ..data };
     assert!(is_data_error(write_report_plots(&dir, &bad)), "poke's ε is no point of its curve");
 }

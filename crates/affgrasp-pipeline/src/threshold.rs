@@ -1,6 +1,7 @@
 //! ε for A_t when the fingers must avoid the affording part (ψ = −1).
 //!
-//! ε is chosen for detection quality over all voxels of the generated test objects (Youden's J).
+//! Each task's ε is chosen for detection quality over all voxels of generated training objects
+//! (the task's largest F1).
 //! On one object the same ε can mark too much or too little to plan with, while the ranking of
 //! the scores is still right: a generated pan's handle scores lower for "support" than its body
 //! even when both pass ε, and a scanned knife's blade scores higher for "cut" than its handle

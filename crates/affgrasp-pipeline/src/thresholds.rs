@@ -19,17 +19,15 @@ impl TaskThresholds {
     /// One ε per task, in [`Task::ALL`] order.
     pub fn new(per_task: [f32; 5]) -> Result<Self, PipelineError> {
         for task in Task::ALL {
-            let e = per_task[task.index()];
-            if !(e.is_finite() && (0.0..1.0).contains(&e)) {
-                return Err(PipelineError::InvalidInput { name: "epsilon", reason: format!("{}: must lie in [0, 1), got {e}", task.name()) });
-            }
+            check(per_task[task.index()]).map_err(|reason| bad(format!("{}: {reason}", task.name())))?;
         }
         Ok(TaskThresholds(per_task))
     }
 
     /// The same ε for every task.
     pub fn uniform(epsilon: f32) -> Result<Self, PipelineError> {
-        Self::new([epsilon; 5])
+        check(epsilon).map_err(bad)?;
+        Ok(TaskThresholds([epsilon; 5]))
     }
 
     /// ε of `task`.
@@ -37,17 +35,25 @@ impl TaskThresholds {
         self.0[task.index()]
     }
 
-    /// Every ε, in [`Task::ALL`] order.
-    pub fn per_task(&self) -> [f32; 5] {
-        self.0
+}
+
+/// Why `epsilon` cannot be a threshold, if it cannot.
+fn check(epsilon: f32) -> Result<(), String> {
+    if epsilon.is_finite() && (0.0..1.0).contains(&epsilon) {
+        Ok(())
+    } else {
+        Err(format!("must lie in [0, 1), got {epsilon}"))
     }
+}
+
+fn bad(reason: String) -> PipelineError {
+    PipelineError::InvalidInput { name: "affordance threshold", reason }
 }
 
 impl TryFrom<BTreeMap<String, f32>> for TaskThresholds {
     type Error = PipelineError;
 
     fn try_from(map: BTreeMap<String, f32>) -> Result<Self, Self::Error> {
-        let bad = |reason: String| PipelineError::InvalidInput { name: "epsilon", reason };
         if let Some(unknown) = map.keys().find(|k| k.parse::<Task>().is_err()) {
             return Err(bad(format!("unknown task `{unknown}` (expected cut, poke, pound, pour and support)")));
         }
@@ -72,8 +78,7 @@ mod tests {
     #[test]
     fn reads_and_writes_a_map_of_every_task() {
         let t: TaskThresholds = serde_json::from_str(r#"{"support": 0.8, "cut": 0.5, "poke": 0.2, "pound": 0.5, "pour": 0.8}"#).unwrap();
-        assert_eq!(t.per_task(), [0.5, 0.2, 0.5, 0.8, 0.8]);
-        assert_eq!(t.get(Task::Poke), 0.2);
+        assert_eq!(Task::ALL.map(|task| t.get(task)), [0.5, 0.2, 0.5, 0.8, 0.8]);
         assert_eq!(serde_json::to_string(&t).unwrap(), r#"{"cut":0.5,"poke":0.2,"pound":0.5,"pour":0.8,"support":0.8}"#);
     }
 
@@ -84,7 +89,7 @@ mod tests {
         assert!(err(r#"{"cut": 0.5, "poke": 0.2, "pound": 0.5, "pour": 0.8, "support": 0.8, "stir": 0.1}"#).contains("unknown task `stir`"));
         assert!(err(r#"{"cut": 1.0, "poke": 0.2, "pound": 0.5, "pour": 0.8, "support": 0.8}"#).contains("cut: must lie in [0, 1), got 1"));
         assert!(err(r#"0.7"#).contains("expected a map"));
-        assert!(TaskThresholds::uniform(f32::NAN).is_err());
+        assert_eq!(TaskThresholds::uniform(f32::NAN).unwrap_err().to_string(), "invalid affordance threshold: must lie in [0, 1), got NaN");
         assert!(TaskThresholds::new([0.5, 0.2, -0.1, 0.8, 0.8]).unwrap_err().to_string().contains("pound"));
     }
 }

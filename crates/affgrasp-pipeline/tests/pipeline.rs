@@ -60,6 +60,15 @@ fn regression_a_threshold_file_with_one_epsilon_for_all_tasks_is_an_error_naming
 }
 
 #[test]
+fn a_threshold_file_with_a_field_it_does_not_know_is_an_error_naming_it() {
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("extra_field_threshold.json");
+    let epsilon = r#"{"cut": 0.5, "poke": 0.2, "pound": 0.5, "pour": 0.8, "support": 0.8}"#;
+    std::fs::write(&path, format!(r#"{{"epsilon": {epsilon}, "chosen_by": "F1", "command": "affgrasp eval", "epsilon_pour": 0.1}}"#)).unwrap();
+    let e = ThresholdFile::read(&path).unwrap_err().to_string();
+    assert!(e.contains("extra_field_threshold.json") && e.contains("unknown field `epsilon_pour`"), "{e}");
+}
+
+#[test]
 fn a_task_the_detected_class_does_not_afford_is_a_reason_not_an_error() {
     let p = pipeline();
     let obs = Observation::of_mesh(&mug(), View::Full { points: 30_000, seed: 1 }, p.config().shell_voxel).unwrap();
@@ -97,8 +106,8 @@ fn bad_clouds_are_errors_naming_the_problem() {
     let nan = vec![Point::new(0.0, 0.0, 0.0), Point::new(f64::NAN, 0.0, 0.0), Point::new(0.0, 0.1, 0.0), Point::new(0.0, 0.0, 0.1)];
     let e = PointCloud::new(nan).map_err(PipelineError::from).and_then(|c| p.detect(&c).map(|_| ())).unwrap_err();
     assert!(e.to_string().to_lowercase().contains("finite") || e.to_string().contains("NaN"), "{e}");
-    let e = TaskThresholds::uniform(1.5).unwrap_err().to_string();
-    assert!(e.contains("epsilon") && e.contains("cut: must lie in [0, 1), got 1.5"), "{e}");
+    let e = TaskThresholds::new([0.5, 0.2, 0.5, 1.5, 0.8]).unwrap_err().to_string();
+    assert_eq!(e, "invalid affordance threshold: pour: must lie in [0, 1), got 1.5");
 }
 
 #[test]

@@ -57,7 +57,7 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
     let curves = [
         one("test, full views", &data.affordance_full.roc),
         one("test, partial views", &data.affordance_partial.roc),
-        one("training, full views (chooses ε)", data.threshold_roc_train),
+        one("training, full views (one ε by Youden's J)", data.threshold_roc_train),
     ];
     let ring_label = format!("one ε = {:.1} (max Youden's J)", data.single_epsilon);
     roc_png(&dir.join("roc.png"), &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label, mark_youden: false })?;

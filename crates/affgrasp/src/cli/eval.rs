@@ -52,14 +52,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let single_epsilon = train.youden_threshold();
     let thresholds = train.f1_thresholds_per_task(single_epsilon);
     let youden_per_task = train.youden_thresholds_per_task(single_epsilon);
-    let train_report = train.report(&thresholds);
+    let train_report = train.report(&thresholds)?;
     let detect_full = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, false), &params)?;
     let detect_partial = count_affordances(&aff, &specs(a.affordance_objects_per_class, Split::Test, true), &params)?;
-    let aff_full = detect_full.affordances.report(&thresholds);
-    let aff_partial = detect_partial.affordances.report(&thresholds);
+    let aff_full = detect_full.affordances.report(&thresholds)?;
+    let aff_partial = detect_partial.affordances.report(&thresholds)?;
     // What limits the F1: the AFF-CNN on single windows, and a perfect window classifier's F1.
-    let ceiling_full = detect_full.ceiling.report(&thresholds);
-    let ceiling_partial = detect_partial.ceiling.report(&thresholds);
+    let ceiling_full = detect_full.ceiling.report(&thresholds)?;
+    let ceiling_partial = detect_partial.ceiling.report(&thresholds)?;
     let windows_full = detect_full.windows.scores();
     let windows_partial = detect_partial.windows.scores();
 
@@ -83,11 +83,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "affordance_f1_full": aff_full.mean_task_f1,
         "affordance_f1_partial": aff_partial.mean_task_f1,
         "single_threshold": tenths(single_epsilon),
-        "affordance_f1_full_single_threshold": detect_full.affordances.mean_task_f1_at(&[single_epsilon; 5]),
-        "affordance_f1_partial_single_threshold": detect_partial.affordances.mean_task_f1_at(&[single_epsilon; 5]),
+        "affordance_f1_full_single_threshold": detect_full.affordances.mean_task_f1_at(&[single_epsilon; 5])?,
+        "affordance_f1_partial_single_threshold": detect_partial.affordances.mean_task_f1_at(&[single_epsilon; 5])?,
         "youden_thresholds": task_map(&youden_per_task),
-        "affordance_f1_full_youden_thresholds": detect_full.affordances.mean_task_f1_at(&youden_per_task),
-        "affordance_f1_partial_youden_thresholds": detect_partial.affordances.mean_task_f1_at(&youden_per_task),
+        "affordance_f1_full_youden_thresholds": detect_full.affordances.mean_task_f1_at(&youden_per_task)?,
+        "affordance_f1_partial_youden_thresholds": detect_partial.affordances.mean_task_f1_at(&youden_per_task)?,
         "affordance_f1_pooled_full": aff_full.overall_f1,
         "affordance_f1_pooled_partial": aff_partial.overall_f1,
         "window_accuracy_full": windows_full.accuracy,
@@ -233,4 +233,30 @@ fn tenths(epsilon: f32) -> serde_json::Value {
 /// Thresholds in [`affgrasp_core::Task::ALL`] order as a JSON object keyed by task name.
 fn task_map(thresholds: &[f32; 5]) -> serde_json::Value {
     affgrasp_core::Task::ALL.iter().map(|t| (t.name().to_string(), tenths(thresholds[t.index()]))).collect::<serde_json::Map<_, _>>().into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_report_names_every_tasks_threshold_and_the_other_choices() {
+        let eps = |e: [f64; 5]| json!({"cut": e[0], "poke": e[1], "pound": e[2], "pour": e[3], "support": e[4]});
+        let report = json!({
+            "summary": {
+                "thresholds": eps([0.5, 0.2, 0.5, 0.8, 0.8]),
+                "affordance_f1_full": 0.914, "affordance_f1_partial": 0.854,
+                "single_threshold": 0.7, "affordance_f1_full_single_threshold": 0.868, "affordance_f1_partial_single_threshold": 0.803,
+                "youden_thresholds": eps([0.6, 0.3, 0.6, 0.9, 0.9]),
+                "affordance_f1_full_youden_thresholds": 0.908, "affordance_f1_partial_youden_thresholds": 0.827,
+            },
+            "affordance": {"full": {"per_task": {"poke": {"f1": 0.928}}}, "partial": {"per_task": {}}},
+        });
+        let md = markdown(&report);
+        assert!(md.contains("(cut 0.5, poke 0.2, pound 0.5, pour 0.8, support 0.8)"), "{md}");
+        assert!(md.contains("one ε = 0.7 for every task"), "{md}");
+        assert!(md.contains("0.868 full and 0.803 partial"), "{md}");
+        assert!(md.contains("(cut 0.6, poke 0.3, pound 0.6, pour 0.9, support 0.9) gives 0.908 full and 0.827 partial"), "{md}");
+        assert!(md.contains("| poke | 0.2 | 0.928 | – |"), "a missing value is a dash: {md}");
+    }
 }
