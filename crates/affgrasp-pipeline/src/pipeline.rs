@@ -208,12 +208,13 @@ impl Pipeline {
         let class = classification.class;
         let preference = psi(task, class).ok();
         let avoid = preference == Some(Preference::Avoid) && self.config.constrained;
+        let task_epsilon = self.config.affordance_thresholds.get(task);
         let epsilon = if avoid {
             let scores: Vec<f32> = planner_points.iter().map(|&i| detection.point_scores[i][task.index()]).collect();
             let fractions = AvoidFractions { allowed: self.config.min_allowed_fraction, avoided: self.config.min_avoided_fraction };
-            avoid_threshold(&scores, self.config.affordance_thresholds.get(task), fractions)
+            avoid_threshold(&scores, task_epsilon, fractions)
         } else {
-            self.config.affordance_thresholds.get(task)
+            task_epsilon
         };
         let afforded = detection.afforded(task, epsilon);
         let affords: Vec<bool> = planner_points.iter().map(|&i| afforded[i]).collect();

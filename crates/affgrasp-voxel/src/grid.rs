@@ -70,13 +70,12 @@ impl VoxelGrid {
     /// `(GRID-1-y, x, z)`. The grid of a voxelized cloud is centred on the cloud's box, whose x and
     /// y sides swap under a quarter turn, so this is exactly the grid of the turned cloud.
     pub fn quarter_turns(&self, turns: u32) -> Self {
-        let mut turned = self.clone();
-        for _ in 0..turns % 4 {
-            let mut next = Self::empty();
-            for [x, y, z] in turned.occupied() {
-                next.set([GRID - 1 - y, x, z]);
+        let mut turned = Self::empty();
+        for mut v in self.occupied() {
+            for _ in 0..turns % 4 {
+                v = [GRID - 1 - v[1], v[0], v[2]];
             }
-            turned = next;
+            turned.set(v);
         }
         turned
     }

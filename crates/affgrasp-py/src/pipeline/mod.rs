@@ -88,9 +88,8 @@ impl Pipeline {
 
     /// ε per task: a point affords a task when its score exceeds the task's ε.
     #[getter]
-    fn affordance_thresholds(&self) -> BTreeMap<&'static str, f32> {
-        let t = self.inner.config().affordance_thresholds;
-        Task::ALL.iter().map(|task| (task.name(), t.get(*task))).collect()
+    fn affordance_thresholds(&self) -> BTreeMap<String, f32> {
+        self.inner.config().affordance_thresholds.into()
     }
 
     /// Affordance scores of every observed point. `mesh_or_points`: an (N, 3) float64 array, a
@@ -180,8 +179,7 @@ impl Pipeline {
     }
 
     fn __repr__(&self) -> String {
-        let t = self.inner.config().affordance_thresholds;
-        let per_task: Vec<String> = Task::ALL.iter().map(|task| format!("'{}': {}", task.name(), t.get(*task))).collect();
+        let per_task: Vec<String> = self.affordance_thresholds().iter().map(|(task, e)| format!("'{task}': {e}")).collect();
         format!("Pipeline(affordance_thresholds={{{}}})", per_task.join(", "))
     }
 }
