@@ -19,10 +19,7 @@ fn shell(radius: f64, centre: [f64; 3], scale: f64) -> Vec<u8> {
         for y in 0..N {
             for z in 0..N {
                 let p = [x, y, z].map(|c| (c as f64 * scale).floor());
-                let d = (0..3)
-                    .map(|i| (p[i] - centre[i]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
+                let d = (0..3).map(|i| (p[i] - centre[i]).powi(2)).sum::<f64>().sqrt();
                 grid[(x * N + y) * N + z] = u8::from((d - radius).abs() < 0.5);
             }
         }
@@ -44,25 +41,17 @@ fn bench(c: &mut Criterion) {
     for rounding in [PoolRounding::Ceil, PoolRounding::Floor] {
         let aff = model(Architecture::aff_cnn(rounding));
         for (name, grid) in [("shell", &object), ("window", &window), ("empty", &empty)] {
-            group.bench_with_input(
-                BenchmarkId::new(format!("aff_{rounding:?}"), name),
-                grid,
-                |b, g| b.iter(|| aff.forward(g).expect("valid grid")),
-            );
+            group.bench_with_input(BenchmarkId::new(format!("aff_{rounding:?}"), name), grid, |b, g| {
+                b.iter(|| aff.forward(g).expect("valid grid"))
+            });
         }
     }
     let co = model(Architecture::co_cnn(PoolRounding::Ceil));
-    group.bench_with_input(BenchmarkId::new("co_Ceil", "shell"), &object, |b, g| {
-        b.iter(|| co.forward(g).expect("valid grid"))
-    });
+    group.bench_with_input(BenchmarkId::new("co_Ceil", "shell"), &object, |b, g| b.iter(|| co.forward(g).expect("valid grid")));
     let aff = model(Architecture::aff_cnn(PoolRounding::Ceil));
-    let batch: Vec<&[u8]> = (0..32)
-        .map(|i| if i % 2 == 0 { &object[..] } else { &window[..] })
-        .collect();
+    let batch: Vec<&[u8]> = (0..32).map(|i| if i % 2 == 0 { &object[..] } else { &window[..] }).collect();
     group.throughput(Throughput::Elements(batch.len() as u64));
-    group.bench_function("aff_Ceil_batch32_all_threads", |b| {
-        b.iter(|| aff.forward_batch(&batch).expect("valid grids"))
-    });
+    group.bench_function("aff_Ceil_batch32_all_threads", |b| b.iter(|| aff.forward_batch(&batch).expect("valid grids")));
     group.finish();
 }
 

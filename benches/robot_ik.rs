@@ -23,23 +23,11 @@ fn contact_sets(sdh: &Sdh, count: usize) -> (Vec<[ContactTarget; 3]>, Vec<[Conta
         for v in &mut a[1..] {
             *v = rng.random_range(-0.3..1.2);
         }
-        let axis = Vector3::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        let pose = Isometry3::new(
-            Vector3::new(0.5, 0.0, 0.1),
-            axis.normalize() * rng.random_range(0.0..PI),
-        );
+        let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+        let pose = Isometry3::new(Vector3::new(0.5, 0.0, 0.1), axis.normalize() * rng.random_range(0.0..PI));
         let targets = targets_from_hand(sdh, &pose, &HandJoints::from_array(a));
-        let mut noise = |scale: f64| {
-            Vector3::new(
-                rng.random_range(-scale..scale),
-                rng.random_range(-scale..scale),
-                rng.random_range(-scale..scale),
-            )
-        };
+        let mut noise =
+            |scale: f64| Vector3::new(rng.random_range(-scale..scale), rng.random_range(-scale..scale), rng.random_range(-scale..scale));
         perturbed.push(targets.map(|t| ContactTarget {
             position: t.position + noise(0.003),
             normal: Unit::new_normalize(t.normal.into_inner() + noise(0.08)),
@@ -53,18 +41,12 @@ fn fingertip_ik(c: &mut Criterion) {
     let sdh = Sdh::new().expect("bundled SDH loads");
     let options = FingertipIkOptions::default();
     let (exact, perturbed) = contact_sets(&sdh, 64);
-    for (name, sets) in [
-        ("fit_fingertips/exact", &exact),
-        ("fit_fingertips/perturbed", &perturbed),
-    ] {
+    for (name, sets) in [("fit_fingertips/exact", &exact), ("fit_fingertips/perturbed", &perturbed)] {
         let mut k = 0;
         c.bench_function(name, |b| {
             b.iter(|| {
                 k = (k + 1) % sets.len();
-                black_box(
-                    sdh.fit_fingertips(black_box(&sets[k]), &options)
-                        .expect("finite targets"),
-                )
+                black_box(sdh.fit_fingertips(black_box(&sets[k]), &options).expect("finite targets"))
             })
         });
     }

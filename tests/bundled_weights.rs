@@ -52,7 +52,11 @@ fn bundled_co_cnn_reads_a_quarter_turned_object_nine_bins_further_on() {
             if off <= 1 || off == 35 {
                 near += 1;
             } else {
-                eprintln!("{class} #{seed} at bin {}: turned, read as bin {} (expected {expected})", spec.orientation.index(), turned.orientation.index());
+                eprintln!(
+                    "{class} #{seed} at bin {}: turned, read as bin {} (expected {expected})",
+                    spec.orientation.index(),
+                    turned.orientation.index()
+                );
             }
         }
     }

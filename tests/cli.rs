@@ -115,12 +115,14 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     let mesh = dir.path().join("spoon.ply");
     assert!(affgrasp(&["synth", "--class", "spoon", "--out", mesh.to_str().unwrap()]).status.success());
     let scores = dir.path().join("scores.npy");
-    let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
+    let out =
+        affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let array = affgrasp_geometry::io::read_npy(&scores).unwrap();
     assert_eq!(array.shape, vec![30_000, 5]);
     let ply = dir.path().join("scores.ply");
-    let out = affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
+    let out =
+        affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
 
     let out = affgrasp(&["classify", mesh.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
@@ -152,13 +154,25 @@ fn bench_planner_reports_success_rate_and_times() {
 }
 
 /// The keys the grasp JSON document promises (docs/grasp-json.md).
-const GRASP_KEYS: [&str; 10] = ["version", "found", "class", "orientation_bin", "epsilon", "contacts_in_allowed_region", "approach_error_deg", "arm_reachable", "settle", "timings_s"];
+const GRASP_KEYS: [&str; 10] = [
+    "version",
+    "found",
+    "class",
+    "orientation_bin",
+    "epsilon",
+    "contacts_in_allowed_region",
+    "approach_error_deg",
+    "arm_reachable",
+    "settle",
+    "timings_s",
+];
 
 #[test]
 fn grasp_prints_the_versioned_document_and_writes_a_log() {
     let dir = tempfile::tempdir().unwrap();
     let log = dir.path().join("mug.mcap");
-    let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
+    let out =
+        affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
     let code = out.status.code();
     assert!(code == Some(0) || code == Some(3), "exit {code:?}: {}", stderr(&out));
     let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();

@@ -48,8 +48,7 @@ fn windows(object: &[u8]) -> Vec<Vec<u8>> {
                         for y in 0..N {
                             for z in 0..N {
                                 let [sx, sy, sz] = [x, y, z].map(|c| c * side / N);
-                                w[(x * N + y) * N + z] =
-                                    object[((x0 + sx) * N + y0 + sy) * N + z0 + sz];
+                                w[(x * N + y) * N + z] = object[((x0 + sx) * N + y0 + sy) * N + z0 + sz];
                             }
                         }
                     }
@@ -64,29 +63,16 @@ fn windows(object: &[u8]) -> Vec<Vec<u8>> {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let shape = args.get(1).map_or("sphere", String::as_str);
-    let rounding = if args.get(2).map(String::as_str) == Some("floor") {
-        PoolRounding::Floor
-    } else {
-        PoolRounding::Ceil
-    };
-    let threads: usize = args
-        .get(3)
-        .map_or(Ok(std::thread::available_parallelism()?.get()), |t| {
-            t.parse()
-        })?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()?;
+    let rounding = if args.get(2).map(String::as_str) == Some("floor") { PoolRounding::Floor } else { PoolRounding::Ceil };
+    let threads: usize = args.get(3).map_or(Ok(std::thread::available_parallelism()?.get()), |t| t.parse())?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
 
     let arch = Architecture::aff_cnn(rounding);
     let model = CnnModel::new(arch.clone(), NetworkWeights::random(&arch, 1)?)?;
     let all = windows(&object(shape));
     let occupied: Vec<&Vec<u8>> = all.iter().filter(|w| w.iter().any(|&v| v != 0)).collect();
-    let occupancy = occupied
-        .iter()
-        .map(|w| w.iter().filter(|&&v| v != 0).count())
-        .sum::<usize>() as f64
-        / (occupied.len() * N * N * N) as f64;
+    let occupancy =
+        occupied.iter().map(|w| w.iter().filter(|&&v| v != 0).count()).sum::<usize>() as f64 / (occupied.len() * N * N * N) as f64;
 
     pool.install(|| model.forward_batch(&all[..threads.min(all.len())]))?; // warm-up
     let mut best = f64::INFINITY;

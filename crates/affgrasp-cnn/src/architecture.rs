@@ -127,9 +127,7 @@ pub fn pool_window(index: usize, len: usize, pool: PoolSpec) -> std::ops::Range<
 }
 
 fn conv_len(len: usize, conv: ConvSpec) -> Option<usize> {
-    (len + 2 * conv.padding)
-        .checked_sub(conv.kernel)
-        .map(|l| l + 1)
+    (len + 2 * conv.padding).checked_sub(conv.kernel).map(|l| l + 1)
 }
 
 impl Architecture {
@@ -138,37 +136,20 @@ impl Architecture {
         Self::paper_trunk(
             NetworkKind::AffCnn,
             pool_rounding,
-            vec![HeadSpec {
-                name: "affordance".into(),
-                hidden: 64,
-                labels: Task::ALL.iter().map(|t| t.name().to_string()).collect(),
-            }],
+            vec![HeadSpec { name: "affordance".into(), hidden: 64, labels: Task::ALL.iter().map(|t| t.name().to_string()).collect() }],
         )
     }
 
     /// The paper's CO-CNN with the given pooling rounding: head `class` (labels in
     /// [`ObjectClass::ALL`] order) and head `orientation` (labels are the bins' degrees, `0` .. `350`).
     pub fn co_cnn(pool_rounding: PoolRounding) -> Self {
-        let bins = (0..OrientationBin::COUNT)
-            .map(|b| format!("{}", b as f64 * OrientationBin::DEGREES_PER_BIN))
-            .collect();
+        let bins = (0..OrientationBin::COUNT).map(|b| format!("{}", b as f64 * OrientationBin::DEGREES_PER_BIN)).collect();
         Self::paper_trunk(
             NetworkKind::CoCnn,
             pool_rounding,
             vec![
-                HeadSpec {
-                    name: "class".into(),
-                    hidden: 64,
-                    labels: ObjectClass::ALL
-                        .iter()
-                        .map(|c| c.name().to_string())
-                        .collect(),
-                },
-                HeadSpec {
-                    name: "orientation".into(),
-                    hidden: 64,
-                    labels: bins,
-                },
+                HeadSpec { name: "class".into(), hidden: 64, labels: ObjectClass::ALL.iter().map(|c| c.name().to_string()).collect() },
+                HeadSpec { name: "orientation".into(), hidden: 64, labels: bins },
             ],
         )
     }
@@ -177,24 +158,10 @@ impl Architecture {
         Architecture {
             kind,
             grid_size: 50,
-            conv1: ConvSpec {
-                channels: 32,
-                kernel: 5,
-                padding: 3,
-            },
-            pool1: PoolSpec {
-                kernel: 4,
-                stride: 4,
-            },
-            conv2: ConvSpec {
-                channels: 64,
-                kernel: 5,
-                padding: 3,
-            },
-            pool2: PoolSpec {
-                kernel: 4,
-                stride: 4,
-            },
+            conv1: ConvSpec { channels: 32, kernel: 5, padding: 3 },
+            pool1: PoolSpec { kernel: 4, stride: 4 },
+            conv2: ConvSpec { channels: 64, kernel: 5, padding: 3 },
+            pool2: PoolSpec { kernel: 4, stride: 4 },
             pool_rounding,
             heads,
         }
@@ -213,64 +180,35 @@ impl Architecture {
         }
         for (name, conv) in [("conv1", self.conv1), ("conv2", self.conv2)] {
             if conv.channels == 0 || conv.kernel == 0 {
-                return bad(format!(
-                    "{name} has {} channels and kernel {}",
-                    conv.channels, conv.kernel
-                ));
+                return bad(format!("{name} has {} channels and kernel {}", conv.channels, conv.kernel));
             }
         }
-        let conv1 = conv_len(self.grid_size, self.conv1)
-            .ok_or_else(|| CnnError::InvalidArchitecture("conv1 output would be empty".into()))?;
-        let pool1 = pooled_len(conv1, self.pool1, self.pool_rounding).ok_or_else(|| {
-            CnnError::InvalidArchitecture(format!(
-                "pool1 {:?} does not fit conv1's {conv1}³ output",
-                self.pool1
-            ))
-        })?;
-        let conv2 = conv_len(pool1, self.conv2)
-            .ok_or_else(|| CnnError::InvalidArchitecture("conv2 output would be empty".into()))?;
-        let pool2 = pooled_len(conv2, self.pool2, self.pool_rounding).ok_or_else(|| {
-            CnnError::InvalidArchitecture(format!(
-                "pool2 {:?} does not fit conv2's {conv2}³ output",
-                self.pool2
-            ))
-        })?;
+        let conv1 =
+            conv_len(self.grid_size, self.conv1).ok_or_else(|| CnnError::InvalidArchitecture("conv1 output would be empty".into()))?;
+        let pool1 = pooled_len(conv1, self.pool1, self.pool_rounding)
+            .ok_or_else(|| CnnError::InvalidArchitecture(format!("pool1 {:?} does not fit conv1's {conv1}³ output", self.pool1)))?;
+        let conv2 = conv_len(pool1, self.conv2).ok_or_else(|| CnnError::InvalidArchitecture("conv2 output would be empty".into()))?;
+        let pool2 = pooled_len(conv2, self.pool2, self.pool_rounding)
+            .ok_or_else(|| CnnError::InvalidArchitecture(format!("pool2 {:?} does not fit conv2's {conv2}³ output", self.pool2)))?;
         let expected_heads = match self.kind {
             NetworkKind::AffCnn => 1,
             NetworkKind::CoCnn => 2,
         };
         if self.heads.len() != expected_heads {
-            return bad(format!(
-                "{:?} needs {expected_heads} head(s), the description has {}",
-                self.kind,
-                self.heads.len()
-            ));
+            return bad(format!("{:?} needs {expected_heads} head(s), the description has {}", self.kind, self.heads.len()));
         }
         for (i, head) in self.heads.iter().enumerate() {
             if head.name.is_empty() || head.name.contains('.') {
-                return bad(format!(
-                    "head {i} name {:?} must be non-empty and contain no '.'",
-                    head.name
-                ));
+                return bad(format!("head {i} name {:?} must be non-empty and contain no '.'", head.name));
             }
             if self.heads[..i].iter().any(|h| h.name == head.name) {
                 return bad(format!("two heads are named {:?}", head.name));
             }
             if head.hidden == 0 || head.labels.is_empty() {
-                return bad(format!(
-                    "head {:?} needs a hidden width and at least one label",
-                    head.name
-                ));
+                return bad(format!("head {:?} needs a hidden width and at least one label", head.name));
             }
         }
-        Ok(LayerDims {
-            grid: self.grid_size,
-            conv1,
-            pool1,
-            conv2,
-            pool2,
-            features: self.conv2.channels * pool2.pow(3),
-        })
+        Ok(LayerDims { grid: self.grid_size, conv1, pool1, conv2, pool2, features: self.conv2.channels * pool2.pow(3) })
     }
 }
 
@@ -281,49 +219,27 @@ mod tests {
     #[test]
     fn caffe_rounding_gives_the_papers_4096_features() {
         let dims = Architecture::aff_cnn(PoolRounding::Ceil).dims().unwrap();
-        assert_eq!(
-            (dims.conv1, dims.pool1, dims.conv2, dims.pool2),
-            (52, 13, 15, 4)
-        );
+        assert_eq!((dims.conv1, dims.pool1, dims.conv2, dims.pool2), (52, 13, 15, 4));
         assert_eq!(dims.features, 4096);
     }
 
     #[test]
     fn floor_rounding_gives_pytorchs_1728_features() {
         let dims = Architecture::co_cnn(PoolRounding::Floor).dims().unwrap();
-        assert_eq!(
-            (dims.conv1, dims.pool1, dims.conv2, dims.pool2),
-            (52, 13, 15, 3)
-        );
+        assert_eq!((dims.conv1, dims.pool1, dims.conv2, dims.pool2), (52, 13, 15, 3));
         assert_eq!(dims.features, 1728);
     }
 
     #[test]
     fn ceil_drops_a_window_that_would_start_past_the_input() {
         // len 5, kernel 2, stride 4: ceil((5-2)/4)+1 = 2, the second window starts at 4 < 5: kept.
-        let pool = PoolSpec {
-            kernel: 2,
-            stride: 4,
-        };
+        let pool = PoolSpec { kernel: 2, stride: 4 };
         assert_eq!(pooled_len(5, pool, PoolRounding::Ceil), Some(2));
         // len 4, kernel 1, stride 3 → ceil(3/3)+1 = 2, second starts at 3 < 4: kept; len 3 kernel 1 stride 3
         // → ceil(2/3)+1 = 2, second would start at 3 ≥ 3: dropped.
-        let pool = PoolSpec {
-            kernel: 1,
-            stride: 3,
-        };
+        let pool = PoolSpec { kernel: 1, stride: 3 };
         assert_eq!(pooled_len(3, pool, PoolRounding::Ceil), Some(1));
-        assert_eq!(
-            pool_window(
-                1,
-                5,
-                PoolSpec {
-                    kernel: 2,
-                    stride: 4
-                }
-            ),
-            4..5
-        );
+        assert_eq!(pool_window(1, 5, PoolSpec { kernel: 2, stride: 4 }), 4..5);
     }
 
     #[test]

@@ -56,24 +56,14 @@ pub struct ModelCard {
 impl ModelCard {
     /// Parses and checks a card (version, architecture, sha256 syntax).
     pub fn from_json(json: &str) -> Result<Self, CnnError> {
-        let card: ModelCard =
-            serde_json::from_str(json).map_err(|e| CnnError::InvalidCard(e.to_string()))?;
+        let card: ModelCard = serde_json::from_str(json).map_err(|e| CnnError::InvalidCard(e.to_string()))?;
         if card.card_version != CARD_VERSION {
-            return Err(CnnError::InvalidCard(format!(
-                "card_version {} is not supported (expected {CARD_VERSION})",
-                card.card_version
-            )));
+            return Err(CnnError::InvalidCard(format!("card_version {} is not supported (expected {CARD_VERSION})", card.card_version)));
         }
         card.architecture.dims()?;
         let hex = &card.weights.sha256;
-        if hex.len() != 64
-            || !hex
-                .bytes()
-                .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b))
-        {
-            return Err(CnnError::InvalidCard(format!(
-                "weights.sha256 {hex:?} is not 64 lower-case hex digits"
-            )));
+        if hex.len() != 64 || !hex.bytes().all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b)) {
+            return Err(CnnError::InvalidCard(format!("weights.sha256 {hex:?} is not 64 lower-case hex digits")));
         }
         Ok(card)
     }
@@ -82,11 +72,7 @@ impl ModelCard {
     pub fn verify_weights(&self, bytes: &[u8]) -> Result<(), CnnError> {
         let found = sha256_hex(bytes);
         if found != self.weights.sha256 {
-            return Err(CnnError::Sha256Mismatch {
-                file: self.weights.file.clone(),
-                expected: self.weights.sha256.clone(),
-                found,
-            });
+            return Err(CnnError::Sha256Mismatch { file: self.weights.file.clone(), expected: self.weights.sha256.clone(), found });
         }
         Ok(())
     }
@@ -94,8 +80,5 @@ impl ModelCard {
 
 /// Lower-case hex sha256 of `bytes`.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
+    Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
 }

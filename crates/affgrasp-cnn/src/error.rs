@@ -28,11 +28,7 @@ pub enum CnnError {
 
     /// The weights file's sha256 is not the one the card records.
     #[error("weights file {file}: sha256 is {found}, the model card expects {expected}")]
-    Sha256Mismatch {
-        file: String,
-        expected: String,
-        found: String,
-    },
+    Sha256Mismatch { file: String, expected: String, found: String },
 
     /// The safetensors container is malformed or truncated.
     #[error("malformed safetensors file: {0}")]
@@ -48,11 +44,7 @@ pub enum CnnError {
 
     /// A tensor has another shape than the architecture requires.
     #[error("tensor `{tensor}` has shape {found:?}, the architecture requires {expected:?}")]
-    ShapeMismatch {
-        tensor: String,
-        expected: Vec<usize>,
-        found: Vec<usize>,
-    },
+    ShapeMismatch { tensor: String, expected: Vec<usize>, found: Vec<usize> },
 
     /// A tensor is stored with an element type this crate does not read (only 32-bit floats are read).
     #[error("tensor `{tensor}` has element type {dtype}, only float32 weights are supported")]
@@ -60,11 +52,7 @@ pub enum CnnError {
 
     /// A weight is NaN or infinite.
     #[error("tensor `{tensor}` holds a non-finite value ({value}) at flat index {index}")]
-    NonFiniteWeight {
-        tensor: String,
-        index: usize,
-        value: f32,
-    },
+    NonFiniteWeight { tensor: String, index: usize, value: f32 },
 
     /// The ONNX file is not valid protobuf, or is truncated.
     #[error("malformed ONNX protobuf: {0}")]
@@ -76,20 +64,9 @@ pub enum CnnError {
 
     /// An input grid has the wrong number of voxels.
     #[error("input grid {index} has {found} voxels, the model expects {expected} ({side}³)")]
-    GridSize {
-        index: usize,
-        expected: usize,
-        found: usize,
-        side: usize,
-    },
+    GridSize { index: usize, expected: usize, found: usize, side: usize },
 
     /// An input grid holds a value other than 0 or 1.
-    #[error(
-        "input grid {index} holds value {value} at voxel {voxel}; grids must be binary (0 or 1)"
-    )]
-    NonBinaryVoxel {
-        index: usize,
-        voxel: usize,
-        value: u8,
-    },
+    #[error("input grid {index} holds value {value} at voxel {voxel}; grids must be binary (0 or 1)")]
+    NonBinaryVoxel { index: usize, voxel: usize, value: u8 },
 }

@@ -10,10 +10,7 @@ pub mod reference;
 mod safetensors_import;
 mod weights;
 
-pub use architecture::{
-    pool_window, pooled_len, Architecture, ConvSpec, HeadSpec, LayerDims, NetworkKind,
-    PoolRounding, PoolSpec,
-};
+pub use architecture::{pool_window, pooled_len, Architecture, ConvSpec, HeadSpec, LayerDims, NetworkKind, PoolRounding, PoolSpec};
 pub use card::{ModelCard, WeightsFormat, WeightsRef};
 pub use error::CnnError;
 pub use model::{BatchOutput, CnnModel, HeadOutput};

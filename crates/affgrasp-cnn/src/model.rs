@@ -49,10 +49,7 @@ impl BatchOutput {
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, CnnError> {
-    std::fs::read(path).map_err(|source| CnnError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
+    std::fs::read(path).map_err(|source| CnnError::Io { path: path.to_path_buf(), source })
 }
 
 impl CnnModel {
@@ -60,15 +57,9 @@ impl CnnModel {
     pub fn new(architecture: Architecture, weights: NetworkWeights) -> Result<Self, CnnError> {
         // Re-gathering re-checks every shape and value, whoever built `weights`.
         let mut tensors = flat_tensors(&weights).into_iter();
-        let weights = NetworkWeights::gather(&architecture, |slot| {
-            Ok(tensors.next().map(|values| (slot.shape.clone(), values)))
-        })?;
+        let weights = NetworkWeights::gather(&architecture, |slot| Ok(tensors.next().map(|values| (slot.shape.clone(), values))))?;
         let engine = Engine::new(&architecture, &weights)?;
-        Ok(CnnModel {
-            architecture,
-            weights,
-            engine,
-        })
+        Ok(CnnModel { architecture, weights, engine })
     }
 
     /// Loads a model from a `.json` model card (with its safetensors or ONNX weights file beside
@@ -77,20 +68,13 @@ impl CnnModel {
         let path = path.as_ref();
         match path.extension().and_then(|e| e.to_str()) {
             Some("json") => {
-                let json = String::from_utf8(read(path)?).map_err(|_| {
-                    CnnError::InvalidCard(format!("{} is not UTF-8", path.display()))
-                })?;
+                let json = String::from_utf8(read(path)?).map_err(|_| CnnError::InvalidCard(format!("{} is not UTF-8", path.display())))?;
                 let card = ModelCard::from_json(&json)?;
-                let weights_path = path
-                    .parent()
-                    .unwrap_or(Path::new(""))
-                    .join(&card.weights.file);
+                let weights_path = path.parent().unwrap_or(Path::new("")).join(&card.weights.file);
                 Self::from_card(&card, &read(&weights_path)?)
             }
             Some("onnx") => Self::from_onnx(&read(path)?),
-            _ => Err(CnnError::UnknownModelFile {
-                path: path.to_path_buf(),
-            }),
+            _ => Err(CnnError::UnknownModelFile { path: path.to_path_buf() }),
         }
     }
 
@@ -135,10 +119,7 @@ impl CnnModel {
 
     /// Runs a batch of grids in parallel on the current rayon pool. The results do not depend
     /// on the number of threads. Empty grids cost nothing (their output is precomputed).
-    pub fn forward_batch<G: AsRef<[u8]> + Sync>(
-        &self,
-        grids: &[G],
-    ) -> Result<BatchOutput, CnnError> {
+    pub fn forward_batch<G: AsRef<[u8]> + Sync>(&self, grids: &[G]) -> Result<BatchOutput, CnnError> {
         let per_grid = self.engine.forward_many(grids)?;
         Ok(self.assemble(per_grid))
     }
@@ -171,27 +152,14 @@ impl CnnModel {
                 probabilities: per_grid.iter().flat_map(|g| g[h].iter().copied()).collect(),
             })
             .collect();
-        BatchOutput {
-            grids: per_grid.len(),
-            heads,
-        }
+        BatchOutput { grids: per_grid.len(), heads }
     }
 }
 
 fn flat_tensors(w: &NetworkWeights) -> Vec<Vec<f32>> {
-    let mut all = vec![
-        w.conv1_weight.clone(),
-        w.conv1_bias.clone(),
-        w.conv2_weight.clone(),
-        w.conv2_bias.clone(),
-    ];
+    let mut all = vec![w.conv1_weight.clone(), w.conv1_bias.clone(), w.conv2_weight.clone(), w.conv2_bias.clone()];
     for h in &w.heads {
-        all.extend([
-            h.fc1_weight.clone(),
-            h.fc1_bias.clone(),
-            h.fc2_weight.clone(),
-            h.fc2_bias.clone(),
-        ]);
+        all.extend([h.fc1_weight.clone(), h.fc1_bias.clone(), h.fc2_weight.clone(), h.fc2_bias.clone()]);
     }
     all
 }
@@ -205,9 +173,7 @@ fn check_same_network(card: &Architecture, graph: &Architecture) -> Result<(), C
         }
     }
     if &relabelled != card {
-        return Err(CnnError::InvalidCard(format!(
-            "the card describes {card:?} but the ONNX graph is {graph:?}"
-        )));
+        return Err(CnnError::InvalidCard(format!("the card describes {card:?} but the ONNX graph is {graph:?}")));
     }
     Ok(())
 }

@@ -27,11 +27,7 @@ impl Volume {
 
     /// A one-channel volume from a binary grid indexed `(x·n + y)·n + z`.
     pub fn from_grid(grid: &[u8], side: usize) -> Self {
-        Volume {
-            channels: 1,
-            side,
-            data: grid.iter().map(|&v| f32::from(v)).collect(),
-        }
+        Volume { channels: 1, side, data: grid.iter().map(|&v| f32::from(v)).collect() }
     }
 }
 
@@ -39,11 +35,7 @@ impl Volume {
 pub fn conv3d(input: &Volume, weight: &[f32], bias: &[f32], kernel: usize, pad: usize) -> Volume {
     let out_channels = bias.len();
     let side = input.side + 2 * pad + 1 - kernel;
-    let mut out = Volume {
-        channels: out_channels,
-        side,
-        data: vec![0.0; out_channels * side.pow(3)],
-    };
+    let mut out = Volume { channels: out_channels, side, data: vec![0.0; out_channels * side.pow(3)] };
     for o in 0..out_channels {
         for x in 0..side {
             for y in 0..side {
@@ -62,11 +54,7 @@ pub fn conv3d(input: &Volume, weight: &[f32], bias: &[f32], kernel: usize, pad: 
                                     if ix >= input.side || iy >= input.side || iz >= input.side {
                                         continue;
                                     }
-                                    let w = weight[(((o * input.channels + c) * kernel + kx)
-                                        * kernel
-                                        + ky)
-                                        * kernel
-                                        + kz];
+                                    let w = weight[(((o * input.channels + c) * kernel + kx) * kernel + ky) * kernel + kz];
                                     sum += f64::from(w) * f64::from(input.at(c, ix, iy, iz));
                                 }
                             }
@@ -90,11 +78,7 @@ pub fn relu(mut input: Volume) -> Volume {
 /// Max pooling without padding; with [`PoolRounding::Ceil`] the last window is clipped to the input.
 pub fn max_pool3d(input: &Volume, pool: PoolSpec, rounding: PoolRounding) -> Volume {
     let side = pooled_len(input.side, pool, rounding).expect("pooling window fits the input");
-    let mut out = Volume {
-        channels: input.channels,
-        side,
-        data: vec![0.0; input.channels * side.pow(3)],
-    };
+    let mut out = Volume { channels: input.channels, side, data: vec![0.0; input.channels * side.pow(3)] };
     for c in 0..input.channels {
         for x in 0..side {
             for y in 0..side {
@@ -122,11 +106,7 @@ pub fn linear(input: &[f32], weight: &[f32], bias: &[f32]) -> Vec<f32> {
         .enumerate()
         .map(|(o, &b)| {
             let row = &weight[o * input.len()..(o + 1) * input.len()];
-            let sum: f64 = row
-                .iter()
-                .zip(input)
-                .map(|(&w, &x)| f64::from(w) * f64::from(x))
-                .sum();
+            let sum: f64 = row.iter().zip(input).map(|(&w, &x)| f64::from(w) * f64::from(x)).sum();
             (sum + f64::from(b)) as f32
         })
         .collect()
@@ -135,10 +115,7 @@ pub fn linear(input: &[f32], weight: &[f32], bias: &[f32]) -> Vec<f32> {
 /// `exp(v_i) / Σ exp(v_j)`, computed stably.
 pub fn softmax(logits: &[f32]) -> Vec<f32> {
     let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    let exps: Vec<f64> = logits
-        .iter()
-        .map(|&v| (f64::from(v) - f64::from(max)).exp())
-        .collect();
+    let exps: Vec<f64> = logits.iter().map(|&v| (f64::from(v) - f64::from(max)).exp()).collect();
     let total: f64 = exps.iter().sum();
     exps.iter().map(|e| (e / total) as f32).collect()
 }
@@ -146,48 +123,24 @@ pub fn softmax(logits: &[f32]) -> Vec<f32> {
 /// The trunk's output flattened in PyTorch order (`[channel][x][y][z]`).
 pub fn trunk_features(arch: &Architecture, weights: &NetworkWeights, grid: &[u8]) -> Vec<f32> {
     let input = Volume::from_grid(grid, arch.grid_size);
-    let h = relu(conv3d(
-        &input,
-        &weights.conv1_weight,
-        &weights.conv1_bias,
-        arch.conv1.kernel,
-        arch.conv1.padding,
-    ));
+    let h = relu(conv3d(&input, &weights.conv1_weight, &weights.conv1_bias, arch.conv1.kernel, arch.conv1.padding));
     let h = max_pool3d(&h, arch.pool1, arch.pool_rounding);
-    let h = relu(conv3d(
-        &h,
-        &weights.conv2_weight,
-        &weights.conv2_bias,
-        arch.conv2.kernel,
-        arch.conv2.padding,
-    ));
+    let h = relu(conv3d(&h, &weights.conv2_weight, &weights.conv2_bias, arch.conv2.kernel, arch.conv2.padding));
     max_pool3d(&h, arch.pool2, arch.pool_rounding).data
 }
 
 /// The whole network on one grid: each head's softmax probabilities, in head order.
-pub fn forward(
-    arch: &Architecture,
-    weights: &NetworkWeights,
-    grid: &[u8],
-) -> Result<Vec<Vec<f32>>, CnnError> {
+pub fn forward(arch: &Architecture, weights: &NetworkWeights, grid: &[u8]) -> Result<Vec<Vec<f32>>, CnnError> {
     arch.dims()?;
     if grid.len() != arch.grid_voxels() {
-        return Err(CnnError::GridSize {
-            index: 0,
-            expected: arch.grid_voxels(),
-            found: grid.len(),
-            side: arch.grid_size,
-        });
+        return Err(CnnError::GridSize { index: 0, expected: arch.grid_voxels(), found: grid.len(), side: arch.grid_size });
     }
     let features = trunk_features(arch, weights, grid);
     Ok(weights
         .heads
         .iter()
         .map(|head| {
-            let hidden: Vec<f32> = linear(&features, &head.fc1_weight, &head.fc1_bias)
-                .into_iter()
-                .map(|v| v.max(0.0))
-                .collect();
+            let hidden: Vec<f32> = linear(&features, &head.fc1_weight, &head.fc1_bias).into_iter().map(|v| v.max(0.0)).collect();
             softmax(&linear(&hidden, &head.fc2_weight, &head.fc2_bias))
         })
         .collect())
@@ -211,15 +164,8 @@ mod tests {
 
     #[test]
     fn ceil_pooling_takes_the_max_of_the_clipped_last_window() {
-        let input = Volume {
-            channels: 1,
-            side: 3,
-            data: (0..27).map(|i| i as f32).collect(),
-        };
-        let pool = PoolSpec {
-            kernel: 2,
-            stride: 2,
-        };
+        let input = Volume { channels: 1, side: 3, data: (0..27).map(|i| i as f32).collect() };
+        let pool = PoolSpec { kernel: 2, stride: 2 };
         let floor = max_pool3d(&input, pool, PoolRounding::Floor);
         let ceil = max_pool3d(&input, pool, PoolRounding::Ceil);
         assert_eq!((floor.side, ceil.side), (1, 2));

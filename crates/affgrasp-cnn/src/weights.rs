@@ -52,12 +52,7 @@ pub struct NetworkWeights {
 /// The tensors `arch` needs, in a fixed order: trunk, then each head.
 pub fn tensor_slots(arch: &Architecture) -> Result<Vec<TensorSlot>, CnnError> {
     let dims = arch.dims()?;
-    let (c1, k1, c2, k2) = (
-        arch.conv1.channels,
-        arch.conv1.kernel,
-        arch.conv2.channels,
-        arch.conv2.kernel,
-    );
+    let (c1, k1, c2, k2) = (arch.conv1.channels, arch.conv1.kernel, arch.conv2.channels, arch.conv2.kernel);
     let slot = |name: String, shape: Vec<usize>| TensorSlot { name, shape };
     let mut slots = vec![
         slot("conv1.weight".into(), vec![c1, 1, k1, k1, k1]),
@@ -67,15 +62,9 @@ pub fn tensor_slots(arch: &Architecture) -> Result<Vec<TensorSlot>, CnnError> {
     ];
     for head in &arch.heads {
         let n = &head.name;
-        slots.push(slot(
-            format!("{n}.fc1.weight"),
-            vec![head.hidden, dims.features],
-        ));
+        slots.push(slot(format!("{n}.fc1.weight"), vec![head.hidden, dims.features]));
         slots.push(slot(format!("{n}.fc1.bias"), vec![head.hidden]));
-        slots.push(slot(
-            format!("{n}.fc2.weight"),
-            vec![head.labels.len(), head.hidden],
-        ));
+        slots.push(slot(format!("{n}.fc2.weight"), vec![head.labels.len(), head.hidden]));
         slots.push(slot(format!("{n}.fc2.bias"), vec![head.labels.len()]));
     }
     Ok(slots)
@@ -90,32 +79,16 @@ impl NetworkWeights {
     ) -> Result<Self, CnnError> {
         let mut tensors = Vec::new();
         for slot in tensor_slots(arch)? {
-            let (shape, values) = fetch(&slot)?.ok_or_else(|| CnnError::MissingTensor {
-                tensor: slot.name.clone(),
-            })?;
+            let (shape, values) = fetch(&slot)?.ok_or_else(|| CnnError::MissingTensor { tensor: slot.name.clone() })?;
             check_tensor(&slot, &shape, &values)?;
             tensors.push(values);
         }
         let mut it = tensors.into_iter();
         let mut next = || it.next().expect("one tensor per slot");
         let (conv1_weight, conv1_bias, conv2_weight, conv2_bias) = (next(), next(), next(), next());
-        let heads = arch
-            .heads
-            .iter()
-            .map(|_| HeadWeights {
-                fc1_weight: next(),
-                fc1_bias: next(),
-                fc2_weight: next(),
-                fc2_bias: next(),
-            })
-            .collect();
-        Ok(NetworkWeights {
-            conv1_weight,
-            conv1_bias,
-            conv2_weight,
-            conv2_bias,
-            heads,
-        })
+        let heads =
+            arch.heads.iter().map(|_| HeadWeights { fc1_weight: next(), fc1_bias: next(), fc2_weight: next(), fc2_bias: next() }).collect();
+        Ok(NetworkWeights { conv1_weight, conv1_bias, conv2_weight, conv2_bias, heads })
     }
 
     /// Random weights drawn like PyTorch's default initialisation of `Conv3d` and `Linear`
@@ -129,9 +102,7 @@ impl NetworkWeights {
             }
             let bound = 1.0 / (fan_in as f32).sqrt();
             let count = slot.shape.iter().product();
-            let values = (0..count)
-                .map(|_| rng.random_range(-bound..bound))
-                .collect();
+            let values = (0..count).map(|_| rng.random_range(-bound..bound)).collect();
             Ok(Some((slot.shape.clone(), values)))
         })
     }
@@ -139,26 +110,14 @@ impl NetworkWeights {
 
 fn check_tensor(slot: &TensorSlot, shape: &[usize], values: &[f32]) -> Result<(), CnnError> {
     if shape != slot.shape.as_slice() {
-        return Err(CnnError::ShapeMismatch {
-            tensor: slot.name.clone(),
-            expected: slot.shape.clone(),
-            found: shape.to_vec(),
-        });
+        return Err(CnnError::ShapeMismatch { tensor: slot.name.clone(), expected: slot.shape.clone(), found: shape.to_vec() });
     }
     let count: usize = shape.iter().product();
     if values.len() != count {
-        return Err(CnnError::ShapeMismatch {
-            tensor: slot.name.clone(),
-            expected: slot.shape.clone(),
-            found: vec![values.len()],
-        });
+        return Err(CnnError::ShapeMismatch { tensor: slot.name.clone(), expected: slot.shape.clone(), found: vec![values.len()] });
     }
     if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(CnnError::NonFiniteWeight {
-            tensor: slot.name.clone(),
-            index,
-            value,
-        });
+        return Err(CnnError::NonFiniteWeight { tensor: slot.name.clone(), index, value });
     }
     Ok(())
 }
@@ -179,10 +138,7 @@ mod tests {
             Ok(Some((slot.shape.clone(), values)))
         })
         .unwrap_err();
-        assert!(
-            matches!(err, CnnError::NonFiniteWeight { ref tensor, index: 7, .. } if tensor == "conv2.bias"),
-            "{err}"
-        );
+        assert!(matches!(err, CnnError::NonFiniteWeight { ref tensor, index: 7, .. } if tensor == "conv2.bias"), "{err}");
     }
 
     #[test]

@@ -15,22 +15,13 @@ fn check_against_pytorch(model: &CnnModel, fixture_name: &str) {
         let (want, labels) = expected(fixture_name, &head.name);
         assert_eq!(labels, head.labels.len(), "{fixture_name}/{}", head.name);
         let diff = max_abs_diff(&head.probabilities, &want);
-        assert!(
-            diff <= TOLERANCE,
-            "{fixture_name}/{}: max |Δ| = {diff:e}",
-            head.name
-        );
+        assert!(diff <= TOLERANCE, "{fixture_name}/{}: max |Δ| = {diff:e}", head.name);
     }
 }
 
 #[test]
 fn safetensors_and_onnx_fixtures_match_pytorch() {
-    for name in [
-        "tiny_aff_ceil",
-        "tiny_co_floor",
-        "reduced_aff_floor",
-        "reduced_co_ceil",
-    ] {
+    for name in ["tiny_aff_ceil", "tiny_co_floor", "reduced_aff_floor", "reduced_co_ceil"] {
         let from_card = CnnModel::load(fixture(&format!("{name}.json"))).unwrap();
         check_against_pytorch(&from_card, name);
         let from_onnx = CnnModel::load(fixture(&format!("{name}.onnx"))).unwrap();
@@ -58,10 +49,7 @@ fn hand_built_onnx_with_matmul_reshape_and_swapped_relu_matches_pytorch() {
     let model = CnnModel::load(fixture("tiny_aff_ceil.matmul.onnx")).unwrap();
     assert_eq!(model.architecture().pool_rounding, PoolRounding::Ceil);
     // No label metadata in this file: labels are the output indices.
-    assert_eq!(
-        model.architecture().heads[0].labels,
-        ["0", "1", "2", "3", "4"]
-    );
+    assert_eq!(model.architecture().heads[0].labels, ["0", "1", "2", "3", "4"]);
     check_against_pytorch(&model, "tiny_aff_ceil");
 }
 
@@ -79,23 +67,14 @@ fn onnx_metadata_supplies_head_names_and_labels() {
 #[test]
 fn float64_onnx_weights_are_refused_naming_the_tensor() {
     let err = CnnModel::load(fixture("tiny_aff_ceil.float64.onnx")).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::UnsupportedDtype { tensor, dtype } if tensor == "conv1.weight" && dtype == "DOUBLE"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::UnsupportedDtype { tensor, dtype } if tensor == "conv1.weight" && dtype == "DOUBLE"), "{err}");
 }
 
 #[test]
 fn regression_flatten_read_by_two_heads_imports_as_co_cnn() {
     // The first ONNX importer asked for a single reader of the flattened features and refused
     // every CO-CNN export, whose Flatten output feeds both towers.
-    let model =
-        CnnModel::from_onnx(&std::fs::read(fixture("reduced_co_ceil.onnx")).unwrap()).unwrap();
-    let names: Vec<&str> = model
-        .architecture()
-        .heads
-        .iter()
-        .map(|h| h.name.as_str())
-        .collect();
+    let model = CnnModel::from_onnx(&std::fs::read(fixture("reduced_co_ceil.onnx")).unwrap()).unwrap();
+    let names: Vec<&str> = model.architecture().heads.iter().map(|h| h.name.as_str()).collect();
     assert_eq!(names, ["class", "orientation"]);
 }

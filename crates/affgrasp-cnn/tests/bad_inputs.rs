@@ -12,8 +12,7 @@ use support::fixture;
 const TINY: &str = "tiny_aff_ceil";
 
 fn tiny_card() -> ModelCard {
-    ModelCard::from_json(&std::fs::read_to_string(fixture(&format!("{TINY}.json"))).unwrap())
-        .unwrap()
+    ModelCard::from_json(&std::fs::read_to_string(fixture(&format!("{TINY}.json"))).unwrap()).unwrap()
 }
 
 fn tiny_weights() -> Vec<u8> {
@@ -29,20 +28,10 @@ fn rewritten(edit: impl Fn(&str, Dtype, Vec<usize>, Vec<u8>) -> Option<RawTensor
     let file = SafeTensors::deserialize(&bytes).unwrap();
     let tensors: Vec<(String, RawTensor)> = file
         .iter()
-        .filter_map(|(name, view)| {
-            edit(
-                name,
-                view.dtype(),
-                view.shape().to_vec(),
-                view.data().to_vec(),
-            )
-            .map(|t| (name.to_string(), t))
-        })
+        .filter_map(|(name, view)| edit(name, view.dtype(), view.shape().to_vec(), view.data().to_vec()).map(|t| (name.to_string(), t)))
         .collect();
-    let views: Vec<(String, TensorView)> = tensors
-        .iter()
-        .map(|(n, (d, s, data))| (n.clone(), TensorView::new(*d, s.clone(), data).unwrap()))
-        .collect();
+    let views: Vec<(String, TensorView)> =
+        tensors.iter().map(|(n, (d, s, data))| (n.clone(), TensorView::new(*d, s.clone(), data).unwrap())).collect();
     safetensors::serialize(views, None).unwrap()
 }
 
@@ -63,10 +52,7 @@ fn truncated_safetensors_is_a_format_error() {
 fn missing_tensor_is_named() {
     let bytes = rewritten(|name, d, s, data| (name != "conv2.bias").then_some((d, s, data)));
     let err = load_with_card(tiny_card(), &bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::MissingTensor { tensor } if tensor == "conv2.bias"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::MissingTensor { tensor } if tensor == "conv2.bias"), "{err}");
 }
 
 #[test]
@@ -74,18 +60,11 @@ fn extra_tensor_is_named() {
     let bytes = rewritten(|_, d, s, data| Some((d, s, data)));
     let file = SafeTensors::deserialize(&bytes).unwrap();
     let extra = vec![0u8; 8];
-    let mut views: Vec<(String, TensorView)> =
-        file.iter().map(|(n, v)| (n.to_string(), v)).collect();
-    views.push((
-        "affordance.fc3.weight".into(),
-        TensorView::new(Dtype::F32, vec![2], &extra).unwrap(),
-    ));
+    let mut views: Vec<(String, TensorView)> = file.iter().map(|(n, v)| (n.to_string(), v)).collect();
+    views.push(("affordance.fc3.weight".into(), TensorView::new(Dtype::F32, vec![2], &extra).unwrap()));
     let bytes = safetensors::serialize(views, None).unwrap();
     let err = load_with_card(tiny_card(), &bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::UnexpectedTensor { tensor } if tensor == "affordance.fc3.weight"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::UnexpectedTensor { tensor } if tensor == "affordance.fc3.weight"), "{err}");
 }
 
 #[test]
@@ -104,20 +83,15 @@ fn card_that_disagrees_with_the_tensor_shapes_names_the_tensor() {
 fn non_float32_tensor_is_refused() {
     let bytes = rewritten(|name, d, s, data| {
         if name == "affordance.fc2.bias" {
-            let widened: Vec<u8> = data
-                .chunks_exact(4)
-                .flat_map(|b| f64::from(f32::from_le_bytes(b.try_into().unwrap())).to_le_bytes())
-                .collect();
+            let widened: Vec<u8> =
+                data.chunks_exact(4).flat_map(|b| f64::from(f32::from_le_bytes(b.try_into().unwrap())).to_le_bytes()).collect();
             Some((Dtype::F64, s, widened))
         } else {
             Some((d, s, data))
         }
     });
     let err = load_with_card(tiny_card(), &bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::UnsupportedDtype { tensor, dtype } if tensor == "affordance.fc2.bias" && dtype == "F64"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::UnsupportedDtype { tensor, dtype } if tensor == "affordance.fc2.bias" && dtype == "F64"), "{err}");
 }
 
 #[test]
@@ -129,10 +103,7 @@ fn nan_weight_is_refused_with_its_position() {
         Some((d, s, data))
     });
     let err = load_with_card(tiny_card(), &bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::NonFiniteWeight { tensor, index: 3, .. } if tensor == "conv1.weight"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::NonFiniteWeight { tensor, index: 3, .. } if tensor == "conv1.weight"), "{err}");
 }
 
 #[test]
@@ -141,10 +112,7 @@ fn sha256_mismatch_is_refused() {
     let last = bytes.len() - 1;
     bytes[last] ^= 1; // still a valid file, but not the card's
     let err = CnnModel::from_card(&tiny_card(), &bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::Sha256Mismatch { file, .. } if file == "tiny_aff_ceil.safetensors"),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::Sha256Mismatch { file, .. } if file == "tiny_aff_ceil.safetensors"), "{err}");
 }
 
 #[test]
@@ -177,10 +145,7 @@ fn truncated_onnx_is_a_wire_error() {
     let bytes = std::fs::read(fixture(&format!("{TINY}.onnx"))).unwrap();
     for cut in [bytes.len() / 2, bytes.len() - 3] {
         let err = CnnModel::from_onnx(&bytes[..cut]).unwrap_err();
-        assert!(
-            matches!(&err, CnnError::OnnxWire(m) if m.contains("truncated")),
-            "cut at {cut}: {err}"
-        );
+        assert!(matches!(&err, CnnError::OnnxWire(m) if m.contains("truncated")), "cut at {cut}: {err}");
     }
 }
 
@@ -191,16 +156,10 @@ fn nan_in_an_onnx_initializer_is_named_with_both_names() {
     let weights = tiny_weights();
     let file = SafeTensors::deserialize(&weights).unwrap();
     let bias = file.tensor("conv2.bias").unwrap().data().to_vec();
-    let at = bytes
-        .windows(bias.len())
-        .position(|w| w == bias.as_slice())
-        .expect("bias bytes in the ONNX file");
+    let at = bytes.windows(bias.len()).position(|w| w == bias.as_slice()).expect("bias bytes in the ONNX file");
     bytes[at + 4..at + 8].copy_from_slice(&f32::INFINITY.to_le_bytes());
     let err = CnnModel::from_onnx(&bytes).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::NonFiniteWeight { tensor, index: 1, .. } if tensor.starts_with("conv2.bias")),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::NonFiniteWeight { tensor, index: 1, .. } if tensor.starts_with("conv2.bias")), "{err}");
 }
 
 #[test]
@@ -217,47 +176,12 @@ fn bad_grids_are_reported_by_index() {
     let short = [0u8; 100];
     let mut non_binary = good.clone();
     non_binary[77] = 2;
-    let err = model
-        .forward_batch(&[&good[..], &short[..], &non_binary[..]])
-        .unwrap_err();
-    assert!(
-        matches!(
-            err,
-            CnnError::GridSize {
-                index: 1,
-                expected: 4096,
-                found: 100,
-                side: 16
-            }
-        ),
-        "{err}"
-    );
-    let err = model
-        .forward_batch(&[&good[..], &non_binary[..], &short[..]])
-        .unwrap_err();
-    assert!(
-        matches!(
-            err,
-            CnnError::NonBinaryVoxel {
-                index: 1,
-                voxel: 77,
-                value: 2
-            }
-        ),
-        "{err}"
-    );
+    let err = model.forward_batch(&[&good[..], &short[..], &non_binary[..]]).unwrap_err();
+    assert!(matches!(err, CnnError::GridSize { index: 1, expected: 4096, found: 100, side: 16 }), "{err}");
+    let err = model.forward_batch(&[&good[..], &non_binary[..], &short[..]]).unwrap_err();
+    assert!(matches!(err, CnnError::NonBinaryVoxel { index: 1, voxel: 77, value: 2 }), "{err}");
     let err = model.forward_stacked(&good[..4000]).unwrap_err();
-    assert!(
-        matches!(
-            err,
-            CnnError::GridSize {
-                index: 0,
-                found: 4000,
-                ..
-            }
-        ),
-        "{err}"
-    );
+    assert!(matches!(err, CnnError::GridSize { index: 0, found: 4000, .. }), "{err}");
 }
 
 #[test]
@@ -274,8 +198,5 @@ fn conv1_kernels_beyond_the_engines_tap_table_are_refused() {
     arch.conv1.kernel = 7;
     let weights = affgrasp_cnn::NetworkWeights::random(&arch, 1).unwrap();
     let err = CnnModel::new(arch, weights).unwrap_err();
-    assert!(
-        matches!(&err, CnnError::InvalidArchitecture(m) if m.contains("conv1 kernel 7")),
-        "{err}"
-    );
+    assert!(matches!(&err, CnnError::InvalidArchitecture(m) if m.contains("conv1 kernel 7")), "{err}");
 }

@@ -22,10 +22,7 @@ use nalgebra::{Rotation3, Unit, Vector3};
 ///   the working direction (striking face +y, cutting edge −y), as in a power grip.
 /// * Pen and screwdriver for poke, screwdriver for pound, spoon for poke and support: −y,
 ///   horizontally across the long axis (the paper's "−y on a screwdriver" and "−y on a spoon").
-pub fn nominal_approach(
-    class: ObjectClass,
-    task: Task,
-) -> Result<Unit<Vector3<f64>>, ConstraintError> {
+pub fn nominal_approach(class: ObjectClass, task: Task) -> Result<Unit<Vector3<f64>>, ConstraintError> {
     psi(task, class)?;
     use ObjectClass as C;
     let v = match class {
@@ -50,29 +47,18 @@ impl ApproachConstraint {
     pub const DEFAULT_TOLERANCE_DEG: f64 = 30.0;
 
     /// a = R_z(10°·ort)·a_n(c, t) with half-angle `tolerance_deg` ∈ (0, 180].
-    pub fn new(
-        class: ObjectClass,
-        task: Task,
-        orientation: OrientationBin,
-        tolerance_deg: f64,
-    ) -> Result<Self, ConstraintError> {
+    pub fn new(class: ObjectClass, task: Task, orientation: OrientationBin, tolerance_deg: f64) -> Result<Self, ConstraintError> {
         let nominal = nominal_approach(class, task)?;
         let rotation = Rotation3::from_axis_angle(&Vector3::z_axis(), orientation.angle_rad());
         Self::from_direction(rotation * nominal.into_inner(), tolerance_deg)
     }
 
     /// The cone about an arbitrary direction (normalised here).
-    pub fn from_direction(
-        direction: Vector3<f64>,
-        tolerance_deg: f64,
-    ) -> Result<Self, ConstraintError> {
+    pub fn from_direction(direction: Vector3<f64>, tolerance_deg: f64) -> Result<Self, ConstraintError> {
         if !(tolerance_deg.is_finite() && tolerance_deg > 0.0 && tolerance_deg <= 180.0) {
             return Err(ConstraintError::InvalidTolerance(tolerance_deg));
         }
-        Ok(Self {
-            direction: unit(&direction)?,
-            tolerance_deg,
-        })
+        Ok(Self { direction: unit(&direction)?, tolerance_deg })
     }
 
     /// ∠(a, d) in degrees, in [0, 180].

@@ -16,10 +16,7 @@ pub struct ContactSetLimits {
 impl ContactSetLimits {
     /// The Schunk SDH: three fingertips, so at least 3 points, spread over at least 1 cm
     /// (below that the 29 mm wide fingertips cannot reach separate contacts).
-    pub const SDH: ContactSetLimits = ContactSetLimits {
-        min_points: 3,
-        min_extent: 0.01,
-    };
+    pub const SDH: ContactSetLimits = ContactSetLimits { min_points: 3, min_extent: 0.01 };
 }
 
 impl Default for ContactSetLimits {
@@ -39,19 +36,10 @@ pub struct ContactSet {
 
 /// The indices of the points the fingertips may touch (Eq. 2): every point when ψ = 0, the
 /// points with A_t(p) = false when ψ = −1. `affords[i]` is A_t at point i.
-pub fn allowed_points(
-    task: Task,
-    class: ObjectClass,
-    affords: &[bool],
-) -> Result<Vec<usize>, ConstraintError> {
+pub fn allowed_points(task: Task, class: ObjectClass, affords: &[bool]) -> Result<Vec<usize>, ConstraintError> {
     Ok(match psi(task, class)? {
         Preference::Neutral => (0..affords.len()).collect(),
-        Preference::Avoid => affords
-            .iter()
-            .enumerate()
-            .filter(|(_, &a)| !a)
-            .map(|(i, _)| i)
-            .collect(),
+        Preference::Avoid => affords.iter().enumerate().filter(|(_, &a)| !a).map(|(i, _)| i).collect(),
     })
 }
 
@@ -66,25 +54,15 @@ pub fn contact_set(
     limits: &ContactSetLimits,
 ) -> Result<ContactSet, ConstraintError> {
     if limits.min_points == 0 {
-        return Err(ConstraintError::InvalidLimits(
-            "min_points must be at least 1",
-        ));
+        return Err(ConstraintError::InvalidLimits("min_points must be at least 1"));
     }
     if !(limits.min_extent.is_finite() && limits.min_extent >= 0.0) {
-        return Err(ConstraintError::InvalidLimits(
-            "min_extent must be finite and non-negative",
-        ));
+        return Err(ConstraintError::InvalidLimits("min_extent must be finite and non-negative"));
     }
     if affords.len() != points.len() {
-        return Err(ConstraintError::LengthMismatch {
-            affords: affords.len(),
-            points: points.len(),
-        });
+        return Err(ConstraintError::LengthMismatch { affords: affords.len(), points: points.len() });
     }
-    if let Some(index) = points
-        .iter()
-        .position(|p| !p.coords.iter().all(|v| v.is_finite()))
-    {
+    if let Some(index) = points.iter().position(|p| !p.coords.iter().all(|v| v.is_finite())) {
         return Err(ConstraintError::NonFinitePoint { index });
     }
     let indices = allowed_points(task, class, affords)?;
@@ -92,10 +70,7 @@ pub fn contact_set(
         return Err(ConstraintError::EmptyContactSet { class, task });
     }
     if indices.len() < limits.min_points {
-        return Err(ConstraintError::TooFewContactPoints {
-            found: indices.len(),
-            min: limits.min_points,
-        });
+        return Err(ConstraintError::TooFewContactPoints { found: indices.len(), min: limits.min_points });
     }
     let first = points[indices[0]].coords;
     let (lo, hi) = indices.iter().fold((first, first), |(lo, hi), &i| {
@@ -104,10 +79,7 @@ pub fn contact_set(
     });
     let extent = (hi - lo).max();
     if extent < limits.min_extent {
-        return Err(ConstraintError::ContactSetTooSmall {
-            extent,
-            min: limits.min_extent,
-        });
+        return Err(ConstraintError::ContactSetTooSmall { extent, min: limits.min_extent });
     }
     Ok(ContactSet { indices, extent })
 }

@@ -42,8 +42,5 @@ pub fn psi(task: Task, class: ObjectClass) -> Result<Preference, ConstraintError
 
 /// The tasks `class` affords (those with ψ defined), in task order.
 pub fn afforded_tasks(class: ObjectClass) -> Vec<Task> {
-    Task::ALL
-        .into_iter()
-        .filter(|&t| psi(t, class).is_ok())
-        .collect()
+    Task::ALL.into_iter().filter(|&t| psi(t, class).is_ok()).collect()
 }

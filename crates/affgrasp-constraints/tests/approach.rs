@@ -21,28 +21,11 @@ fn every_defined_pair_has_a_unit_nominal_direction() {
 /// The paper's Fig. 5 examples, read in our nominal frames.
 #[test]
 fn paper_examples() {
-    assert_eq!(
-        nominal_approach(C::Mug, T::Pour).unwrap().into_inner(),
-        Vector3::x()
-    );
-    assert_eq!(
-        nominal_approach(C::Screwdriver, T::Poke)
-            .unwrap()
-            .into_inner(),
-        -Vector3::y()
-    );
-    assert_eq!(
-        nominal_approach(C::Spoon, T::Support).unwrap().into_inner(),
-        -Vector3::y()
-    );
-    assert_eq!(
-        nominal_approach(C::Pan, T::Support).unwrap().into_inner(),
-        -Vector3::z()
-    );
-    assert_eq!(
-        nominal_approach(C::Knife, T::Cut).unwrap().into_inner(),
-        -Vector3::z()
-    );
+    assert_eq!(nominal_approach(C::Mug, T::Pour).unwrap().into_inner(), Vector3::x());
+    assert_eq!(nominal_approach(C::Screwdriver, T::Poke).unwrap().into_inner(), -Vector3::y());
+    assert_eq!(nominal_approach(C::Spoon, T::Support).unwrap().into_inner(), -Vector3::y());
+    assert_eq!(nominal_approach(C::Pan, T::Support).unwrap().into_inner(), -Vector3::z());
+    assert_eq!(nominal_approach(C::Knife, T::Cut).unwrap().into_inner(), -Vector3::z());
 }
 
 #[test]
@@ -81,31 +64,10 @@ fn membership_of_d() {
 #[test]
 fn bad_tolerances_and_directions() {
     for t in [0.0, -5.0, 180.5, f64::NAN] {
-        assert!(matches!(
-            ApproachConstraint::new(C::Mug, T::Pour, bin(0), t),
-            Err(ConstraintError::InvalidTolerance(_))
-        ));
+        assert!(matches!(ApproachConstraint::new(C::Mug, T::Pour, bin(0), t), Err(ConstraintError::InvalidTolerance(_))));
     }
-    let d = ApproachConstraint::new(
-        C::Mug,
-        T::Pour,
-        bin(0),
-        ApproachConstraint::DEFAULT_TOLERANCE_DEG,
-    )
-    .unwrap();
-    assert_eq!(
-        d.contains(&Vector3::zeros()),
-        Err(ConstraintError::InvalidDirection)
-    );
-    assert_eq!(
-        d.angle_error_deg(&Vector3::new(f64::NAN, 0.0, 0.0)),
-        Err(ConstraintError::InvalidDirection)
-    );
-    assert_eq!(
-        ApproachConstraint::new(C::Mug, T::Cut, bin(0), 30.0),
-        Err(ConstraintError::UndefinedPair {
-            class: C::Mug,
-            task: T::Cut
-        })
-    );
+    let d = ApproachConstraint::new(C::Mug, T::Pour, bin(0), ApproachConstraint::DEFAULT_TOLERANCE_DEG).unwrap();
+    assert_eq!(d.contains(&Vector3::zeros()), Err(ConstraintError::InvalidDirection));
+    assert_eq!(d.angle_error_deg(&Vector3::new(f64::NAN, 0.0, 0.0)), Err(ConstraintError::InvalidDirection));
+    assert_eq!(ApproachConstraint::new(C::Mug, T::Cut, bin(0), 30.0), Err(ConstraintError::UndefinedPair { class: C::Mug, task: T::Cut }));
 }

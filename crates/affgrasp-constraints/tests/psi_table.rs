@@ -23,11 +23,7 @@ const FIG3: [(C, T, i8); 13] = [
 #[test]
 fn every_defined_cell_has_the_papers_value() {
     for (class, task, value) in FIG3 {
-        assert_eq!(
-            psi(task, class).unwrap().value(),
-            value,
-            "ψ({task}, {class})"
-        );
+        assert_eq!(psi(task, class).unwrap().value(), value, "ψ({task}, {class})");
     }
 }
 
@@ -43,10 +39,7 @@ fn every_other_pair_is_undefined_and_named() {
                     assert!(!defined);
                     assert_eq!(err, ConstraintError::UndefinedPair { class, task });
                     let msg = err.to_string();
-                    assert!(
-                        msg.contains(class.name()) && msg.contains(task.name()),
-                        "{msg}"
-                    );
+                    assert!(msg.contains(class.name()) && msg.contains(task.name()), "{msg}");
                     assert!(nominal_approach(class, task).is_err());
                     undefined += 1;
                 }
@@ -61,12 +54,6 @@ fn afforded_tasks_follow_the_table() {
     assert_eq!(afforded_tasks(C::Knife), vec![T::Cut, T::Pound]);
     assert_eq!(afforded_tasks(C::Spoon), vec![T::Poke, T::Support]);
     assert_eq!(afforded_tasks(C::Mug), vec![T::Pour]);
-    assert_eq!(
-        C::ALL
-            .iter()
-            .map(|&c| afforded_tasks(c).len())
-            .sum::<usize>(),
-        13
-    );
+    assert_eq!(C::ALL.iter().map(|&c| afforded_tasks(c).len()).sum::<usize>(), 13);
     assert_eq!(Preference::Avoid.value(), -1);
 }

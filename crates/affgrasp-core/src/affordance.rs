@@ -56,11 +56,7 @@ impl FromStr for Task {
     type Err = VocabularyError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         let norm = s.trim().to_ascii_lowercase();
-        Self::ALL
-            .iter()
-            .copied()
-            .find(|t| t.name() == norm)
-            .ok_or_else(|| VocabularyError::UnknownTask(s.to_string()))
+        Self::ALL.iter().copied().find(|t| t.name() == norm).ok_or_else(|| VocabularyError::UnknownTask(s.to_string()))
     }
 }
 
@@ -81,14 +77,8 @@ pub enum Affordance {
 
 impl Affordance {
     /// All labels in id order.
-    pub const ALL: [Affordance; 6] = [
-        Affordance::None,
-        Affordance::Cut,
-        Affordance::Poke,
-        Affordance::Pound,
-        Affordance::Pour,
-        Affordance::Support,
-    ];
+    pub const ALL: [Affordance; 6] =
+        [Affordance::None, Affordance::Cut, Affordance::Poke, Affordance::Pound, Affordance::Pour, Affordance::Support];
 
     /// The label id (0 none, 1 cut, 2 poke, 3 pound, 4 pour, 5 support).
     pub fn id(self) -> u8 {

@@ -89,11 +89,7 @@ impl FromStr for ObjectClass {
         if norm == "wineglass" {
             return Ok(ObjectClass::WineGlass);
         }
-        Self::ALL
-            .iter()
-            .copied()
-            .find(|c| c.name() == norm)
-            .ok_or_else(|| VocabularyError::UnknownClass(s.to_string()))
+        Self::ALL.iter().copied().find(|c| c.name() == norm).ok_or_else(|| VocabularyError::UnknownClass(s.to_string()))
     }
 }
 

@@ -25,7 +25,8 @@ pub fn part_crops(sample: &Sample, augmented: usize, augmentation: &CropAugmenta
             continue;
         }
         out.push(PartCrop { grid: part_crop(&sample.points, &mask, &sample.transform, None)?, task });
-        let mut rng = ChaCha8Rng::seed_from_u64(mix(seed ^ mix(sample.spec.instance) ^ mix(index as u64 + 31 * sample.spec.class.index() as u64)));
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(mix(seed ^ mix(sample.spec.instance) ^ mix(index as u64 + 31 * sample.spec.class.index() as u64)));
         for _ in 0..augmented {
             let grid = part_crop(&sample.points, &mask, &sample.transform, Some((augmentation, &mut rng)))?;
             out.push(PartCrop { grid, task });

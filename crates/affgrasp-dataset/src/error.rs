@@ -13,7 +13,11 @@ pub enum DatasetError {
     Vocabulary(#[from] affgrasp_core::VocabularyError),
     /// Writing shards failed.
     #[error("cannot write {path}: {source}")]
-    Io { path: std::path::PathBuf, #[source] source: std::io::Error },
+    Io {
+        path: std::path::PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
     /// A parameter is out of range.
     #[error("invalid parameter {name}: {reason}")]
     Parameter { name: &'static str, reason: String },

@@ -78,13 +78,5 @@ pub fn make_sample(spec: &SampleSpec, params: &SampleParams) -> Result<Sample, D
     let point_labels: Vec<u8> = faces.iter().map(|&f| face_labels[f as usize].id()).collect();
     let v = voxelize(&cloud)?;
     let labels = voxel_labels(cloud.points(), &point_labels, &v.transform)?;
-    Ok(Sample {
-        spec: *spec,
-        points: cloud.points().to_vec(),
-        point_labels,
-        point_parts,
-        grid: v.grid,
-        transform: v.transform,
-        labels,
-    })
+    Ok(Sample { spec: *spec, points: cloud.points().to_vec(), point_labels, point_parts, grid: v.grid, transform: v.transform, labels })
 }

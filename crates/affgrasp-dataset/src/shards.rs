@@ -64,7 +64,15 @@ pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize
     };
     for (split, partial, specs) in groups {
         for (k, chunk) in specs.chunks(options.shard_size).enumerate() {
-            let prefix = format!("{}-{}-{:05}", match split { Split::Train => "train", Split::Test => "test" }, if partial { "partial" } else { "full" }, k);
+            let prefix = format!(
+                "{}-{}-{:05}",
+                match split {
+                    Split::Train => "train",
+                    Split::Test => "test",
+                },
+                if partial { "partial" } else { "full" },
+                k
+            );
             let entry = write_shard(dir, &prefix, chunk, options)?;
             index.shards.push(ShardEntry { split, partial, ..entry });
             done += chunk.len();
@@ -104,7 +112,13 @@ fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOp
             View::Full => (0, 0),
             View::Partial { view_seed } => (1, view_seed as i64),
         };
-        meta.extend_from_slice(&[sample.spec.class.index() as i64, sample.spec.instance as i64, sample.spec.orientation.index() as i64, partial, view_seed]);
+        meta.extend_from_slice(&[
+            sample.spec.class.index() as i64,
+            sample.spec.instance as i64,
+            sample.spec.orientation.index() as i64,
+            partial,
+            view_seed,
+        ]);
         for c in crops {
             crop_grids.extend_from_slice(c.grid.cells());
             crop_meta.extend_from_slice(&[c.task.index() as i64, sample.spec.class.index() as i64, sample.spec.instance as i64]);

@@ -21,7 +21,8 @@ fn samples_are_reproducible_and_labelled() {
 #[test]
 fn partial_views_see_less_than_the_whole() {
     let full = make_sample(&SampleSpec::new(ObjectClass::Knife, 1, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
-    let part = make_sample(&SampleSpec::new(ObjectClass::Knife, 1, 0, View::Partial { view_seed: 5 }).unwrap(), &SampleParams::default()).unwrap();
+    let part =
+        make_sample(&SampleSpec::new(ObjectClass::Knife, 1, 0, View::Partial { view_seed: 5 }).unwrap(), &SampleParams::default()).unwrap();
     assert!(part.points.len() < full.points.len());
     assert!(part.grid.occupied_count() > 100);
 }
@@ -42,7 +43,12 @@ fn crops_carry_the_part_tasks() {
 fn shards_round_trip_through_npy() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("shards");
-    let options = ShardOptions { objects_per_class: 4, shard_size: 8, augmented_crops: 1, params: SampleParams { surface_points: 5000, ..Default::default() } };
+    let options = ShardOptions {
+        objects_per_class: 4,
+        shard_size: 8,
+        augmented_crops: 1,
+        params: SampleParams { surface_points: 5000, ..Default::default() },
+    };
     let index = write_shards(&dir, &options, &|_, _| {}).unwrap();
     let total: usize = index.shards.iter().map(|s| s.samples).sum();
     assert_eq!(total, 4 * 10 * 2, "every instance, full and partial");

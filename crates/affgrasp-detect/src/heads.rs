@@ -10,12 +10,7 @@ pub(crate) fn require_head(model: &CnnModel, expected: &'static str, name: &str,
     if model.grid_size() != GRID {
         return Err(wrong(format!("it takes {}³ grids, not {GRID}³", model.grid_size())));
     }
-    let head = model
-        .architecture()
-        .heads
-        .iter()
-        .find(|h| h.name == name)
-        .ok_or_else(|| wrong(format!("it has no `{name}` head")))?;
+    let head = model.architecture().heads.iter().find(|h| h.name == name).ok_or_else(|| wrong(format!("it has no `{name}` head")))?;
     if head.labels != labels {
         return Err(wrong(format!("its `{name}` labels are {:?}, expected {:?}", head.labels, labels)));
     }

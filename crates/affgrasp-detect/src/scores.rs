@@ -90,7 +90,11 @@ pub fn accumulate_scores(votes: &[WindowVote]) -> AffordanceScores {
         .iter()
         .map(|s| {
             let total: f64 = s.iter().sum();
-            if total > 0.0 { [0, 1, 2, 3, 4].map(|t| (s[t] / total) as f32) } else { [0.0; 5] }
+            if total > 0.0 {
+                [0, 1, 2, 3, 4].map(|t| (s[t] / total) as f32)
+            } else {
+                [0.0; 5]
+            }
         })
         .collect();
     AffordanceScores { scores }

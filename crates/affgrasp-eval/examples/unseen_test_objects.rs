@@ -29,7 +29,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let params = SampleParams::default();
     let train = count_affordances(&aff, &specs(Split::Train, false, 0, SCORED), &params)?.affordances;
     let single = train.youden_threshold();
-    let choices = [("each task's F1 (shipped)", train.f1_thresholds_per_task(single)), ("each task's Youden's J", train.youden_thresholds_per_task(single)), ("one ε, macro Youden's J", [single; 5])];
+    let choices = [
+        ("each task's F1 (shipped)", train.f1_thresholds_per_task(single)),
+        ("each task's Youden's J", train.youden_thresholds_per_task(single)),
+        ("one ε, macro Youden's J", [single; 5]),
+    ];
     let views: Vec<(&str, AffordanceCounts)> = [("full", false), ("partial", true)]
         .into_iter()
         .map(|(name, partial)| Ok((name, count_affordances(&aff, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params)?.affordances)))
@@ -38,7 +42,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| thresholds chosen by | cut, poke, pound, pour, support | F1 full | F1 partial |\n|---|---|---|---|");
     for (name, thresholds) in &choices {
         let eps: Vec<String> = thresholds.iter().map(|e| format!("{e:.1}")).collect();
-        println!("| {name} | {} | {:.3} | {:.3} |", eps.join(", "), views[0].1.mean_task_f1_at(thresholds)?, views[1].1.mean_task_f1_at(thresholds)?);
+        println!(
+            "| {name} | {} | {:.3} | {:.3} |",
+            eps.join(", "),
+            views[0].1.mean_task_f1_at(thresholds)?,
+            views[1].1.mean_task_f1_at(thresholds)?
+        );
     }
     Ok(())
 }

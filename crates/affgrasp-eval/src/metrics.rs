@@ -54,7 +54,11 @@ impl BinaryCounts {
 }
 
 fn ratio(a: u64, b: u64) -> f64 {
-    if b == 0 { 0.0 } else { a as f64 / b as f64 }
+    if b == 0 {
+        0.0
+    } else {
+        a as f64 / b as f64
+    }
 }
 
 /// A square confusion matrix, `counts[actual][predicted]`.

@@ -64,7 +64,13 @@ pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, threshold
     read_manifest(dir)?.iter().map(|entry| evaluate_one(dir, entry, aff, co, thresholds)).collect()
 }
 
-fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel, thresholds: &[f32; 5]) -> Result<RealMeshResult, EvalError> {
+fn evaluate_one(
+    dir: &Path,
+    entry: &ManifestEntry,
+    aff: &CnnModel,
+    co: &CnnModel,
+    thresholds: &[f32; 5],
+) -> Result<RealMeshResult, EvalError> {
     let class: ObjectClass = entry.class.parse()?;
     let ply = read_ply(dir.join(&entry.labels))?;
     let bad = |reason: &str| EvalError::Manifest { path: dir.join(&entry.labels), reason: reason.to_string() };
@@ -76,7 +82,11 @@ fn evaluate_one(dir: &Path, entry: &ManifestEntry, aff: &CnnModel, co: &CnnModel
         .iter()
         .map(|&f| {
             let [a, b, c] = mesh.faces()[f as usize].map(|v| vertex_labels[v as usize]);
-            if b == c { b } else { a }
+            if b == c {
+                b
+            } else {
+                a
+            }
         })
         .collect();
     let v = voxelize(&samples.cloud)?;

@@ -1,4 +1,5 @@
 use affgrasp_cnn::{Architecture, CnnModel, NetworkWeights, PoolRounding};
+use affgrasp_core::OrientationBin;
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_dataset::{SampleParams, SampleSpec, View};
 use affgrasp_detect::{accumulate_scores, WindowVote};
@@ -7,7 +8,6 @@ use affgrasp_eval::classification::{report, Prediction};
 use affgrasp_eval::metrics::Confusion;
 use affgrasp_eval::windows::{add_windows, true_votes, window_labels};
 use affgrasp_eval::EvalError;
-use affgrasp_core::OrientationBin;
 use affgrasp_voxel::{VoxelGrid, Window, GRID};
 
 #[test]
@@ -57,7 +57,13 @@ fn each_task_is_scored_at_its_own_threshold_chosen_by_its_f1() {
         grid.set(v);
         labels[VoxelGrid::index(v)] = label;
     }
-    let votes = [vote(0, Task::Pour.index(), 0.8), vote(17, Task::Cut.index(), 0.6), vote(17, 5, 0.9), vote(35, Task::Cut.index(), 0.2), vote(35, 5, 0.8)];
+    let votes = [
+        vote(0, Task::Pour.index(), 0.8),
+        vote(17, Task::Cut.index(), 0.6),
+        vote(17, 5, 0.9),
+        vote(35, Task::Cut.index(), 0.2),
+        vote(35, 5, 0.8),
+    ];
     let mut c = AffordanceCounts::default();
     c.add_object(&accumulate_scores(&votes), &grid, &labels);
 
@@ -116,7 +122,10 @@ fn true_votes_cast_the_majority_label_with_probability_one() {
     }
     grid.set([45, 45, 45]);
     let window = |start| Window { size: 15, start };
-    let votes = [WindowVote { window: window([0, 0, 0]), probabilities: [0.0; 6] }, WindowVote { window: window([35, 35, 35]), probabilities: [0.0; 6] }];
+    let votes = [
+        WindowVote { window: window([0, 0, 0]), probabilities: [0.0; 6] },
+        WindowVote { window: window([35, 35, 35]), probabilities: [0.0; 6] },
+    ];
     let truth = true_votes(&votes, &grid, &labels).unwrap();
     assert_eq!(truth[0].probabilities, [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
     assert_eq!(truth[1].probabilities, [0.0, 0.0, 0.0, 0.0, 0.0, 1.0], "a window of unlabelled voxels is \"none\"");

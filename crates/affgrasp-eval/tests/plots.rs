@@ -215,7 +215,10 @@ fn confusion_cells_are_shaded_by_row_share_and_numbered() {
     assert_ne!(heat_colour(1.0), heat_colour(0.0));
     // The count "5" is written in white on the dark cell; without numbers the cell is plain.
     let white_in_cell = |c: &Canvas| {
-        (0..cell).flat_map(|dy| (0..cell).map(move |dx| (dx, dy))).filter(|&(dx, dy)| c.pixel(a.left + dx, a.top + dy) == Some([255, 255, 255])).count()
+        (0..cell)
+            .flat_map(|dy| (0..cell).map(move |dx| (dx, dy)))
+            .filter(|&(dx, dy)| c.pixel(a.left + dx, a.top + dy) == Some([255, 255, 255]))
+            .count()
     };
     assert!(white_in_cell(c) > 5);
     let plain = render_confusion("t", &labels, &counts, ConfusionStyle { numbers: false, label_every: 1 }).unwrap();

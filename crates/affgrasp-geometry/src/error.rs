@@ -6,7 +6,11 @@ use thiserror::Error;
 pub enum GeometryError {
     /// The file could not be opened or read.
     #[error("cannot read {path}: {source}")]
-    Io { path: PathBuf, #[source] source: std::io::Error },
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
     /// The file extension is not one affgrasp reads.
     #[error("unsupported file type `{extension}` for {path} (meshes: .obj .stl .ply; point clouds: .ply .xyz .npy)")]
     UnsupportedExtension { path: PathBuf, extension: String },

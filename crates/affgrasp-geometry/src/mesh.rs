@@ -125,9 +125,7 @@ pub(crate) fn bounding_box(points: &[Point]) -> (Point, Point) {
 fn weld_points(points: &[Point], tolerance: Real) -> (Vec<Point>, Vec<u32>) {
     use std::collections::HashMap;
     let tol = tolerance.max(Real::MIN_POSITIVE);
-    let key = |p: &Point| {
-        [(p.x / tol).floor() as i64, (p.y / tol).floor() as i64, (p.z / tol).floor() as i64]
-    };
+    let key = |p: &Point| [(p.x / tol).floor() as i64, (p.y / tol).floor() as i64, (p.z / tol).floor() as i64];
     let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
     let mut out: Vec<Point> = Vec::new();
     let mut remap = Vec::with_capacity(points.len());

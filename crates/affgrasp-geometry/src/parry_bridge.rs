@@ -45,10 +45,8 @@ pub fn isometry_from_parry(pose: &Pose) -> Isometry3<f64> {
 /// The mesh as a parry triangle mesh (with its BVH), for ray casts and distance queries.
 pub fn trimesh_to_parry(mesh: &TriMesh) -> Result<parry3d::shape::TriMesh, GeometryError> {
     let vertices = mesh.vertices().iter().map(point_to_parry).collect();
-    parry3d::shape::TriMesh::new(vertices, mesh.faces().to_vec()).map_err(|e| GeometryError::Parameter {
-        name: "mesh",
-        reason: format!("parry rejected the mesh: {e}"),
-    })
+    parry3d::shape::TriMesh::new(vertices, mesh.faces().to_vec())
+        .map_err(|e| GeometryError::Parameter { name: "mesh", reason: format!("parry rejected the mesh: {e}") })
 }
 
 #[cfg(test)]

@@ -49,12 +49,7 @@ pub fn viewpoint_on_sphere(seed: u64) -> Vector {
 
 /// Renders the view of `mesh` from unit direction `viewpoint` (camera placed along it).
 /// `noise_seed` drives the depth noise. Fails when the view sees nothing.
-pub fn partial_view(
-    mesh: &TriMesh,
-    viewpoint: &Vector,
-    params: &CameraParams,
-    noise_seed: u64,
-) -> Result<PartialView, GeometryError> {
+pub fn partial_view(mesh: &TriMesh, viewpoint: &Vector, params: &CameraParams, noise_seed: u64) -> Result<PartialView, GeometryError> {
     let dir = viewpoint
         .try_normalize(1e-12)
         .ok_or_else(|| GeometryError::Parameter { name: "viewpoint", reason: "zero or non-finite direction".into() })?;

@@ -10,12 +10,15 @@ fn ply_with_faces_and_labels_round_trips() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("cube.ply");
     let labels: Vec<u8> = (0..8).map(|i| (i % 6) as u8).collect();
-    write_ply(&path, &PlyData {
-        points: mesh.vertices().to_vec(),
-        labels: Some(labels.clone()),
-        faces: Some(mesh.faces().to_vec()),
-        ..Default::default()
-    })
+    write_ply(
+        &path,
+        &PlyData {
+            points: mesh.vertices().to_vec(),
+            labels: Some(labels.clone()),
+            faces: Some(mesh.faces().to_vec()),
+            ..Default::default()
+        },
+    )
     .unwrap();
     let back = read_ply(&path).unwrap();
     assert_eq!(back.labels.unwrap(), labels);

@@ -59,9 +59,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let approach = SceneEntity {
         id: "approach".into(),
         frame_id: "object".into(),
-        arrows: vec![Arrow { tail: top, direction: down, shaft_diameter: 0.004, head_length: 0.02, head_diameter: 0.01, color: Color::rgb(1.0, 0.5, 0.0) }],
+        arrows: vec![Arrow {
+            tail: top,
+            direction: down,
+            shaft_diameter: 0.004,
+            head_length: 0.02,
+            head_diameter: 0.01,
+            color: Color::rgb(1.0, 0.5, 0.0),
+        }],
         lines: vec![Polyline::cone(top, down, 0.35, 0.08, 16, 0.001, Color { r: 1.0, g: 0.5, b: 0.0, a: 0.5 })?],
-        labels: vec![Label { position: top + Vector3::new(0.0, 0.0, 0.02), text: "approach a, cone D".into(), font_size: 0.01, color: Color::rgb(1.0, 1.0, 1.0) }],
+        labels: vec![Label {
+            position: top + Vector3::new(0.0, 0.0, 0.02),
+            text: "approach a, cone D".into(),
+            font_size: 0.01,
+            color: Color::rgb(1.0, 1.0, 1.0),
+        }],
         ..SceneEntity::default()
     };
     log.log_scene("/constraints/approach", STEP_NS, &[approach])?;
@@ -88,13 +100,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Settling: the object drops 5 mm onto the table while tilting slightly.
     for step in 0..5u64 {
         let f = step as f64 / 4.0;
-        let pose = Isometry3::from_parts(Translation3::new(0.0, 0.0, 0.005 * (1.0 - f)), UnitQuaternion::from_euler_angles(0.02 * (1.0 - f), 0.0, 0.0));
+        let pose = Isometry3::from_parts(
+            Translation3::new(0.0, 0.0, 0.005 * (1.0 - f)),
+            UnitQuaternion::from_euler_angles(0.02 * (1.0 - f), 0.0, 0.0),
+        );
         let t = 8 * STEP_NS + step * STEP_NS;
         log.log_frame_transforms("/tf", t, &[FrameTransform { parent: "world".into(), child: "object".into(), pose }])?;
         let body = SceneEntity {
             id: "settling_body".into(),
             frame_id: "object".into(),
-            cuboids: vec![Cuboid { pose: Isometry3::identity(), size: Vector3::new(0.08, 0.08, 0.1), color: Color { r: 0.3, g: 0.6, b: 1.0, a: 0.3 } }],
+            cuboids: vec![Cuboid {
+                pose: Isometry3::identity(),
+                size: Vector3::new(0.08, 0.08, 0.1),
+                color: Color { r: 0.3, g: 0.6, b: 1.0, a: 0.3 },
+            }],
             ..SceneEntity::default()
         };
         log.log_scene("/sim/settling", t, &[body])?;

@@ -166,10 +166,7 @@ impl<W: Write + Seek> McapLogger<W> {
                 }
             };
             let id = writer.add_channel(schema_id, topic, "json", &BTreeMap::new()).map_err(mcap_err)?;
-            self.channels.insert(
-                topic.to_string(),
-                Channel { id, schema_name: schema_name.to_string(), sequence: 0, last_ns: t_ns },
-            );
+            self.channels.insert(topic.to_string(), Channel { id, schema_name: schema_name.to_string(), sequence: 0, last_ns: t_ns });
         }
         let data = serde_json::to_vec(msg).expect("messages hold only strings, finite numbers and arrays");
         let ch = self.channels.get_mut(topic).expect("channel was just ensured");

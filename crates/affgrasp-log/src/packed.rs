@@ -51,9 +51,5 @@ pub(crate) fn pack(count: usize, columns: &[(&str, &[f64])]) -> Result<PackedBuf
         .enumerate()
         .map(|(i, (name, _))| PackedField { name: name.to_string(), offset: 4 * i as u32, numeric_type: FLOAT32 })
         .collect();
-    Ok(PackedBuffer {
-        fields,
-        stride: stride as u32,
-        data_base64: base64::engine::general_purpose::STANDARD.encode(bytes),
-    })
+    Ok(PackedBuffer { fields, stride: stride as u32, data_base64: base64::engine::general_purpose::STANDARD.encode(bytes) })
 }

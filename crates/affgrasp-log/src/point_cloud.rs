@@ -21,18 +21,12 @@ const POSITION_FIELDS: [&str; 3] = ["x", "y", "z"];
 
 impl PointCloudMsg {
     /// Points as f32 `x, y, z` followed by each named per-point field (f32, one value per point).
-    pub(crate) fn new(
-        t_ns: u64,
-        frame_id: &str,
-        points: &[Point3<f64>],
-        fields: &[(&str, &[f64])],
-    ) -> Result<Self, LogError> {
+    pub(crate) fn new(t_ns: u64, frame_id: &str, points: &[Point3<f64>], fields: &[(&str, &[f64])]) -> Result<Self, LogError> {
         if let Some((name, _)) = fields.iter().find(|(n, _)| POSITION_FIELDS.contains(n)) {
             return Err(LogError::FieldName { name: name.to_string(), reason: "x, y and z hold the point position" });
         }
         let coords: Vec<Vec<f64>> = (0..3).map(|a| points.iter().map(|p| p[a]).collect()).collect();
-        let mut columns: Vec<(&str, &[f64])> =
-            POSITION_FIELDS.iter().zip(&coords).map(|(n, c)| (*n, c.as_slice())).collect();
+        let mut columns: Vec<(&str, &[f64])> = POSITION_FIELDS.iter().zip(&coords).map(|(n, c)| (*n, c.as_slice())).collect();
         columns.extend_from_slice(fields);
         let packed = pack(points.len(), &columns)?;
         Ok(Self {

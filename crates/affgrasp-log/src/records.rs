@@ -39,7 +39,11 @@ pub(crate) struct ClassificationMsg {
 impl ClassificationMsg {
     pub(crate) fn new(t_ns: u64, c: &Classification) -> Result<Self, LogError> {
         if c.class_scores.len() != ObjectClass::ALL.len() {
-            return Err(LogError::FieldLength { field: "class_scores".into(), expected: ObjectClass::ALL.len(), actual: c.class_scores.len() });
+            return Err(LogError::FieldLength {
+                field: "class_scores".into(),
+                expected: ObjectClass::ALL.len(),
+                actual: c.class_scores.len(),
+            });
         }
         let class_scores = c
             .class_scores

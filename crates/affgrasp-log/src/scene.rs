@@ -281,7 +281,14 @@ mod tests {
     #[test]
     fn arrow_pose_turns_plus_x_onto_direction() {
         for dir in [Vector3::new(0.0, 0.0, 2.0), Vector3::new(-1.0, 0.0, 0.0), Vector3::new(1.0, 1.0, 0.0)] {
-            let a = Arrow { tail: Point3::origin(), direction: dir, shaft_diameter: 0.01, head_length: 0.5, head_diameter: 0.02, color: Color::rgb(1.0, 0.0, 0.0) };
+            let a = Arrow {
+                tail: Point3::origin(),
+                direction: dir,
+                shaft_diameter: 0.01,
+                head_length: 0.5,
+                head_diameter: 0.02,
+                color: Color::rgb(1.0, 0.0, 0.0),
+            };
             let m = ArrowMsg::new(&a).unwrap();
             let o = m.pose.orientation;
             let q = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(o.w, o.x, o.y, o.z));
@@ -304,7 +311,14 @@ mod tests {
 
     #[test]
     fn zero_length_arrow_is_rejected() {
-        let a = Arrow { tail: Point3::origin(), direction: Vector3::zeros(), shaft_diameter: 0.01, head_length: 0.0, head_diameter: 0.02, color: Color::rgb(1.0, 0.0, 0.0) };
+        let a = Arrow {
+            tail: Point3::origin(),
+            direction: Vector3::zeros(),
+            shaft_diameter: 0.01,
+            head_length: 0.0,
+            head_diameter: 0.02,
+            color: Color::rgb(1.0, 0.0, 0.0),
+        };
         assert!(matches!(ArrowMsg::new(&a), Err(LogError::NonFinite { .. })));
     }
 }

@@ -13,8 +13,7 @@ pub struct JsonSchema {
 macro_rules! schema {
     ($konst:ident, $name:literal) => {
         #[doc = concat!("`", $name, "`.")]
-        pub const $konst: JsonSchema =
-            JsonSchema { name: $name, text: include_str!(concat!("../schemas/", $name, ".json")) };
+        pub const $konst: JsonSchema = JsonSchema { name: $name, text: include_str!(concat!("../schemas/", $name, ".json")) };
     };
 }
 
@@ -26,8 +25,7 @@ schema!(CLASSIFICATION, "affgrasp.Classification");
 schema!(PLANNER_PROGRESS, "affgrasp.PlannerProgress");
 
 /// Every built-in schema.
-pub const ALL: [JsonSchema; 6] =
-    [POINT_CLOUD, VOXEL_GRID, SCENE_UPDATE, FRAME_TRANSFORMS, CLASSIFICATION, PLANNER_PROGRESS];
+pub const ALL: [JsonSchema; 6] = [POINT_CLOUD, VOXEL_GRID, SCENE_UPDATE, FRAME_TRANSFORMS, CLASSIFICATION, PLANNER_PROGRESS];
 
 #[cfg(test)]
 mod tests {

@@ -47,12 +47,7 @@ pub(crate) struct VoxelGridMsg {
 
 impl VoxelGridMsg {
     /// Every cell carries each named f32 field; `fields` values are in [`VoxelGridLayout::index`] order.
-    pub(crate) fn new(
-        t_ns: u64,
-        frame_id: &str,
-        layout: &VoxelGridLayout,
-        fields: &[(&str, &[f64])],
-    ) -> Result<Self, LogError> {
+    pub(crate) fn new(t_ns: u64, frame_id: &str, layout: &VoxelGridLayout, fields: &[(&str, &[f64])]) -> Result<Self, LogError> {
         let dims = layout.dims;
         if dims.contains(&0) {
             return Err(LogError::GridShape { dims, reason: "every dimension must be at least 1" });
@@ -69,7 +64,8 @@ impl VoxelGridMsg {
         let row_stride = cell_stride * dims[0] as u64;
         let slice_stride = row_stride * dims[1] as u64;
         let total = slice_stride * dims[2] as u64;
-        let too_big = |v: u64| u32::try_from(v).map_err(|_| LogError::GridShape { dims, reason: "more bytes than u32 strides can address" });
+        let too_big =
+            |v: u64| u32::try_from(v).map_err(|_| LogError::GridShape { dims, reason: "more bytes than u32 strides can address" });
         too_big(total)?;
         let packed = pack(layout.cell_count(), fields)?;
         Ok(Self {

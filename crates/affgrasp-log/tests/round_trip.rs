@@ -13,10 +13,21 @@ fn write_sample_log() -> Vec<u8> {
     let e = SceneEntity { id: "a".into(), frame_id: "object".into(), ..SceneEntity::default() };
     log.log_scene("/scene", 1, std::slice::from_ref(&e)).unwrap();
     log.log_scene("/scene", 2, &[e]).unwrap();
-    log.log_frame_transforms("/tf", 3, &[FrameTransform { parent: "world".into(), child: "object".into(), pose: Isometry3::identity() }]).unwrap();
-    log.log_classification("/class", 4, &Classification { class: ObjectClass::Pan, class_scores: vec![0.1; 10], orientation: OrientationBin::new(3).unwrap() }).unwrap();
+    log.log_frame_transforms("/tf", 3, &[FrameTransform { parent: "world".into(), child: "object".into(), pose: Isometry3::identity() }])
+        .unwrap();
+    log.log_classification(
+        "/class",
+        4,
+        &Classification { class: ObjectClass::Pan, class_scores: vec![0.1; 10], orientation: OrientationBin::new(3).unwrap() },
+    )
+    .unwrap();
     for i in 0..3 {
-        log.log_planner_progress("/planner", 5 + i, &PlannerProgress { iteration: i, best_objective: 0.1, best_quality: 0.05, evaluations: i }).unwrap();
+        log.log_planner_progress(
+            "/planner",
+            5 + i,
+            &PlannerProgress { iteration: i, best_objective: 0.1, best_quality: 0.05, evaluations: i },
+        )
+        .unwrap();
     }
     log.finish().unwrap().into_inner()
 }
@@ -87,7 +98,10 @@ fn bad_inputs_are_typed_errors() {
     let pts = [Point3::new(0.0, f64::NAN, 0.0)];
     assert!(matches!(log.log_point_cloud("/p", 0, "f", &pts, &[]), Err(LogError::NonFinite { .. })));
     let pts = [Point3::origin()];
-    assert!(matches!(log.log_point_cloud("/p", 0, "f", &pts, &[("s", &[1.0, 2.0])]), Err(LogError::FieldLength { expected: 1, actual: 2, .. })));
+    assert!(matches!(
+        log.log_point_cloud("/p", 0, "f", &pts, &[("s", &[1.0, 2.0])]),
+        Err(LogError::FieldLength { expected: 1, actual: 2, .. })
+    ));
     assert!(matches!(log.log_point_cloud("/p", 0, "f", &pts, &[("x", &[1.0])]), Err(LogError::FieldName { .. })));
     assert!(matches!(log.log_point_cloud("/p", 0, "f", &pts, &[("s", &[1e300])]), Err(LogError::NonFinite { .. })));
     let layout = VoxelGridLayout { corner: Isometry3::identity(), cell_size: Vector3::repeat(0.5), dims: [0, 1, 1] };

@@ -106,7 +106,10 @@ impl PipelineConfig {
         if self.min_allowed_fraction + self.min_avoided_fraction > 1.0 {
             return bad(
                 "min_avoided_fraction",
-                format!("with min_allowed_fraction {} it asks for more than every point, got {}", self.min_allowed_fraction, self.min_avoided_fraction),
+                format!(
+                    "with min_allowed_fraction {} it asks for more than every point, got {}",
+                    self.min_allowed_fraction, self.min_avoided_fraction
+                ),
             );
         }
         self.planner.validate()?;

@@ -20,7 +20,10 @@
 
 use crate::{GraspRun, Observation, PipelineError};
 use affgrasp_core::Task;
-use affgrasp_log::{Arrow, Classification as ClassMsg, Color, Cuboid, FrameTransform, Label, McapLogger, PlannerProgress, Polyline, SceneEntity, VoxelGridLayout};
+use affgrasp_log::{
+    Arrow, Classification as ClassMsg, Color, Cuboid, FrameTransform, Label, McapLogger, PlannerProgress, Polyline, SceneEntity,
+    VoxelGridLayout,
+};
 use affgrasp_robot::{Primitive, Sdh};
 use affgrasp_voxel::GRID;
 use nalgebra::{Isometry3, Vector3};
@@ -34,7 +37,12 @@ const FRAME: &str = "object";
 const SIM_POINTS: usize = 2000;
 
 /// Writes everything `run` holds about `observation` into `log` (the caller finishes it).
-pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, run: &GraspRun, sdh: &Sdh) -> Result<(), PipelineError> {
+pub fn log_run<W: Write + Seek>(
+    log: &mut McapLogger<W>,
+    observation: &Observation,
+    run: &GraspRun,
+    sdh: &Sdh,
+) -> Result<(), PipelineError> {
     let points = observation.cloud.points();
     let afforded: Vec<f64> = run.detection.point_scores.iter().map(|s| f64::from(u8::from(s[run.task.index()] > run.epsilon))).collect();
     let scores: Vec<(String, Vec<f64>)> = Task::ALL
@@ -58,7 +66,11 @@ pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observati
     log.log_voxel_grid("/object/voxels", 0, FRAME, &layout, &[("occupancy", &occupancy)])?;
 
     let c = &run.classification;
-    let class_msg = ClassMsg { class: c.class, class_scores: c.class_probabilities.iter().map(|&p| f64::from(p)).collect(), orientation: c.orientation };
+    let class_msg = ClassMsg {
+        class: c.class,
+        class_scores: c.class_probabilities.iter().map(|&p| f64::from(p)).collect(),
+        orientation: c.orientation,
+    };
     log.log_classification("/detect/classification", STAGE_NS, &class_msg)?;
 
     let planner_points: Vec<_> = run.planner_points.iter().map(|&i| points[i]).collect();
@@ -72,7 +84,12 @@ pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observati
     if let Some(plan) = &run.plan {
         let stride = plan.progress.len().div_ceil(MAX_PROGRESS_MESSAGES).max(1);
         for (k, p) in plan.progress.iter().step_by(stride).enumerate() {
-            let msg = PlannerProgress { iteration: p.iteration as u64, best_objective: p.best_objective, best_quality: p.best_epsilon, evaluations: p.evaluations as u64 };
+            let msg = PlannerProgress {
+                iteration: p.iteration as u64,
+                best_objective: p.best_objective,
+                best_quality: p.best_epsilon,
+                evaluations: p.evaluations as u64,
+            };
             log.log_planner_progress("/planner/progress", 3 * STAGE_NS + k as u64 * PROGRESS_NS, &msg)?;
         }
     }
@@ -91,7 +108,12 @@ pub fn log_run<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observati
 
 /// The settling simulation over simulated time: the hand links and the object as frames under
 /// `sim/`, the object's points drawn in `sim/object`, and the verdict as a label.
-fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observation, sdh: &Sdh, report: &affgrasp_sim::SettleReport) -> Result<(), PipelineError> {
+fn log_settling<W: Write + Seek>(
+    log: &mut McapLogger<W>,
+    observation: &Observation,
+    sdh: &Sdh,
+    report: &affgrasp_sim::SettleReport,
+) -> Result<(), PipelineError> {
     let start = settle_start_ns();
     let stamp = |t_s: f64| start + (t_s.max(0.0) * 1e9).round() as u64;
     let all = observation.cloud.points();
@@ -100,7 +122,11 @@ fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observat
     for (k, frame) in report.frames.iter().enumerate() {
         let t = stamp(frame.t_s);
         let mut transforms = vec![FrameTransform { parent: FRAME.into(), child: "sim/object".into(), pose: frame.object }];
-        transforms.extend(frame.links.iter().map(|l| FrameTransform { parent: FRAME.into(), child: format!("sim/{}", l.name), pose: l.pose }));
+        transforms.extend(frame.links.iter().map(|l| FrameTransform {
+            parent: FRAME.into(),
+            child: format!("sim/{}", l.name),
+            pose: l.pose,
+        }));
         log.log_frame_transforms("/tf", t, &transforms)?;
         // Re-sent with every frame: a point cloud is drawn where its frame was at its stamp.
         log.log_point_cloud("/sim/object", t, "sim/object", &shown, &[])?;
@@ -115,7 +141,12 @@ fn log_settling<W: Write + Seek>(log: &mut McapLogger<W>, observation: &Observat
         frame_locked: true,
         labels: vec![Label {
             position: nalgebra::Point3::new(0.0, 0.0, 0.0),
-            text: format!("{}: drift {:.1} mm, rotation {:.1}°", if report.success { "held" } else { "dropped" }, report.drift_m * 1e3, report.rotation_deg),
+            text: format!(
+                "{}: drift {:.1} mm, rotation {:.1}°",
+                if report.success { "held" } else { "dropped" },
+                report.drift_m * 1e3,
+                report.rotation_deg
+            ),
             font_size: 0.02,
             color: if report.success { Color::rgb(0.2, 1.0, 0.2) } else { Color::rgb(1.0, 0.2, 0.2) },
         }],
@@ -158,7 +189,9 @@ pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
                     let size = match s.primitive {
                         Primitive::Box { half_extents } => 2.0 * half_extents,
                         Primitive::Cylinder { radius, half_length } => Vector3::new(2.0 * radius, 2.0 * radius, 2.0 * half_length),
-                        Primitive::Capsule { radius, half_length } => Vector3::new(2.0 * radius, 2.0 * radius, 2.0 * (half_length + radius)),
+                        Primitive::Capsule { radius, half_length } => {
+                            Vector3::new(2.0 * radius, 2.0 * radius, 2.0 * (half_length + radius))
+                        }
                         Primitive::Sphere { radius } => Vector3::repeat(2.0 * radius),
                     };
                     Cuboid { pose: s.origin, size, color: grey }
@@ -169,7 +202,11 @@ pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
         .collect()
 }
 
-fn approach_entity(observation: &Observation, run: &GraspRun, d: &affgrasp_constraints::ApproachConstraint) -> Result<SceneEntity, PipelineError> {
+fn approach_entity(
+    observation: &Observation,
+    run: &GraspRun,
+    d: &affgrasp_constraints::ApproachConstraint,
+) -> Result<SceneEntity, PipelineError> {
     let (lo, hi) = observation.cloud.aabb().unwrap_or((nalgebra::Point3::origin(), nalgebra::Point3::origin()));
     let centre = nalgebra::center(&lo, &hi);
     let size = (hi - lo).norm().max(0.05);
@@ -180,15 +217,34 @@ fn approach_entity(observation: &Observation, run: &GraspRun, d: &affgrasp_const
     let mut entity = SceneEntity {
         id: "approach".into(),
         frame_id: FRAME.into(),
-        arrows: vec![Arrow { tail, direction: a * size * 0.8, shaft_diameter: size * 0.02, head_length: size * 0.1, head_diameter: size * 0.05, color: orange }],
+        arrows: vec![Arrow {
+            tail,
+            direction: a * size * 0.8,
+            shaft_diameter: size * 0.02,
+            head_length: size * 0.1,
+            head_diameter: size * 0.05,
+            color: orange,
+        }],
         lines: vec![Polyline::cone(tail, a, d.tolerance_deg.to_radians(), size * 0.6, 24, size * 0.005, Color { a: 0.5, ..orange })?],
-        labels: vec![Label { position: tail, text: format!("a, D (θ = {:.0}°)", d.tolerance_deg), font_size: size * 0.05, color: Color::rgb(1.0, 1.0, 1.0) }],
+        labels: vec![Label {
+            position: tail,
+            text: format!("a, D (θ = {:.0}°)", d.tolerance_deg),
+            font_size: size * 0.05,
+            color: Color::rgb(1.0, 1.0, 1.0),
+        }],
         ..SceneEntity::default()
     };
     if let Some(g) = run.grasp() {
         let e = g.approach.into_inner();
         let palm = nalgebra::Point3::from(g.palm_pose.translation.vector);
-        entity.arrows.push(Arrow { tail: palm - e * size * 0.5, direction: e * size * 0.5, shaft_diameter: size * 0.015, head_length: size * 0.08, head_diameter: size * 0.04, color: Color::rgb(0.2, 0.8, 1.0) });
+        entity.arrows.push(Arrow {
+            tail: palm - e * size * 0.5,
+            direction: e * size * 0.5,
+            shaft_diameter: size * 0.015,
+            head_length: size * 0.08,
+            head_diameter: size * 0.04,
+            color: Color::rgb(0.2, 0.8, 1.0),
+        });
     }
     Ok(entity)
 }
@@ -201,9 +257,24 @@ fn contacts_entity(g: &affgrasp_planner::Grasp) -> SceneEntity {
         arrows: g
             .targets
             .iter()
-            .map(|c| Arrow { tail: c.position, direction: c.normal.into_inner() * 0.03, shaft_diameter: 0.002, head_length: 0.008, head_diameter: 0.005, color: green })
+            .map(|c| Arrow {
+                tail: c.position,
+                direction: c.normal.into_inner() * 0.03,
+                shaft_diameter: 0.002,
+                head_length: 0.008,
+                head_diameter: 0.005,
+                color: green,
+            })
             .collect(),
-        cuboids: g.targets.iter().map(|c| Cuboid { pose: Isometry3::translation(c.position.x, c.position.y, c.position.z), size: Vector3::repeat(0.006), color: green }).collect(),
+        cuboids: g
+            .targets
+            .iter()
+            .map(|c| Cuboid {
+                pose: Isometry3::translation(c.position.x, c.position.y, c.position.z),
+                size: Vector3::repeat(0.006),
+                color: green,
+            })
+            .collect(),
         ..SceneEntity::default()
     }
 }

@@ -1,7 +1,7 @@
 //! The pipeline: load once, then observe → detect and classify → constrain → plan → settle.
 
-use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use crate::threshold::{avoid_threshold, AvoidFractions};
+use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;

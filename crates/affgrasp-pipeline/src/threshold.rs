@@ -100,7 +100,17 @@ mod tests {
     fn lowering_never_takes_away_what_the_hand_holds() {
         // 3 points at 0.55, 90 at 0.35, 7 at 0.0: lowering to 0.5 finds 3 % avoided, 0.3 would
         // leave only 7 % free, so ε stops at 0.4.
-        let s: Vec<f32> = (0..100).map(|i| if i < 3 { 0.55 } else if i < 93 { 0.35 } else { 0.0 }).collect();
+        let s: Vec<f32> = (0..100)
+            .map(|i| {
+                if i < 3 {
+                    0.55
+                } else if i < 93 {
+                    0.35
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         assert!((avoid_threshold(&s, 0.6, FRACTIONS) - 0.4).abs() < 1e-6);
     }
 }

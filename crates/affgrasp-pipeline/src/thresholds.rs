@@ -34,7 +34,6 @@ impl TaskThresholds {
     pub fn get(&self, task: Task) -> f32 {
         self.0[task.index()]
     }
-
 }
 
 /// Why `epsilon` cannot be a threshold, if it cannot.

@@ -63,7 +63,8 @@ fn regression_a_threshold_file_with_one_epsilon_for_all_tasks_is_an_error_naming
 fn a_threshold_file_with_a_field_it_does_not_know_is_an_error_naming_it() {
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("extra_field_threshold.json");
     let epsilon = r#"{"cut": 0.5, "poke": 0.2, "pound": 0.5, "pour": 0.8, "support": 0.8}"#;
-    std::fs::write(&path, format!(r#"{{"epsilon": {epsilon}, "chosen_by": "F1", "command": "affgrasp eval", "epsilon_pour": 0.1}}"#)).unwrap();
+    std::fs::write(&path, format!(r#"{{"epsilon": {epsilon}, "chosen_by": "F1", "command": "affgrasp eval", "epsilon_pour": 0.1}}"#))
+        .unwrap();
     let e = ThresholdFile::read(&path).unwrap_err().to_string();
     assert!(e.contains("extra_field_threshold.json") && e.contains("unknown field `epsilon_pour`"), "{e}");
 }
@@ -151,7 +152,11 @@ fn an_avoided_part_never_leaves_the_hand_nothing_to_hold() {
     assert_eq!(run.classification.class, ObjectClass::Pan);
     let allowed = run.allowed.iter().filter(|&&a| a).count();
     assert!(run.epsilon >= p.config().affordance_thresholds.get(Task::Support));
-    assert!(allowed as f64 >= p.config().min_allowed_fraction * run.planner_points.len() as f64 || run.epsilon >= 0.95, "{allowed} allowed at ε = {}", run.epsilon);
+    assert!(
+        allowed as f64 >= p.config().min_allowed_fraction * run.planner_points.len() as f64 || run.epsilon >= 0.95,
+        "{allowed} allowed at ε = {}",
+        run.epsilon
+    );
     assert!(run.allowed.iter().zip(&run.affords).all(|(a, f)| a != f), "ψ = −1: O_t is exactly the points that do not afford support");
 }
 
@@ -169,7 +174,8 @@ fn every_avoided_part_is_larger_than_min_avoided_fraction() {
             for seed in seeds {
                 let object = affgrasp_synth::generate(class, seed).unwrap();
                 let areas: Vec<f64> = (0..object.mesh.faces().len()).map(|f| object.mesh.face_area(f)).collect();
-                let on_part: f64 = object.face_affordances().iter().zip(&areas).filter(|(l, _)| l.task() == Some(task)).map(|(_, a)| a).sum();
+                let on_part: f64 =
+                    object.face_affordances().iter().zip(&areas).filter(|(l, _)| l.task() == Some(task)).map(|(_, a)| a).sum();
                 let part = on_part / areas.iter().sum::<f64>();
                 assert!(part > fraction, "{class} {seed}: its {task} part covers {part:.3} of the surface");
             }

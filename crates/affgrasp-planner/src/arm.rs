@@ -62,10 +62,7 @@ pub(crate) fn check_reach(
         }
         first.get_or_insert(reach).placements_tried = tried + 1;
     }
-    first.ok_or(PlannerError::InvalidInput {
-        name: "workcell",
-        reason: "the workcell offers no object placement".into(),
-    })
+    first.ok_or(PlannerError::InvalidInput { name: "workcell", reason: "the workcell offers no object placement".into() })
 }
 
 /// The arm's answer with the object's frame at world `(x, y)` on the table; `lowest_z` is the
@@ -106,10 +103,8 @@ fn reach_at(
     let mut first: Option<ArmReach> = None;
     for s in solutions {
         let poses = robot.arm.link_poses(&s.joints, hand)?;
-        let clearance = robot
-            .arm_collision
-            .table_distance(&poses, robot.workcell.table_top_z, &skip)?
-            .map_or(f64::INFINITY, |p| p.distance);
+        let clearance =
+            robot.arm_collision.table_distance(&poses, robot.workcell.table_top_z, &skip)?.map_or(f64::INFINITY, |p| p.distance);
         let reach = ArmReach {
             reachable: clearance >= -params.collision_tolerance,
             joints: s.joints,

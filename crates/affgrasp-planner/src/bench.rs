@@ -146,16 +146,23 @@ pub struct Scene {
 
 /// The scene of `class` instance `instance_seed` (synth seed; also the sampling seed) turned into
 /// orientation `bin`, sampled with `points` points, with approach cone half-angle `tolerance_deg`.
-pub fn scene(class: ObjectClass, task: Task, instance_seed: u64, bin: OrientationBin, points: usize, tolerance_deg: f64) -> Result<Scene, PlannerError> {
+pub fn scene(
+    class: ObjectClass,
+    task: Task,
+    instance_seed: u64,
+    bin: OrientationBin,
+    points: usize,
+    tolerance_deg: f64,
+) -> Result<Scene, PlannerError> {
     let object = affgrasp_synth::generate(class, instance_seed)?;
     let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
     let samples = sample_surface(&mesh, points, instance_seed)?;
     let labels = object.face_affordances();
     let affords: Vec<bool> = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
-    let normals = samples.cloud.normals().ok_or(PlannerError::InvalidInput {
-        name: "samples",
-        reason: "surface sampling returned no normals".into(),
-    })?;
+    let normals = samples
+        .cloud
+        .normals()
+        .ok_or(PlannerError::InvalidInput { name: "samples", reason: "surface sampling returned no normals".into() })?;
     let allowed = GraspProblem::allowed_from_affordances(task, class, &affords)?;
     let approach = ApproachConstraint::new(class, task, bin, tolerance_deg)?;
     let problem = GraspProblem::new(samples.cloud.points().to_vec(), normals.to_vec(), allowed, Some(approach), mesh)?;
@@ -163,10 +170,11 @@ pub fn scene(class: ObjectClass, task: Task, instance_seed: u64, bin: Orientatio
 }
 
 fn run(scene: &Scene, constraints: Constraints, config: &BenchConfig, robot: &PlannerRobot) -> Result<BenchRun, PlannerError> {
-    let truth = scene.problem.approach().copied().ok_or(PlannerError::InvalidInput {
-        name: "scene",
-        reason: "benchmark scenes carry their true approach constraint".into(),
-    })?;
+    let truth = scene
+        .problem
+        .approach()
+        .copied()
+        .ok_or(PlannerError::InvalidInput { name: "scene", reason: "benchmark scenes carry their true approach constraint".into() })?;
     let allowed = if constraints.contact() { scene.problem.allowed().to_vec() } else { vec![true; scene.affords.len()] };
     let problem = scene.problem.with_constraints(allowed, constraints.approach().then_some(truth))?;
     let report = plan(&problem, &config.params, robot)?;
@@ -279,10 +287,7 @@ pub fn run_benchmark(config: &BenchConfig, robot: &PlannerRobot) -> Result<Bench
     let successes = main.iter().filter(|r| r.success).count();
     let reachable = main.iter().filter(|r| r.success && r.arm_reachable == Some(true)).count();
     let sum = |f: &dyn Fn(&crate::PlanStats) -> f64| main.iter().map(|r| f(&r.stats)).sum::<f64>();
-    let ablations = settings
-        .iter()
-        .map(|&c| summarise(c, &details.iter().filter(|r| r.constraints == c).collect::<Vec<_>>()))
-        .collect();
+    let ablations = settings.iter().map(|&c| summarise(c, &details.iter().filter(|r| r.constraints == c).collect::<Vec<_>>())).collect();
     Ok(BenchReport {
         runs: main.len(),
         success_rate: fraction(successes, main.len()),

@@ -34,12 +34,8 @@ impl ContactHierarchy {
     /// `branching` clusters. Deterministic in `seed`.
     pub fn build(features: &[[f64; 6]], members: &[usize], branching: usize, seed: u64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let mut nodes = vec![Node {
-            representative: representative(features, members),
-            parent: None,
-            children: Vec::new(),
-            members: members.to_vec(),
-        }];
+        let mut nodes =
+            vec![Node { representative: representative(features, members), parent: None, children: Vec::new(), members: members.to_vec() }];
         let mut pending: Vec<(usize, Vec<usize>)> = vec![(0, members.to_vec())];
         let mut depth_of = vec![0usize];
         let mut next = 0;
@@ -49,7 +45,8 @@ impl ContactHierarchy {
             if set.len() <= 1 {
                 continue;
             }
-            let clusters = if set.len() <= branching { set.iter().map(|&i| vec![i]).collect() } else { kmeans(features, &set, branching, &mut rng) };
+            let clusters =
+                if set.len() <= branching { set.iter().map(|&i| vec![i]).collect() } else { kmeans(features, &set, branching, &mut rng) };
             if clusters.len() <= 1 {
                 continue; // identical features: the node stays a leaf
             }

@@ -101,7 +101,10 @@ impl PlannerParams {
             }
         }
         if self.alpha < 1e-4 {
-            return bad("alpha", format!("must be ≥ 1e-4 m so that O(γ) stays finite and below the search's score tiers, got {}", self.alpha));
+            return bad(
+                "alpha",
+                format!("must be ≥ 1e-4 m so that O(γ) stays finite and below the search's score tiers, got {}", self.alpha),
+            );
         }
         if !(self.max_residual.is_finite() && self.max_residual > 0.0) {
             return bad("max_residual", format!("must be finite and > 0, got {}", self.max_residual));

@@ -218,7 +218,8 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
 /// restarts (and the batches before), with the evaluations summed. A restart that ended
 /// earlier keeps its last state.
 fn merge_progress(progress: &mut Vec<PlanProgress>, traces: &[&[(f64, f64, usize)]]) {
-    let (first, mut best, before) = progress.last().map_or((0, (0.0, 0.0), 0), |p| (p.iteration + 1, (p.best_objective, p.best_epsilon), p.evaluations));
+    let (first, mut best, before) =
+        progress.last().map_or((0, (0.0, 0.0), 0), |p| (p.iteration + 1, (p.best_objective, p.best_epsilon), p.evaluations));
     let len = traces.iter().map(|t| t.len()).max().unwrap_or(0);
     for i in 0..len {
         let mut evaluations = before;
@@ -236,15 +237,13 @@ fn merge_progress(progress: &mut Vec<PlanProgress>, traces: &[&[(f64, f64, usize
 /// k-means features: position over the object's size (bounding-box diagonal of the cloud), and
 /// the unit normal times [`PlannerParams::normal_feature_weight`].
 fn features(problem: &GraspProblem, params: &PlannerParams) -> Vec<[f64; 6]> {
-    let (lo, hi) = problem.points.iter().fold((problem.points[0].coords, problem.points[0].coords), |(lo, hi), p| (lo.inf(&p.coords), hi.sup(&p.coords)));
-    let size = (hi - lo).norm().max(f64::MIN_POSITIVE);
-    let w = params.normal_feature_weight;
-    problem
+    let (lo, hi) = problem
         .points
         .iter()
-        .zip(&problem.normals)
-        .map(|(p, n)| [p.x / size, p.y / size, p.z / size, w * n.x, w * n.y, w * n.z])
-        .collect()
+        .fold((problem.points[0].coords, problem.points[0].coords), |(lo, hi), p| (lo.inf(&p.coords), hi.sup(&p.coords)));
+    let size = (hi - lo).norm().max(f64::MIN_POSITIVE);
+    let w = params.normal_feature_weight;
+    problem.points.iter().zip(&problem.normals).map(|(p, n)| [p.x / size, p.y / size, p.z / size, w * n.x, w * n.y, w * n.z]).collect()
 }
 
 /// The shallowest level with at least `min_nodes` nodes, else the widest level; `None` when no

@@ -28,13 +28,8 @@ impl PlannerRobot {
         let arm = Kr5Arm::new()?;
         let hand_collision = CollisionModel::new(sdh.model(), &SDH_ALLOWED_PAIRS);
         let arm_collision = CollisionModel::new(arm.model(), &SDH_ALLOWED_PAIRS);
-        let hand_links = sdh
-            .model()
-            .links()
-            .iter()
-            .filter(|l| !l.collision.is_empty())
-            .map(|l| (l.name.clone(), l.name.ends_with("_distal")))
-            .collect();
+        let hand_links =
+            sdh.model().links().iter().filter(|l| !l.collision.is_empty()).map(|l| (l.name.clone(), l.name.ends_with("_distal"))).collect();
         Ok(PlannerRobot { sdh, arm, workcell, hand_collision, arm_collision, hand_links })
     }
 

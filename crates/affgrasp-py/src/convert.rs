@@ -10,10 +10,7 @@ use pyo3::prelude::*;
 pub(crate) fn points_from(array: &PyReadonlyArray2<'_, f64>, what: &str) -> PyResult<Vec<Point>> {
     let view = array.as_array();
     if view.ncols() != 3 {
-        return Err(GeometryInputError::new_err(format!(
-            "{what} must be an N×3 array, got shape {:?}",
-            view.shape()
-        )));
+        return Err(GeometryInputError::new_err(format!("{what} must be an N×3 array, got shape {:?}", view.shape())));
     }
     Ok(view.rows().into_iter().map(|r| Point::new(r[0], r[1], r[2])).collect())
 }

@@ -74,7 +74,15 @@ pub struct Dataset {
 impl Dataset {
     #[new]
     #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=30000))]
-    fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_size: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
+    fn new(
+        split: &str,
+        objects_per_class: u64,
+        partial: bool,
+        epoch: u64,
+        batch_size: usize,
+        shuffle: bool,
+        surface_points: usize,
+    ) -> PyResult<Self> {
         let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_size)?;
         Ok(Self { cursor, params: SampleParams { surface_points, ..Default::default() } })
     }
@@ -129,7 +137,16 @@ impl PartCrops {
     #[new]
     #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=30000))]
     #[allow(clippy::too_many_arguments)]
-    fn new(split: &str, objects_per_class: u64, partial: bool, epoch: u64, batch_objects: usize, augmented: usize, shuffle: bool, surface_points: usize) -> PyResult<Self> {
+    fn new(
+        split: &str,
+        objects_per_class: u64,
+        partial: bool,
+        epoch: u64,
+        batch_objects: usize,
+        augmented: usize,
+        shuffle: bool,
+        surface_points: usize,
+    ) -> PyResult<Self> {
         let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_objects)?;
         Ok(Self { cursor, augmented, epoch, params: SampleParams { surface_points, ..Default::default() } })
     }

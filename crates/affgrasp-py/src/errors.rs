@@ -16,7 +16,12 @@ create_exception!(affgrasp, DatasetGenerationError, AffgraspError, "A dataset re
 create_exception!(affgrasp, GraspQualityError, AffgraspError, "Contacts or parameters for which grasp quality is undefined.");
 create_exception!(affgrasp, CnnModelError, AffgraspError, "A model file, card or input grid that the CNN engine cannot use.");
 create_exception!(affgrasp, VocabularyInputError, AffgraspError, "An unknown class, task, label or orientation bin.");
-create_exception!(affgrasp, PipelineError, AffgraspError, "A pipeline that cannot be loaded or configured, or a stage that failed on usable input.");
+create_exception!(
+    affgrasp,
+    PipelineError,
+    AffgraspError,
+    "A pipeline that cannot be loaded or configured, or a stage that failed on usable input."
+);
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();

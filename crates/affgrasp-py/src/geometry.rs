@@ -29,9 +29,8 @@ pub(crate) fn mesh_from(vertices: &PyReadonlyArray2<'_, f64>, faces: &PyReadonly
     for (i, r) in f.rows().into_iter().enumerate() {
         let mut tri = [0u32; 3];
         for k in 0..3 {
-            tri[k] = u32::try_from(r[k]).map_err(|_| {
-                crate::errors::GeometryInputError::new_err(format!("face {i} has a negative or huge index {}", r[k]))
-            })?;
+            tri[k] = u32::try_from(r[k])
+                .map_err(|_| crate::errors::GeometryInputError::new_err(format!("face {i} has a negative or huge index {}", r[k])))?;
         }
         tris.push(tri);
     }
@@ -52,10 +51,7 @@ fn load_mesh(py: Python<'_>, path: PathBuf) -> PyResult<(Bound<'_, PyArray2<f64>
 
 /// Loads a point cloud (PLY, XYZ, NPY, or a mesh's vertices): returns `(points, normals or None)`.
 #[pyfunction]
-fn load_point_cloud(
-    py: Python<'_>,
-    path: PathBuf,
-) -> PyResult<(Bound<'_, PyArray2<f64>>, Option<Bound<'_, PyArray2<f64>>>)> {
+fn load_point_cloud(py: Python<'_>, path: PathBuf) -> PyResult<(Bound<'_, PyArray2<f64>>, Option<Bound<'_, PyArray2<f64>>>)> {
     let cloud = py.detach(|| io::load_point_cloud(&path)).py_err()?;
     Ok((points_to(py, cloud.points()), cloud.normals().map(|n| vectors_to(py, n))))
 }
@@ -117,10 +113,7 @@ fn viewpoint_on_sphere(seed: u64) -> [f64; 3] {
 }
 
 /// A point cloud from an N×3 array and optional normals.
-pub(crate) fn cloud_from(
-    points: &PyReadonlyArray2<'_, f64>,
-    normals: Option<&PyReadonlyArray2<'_, f64>>,
-) -> PyResult<PointCloud> {
+pub(crate) fn cloud_from(points: &PyReadonlyArray2<'_, f64>, normals: Option<&PyReadonlyArray2<'_, f64>>) -> PyResult<PointCloud> {
     let p = points_from(points, "points")?;
     match normals {
         Some(n) => PointCloud::with_normals(p, vectors_from(n, "normals")?).py_err(),

@@ -37,14 +37,8 @@ fn ferrari_canny(
         None if p.is_empty() => Point::origin(),
         None => Point::from(p.iter().map(|q| q.coords).sum::<nalgebra::Vector3<f64>>() / p.len() as f64),
     };
-    let params = QualityParams {
-        friction: mu,
-        cone_edges: edges,
-        torque_scale: torque_scale.unwrap_or(1.0),
-        center,
-        space: WrenchSpace::L1,
-    };
+    let params =
+        QualityParams { friction: mu, cone_edges: edges, torque_scale: torque_scale.unwrap_or(1.0), center, space: WrenchSpace::L1 };
     let contacts: Vec<Contact> = p.iter().zip(&n).map(|(q, m)| Contact::new(*q, *m)).collect();
-    py.detach(|| affgrasp_quality::ferrari_canny(&contacts, &params))
-        .map_err(|e| GraspQualityError::new_err(e.to_string()))
+    py.detach(|| affgrasp_quality::ferrari_canny(&contacts, &params)).map_err(|e| GraspQualityError::new_err(e.to_string()))
 }

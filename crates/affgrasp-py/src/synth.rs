@@ -22,11 +22,10 @@ fn synth<'py>(
     py: Python<'py>,
     class_name: &str,
     seed: u64,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>, Bound<'py, PyArray1<u8>>, Bound<'py, PyArray1<i64>>, Vec<&'static str>)> {
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>, Bound<'py, PyArray1<u8>>, Bound<'py, PyArray1<i64>>, Vec<&'static str>)>
+{
     let class: ObjectClass = class_name.parse().py_err()?;
-    let object = py
-        .detach(|| affgrasp_synth::generate(class, seed))
-        .map_err(|e| SynthesisError::new_err(e.to_string()))?;
+    let object = py.detach(|| affgrasp_synth::generate(class, seed)).map_err(|e| SynthesisError::new_err(e.to_string()))?;
     let labels: Vec<u8> = object.face_affordances().iter().map(|a| a.id()).collect();
     let parts: Vec<i64> = object.face_parts.iter().map(|&p| p as i64).collect();
     Ok((

@@ -29,16 +29,12 @@ pub(crate) fn grid_from(array: &PyReadonlyArray3<'_, u8>) -> PyResult<VoxelGrid>
     if view.shape() != [GRID, GRID, GRID] {
         return Err(VoxelGridError::new_err(format!("grid must have shape (50, 50, 50), got {:?}", view.shape())));
     }
-    VoxelGrid::from_cells(view.iter().copied().collect())
-        .ok_or_else(|| VoxelGridError::new_err("grid cells must be 0 or 1"))
+    VoxelGrid::from_cells(view.iter().copied().collect()).ok_or_else(|| VoxelGridError::new_err("grid cells must be 0 or 1"))
 }
 
 /// VOXELIZE: returns `(grid (50,50,50) uint8, origin [x,y,z], voxel_size)`.
 #[pyfunction]
-fn voxelize<'py>(
-    py: Python<'py>,
-    points: PyReadonlyArray2<'py, f64>,
-) -> PyResult<(Bound<'py, PyArray3<u8>>, [f64; 3], f64)> {
+fn voxelize<'py>(py: Python<'py>, points: PyReadonlyArray2<'py, f64>) -> PyResult<(Bound<'py, PyArray3<u8>>, [f64; 3], f64)> {
     let cloud = cloud_from(&points, None)?;
     let v = py.detach(|| affgrasp_voxel::voxelize(&cloud)).py_err()?;
     let o = v.transform.origin;
@@ -58,10 +54,7 @@ fn voxel_of<'py>(
         return Err(VoxelGridError::new_err(format!("voxel_size {voxel_size} must be positive")));
     }
     let t = GridTransform { origin: Point::from(origin), voxel_size };
-    let flat: Vec<i64> = pts
-        .iter()
-        .flat_map(|p| t.voxel_of(p).map_or([-1; 3], |v| v.map(|c| c as i64)))
-        .collect();
+    let flat: Vec<i64> = pts.iter().flat_map(|p| t.voxel_of(p).map_or([-1; 3], |v| v.map(|c| c as i64))).collect();
     Ok(Array2::from_shape_vec((pts.len(), 3), flat).expect("N×3").into_pyarray(py))
 }
 
@@ -112,7 +105,9 @@ fn window_labels<'py>(
     }
     let labels: Vec<u8> = view.iter().copied().collect();
     let ids = py
-        .detach(|| windows().iter().map(|w| w.majority_label(&grid, &labels).map(|id| id.map_or(-1, i64::from))).collect::<Result<Vec<_>, _>>())
+        .detach(|| {
+            windows().iter().map(|w| w.majority_label(&grid, &labels).map(|id| id.map_or(-1, i64::from))).collect::<Result<Vec<_>, _>>()
+        })
         .py_err()?;
     Ok(Array1::from(ids).into_pyarray(py))
 }

@@ -8,11 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use std::time::Instant;
 
 fn grasp(rng: &mut ChaCha8Rng) -> (Vec<Contact>, QualityParams) {
-    let dims = Vector3::new(
-        rng.random_range(0.02..0.15),
-        rng.random_range(0.02..0.15),
-        rng.random_range(0.02..0.15),
-    );
+    let dims = Vector3::new(rng.random_range(0.02..0.15), rng.random_range(0.02..0.15), rng.random_range(0.02..0.15));
     let m = rng.random_range(3..5);
     let box_shape = rng.random_bool(0.5);
     let contacts: Vec<Contact> = (0..m)
@@ -20,26 +16,15 @@ fn grasp(rng: &mut ChaCha8Rng) -> (Vec<Contact>, QualityParams) {
             if box_shape {
                 let axis = rng.random_range(0..3);
                 let sign = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
-                let mut p = Vector3::new(
-                    rng.random_range(-dims.x..dims.x),
-                    rng.random_range(-dims.y..dims.y),
-                    rng.random_range(-dims.z..dims.z),
-                );
+                let mut p =
+                    Vector3::new(rng.random_range(-dims.x..dims.x), rng.random_range(-dims.y..dims.y), rng.random_range(-dims.z..dims.z));
                 p[axis] = sign * dims[axis];
                 let mut n = Vector3::zeros();
                 n[axis] = sign;
                 Contact::new(Point3::from(p), n)
             } else {
-                let d = Vector3::new(
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                )
-                .normalize();
-                Contact::new(
-                    Point3::from(dims.component_mul(&d)),
-                    d.component_div(&dims).normalize(),
-                )
+                let d = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)).normalize();
+                Contact::new(Point3::from(dims.component_mul(&d)), d.component_div(&dims).normalize())
             }
         })
         .collect();

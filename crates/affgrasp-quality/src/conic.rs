@@ -2,9 +2,7 @@
 
 use crate::QualityError;
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
+use clarabel::solver::{DefaultSettings, DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
 /// Sparse matrix assembly in triplet form.
 pub(crate) struct Triplets {
@@ -17,13 +15,7 @@ pub(crate) struct Triplets {
 
 impl Triplets {
     pub fn new(rows: usize, cols: usize) -> Self {
-        Self {
-            rows,
-            cols,
-            i: Vec::new(),
-            j: Vec::new(),
-            v: Vec::new(),
-        }
+        Self { rows, cols, i: Vec::new(), j: Vec::new(), v: Vec::new() }
     }
 
     pub fn push(&mut self, row: usize, col: usize, value: f64) {
@@ -65,19 +57,12 @@ pub(crate) fn solve(
     let n = q.len();
     let p = CscMatrix::<f64>::zeros((n, n));
     let a = a.into_csc();
-    let mut solver = DefaultSolver::new(&p, q, &a, b, cones, settings()).map_err(|e| {
-        QualityError::SolverSetup {
-            problem,
-            message: e.to_string(),
-        }
-    })?;
+    let mut solver =
+        DefaultSolver::new(&p, q, &a, b, cones, settings()).map_err(|e| QualityError::SolverSetup { problem, message: e.to_string() })?;
     solver.solve();
     match solver.solution.status {
         SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(Some(solver.solution.x.clone())),
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
-        status => Err(QualityError::SolverFailed {
-            problem,
-            status: format!("{status:?}"),
-        }),
+        status => Err(QualityError::SolverFailed { problem, status: format!("{status:?}") }),
     }
 }

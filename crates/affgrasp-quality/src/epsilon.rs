@@ -4,9 +4,7 @@ use crate::hull::{HullShape, HullWorkspace};
 use crate::linalg::{norm, W6};
 use crate::wolfe::{wolfe, MinNormPoint};
 use crate::wrench::{fill_generators, Wrench};
-use crate::wrench_programs::{
-    balancing_weight, hull_distance_from, to_w6, FORCE_CLOSURE_WEIGHT_TOLERANCE,
-};
+use crate::wrench_programs::{balancing_weight, hull_distance_from, to_w6, FORCE_CLOSURE_WEIGHT_TOLERANCE};
 use crate::{Contact, QualityError, QualityParams};
 use std::cell::RefCell;
 
@@ -74,10 +72,7 @@ pub fn ferrari_canny(contacts: &[Contact], params: &QualityParams) -> Result<f64
 /// ε when the grasp is force closure, `None` otherwise — [`ferrari_canny`] without the
 /// clarabel distance computation of the non-closure branch. This is the planner's hot path:
 /// after the first call on a thread it does not allocate.
-pub fn epsilon_if_force_closure(
-    contacts: &[Contact],
-    params: &QualityParams,
-) -> Result<Option<f64>, QualityError> {
+pub fn epsilon_if_force_closure(contacts: &[Contact], params: &QualityParams) -> Result<Option<f64>, QualityError> {
     WORKSPACE.with(|cell| {
         let mut ws = cell.borrow_mut();
         let Workspace { generators, hull } = &mut *ws;
@@ -97,10 +92,7 @@ pub fn epsilon_from_wrenches(wrenches: &[Wrench]) -> Result<f64, QualityError> {
 /// Whether the grasp is force closure, decided by clarabel independently of the hull: the
 /// generators span 6-D and the LP `max t s.t. Wᵀα = 0, 1ᵀα = 1, α ≥ t` has t* above
 /// [`FORCE_CLOSURE_WEIGHT_TOLERANCE`].
-pub fn is_force_closure(
-    contacts: &[Contact],
-    params: &QualityParams,
-) -> Result<bool, QualityError> {
+pub fn is_force_closure(contacts: &[Contact], params: &QualityParams) -> Result<bool, QualityError> {
     let mut w = Vec::new();
     fill_generators(contacts, params, &mut w)?;
     let scale = largest_norm(&w);
@@ -111,34 +103,17 @@ pub fn is_force_closure(
 }
 
 /// The grasp's wrench hull with its facets.
-pub fn wrench_hull(
-    contacts: &[Contact],
-    params: &QualityParams,
-) -> Result<WrenchHull, QualityError> {
+pub fn wrench_hull(contacts: &[Contact], params: &QualityParams) -> Result<WrenchHull, QualityError> {
     let mut w = Vec::new();
     fill_generators(contacts, params, &mut w)?;
     let mut ws = HullWorkspace::default();
     let scale = largest_norm(&w);
-    let shape = ws
-        .build(&w, HULL_TOLERANCE * scale)
-        .map_err(QualityError::HullFailed)?;
+    let shape = ws.build(&w, HULL_TOLERANCE * scale).map_err(QualityError::HullFailed)?;
     let (dimension, facets) = match shape {
         HullShape::Flat { dimension } => (dimension, Vec::new()),
-        HullShape::Full => (
-            6,
-            ws.facets()
-                .map(|f| HullFacet {
-                    normal: Wrench::from_column_slice(&f.normal),
-                    offset: f.offset,
-                })
-                .collect(),
-        ),
+        HullShape::Full => (6, ws.facets().map(|f| HullFacet { normal: Wrench::from_column_slice(&f.normal), offset: f.offset }).collect()),
     };
-    Ok(WrenchHull {
-        wrenches: w.iter().map(|x| Wrench::from_column_slice(x)).collect(),
-        dimension,
-        facets,
-    })
+    Ok(WrenchHull { wrenches: w.iter().map(|x| Wrench::from_column_slice(x)).collect(), dimension, facets })
 }
 
 fn largest_norm(w: &[W6]) -> f64 {
@@ -166,18 +141,11 @@ fn nearest_point(w: &[W6], scale: f64) -> Result<MinNormPoint, QualityError> {
 /// The radius of the largest origin-centred ball in conv(w) when the origin is inside by more
 /// than the hull tolerance, else `None`. When Wolfe's nearest point already certifies the
 /// origin outside, the hull is not built.
-fn inner_radius(
-    w: &[W6],
-    nearest: &MinNormPoint,
-    hull: &mut HullWorkspace,
-    scale: f64,
-) -> Result<Option<f64>, QualityError> {
+fn inner_radius(w: &[W6], nearest: &MinNormPoint, hull: &mut HullWorkspace, scale: f64) -> Result<Option<f64>, QualityError> {
     let tolerance = HULL_TOLERANCE * scale;
     if scale == 0.0 || nearest.separates {
         return Ok(None);
     }
-    let inner = hull
-        .nearest_facet_support(w, tolerance)
-        .map_err(QualityError::HullFailed)?;
+    let inner = hull.nearest_facet_support(w, tolerance).map_err(QualityError::HullFailed)?;
     Ok(inner.filter(|&h| h > tolerance))
 }

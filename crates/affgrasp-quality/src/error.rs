@@ -15,9 +15,7 @@ pub enum QualityError {
     #[error("contact {index}: the outward normal is zero (length {length:e})")]
     ZeroNormal { index: usize, length: f64 },
     /// A contact normal is not of unit length (tolerance [`crate::NORMAL_LENGTH_TOLERANCE`]).
-    #[error(
-        "contact {index}: the outward normal has length {length}, expected 1 (normalise it first)"
-    )]
+    #[error("contact {index}: the outward normal has length {length}, expected 1 (normalise it first)")]
     NonUnitNormal { index: usize, length: f64 },
     /// The friction coefficient is not a positive finite number.
     #[error("friction coefficient must be positive and finite, got {0}")]
@@ -54,14 +52,8 @@ pub enum QualityError {
     HullFailed(&'static str),
     /// Clarabel could not be set up for a wrench program.
     #[error("clarabel rejected the {problem} problem: {message}")]
-    SolverSetup {
-        problem: &'static str,
-        message: String,
-    },
+    SolverSetup { problem: &'static str, message: String },
     /// Clarabel stopped without a usable answer.
     #[error("clarabel did not solve the {problem} problem (status {status})")]
-    SolverFailed {
-        problem: &'static str,
-        status: String,
-    },
+    SolverFailed { problem: &'static str, status: String },
 }

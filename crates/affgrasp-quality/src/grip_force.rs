@@ -26,12 +26,7 @@ impl GripForceParams {
 
     /// μ = 0.5, standard gravity along −z.
     pub fn new(mass: f64, center: Point3<f64>) -> Self {
-        Self {
-            friction: 0.5,
-            mass,
-            gravity: Vector3::new(0.0, 0.0, -Self::STANDARD_GRAVITY),
-            center,
-        }
+        Self { friction: 0.5, mass, gravity: Vector3::new(0.0, 0.0, -Self::STANDARD_GRAVITY), center }
     }
 }
 
@@ -52,10 +47,7 @@ pub struct GripForce {
 /// finger must be able to press with). A second-order-cone program solved with clarabel.
 ///
 /// `Ok(None)` when no such forces exist: the grasp cannot hold the object against this load.
-pub fn min_grip_force(
-    contacts: &[Contact],
-    params: &GripForceParams,
-) -> Result<Option<GripForce>, QualityError> {
+pub fn min_grip_force(contacts: &[Contact], params: &GripForceParams) -> Result<Option<GripForce>, QualityError> {
     validate_friction(params.friction)?;
     validate_center(&params.center)?;
     if !(params.mass.is_finite() && params.mass > 0.0) {
@@ -69,11 +61,7 @@ pub fn min_grip_force(
     }
     let m = contacts.len();
     // Torque rows are divided by the largest lever arm so they are commensurate with forces.
-    let arm_scale = contacts
-        .iter()
-        .map(|c| (c.position - params.center).norm())
-        .fold(0.0, f64::max)
-        .max(f64::MIN_POSITIVE);
+    let arm_scale = contacts.iter().map(|c| (c.position - params.center).norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let mut frames = Vec::with_capacity(m);
     for (index, contact) in contacts.iter().enumerate() {
         let n = -checked_unit_normal(index, contact)?;
@@ -117,15 +105,8 @@ pub fn min_grip_force(
         return Ok(None);
     };
     let normal_forces: Vec<f64> = (0..m).map(|i| x[1 + 3 * i].max(0.0)).collect();
-    let contact_forces = frames
-        .iter()
-        .enumerate()
-        .map(|(i, [n, t1, t2])| n * x[1 + 3 * i] + t1 * x[2 + 3 * i] + t2 * x[3 + 3 * i])
-        .collect();
+    let contact_forces =
+        frames.iter().enumerate().map(|(i, [n, t1, t2])| n * x[1 + 3 * i] + t1 * x[2 + 3 * i] + t2 * x[3 + 3 * i]).collect();
     let max_normal_force = normal_forces.iter().copied().fold(0.0, f64::max);
-    Ok(Some(GripForce {
-        max_normal_force,
-        normal_forces,
-        contact_forces,
-    }))
+    Ok(Some(GripForce { max_normal_force, normal_forces, contact_forces }))
 }

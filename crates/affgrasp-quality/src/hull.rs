@@ -89,9 +89,7 @@ impl HullWorkspace {
         self.reset(points.len());
         let (simplex, count) = spanning_simplex(points, tolerance);
         if count < 7 {
-            return Ok(HullShape::Flat {
-                dimension: count.saturating_sub(1),
-            });
+            return Ok(HullShape::Flat { dimension: count.saturating_sub(1) });
         }
         self.start_simplex(points, &simplex)?;
         for (i, p) in points.iter().enumerate() {
@@ -123,11 +121,7 @@ impl HullWorkspace {
     /// saves most of the hull for grasps whose nearest facet is found early.
     ///
     /// Returns `None` for a flat point set, else `Some(h(n_F))`.
-    pub fn nearest_facet_support(
-        &mut self,
-        points: &[W6],
-        tolerance: f64,
-    ) -> Result<Option<f64>, &'static str> {
+    pub fn nearest_facet_support(&mut self, points: &[W6], tolerance: f64) -> Result<Option<f64>, &'static str> {
         self.reset(points.len());
         let (simplex, count) = spanning_simplex(points, tolerance);
         if count < 7 {
@@ -249,12 +243,7 @@ impl HullWorkspace {
     /// Rotates about the 4-face σ = f \ {v_cross, v_keep}: crosses the ridge of visible facet
     /// `g` opposite `cross` (keeping `keep`) while the facet beyond is visible. Returns the
     /// visible facet and slots where the ridge crossed leads to a hidden facet: a horizon ridge.
-    fn rotate(
-        &self,
-        f: u32,
-        cross: usize,
-        keep: usize,
-    ) -> Result<(u32, usize, usize), &'static str> {
+    fn rotate(&self, f: u32, cross: usize, keep: usize) -> Result<(u32, usize, usize), &'static str> {
         let (mut g, mut cross, mut keep) = (f, cross, keep);
         for _ in 0..=self.visible.len() {
             let next = self.facets[g as usize].neighbours[cross];
@@ -263,16 +252,8 @@ impl HullWorkspace {
                 return Ok((g, cross, keep));
             }
             let kept = self.facets[g as usize].vertices[keep];
-            cross = facet
-                .vertices
-                .iter()
-                .position(|&v| v == kept)
-                .ok_or("a rotation lost its 4-face")?;
-            keep = facet
-                .neighbours
-                .iter()
-                .position(|&x| x == g)
-                .ok_or("a visible neighbour does not point back")?;
+            cross = facet.vertices.iter().position(|&v| v == kept).ok_or("a rotation lost its 4-face")?;
+            keep = facet.neighbours.iter().position(|&x| x == g).ok_or("a visible neighbour does not point back")?;
             g = next;
         }
         Err("a rotation about a 4-face did not reach the horizon")
@@ -282,8 +263,7 @@ impl HullWorkspace {
     /// the interior point.
     fn make_facet(&mut self, points: &[W6], vertices: [u32; 6]) -> Result<u32, &'static str> {
         let refs = vertices.map(|v| &points[v as usize]);
-        let mut normal =
-            hyperplane_normal(&refs).ok_or("a new facet's vertices are affinely dependent")?;
+        let mut normal = hyperplane_normal(&refs).ok_or("a new facet's vertices are affinely dependent")?;
         let mut offset = mean_offset(&normal, &refs);
         if dot(&normal, &self.interior) > offset {
             normal = normal.map(|v| -v);
@@ -298,17 +278,8 @@ impl HullWorkspace {
     /// `−d_n·H_v + d_v·H_n` vanishes on the ridge and at the apex. This costs a few flops
     /// instead of an elimination. When the two normals nearly cancel, or the result does not
     /// face away from the interior point, the normal is computed from scratch instead.
-    fn make_cone_facet(
-        &mut self,
-        points: &[W6],
-        vertices: [u32; 6],
-        visible: u32,
-        hidden: u32,
-    ) -> Result<u32, &'static str> {
-        let (v, h) = (
-            &self.facets[visible as usize],
-            &self.facets[hidden as usize],
-        );
+    fn make_cone_facet(&mut self, points: &[W6], vertices: [u32; 6], visible: u32, hidden: u32) -> Result<u32, &'static str> {
+        let (v, h) = (&self.facets[visible as usize], &self.facets[hidden as usize]);
         let (wv, wh) = (-h.apex_distance, v.apex_distance);
         let normal: W6 = std::array::from_fn(|i| wv * v.normal[i] + wh * h.normal[i]);
         let len = norm(&normal);
@@ -323,16 +294,7 @@ impl HullWorkspace {
     }
 
     fn store_facet(&mut self, vertices: [u32; 6], normal: W6, offset: f64) -> u32 {
-        let facet = Facet {
-            vertices,
-            neighbours: [NONE; 6],
-            normal,
-            offset,
-            alive: true,
-            visit: 0,
-            visible: false,
-            apex_distance: 0.0,
-        };
+        let facet = Facet { vertices, neighbours: [NONE; 6], normal, offset, alive: true, visit: 0, visible: false, apex_distance: 0.0 };
         match self.free.pop() {
             Some(id) => {
                 self.facets[id as usize] = facet;
@@ -401,11 +363,8 @@ impl HullWorkspace {
             let outside = self.facets[f as usize].neighbours[s];
             let id = self.make_cone_facet(points, vertices, f, outside)?;
             self.facets[id as usize].neighbours[s] = outside;
-            let back = self.facets[outside as usize]
-                .neighbours
-                .iter()
-                .position(|&x| x == f)
-                .ok_or("a horizon neighbour does not point back")?;
+            let back =
+                self.facets[outside as usize].neighbours.iter().position(|&x| x == f).ok_or("a horizon neighbour does not point back")?;
             self.facets[outside as usize].neighbours[back] = id;
             self.new_facets.push(id);
             self.cone_of[f as usize][s] = id;

@@ -10,14 +10,7 @@ pub(crate) fn dot(a: &W6, b: &W6) -> f64 {
 
 #[inline]
 pub(crate) fn sub(a: &W6, b: &W6) -> W6 {
-    [
-        a[0] - b[0],
-        a[1] - b[1],
-        a[2] - b[2],
-        a[3] - b[3],
-        a[4] - b[4],
-        a[5] - b[5],
-    ]
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3], a[4] - b[4], a[5] - b[5]]
 }
 
 #[inline]
@@ -169,18 +162,14 @@ mod tests {
 
     #[test]
     fn dependent_points_have_no_normal() {
-        let pts: Vec<W6> = (0..6)
-            .map(|i| [i as f64, 2.0 * i as f64, 0.0, 0.0, 0.0, 0.0])
-            .collect();
+        let pts: Vec<W6> = (0..6).map(|i| [i as f64, 2.0 * i as f64, 0.0, 0.0, 0.0, 0.0]).collect();
         let refs = [&pts[0], &pts[1], &pts[2], &pts[3], &pts[4], &pts[5]];
         assert!(hyperplane_normal(&refs).is_none());
     }
 
     #[test]
     fn flat_sets_stop_early() {
-        let pts: Vec<W6> = (0..10)
-            .map(|i| [i as f64, (i * i) as f64, 1.0, 0.0, 0.0, 0.0])
-            .collect();
+        let pts: Vec<W6> = (0..10).map(|i| [i as f64, (i * i) as f64, 1.0, 0.0, 0.0, 0.0]).collect();
         assert_eq!(spanning_simplex(&pts, 1e-9).1, 3);
     }
 }

@@ -19,10 +19,7 @@ pub struct Contact {
 impl Contact {
     /// A contact at `position` with outward unit normal `outward_normal`.
     pub fn new(position: Point3<f64>, outward_normal: Vector3<f64>) -> Self {
-        Self {
-            position,
-            outward_normal,
-        }
+        Self { position, outward_normal }
     }
 }
 
@@ -63,13 +60,7 @@ impl QualityParams {
 
     /// μ = 0.5, 8 cone edges, the L1 space, torques about `center` scaled by `torque_scale`.
     pub fn new(center: Point3<f64>, torque_scale: f64) -> Self {
-        Self {
-            friction: Self::DEFAULT_FRICTION,
-            cone_edges: Self::DEFAULT_CONE_EDGES,
-            torque_scale,
-            center,
-            space: WrenchSpace::L1,
-        }
+        Self { friction: Self::DEFAULT_FRICTION, cone_edges: Self::DEFAULT_CONE_EDGES, torque_scale, center, space: WrenchSpace::L1 }
     }
 
     /// Checks every parameter, naming the first bad one.
@@ -87,17 +78,12 @@ impl QualityParams {
 
 /// 1 over the largest distance from `center` to any of `surface_points`: the torque scale that
 /// makes ε scale invariant (with it a sphere of any radius gets the unit sphere's ε).
-pub fn torque_scale_for_surface(
-    center: &Point3<f64>,
-    surface_points: &[Point3<f64>],
-) -> Result<f64, QualityError> {
+pub fn torque_scale_for_surface(center: &Point3<f64>, surface_points: &[Point3<f64>]) -> Result<f64, QualityError> {
     validate_center(center)?;
     let mut radius: f64 = 0.0;
     for p in surface_points {
         if !p.coords.iter().all(|v| v.is_finite()) {
-            return Err(QualityError::NoTorqueRadius(
-                "a surface point has a non-finite coordinate",
-            ));
+            return Err(QualityError::NoTorqueRadius("a surface point has a non-finite coordinate"));
         }
         radius = radius.max((p - center).norm());
     }
@@ -105,9 +91,7 @@ pub fn torque_scale_for_surface(
         return Err(QualityError::NoTorqueRadius("no surface points given"));
     }
     if radius <= 0.0 {
-        return Err(QualityError::NoTorqueRadius(
-            "every surface point coincides with the centre",
-        ));
+        return Err(QualityError::NoTorqueRadius("every surface point coincides with the centre"));
     }
     Ok(1.0 / radius)
 }
@@ -129,22 +113,13 @@ pub(crate) fn validate_center(center: &Point3<f64>) -> Result<(), QualityError> 
 }
 
 /// Checks a contact and returns its outward normal re-normalised to exactly unit length.
-pub(crate) fn checked_unit_normal(
-    index: usize,
-    contact: &Contact,
-) -> Result<Vector3<f64>, QualityError> {
+pub(crate) fn checked_unit_normal(index: usize, contact: &Contact) -> Result<Vector3<f64>, QualityError> {
     if !contact.position.coords.iter().all(|v| v.is_finite()) {
-        return Err(QualityError::NonFiniteContact {
-            index,
-            field: "position",
-        });
+        return Err(QualityError::NonFiniteContact { index, field: "position" });
     }
     let n = contact.outward_normal;
     if !n.iter().all(|v| v.is_finite()) {
-        return Err(QualityError::NonFiniteContact {
-            index,
-            field: "outward normal",
-        });
+        return Err(QualityError::NonFiniteContact { index, field: "outward normal" });
     }
     let length = n.norm();
     if length < 1e-12 {

@@ -34,9 +34,7 @@ thread_local! {
 pub(crate) fn support_min_norm(support: &[W6], unit: f64) -> Result<Option<W6>, QualityError> {
     let m = support.len();
     if m == 0 || m > MAX_SUPPORT {
-        return Err(QualityError::InvalidWrenches(
-            "a minimum-norm support has between 1 and 7 wrenches",
-        ));
+        return Err(QualityError::InvalidWrenches("a minimum-norm support has between 1 and 7 wrenches"));
     }
     let values = a_values(support, unit);
     let alpha = SOLVERS.with(|cell| -> Result<Solution, QualityError> {
@@ -44,23 +42,16 @@ pub(crate) fn support_min_norm(support: &[W6], unit: f64) -> Result<Option<W6>, 
         let slot = &mut solvers[m - 1];
         let solver = match slot {
             Some(solver) => {
-                solver
-                    .update_A(&values)
-                    .map_err(|e| setup_error(e.to_string()))?;
+                solver.update_A(&values).map_err(|e| setup_error(e.to_string()))?;
                 solver
             }
             None => slot.insert(new_solver(m, values)?),
         };
         solver.solve();
         match solver.solution.status {
-            SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                Ok(Some(solver.solution.x[..m].to_vec()))
-            }
+            SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(Some(solver.solution.x[..m].to_vec())),
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Ok(None),
-            status => Err(QualityError::SolverFailed {
-                problem: PROBLEM,
-                status: format!("{status:?}"),
-            }),
+            status => Err(QualityError::SolverFailed { problem: PROBLEM, status: format!("{status:?}") }),
         }
     })?;
     Ok(alpha.map(|alpha| {
@@ -77,10 +68,7 @@ pub(crate) fn support_min_norm(support: &[W6], unit: f64) -> Result<Option<W6>, 
 const PROBLEM: &str = "support minimum-norm";
 
 fn setup_error(message: String) -> QualityError {
-    QualityError::SolverSetup {
-        problem: PROBLEM,
-        message,
-    }
+    QualityError::SolverSetup { problem: PROBLEM, message }
 }
 
 /// A's stored values in column order: per α_k the wrench w_k / unit, 1, −1; then −1 per x_r.
@@ -112,26 +100,12 @@ fn new_solver(m: usize, values: Vec<f64>) -> Result<DefaultSolver<f64>, QualityE
         colptr.push(rowval.len());
     }
     let a = CscMatrix::new(7 + m, n, colptr, rowval, values);
-    let p = CscMatrix::new(
-        n,
-        n,
-        (0..=n).map(|c| c.saturating_sub(m)).collect(),
-        (m..n).collect(),
-        vec![1.0; 6],
-    );
+    let p = CscMatrix::new(n, n, (0..=n).map(|c| c.saturating_sub(m)).collect(), (m..n).collect(), vec![1.0; 6]);
     let mut b = vec![0.0; 7 + m];
     b[6] = 1.0;
     let mut settings = settings();
     settings.equilibrate_enable = false;
-    DefaultSolver::new(
-        &p,
-        &vec![0.0; n],
-        &a,
-        &b,
-        &[ZeroConeT(7), NonnegativeConeT(m)],
-        settings,
-    )
-    .map_err(|e| setup_error(e.to_string()))
+    DefaultSolver::new(&p, &vec![0.0; n], &a, &b, &[ZeroConeT(7), NonnegativeConeT(m)], settings).map_err(|e| setup_error(e.to_string()))
 }
 
 #[cfg(test)]
@@ -142,25 +116,14 @@ mod tests {
     /// data update replaces everything that differs between grasps.
     #[test]
     fn reused_solvers_match_fresh_ones() {
-        let tri: [W6; 3] = [
-            [1.0, -1.0, 0.0, 0.5, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [2.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-        ];
-        let seg: [W6; 3] = [
-            [0.0, 3.0, 1.0, 0.0, 0.0, 0.0],
-            [0.0, 3.0, -1.0, 0.0, 0.0, 0.0],
-            [0.0, 4.0, 0.0, 0.0, 0.0, 2.0],
-        ];
+        let tri: [W6; 3] = [[1.0, -1.0, 0.0, 0.5, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0, 0.0, 0.0], [2.0, 0.0, 1.0, 0.0, 0.0, 0.0]];
+        let seg: [W6; 3] = [[0.0, 3.0, 1.0, 0.0, 0.0, 0.0], [0.0, 3.0, -1.0, 0.0, 0.0, 0.0], [0.0, 4.0, 0.0, 0.0, 0.0, 2.0]];
         let first = support_min_norm(&tri, 1.0).unwrap().unwrap();
         let second = support_min_norm(&seg, 3.0).unwrap().unwrap();
         let again = support_min_norm(&tri, 1.0).unwrap().unwrap();
         assert_eq!(first, again);
         // the nearest point of the second set is (0, 3, 0, 0, 0, 0)
-        assert!(
-            (second[1] - 3.0).abs() < 1e-8 && second[2].abs() < 1e-8,
-            "{second:?}"
-        );
+        assert!((second[1] - 3.0).abs() < 1e-8 && second[2].abs() < 1e-8, "{second:?}");
     }
 
     #[test]

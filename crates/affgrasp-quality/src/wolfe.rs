@@ -135,11 +135,7 @@ impl Corral {
 pub(crate) fn wolfe(w: &[W6], tolerance: f64) -> Option<MinNormPoint> {
     let first = (0..w.len()).min_by(|&a, &b| norm(&w[a]).total_cmp(&norm(&w[b])))?;
     let scale2 = w.iter().map(|p| dot(p, p)).fold(0.0, f64::max);
-    let mut corral = Corral {
-        index: [0; MAX_SUPPORT],
-        weight: [0.0; MAX_SUPPORT],
-        len: 1,
-    };
+    let mut corral = Corral { index: [0; MAX_SUPPORT], weight: [0.0; MAX_SUPPORT], len: 1 };
     corral.index[0] = first;
     corral.weight[0] = 1.0;
     let mut x = w[first];
@@ -148,13 +144,8 @@ pub(crate) fn wolfe(w: &[W6], tolerance: f64) -> Option<MinNormPoint> {
         if len2.sqrt() <= tolerance || corral.len == MAX_SUPPORT {
             break;
         }
-        let (entering, value) = w
-            .iter()
-            .enumerate()
-            .map(|(i, p)| (i, dot(&x, p)))
-            .min_by(|a, b| a.1.total_cmp(&b.1))?;
-        if len2 - value <= OPTIMALITY_GAP * scale2 || corral.index[..corral.len].contains(&entering)
-        {
+        let (entering, value) = w.iter().enumerate().map(|(i, p)| (i, dot(&x, p))).min_by(|a, b| a.1.total_cmp(&b.1))?;
+        if len2 - value <= OPTIMALITY_GAP * scale2 || corral.index[..corral.len].contains(&entering) {
             break;
         }
         let previous = (corral.index, corral.weight, corral.len);
@@ -205,12 +196,7 @@ pub(crate) fn wolfe(w: &[W6], tolerance: f64) -> Option<MinNormPoint> {
     }
     let len = norm(&x);
     let separates = len > tolerance && w.iter().all(|p| dot(&x, p) > tolerance * len);
-    Some(MinNormPoint {
-        point: x,
-        support: corral.index,
-        support_len: corral.len,
-        separates,
-    })
+    Some(MinNormPoint { point: x, support: corral.index, support_len: corral.len, separates })
 }
 
 #[cfg(test)]
@@ -221,11 +207,7 @@ mod tests {
     /// both end points in the support.
     #[test]
     fn nearest_point_of_a_segment() {
-        let w = [
-            [1.0, -1.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [3.0, 0.0, 1.0, 0.0, 0.0, 0.0],
-        ];
+        let w = [[1.0, -1.0, 0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0, 0.0, 0.0], [3.0, 0.0, 1.0, 0.0, 0.0, 0.0]];
         let m = wolfe(&w, 1e-12).unwrap();
         assert!(m.separates);
         assert!((m.point[0] - 1.0).abs() < 1e-14 && norm(&m.point) < 1.0 + 1e-14);
@@ -254,15 +236,9 @@ mod tests {
     /// whose support is all six vertices.
     #[test]
     fn nearest_point_of_a_face_is_its_centroid() {
-        let w: Vec<W6> = (0..6)
-            .map(|i| std::array::from_fn(|c| if c == i { 1.0 } else { 0.0 }))
-            .collect();
+        let w: Vec<W6> = (0..6).map(|i| std::array::from_fn(|c| if c == i { 1.0 } else { 0.0 })).collect();
         let m = wolfe(&w, 1e-12).unwrap();
-        assert!(
-            m.point.iter().all(|&v| (v - 1.0 / 6.0).abs() < 1e-14),
-            "{:?}",
-            m.point
-        );
+        assert!(m.point.iter().all(|&v| (v - 1.0 / 6.0).abs() < 1e-14), "{:?}", m.point);
         assert_eq!(m.support().len(), 6);
     }
 }

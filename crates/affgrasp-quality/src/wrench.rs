@@ -31,21 +31,14 @@ pub fn tangent_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 /// The generators of the grasp wrench space chosen by `params.space`: for L1 the k cone-edge
 /// wrenches of every contact (contact-major, edge j at angle 2πj/k); for L∞ every sum of one
 /// element of {0, edge wrenches} per contact.
-pub fn contact_wrenches(
-    contacts: &[Contact],
-    params: &QualityParams,
-) -> Result<Vec<Wrench>, QualityError> {
+pub fn contact_wrenches(contacts: &[Contact], params: &QualityParams) -> Result<Vec<Wrench>, QualityError> {
     let mut out = Vec::new();
     fill_generators(contacts, params, &mut out)?;
     Ok(out.iter().map(|w| Wrench::from_column_slice(w)).collect())
 }
 
 /// Validates the input and writes the generators of `params.space` into `out` (cleared first).
-pub(crate) fn fill_generators(
-    contacts: &[Contact],
-    params: &QualityParams,
-    out: &mut Vec<W6>,
-) -> Result<(), QualityError> {
+pub(crate) fn fill_generators(contacts: &[Contact], params: &QualityParams, out: &mut Vec<W6>) -> Result<(), QualityError> {
     params.validate()?;
     if contacts.is_empty() {
         return Err(QualityError::NoContacts);
@@ -58,12 +51,7 @@ pub(crate) fn fill_generators(
             let count = (0..contacts.len()).try_fold(1usize, |acc, _| acc.checked_mul(k + 1));
             match count {
                 Some(count) if count <= MAX_LINF_POINTS => {}
-                _ => {
-                    return Err(QualityError::TooManyMinkowskiPoints {
-                        count: count.unwrap_or(usize::MAX),
-                        limit: MAX_LINF_POINTS,
-                    })
-                }
+                _ => return Err(QualityError::TooManyMinkowskiPoints { count: count.unwrap_or(usize::MAX), limit: MAX_LINF_POINTS }),
             }
             let mut edges = Vec::with_capacity(contacts.len() * k);
             fill_edge_wrenches(contacts, params, &mut edges)?;
@@ -73,11 +61,7 @@ pub(crate) fn fill_generators(
     }
 }
 
-fn fill_edge_wrenches(
-    contacts: &[Contact],
-    params: &QualityParams,
-    out: &mut Vec<W6>,
-) -> Result<(), QualityError> {
+fn fill_edge_wrenches(contacts: &[Contact], params: &QualityParams, out: &mut Vec<W6>) -> Result<(), QualityError> {
     let k = params.cone_edges;
     let mu = params.friction;
     let s = params.torque_scale;

@@ -24,9 +24,7 @@ pub(crate) fn to_w6(wrenches: &[Wrench]) -> Result<Vec<W6>, QualityError> {
             if w.iter().all(|v| v.is_finite()) {
                 Ok([w[0], w[1], w[2], w[3], w[4], w[5]])
             } else {
-                Err(QualityError::InvalidWrenches(
-                    "a wrench has a non-finite coordinate",
-                ))
+                Err(QualityError::InvalidWrenches("a wrench has a non-finite coordinate"))
             }
         })
         .collect()
@@ -52,13 +50,7 @@ pub(crate) fn balancing_weight(w: &[W6]) -> Result<Option<f64>, QualityError> {
         a.push(7 + i, t, 1.0);
     }
     b[6] = 1.0;
-    let x = solve(
-        "force-closure",
-        &q,
-        a,
-        &b,
-        &[ZeroConeT(7), NonnegativeConeT(n)],
-    )?;
+    let x = solve("force-closure", &q, a, &b, &[ZeroConeT(7), NonnegativeConeT(n)])?;
     Ok(x.map(|x| x[t]))
 }
 
@@ -84,18 +76,9 @@ pub(crate) fn ray_length(w: &[W6], u: &W6) -> Result<f64, QualityError> {
         a.push(r, t, -v);
     }
     b[6 + n] = 1.0;
-    let x = solve(
-        "ray-shooting",
-        &q,
-        a,
-        &b,
-        &[ZeroConeT(6), NonnegativeConeT(n + 1)],
-    )?;
+    let x = solve("ray-shooting", &q, a, &b, &[ZeroConeT(6), NonnegativeConeT(n + 1)])?;
     // α = 0, t = 0 is always feasible, so infeasibility is a solver failure.
-    let x = x.ok_or(QualityError::SolverFailed {
-        problem: "ray-shooting",
-        status: "PrimalInfeasible".into(),
-    })?;
+    let x = x.ok_or(QualityError::SolverFailed { problem: "ray-shooting", status: "PrimalInfeasible".into() })?;
     Ok(x[t])
 }
 
@@ -113,11 +96,7 @@ pub(crate) fn ray_length(w: &[W6], u: &W6) -> Result<f64, QualityError> {
 /// only needs to know the distance is that small), or when its direction u is feasible for
 /// **all** wrenches, which makes t also a lower bound, hence exact. Otherwise the full program
 /// is solved.
-pub(crate) fn hull_distance_from(
-    w: &[W6],
-    nearest: &MinNormPoint,
-    accept_below: f64,
-) -> Result<f64, QualityError> {
+pub(crate) fn hull_distance_from(w: &[W6], nearest: &MinNormPoint, accept_below: f64) -> Result<f64, QualityError> {
     let scale = w.iter().map(norm).fold(0.0, f64::max);
     let support = nearest.support();
     if support.len() < w.len() {
@@ -131,12 +110,7 @@ pub(crate) fn hull_distance_from(
 /// The distance to the hull of the support when it is accepted (see [`hull_distance_from`]),
 /// `None` when the full program is needed: the answer is not certified, or clarabel did not
 /// solve the small program.
-fn support_distance(
-    w: &[W6],
-    nearest: &MinNormPoint,
-    accept_below: f64,
-    scale: f64,
-) -> Option<f64> {
+fn support_distance(w: &[W6], nearest: &MinNormPoint, accept_below: f64, scale: f64) -> Option<f64> {
     let support = nearest.support();
     let mut sub = [[0.0; 6]; 7];
     for (s, &i) in sub.iter_mut().zip(support) {
@@ -155,10 +129,7 @@ fn support_distance(
         // which the dual program gives to clarabel's absolute accuracy.
         let (u, t) = dual_min_norm(sub).ok()?;
         let t = t.max(0.0);
-        let feasible = || {
-            w.iter()
-                .all(|p| dot(&u, p) <= -t + CERTIFICATE_TOLERANCE * scale)
-        };
+        let feasible = || w.iter().all(|p| dot(&u, p) <= -t + CERTIFICATE_TOLERANCE * scale);
         (t <= accept_below || feasible()).then_some(t)
     }
 }
@@ -196,17 +167,8 @@ fn dual_min_norm(w: &[W6]) -> Result<(W6, f64), QualityError> {
     for c in 0..6 {
         a.push(n + 1 + c, c, -1.0);
     }
-    let x = solve(
-        "minimum-norm",
-        &q,
-        a,
-        &b,
-        &[NonnegativeConeT(n), SecondOrderConeT(7)],
-    )?;
-    let x = x.ok_or(QualityError::SolverFailed {
-        problem: "minimum-norm",
-        status: "PrimalInfeasible".into(),
-    })?;
+    let x = solve("minimum-norm", &q, a, &b, &[NonnegativeConeT(n), SecondOrderConeT(7)])?;
+    let x = x.ok_or(QualityError::SolverFailed { problem: "minimum-norm", status: "PrimalInfeasible".into() })?;
     Ok(([x[0], x[1], x[2], x[3], x[4], x[5]], x[6]))
 }
 
@@ -243,31 +205,22 @@ mod tests {
         let mut separated = 0;
         for _ in 0..30 {
             let shift: W6 = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-            let w: Vec<W6> = (0..24)
-                .map(|_| std::array::from_fn(|i| shift[i] + 0.6 * rng.random_range(-1.0..1.0)))
-                .collect();
+            let w: Vec<W6> = (0..24).map(|_| std::array::from_fn(|i| shift[i] + 0.6 * rng.random_range(-1.0..1.0))).collect();
             let scale = w.iter().map(norm).fold(0.0, f64::max);
             let nearest = wolfe(&w, 1e-12 * scale).unwrap();
             separated += usize::from(nearest.separates);
             let full = dual_min_norm(&w).unwrap().1.max(0.0);
-            let fast = support_distance(&w, &nearest, f64::NEG_INFINITY, scale)
-                .expect("the support program is certified");
+            let fast = support_distance(&w, &nearest, f64::NEG_INFINITY, scale).expect("the support program is certified");
             assert!((full - fast).abs() < 1e-8, "full {full}, restricted {fast}");
             assert!((hull_distance(&w).unwrap() - full).abs() < 1e-8);
         }
-        assert!(
-            separated > 10,
-            "only {separated} sets with the origin outside"
-        );
+        assert!(separated > 10, "only {separated} sets with the origin outside");
     }
 
     /// The nearest point of a segment from (1, −1, 0…) to (1, 1, 0…) is (1, 0, 0…).
     #[test]
     fn distance_to_a_segment() {
-        let w = [
-            [1.0, -1.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        ];
+        let w = [[1.0, -1.0, 0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0, 0.0, 0.0]];
         assert!((hull_distance(&w).unwrap() - 1.0).abs() < 1e-8);
         let w = [[3.0, 4.0, 0.0, 0.0, 0.0, 0.0]];
         assert!((hull_distance(&w).unwrap() - 5.0).abs() < 1e-8);

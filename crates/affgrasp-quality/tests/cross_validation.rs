@@ -3,8 +3,7 @@
 mod common;
 
 use affgrasp_quality::{
-    distance_to_hull, epsilon_if_force_closure, ferrari_canny, is_force_closure, ray_shoot,
-    wrench_hull, Contact, QualityParams, Wrench,
+    distance_to_hull, epsilon_if_force_closure, ferrari_canny, is_force_closure, ray_shoot, wrench_hull, Contact, QualityParams, Wrench,
 };
 use nalgebra::{Point3, Vector3};
 
@@ -26,16 +25,10 @@ fn epsilon_is_the_smallest_ray_length_over_facet_normals() {
             }
             seen.push(facet.normal);
             let t = ray_shoot(&hull.wrenches, &facet.normal).unwrap();
-            assert!(
-                t >= eps - 1e-7,
-                "ray along a facet normal is shorter ({t}) than ε ({eps})"
-            );
+            assert!(t >= eps - 1e-7, "ray along a facet normal is shorter ({t}) than ε ({eps})");
             smallest = smallest.min(t);
         }
-        assert!(
-            (smallest - eps).abs() < 1e-7,
-            "min ray length {smallest} vs ε {eps}"
-        );
+        assert!((smallest - eps).abs() < 1e-7, "min ray length {smallest} vs ε {eps}");
         checked += 1;
         if checked == 5 {
             return;
@@ -52,27 +45,15 @@ fn clarabel_force_closure_agrees_with_the_sign_of_epsilon() {
         if eps.abs() < 1e-5 {
             continue; // too close to the boundary for an LP at 1e-9 to be a fair referee
         }
-        assert_eq!(
-            is_force_closure(&contacts, &params).unwrap(),
-            eps > 0.0,
-            "ε = {eps}"
-        );
-        assert_eq!(
-            epsilon_if_force_closure(&contacts, &params)
-                .unwrap()
-                .is_some(),
-            eps > 0.0
-        );
+        assert_eq!(is_force_closure(&contacts, &params).unwrap(), eps > 0.0, "ε = {eps}");
+        assert_eq!(epsilon_if_force_closure(&contacts, &params).unwrap().is_some(), eps > 0.0);
         if eps > 0.0 {
             closure += 1;
         } else {
             open += 1;
         }
     }
-    assert!(
-        closure > 10 && open > 10,
-        "{closure} closure / {open} open grasps: the sample is one-sided"
-    );
+    assert!(closure > 10 && open > 10, "{closure} closure / {open} open grasps: the sample is one-sided");
 }
 
 #[test]
@@ -84,11 +65,7 @@ fn negative_epsilon_is_minus_the_distance_to_the_hull() {
             let d = distance_to_hull(&hull.wrenches).unwrap();
             assert!((eps + d).abs() < 1e-9, "ε = {eps}, distance {d}");
             // A facet hyperplane separating the origin bounds the distance from below.
-            let worst = hull
-                .facets
-                .iter()
-                .map(|f| f.offset)
-                .fold(f64::INFINITY, f64::min);
+            let worst = hull.facets.iter().map(|f| f.offset).fold(f64::INFINITY, f64::min);
             assert!(hull.facets.is_empty() || d >= -worst - 1e-9);
         }
     }
@@ -115,11 +92,7 @@ fn ray_shooting_along_a_facet_normal_of_the_cube_grasp_is_epsilon() {
     }
     let params = QualityParams::new(Point3::origin(), 1.0);
     let hull = wrench_hull(&contacts, &params).unwrap();
-    let nearest = hull
-        .facets
-        .iter()
-        .min_by(|a, b| a.offset.total_cmp(&b.offset))
-        .unwrap();
+    let nearest = hull.facets.iter().min_by(|a, b| a.offset.total_cmp(&b.offset)).unwrap();
     let t = ray_shoot(&hull.wrenches, &nearest.normal).unwrap();
     assert!((t - 1.0 / 6f64.sqrt()).abs() < 1e-7, "t = {t}");
 }

@@ -54,15 +54,9 @@ proptest! {
 #[test]
 fn same_answer_on_every_thread() {
     let grasps = common::random_grasps(77, 20);
-    let here: Vec<f64> = grasps
-        .iter()
-        .map(|(c, p)| ferrari_canny(c, p).unwrap())
-        .collect();
+    let here: Vec<f64> = grasps.iter().map(|(c, p)| ferrari_canny(c, p).unwrap()).collect();
     let there: Vec<f64> = std::thread::scope(|s| {
-        let handles: Vec<_> = grasps
-            .iter()
-            .map(|(c, p)| s.spawn(move || ferrari_canny(c, p).unwrap()))
-            .collect();
+        let handles: Vec<_> = grasps.iter().map(|(c, p)| s.spawn(move || ferrari_canny(c, p).unwrap())).collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     assert_eq!(here, there);

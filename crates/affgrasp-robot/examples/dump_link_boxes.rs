@@ -18,11 +18,7 @@ fn boxes(model: &affgrasp_robot::KinematicModel, poses: &[Isometry3<f64>]) -> St
                     format!("[{:.5},{:.5},{:.5}]", w.x, w.y, w.z)
                 })
                 .collect();
-            items.push(format!(
-                "{{\"link\":\"{}\",\"corners\":[{}]}}",
-                link.name,
-                corners.join(",")
-            ));
+            items.push(format!("{{\"link\":\"{}\",\"corners\":[{}]}}", link.name, corners.join(",")));
         }
     }
     format!("[{}]", items.join(","))
@@ -31,19 +27,12 @@ fn boxes(model: &affgrasp_robot::KinematicModel, poses: &[Isometry3<f64>]) -> St
 fn main() {
     let sdh = Sdh::new().expect("bundled SDH loads");
     let arm = Kr5Arm::new().expect("bundled KR5 loads");
-    let mut tripod = HandJoints {
-        swivel: std::f64::consts::FRAC_PI_3,
-        ..Default::default()
-    };
+    let mut tripod = HandJoints { swivel: std::f64::consts::FRAC_PI_3, ..Default::default() };
     for f in &mut tripod.flexion {
         *f = [0.5, 0.6];
     }
-    let hand_zero = sdh
-        .link_poses(&Isometry3::identity(), &HandJoints::default())
-        .expect("within limits");
-    let hand_tripod = sdh
-        .link_poses(&Isometry3::identity(), &tripod)
-        .expect("within limits");
+    let hand_zero = sdh.link_poses(&Isometry3::identity(), &HandJoints::default()).expect("within limits");
+    let hand_tripod = sdh.link_poses(&Isometry3::identity(), &tripod).expect("within limits");
     let arm_q = [0.0, 0.3, 0.6, 0.0, 0.7, 0.0];
     let arm_poses = arm.link_poses(&arm_q, &tripod).expect("within limits");
     println!(

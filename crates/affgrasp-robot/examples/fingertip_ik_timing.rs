@@ -29,25 +29,13 @@ fn main() {
             for v in &mut a[1..] {
                 *v = rng.random_range(-0.3..1.2);
             }
-            let axis = Vector3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            );
-            let pose = Isometry3::new(
-                Vector3::new(0.5, 0.0, 0.1),
-                axis.normalize() * rng.random_range(0.0..PI),
-            );
+            let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let pose = Isometry3::new(Vector3::new(0.5, 0.0, 0.1), axis.normalize() * rng.random_range(0.0..PI));
             targets_from_hand(&sdh, &pose, &HandJoints::from_array(a))
         })
         .collect();
-    let mut noise = |scale: f64| {
-        Vector3::new(
-            rng.random_range(-scale..scale),
-            rng.random_range(-scale..scale),
-            rng.random_range(-scale..scale),
-        )
-    };
+    let mut noise =
+        |scale: f64| Vector3::new(rng.random_range(-scale..scale), rng.random_range(-scale..scale), rng.random_range(-scale..scale));
     let perturbed: Vec<[ContactTarget; 3]> = exact
         .iter()
         .map(|targets| {
@@ -60,10 +48,7 @@ fn main() {
     let options = FingertipIkOptions::default();
     for (name, set) in [("exact", &exact), ("perturbed", &perturbed)] {
         let start = Instant::now();
-        let fits: Vec<_> = set
-            .iter()
-            .map(|t| sdh.fit_fingertips(t, &options).expect("finite targets"))
-            .collect();
+        let fits: Vec<_> = set.iter().map(|t| sdh.fit_fingertips(t, &options).expect("finite targets")).collect();
         let elapsed = start.elapsed();
         let iterations = fits.iter().map(|f| f.iterations).sum::<usize>() as f64 / CALLS as f64;
         let mut residuals: Vec<f64> = fits.iter().map(|f| f.residual).collect();

@@ -17,11 +17,7 @@ impl<T: Copy, const K: usize> BestK<T, K> {
         if score.is_nan() {
             return;
         }
-        let Some(position) = self
-            .items
-            .iter()
-            .position(|slot| slot.is_none_or(|(s, _)| score < s))
-        else {
+        let Some(position) = self.items.iter().position(|slot| slot.is_none_or(|(s, _)| score < s)) else {
             return;
         };
         self.items[position..].rotate_right(1);
@@ -47,14 +43,7 @@ mod tests {
     fn keeps_the_lowest_scores_in_order_and_drops_nan() {
         let mut best = BestK::<u32, 3>::new();
         assert!(best.first().is_none());
-        for (score, item) in [
-            (5.0, 0),
-            (1.0, 1),
-            (f64::NAN, 2),
-            (3.0, 3),
-            (1.0, 4),
-            (9.0, 5),
-        ] {
+        for (score, item) in [(5.0, 0), (1.0, 1), (f64::NAN, 2), (3.0, 3), (1.0, 4), (9.0, 5)] {
             best.push(score, item);
         }
         let kept: Vec<(f64, u32)> = best.iter().copied().collect();

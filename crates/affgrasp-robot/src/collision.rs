@@ -35,10 +35,7 @@ pub struct ObjectCollider {
 
 impl std::fmt::Debug for ObjectCollider {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ObjectCollider")
-            .field("pose", &self.pose)
-            .field("closed_mesh", &self.closed_mesh)
-            .finish()
+        f.debug_struct("ObjectCollider").field("pose", &self.pose).field("closed_mesh", &self.closed_mesh).finish()
     }
 }
 
@@ -51,16 +48,9 @@ impl ObjectCollider {
         if closed_mesh {
             parry_mesh
                 .set_flags(TriMeshFlags::ORIENTED)
-                .map_err(|e| RobotError::InvalidInput {
-                    name: "mesh",
-                    reason: format!("closed mesh has inconsistent topology: {e:?}"),
-                })?;
+                .map_err(|e| RobotError::InvalidInput { name: "mesh", reason: format!("closed mesh has inconsistent topology: {e:?}") })?;
         }
-        Ok(ObjectCollider {
-            shape: SharedShape::new(parry_mesh),
-            pose,
-            closed_mesh,
-        })
+        Ok(ObjectCollider { shape: SharedShape::new(parry_mesh), pose, closed_mesh })
     }
 
     /// The convex hull of the mesh's vertices at `pose`: exact signed distances, conservative shape.
@@ -70,11 +60,7 @@ impl ObjectCollider {
             name: "mesh",
             reason: "the vertices span no volume, so they have no convex hull".into(),
         })?;
-        Ok(ObjectCollider {
-            shape,
-            pose,
-            closed_mesh: false,
-        })
+        Ok(ObjectCollider { shape, pose, closed_mesh: false })
     }
 }
 
@@ -90,21 +76,15 @@ pub struct CollisionModel {
 
 impl std::fmt::Debug for CollisionModel {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("CollisionModel")
-            .field("links", &self.link_names)
-            .field("shapes", &self.shapes.len())
-            .finish()
+        f.debug_struct("CollisionModel").field("links", &self.link_names).field("shapes", &self.shapes.len()).finish()
     }
 }
 
 /// Link pairs of our SDH model that touch by construction: a proximal box's lower corners sweep
 /// through the top of the palm box as the finger flexes, where the real finger's rounded base sits
 /// inside the knuckle housing.
-pub const SDH_ALLOWED_PAIRS: [(&str, &str); 3] = [
-    ("sdh_palm", "sdh_finger_1_proximal"),
-    ("sdh_palm", "sdh_finger_2_proximal"),
-    ("sdh_palm", "sdh_thumb_proximal"),
-];
+pub const SDH_ALLOWED_PAIRS: [(&str, &str); 3] =
+    [("sdh_palm", "sdh_finger_1_proximal"), ("sdh_palm", "sdh_finger_2_proximal"), ("sdh_palm", "sdh_thumb_proximal")];
 
 impl CollisionModel {
     /// Collision shapes of `model`. Self-collision skips links that are rigidly joined (through
@@ -163,11 +143,7 @@ impl CollisionModel {
                 })
             })
             .collect();
-        CollisionModel {
-            link_names: model.links().iter().map(|l| l.name.clone()).collect(),
-            shapes,
-            ignored,
-        }
+        CollisionModel { link_names: model.links().iter().map(|l| l.name.clone()).collect(), shapes, ignored }
     }
 
     /// Whether self-collision checks the pair of links (by index).
@@ -179,11 +155,7 @@ impl CollisionModel {
         if link_poses.len() != self.link_names.len() {
             return Err(RobotError::InvalidInput {
                 name: "link_poses",
-                reason: format!(
-                    "{} poses for {} links",
-                    link_poses.len(),
-                    self.link_names.len()
-                ),
+                reason: format!("{} poses for {} links", link_poses.len(), self.link_names.len()),
             });
         }
         Ok(())
@@ -197,20 +169,11 @@ impl CollisionModel {
         self.shapes
             .iter()
             .filter(move |(l, _, _)| links.is_none_or(|set| set.contains(l)))
-            .map(move |(l, pose, shape)| {
-                (
-                    *l,
-                    isometry_to_parry(&(link_poses[*l] * pose)),
-                    shape.as_ref(),
-                )
-            })
+            .map(move |(l, pose, shape)| (*l, isometry_to_parry(&(link_poses[*l] * pose)), shape.as_ref()))
     }
 
     /// Smallest signed distance between two checked links (`None` if no pair is checked).
-    pub fn self_collision(
-        &self,
-        link_poses: &[Isometry3<f64>],
-    ) -> Result<Option<Proximity>, RobotError> {
+    pub fn self_collision(&self, link_poses: &[Isometry3<f64>]) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
         let placed: Vec<_> = self.world_shapes(link_poses, None).collect();
         let mut best: Option<(f64, usize, usize)> = None;
@@ -225,21 +188,12 @@ impl CollisionModel {
                 }
             }
         }
-        Ok(best.map(|(d, a, b)| Proximity {
-            distance: d,
-            link: self.link_names[a].clone(),
-            other_link: Some(self.link_names[b].clone()),
-        }))
+        Ok(best.map(|(d, a, b)| Proximity { distance: d, link: self.link_names[a].clone(), other_link: Some(self.link_names[b].clone()) }))
     }
 
     /// Smallest signed distance from the plane z = `table_z` (solid below) to any link shape,
     /// skipping the links in `skip` (e.g. the robot base standing on the table).
-    pub fn table_distance(
-        &self,
-        link_poses: &[Isometry3<f64>],
-        table_z: f64,
-        skip: &[&str],
-    ) -> Result<Option<Proximity>, RobotError> {
+    pub fn table_distance(&self, link_poses: &[Isometry3<f64>], table_z: f64, skip: &[&str]) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
         let plane = HalfSpace::new(parry3d::math::Vector::Z);
         let plane_pose = isometry_to_parry(&Isometry3::translation(0.0, 0.0, table_z));
@@ -253,11 +207,7 @@ impl CollisionModel {
                 best = Some((d, l));
             }
         }
-        Ok(best.map(|(d, l)| Proximity {
-            distance: d,
-            link: self.link_names[l].clone(),
-            other_link: None,
-        }))
+        Ok(best.map(|(d, l)| Proximity { distance: d, link: self.link_names[l].clone(), other_link: None }))
     }
 
     /// Smallest signed distance between the object and the links named in `links` (all links if
@@ -269,54 +219,31 @@ impl CollisionModel {
         links: &[&str],
     ) -> Result<Option<Proximity>, RobotError> {
         self.check_poses(link_poses)?;
-        let selected: Vec<usize> = links
-            .iter()
-            .filter_map(|name| self.link_names.iter().position(|l| l == name))
-            .collect();
+        let selected: Vec<usize> = links.iter().filter_map(|name| self.link_names.iter().position(|l| l == name)).collect();
         if selected.len() != links.len() {
-            return Err(RobotError::InvalidInput {
-                name: "links",
-                reason: format!("unknown link among {links:?}"),
-            });
+            return Err(RobotError::InvalidInput { name: "links", reason: format!("unknown link among {links:?}") });
         }
         let filter = (!links.is_empty()).then_some(selected.as_slice());
         let object_pose = isometry_to_parry(&object.pose);
         let mut best: Option<(f64, usize)> = None;
         for (l, pose, shape) in self.world_shapes(link_poses, filter) {
             let mut d = signed_distance(&object_pose, object.shape.as_ref(), &pose, shape)?;
-            if d > 0.0
-                && object.closed_mesh
-                && object.shape.contains_point(&object_pose, pose.translation)
-            {
+            if d > 0.0 && object.closed_mesh && object.shape.contains_point(&object_pose, pose.translation) {
                 d = -d;
             }
             if best.is_none_or(|b| d < b.0) {
                 best = Some((d, l));
             }
         }
-        Ok(best.map(|(d, l)| Proximity {
-            distance: d,
-            link: self.link_names[l].clone(),
-            other_link: None,
-        }))
+        Ok(best.map(|(d, l)| Proximity { distance: d, link: self.link_names[l].clone(), other_link: None }))
     }
 }
 
 /// Signed distance between two placed shapes: parry's distance when apart, minus the contact
 /// depth when they overlap.
-fn signed_distance(
-    p1: &parry3d::math::Pose,
-    s1: &dyn Shape,
-    p2: &parry3d::math::Pose,
-    s2: &dyn Shape,
-) -> Result<f64, RobotError> {
-    let unsupported = || RobotError::InvalidInput {
-        name: "shapes",
-        reason: "parry has no distance query for this shape pair".into(),
-    };
-    let d = query::distance(p1, s1, p2, s2)
-        .map_err(|_| unsupported())?
-        .distance;
+fn signed_distance(p1: &parry3d::math::Pose, s1: &dyn Shape, p2: &parry3d::math::Pose, s2: &dyn Shape) -> Result<f64, RobotError> {
+    let unsupported = || RobotError::InvalidInput { name: "shapes", reason: "parry has no distance query for this shape pair".into() };
+    let d = query::distance(p1, s1, p2, s2).map_err(|_| unsupported())?.distance;
     if d > 0.0 {
         return Ok(d as f64);
     }

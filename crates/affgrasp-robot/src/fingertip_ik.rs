@@ -54,11 +54,7 @@ pub struct FingertipIkOptions {
 
 impl Default for FingertipIkOptions {
     fn default() -> Self {
-        FingertipIkOptions {
-            normal_weight: 0.02,
-            max_iterations: 40,
-            tolerance: 1e-7,
-        }
+        FingertipIkOptions { normal_weight: 0.02, max_iterations: 40, tolerance: 1e-7 }
     }
 }
 
@@ -116,34 +112,15 @@ struct Problem<'a> {
 impl Sdh {
     /// Fits the hand to three targets, in [`Finger::ALL`] order (finger 1, finger 2, thumb).
     /// Deterministic: the same targets and options always give the same fit.
-    pub fn fit_fingertips(
-        &self,
-        targets: &[ContactTarget; 3],
-        options: &FingertipIkOptions,
-    ) -> Result<HandFit, RobotError> {
-        let finite = targets.iter().all(|t| {
-            t.position
-                .coords
-                .iter()
-                .chain(t.normal.iter())
-                .all(|v| v.is_finite())
-        });
+    pub fn fit_fingertips(&self, targets: &[ContactTarget; 3], options: &FingertipIkOptions) -> Result<HandFit, RobotError> {
+        let finite = targets.iter().all(|t| t.position.coords.iter().chain(t.normal.iter()).all(|v| v.is_finite()));
         if !finite {
-            return Err(RobotError::InvalidInput {
-                name: "targets",
-                reason: "a contact position or normal is not finite".into(),
-            });
+            return Err(RobotError::InvalidInput { name: "targets", reason: "a contact position or normal is not finite".into() });
         }
-        if !(options.normal_weight.is_finite()
-            && options.normal_weight >= 0.0
-            && options.tolerance.is_finite())
-        {
+        if !(options.normal_weight.is_finite() && options.normal_weight >= 0.0 && options.tolerance.is_finite()) {
             return Err(RobotError::InvalidInput {
                 name: "options",
-                reason: format!(
-                    "normal_weight {} must be finite and ≥ 0, tolerance finite",
-                    options.normal_weight
-                ),
+                reason: format!("normal_weight {} must be finite and ≥ 0, tolerance finite", options.normal_weight),
             });
         }
         let limits = self.swivel_limits();
@@ -156,9 +133,7 @@ impl Sdh {
         };
         // Exact hypotheses first: contacts a hand pose really makes are fitted from them at once.
         let mut starts = start::Starts::new();
-        thumb_plane::exact_hypotheses(&problem.positions, &problem.normals, |planes| {
-            problem.offer_starts(planes, &mut starts)
-        });
+        thumb_plane::exact_hypotheses(&problem.positions, &problem.normals, |planes| problem.offer_starts(planes, &mut starts));
         let good_enough = 3.0 * GOOD_FIT * GOOD_FIT;
         let mut best: BestK<FitState, 1> = BestK::new();
         let mut iterations = 0;
@@ -169,10 +144,7 @@ impl Sdh {
             best.push(cost, state);
             cost <= good_enough
         };
-        let near_exact = starts
-            .iter()
-            .next()
-            .filter(|(cost, _)| *cost <= 3.0 * NEAR_EXACT_START * NEAR_EXACT_START);
+        let near_exact = starts.iter().next().filter(|(cost, _)| *cost <= 3.0 * NEAR_EXACT_START * NEAR_EXACT_START);
         if let Some((_, start)) = near_exact {
             if refine(start, &mut best) {
                 if let Some((_, state)) = best.first() {
@@ -181,9 +153,7 @@ impl Sdh {
             }
         }
         // Otherwise scan palm orientations, and refine the best starts of both kinds.
-        thumb_plane::scanned_hypotheses(&problem.normals[Finger::Thumb.index()], |planes| {
-            problem.offer_starts(planes, &mut starts)
-        });
+        thumb_plane::scanned_hypotheses(&problem.normals[Finger::Thumb.index()], |planes| problem.offer_starts(planes, &mut starts));
         for (_, start) in starts.iter() {
             if refine(start, &mut best) {
                 break;
@@ -199,9 +169,7 @@ impl Sdh {
 
 impl Problem<'_> {
     fn states(&self, s: &FitState) -> [FingerState; 3] {
-        std::array::from_fn(|i| {
-            self.fingers[i].state(s.joints[0], s.joints[1 + 2 * i], s.joints[2 + 2 * i])
-        })
+        std::array::from_fn(|i| self.fingers[i].state(s.joints[0], s.joints[1 + 2 * i], s.joints[2 + 2 * i]))
     }
 
     /// Sum of squared residuals.
@@ -211,8 +179,7 @@ impl Problem<'_> {
             .map(|i| {
                 let c = s.rotation * states[i].contact.coords + s.translation;
                 let m = s.rotation * states[i].normal;
-                (c - self.positions[i]).norm_squared()
-                    + self.weight * self.weight * (m + self.normals[i]).norm_squared()
+                (c - self.positions[i]).norm_squared() + self.weight * self.weight * (m + self.normals[i]).norm_squared()
             })
             .sum()
     }
@@ -237,10 +204,7 @@ impl Problem<'_> {
             max_angle = max_angle.max((-m.dot(&self.normals[i])).clamp(-1.0, 1.0).acos());
         }
         HandFit {
-            palm_pose: Isometry3::from_parts(
-                Translation3::from(s.translation),
-                UnitQuaternion::from_rotation_matrix(&s.rotation),
-            ),
+            palm_pose: Isometry3::from_parts(Translation3::from(s.translation), UnitQuaternion::from_rotation_matrix(&s.rotation)),
             joints: HandJoints::from_array(s.joints),
             residual: (self.cost(s) / 3.0).sqrt(),
             position_rms: (position_sq / 3.0).sqrt(),
@@ -252,17 +216,10 @@ impl Problem<'_> {
 
 /// The targets a given hand pose and configuration produce: the pad contacts, with the outward
 /// object normal taken opposite the pad normal. Used to test and to seed callers' searches.
-pub fn targets_from_hand(
-    sdh: &Sdh,
-    palm_pose: &Isometry3<f64>,
-    joints: &HandJoints,
-) -> [ContactTarget; 3] {
+pub fn targets_from_hand(sdh: &Sdh, palm_pose: &Isometry3<f64>, joints: &HandJoints) -> [ContactTarget; 3] {
     let contacts = sdh.contacts(joints);
     Finger::ALL.map(|f| {
         let c = contacts[f.index()];
-        ContactTarget {
-            position: palm_pose * c.position,
-            normal: -(palm_pose.rotation * c.normal),
-        }
+        ContactTarget { position: palm_pose * c.position, normal: -(palm_pose.rotation * c.normal) }
     })
 }

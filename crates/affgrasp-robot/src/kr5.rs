@@ -12,14 +12,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// The arm's six joint names, A1 … A6.
-pub const ARM_JOINTS: [&str; 6] = [
-    "kr5_joint_a1",
-    "kr5_joint_a2",
-    "kr5_joint_a3",
-    "kr5_joint_a4",
-    "kr5_joint_a5",
-    "kr5_joint_a6",
-];
+pub const ARM_JOINTS: [&str; 6] = ["kr5_joint_a1", "kr5_joint_a2", "kr5_joint_a3", "kr5_joint_a4", "kr5_joint_a5", "kr5_joint_a6"];
 /// The SDH's independent joints in [`HandJoints::to_array`] order.
 const HAND_JOINTS: [&str; 7] = [
     "sdh_knuckle_joint",
@@ -53,14 +46,7 @@ pub struct ArmIkOptions {
 
 impl Default for ArmIkOptions {
     fn default() -> Self {
-        ArmIkOptions {
-            restarts: 32,
-            max_iterations: 200,
-            damping: 0.02,
-            position_tolerance: 1e-5,
-            orientation_tolerance: 1e-4,
-            seed: 0,
-        }
+        ArmIkOptions { restarts: 32, max_iterations: 200, damping: 0.02, position_tolerance: 1e-5, orientation_tolerance: 1e-4, seed: 0 }
     }
 }
 
@@ -68,17 +54,9 @@ impl Default for ArmIkOptions {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ArmIkOutcome {
     /// Joints (A1 … A6, within limits) putting the palm at the target within tolerance.
-    Reached {
-        joints: [f64; 6],
-        position_error: f64,
-        orientation_error: f64,
-    },
+    Reached { joints: [f64; 6], position_error: f64, orientation_error: f64 },
     /// No start converged; the closest configuration found and its errors.
-    Unreachable {
-        closest: [f64; 6],
-        position_error: f64,
-        orientation_error: f64,
-    },
+    Unreachable { closest: [f64; 6], position_error: f64, orientation_error: f64 },
 }
 
 impl ArmIkOutcome {
@@ -132,23 +110,17 @@ impl Kr5Arm {
 
     /// Reads the arm from a model with the joint names of `assets/robots/kr5_sixx_r850_sdh.urdf`.
     pub fn from_model(model: KinematicModel) -> Result<Self, RobotError> {
-        let structure = |reason: String| RobotError::Structure {
-            model: model.name().to_string(),
-            reason,
-        };
+        let structure = |reason: String| RobotError::Structure { model: model.name().to_string(), reason };
         let dof_of = |name: &str| {
             let j = &model.joints()[model.joint_index(name)?];
-            j.dof
-                .ok_or_else(|| structure(format!("{name} must be an independent joint")))
+            j.dof.ok_or_else(|| structure(format!("{name} must be an independent joint")))
         };
         let mut arm_q = [0; 6];
         let mut limits = [(0.0, 0.0); 6];
         for (i, name) in ARM_JOINTS.iter().enumerate() {
             arm_q[i] = dof_of(name)?;
             let j = &model.joints()[model.joint_index(name)?];
-            let l = j
-                .limits
-                .ok_or_else(|| structure(format!("{name} must be revolute with limits")))?;
+            let l = j.limits.ok_or_else(|| structure(format!("{name} must be revolute with limits")))?;
             limits[i] = (l.lower, l.upper);
         }
         let mut hand_q = [0; 7];
@@ -166,37 +138,14 @@ impl Kr5Arm {
                     arm_q
                         .iter()
                         .position(|&q| Some(q) == joint.dof)
-                        .ok_or_else(|| {
-                            structure(format!(
-                                "{} on the palm chain is not an arm joint",
-                                joint.name
-                            ))
-                        })?,
+                        .ok_or_else(|| structure(format!("{} on the palm chain is not an arm joint", joint.name)))?,
                 ),
-                _ => {
-                    return Err(structure(format!(
-                        "{} on the palm chain must be revolute or fixed",
-                        joint.name
-                    )))
-                }
+                _ => return Err(structure(format!("{} on the palm chain must be revolute or fixed", joint.name))),
             };
-            palm_chain.push(ChainStep {
-                origin: joint.origin,
-                axis: joint.axis.into_inner(),
-                arm_index,
-            });
+            palm_chain.push(ChainStep { origin: joint.origin, axis: joint.axis.into_inner(), arm_index });
         }
         let closed_form = ClosedFormKr5::from_chain(&palm_chain);
-        Ok(Kr5Arm {
-            model,
-            arm_q,
-            hand_q,
-            limits,
-            palm_chain,
-            closed_form,
-            flange,
-            palm,
-        })
+        Ok(Kr5Arm { model, arm_q, hand_q, limits, palm_chain, closed_form, flange, palm })
     }
 
     /// The underlying URDF model.
@@ -222,11 +171,7 @@ impl Kr5Arm {
     }
 
     /// Pose of every link in the world (= robot base) frame; checks limits.
-    pub fn link_poses(
-        &self,
-        arm: &[f64; 6],
-        hand: &HandJoints,
-    ) -> Result<Vec<Isometry3<f64>>, RobotError> {
+    pub fn link_poses(&self, arm: &[f64; 6], hand: &HandJoints) -> Result<Vec<Isometry3<f64>>, RobotError> {
         self.model.link_poses(&self.model_q(arm, hand))
     }
 
@@ -260,18 +205,13 @@ impl Kr5Arm {
             pose *= step.origin;
             if let Some(i) = step.arm_index {
                 axes[i] = (pose.rotation * step.axis, pose.translation.vector);
-                pose *= UnitQuaternion::from_axis_angle(
-                    &nalgebra::Unit::new_unchecked(step.axis),
-                    arm[i],
-                );
+                pose *= UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_unchecked(step.axis), arm[i]);
             }
         }
         let tip = pose.translation.vector;
         let mut jacobian = SMatrix::<f64, 6, 6>::zeros();
         for (i, (axis, point)) in axes.iter().enumerate() {
-            jacobian
-                .fixed_view_mut::<3, 1>(0, i)
-                .copy_from(&axis.cross(&(tip - point)));
+            jacobian.fixed_view_mut::<3, 1>(0, i).copy_from(&axis.cross(&(tip - point)));
             jacobian.fixed_view_mut::<3, 1>(3, i).copy_from(axis);
         }
         (pose, jacobian)
@@ -279,11 +219,7 @@ impl Kr5Arm {
 
     /// Arm joints that put the palm at `target` (world frame), honouring the joint limits: the
     /// first of [`Kr5Arm::ik_solutions`], else the first restart that converges.
-    pub fn solve_ik(
-        &self,
-        target: &Isometry3<f64>,
-        options: &ArmIkOptions,
-    ) -> Result<ArmIkOutcome, RobotError> {
+    pub fn solve_ik(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Result<ArmIkOutcome, RobotError> {
         Self::check_request(target, options)?;
         if let Some(s) = self.closed_form_solutions(target, options).first() {
             return Ok(ArmIkOutcome::Reached {
@@ -295,20 +231,10 @@ impl Kr5Arm {
         let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
         let mut best: Option<([f64; 6], f64, f64)> = None;
         for restart in 0..options.restarts {
-            let start = if restart == 0 {
-                self.directed_start(target)
-            } else {
-                self.random_start(&mut rng)
-            };
+            let start = if restart == 0 { self.directed_start(target) } else { self.random_start(&mut rng) };
             let (q, position_error, orientation_error) = self.descend(start, target, options);
-            if position_error <= options.position_tolerance
-                && orientation_error <= options.orientation_tolerance
-            {
-                return Ok(ArmIkOutcome::Reached {
-                    joints: q,
-                    position_error,
-                    orientation_error,
-                });
+            if position_error <= options.position_tolerance && orientation_error <= options.orientation_tolerance {
+                return Ok(ArmIkOutcome::Reached { joints: q, position_error, orientation_error });
             }
             let score = position_error + 0.1 * orientation_error;
             if best.is_none_or(|b| score < b.1 + 0.1 * b.2) {
@@ -316,46 +242,27 @@ impl Kr5Arm {
             }
         }
         let (closest, position_error, orientation_error) = best.expect("at least one restart");
-        Ok(ArmIkOutcome::Unreachable {
-            closest,
-            position_error,
-            orientation_error,
-        })
+        Ok(ArmIkOutcome::Unreachable { closest, position_error, orientation_error })
     }
 
     /// Every distinct configuration within the joint limits that the closed form gives for
     /// `target` (up to eight: A1 toward or away from the wrist, elbow up or down, wrist flipped
     /// or not, in that fixed order), each polished to the tolerances of `options`. Empty when the
     /// pose is out of reach, every branch violates a limit, or the model has no closed form.
-    pub fn ik_solutions(
-        &self,
-        target: &Isometry3<f64>,
-        options: &ArmIkOptions,
-    ) -> Result<Vec<ArmIkSolution>, RobotError> {
+    pub fn ik_solutions(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Result<Vec<ArmIkSolution>, RobotError> {
         Self::check_request(target, options)?;
         Ok(self.closed_form_solutions(target, options))
     }
 
     fn check_request(target: &Isometry3<f64>, options: &ArmIkOptions) -> Result<(), RobotError> {
-        let finite = target
-            .translation
-            .vector
-            .iter()
-            .chain(target.rotation.coords.iter())
-            .all(|v| v.is_finite());
+        let finite = target.translation.vector.iter().chain(target.rotation.coords.iter()).all(|v| v.is_finite());
         if !finite {
-            return Err(RobotError::InvalidInput {
-                name: "target",
-                reason: "the palm target pose is not finite".into(),
-            });
+            return Err(RobotError::InvalidInput { name: "target", reason: "the palm target pose is not finite".into() });
         }
         if options.restarts == 0 || !(options.damping.is_finite() && options.damping > 0.0) {
             return Err(RobotError::InvalidInput {
                 name: "options",
-                reason: format!(
-                    "need at least one restart and a positive damping (got {}, {})",
-                    options.restarts, options.damping
-                ),
+                reason: format!("need at least one restart and a positive damping (got {}, {})", options.restarts, options.damping),
             });
         }
         Ok(())
@@ -368,10 +275,8 @@ impl Kr5Arm {
             let wrapped: Option<Vec<f64>> = (0..6).map(|i| within_limits(raw[i], self.limits[i])).collect();
             let Some(wrapped) = wrapped else { continue };
             // The closed form is exact for the model; the descent only removes rounding.
-            let (q, position_error, orientation_error) =
-                self.descend(std::array::from_fn(|i| wrapped[i]), target, options);
-            let converged = position_error <= options.position_tolerance
-                && orientation_error <= options.orientation_tolerance;
+            let (q, position_error, orientation_error) = self.descend(std::array::from_fn(|i| wrapped[i]), target, options);
+            let converged = position_error <= options.position_tolerance && orientation_error <= options.orientation_tolerance;
             let new = out.iter().all(|s| s.joints.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-6));
             if converged && new {
                 out.push(ArmIkSolution { joints: q, position_error, orientation_error });
@@ -408,26 +313,16 @@ impl Kr5Arm {
             delta = -delta;
         }
         let angular = UnitQuaternion::new_unchecked(delta).scaled_axis();
-        Vector6::new(
-            linear.x, linear.y, linear.z, angular.x, angular.y, angular.z,
-        )
+        Vector6::new(linear.x, linear.y, linear.z, angular.x, angular.y, angular.z)
     }
 
     /// Damped least squares from `start`, clamping to limits after every step.
-    fn descend(
-        &self,
-        start: [f64; 6],
-        target: &Isometry3<f64>,
-        options: &ArmIkOptions,
-    ) -> ([f64; 6], f64, f64) {
+    fn descend(&self, start: [f64; 6], target: &Isometry3<f64>, options: &ArmIkOptions) -> ([f64; 6], f64, f64) {
         let mut q = start;
         let (pose, mut jacobian) = self.palm_kinematics(&q);
         let mut error = Self::error(&pose, target);
         for _ in 0..options.max_iterations {
-            let (pe, oe) = (
-                error.fixed_rows::<3>(0).norm(),
-                error.fixed_rows::<3>(3).norm(),
-            );
+            let (pe, oe) = (error.fixed_rows::<3>(0).norm(), error.fixed_rows::<3>(3).norm());
             if pe <= options.position_tolerance && oe <= options.orientation_tolerance {
                 break;
             }
@@ -439,19 +334,13 @@ impl Kr5Arm {
             let next = self.clamp(std::array::from_fn(|i| q[i] + step[i]));
             let (next_pose, next_jacobian) = self.palm_kinematics(&next);
             let next_error = Self::error(&next_pose, target);
-            if next_error.norm() >= error.norm()
-                && (next.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-12))
-            {
+            if next_error.norm() >= error.norm() && (next.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-12)) {
                 break;
             }
             q = next;
             jacobian = next_jacobian;
             error = next_error;
         }
-        (
-            q,
-            error.fixed_rows::<3>(0).norm(),
-            error.fixed_rows::<3>(3).norm(),
-        )
+        (q, error.fixed_rows::<3>(0).norm(), error.fixed_rows::<3>(3).norm())
     }
 }

@@ -90,8 +90,8 @@ impl ClosedFormKr5 {
             signs[i] = sign_along(&axes[i], &units[i])?;
         }
         let planar = points.iter().all(|p| (p.y - points[0].y).abs() < STRUCTURE_TOLERANCE);
-        let wrist_meets = (points[3].z - points[4].z).abs() < STRUCTURE_TOLERANCE
-            && (points[5].z - points[4].z).abs() < STRUCTURE_TOLERANCE;
+        let wrist_meets =
+            (points[3].z - points[4].z).abs() < STRUCTURE_TOLERANCE && (points[5].z - points[4].z).abs() < STRUCTURE_TOLERANCE;
         if !planar || !wrist_meets {
             return None;
         }
@@ -147,10 +147,7 @@ impl ClosedFormKr5 {
 /// `angle` + 2πk inside `[lower, upper]`, the one nearest zero; `None` if there is none.
 pub(crate) fn within_limits(angle: f64, (lower, upper): (f64, f64)) -> Option<f64> {
     let base = (angle + PI).rem_euclid(2.0 * PI) - PI;
-    (-3..=3)
-        .map(|k| base + 2.0 * PI * k as f64)
-        .filter(|a| *a >= lower && *a <= upper)
-        .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+    (-3..=3).map(|k| base + 2.0 * PI * k as f64).filter(|a| *a >= lower && *a <= upper).min_by(|a, b| a.abs().total_cmp(&b.abs()))
 }
 
 #[cfg(test)]

@@ -12,19 +12,13 @@ impl KinematicModel {
     /// Loads and validates a URDF file.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, RobotError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io { path: path.to_path_buf(), source })?;
         Self::from_urdf_str(&text, &path.display().to_string())
     }
 
     /// Parses and validates URDF text; `origin` names it in error messages.
     pub fn from_urdf_str(text: &str, origin: &str) -> Result<Self, RobotError> {
-        let robot = urdf_rs::read_from_string(text).map_err(|e| RobotError::Parse {
-            origin: origin.to_string(),
-            reason: e.to_string(),
-        })?;
+        let robot = urdf_rs::read_from_string(text).map_err(|e| RobotError::Parse { origin: origin.to_string(), reason: e.to_string() })?;
         build(&robot)
     }
 }
@@ -32,10 +26,7 @@ impl KinematicModel {
 fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, ya] = p.rpy.0;
-    Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_euler_angles(r, pi, ya),
-    )
+    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(r, pi, ya))
 }
 
 fn build(robot: &urdf_rs::Robot) -> Result<KinematicModel, RobotError> {
@@ -47,36 +38,25 @@ fn build(robot: &urdf_rs::Robot) -> Result<KinematicModel, RobotError> {
     let mut links = Vec::with_capacity(robot.links.len());
     for (i, l) in robot.links.iter().enumerate() {
         if link_ids.insert(l.name.as_str(), i).is_some() {
-            return Err(RobotError::DuplicateName {
-                robot: name,
-                what: "link",
-                name: l.name.clone(),
-            });
+            return Err(RobotError::DuplicateName { robot: name, what: "link", name: l.name.clone() });
         }
         links.push(build_link(&name, l)?);
     }
     let mut joint_ids: HashMap<&str, usize> = HashMap::new();
     for (i, j) in robot.joints.iter().enumerate() {
         if joint_ids.insert(j.name.as_str(), i).is_some() {
-            return Err(RobotError::DuplicateName {
-                robot: name,
-                what: "joint",
-                name: j.name.clone(),
-            });
+            return Err(RobotError::DuplicateName { robot: name, what: "joint", name: j.name.clone() });
         }
     }
     let mut joints = Vec::with_capacity(robot.joints.len());
     for j in &robot.joints {
         let find = |role: &'static str, link: &str| {
-            link_ids
-                .get(link)
-                .copied()
-                .ok_or_else(|| RobotError::MissingLink {
-                    robot: name.clone(),
-                    joint: j.name.clone(),
-                    role,
-                    link: link.to_string(),
-                })
+            link_ids.get(link).copied().ok_or_else(|| RobotError::MissingLink {
+                robot: name.clone(),
+                joint: j.name.clone(),
+                role,
+                link: link.to_string(),
+            })
         };
         let parent = find("parent", &j.parent.link)?;
         let child = find("child", &j.child.link)?;
@@ -101,23 +81,11 @@ fn build(robot: &urdf_rs::Robot) -> Result<KinematicModel, RobotError> {
         }
         links[joint.child].parent_joint = Some(i);
     }
-    let roots: Vec<usize> = (0..links.len())
-        .filter(|&l| links[l].parent_joint.is_none())
-        .collect();
+    let roots: Vec<usize> = (0..links.len()).filter(|&l| links[l].parent_joint.is_none()).collect();
     let root = match roots.as_slice() {
-        [] => {
-            return Err(RobotError::JointCycle {
-                robot: name,
-                link: links[0].name.clone(),
-            })
-        }
+        [] => return Err(RobotError::JointCycle { robot: name, link: links[0].name.clone() }),
         [only] => *only,
-        _ => {
-            return Err(RobotError::MultipleRoots {
-                robot: name,
-                roots: roots.iter().map(|&l| links[l].name.clone()).collect(),
-            })
-        }
+        _ => return Err(RobotError::MultipleRoots { robot: name, roots: roots.iter().map(|&l| links[l].name.clone()).collect() }),
     };
     let order = parent_first_order(&links, &joints, root);
     if order.len() != joints.len() {
@@ -128,19 +96,9 @@ fn build(robot: &urdf_rs::Robot) -> Result<KinematicModel, RobotError> {
             reached[joints[j].child] = true;
         }
         let stuck = reached.iter().position(|r| !r).unwrap_or(root);
-        return Err(RobotError::JointCycle {
-            robot: name,
-            link: links[stuck].name.clone(),
-        });
+        return Err(RobotError::JointCycle { robot: name, link: links[stuck].name.clone() });
     }
-    Ok(KinematicModel {
-        name,
-        links,
-        joints,
-        root,
-        order,
-        dofs,
-    })
+    Ok(KinematicModel { name, links, joints, root, order, dofs })
 }
 
 fn parent_first_order(links: &[Link], joints: &[Joint], root: usize) -> Vec<usize> {
@@ -164,11 +122,7 @@ fn build_link(robot: &str, l: &urdf_rs::Link) -> Result<Link, RobotError> {
     let com = l.inertial.origin.xyz.0;
     let mut collision = Vec::with_capacity(l.collision.len());
     for c in &l.collision {
-        let bad = |reason: String| RobotError::UnsupportedGeometry {
-            robot: robot.to_string(),
-            link: l.name.clone(),
-            reason,
-        };
+        let bad = |reason: String| RobotError::UnsupportedGeometry { robot: robot.to_string(), link: l.name.clone(), reason };
         let positive = |what: &str, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(v)
@@ -188,23 +142,15 @@ fn build_link(robot: &str, l: &urdf_rs::Link) -> Result<Link, RobotError> {
                 radius: positive("cylinder radius", *radius)?,
                 half_length: positive("cylinder length", *length)? / 2.0,
             },
-            urdf_rs::Geometry::Capsule { radius, length } => Primitive::Capsule {
-                radius: positive("capsule radius", *radius)?,
-                half_length: positive("capsule length", *length)? / 2.0,
-            },
-            urdf_rs::Geometry::Sphere { radius } => Primitive::Sphere {
-                radius: positive("sphere radius", *radius)?,
-            },
+            urdf_rs::Geometry::Capsule { radius, length } => {
+                Primitive::Capsule { radius: positive("capsule radius", *radius)?, half_length: positive("capsule length", *length)? / 2.0 }
+            }
+            urdf_rs::Geometry::Sphere { radius } => Primitive::Sphere { radius: positive("sphere radius", *radius)? },
             urdf_rs::Geometry::Mesh { filename, .. } => {
-                return Err(bad(format!(
-                    "mesh `{filename}` (only box, cylinder, capsule and sphere are modelled)"
-                )))
+                return Err(bad(format!("mesh `{filename}` (only box, cylinder, capsule and sphere are modelled)")))
             }
         };
-        collision.push(LinkShape {
-            origin: pose(&c.origin),
-            primitive,
-        });
+        collision.push(LinkShape { origin: pose(&c.origin), primitive });
     }
     Ok(Link {
         name: l.name.clone(),
@@ -215,12 +161,7 @@ fn build_link(robot: &str, l: &urdf_rs::Link) -> Result<Link, RobotError> {
     })
 }
 
-fn build_joint(
-    robot: &str,
-    j: &urdf_rs::Joint,
-    parent: usize,
-    child: usize,
-) -> Result<Joint, RobotError> {
+fn build_joint(robot: &str, j: &urdf_rs::Joint, parent: usize, child: usize) -> Result<Joint, RobotError> {
     let kind = match j.joint_type {
         urdf_rs::JointType::Fixed => JointKind::Fixed,
         urdf_rs::JointType::Revolute => JointKind::Revolute,
@@ -238,45 +179,20 @@ fn build_joint(
     let axis = match Unit::try_new(raw_axis, 1e-12) {
         Some(a) if raw_axis.iter().all(|v| v.is_finite()) => a,
         _ if kind == JointKind::Fixed => Vector3::x_axis(),
-        _ => {
-            return Err(RobotError::BadAxis {
-                robot: robot.to_string(),
-                joint: j.name.clone(),
-                axis: j.axis.xyz.0,
-            })
-        }
+        _ => return Err(RobotError::BadAxis { robot: robot.to_string(), joint: j.name.clone(), axis: j.axis.xyz.0 }),
     };
     let limits = match kind {
         JointKind::Revolute | JointKind::Prismatic => {
             let (lower, upper) = (j.limit.lower, j.limit.upper);
             if !(lower.is_finite() && upper.is_finite() && lower <= upper) {
-                return Err(RobotError::BadLimits {
-                    robot: robot.to_string(),
-                    joint: j.name.clone(),
-                    lower,
-                    upper,
-                });
+                return Err(RobotError::BadLimits { robot: robot.to_string(), joint: j.name.clone(), lower, upper });
             }
             let v = j.limit.velocity;
-            Some(JointLimits {
-                lower,
-                upper,
-                max_velocity: (v.is_finite() && v > 0.0).then_some(v),
-            })
+            Some(JointLimits { lower, upper, max_velocity: (v.is_finite() && v > 0.0).then_some(v) })
         }
         JointKind::Fixed | JointKind::Continuous => None,
     };
-    Ok(Joint {
-        name: j.name.clone(),
-        kind,
-        parent,
-        child,
-        origin: pose(&j.origin),
-        axis,
-        limits,
-        mimic: None,
-        dof: None,
-    })
+    Ok(Joint { name: j.name.clone(), kind, parent, child, origin: pose(&j.origin), axis, limits, mimic: None, dof: None })
 }
 
 fn resolve_mimics(
@@ -293,9 +209,7 @@ fn resolve_mimics(
             target: m.joint.clone(),
             reason,
         };
-        let target = *joint_ids
-            .get(m.joint.as_str())
-            .ok_or_else(|| bad("does not exist"))?;
+        let target = *joint_ids.get(m.joint.as_str()).ok_or_else(|| bad("does not exist"))?;
         if target == i {
             return Err(bad("is the joint itself"));
         }
@@ -308,11 +222,7 @@ fn resolve_mimics(
         if robot.joints[target].mimic.is_some() {
             return Err(bad("itself mimics another joint"));
         }
-        joints[i].mimic = Some(Mimic {
-            target,
-            multiplier: m.multiplier.unwrap_or(1.0),
-            offset: m.offset.unwrap_or(0.0),
-        });
+        joints[i].mimic = Some(Mimic { target, multiplier: m.multiplier.unwrap_or(1.0), offset: m.offset.unwrap_or(0.0) });
     }
     Ok(())
 }

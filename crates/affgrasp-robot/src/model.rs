@@ -74,12 +74,8 @@ impl Joint {
     pub fn transform(&self, value: f64) -> Isometry3<f64> {
         match self.kind {
             JointKind::Fixed => self.origin,
-            JointKind::Revolute | JointKind::Continuous => {
-                self.origin * UnitQuaternion::from_axis_angle(&self.axis, value)
-            }
-            JointKind::Prismatic => {
-                self.origin * Translation3::from(self.axis.into_inner() * value)
-            }
+            JointKind::Revolute | JointKind::Continuous => self.origin * UnitQuaternion::from_axis_angle(&self.axis, value),
+            JointKind::Prismatic => self.origin * Translation3::from(self.axis.into_inner() * value),
         }
     }
 }
@@ -139,26 +135,16 @@ impl KinematicModel {
 
     /// Index of the link called `name`.
     pub fn link_index(&self, name: &str) -> Result<usize, RobotError> {
-        self.links
-            .iter()
-            .position(|l| l.name == name)
-            .ok_or_else(|| self.unknown("link", name))
+        self.links.iter().position(|l| l.name == name).ok_or_else(|| self.unknown("link", name))
     }
 
     /// Index of the joint called `name`.
     pub fn joint_index(&self, name: &str) -> Result<usize, RobotError> {
-        self.joints
-            .iter()
-            .position(|j| j.name == name)
-            .ok_or_else(|| self.unknown("joint", name))
+        self.joints.iter().position(|j| j.name == name).ok_or_else(|| self.unknown("joint", name))
     }
 
     fn unknown(&self, what: &'static str, name: &str) -> RobotError {
-        RobotError::UnknownName {
-            model: self.name.clone(),
-            what,
-            name: name.to_string(),
-        }
+        RobotError::UnknownName { model: self.name.clone(), what, name: name.to_string() }
     }
 
     /// Number of independent joint values.
@@ -168,10 +154,7 @@ impl KinematicModel {
 
     /// Names of the independent joints, in `q` order.
     pub fn dof_names(&self) -> Vec<&str> {
-        self.dofs
-            .iter()
-            .map(|&j| self.joints[j].name.as_str())
-            .collect()
+        self.dofs.iter().map(|&j| self.joints[j].name.as_str()).collect()
     }
 
     /// Joint index of each entry of `q`.
@@ -181,25 +164,14 @@ impl KinematicModel {
 
     /// Limits of each independent joint (continuous joints: ±∞).
     pub fn dof_limits(&self) -> Vec<(f64, f64)> {
-        self.dofs
-            .iter()
-            .map(|&j| {
-                self.joints[j]
-                    .limits
-                    .map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper))
-            })
-            .collect()
+        self.dofs.iter().map(|&j| self.joints[j].limits.map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper))).collect()
     }
 
     /// The value of every joint (fixed: 0, mimic: from its target) for independent values `q`,
     /// after checking the length of `q` and every joint's limits (mimic joints included).
     pub fn joint_values(&self, q: &[f64]) -> Result<Vec<f64>, RobotError> {
         if q.len() != self.dofs.len() {
-            return Err(RobotError::DofMismatch {
-                model: self.name.clone(),
-                expected: self.dofs.len(),
-                got: q.len(),
-            });
+            return Err(RobotError::DofMismatch { model: self.name.clone(), expected: self.dofs.len(), got: q.len() });
         }
         let values = self.joint_values_unchecked(q);
         for (joint, &value) in self.joints.iter().zip(&values) {
@@ -208,15 +180,8 @@ impl KinematicModel {
                 None => value.is_finite(),
             };
             if !within || !value.is_finite() {
-                let (lower, upper) = joint
-                    .limits
-                    .map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper));
-                return Err(RobotError::JointOutOfLimits {
-                    joint: joint.name.clone(),
-                    value,
-                    lower,
-                    upper,
-                });
+                let (lower, upper) = joint.limits.map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper));
+                return Err(RobotError::JointOutOfLimits { joint: joint.name.clone(), value, lower, upper });
             }
         }
         Ok(values)

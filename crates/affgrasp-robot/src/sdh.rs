@@ -47,23 +47,12 @@ impl HandJoints {
     /// The values as `[swivel, f1 proximal, f1 distal, f2 proximal, f2 distal, thumb proximal, thumb distal]`.
     pub fn to_array(&self) -> [f64; 7] {
         let f = &self.flexion;
-        [
-            self.swivel,
-            f[0][0],
-            f[0][1],
-            f[1][0],
-            f[1][1],
-            f[2][0],
-            f[2][1],
-        ]
+        [self.swivel, f[0][0], f[0][1], f[1][0], f[1][1], f[2][0], f[2][1]]
     }
 
     /// Inverse of [`Self::to_array`].
     pub fn from_array(a: [f64; 7]) -> Self {
-        HandJoints {
-            swivel: a[0],
-            flexion: [[a[1], a[2]], [a[3], a[4]], [a[5], a[6]]],
-        }
+        HandJoints { swivel: a[0], flexion: [[a[1], a[2]], [a[3], a[4]], [a[5], a[6]]] }
     }
 }
 
@@ -119,8 +108,7 @@ impl FingerGeometry {
 
     /// Closed-form forward kinematics of the finger in the palm frame.
     pub fn state(&self, swivel: f64, proximal: f64, distal: f64) -> FingerState {
-        let rotation = self.base.rotation
-            * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.swivel_sign * swivel);
+        let rotation = self.base.rotation * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.swivel_sign * swivel);
         let x = rotation * Vector3::x();
         let y = rotation * Vector3::y();
         let z = rotation * Vector3::z();
@@ -156,14 +144,8 @@ fn mirror_layout(fingers: &[FingerGeometry; 3]) -> bool {
         && thumb_direction.y.abs() <= STRUCTURE_TOLERANCE
         && one.swivel_sign != 0.0
         && two.swivel_sign == -one.swivel_sign
-        && close(
-            two.base.translation.vector,
-            mirror(one.base.translation.vector),
-        )
-        && close(
-            two.closing_direction(0.0),
-            mirror(one.closing_direction(0.0)),
-        )
+        && close(two.base.translation.vector, mirror(one.base.translation.vector))
+        && close(two.closing_direction(0.0), mirror(one.closing_direction(0.0)))
 }
 
 /// The Schunk SDH, built from a URDF whose root is the palm (normally [`crate::bundled::SDH_URDF`]).
@@ -189,29 +171,19 @@ impl Sdh {
     /// Reads the hand's geometry from `model`, which must have the SDH joint names of
     /// `assets/robots/sdh.urdf` (prefix `sdh_`), the palm `sdh_palm` as root, and planar fingers.
     pub fn from_model(model: KinematicModel) -> Result<Self, RobotError> {
-        let structure = |reason: String| RobotError::Structure {
-            model: model.name().to_string(),
-            reason,
-        };
+        let structure = |reason: String| RobotError::Structure { model: model.name().to_string(), reason };
         let palm = model.link_index("sdh_palm")?;
         if model.root() != palm {
             return Err(structure("the root link must be sdh_palm".into()));
         }
         if model.dof_count() != 7 {
-            return Err(structure(format!(
-                "expected 7 independent joints, found {}",
-                model.dof_count()
-            )));
+            return Err(structure(format!("expected 7 independent joints, found {}", model.dof_count())));
         }
         let knuckle = model.joint_index("sdh_knuckle_joint")?;
         let knuckle_joint = &model.joints()[knuckle];
-        let swivel_limits = knuckle_joint
-            .limits
-            .ok_or_else(|| structure("sdh_knuckle_joint must be revolute with limits".into()))?;
+        let swivel_limits = knuckle_joint.limits.ok_or_else(|| structure("sdh_knuckle_joint must be revolute with limits".into()))?;
         let mut q_index = [0usize; 7];
-        q_index[0] = knuckle_joint
-            .dof
-            .ok_or_else(|| structure("sdh_knuckle_joint must be independent".into()))?;
+        q_index[0] = knuckle_joint.dof.ok_or_else(|| structure("sdh_knuckle_joint must be independent".into()))?;
         let mut pads = [0usize; 3];
         let mut fingers = Vec::with_capacity(3);
         for finger in Finger::ALL {
@@ -226,36 +198,20 @@ impl Sdh {
                         .ok_or_else(|| structure("sdh_finger_2_swivel_joint must mimic sdh_knuckle_joint with offset 0".into()))?;
                     (j, m.multiplier)
                 }
-                Finger::Thumb => (
-                    &model.joints()[model.joint_index("sdh_thumb_base_joint")?],
-                    0.0,
-                ),
+                Finger::Thumb => (&model.joints()[model.joint_index("sdh_thumb_base_joint")?], 0.0),
             };
             if base.parent != palm {
                 return Err(structure(format!("{} must hang off the palm", base.name)));
             }
             let axis_sign = match base.kind {
                 JointKind::Fixed => 0.0,
-                JointKind::Revolute
-                    if (base.axis.x.abs() + base.axis.y.abs()) <= STRUCTURE_TOLERANCE =>
-                {
-                    base.axis.z.signum()
-                }
-                _ => {
-                    return Err(structure(format!(
-                        "{} must be fixed or revolute about its z axis",
-                        base.name
-                    )))
-                }
+                JointKind::Revolute if (base.axis.x.abs() + base.axis.y.abs()) <= STRUCTURE_TOLERANCE => base.axis.z.signum(),
+                _ => return Err(structure(format!("{} must be fixed or revolute about its z axis", base.name))),
             };
             if (base.origin.rotation * Vector3::z() - Vector3::z()).norm() > STRUCTURE_TOLERANCE {
-                return Err(structure(format!(
-                    "{} must keep its z axis along the palm's",
-                    base.name
-                )));
+                return Err(structure(format!("{} must keep its z axis along the palm's", base.name)));
             }
-            let proximal =
-                &model.joints()[model.joint_index(&format!("sdh_{name}_proximal_joint"))?];
+            let proximal = &model.joints()[model.joint_index(&format!("sdh_{name}_proximal_joint"))?];
             let distal = &model.joints()[model.joint_index(&format!("sdh_{name}_distal_joint"))?];
             let pad_joint = &model.joints()[model.joint_index(&format!("sdh_{name}_pad_joint"))?];
             for (joint, parent) in [(proximal, base.child), (distal, proximal.child)] {
@@ -284,17 +240,10 @@ impl Sdh {
                 )));
             }
             let i = finger.index();
-            q_index[1 + 2 * i] = proximal
-                .dof
-                .ok_or_else(|| structure(format!("{} must be independent", proximal.name)))?;
-            q_index[2 + 2 * i] = distal
-                .dof
-                .ok_or_else(|| structure(format!("{} must be independent", distal.name)))?;
+            q_index[1 + 2 * i] = proximal.dof.ok_or_else(|| structure(format!("{} must be independent", proximal.name)))?;
+            q_index[2 + 2 * i] = distal.dof.ok_or_else(|| structure(format!("{} must be independent", distal.name)))?;
             pads[i] = pad_joint.child;
-            let flex_limits = |j: &crate::model::Joint| {
-                j.limits
-                    .ok_or_else(|| structure(format!("{} needs limits", j.name)))
-            };
+            let flex_limits = |j: &crate::model::Joint| j.limits.ok_or_else(|| structure(format!("{} needs limits", j.name)));
             fingers.push(FingerGeometry {
                 base: base.origin,
                 swivel_sign: swivel_sign * axis_sign,
@@ -313,13 +262,7 @@ impl Sdh {
                     .into(),
             ));
         }
-        Ok(Sdh {
-            model,
-            q_index,
-            pads,
-            fingers,
-            swivel_limits,
-        })
+        Ok(Sdh { model, q_index, pads, fingers, swivel_limits })
     }
 
     /// The underlying URDF model (root: the palm).
@@ -364,11 +307,7 @@ impl Sdh {
 
     /// Pose of every model link, in the frame `palm_pose` places the palm in; checks limits
     /// (including the mimic swivel of finger 2).
-    pub fn link_poses(
-        &self,
-        palm_pose: &Isometry3<f64>,
-        joints: &HandJoints,
-    ) -> Result<Vec<Isometry3<f64>>, RobotError> {
+    pub fn link_poses(&self, palm_pose: &Isometry3<f64>, joints: &HandJoints) -> Result<Vec<Isometry3<f64>>, RobotError> {
         let poses = self.model.link_poses(&self.model_q(joints))?;
         Ok(poses.into_iter().map(|p| palm_pose * p).collect())
     }
@@ -384,12 +323,8 @@ impl Sdh {
     /// limit checks; agrees with [`Self::contact_frames`]).
     pub fn contacts(&self, joints: &HandJoints) -> [FingertipContact; 3] {
         std::array::from_fn(|i| {
-            let s =
-                self.fingers[i].state(joints.swivel, joints.flexion[i][0], joints.flexion[i][1]);
-            FingertipContact {
-                position: s.contact,
-                normal: Unit::new_unchecked(s.normal),
-            }
+            let s = self.fingers[i].state(joints.swivel, joints.flexion[i][0], joints.flexion[i][1]);
+            FingertipContact { position: s.contact, normal: Unit::new_unchecked(s.normal) }
         })
     }
 

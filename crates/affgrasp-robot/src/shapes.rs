@@ -28,24 +28,9 @@ impl LinkShape {
     pub fn to_parry(&self) -> (Isometry3<f64>, SharedShape) {
         let y_to_z = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), FRAC_PI_2);
         match self.primitive {
-            Primitive::Box { half_extents: h } => (
-                self.origin,
-                SharedShape::cuboid(h.x as f32, h.y as f32, h.z as f32),
-            ),
-            Primitive::Cylinder {
-                radius,
-                half_length,
-            } => (
-                self.origin * y_to_z,
-                SharedShape::cylinder(half_length as f32, radius as f32),
-            ),
-            Primitive::Capsule {
-                radius,
-                half_length,
-            } => (
-                self.origin,
-                SharedShape::capsule_z(half_length as f32, radius as f32),
-            ),
+            Primitive::Box { half_extents: h } => (self.origin, SharedShape::cuboid(h.x as f32, h.y as f32, h.z as f32)),
+            Primitive::Cylinder { radius, half_length } => (self.origin * y_to_z, SharedShape::cylinder(half_length as f32, radius as f32)),
+            Primitive::Capsule { radius, half_length } => (self.origin, SharedShape::capsule_z(half_length as f32, radius as f32)),
             Primitive::Sphere { radius } => (self.origin, SharedShape::ball(radius as f32)),
         }
     }
@@ -54,14 +39,8 @@ impl LinkShape {
     pub fn box_corners(&self) -> [nalgebra::Point3<f64>; 8] {
         let h = match self.primitive {
             Primitive::Box { half_extents } => half_extents,
-            Primitive::Cylinder {
-                radius,
-                half_length,
-            } => Vector3::new(radius, radius, half_length),
-            Primitive::Capsule {
-                radius,
-                half_length,
-            } => Vector3::new(radius, radius, half_length + radius),
+            Primitive::Cylinder { radius, half_length } => Vector3::new(radius, radius, half_length),
+            Primitive::Capsule { radius, half_length } => Vector3::new(radius, radius, half_length + radius),
             Primitive::Sphere { radius } => Vector3::repeat(radius),
         };
         let mut corners = [nalgebra::Point3::origin(); 8];

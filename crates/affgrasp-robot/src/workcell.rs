@@ -22,21 +22,14 @@ pub struct Workcell {
 
 impl Default for Workcell {
     fn default() -> Self {
-        Workcell {
-            table_top_z: 0.0,
-            object_x: (0.35, 0.65),
-            object_y: (-0.25, 0.25),
-        }
+        Workcell { table_top_z: 0.0, object_x: (0.35, 0.65), object_y: (-0.25, 0.25) }
     }
 }
 
 impl Workcell {
     /// The default object position: the centre of the object region, on the table.
     pub fn default_object_xy(&self) -> (f64, f64) {
-        (
-            0.5 * (self.object_x.0 + self.object_x.1),
-            0.5 * (self.object_y.0 + self.object_y.1),
-        )
+        (0.5 * (self.object_x.0 + self.object_x.1), 0.5 * (self.object_y.0 + self.object_y.1))
     }
 
     /// Object positions to try, in a fixed order: a `columns` × `rows` grid over the object
@@ -63,17 +56,8 @@ impl Workcell {
     /// Pose of an object's nominal frame (see the class-frame convention: origin at the AABB
     /// centre) standing on the table at (x, y), turned by `yaw` about +z. `lowest_z` is the
     /// lowest vertex height in the object's own frame (negative, −half height for a centred box).
-    pub fn object_pose(
-        &self,
-        x: f64,
-        y: f64,
-        yaw: f64,
-        lowest_z: f64,
-    ) -> Result<Isometry3<f64>, RobotError> {
-        let inside = x >= self.object_x.0
-            && x <= self.object_x.1
-            && y >= self.object_y.0
-            && y <= self.object_y.1;
+    pub fn object_pose(&self, x: f64, y: f64, yaw: f64, lowest_z: f64) -> Result<Isometry3<f64>, RobotError> {
+        let inside = x >= self.object_x.0 && x <= self.object_x.1 && y >= self.object_y.0 && y <= self.object_y.1;
         if !(inside && yaw.is_finite() && lowest_z.is_finite()) {
             return Err(RobotError::InvalidInput {
                 name: "object placement",

@@ -15,17 +15,9 @@ fn random_grasp(rng: &mut ChaCha8Rng) -> (Isometry3<f64>, HandJoints) {
     for v in &mut a[1..] {
         *v = rng.random_range(-0.3..1.2);
     }
-    let axis = Vector3::new(
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-    );
+    let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
     let pose = Isometry3::new(
-        Vector3::new(
-            rng.random_range(-0.5..0.5),
-            rng.random_range(-0.5..0.5),
-            rng.random_range(-0.5..0.5),
-        ),
+        Vector3::new(rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5)),
         axis.normalize() * rng.random_range(0.0..PI),
     );
     (pose, HandJoints::from_array(a))
@@ -49,41 +41,22 @@ fn round_trip_from_forward_kinematics_has_near_zero_residual() {
         }
         // The reported fit is self-consistent: its own forward kinematics reproduce its residual.
         let again = targets_from_hand(&sdh, &fit.palm_pose, &fit.joints);
-        let rms = (again
-            .iter()
-            .zip(&targets)
-            .map(|(a, t)| (a.position - t.position).norm_squared())
-            .sum::<f64>()
-            / 3.0)
-            .sqrt();
+        let rms = (again.iter().zip(&targets).map(|(a, t)| (a.position - t.position).norm_squared()).sum::<f64>() / 3.0).sqrt();
         assert!((rms - fit.position_rms).abs() < 1e-9);
-        assert!(
-            sdh.contact_frames(&fit.joints).is_ok(),
-            "fitted joints within limits"
-        );
+        assert!(sdh.contact_frames(&fit.joints).is_ok(), "fitted joints within limits");
     }
     println!("round trip: worst residual {worst:.3e} m, {failures}/{TRIALS} above 1e-5 m");
-    assert!(
-        failures * 1000 <= 5 * TRIALS,
-        "{failures}/{TRIALS} fits above 1e-5 m (at most 0.5 % allowed)"
-    );
+    assert!(failures * 1000 <= 5 * TRIALS, "{failures}/{TRIALS} fits above 1e-5 m (at most 0.5 % allowed)");
 }
 
 /// Residual R (module documentation of `fingertip_ik`) of the hand at `palm_pose`, `joints`.
-fn residual_of(
-    sdh: &Sdh,
-    palm_pose: &Isometry3<f64>,
-    joints: &HandJoints,
-    targets: &[ContactTarget; 3],
-    weight: f64,
-) -> f64 {
+fn residual_of(sdh: &Sdh, palm_pose: &Isometry3<f64>, joints: &HandJoints, targets: &[ContactTarget; 3], weight: f64) -> f64 {
     let made = targets_from_hand(sdh, palm_pose, joints);
     let sum: f64 = made
         .iter()
         .zip(targets)
         .map(|(m, t)| {
-            (m.position - t.position).norm_squared()
-                + weight * weight * (t.normal.into_inner() - m.normal.into_inner()).norm_squared()
+            (m.position - t.position).norm_squared() + weight * weight * (t.normal.into_inner() - m.normal.into_inner()).norm_squared()
         })
         .sum();
     (sum / 3.0).sqrt()
@@ -120,11 +93,7 @@ fn regression_palm_orientation_start_far_off_no_longer_traps_the_fit() {
             ],
         ),
         (
-            [
-                -0.5067120986585341,
-                -2.5278268463038205,
-                -1.6073122678546377,
-            ],
+            [-0.5067120986585341, -2.5278268463038205, -1.6073122678546377],
             [
                 1.1549556062246726,
                 -0.18764221469755432,
@@ -140,14 +109,8 @@ fn regression_palm_orientation_start_far_off_no_longer_traps_the_fit() {
     for (axis_angle, joints) in cases {
         let pose = Isometry3::new(Vector3::new(0.5, 0.0, 0.1), Vector3::from(axis_angle));
         let targets = targets_from_hand(&sdh, &pose, &HandJoints::from_array(joints));
-        let fit = sdh
-            .fit_fingertips(&targets, &FingertipIkOptions::default())
-            .unwrap();
-        assert!(
-            fit.residual < 1e-9,
-            "residual {:e} for joints {joints:?}",
-            fit.residual
-        );
+        let fit = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
+        assert!(fit.residual < 1e-9, "residual {:e} for joints {joints:?}", fit.residual);
     }
 }
 
@@ -157,10 +120,7 @@ fn regression_palm_orientation_start_far_off_no_longer_traps_the_fit() {
 #[test]
 fn regression_small_swivel_palm_axis_is_searched_not_crawled_to() {
     let sdh = Sdh::new().unwrap();
-    let pose = Isometry3::new(
-        Vector3::new(0.5, 0.0, 0.1),
-        Vector3::new(-2.8805637321502786, 0.5115970691090064, 0.5524673608429518),
-    );
+    let pose = Isometry3::new(Vector3::new(0.5, 0.0, 0.1), Vector3::new(-2.8805637321502786, 0.5115970691090064, 0.5524673608429518));
     let joints = [
         0.04983429075170082,
         0.18581029598988147,
@@ -171,9 +131,7 @@ fn regression_small_swivel_palm_axis_is_searched_not_crawled_to() {
         -0.05077351127537838,
     ];
     let targets = targets_from_hand(&sdh, &pose, &HandJoints::from_array(joints));
-    let fit = sdh
-        .fit_fingertips(&targets, &FingertipIkOptions::default())
-        .unwrap();
+    let fit = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
     assert!(fit.residual < 1e-7, "residual {:e}", fit.residual);
 }
 
@@ -189,18 +147,13 @@ fn mirror_symmetric_contacts_round_trip() {
         let (pose, mut joints) = random_grasp(&mut rng);
         joints.flexion[1] = joints.flexion[0];
         let targets = targets_from_hand(&sdh, &pose, &joints);
-        let fit = sdh
-            .fit_fingertips(&targets, &FingertipIkOptions::default())
-            .unwrap();
+        let fit = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
         if fit.residual > 1e-5 {
             failures += 1;
         }
     }
     println!("mirror-symmetric round trip: {failures}/{TRIALS} above 1e-5 m");
-    assert!(
-        failures * 1000 <= 5 * TRIALS,
-        "{failures}/{TRIALS} fits above 1e-5 m"
-    );
+    assert!(failures * 1000 <= 5 * TRIALS, "{failures}/{TRIALS} fits above 1e-5 m");
 }
 
 /// Contacts sampled on a real surface are never exactly reachable: perturbed FK contacts. The
@@ -214,39 +167,21 @@ fn perturbed_contacts_fit_at_least_as_well_as_the_pose_that_made_them() {
     const TRIALS: usize = 200;
     for _ in 0..TRIALS {
         let (pose, joints) = random_grasp(&mut rng);
-        let mut noise = |scale: f64| {
-            Vector3::new(
-                rng.random_range(-scale..scale),
-                rng.random_range(-scale..scale),
-                rng.random_range(-scale..scale),
-            )
-        };
+        let mut noise =
+            |scale: f64| Vector3::new(rng.random_range(-scale..scale), rng.random_range(-scale..scale), rng.random_range(-scale..scale));
         let targets = targets_from_hand(&sdh, &pose, &joints).map(|t| ContactTarget {
             position: t.position + noise(0.003),
             normal: Unit::new_normalize(t.normal.into_inner() + noise(0.08)),
         });
         let fit = sdh.fit_fingertips(&targets, &options).unwrap();
         let maker = residual_of(&sdh, &pose, &joints, &targets, options.normal_weight);
-        assert!(
-            (residual_of(
-                &sdh,
-                &fit.palm_pose,
-                &fit.joints,
-                &targets,
-                options.normal_weight
-            ) - fit.residual)
-                .abs()
-                < 1e-12
-        );
+        assert!((residual_of(&sdh, &fit.palm_pose, &fit.joints, &targets, options.normal_weight) - fit.residual).abs() < 1e-12);
         if fit.residual > maker + 1e-9 {
             worse += 1;
         }
     }
     println!("perturbed: {worse}/{TRIALS} fits worse than the pose that made the contacts");
-    assert!(
-        worse * 100 <= 2 * TRIALS,
-        "{worse}/{TRIALS} fits worse than the generating pose"
-    );
+    assert!(worse * 100 <= 2 * TRIALS, "{worse}/{TRIALS} fits worse than the generating pose");
 }
 
 #[test]
@@ -254,22 +189,11 @@ fn contacts_a_metre_apart_are_unreachable() {
     let sdh = Sdh::new().unwrap();
     let up = Unit::new_normalize(Vector3::new(0.0, 0.0, 1.0));
     let targets = [
-        ContactTarget {
-            position: Point3::new(1.0, 0.0, 0.0),
-            normal: up,
-        },
-        ContactTarget {
-            position: Point3::new(-0.5, 0.866, 0.0),
-            normal: up,
-        },
-        ContactTarget {
-            position: Point3::new(-0.5, -0.866, 0.0),
-            normal: up,
-        },
+        ContactTarget { position: Point3::new(1.0, 0.0, 0.0), normal: up },
+        ContactTarget { position: Point3::new(-0.5, 0.866, 0.0), normal: up },
+        ContactTarget { position: Point3::new(-0.5, -0.866, 0.0), normal: up },
     ];
-    let fit = sdh
-        .fit_fingertips(&targets, &FingertipIkOptions::default())
-        .unwrap();
+    let fit = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
     assert!(fit.residual > 0.3, "residual {}", fit.residual);
 }
 
@@ -279,12 +203,8 @@ fn identical_inputs_give_identical_fits() {
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let (pose, joints) = random_grasp(&mut rng);
     let targets = targets_from_hand(&sdh, &pose, &joints);
-    let a = sdh
-        .fit_fingertips(&targets, &FingertipIkOptions::default())
-        .unwrap();
-    let b = sdh
-        .fit_fingertips(&targets, &FingertipIkOptions::default())
-        .unwrap();
+    let a = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
+    let b = sdh.fit_fingertips(&targets, &FingertipIkOptions::default()).unwrap();
     assert_eq!(a, b);
 }
 
@@ -292,18 +212,7 @@ fn identical_inputs_give_identical_fits() {
 fn non_finite_targets_are_rejected() {
     let sdh = Sdh::new().unwrap();
     let n = Unit::new_normalize(Vector3::new(1.0, 0.0, 0.0));
-    let t = ContactTarget {
-        position: Point3::new(f64::NAN, 0.0, 0.0),
-        normal: n,
-    };
-    let err = sdh
-        .fit_fingertips(&[t, t, t], &FingertipIkOptions::default())
-        .unwrap_err();
-    assert!(matches!(
-        err,
-        RobotError::InvalidInput {
-            name: "targets",
-            ..
-        }
-    ));
+    let t = ContactTarget { position: Point3::new(f64::NAN, 0.0, 0.0), normal: n };
+    let err = sdh.fit_fingertips(&[t, t, t], &FingertipIkOptions::default()).unwrap_err();
+    assert!(matches!(err, RobotError::InvalidInput { name: "targets", .. }));
 }

@@ -10,15 +10,9 @@ fn flange_at_zero_is_at_the_reference_point_facing_x() {
     let arm = Kr5Arm::new().unwrap();
     let flange = arm.flange_pose(&[0.0; 6]).unwrap();
     assert!((flange.translation.vector - Vector3::new(0.56, 0.0, 0.79)).norm() < 1e-12);
-    assert!(
-        (flange.rotation * Vector3::z() - Vector3::x()).norm() < 1e-9,
-        "flange faces +x"
-    );
+    assert!((flange.rotation * Vector3::z() - Vector3::x()).norm() < 1e-9, "flange faces +x");
     let palm = arm.palm_pose(&[0.0; 6]).unwrap();
-    assert!(
-        (palm.translation.vector - Vector3::new(0.64, 0.0, 0.79)).norm() < 1e-9,
-        "SDH 0.08 m beyond the flange"
-    );
+    assert!((palm.translation.vector - Vector3::new(0.64, 0.0, 0.79)).norm() < 1e-9, "SDH 0.08 m beyond the flange");
     assert!((Sdh::approach_axis(&palm).into_inner() - Vector3::x()).norm() < 1e-9);
 }
 
@@ -26,24 +20,11 @@ fn flange_at_zero_is_at_the_reference_point_facing_x() {
 fn joint_anchors_at_zero_match_the_reference_table() {
     let arm = Kr5Arm::new().unwrap();
     let poses = arm.link_poses(&[0.0; 6], &HandJoints::default()).unwrap();
-    let anchors = [
-        (0.0, 0.0, 0.0),
-        (0.075, 0.0, 0.335),
-        (0.075, 0.0, 0.700),
-        (0.293, 0.0, 0.790),
-        (0.480, 0.0, 0.790),
-        (0.560, 0.0, 0.790),
-    ];
+    let anchors =
+        [(0.0, 0.0, 0.0), (0.075, 0.0, 0.335), (0.075, 0.0, 0.700), (0.293, 0.0, 0.790), (0.480, 0.0, 0.790), (0.560, 0.0, 0.790)];
     for (i, a) in anchors.iter().enumerate() {
-        let link = arm
-            .model()
-            .link_index(&format!("kr5_link_{}", i + 1))
-            .unwrap();
-        assert!(
-            (poses[link].translation.vector - Vector3::new(a.0, a.1, a.2)).norm() < 1e-12,
-            "A{}",
-            i + 1
-        );
+        let link = arm.model().link_index(&format!("kr5_link_{}", i + 1)).unwrap();
+        assert!((poses[link].translation.vector - Vector3::new(a.0, a.1, a.2)).norm() < 1e-12, "A{}", i + 1);
     }
 }
 
@@ -51,9 +32,7 @@ fn joint_anchors_at_zero_match_the_reference_table() {
 fn a1_turns_clockwise_seen_from_above() {
     // Axis (0, 0, −1): a positive A1 swings the arm from +x toward −y.
     let arm = Kr5Arm::new().unwrap();
-    let flange = arm
-        .flange_pose(&[std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0, 0.0, 0.0])
-        .unwrap();
+    let flange = arm.flange_pose(&[std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap();
     assert!((flange.translation.vector - Vector3::new(0.0, -0.56, 0.79)).norm() < 1e-9);
 }
 
@@ -74,14 +53,8 @@ fn ik_round_trips_random_reachable_configurations() {
                 assert!((reached.translation.vector - target.translation.vector).norm() < 1e-4);
                 assert!(reached.rotation.angle_to(&target.rotation) < 1e-3);
             }
-            ArmIkOutcome::Unreachable {
-                position_error,
-                orientation_error,
-                ..
-            } => {
-                println!(
-                    "unreached: {position_error:.2e} m, {orientation_error:.2e} rad for q = {q:?}"
-                );
+            ArmIkOutcome::Unreachable { position_error, orientation_error, .. } => {
+                println!("unreached: {position_error:.2e} m, {orientation_error:.2e} rad for q = {q:?}");
                 failures += 1;
             }
         }
@@ -93,15 +66,7 @@ fn ik_round_trips_random_reachable_configurations() {
 fn a_target_two_metres_away_is_unreachable() {
     let arm = Kr5Arm::new().unwrap();
     let target = Isometry3::translation(2.0, 0.0, 0.5);
-    let outcome = arm
-        .solve_ik(
-            &target,
-            &ArmIkOptions {
-                restarts: 4,
-                ..Default::default()
-            },
-        )
-        .unwrap();
+    let outcome = arm.solve_ik(&target, &ArmIkOptions { restarts: 4, ..Default::default() }).unwrap();
     match outcome {
         ArmIkOutcome::Unreachable { position_error, .. } => assert!(position_error > 0.5),
         ArmIkOutcome::Reached { .. } => panic!("2 m is beyond the KR5's reach"),

@@ -8,8 +8,7 @@ use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
 fn palm_target(position: Vector3<f64>, approach: Vector3<f64>, roll: f64) -> Isometry3<f64> {
     let align = Rotation3::rotation_between(&Vector3::z(), &approach)
         .unwrap_or_else(|| Rotation3::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI));
-    let rotation = UnitQuaternion::from_rotation_matrix(&align)
-        * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), roll);
+    let rotation = UnitQuaternion::from_rotation_matrix(&align) * UnitQuaternion::from_axis_angle(&Vector3::z_axis(), roll);
     Isometry3::from_parts(Translation3::from(position), rotation)
 }
 

@@ -33,28 +33,13 @@ fn fingertip_height_at_zero_is_sum_of_offsets_plus_pad() {
     let height = BASE_Z + PROXIMAL_OFFSET + DISTAL_OFFSET + PAD_Z;
     assert!((height - 0.2315).abs() < 1e-12);
     let thumb = frames[Finger::Thumb.index()];
-    assert!(close(
-        &Point3::from(thumb.translation.vector),
-        &Point3::new(-0.03811 + PAD_X, 0.0, height)
-    ));
-    assert!(
-        (thumb.rotation * Vector3::z() - Vector3::x()).norm() < 1e-9,
-        "thumb pad faces +x"
-    );
+    assert!(close(&Point3::from(thumb.translation.vector), &Point3::new(-0.03811 + PAD_X, 0.0, height)));
+    assert!((thumb.rotation * Vector3::z() - Vector3::x()).norm() < 1e-9, "thumb pad faces +x");
     let one = frames[Finger::One.index()];
-    assert!(close(
-        &Point3::from(one.translation.vector),
-        &Point3::new(0.01905 - PAD_X, 0.033, height)
-    ));
-    assert!(
-        (one.rotation * Vector3::z() + Vector3::x()).norm() < 1e-9,
-        "finger 1 pad faces -x at swivel 0"
-    );
+    assert!(close(&Point3::from(one.translation.vector), &Point3::new(0.01905 - PAD_X, 0.033, height)));
+    assert!((one.rotation * Vector3::z() + Vector3::x()).norm() < 1e-9, "finger 1 pad faces -x at swivel 0");
     let two = frames[Finger::Two.index()];
-    assert!(close(
-        &Point3::from(two.translation.vector),
-        &Point3::new(0.01905 - PAD_X, -0.033, height)
-    ));
+    assert!(close(&Point3::from(two.translation.vector), &Point3::new(0.01905 - PAD_X, -0.033, height)));
 }
 
 #[test]
@@ -73,10 +58,7 @@ fn thumb_bent_ninety_degrees_points_its_pad_down() {
 #[test]
 fn centric_swivel_puts_every_flexion_plane_through_the_palm_axis() {
     let sdh = Sdh::new().unwrap();
-    let joints = HandJoints {
-        swivel: FRAC_PI_3,
-        ..Default::default()
-    };
+    let joints = HandJoints { swivel: FRAC_PI_3, ..Default::default() };
     let contacts = sdh.contacts(&joints);
     for finger in Finger::ALL {
         let c = contacts[finger.index()];
@@ -90,17 +72,11 @@ fn centric_swivel_puts_every_flexion_plane_through_the_palm_axis() {
 #[test]
 fn finger_two_swivel_mimics_the_knuckle() {
     let sdh = Sdh::new().unwrap();
-    let joints = HandJoints {
-        swivel: 0.7,
-        ..Default::default()
-    };
+    let joints = HandJoints { swivel: 0.7, ..Default::default() };
     let q = sdh.model_q(&joints);
     let values = sdh.model().joint_values(&q).unwrap();
     let knuckle = sdh.model().joint_index("sdh_knuckle_joint").unwrap();
-    let mimic = sdh
-        .model()
-        .joint_index("sdh_finger_2_swivel_joint")
-        .unwrap();
+    let mimic = sdh.model().joint_index("sdh_finger_2_swivel_joint").unwrap();
     assert_eq!(values[knuckle], 0.7);
     assert_eq!(values[mimic], 0.7);
     // Mirror symmetry about the palm xz plane: finger 2 is finger 1 reflected in y.
@@ -124,9 +100,7 @@ fn closed_form_contacts_match_urdf_forward_kinematics() {
         let fast = sdh.contacts(&joints);
         for i in 0..3 {
             assert!((frames[i].translation.vector - fast[i].position.coords).norm() < 1e-12);
-            assert!(
-                (frames[i].rotation * Vector3::z() - fast[i].normal.into_inner()).norm() < 1e-12
-            );
+            assert!((frames[i].rotation * Vector3::z() - fast[i].normal.into_inner()).norm() < 1e-12);
         }
     }
 }
@@ -134,24 +108,15 @@ fn closed_form_contacts_match_urdf_forward_kinematics() {
 #[test]
 fn out_of_limit_joints_are_rejected() {
     let sdh = Sdh::new().unwrap();
-    let joints = HandJoints {
-        swivel: -0.1,
-        ..Default::default()
-    };
-    assert!(matches!(
-        sdh.contact_frames(&joints),
-        Err(RobotError::JointOutOfLimits { .. })
-    ));
+    let joints = HandJoints { swivel: -0.1, ..Default::default() };
+    assert!(matches!(sdh.contact_frames(&joints), Err(RobotError::JointOutOfLimits { .. })));
     let clamped = sdh.clamp(&joints);
     assert_eq!(clamped.swivel, 0.0);
 }
 
 #[test]
 fn approach_axis_is_palm_z() {
-    let pose = Isometry3::new(
-        Vector3::new(0.1, 0.2, 0.3),
-        Vector3::new(FRAC_PI_2, 0.0, 0.0),
-    );
+    let pose = Isometry3::new(Vector3::new(0.1, 0.2, 0.3), Vector3::new(FRAC_PI_2, 0.0, 0.0));
     let e = Sdh::approach_axis(&pose);
     assert!((e.into_inner() - Vector3::new(0.0, -1.0, 0.0)).norm() < 1e-12);
 }
@@ -163,15 +128,8 @@ fn finger_two_not_mirroring_finger_one_is_a_structure_error() {
         r#"<origin xyz="0.019050000000000001 -0.033000000000000002 0.074499999999999997" rpy="0 0 3.1415926535897931"/>"#,
         r#"<origin xyz="0.019050000000000001 -0.030000000000000000 0.074499999999999997" rpy="0 0 3.1415926535897931"/>"#,
     );
-    assert_ne!(
-        urdf,
-        affgrasp_robot::bundled::SDH_URDF,
-        "the finger 2 knuckle origin was moved"
-    );
+    assert_ne!(urdf, affgrasp_robot::bundled::SDH_URDF, "the finger 2 knuckle origin was moved");
     let model = affgrasp_robot::KinematicModel::from_urdf_str(&urdf, "moved finger 2").unwrap();
     let err = Sdh::from_model(model).unwrap_err();
-    assert!(
-        matches!(err, RobotError::Structure { ref reason, .. } if reason.contains("mirror")),
-        "{err}"
-    );
+    assert!(matches!(err, RobotError::Structure { ref reason, .. } if reason.contains("mirror")), "{err}");
 }

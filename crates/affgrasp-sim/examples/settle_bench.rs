@@ -40,7 +40,10 @@ fn run(label: &str, robot: &PlannerRobot, mesh: &TriMesh, g: &Grasp, params: &Se
     );
     if env("V", 0.0) > 0.0 {
         for p in &r.phases {
-            println!("    {:<11} held {:<5} drift {:.4} (max {:.4}) rot {:5.1} (max {:5.1})", p.name, p.held, p.drift_m, p.max_drift_m, p.rotation_deg, p.max_rotation_deg);
+            println!(
+                "    {:<11} held {:<5} drift {:.4} (max {:.4}) rot {:5.1} (max {:5.1})",
+                p.name, p.held, p.drift_m, p.max_drift_m, p.rotation_deg, p.max_rotation_deg
+            );
         }
     }
     r
@@ -100,7 +103,8 @@ fn main() {
         let normals = samples.cloud.normals().expect("normals").to_vec();
         let allowed = vec![true; points.len()];
         let problem = GraspProblem::new(points, normals, allowed, None, mesh.clone()).expect("problem");
-        let label = format!("{} ({} faces)", file.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned()), mesh.faces().len());
+        let label =
+            format!("{} ({} faces)", file.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned()), mesh.faces().len());
         match plan(&problem, &planner, &robot).expect("plan").outcome.grasp() {
             Some(g) => {
                 reports.push(run(&label, &robot, &mesh, g, &params, &mut times));

@@ -71,9 +71,7 @@ pub(crate) fn build_hand(
     for finger in Finger::ALL {
         let limits = sdh.flexion_limits(finger);
         for (k, name) in flexion_joint_names(finger).into_iter().enumerate() {
-            let index = model
-                .joint_index(&name)
-                .map_err(|_| SimError::MissingModelPart { what: "joint", name: name.clone() })?;
+            let index = model.joint_index(&name).map_err(|_| SimError::MissingModelPart { what: "joint", name: name.clone() })?;
             let value = &mut open.flexion[finger.index()][k];
             *value = (*value - params.open_rad).max(limits[k].lower);
             flexion_joints.push((index, *value));
@@ -87,22 +85,17 @@ pub(crate) fn build_hand(
     let mut order: Vec<usize> = (0..links.len()).filter(|&l| l != root).collect();
     order.sort_by_key(|&l| model.chain_to(l).len());
 
-    let palm = world.insert_body(
-        RigidBodyBuilder::kinematic_position_based()
-            .pose(isometry_to_parry(palm_pose))
-            .can_sleep(false),
-    );
+    let palm = world.insert_body(RigidBodyBuilder::kinematic_position_based().pose(isometry_to_parry(palm_pose)).can_sleep(false));
     let mut placed: Vec<Option<(RigidBodyHandle, Isometry3<f64>)>> = vec![None; links.len()];
     placed[root] = Some((palm, Isometry3::identity()));
     let mut motors = Vec::new();
     for &link in &order {
-        let joint_index = links[link].parent_joint.ok_or_else(|| SimError::UnsupportedModel {
-            reason: format!("link `{}` is a second root", links[link].name),
-        })?;
+        let joint_index = links[link]
+            .parent_joint
+            .ok_or_else(|| SimError::UnsupportedModel { reason: format!("link `{}` is a second root", links[link].name) })?;
         let joint = &model.joints()[joint_index];
-        let (parent_body, parent_in_body) = placed[joint.parent].ok_or_else(|| SimError::UnsupportedModel {
-            reason: format!("joint `{}` is reached before its parent link", joint.name),
-        })?;
+        let (parent_body, parent_in_body) = placed[joint.parent]
+            .ok_or_else(|| SimError::UnsupportedModel { reason: format!("joint `{}` is reached before its parent link", joint.name) })?;
         let flexion = flexion_joints.iter().find(|(j, _)| *j == joint_index).map(|&(_, open)| open);
         match (joint.kind, flexion) {
             (JointKind::Fixed, _) => placed[link] = Some((parent_body, parent_in_body * joint.origin)),
@@ -124,10 +117,7 @@ pub(crate) fn build_hand(
                     isometry_to_parry(&Isometry3::from_parts(Default::default(), align)).rotation,
                 );
                 let body = world.insert_body(
-                    RigidBodyBuilder::dynamic()
-                        .pose(isometry_to_parry(&pose))
-                        .additional_mass_properties(armature)
-                        .can_sleep(false),
+                    RigidBodyBuilder::dynamic().pose(isometry_to_parry(&pose)).additional_mass_properties(armature).can_sleep(false),
                 );
                 placed[link] = Some((body, Isometry3::identity()));
                 let frame1 = parent_in_body * joint.origin * align;
@@ -137,12 +127,7 @@ pub(crate) fn build_hand(
                     .local_frame2(isometry_to_parry(&frame2))
                     .contacts_enabled(false)
                     .motor_model(JointAxis::AngX, MotorModel::ForceBased)
-                    .motor_position(
-                        JointAxis::AngX,
-                        open_value as f32,
-                        params.finger_stiffness as f32,
-                        params.finger_damping as f32,
-                    )
+                    .motor_position(JointAxis::AngX, open_value as f32, params.finger_stiffness as f32, params.finger_damping as f32)
                     .motor_max_force(JointAxis::AngX, params.finger_max_torque as f32);
                 if let (JointKind::Revolute, Some(l)) = (joint.kind, joint.limits) {
                     builder = builder.limits(JointAxis::AngX, [l.lower as f32, l.upper as f32]);
@@ -169,9 +154,7 @@ pub(crate) fn build_hand(
     for finger in Finger::ALL {
         for part in ["proximal", "distal"] {
             let name = format!("sdh_{}_{part}", finger.name());
-            let index = model
-                .link_index(&name)
-                .map_err(|_| SimError::MissingModelPart { what: "link", name: name.clone() })?;
+            let index = model.link_index(&name).map_err(|_| SimError::MissingModelPart { what: "link", name: name.clone() })?;
             if link_colliders[index].is_empty() {
                 return Err(SimError::UnsupportedModel { reason: format!("finger link `{name}` has no collision shape") });
             }

@@ -55,9 +55,8 @@ pub(crate) fn decompose(mesh: &TriMesh, params: &SettleParams) -> Result<ObjectS
     let (shape, parts) = if parts > 0 {
         (decomposed, parts)
     } else {
-        let hull = SharedShape::convex_hull(&vertices).ok_or_else(|| SimError::Decomposition {
-            reason: "VHACD produced no part and the vertices have no 3-D convex hull".into(),
-        })?;
+        let hull = SharedShape::convex_hull(&vertices)
+            .ok_or_else(|| SimError::Decomposition { reason: "VHACD produced no part and the vertices have no 3-D convex hull".into() })?;
         (hull, 1)
     };
     let unit = shape.mass_properties(1.0);
@@ -76,12 +75,15 @@ mod tests {
     /// The 12 triangles of an axis-aligned box, outward-facing, optionally without its top.
     fn box_mesh(h: [f64; 3], open_top: bool) -> TriMesh {
         let v: Vec<Point> = (0..8)
-            .map(|i| Point::new(if i & 1 == 0 { -h[0] } else { h[0] }, if i & 2 == 0 { -h[1] } else { h[1] }, if i & 4 == 0 { -h[2] } else { h[2] }))
+            .map(|i| {
+                Point::new(
+                    if i & 1 == 0 { -h[0] } else { h[0] },
+                    if i & 2 == 0 { -h[1] } else { h[1] },
+                    if i & 4 == 0 { -h[2] } else { h[2] },
+                )
+            })
             .collect();
-        let mut f = vec![
-            [0, 2, 1], [1, 2, 3], [0, 1, 4], [1, 5, 4], [2, 6, 3],
-            [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5],
-        ];
+        let mut f = vec![[0, 2, 1], [1, 2, 3], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
         if !open_top {
             f.extend([[4, 5, 6], [5, 7, 6]]);
         }
@@ -130,7 +132,12 @@ mod tests {
             let bbox = (hi - lo).product();
             let solid = mesh.signed_volume().abs();
             assert!(shape.parts >= 1 && shape.parts <= 16, "{}: {} parts", file.display(), shape.parts);
-            assert!(shape.volume > 0.9 * solid && shape.volume < 1.5 * bbox, "{}: {} m³, solid {solid}, box {bbox}", file.display(), shape.volume);
+            assert!(
+                shape.volume > 0.9 * solid && shape.volume < 1.5 * bbox,
+                "{}: {} m³, solid {solid}, box {bbox}",
+                file.display(),
+                shape.volume
+            );
         }
     }
 }

@@ -138,7 +138,10 @@ impl SettleParams {
             return Err(invalid("timestep_s", format!("{} s is too coarse for finger contacts (at most 0.02 s)", self.timestep_s)));
         }
         if self.max_rotation_deg > 180.0 {
-            return Err(invalid("max_rotation_deg", format!("an angle between orientations is at most 180°, got {}", self.max_rotation_deg)));
+            return Err(invalid(
+                "max_rotation_deg",
+                format!("an angle between orientations is at most 180°, got {}", self.max_rotation_deg),
+            ));
         }
         if self.solver_iterations == 0 || self.solver_iterations > 100 {
             return Err(invalid("solver_iterations", format!("must be in 1..=100, got {}", self.solver_iterations)));

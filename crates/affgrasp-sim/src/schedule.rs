@@ -31,11 +31,8 @@ fn steps(seconds: f64, dt: f64) -> usize {
 /// The phases in order: close (approach, squeeze, settle), gravity ±x, ±y, ±z, shake.
 pub(crate) fn phases(params: &SettleParams) -> Vec<Phase> {
     let dt = params.timestep_s;
-    let mut out = vec![Phase {
-        name: "close",
-        kind: PhaseKind::Close,
-        steps: steps(params.close_s + params.squeeze_s + params.settle_s, dt),
-    }];
+    let mut out =
+        vec![Phase { name: "close", kind: PhaseKind::Close, steps: steps(params.close_s + params.squeeze_s + params.settle_s, dt) }];
     let directions = [
         ("gravity +x", Vector3::x()),
         ("gravity -x", -Vector3::x()),
@@ -74,9 +71,7 @@ pub(crate) fn shake_offset(t: f64, params: &SettleParams) -> Vector3<f64> {
     let window = (PI * t / params.shake_s).sin().powi(2);
     let phase = 2.0 * PI * params.shake_frequency_hz * t;
     let third = 2.0 * PI / 3.0;
-    params.shake_amplitude_m
-        * window
-        * Vector3::new(phase.sin(), (phase + third).sin(), (phase + 2.0 * third).sin())
+    params.shake_amplitude_m * window * Vector3::new(phase.sin(), (phase + third).sin(), (phase + 2.0 * third).sin())
 }
 
 #[cfg(test)]
@@ -99,9 +94,7 @@ mod tests {
         let p = SettleParams::default();
         assert!(shake_offset(0.0, &p).norm() < 1e-15);
         assert!(shake_offset(p.shake_s, &p).norm() < 1e-12);
-        let peak = (0..1000)
-            .map(|i| shake_offset(p.shake_s * i as f64 / 1000.0, &p).amax())
-            .fold(0.0, f64::max);
+        let peak = (0..1000).map(|i| shake_offset(p.shake_s * i as f64 / 1000.0, &p).amax()).fold(0.0, f64::max);
         assert!(peak > 0.8 * p.shake_amplitude_m && peak <= p.shake_amplitude_m + 1e-15, "peak {peak}");
     }
 
@@ -109,10 +102,7 @@ mod tests {
     fn phases_cover_close_six_directions_and_shake() {
         let p = SettleParams::default();
         let names: Vec<_> = phases(&p).iter().map(|ph| ph.name).collect();
-        assert_eq!(
-            names,
-            ["close", "gravity +x", "gravity -x", "gravity +y", "gravity -y", "gravity +z", "gravity -z", "shake"]
-        );
+        assert_eq!(names, ["close", "gravity +x", "gravity -x", "gravity +y", "gravity -y", "gravity +z", "gravity -z", "shake"]);
         let total: usize = phases(&p).iter().map(|ph| ph.steps).sum();
         assert_eq!(total, (p.total_s() / p.timestep_s).round() as usize);
     }

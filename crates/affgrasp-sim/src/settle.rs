@@ -135,7 +135,10 @@ fn check_finite(palm_pose: &Isometry3<f64>, joints: &HandJoints) -> Result<(), S
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         return Err(SimError::NonFinite {
             what: "hand joint",
-            detail: format!("entry {i} of [swivel, f1 proximal, f1 distal, f2 proximal, f2 distal, thumb proximal, thumb distal] is {}", values[i]),
+            detail: format!(
+                "entry {i} of [swivel, f1 proximal, f1 distal, f2 proximal, f2 distal, thumb proximal, thumb distal] is {}",
+                values[i]
+            ),
         });
     }
     Ok(())
@@ -146,12 +149,7 @@ fn drive_fingers(world: &mut PhysicsWorld, hand: &HandBodies, t: f64, params: &S
     for motor in &hand.motors {
         let target = flexion_target(motor.open, motor.planned, t, params);
         if let Some(joint) = world.impulse_joints.get_mut(motor.joint, false) {
-            joint.data.set_motor_position(
-                JointAxis::AngX,
-                target as f32,
-                params.finger_stiffness as f32,
-                params.finger_damping as f32,
-            );
+            joint.data.set_motor_position(JointAxis::AngX, target as f32, params.finger_stiffness as f32, params.finger_damping as f32);
         }
     }
 }
@@ -186,10 +184,7 @@ fn frame(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle, t_s: 
 fn relative(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle) -> (Point3<f64>, UnitQuaternion<f64>) {
     let palm = body_pose(world, hand.palm);
     let pose = body_pose(world, object);
-    let local_com = world
-        .bodies
-        .get(object)
-        .map_or_else(Vector3::zeros, |rb| vector_from_parry(rb.local_center_of_mass()));
+    let local_com = world.bodies.get(object).map_or_else(Vector3::zeros, |rb| vector_from_parry(rb.local_center_of_mass()));
     let com = pose * Point3::from(local_com);
     (palm.inverse_transform_point(&com), palm.rotation.inverse() * pose.rotation)
 }

@@ -6,12 +6,7 @@ use affgrasp_sim::{settle, SettleParams, SimError};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 
 fn tetrahedron(scale: f64) -> TriMesh {
-    let v = vec![
-        Point3::new(0.0, 0.0, 0.0),
-        Point3::new(scale, 0.0, 0.0),
-        Point3::new(0.0, scale, 0.0),
-        Point3::new(0.0, 0.0, scale),
-    ];
+    let v = vec![Point3::new(0.0, 0.0, 0.0), Point3::new(scale, 0.0, 0.0), Point3::new(0.0, scale, 0.0), Point3::new(0.0, 0.0, scale)];
     TriMesh::new(v, vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]).unwrap()
 }
 

@@ -29,10 +29,7 @@ fn planned_mug_grasp_holds_and_the_same_grasp_away_from_the_mug_drops_it() {
     let params = SettleParams::default();
     let held = settle(&sdh, &mesh, &grasp.palm_pose, &grasp.joints, &params).unwrap();
     let names: Vec<_> = held.phases.iter().map(|p| p.name).collect();
-    assert_eq!(
-        names,
-        ["close", "gravity +x", "gravity -x", "gravity +y", "gravity -y", "gravity +z", "gravity -z", "shake"]
-    );
+    assert_eq!(names, ["close", "gravity +x", "gravity -x", "gravity +y", "gravity -y", "gravity +z", "gravity -z", "shake"]);
     assert!(held.success, "{held:#?}");
     assert_eq!(held.fingers_in_contact, 3, "{:?}", held.finger_forces_n);
     assert!(held.drift_m < 0.01, "drift {} m", held.drift_m);

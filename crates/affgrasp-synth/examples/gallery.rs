@@ -39,10 +39,6 @@ fn main() -> Result<(), Box<dyn Error>> {
             std::fs::write(&path, to_obj(&o))?;
         }
     }
-    println!(
-        "wrote {} objects to {}",
-        per_class * ObjectClass::ALL.len() as u64,
-        out.display()
-    );
+    println!("wrote {} objects to {}", per_class * ObjectClass::ALL.len() as u64, out.display());
     Ok(())
 }

@@ -8,16 +8,9 @@ use std::error::Error;
 use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let per_class: u64 = std::env::args()
-        .nth(1)
-        .map(|a| a.parse())
-        .transpose()?
-        .unwrap_or(200);
+    let per_class: u64 = std::env::args().nth(1).map(|a| a.parse()).transpose()?.unwrap_or(200);
     let mut total = 0.0;
-    println!(
-        "{:<12} {:>10} {:>10} {:>10}",
-        "class", "mean ms", "max ms", "faces"
-    );
+    println!("{:<12} {:>10} {:>10} {:>10}", "class", "mean ms", "max ms", "faces");
     for class in ObjectClass::ALL {
         let (mut sum, mut max, mut faces) = (0.0f64, 0.0f64, 0usize);
         for seed in 0..per_class {
@@ -29,17 +22,8 @@ fn main() -> Result<(), Box<dyn Error>> {
             faces += o.mesh.faces().len();
         }
         total += sum;
-        println!(
-            "{:<12} {:>10.3} {:>10.3} {:>10}",
-            class.name(),
-            sum / per_class as f64,
-            max,
-            faces / per_class as usize
-        );
+        println!("{:<12} {:>10.3} {:>10.3} {:>10}", class.name(), sum / per_class as f64, max, faces / per_class as usize);
     }
-    println!(
-        "all classes: {:.3} ms per object on average",
-        total / (per_class * ObjectClass::ALL.len() as u64) as f64
-    );
+    println!("all classes: {:.3} ms per object on average", total / (per_class * ObjectClass::ALL.len() as u64) as f64);
     Ok(())
 }

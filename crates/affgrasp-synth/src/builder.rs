@@ -37,14 +37,7 @@ impl MeshBuilder {
     /// a tube whose rings grow away from `start` and shrink toward `end`, faces point outward.
     /// (For solids of revolution this is the same as the meridian keeping the material on its
     /// left, see [`crate::revolve`].)
-    pub(crate) fn loft(
-        &mut self,
-        part: PartId,
-        start: Point,
-        ring_size: usize,
-        rings: &[Point],
-        end: Point,
-    ) {
+    pub(crate) fn loft(&mut self, part: PartId, start: Point, ring_size: usize, rings: &[Point], end: Point) {
         let ring_count = rings.len() / ring_size;
         debug_assert!(ring_size >= 3 && ring_count >= 1 && ring_count * ring_size == rings.len());
         let (n, ring_count) = (ring_size as u32, ring_count as u32);
@@ -55,8 +48,7 @@ impl MeshBuilder {
         let ring_vertex = |ring: u32, j: u32| base + 1 + ring * n + (j % n);
         let first_face = self.faces.len();
         for j in 0..n {
-            self.faces
-                .push([base, ring_vertex(0, j + 1), ring_vertex(0, j)]);
+            self.faces.push([base, ring_vertex(0, j + 1), ring_vertex(0, j)]);
         }
         for ring in 0..ring_count - 1 {
             for j in 0..n {
@@ -70,11 +62,7 @@ impl MeshBuilder {
         }
         let end_index = base + 1 + ring_count * n;
         for j in 0..n {
-            self.faces.push([
-                end_index,
-                ring_vertex(ring_count - 1, j),
-                ring_vertex(ring_count - 1, j + 1),
-            ]);
+            self.faces.push([end_index, ring_vertex(ring_count - 1, j), ring_vertex(ring_count - 1, j + 1)]);
         }
         let added = self.faces.len() - first_face;
         self.face_parts.extend(std::iter::repeat_n(part.0, added));
@@ -84,28 +72,13 @@ impl MeshBuilder {
     /// packages the result.
     pub(crate) fn finish(self, class: ObjectClass, seed: u64) -> Result<SynthObject, SynthError> {
         if self.parts.len() > u16::MAX as usize + 1 {
-            return Err(SynthError::TooManyParts {
-                class,
-                seed,
-                count: self.parts.len(),
-            });
+            return Err(SynthError::TooManyParts { class, seed, count: self.parts.len() });
         }
-        let mesh =
-            TriMesh::new(self.vertices, self.faces).map_err(|source| SynthError::InvalidMesh {
-                class,
-                seed,
-                source,
-            })?;
+        let mesh = TriMesh::new(self.vertices, self.faces).map_err(|source| SynthError::InvalidMesh { class, seed, source })?;
         let (lo, hi) = mesh.aabb();
         let centre: Vector = (lo.coords + hi.coords) * 0.5;
         let mesh = mesh.map_vertices(|p| p - centre);
         let face_parts = self.face_parts.into_iter().map(|p| p as u16).collect();
-        Ok(SynthObject {
-            class,
-            seed,
-            mesh,
-            parts: self.parts,
-            face_parts,
-        })
+        Ok(SynthObject { class, seed, mesh, parts: self.parts, face_parts })
     }
 }

@@ -17,9 +17,5 @@ pub enum SynthError {
     },
     /// More parts than a `u16` face label can address (generators use a handful).
     #[error("generated {class} object for seed {seed} has {count} parts, more than the u16 part labels can index")]
-    TooManyParts {
-        class: ObjectClass,
-        seed: u64,
-        count: usize,
-    },
+    TooManyParts { class: ObjectClass, seed: u64, count: usize },
 }

@@ -42,10 +42,7 @@ pub struct SynthObject {
 impl SynthObject {
     /// The affordance label of every face of [`SynthObject::mesh`].
     pub fn face_affordances(&self) -> Vec<Affordance> {
-        self.face_parts
-            .iter()
-            .map(|&p| self.parts[p as usize].affordance)
-            .collect()
+        self.face_parts.iter().map(|&p| self.parts[p as usize].affordance).collect()
     }
 }
 

@@ -17,18 +17,12 @@ impl Profile {
         let v: Vec<f64> = knots.iter().map(|k| k.1).collect();
         let n = t.len();
         debug_assert!(n >= 2 && t.windows(2).all(|w| w[1] > w[0]));
-        let secant: Vec<f64> = (0..n - 1)
-            .map(|i| (v[i + 1] - v[i]) / (t[i + 1] - t[i]))
-            .collect();
+        let secant: Vec<f64> = (0..n - 1).map(|i| (v[i + 1] - v[i]) / (t[i + 1] - t[i])).collect();
         let mut slope = vec![0.0; n];
         slope[0] = secant[0];
         slope[n - 1] = secant[n - 2];
         for i in 1..n - 1 {
-            slope[i] = if secant[i - 1] * secant[i] <= 0.0 {
-                0.0
-            } else {
-                0.5 * (secant[i - 1] + secant[i])
-            };
+            slope[i] = if secant[i - 1] * secant[i] <= 0.0 { 0.0 } else { 0.5 * (secant[i - 1] + secant[i]) };
         }
         for i in 0..n - 1 {
             if secant[i] == 0.0 {
@@ -64,10 +58,7 @@ impl Profile {
         let h10 = s3 - 2.0 * s2 + s;
         let h01 = -2.0 * s3 + 3.0 * s2;
         let h11 = s3 - s2;
-        h00 * self.v[i]
-            + h10 * h * self.slope[i]
-            + h01 * self.v[i + 1]
-            + h11 * h * self.slope[i + 1]
+        h00 * self.v[i] + h10 * h * self.slope[i] + h01 * self.v[i + 1] + h11 * h * self.slope[i + 1]
     }
 }
 

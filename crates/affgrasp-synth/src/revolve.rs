@@ -42,25 +42,13 @@ pub(crate) fn revolve(
             rings.push(place(r, z, theta));
         }
     }
-    builder.loft(
-        part,
-        place(0.0, start_z, 0.0),
-        segments,
-        &rings,
-        place(0.0, end_z, 0.0),
-    );
+    builder.loft(part, place(0.0, start_z, 0.0), segments, &rings, place(0.0, end_z, 0.0));
 }
 
 /// Points of a quarter-ellipse corner, for rounding a meridian: the arc about `centre` with
 /// radii `(ar, az)` from angle `from` to `to` (radians, measured in the `(r, z)` plane from +r
 /// toward +z), `steps + 1` points including both ends.
-pub(crate) fn arc(
-    centre: (f64, f64),
-    radii: (f64, f64),
-    from: f64,
-    to: f64,
-    steps: usize,
-) -> impl Iterator<Item = (f64, f64)> {
+pub(crate) fn arc(centre: (f64, f64), radii: (f64, f64), from: f64, to: f64, steps: usize) -> impl Iterator<Item = (f64, f64)> {
     (0..=steps).map(move |i| {
         let a = from + (to - from) * i as f64 / steps as f64;
         (centre.0 + radii.0 * a.cos(), centre.1 + radii.1 * a.sin())

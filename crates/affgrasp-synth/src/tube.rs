@@ -40,14 +40,7 @@ pub(crate) fn xz_path_frame(tangent: Vector) -> (Vector, Vector) {
 /// Adds a tube `start` → `sections` (at least one) → `end`, `segments` points per ring. The
 /// ends are fans to `start` and `end`: pass the end sections' centres for flat ends, or the
 /// apex of a dome when the sections shrink toward the ends (see [`dome`]).
-pub(crate) fn tube(
-    builder: &mut MeshBuilder,
-    part: PartId,
-    start: Point,
-    sections: &[Section],
-    end: Point,
-    segments: usize,
-) {
+pub(crate) fn tube(builder: &mut MeshBuilder, part: PartId, start: Point, sections: &[Section], end: Point, segments: usize) {
     let mut rings = Vec::with_capacity(sections.len() * segments);
     for s in sections {
         for j in 0..segments {
@@ -71,17 +64,9 @@ pub(crate) fn dome(distance_from_end: f64, radius: f64) -> f64 {
 /// (at `length`): dense near the ends so the domes are round, `body_steps` in between. The
 /// stations exclude a domed end itself (that is where the dome's apex, the cap point, goes);
 /// a radius of 0 means a flat end, whose station (0 or `length`) is included.
-pub(crate) fn domed_stations(
-    length: f64,
-    r0: f64,
-    r1: f64,
-    dome_steps: usize,
-    body_steps: usize,
-) -> Vec<f64> {
+pub(crate) fn domed_stations(length: f64, r0: f64, r1: f64, dome_steps: usize, body_steps: usize) -> Vec<f64> {
     // Cosine spacing inside each dome puts more stations where the curvature is highest.
-    let dome_offset = |r: f64, i: usize| {
-        r * (1.0 - (std::f64::consts::FRAC_PI_2 * i as f64 / dome_steps as f64).cos())
-    };
+    let dome_offset = |r: f64, i: usize| r * (1.0 - (std::f64::consts::FRAC_PI_2 * i as f64 / dome_steps as f64).cos());
     let mut xs = Vec::with_capacity(2 * dome_steps + body_steps + 1);
     if r0 > 0.0 {
         xs.extend((1..=dome_steps).map(|i| dome_offset(r0, i)));

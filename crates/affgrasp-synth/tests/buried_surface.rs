@@ -26,14 +26,7 @@ fn winding_number(mesh: &TriMesh, p: &Point) -> f64 {
 
 /// The faces of part `index` as their own mesh.
 fn part_mesh(o: &SynthObject, index: usize) -> TriMesh {
-    let faces = o
-        .mesh
-        .faces()
-        .iter()
-        .zip(&o.face_parts)
-        .filter(|(_, &p)| p as usize == index)
-        .map(|(f, _)| *f)
-        .collect();
+    let faces = o.mesh.faces().iter().zip(&o.face_parts).filter(|(_, &p)| p as usize == index).map(|(f, _)| *f).collect();
     TriMesh::new(o.mesh.vertices().to_vec(), faces).unwrap()
 }
 
@@ -47,10 +40,7 @@ fn buried_share(o: &SynthObject) -> f64 {
         let [a, b, c] = o.mesh.triangle(i);
         let centroid = Point::from((a.coords + b.coords + c.coords) / 3.0);
         let label = o.parts[part as usize].affordance;
-        let inside_other = parts
-            .iter()
-            .enumerate()
-            .any(|(j, m)| o.parts[j].affordance != label && winding_number(m, &centroid) > 0.5);
+        let inside_other = parts.iter().enumerate().any(|(j, m)| o.parts[j].affordance != label && winding_number(m, &centroid) > 0.5);
         if inside_other {
             buried += area;
         }
@@ -64,16 +54,8 @@ fn little_surface_is_buried_inside_other_parts() {
         for seed in 0..3 {
             let o = generate(class, seed).unwrap();
             let share = buried_share(&o);
-            println!(
-                "{:<12} seed {seed}: {:.2} % of the surface is inside a differently labelled part",
-                class.name(),
-                100.0 * share
-            );
-            assert!(
-                share < MAX_BURIED_SHARE,
-                "{class} seed {seed}: {:.1} % of the surface is buried",
-                100.0 * share
-            );
+            println!("{:<12} seed {seed}: {:.2} % of the surface is inside a differently labelled part", class.name(), 100.0 * share);
+            assert!(share < MAX_BURIED_SHARE, "{class} seed {seed}: {:.1} % of the surface is buried", 100.0 * share);
         }
     }
 }

@@ -57,19 +57,8 @@ fn for_all(mut check: impl FnMut(&SynthObject)) {
 #[test]
 fn every_mesh_is_closed_with_positive_volume() {
     for_all(|o| {
-        assert!(
-            o.mesh.is_closed(),
-            "{} seed {} is not closed",
-            o.class,
-            o.seed
-        );
-        assert!(
-            o.mesh.signed_volume() > 0.0,
-            "{} seed {} has volume {}",
-            o.class,
-            o.seed,
-            o.mesh.signed_volume()
-        );
+        assert!(o.mesh.is_closed(), "{} seed {} is not closed", o.class, o.seed);
+        assert!(o.mesh.signed_volume() > 0.0, "{} seed {} has volume {}", o.class, o.seed, o.mesh.signed_volume());
     });
 }
 
@@ -77,29 +66,11 @@ fn every_mesh_is_closed_with_positive_volume() {
 fn every_part_is_closed_with_positive_volume() {
     for_all(|o| {
         for (index, part) in o.parts.iter().enumerate() {
-            let faces: Vec<[u32; 3]> = o
-                .mesh
-                .faces()
-                .iter()
-                .zip(&o.face_parts)
-                .filter(|(_, &p)| p as usize == index)
-                .map(|(f, _)| *f)
-                .collect();
+            let faces: Vec<[u32; 3]> =
+                o.mesh.faces().iter().zip(&o.face_parts).filter(|(_, &p)| p as usize == index).map(|(f, _)| *f).collect();
             let sub = affgrasp_geometry::TriMesh::new(o.mesh.vertices().to_vec(), faces).unwrap();
-            assert!(
-                sub.is_closed(),
-                "{} seed {}: part {} is not closed",
-                o.class,
-                o.seed,
-                part.name
-            );
-            assert!(
-                sub.signed_volume() > 0.0,
-                "{} seed {}: part {} is inside out",
-                o.class,
-                o.seed,
-                part.name
-            );
+            assert!(sub.is_closed(), "{} seed {}: part {} is not closed", o.class, o.seed, part.name);
+            assert!(sub.signed_volume() > 0.0, "{} seed {}: part {} is inside out", o.class, o.seed, part.name);
         }
     });
 }
@@ -118,12 +89,7 @@ fn bounding_box_is_centred_at_the_origin() {
     for_all(|o| {
         let (lo, hi) = o.mesh.aabb();
         let centre = (lo.coords + hi.coords) * 0.5;
-        assert!(
-            centre.norm() < 1e-9,
-            "{} seed {}: centre {centre:?}",
-            o.class,
-            o.seed
-        );
+        assert!(centre.norm() < 1e-9, "{} seed {}: centre {centre:?}", o.class, o.seed);
     });
 }
 
@@ -131,13 +97,7 @@ fn bounding_box_is_centred_at_the_origin() {
 fn expected_affordances_are_present() {
     for_all(|o| {
         let found: BTreeSet<Affordance> = o.face_affordances().into_iter().collect();
-        assert_eq!(
-            found,
-            expected_affordances(o.class),
-            "{} seed {}",
-            o.class,
-            o.seed
-        );
+        assert_eq!(found, expected_affordances(o.class), "{} seed {}", o.class, o.seed);
     });
 }
 
@@ -146,12 +106,7 @@ fn extents_are_realistic() {
     for_all(|o| {
         let e = extents(o);
         for (axis, (&v, (lo, hi))) in e.iter().zip(extent_ranges(o.class)).enumerate() {
-            assert!(
-                (lo..=hi).contains(&v),
-                "{} seed {}: extent along axis {axis} is {v:.4} m, expected {lo}..{hi}",
-                o.class,
-                o.seed
-            );
+            assert!((lo..=hi).contains(&v), "{} seed {}: extent along axis {axis} is {v:.4} m, expected {lo}..{hi}", o.class, o.seed);
         }
     });
 }
@@ -160,25 +115,14 @@ fn extents_are_realistic() {
 fn face_counts_are_moderate() {
     for_all(|o| {
         let n = o.mesh.faces().len();
-        assert!(
-            (800..=6500).contains(&n),
-            "{} seed {}: {n} faces",
-            o.class,
-            o.seed
-        );
+        assert!((800..=6500).contains(&n), "{} seed {}: {n} faces", o.class, o.seed);
     });
 }
 
 #[test]
 fn no_degenerate_faces() {
     for_all(|o| {
-        let tiny = (0..o.mesh.faces().len())
-            .filter(|&i| o.mesh.face_area(i) < 1e-14)
-            .count();
-        assert_eq!(
-            tiny, 0,
-            "{} seed {}: {tiny} zero-area faces",
-            o.class, o.seed
-        );
+        let tiny = (0..o.mesh.faces().len()).filter(|&i| o.mesh.face_area(i) < 1e-14).count();
+        assert_eq!(tiny, 0, "{} seed {}: {tiny} zero-area faces", o.class, o.seed);
     });
 }

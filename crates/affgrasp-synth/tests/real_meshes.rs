@@ -20,11 +20,7 @@ fn obj_vertices(path: &Path) -> Vec<[f64; 3]> {
     text.lines()
         .filter_map(|l| l.strip_prefix("v "))
         .map(|l| {
-            let c: Vec<f64> = l
-                .split_whitespace()
-                .take(3)
-                .map(|t| t.parse().expect("vertex coordinate"))
-                .collect();
+            let c: Vec<f64> = l.split_whitespace().take(3).map(|t| t.parse().expect("vertex coordinate")).collect();
             [c[0], c[1], c[2]]
         })
         .collect()
@@ -58,40 +54,25 @@ fn real_meshes_lie_within_the_generated_size_ranges() {
         println!("note: shared/meshes not found beside the repository; skipping the real-mesh comparison");
         return;
     };
-    let manifest: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
     let mut failures = Vec::new();
     for entry in manifest["meshes"].as_array().unwrap() {
         let class: ObjectClass = entry["class"].as_str().unwrap().parse().unwrap();
         let angle = -entry["rotation_deg_about_z"].as_f64().unwrap().to_radians();
         let (s, c) = angle.sin_cos();
         let vertices = obj_vertices(&dir.join(entry["file"].as_str().unwrap()));
-        let real = measures(
-            class,
-            extents(
-                vertices
-                    .iter()
-                    .map(|p| [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]),
-            ),
-        );
+        let real = measures(class, extents(vertices.iter().map(|p| [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]])));
         let mut lo = [f64::INFINITY; 3];
         let mut hi = [0.0f64; 3];
         for seed in 0..SEEDS {
             let o = generate(class, seed).unwrap();
-            let m = measures(
-                class,
-                extents(o.mesh.vertices().iter().map(|p| [p.x, p.y, p.z])),
-            );
+            let m = measures(class, extents(o.mesh.vertices().iter().map(|p| [p.x, p.y, p.z])));
             for k in 0..3 {
                 lo[k] = lo[k].min(m[k]);
                 hi[k] = hi[k].max(m[k]);
             }
         }
-        let names = if class.is_rotationally_symmetric() {
-            ["xy major", "xy minor", "height"]
-        } else {
-            ["x", "y", "z"]
-        };
+        let names = if class.is_rotationally_symmetric() { ["xy major", "xy minor", "height"] } else { ["x", "y", "z"] };
         for k in 0..3 {
             let ok = real[k] >= lo[k] * (1.0 - SLACK) && real[k] <= hi[k] * (1.0 + SLACK);
             println!(
@@ -108,8 +89,5 @@ fn real_meshes_lie_within_the_generated_size_ranges() {
             }
         }
     }
-    assert!(
-        failures.is_empty(),
-        "real meshes outside the generated range: {failures:?}"
-    );
+    assert!(failures.is_empty(), "real meshes outside the generated range: {failures:?}");
 }

@@ -43,8 +43,7 @@ pub fn part_crop(
         return Err(VoxelError::Length { what: "part mask", got: part.len(), expected: points.len() });
     }
     // The part's bounding sub-volume (its points' bounding box, within the object's grid).
-    let part_points: Vec<Point> =
-        points.iter().zip(part).filter(|(p, &m)| m && object.voxel_of(p).is_some()).map(|(p, _)| *p).collect();
+    let part_points: Vec<Point> = points.iter().zip(part).filter(|(p, &m)| m && object.voxel_of(p).is_some()).map(|(p, _)| *p).collect();
     if part_points.is_empty() {
         return Err(VoxelError::EmptyPart);
     }
@@ -53,11 +52,8 @@ pub fn part_crop(
     // A part of a single voxel's size still gets a finite zoom.
     let longest = (box_hi - box_lo).max().max(object.voxel_size);
     // Everything of the object inside the sub-volume, relative to its centre.
-    let inside: Vec<Vector3<f64>> = points
-        .iter()
-        .filter(|p| (0..3).all(|a| p[a] >= box_lo[a] && p[a] <= box_hi[a]))
-        .map(|p| p - centre)
-        .collect();
+    let inside: Vec<Vector3<f64>> =
+        points.iter().filter(|p| (0..3).all(|a| p[a] >= box_lo[a] && p[a] <= box_hi[a])).map(|p| p - centre).collect();
     let (fill, rotation, shift) = match augment {
         None => (1.0, Rotation3::identity(), Vector3::zeros()),
         Some((aug, rng)) => sample_augmentation(aug, rng)?,
@@ -72,10 +68,7 @@ pub fn part_crop(
     Ok(voxelize_with(&moved, &transform))
 }
 
-fn sample_augmentation(
-    aug: &CropAugmentation,
-    rng: &mut dyn rand::RngCore,
-) -> Result<(f64, Rotation3<f64>, Vector3<f64>), VoxelError> {
+fn sample_augmentation(aug: &CropAugmentation, rng: &mut dyn rand::RngCore) -> Result<(f64, Rotation3<f64>, Vector3<f64>), VoxelError> {
     let (a, b) = aug.fill;
     if !(0.0 < a && a <= b && b <= 1.0) {
         return Err(VoxelError::Parameter { name: "fill", reason: format!("({a}, {b}) is not a range within (0, 1]") });

@@ -8,11 +8,8 @@ pub fn voxel_labels(points: &[Point], labels: &[u8], transform: &GridTransform) 
         return Err(VoxelError::Length { what: "labels", got: labels.len(), expected: points.len() });
     }
     // Sorting (voxel, label) pairs groups each voxel's votes without a per-voxel histogram.
-    let mut votes: Vec<(u32, u8)> = points
-        .iter()
-        .zip(labels)
-        .filter_map(|(p, &l)| transform.voxel_of(p).map(|v| (VoxelGrid::index(v) as u32, l)))
-        .collect();
+    let mut votes: Vec<(u32, u8)> =
+        points.iter().zip(labels).filter_map(|(p, &l)| transform.voxel_of(p).map(|v| (VoxelGrid::index(v) as u32, l))).collect();
     votes.sort_unstable();
     let mut out = vec![0u8; GRID * GRID * GRID];
     for group in votes.chunk_by(|a, b| a.0 == b.0) {

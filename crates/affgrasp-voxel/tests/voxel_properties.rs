@@ -3,9 +3,8 @@ use affgrasp_voxel::*;
 use proptest::prelude::*;
 
 fn cloud_strategy() -> impl Strategy<Value = Vec<Point>> {
-    prop::collection::vec((-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64), 2..300).prop_map(|v| {
-        v.into_iter().map(|(x, y, z)| Point::new(x * 0.3, y * 0.1 + 0.5, z * 0.05)).collect()
-    })
+    prop::collection::vec((-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64), 2..300)
+        .prop_map(|v| v.into_iter().map(|(x, y, z)| Point::new(x * 0.3, y * 0.1 + 0.5, z * 0.05)).collect())
 }
 
 proptest! {
@@ -122,7 +121,8 @@ fn voxelize_rejects_unusable_clouds() {
 #[test]
 fn voxel_labels_take_the_majority() {
     let t = GridTransform::centred(&Point::origin(), 0.01).unwrap();
-    let pts = vec![Point::new(0.001, 0.001, 0.001), Point::new(0.002, 0.002, 0.002), Point::new(0.003, 0.001, 0.001), Point::new(0.1, 0.1, 0.1)];
+    let pts =
+        vec![Point::new(0.001, 0.001, 0.001), Point::new(0.002, 0.002, 0.002), Point::new(0.003, 0.001, 0.001), Point::new(0.1, 0.1, 0.1)];
     let labels = voxel_labels(&pts, &[3, 1, 3, 5], &t).unwrap();
     assert_eq!(labels[VoxelGrid::index(t.voxel_of(&pts[0]).unwrap())], 3);
     assert_eq!(labels[VoxelGrid::index(t.voxel_of(&pts[3]).unwrap())], 5);

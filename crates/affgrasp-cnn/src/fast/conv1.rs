@@ -57,18 +57,9 @@ pub(crate) struct ActiveCells {
 }
 
 impl Conv1Plan {
-    pub(crate) fn new(
-        arch: &Architecture,
-        dims: &LayerDims,
-        conv1_weight: &[f32],
-        bias: &[f32],
-    ) -> Result<Self, CnnError> {
-        let (kernel, padding, channels) =
-            (arch.conv1.kernel, arch.conv1.padding, arch.conv1.channels);
-        if dims.grid > usize::from(u16::MAX)
-            || kernel > MAX_CONV1_KERNEL
-            || arch.pool1.kernel + kernel - 1 > 64
-        {
+    pub(crate) fn new(arch: &Architecture, dims: &LayerDims, conv1_weight: &[f32], bias: &[f32]) -> Result<Self, CnnError> {
+        let (kernel, padding, channels) = (arch.conv1.kernel, arch.conv1.padding, arch.conv1.channels);
+        if dims.grid > usize::from(u16::MAX) || kernel > MAX_CONV1_KERNEL || arch.pool1.kernel + kernel - 1 > 64 {
             return Err(CnnError::InvalidArchitecture(format!(
                 "the engine supports grids up to {}, conv1 kernels up to {MAX_CONV1_KERNEL} and \
                  pool1 kernel + conv1 kernel − 1 ≤ 64 (got grid {}, conv1 kernel {kernel}, pool1 kernel {})",
@@ -77,18 +68,12 @@ impl Conv1Plan {
                 arch.pool1.kernel
             )));
         }
-        let cell_windows: Vec<Range<usize>> = (0..dims.pool1)
-            .map(|i| pool_window(i, dims.conv1, arch.pool1))
-            .collect();
+        let cell_windows: Vec<Range<usize>> = (0..dims.pool1).map(|i| pool_window(i, dims.conv1, arch.pool1)).collect();
         // conv1 position q reads input coordinates q − pad ..= q − pad + kernel − 1.
         let cells_of_coord = (0..dims.grid)
             .map(|x| {
-                let reaches =
-                    |w: &Range<usize>| x + padding >= w.start && x + padding < w.end - 1 + kernel;
-                match (
-                    cell_windows.iter().position(reaches),
-                    cell_windows.iter().rposition(reaches),
-                ) {
+                let reaches = |w: &Range<usize>| x + padding >= w.start && x + padding < w.end - 1 + kernel;
+                match (cell_windows.iter().position(reaches), cell_windows.iter().rposition(reaches)) {
                     (Some(lo), Some(hi)) => (lo, hi),
                     _ => (1, 0),
                 }
@@ -100,10 +85,7 @@ impl Conv1Plan {
             for pattern in 0..patterns {
                 for c in 0..channels {
                     let taps = &conv1_weight[(c * kernel * kernel + kxy) * kernel..][..kernel];
-                    let sum: f64 = (0..kernel)
-                        .filter(|kz| pattern >> kz & 1 == 1)
-                        .map(|kz| f64::from(taps[kz]))
-                        .sum();
+                    let sum: f64 = (0..kernel).filter(|kz| pattern >> kz & 1 == 1).map(|kz| f64::from(taps[kz])).sum();
                     tap_table[(kxy * patterns + pattern) * channels + c] = sum as f32;
                 }
             }
@@ -132,12 +114,7 @@ impl Conv1Plan {
 
     /// Reads `grid` (`index` names it in errors) into bit rows and finds its active cells.
     /// Returns `false` for an empty grid, leaving `out` without active cells.
-    pub(crate) fn scan(
-        &self,
-        grid: &[u8],
-        index: usize,
-        out: &mut ActiveCells,
-    ) -> Result<bool, CnnError> {
+    pub(crate) fn scan(&self, grid: &[u8], index: usize, out: &mut ActiveCells) -> Result<bool, CnnError> {
         let (n, p, wpr) = (self.grid, self.padding, self.words_per_row);
         out.occupied.clear();
         out.coords.clear();
@@ -146,9 +123,7 @@ impl Conv1Plan {
         for (row_index, row) in grid.chunks_exact(n).enumerate() {
             // Inputs are mostly empty: test eight voxels at a time.
             let mut chunks = row.chunks_exact(8);
-            let all_zero = chunks
-                .by_ref()
-                .all(|c| u64::from_ne_bytes(c.try_into().expect("8 bytes")) == 0);
+            let all_zero = chunks.by_ref().all(|c| u64::from_ne_bytes(c.try_into().expect("8 bytes")) == 0);
             if all_zero && chunks.remainder().iter().all(|&v| v == 0) {
                 continue;
             }
@@ -161,13 +136,7 @@ impl Conv1Plan {
                         out.occupied.push([x as u16, y as u16, z as u16]);
                         bits[(z + p) / 64] |= 1 << ((z + p) % 64);
                     }
-                    value => {
-                        return Err(CnnError::NonBinaryVoxel {
-                            index,
-                            voxel: row_index * n + z,
-                            value,
-                        })
-                    }
+                    value => return Err(CnnError::NonBinaryVoxel { index, voxel: row_index * n + z, value }),
                 }
             }
         }
@@ -190,13 +159,7 @@ impl Conv1Plan {
                 }
             }
         }
-        out.coords.extend(
-            out.active_cell
-                .iter()
-                .enumerate()
-                .filter(|(_, &a)| a)
-                .map(|(cell, _)| [cell / (m * m), cell / m % m, cell % m]),
-        );
+        out.coords.extend(out.active_cell.iter().enumerate().filter(|(_, &a)| a).map(|(cell, _)| [cell / (m * m), cell / m % m, cell % m]));
         Ok(true)
     }
 
@@ -210,33 +173,18 @@ impl Conv1Plan {
             // The padded coordinate of tap k of conv1 output q is q + k: the cell reads padded
             // voxels origin .. origin + extent + k − 1 on each axis.
             let [side_x, side_y, span] = windows.map(|w| w.len() + k - 1);
-            let span_mask = if span == 64 {
-                u64::MAX
-            } else {
-                (1 << span) - 1
-            };
+            let span_mask = if span == 64 { u64::MAX } else { (1 << span) - 1 };
             out.patch.clear();
             for i in 0..side_x {
                 for j in 0..side_y {
-                    let row = ((windows[0].start + i) * self.padded + windows[1].start + j)
-                        * self.words_per_row;
-                    out.patch.push(
-                        bits_from(&out.rows[row..row + self.words_per_row], windows[2].start)
-                            & span_mask,
-                    );
+                    let row = ((windows[0].start + i) * self.padded + windows[1].start + j) * self.words_per_row;
+                    out.patch.push(bits_from(&out.rows[row..row + self.words_per_row], windows[2].start) & span_mask);
                 }
             }
-            let patch = CellPatch {
-                bits: &out.patch,
-                side_y,
-                extent: windows.map(|w| w.len()),
-                kernel: k,
-            };
+            let patch = CellPatch { bits: &out.patch, side_y, extent: windows.map(|w| w.len()), kernel: k };
             let row = &mut out.deviation[a * c1..(a + 1) * c1];
             kernel_impl.conv1_cell_max(&patch, &self.tap_table, &self.bias, row, &mut out.scratch);
-            row.iter_mut()
-                .zip(&self.relu_bias)
-                .for_each(|(r, rb)| *r = r.max(0.0) - rb);
+            row.iter_mut().zip(&self.relu_bias).for_each(|(r, rb)| *r = r.max(0.0) - rb);
         }
     }
 }

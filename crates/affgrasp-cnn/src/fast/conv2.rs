@@ -38,19 +38,8 @@ pub(crate) struct TapPairs {
 pub(crate) const BLOCK_ROWS: usize = 6;
 
 impl Conv2Plan {
-    pub(crate) fn new(
-        arch: &Architecture,
-        dims: &LayerDims,
-        weight: &[f32],
-        bias: &[f32],
-        relu_b1: &[f32],
-    ) -> Self {
-        let (kernel, padding, c1, c2) = (
-            arch.conv2.kernel,
-            arch.conv2.padding,
-            arch.conv1.channels,
-            arch.conv2.channels,
-        );
+    pub(crate) fn new(arch: &Architecture, dims: &LayerDims, weight: &[f32], bias: &[f32], relu_b1: &[f32]) -> Self {
+        let (kernel, padding, c1, c2) = (arch.conv2.kernel, arch.conv2.padding, arch.conv1.channels, arch.conv2.channels);
         let stride = c2.div_ceil(LANE_MULTIPLE) * LANE_MULTIPLE;
         let k3 = kernel.pow(3);
         let mut taps = vec![0.0; k3 * c1 * stride];
@@ -67,11 +56,7 @@ impl Conv2Plan {
         let tap_response: Vec<f64> = (0..k3)
             .flat_map(|k| {
                 let taps = &taps;
-                (0..c2).map(move |o| {
-                    (0..c1)
-                        .map(|c| f64::from(taps[(k * c1 + c) * stride + o]) * f64::from(relu_b1[c]))
-                        .sum::<f64>()
-                })
+                (0..c2).map(move |o| (0..c1).map(|c| f64::from(taps[(k * c1 + c) * stride + o]) * f64::from(relu_b1[c])).sum::<f64>())
             })
             .collect();
         // Taps of output p that land on a cell (not on padding): cell = p − pad + k ∈ [0, cells).
@@ -90,8 +75,7 @@ impl Conv2Plan {
                         for kx in taps_on_cells(px) {
                             for ky in taps_on_cells(py) {
                                 for kz in taps_on_cells(pz) {
-                                    sum +=
-                                        tap_response[((kx * kernel + ky) * kernel + kz) * c2 + o];
+                                    sum += tap_response[((kx * kernel + ky) * kernel + kz) * c2 + o];
                                 }
                             }
                         }
@@ -100,35 +84,14 @@ impl Conv2Plan {
                 }
             }
         }
-        Conv2Plan {
-            kernel,
-            padding,
-            in_channels: c1,
-            stride,
-            needed,
-            taps,
-            background,
-        }
+        Conv2Plan { kernel, padding, in_channels: c1, stride, needed, taps, background }
     }
 
     /// conv2's output, `[x][y][z][stride]` over `needed³`, for the given active cells and deviations.
-    pub(crate) fn output(
-        &self,
-        kernel_impl: Kernel,
-        coords: &[[usize; 3]],
-        deviation: &[f32],
-        pairs: &mut TapPairs,
-        out: &mut Vec<f32>,
-    ) {
+    pub(crate) fn output(&self, kernel_impl: Kernel, coords: &[[usize; 3]], deviation: &[f32], pairs: &mut TapPairs, out: &mut Vec<f32>) {
         out.clear();
         out.extend_from_slice(&self.background);
-        let (k, pad, needed, c1, stride) = (
-            self.kernel,
-            self.padding,
-            self.needed,
-            self.in_channels,
-            self.stride,
-        );
+        let (k, pad, needed, c1, stride) = (self.kernel, self.padding, self.needed, self.in_channels, self.stride);
         for kx in 0..k {
             for ky in 0..k {
                 for kz in 0..k {
@@ -140,9 +103,7 @@ impl Conv2Plan {
                         let t = [kx, ky, kz];
                         if (0..3).all(|i| target[i] >= t[i] && target[i] - t[i] < needed) {
                             let [x, y, z] = [target[0] - kx, target[1] - ky, target[2] - kz];
-                            pairs
-                                .rows
-                                .push((a * c1, ((x * needed + y) * needed + z) * stride));
+                            pairs.rows.push((a * c1, ((x * needed + y) * needed + z) * stride));
                         }
                     }
                     let slab = &self.taps[tap * c1 * stride..(tap + 1) * c1 * stride];

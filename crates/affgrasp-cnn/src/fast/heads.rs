@@ -50,22 +50,14 @@ impl HeadsPlan {
         HeadsPlan {
             channels: arch.conv2.channels,
             pooled: dims.pool2,
-            windows: (0..dims.pool2)
-                .map(|i| pool_window(i, dims.conv2, arch.pool2))
-                .collect(),
+            windows: (0..dims.pool2).map(|i| pool_window(i, dims.conv2, arch.pool2)).collect(),
             heads: prepared,
         }
     }
 
     /// ReLU + max-pool of conv2's output (`[x][y][z][stride]` over `needed³`) into `features`,
     /// flattened in PyTorch order `[channel][x][y][z]`.
-    pub(crate) fn pool(
-        &self,
-        conv2: &[f32],
-        needed: usize,
-        stride: usize,
-        features: &mut Vec<f32>,
-    ) {
+    pub(crate) fn pool(&self, conv2: &[f32], needed: usize, stride: usize, features: &mut Vec<f32>) {
         let m = self.pooled;
         features.clear();
         features.resize(self.channels * m * m * m, 0.0);
@@ -78,8 +70,7 @@ impl HeadsPlan {
                     for x in wx.clone() {
                         for y in wy.clone() {
                             for z in wz.clone() {
-                                let row = &conv2[((x * needed + y) * needed + z) * stride..]
-                                    [..self.channels];
+                                let row = &conv2[((x * needed + y) * needed + z) * stride..][..self.channels];
                                 best.iter_mut().zip(row).for_each(|(b, &v)| *b = b.max(v));
                             }
                         }
@@ -102,10 +93,7 @@ impl HeadsPlan {
                 for (f, &value) in features.iter().enumerate() {
                     if value != 0.0 {
                         let column = &head.fc1_by_feature[f * head.hidden..(f + 1) * head.hidden];
-                        hidden
-                            .iter_mut()
-                            .zip(column)
-                            .for_each(|(h, &w)| *h += value * w);
+                        hidden.iter_mut().zip(column).for_each(|(h, &w)| *h += value * w);
                     }
                 }
                 hidden.iter_mut().for_each(|h| *h = h.max(0.0));

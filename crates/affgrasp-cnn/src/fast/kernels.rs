@@ -48,12 +48,7 @@ impl CellPatch<'_> {
     /// holding an occupied voxel, in increasing `(kx, ky)` order. An empty row would add table
     /// row 0, which is all zeros, so skipping it changes nothing.
     #[inline]
-    fn live_rows(
-        &self,
-        dx: usize,
-        dy: usize,
-        live: &mut [(u64, usize); MAX_CONV1_KERNEL.pow(2)],
-    ) -> usize {
+    fn live_rows(&self, dx: usize, dy: usize, live: &mut [(u64, usize); MAX_CONV1_KERNEL.pow(2)]) -> usize {
         let k = self.kernel;
         let mut count = 0;
         for kx in 0..k {
@@ -115,14 +110,7 @@ impl Kernel {
 
     /// See the module documentation: the pre-ReLU max of one cell into `out` (`c1` values).
     /// `table` is `[kx][ky][pattern][c1]` with `2^kernel` patterns.
-    pub(crate) fn conv1_cell_max(
-        self,
-        cell: &CellPatch,
-        table: &[f32],
-        bias: &[f32],
-        out: &mut [f32],
-        scratch: &mut Vec<f32>,
-    ) {
+    pub(crate) fn conv1_cell_max(self, cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32], scratch: &mut Vec<f32>) {
         let (c1, k) = (bias.len(), cell.kernel);
         assert!(k <= MAX_CONV1_KERNEL && cell.extent[2] + k - 1 <= 64);
         assert!(out.len() == c1 && table.len() == ((k * k) << k) * c1);
@@ -164,41 +152,24 @@ impl Kernel {
         stride: usize,
         out: &mut [f32],
     ) {
-        assert!(
-            block.len() <= BLOCK_ROWS
-                && stride.is_multiple_of(LANE_MULTIPLE)
-                && slab.len() == c1 * stride
-        );
+        assert!(block.len() <= BLOCK_ROWS && stride.is_multiple_of(LANE_MULTIPLE) && slab.len() == c1 * stride);
         for &(d, o) in block {
-            assert!(
-                d + c1 <= deviation.len() && o + stride <= out.len(),
-                "block row outside its buffer"
-            );
+            assert!(d + c1 <= deviation.len() && o + stride <= out.len(), "block row outside its buffer");
         }
         match self {
             Kernel::Portable => portable(deviation, c1, block, slab, stride, out),
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `detect` chose this variant only where the CPU has AVX2 and FMA, and the
             // assertions above keep every access in bounds.
-            Kernel::Avx2Fma => unsafe {
-                avx2::accumulate_block(deviation, c1, block, slab, stride, out)
-            },
+            Kernel::Avx2Fma => unsafe { avx2::accumulate_block(deviation, c1, block, slab, stride, out) },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above; `detect` chose this variant only where the CPU has AVX-512F.
-            Kernel::Avx512 => unsafe {
-                avx512::accumulate_block(deviation, c1, block, slab, stride, out)
-            },
+            Kernel::Avx512 => unsafe { avx512::accumulate_block(deviation, c1, block, slab, stride, out) },
         }
     }
 }
 
-fn portable_conv1_cell_max(
-    cell: &CellPatch,
-    table: &[f32],
-    bias: &[f32],
-    out: &mut [f32],
-    value: &mut Vec<f32>,
-) {
+fn portable_conv1_cell_max(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32], value: &mut Vec<f32>) {
     let (c1, mask) = (bias.len(), cell.tap_mask());
     let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
     out.fill(f32::NEG_INFINITY);
@@ -213,22 +184,13 @@ fn portable_conv1_cell_max(
                     let t = &table[(table_row + pattern) * c1..][..c1];
                     value.iter_mut().zip(t).for_each(|(v, &t)| *v += t);
                 }
-                out.iter_mut()
-                    .zip(value.iter())
-                    .for_each(|(o, &v)| *o = o.max(v));
+                out.iter_mut().zip(value.iter()).for_each(|(o, &v)| *o = o.max(v));
             }
         }
     }
 }
 
-fn portable(
-    deviation: &[f32],
-    c1: usize,
-    block: &[(usize, usize)],
-    slab: &[f32],
-    stride: usize,
-    out: &mut [f32],
-) {
+fn portable(deviation: &[f32], c1: usize, block: &[(usize, usize)], slab: &[f32], stride: usize, out: &mut [f32]) {
     for &(d, o) in block {
         let row = &deviation[d..d + c1];
         for lane0 in (0..stride).step_by(8) {
@@ -237,10 +199,7 @@ fn portable(
                 let w = &slab[c * stride + lane0..c * stride + lane0 + 8];
                 acc.iter_mut().zip(w).for_each(|(a, &w)| *a += dv * w);
             }
-            out[o + lane0..o + lane0 + 8]
-                .iter_mut()
-                .zip(acc)
-                .for_each(|(t, a)| *t += a);
+            out[o + lane0..o + lane0 + 8].iter_mut().zip(acc).for_each(|(t, a)| *t += a);
         }
     }
 }
@@ -258,12 +217,7 @@ mod avx2 {
     /// The CPU must support AVX2; the caller's assertions must hold (`table` =
     /// `[k²·2^k][8V]`, `bias` and `out` of length 8V, `cell.bits` covering the cell).
     #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn conv1_cell_max<const V: usize>(
-        cell: &CellPatch,
-        table: &[f32],
-        bias: &[f32],
-        out: &mut [f32],
-    ) {
+    pub(super) unsafe fn conv1_cell_max<const V: usize>(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
         let (mask, c1) = (cell.tap_mask(), 8 * V);
         let tp = table.as_ptr();
         let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
@@ -284,8 +238,7 @@ mod avx2 {
                         let mut v = [b; 2];
                         for &(bits, table_row) in &live[..count] {
                             for (p, vp) in v.iter_mut().enumerate() {
-                                let t =
-                                    tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
+                                let t = tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
                                 for j in 0..V {
                                     vp[j] = _mm256_add_ps(vp[j], _mm256_loadu_ps(t.add(8 * j)));
                                 }
@@ -353,15 +306,7 @@ mod avx2 {
 
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    unsafe fn rows<const R: usize>(
-        dp: *const f32,
-        d: &[usize; 6],
-        wp: *const f32,
-        c1: usize,
-        stride: usize,
-        op: *mut f32,
-        o: &[usize; 6],
-    ) {
+    unsafe fn rows<const R: usize>(dp: *const f32, d: &[usize; 6], wp: *const f32, c1: usize, stride: usize, op: *mut f32, o: &[usize; 6]) {
         // SAFETY (whole body): offsets stay within the bounds the caller guarantees.
         unsafe {
             let mut lane0 = 0;
@@ -379,10 +324,7 @@ mod avx2 {
                 for r in 0..R {
                     let t = op.add(o[r] + lane0);
                     _mm256_storeu_ps(t, _mm256_add_ps(_mm256_loadu_ps(t), acc[r][0]));
-                    _mm256_storeu_ps(
-                        t.add(8),
-                        _mm256_add_ps(_mm256_loadu_ps(t.add(8)), acc[r][1]),
-                    );
+                    _mm256_storeu_ps(t.add(8), _mm256_add_ps(_mm256_loadu_ps(t.add(8)), acc[r][1]));
                 }
                 lane0 += 16;
             }
@@ -391,8 +333,7 @@ mod avx2 {
                 for c in 0..c1 {
                     let w0 = _mm256_loadu_ps(wp.add(c * stride + lane0));
                     for r in 0..R {
-                        acc[r] =
-                            _mm256_fmadd_ps(_mm256_broadcast_ss(&*dp.add(d[r] + c)), w0, acc[r]);
+                        acc[r] = _mm256_fmadd_ps(_mm256_broadcast_ss(&*dp.add(d[r] + c)), w0, acc[r]);
                     }
                 }
                 for r in 0..R {
@@ -417,12 +358,7 @@ mod avx512 {
     /// The CPU must support AVX-512F; the caller's assertions must hold (`table` =
     /// `[k²·2^k][16V]`, `bias` and `out` of length 16V, `cell.bits` covering the cell).
     #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn conv1_cell_max<const V: usize>(
-        cell: &CellPatch,
-        table: &[f32],
-        bias: &[f32],
-        out: &mut [f32],
-    ) {
+    pub(super) unsafe fn conv1_cell_max<const V: usize>(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
         let (mask, c1) = (cell.tap_mask(), 16 * V);
         let tp = table.as_ptr();
         let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
@@ -443,8 +379,7 @@ mod avx512 {
                         let mut v = [b; 4];
                         for &(bits, table_row) in &live[..count] {
                             for (p, vp) in v.iter_mut().enumerate() {
-                                let t =
-                                    tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
+                                let t = tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
                                 for j in 0..V {
                                     vp[j] = _mm512_add_ps(vp[j], _mm512_loadu_ps(t.add(16 * j)));
                                 }
@@ -512,15 +447,7 @@ mod avx512 {
 
     #[target_feature(enable = "avx512f")]
     #[inline]
-    unsafe fn rows<const R: usize>(
-        dp: *const f32,
-        d: &[usize; 6],
-        wp: *const f32,
-        c1: usize,
-        stride: usize,
-        op: *mut f32,
-        o: &[usize; 6],
-    ) {
+    unsafe fn rows<const R: usize>(dp: *const f32, d: &[usize; 6], wp: *const f32, c1: usize, stride: usize, op: *mut f32, o: &[usize; 6]) {
         // SAFETY (whole body): offsets stay within the bounds the caller guarantees.
         unsafe {
             let mut lane0 = 0;
@@ -528,12 +455,7 @@ mod avx512 {
                 let mut acc = [[_mm512_setzero_ps(); 4]; R];
                 for c in 0..c1 {
                     let w = wp.add(c * stride + lane0);
-                    let wv = [
-                        _mm512_loadu_ps(w),
-                        _mm512_loadu_ps(w.add(16)),
-                        _mm512_loadu_ps(w.add(32)),
-                        _mm512_loadu_ps(w.add(48)),
-                    ];
+                    let wv = [_mm512_loadu_ps(w), _mm512_loadu_ps(w.add(16)), _mm512_loadu_ps(w.add(32)), _mm512_loadu_ps(w.add(48))];
                     for r in 0..R {
                         let dv = _mm512_set1_ps(*dp.add(d[r] + c));
                         for j in 0..4 {
@@ -544,10 +466,7 @@ mod avx512 {
                 for r in 0..R {
                     let t = op.add(o[r] + lane0);
                     for j in 0..4 {
-                        _mm512_storeu_ps(
-                            t.add(16 * j),
-                            _mm512_add_ps(_mm512_loadu_ps(t.add(16 * j)), acc[r][j]),
-                        );
+                        _mm512_storeu_ps(t.add(16 * j), _mm512_add_ps(_mm512_loadu_ps(t.add(16 * j)), acc[r][j]));
                     }
                 }
                 lane0 += 64;

@@ -52,49 +52,22 @@ impl Engine {
         Self::with_kernel(arch, weights, Kernel::detect())
     }
 
-    pub(crate) fn with_kernel(
-        arch: &Architecture,
-        weights: &NetworkWeights,
-        kernel: Kernel,
-    ) -> Result<Self, CnnError> {
+    pub(crate) fn with_kernel(arch: &Architecture, weights: &NetworkWeights, kernel: Kernel) -> Result<Self, CnnError> {
         let dims = arch.dims()?;
         let conv1 = Conv1Plan::new(arch, &dims, &weights.conv1_weight, &weights.conv1_bias)?;
-        let conv2 = Conv2Plan::new(
-            arch,
-            &dims,
-            &weights.conv2_weight,
-            &weights.conv2_bias,
-            conv1.relu_bias(),
-        );
+        let conv2 = Conv2Plan::new(arch, &dims, &weights.conv2_weight, &weights.conv2_bias, conv1.relu_bias());
         let heads = HeadsPlan::new(arch, &dims, &weights.heads);
-        let mut engine = Engine {
-            grid_side: arch.grid_size,
-            grid_voxels: arch.grid_voxels(),
-            conv1,
-            conv2,
-            heads,
-            kernel,
-            empty_output: Vec::new(),
-        };
+        let mut engine =
+            Engine { grid_side: arch.grid_size, grid_voxels: arch.grid_voxels(), conv1, conv2, heads, kernel, empty_output: Vec::new() };
         let mut ws = Workspace::default();
         engine.empty_output = engine.evaluate_active_cells(&mut ws);
         Ok(engine)
     }
 
     /// Each head's probabilities for one grid (`index` names the grid in errors).
-    pub(crate) fn forward(
-        &self,
-        grid: &[u8],
-        index: usize,
-        ws: &mut Workspace,
-    ) -> Result<Vec<Vec<f32>>, CnnError> {
+    pub(crate) fn forward(&self, grid: &[u8], index: usize, ws: &mut Workspace) -> Result<Vec<Vec<f32>>, CnnError> {
         if grid.len() != self.grid_voxels {
-            return Err(CnnError::GridSize {
-                index,
-                expected: self.grid_voxels,
-                found: grid.len(),
-                side: self.grid_side,
-            });
+            return Err(CnnError::GridSize { index, expected: self.grid_voxels, found: grid.len(), side: self.grid_side });
         }
         if !self.conv1.scan(grid, index, &mut ws.cells)? {
             return Ok(self.empty_output.clone());
@@ -104,35 +77,16 @@ impl Engine {
     }
 
     /// Runs `forward` on every grid in parallel; the first failing grid (lowest index) is reported.
-    pub(crate) fn forward_many<G: AsRef<[u8]> + Sync>(
-        &self,
-        grids: &[G],
-    ) -> Result<Vec<Vec<Vec<f32>>>, CnnError> {
-        let results: Vec<Result<Vec<Vec<f32>>, CnnError>> = grids
-            .par_iter()
-            .enumerate()
-            .map_init(Workspace::default, |ws, (i, grid)| {
-                self.forward(grid.as_ref(), i, ws)
-            })
-            .collect();
+    pub(crate) fn forward_many<G: AsRef<[u8]> + Sync>(&self, grids: &[G]) -> Result<Vec<Vec<Vec<f32>>>, CnnError> {
+        let results: Vec<Result<Vec<Vec<f32>>, CnnError>> =
+            grids.par_iter().enumerate().map_init(Workspace::default, |ws, (i, grid)| self.forward(grid.as_ref(), i, ws)).collect();
         results.into_iter().collect()
     }
 
     fn evaluate_active_cells(&self, ws: &mut Workspace) -> Vec<Vec<f32>> {
         let cells = &ws.cells;
-        self.conv2.output(
-            self.kernel,
-            &cells.coords,
-            &cells.deviation,
-            &mut ws.pairs,
-            &mut ws.conv2,
-        );
-        self.heads.pool(
-            &ws.conv2,
-            self.conv2.needed,
-            self.conv2.stride,
-            &mut ws.features,
-        );
+        self.conv2.output(self.kernel, &cells.coords, &cells.deviation, &mut ws.pairs, &mut ws.conv2);
+        self.heads.pool(&ws.conv2, self.conv2.needed, self.conv2.stride, &mut ws.features);
         self.heads.evaluate(&ws.features)
     }
 }

@@ -2,10 +2,7 @@
 
 use super::kernels::Kernel;
 use super::{Engine, Workspace};
-use crate::{
-    reference, Architecture, ConvSpec, HeadSpec, NetworkKind, NetworkWeights, PoolRounding,
-    PoolSpec,
-};
+use crate::{reference, Architecture, ConvSpec, HeadSpec, NetworkKind, NetworkWeights, PoolRounding, PoolSpec};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -14,11 +11,7 @@ fn small_architecture() -> impl Strategy<Value = Architecture> {
     // Channel counts include the multiples of 8 and 16 that take the SIMD paths (conv1 rows in
     // registers; conv2 blocks of 64 channels).
     let conv = |channels: BoxedStrategy<usize>| {
-        (channels, 1usize..=4, 0usize..=3).prop_map(|(channels, kernel, padding)| ConvSpec {
-            channels,
-            kernel,
-            padding,
-        })
+        (channels, 1usize..=4, 0usize..=3).prop_map(|(channels, kernel, padding)| ConvSpec { channels, kernel, padding })
     };
     let conv1_channels = prop_oneof![1usize..=5, Just(8), Just(16), Just(32)].boxed();
     let conv2_channels = prop_oneof![1usize..=19, Just(24), Just(64), Just(72)].boxed();
@@ -32,42 +25,30 @@ fn small_architecture() -> impl Strategy<Value = Architecture> {
         prop::bool::ANY,
         prop::collection::vec((1usize..=5, 1usize..=4), 1..=2),
     )
-        .prop_map(
-            |(grid_size, conv1, pool1, conv2, pool2, ceil, heads)| Architecture {
-                kind: if heads.len() == 1 {
-                    NetworkKind::AffCnn
-                } else {
-                    NetworkKind::CoCnn
-                },
-                grid_size,
-                conv1,
-                pool1,
-                conv2,
-                pool2,
-                pool_rounding: if ceil {
-                    PoolRounding::Ceil
-                } else {
-                    PoolRounding::Floor
-                },
-                heads: heads
-                    .into_iter()
-                    .enumerate()
-                    .map(|(i, (hidden, labels))| HeadSpec {
-                        name: format!("head{i}"),
-                        hidden,
-                        labels: (0..labels).map(|l| l.to_string()).collect(),
-                    })
-                    .collect(),
-            },
-        )
+        .prop_map(|(grid_size, conv1, pool1, conv2, pool2, ceil, heads)| Architecture {
+            kind: if heads.len() == 1 { NetworkKind::AffCnn } else { NetworkKind::CoCnn },
+            grid_size,
+            conv1,
+            pool1,
+            conv2,
+            pool2,
+            pool_rounding: if ceil { PoolRounding::Ceil } else { PoolRounding::Floor },
+            heads: heads
+                .into_iter()
+                .enumerate()
+                .map(|(i, (hidden, labels))| HeadSpec {
+                    name: format!("head{i}"),
+                    hidden,
+                    labels: (0..labels).map(|l| l.to_string()).collect(),
+                })
+                .collect(),
+        })
         .prop_filter("layers must not vanish", |a| a.dims().is_ok())
 }
 
 fn random_grid(side: usize, density: f64, seed: u64) -> Vec<u8> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..side.pow(3))
-        .map(|_| u8::from(rng.random_bool(density)))
-        .collect()
+    (0..side.pow(3)).map(|_| u8::from(rng.random_bool(density))).collect()
 }
 
 /// The fast path's trunk features (ReLU + pool2 output) for one grid.
@@ -76,28 +57,14 @@ fn fast_features(engine: &Engine, grid: &[u8]) -> Vec<f32> {
     if engine.conv1.scan(grid, 0, &mut ws.cells).unwrap() {
         engine.conv1.deviations(engine.kernel, &mut ws.cells);
     }
-    engine.conv2.output(
-        engine.kernel,
-        &ws.cells.coords,
-        &ws.cells.deviation,
-        &mut ws.pairs,
-        &mut ws.conv2,
-    );
-    engine.heads.pool(
-        &ws.conv2,
-        engine.conv2.needed,
-        engine.conv2.stride,
-        &mut ws.features,
-    );
+    engine.conv2.output(engine.kernel, &ws.cells.coords, &ws.cells.deviation, &mut ws.pairs, &mut ws.conv2);
+    engine.heads.pool(&ws.conv2, engine.conv2.needed, engine.conv2.stride, &mut ws.features);
     ws.features
 }
 
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f32::max)
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
 }
 
 proptest! {
@@ -146,9 +113,7 @@ fn kernels_agree_on_a_paper_size_block() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let (c1, stride) = (32, 64);
     let deviation: Vec<f32> = (0..7 * c1).map(|_| rng.random_range(-1.0..1.0)).collect();
-    let slab: Vec<f32> = (0..c1 * stride)
-        .map(|_| rng.random_range(-1.0..1.0))
-        .collect();
+    let slab: Vec<f32> = (0..c1 * stride).map(|_| rng.random_range(-1.0..1.0)).collect();
     let block: Vec<(usize, usize)> = (0..7).map(|r| (r * c1, (6 - r) * stride)).collect();
     let mut results = Vec::new();
     for kernel in Kernel::available() {
@@ -159,15 +124,9 @@ fn kernels_agree_on_a_paper_size_block() {
     }
     for (r, &(d, o)) in block.iter().enumerate() {
         for j in 0..stride {
-            let exact: f64 = 0.5
-                + (0..c1)
-                    .map(|c| f64::from(deviation[d + c]) * f64::from(slab[c * stride + j]))
-                    .sum::<f64>();
+            let exact: f64 = 0.5 + (0..c1).map(|c| f64::from(deviation[d + c]) * f64::from(slab[c * stride + j])).sum::<f64>();
             for out in &results {
-                assert!(
-                    (f64::from(out[o + j]) - exact).abs() < 1e-5,
-                    "row {r} lane {j}"
-                );
+                assert!((f64::from(out[o + j]) - exact).abs() < 1e-5, "row {r} lane {j}");
             }
         }
     }

@@ -114,23 +114,11 @@ fn parse_graph(bytes: &[u8]) -> Result<GraphProto<'_>, CnnError> {
     let mut fields = Fields::new(bytes);
     while let Some((field, value)) = fields.next_field()? {
         match field {
-            1 => graph
-                .nodes
-                .push(parse_node(value.bytes("GraphProto.node")?)?),
-            5 => graph
-                .initializers
-                .push(parse_tensor(value.bytes("GraphProto.initializer")?)?),
-            11 => graph
-                .inputs
-                .push(parse_value_info(value.bytes("GraphProto.input")?)?),
-            12 => graph
-                .outputs
-                .push(parse_value_info(value.bytes("GraphProto.output")?)?),
-            15 => {
-                return Err(CnnError::UnsupportedGraph(
-                    "sparse initializers are not supported".into(),
-                ))
-            }
+            1 => graph.nodes.push(parse_node(value.bytes("GraphProto.node")?)?),
+            5 => graph.initializers.push(parse_tensor(value.bytes("GraphProto.initializer")?)?),
+            11 => graph.inputs.push(parse_value_info(value.bytes("GraphProto.input")?)?),
+            12 => graph.outputs.push(parse_value_info(value.bytes("GraphProto.output")?)?),
+            15 => return Err(CnnError::UnsupportedGraph("sparse initializers are not supported".into())),
             _ => {}
         }
     }
@@ -146,9 +134,7 @@ fn parse_node(bytes: &[u8]) -> Result<NodeProto<'_>, CnnError> {
             2 => node.outputs.push(value.string("NodeProto.output")?),
             3 => node.name = value.string("NodeProto.name")?,
             4 => node.op_type = value.string("NodeProto.op_type")?,
-            5 => node
-                .attributes
-                .push(parse_attribute(value.bytes("NodeProto.attribute")?)?),
+            5 => node.attributes.push(parse_attribute(value.bytes("NodeProto.attribute")?)?),
             7 => node.domain = value.string("NodeProto.domain")?,
             _ => {}
         }
@@ -246,15 +232,9 @@ impl TensorProto<'_> {
         Ok(match self.raw_data {
             Some(raw) => {
                 if raw.len() % 4 != 0 {
-                    return Err(CnnError::OnnxWire(format!(
-                        "tensor `{}` raw_data has {} bytes",
-                        self.name,
-                        raw.len()
-                    )));
+                    return Err(CnnError::OnnxWire(format!("tensor `{}` raw_data has {} bytes", self.name, raw.len())));
                 }
-                raw.chunks_exact(4)
-                    .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-                    .collect()
+                raw.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
             }
             None => self.float_data.clone(),
         })
@@ -266,15 +246,9 @@ impl TensorProto<'_> {
         Ok(match self.raw_data {
             Some(raw) => {
                 if raw.len() % 8 != 0 {
-                    return Err(CnnError::OnnxWire(format!(
-                        "tensor `{}` raw_data has {} bytes",
-                        self.name,
-                        raw.len()
-                    )));
+                    return Err(CnnError::OnnxWire(format!("tensor `{}` raw_data has {} bytes", self.name, raw.len())));
                 }
-                raw.chunks_exact(8)
-                    .map(|c| i64::from_le_bytes(c.try_into().expect("8 bytes")))
-                    .collect()
+                raw.chunks_exact(8).map(|c| i64::from_le_bytes(c.try_into().expect("8 bytes"))).collect()
             }
             None => self.int64_data.clone(),
         })
@@ -288,10 +262,7 @@ impl TensorProto<'_> {
             )));
         }
         if self.data_type != dtype {
-            return Err(CnnError::UnsupportedDtype {
-                tensor: self.name.clone(),
-                dtype: dtype_name(self.data_type),
-            });
+            return Err(CnnError::UnsupportedDtype { tensor: self.name.clone(), dtype: dtype_name(self.data_type) });
         }
         Ok(())
     }
@@ -300,11 +271,7 @@ impl TensorProto<'_> {
     pub(crate) fn shape(&self) -> Result<Vec<usize>, CnnError> {
         self.dims
             .iter()
-            .map(|&d| {
-                usize::try_from(d).map_err(|_| {
-                    CnnError::OnnxWire(format!("tensor `{}` has dimension {d}", self.name))
-                })
-            })
+            .map(|&d| usize::try_from(d).map_err(|_| CnnError::OnnxWire(format!("tensor `{}` has dimension {d}", self.name))))
             .collect()
     }
 }

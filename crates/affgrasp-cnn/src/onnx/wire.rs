@@ -41,10 +41,7 @@ fn read_varint(buf: &[u8], pos: &mut usize) -> Result<u64, CnnError> {
 }
 
 fn take<'a>(buf: &'a [u8], pos: &mut usize, len: usize, what: &str) -> Result<&'a [u8], CnnError> {
-    let end = pos
-        .checked_add(len)
-        .filter(|&e| e <= buf.len())
-        .ok_or_else(|| truncated(what))?;
+    let end = pos.checked_add(len).filter(|&e| e <= buf.len()).ok_or_else(|| truncated(what))?;
     let bytes = &buf[*pos..end];
     *pos = end;
     Ok(bytes)
@@ -61,8 +58,7 @@ impl<'a> Fields<'a> {
             return Ok(None);
         }
         let key = read_varint(self.buf, &mut self.pos)?;
-        let field = u32::try_from(key >> 3)
-            .map_err(|_| CnnError::OnnxWire(format!("field number {} too large", key >> 3)))?;
+        let field = u32::try_from(key >> 3).map_err(|_| CnnError::OnnxWire(format!("field number {} too large", key >> 3)))?;
         let value = match key & 7 {
             0 => Value::Varint(read_varint(self.buf, &mut self.pos)?),
             1 => {
@@ -72,22 +68,13 @@ impl<'a> Fields<'a> {
             2 => {
                 let len = read_varint(self.buf, &mut self.pos)?;
                 let len = usize::try_from(len).map_err(|_| truncated("length-delimited field"))?;
-                Value::Bytes(take(
-                    self.buf,
-                    &mut self.pos,
-                    len,
-                    "length-delimited field",
-                )?)
+                Value::Bytes(take(self.buf, &mut self.pos, len, "length-delimited field")?)
             }
             5 => {
                 let b = take(self.buf, &mut self.pos, 4, "fixed32")?;
                 Value::Fixed32(u32::from_le_bytes(b.try_into().expect("4 bytes")))
             }
-            other => {
-                return Err(CnnError::OnnxWire(format!(
-                    "field {field} has unsupported wire type {other}"
-                )))
-            }
+            other => return Err(CnnError::OnnxWire(format!("field {field} has unsupported wire type {other}"))),
         };
         Ok(Some((field, value)))
     }
@@ -97,15 +84,12 @@ impl<'a> Value<'a> {
     pub(crate) fn bytes(self, what: &str) -> Result<&'a [u8], CnnError> {
         match self {
             Value::Bytes(b) => Ok(b),
-            _ => Err(CnnError::OnnxWire(format!(
-                "{what} is not length-delimited"
-            ))),
+            _ => Err(CnnError::OnnxWire(format!("{what} is not length-delimited"))),
         }
     }
 
     pub(crate) fn string(self, what: &str) -> Result<String, CnnError> {
-        String::from_utf8(self.bytes(what)?.to_vec())
-            .map_err(|_| CnnError::OnnxWire(format!("{what} is not UTF-8")))
+        String::from_utf8(self.bytes(what)?.to_vec()).map_err(|_| CnnError::OnnxWire(format!("{what} is not UTF-8")))
     }
 
     /// A varint read as a two's-complement int64 (protobuf `int64`/`int32`).
@@ -145,15 +129,9 @@ impl<'a> Value<'a> {
         match self {
             Value::Bytes(b) => {
                 if b.len() % 4 != 0 {
-                    return Err(CnnError::OnnxWire(format!(
-                        "packed {what} has {} bytes, not a multiple of 4",
-                        b.len()
-                    )));
+                    return Err(CnnError::OnnxWire(format!("packed {what} has {} bytes, not a multiple of 4", b.len())));
                 }
-                out.extend(
-                    b.chunks_exact(4)
-                        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
-                );
+                out.extend(b.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])));
                 Ok(())
             }
             v => {
@@ -186,9 +164,7 @@ mod tests {
     #[test]
     fn packed_and_unpacked_ints_read_the_same() {
         let mut packed = Vec::new();
-        Value::Bytes(&[0x03, 0x8e, 0x02])
-            .push_ints(&mut packed, "ints")
-            .unwrap();
+        Value::Bytes(&[0x03, 0x8e, 0x02]).push_ints(&mut packed, "ints").unwrap();
         let mut single = Vec::new();
         Value::Varint(3).push_ints(&mut single, "ints").unwrap();
         Value::Varint(270).push_ints(&mut single, "ints").unwrap();

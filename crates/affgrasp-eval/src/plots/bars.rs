@@ -57,7 +57,8 @@ pub fn render_bars(b: &Bars) -> Result<Chart, EvalError> {
     // Wide enough for the bars and for the widest category name under them.
     let label_w = b.categories.iter().map(|c| text_width(c, 1)).max().unwrap_or(0) as u32;
     let group = (bars_w + GROUP_GAP).max(label_w + 10);
-    let entries: Vec<(String, Mark)> = b.series.iter().enumerate().map(|(k, (name, _))| (name.to_string(), Mark::Swatch(SERIES[k]))).collect();
+    let entries: Vec<(String, Mark)> =
+        b.series.iter().enumerate().map(|(k, (name, _))| (name.to_string(), Mark::Swatch(SERIES[k]))).collect();
     let (legend_w, legend_h) = legend_size(&entries);
     // The legend sits between the title and the data, so bars reaching 1.0 never hide it; the
     // gap below it leaves room for the value written above a full bar.
@@ -78,9 +79,19 @@ pub fn render_bars(b: &Bars) -> Result<Chart, EvalError> {
                 Some(v) => {
                     let top = area.py(*v);
                     canvas.fill_rect(x + 1, top, i64::from(BAR_WIDTH) - 2, area.bottom() - top, SERIES[s]);
-                    draw_text(&mut canvas, x + i64::from(BAR_WIDTH) / 2, top - cap_height(1) - 4, &format!("{v:.2}"), 1, INK, Align::Centre);
+                    draw_text(
+                        &mut canvas,
+                        x + i64::from(BAR_WIDTH) / 2,
+                        top - cap_height(1) - 4,
+                        &format!("{v:.2}"),
+                        1,
+                        INK,
+                        Align::Centre,
+                    );
                 }
-                None => draw_text(&mut canvas, x + i64::from(BAR_WIDTH) / 2, area.bottom() - cap_height(1) - 4, "n/a", 1, MUTED, Align::Centre),
+                None => {
+                    draw_text(&mut canvas, x + i64::from(BAR_WIDTH) / 2, area.bottom() - cap_height(1) - 4, "n/a", 1, MUTED, Align::Centre)
+                }
             }
         }
     }

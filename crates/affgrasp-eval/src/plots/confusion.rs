@@ -88,7 +88,13 @@ pub fn render_confusion(title: &str, labels: &[String], counts: &[Vec<u64>], sty
             let (x, y) = (i64::from(area.left) + j as i64 * cell_i, i64::from(area.top) + i as i64 * cell_i);
             canvas.fill_rect(x, y, cell_i, cell_i, heat_colour(fraction));
             if style.numbers {
-                let ink = if c == 0 { MUTED } else if fraction > 0.55 { WHITE } else { INK };
+                let ink = if c == 0 {
+                    MUTED
+                } else if fraction > 0.55 {
+                    WHITE
+                } else {
+                    INK
+                };
                 let text = c.to_string();
                 let scale = if text_width(&text, 2) + 6 <= cell_i && cap_height(2) + 6 <= cell_i { 2 } else { 1 };
                 draw_text(&mut canvas, x + cell_i / 2, y + (cell_i - cap_height(scale)) / 2, &text, scale, ink, Align::Centre);

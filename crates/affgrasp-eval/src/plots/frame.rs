@@ -57,7 +57,11 @@ pub fn bad(plot: &str, reason: impl Into<String>) -> EvalError {
 
 /// Checks that `v` is a finite number in [0, 1].
 pub fn unit(plot: &str, what: &str, v: f64) -> Result<f64, EvalError> {
-    if v.is_finite() && (0.0..=1.0).contains(&v) { Ok(v) } else { Err(bad(plot, format!("{what} = {v} is not in [0, 1]"))) }
+    if v.is_finite() && (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(bad(plot, format!("{what} = {v} is not in [0, 1]")))
+    }
 }
 
 /// Title text scale and the top margin a title needs.

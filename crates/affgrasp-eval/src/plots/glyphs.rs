@@ -102,11 +102,7 @@ pub fn glyph(c: char) -> [u8; GLYPH_HEIGHT as usize] {
         '–' | '—' | '−' => '-',
         other => other,
     };
-    let art = GLYPHS
-        .iter()
-        .find(|(g, _)| *g == c)
-        .or_else(|| GLYPHS.iter().find(|(g, _)| *g == FALLBACK))
-        .map_or("", |(_, art)| *art);
+    let art = GLYPHS.iter().find(|(g, _)| *g == c).or_else(|| GLYPHS.iter().find(|(g, _)| *g == FALLBACK)).map_or("", |(_, art)| *art);
     let mut rows = [0u8; GLYPH_HEIGHT as usize];
     for (row, pattern) in rows.iter_mut().zip(art.split(' ')) {
         *row = pattern.bytes().fold(0, |acc, b| (acc << 1) | u8::from(b == b'#'));

@@ -60,28 +60,45 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         one("training, full views (one ε by Youden's J)", data.threshold_roc_train),
     ];
     let ring_label = format!("one ε = {:.1} (max Youden's J)", data.single_epsilon);
-    roc_png(&dir.join("roc.png"), &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label, mark_youden: false })?;
-    files.push(PlotFile { file: "roc.png".into(), caption: "ROC over ε macro-averaged over tasks, ringed at the single ε of its largest Youden's J (cf. paper Fig. 12)".into() });
+    roc_png(
+        &dir.join("roc.png"),
+        &Roc { title: "ROC over ε, mean over tasks (Fig. 12)", curves: &curves, ring_label: &ring_label, mark_youden: false },
+    )?;
+    files.push(PlotFile {
+        file: "roc.png".into(),
+        caption: "ROC over ε macro-averaged over tasks, ringed at the single ε of its largest Youden's J (cf. paper Fig. 12)".into(),
+    });
 
     let mut per_task = Vec::new();
     for task in Task::ALL {
-        let curve = data.per_task_curves_train.get(task.name()).ok_or_else(|| bad("report plots", format!("no training curve for task {}", task.name())))?;
-        let points: Vec<RocPoint> = curve.iter().map(|p| RocPoint { threshold: p.threshold, tpr: p.tpr, fpr: p.fpr, youden_j: p.tpr - p.fpr }).collect();
+        let curve = data
+            .per_task_curves_train
+            .get(task.name())
+            .ok_or_else(|| bad("report plots", format!("no training curve for task {}", task.name())))?;
+        let points: Vec<RocPoint> =
+            curve.iter().map(|p| RocPoint { threshold: p.threshold, tpr: p.tpr, fpr: p.fpr, youden_j: p.tpr - p.fpr }).collect();
         per_task.push((task, points));
     }
-    let curves: Vec<RocCurve> = per_task.iter().map(|(task, points)| RocCurve { name: task.name(), points, chosen: data.thresholds[task.index()] }).collect();
-    let roc = Roc { title: "ROC over ε per task, training objects", curves: &curves, ring_label: "each task's ε (max F1)", mark_youden: true };
+    let curves: Vec<RocCurve> =
+        per_task.iter().map(|(task, points)| RocCurve { name: task.name(), points, chosen: data.thresholds[task.index()] }).collect();
+    let roc =
+        Roc { title: "ROC over ε per task, training objects", curves: &curves, ring_label: "each task's ε (max F1)", mark_youden: true };
     roc_png(&dir.join("roc_per_task.png"), &roc)?;
     files.push(PlotFile { file: "roc_per_task.png".into(), caption: "ROC over ε of each task on the training objects, ringed at the ε chosen for it (its largest F1), its largest Youden's J marked by a square".into() });
 
     let tasks: Vec<String> = Task::ALL.iter().map(|t| t.name().to_string()).collect();
     // A task no test object affords has no F1: drawn as "n/a", not as a zero.
-    let f1 = |r: &AffordanceReport| -> Vec<Option<f64>> { tasks.iter().map(|t| r.per_task.get(t).filter(|s| s.voxels > 0).map(|s| s.f1)).collect() };
+    let f1 = |r: &AffordanceReport| -> Vec<Option<f64>> {
+        tasks.iter().map(|t| r.per_task.get(t).filter(|s| s.voxels > 0).map(|s| s.f1)).collect()
+    };
     let (full, partial) = (f1(data.affordance_full), f1(data.affordance_partial));
     let title = "Affordance F1 per task, each at its ε (Fig. 16)";
     let series: [(&str, &[Option<f64>]); 2] = [("full views", &full), ("partial views", &partial)];
     bars_png(&dir.join("affordance_f1.png"), &Bars { title, y_label: "F1", categories: &tasks, series: &series })?;
-    files.push(PlotFile { file: "affordance_f1.png".into(), caption: "Affordance F1 per task, full against partial views (cf. paper Fig. 16)".into() });
+    files.push(PlotFile {
+        file: "affordance_f1.png".into(),
+        caption: "Affordance F1 per task, full against partial views (cf. paper Fig. 16)".into(),
+    });
 
     for (train, test, r) in data.classification {
         let (train, test) = (file_part(train)?, file_part(test)?);
@@ -94,7 +111,13 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         let file = format!("confusion_orientation_{train}_{test}.png");
         let title = format!("Orientation (°) confusion, train {train} / test {test} (Fig. 18)");
         let o = &r.orientation_confusion;
-        confusion_png(&dir.join(&file), &title, &o.labels, &o.counts, ConfusionStyle { numbers: false, label_every: ORIENTATION_LABEL_EVERY })?;
+        confusion_png(
+            &dir.join(&file),
+            &title,
+            &o.labels,
+            &o.counts,
+            ConfusionStyle { numbers: false, label_every: ORIENTATION_LABEL_EVERY },
+        )?;
         files.push(PlotFile { caption: format!("Orientation confusion, train {train} / test {test} (cf. paper Fig. 18)"), file });
     }
     Ok(files)

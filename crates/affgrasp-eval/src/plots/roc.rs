@@ -2,7 +2,9 @@
 //! for each curve, the chance diagonal, and each curve's point at its chosen ε ringed.
 
 use super::canvas::{Canvas, BLACK, WHITE};
-use super::frame::{bad, draw_title, frame, legend, legend_size, title_width, unit, unit_x_axis, unit_y_axis, Area, Chart, Mark, MUTED, SERIES};
+use super::frame::{
+    bad, draw_title, frame, legend, legend_size, title_width, unit, unit_x_axis, unit_y_axis, Area, Chart, Mark, MUTED, SERIES,
+};
 use crate::affordance::RocPoint;
 use crate::EvalError;
 use std::path::Path;
@@ -100,7 +102,8 @@ pub fn render_roc(roc: &Roc) -> Result<Chart, EvalError> {
     }
     frame(&mut canvas, &area);
 
-    let mut entries: Vec<(String, Mark)> = sorted.iter().enumerate().map(|(k, (name, _, _))| (name.to_string(), Mark::Curve(SERIES[k]))).collect();
+    let mut entries: Vec<(String, Mark)> =
+        sorted.iter().enumerate().map(|(k, (name, _, _))| (name.to_string(), Mark::Curve(SERIES[k]))).collect();
     entries.push(("chance".to_string(), Mark::Line(MUTED)));
     entries.push((roc.ring_label.to_string(), Mark::Ring(BLACK)));
     if roc.mark_youden {

@@ -23,7 +23,11 @@ pub fn cap_height(scale: i64) -> i64 {
 /// The length of `text` along its direction at `scale`, the last glyph's gap left out.
 pub fn text_width(text: &str, scale: i64) -> i64 {
     let n = text.chars().count() as i64;
-    if n == 0 { 0 } else { (n * ADVANCE - 1) * scale }
+    if n == 0 {
+        0
+    } else {
+        (n * ADVANCE - 1) * scale
+    }
 }
 
 fn start(anchor: i64, len: i64, align: Align) -> i64 {

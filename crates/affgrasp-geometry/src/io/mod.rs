@@ -14,8 +14,8 @@ mod obj_stl;
 mod ply;
 mod xyz;
 
-pub use obj::write_obj;
 pub use npy::{read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
+pub use obj::write_obj;
 pub use ply::{read_ply, write_ply, PlyData};
 
 use crate::{GeometryError, PointCloud, TriMesh};
@@ -45,8 +45,7 @@ pub fn load_mesh(path: impl AsRef<Path>) -> Result<TriMesh, GeometryError> {
         }
         other => return Err(unsupported(path, other)),
     };
-    mesh.welded(WELD_TOLERANCE)
-        .map_err(|_| malformed(path, "mesh", "every triangle is degenerate (zero area)"))
+    mesh.welded(WELD_TOLERANCE).map_err(|_| malformed(path, "mesh", "every triangle is degenerate (zero area)"))
 }
 
 /// Loads a point cloud from PLY, XYZ or `.npy`, or the vertices of an OBJ/STL mesh.

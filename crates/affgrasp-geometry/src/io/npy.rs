@@ -79,8 +79,7 @@ pub fn write_npy(path: impl AsRef<Path>, array: &NpyArray) -> Result<(), Geometr
         1 => format!("({},)", array.shape[0]),
         _ => format!("({})", array.shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")),
     };
-    let mut header =
-        format!("{{'descr': '{}', 'fortran_order': False, 'shape': {}, }}", array.dtype.descr(), shape);
+    let mut header = format!("{{'descr': '{}', 'fortran_order': False, 'shape': {}, }}", array.dtype.descr(), shape);
     // Magic (6) + version (2) + length (2) + header + '\n' is padded to a multiple of 64 bytes.
     let unpadded = 10 + header.len() + 1;
     header.push_str(&" ".repeat((64 - unpadded % 64) % 64));
@@ -130,11 +129,7 @@ pub fn read_npy(path: impl AsRef<Path>) -> Result<NpyArray, GeometryError> {
     let count: usize = shape.iter().product();
     let data = &bytes[start + header_len..];
     if data.len() != count * dtype.size() {
-        return Err(bad(&format!(
-            "truncated data: shape {shape:?} needs {} bytes, file has {}",
-            count * dtype.size(),
-            data.len()
-        )));
+        return Err(bad(&format!("truncated data: shape {shape:?} needs {} bytes, file has {}", count * dtype.size(), data.len())));
     }
     Ok(NpyArray { dtype, shape, data: data.to_vec() })
 }
@@ -147,9 +142,7 @@ pub fn read_npy_points(path: impl AsRef<Path>) -> Result<Vec<Point>, GeometryErr
         return Err(GeometryError::Shape { shape: array.shape });
     }
     let values: Vec<f64> = match array.dtype {
-        NpyDtype::F32 => {
-            array.data.chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().unwrap()) as f64).collect()
-        }
+        NpyDtype::F32 => array.data.chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().unwrap()) as f64).collect(),
         NpyDtype::F64 => array.data.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect(),
         other => return Err(malformed(path, "NPY", format!("points must be float32 or float64, not {other:?}"))),
     };

@@ -24,9 +24,7 @@ pub struct PlyData {
 pub fn read_ply(path: impl AsRef<Path>) -> Result<PlyData, GeometryError> {
     let path = path.as_ref();
     let bytes = read_file(path)?;
-    let ply = Parser::<DefaultElement>::new()
-        .read_ply(&mut bytes.as_slice())
-        .map_err(|e| malformed(path, "PLY", e.to_string()))?;
+    let ply = Parser::<DefaultElement>::new().read_ply(&mut bytes.as_slice()).map_err(|e| malformed(path, "PLY", e.to_string()))?;
     let vertices = ply.payload.get("vertex").ok_or_else(|| malformed(path, "PLY", "no `vertex` element"))?;
     let mut out = PlyData::default();
     let scalar = |v: &DefaultElement, key: &str, i: usize| -> Result<Option<f64>, GeometryError> {

@@ -115,10 +115,6 @@ impl Classification {
 
     fn __repr__(&self) -> String {
         let p = self.inner.class_probabilities.get(self.inner.class.index()).copied().unwrap_or(f32::NAN);
-        format!(
-            "Classification(class_name={:?}, p={p:.3}, orientation_bin={})",
-            self.inner.class.name(),
-            self.inner.orientation.index()
-        )
+        format!("Classification(class_name={:?}, p={p:.3}, orientation_bin={})", self.inner.class.name(), self.inner.orientation.index())
     }
 }

@@ -95,7 +95,11 @@ impl Loaded {
     pub(crate) fn observe(self, view: ViewRequest, shell_voxel: f64) -> PyResult<Observation> {
         match self {
             Loaded::Mesh(mesh) => {
-                let v = if view.partial { View::Partial { view_seed: view.view_seed } } else { View::Full { points: FULL_VIEW_POINTS, seed: view.seed } };
+                let v = if view.partial {
+                    View::Partial { view_seed: view.view_seed }
+                } else {
+                    View::Full { points: FULL_VIEW_POINTS, seed: view.seed }
+                };
                 Observation::of_mesh(&mesh, v, shell_voxel).py_err()
             }
             Loaded::Cloud(_) if view.partial => Err(partial_needs_mesh()),
@@ -115,7 +119,9 @@ impl Loaded {
 }
 
 fn partial_needs_mesh() -> PyErr {
-    GeometryInputError::new_err("partial=True renders a mesh from a virtual camera, but a point cloud was given (pass a mesh or a mesh file)")
+    GeometryInputError::new_err(
+        "partial=True renders a mesh from a virtual camera, but a point cloud was given (pass a mesh or a mesh file)",
+    )
 }
 
 fn no_normals(normals: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<()> {

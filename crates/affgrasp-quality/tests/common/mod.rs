@@ -28,9 +28,7 @@ pub fn random_grasps(seed: u64, count: usize) -> Vec<(Vec<Contact>, QualityParam
                     ellipsoid_contact(axes, d)
                 })
                 .collect();
-            let center = Point3::from(
-                Vector3::from_fn(|_, _| rng.random_range(-0.1..0.1)).component_mul(&axes),
-            );
+            let center = Point3::from(Vector3::from_fn(|_, _| rng.random_range(-0.1..0.1)).component_mul(&axes));
             let mut params = QualityParams::new(center, 1.0 / axes.max());
             params.friction = rng.random_range(0.3..1.0);
             (contacts, params)

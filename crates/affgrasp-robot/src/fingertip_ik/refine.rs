@@ -13,11 +13,7 @@ type Block = SMatrix<f64, 6, VARIABLES>;
 
 impl Problem<'_> {
     /// Projected Levenberg–Marquardt with Marquardt scaling; returns the best state and iterations.
-    pub(super) fn refine(
-        &self,
-        mut state: FitState,
-        options: &FingertipIkOptions,
-    ) -> (FitState, usize) {
+    pub(super) fn refine(&self, mut state: FitState, options: &FingertipIkOptions) -> (FitState, usize) {
         let mut cost = self.cost(&state);
         let target_cost = 3.0 * options.tolerance * options.tolerance;
         let mut damping = 1e-3;
@@ -74,10 +70,7 @@ impl Problem<'_> {
 
     /// JᵀJ and Jᵀr for the 18 residuals (per finger: 3 position, 3 weighted normal) and the 13
     /// variables (δt, δω with R ← exp(δω)·R, swivel, 6 flexions).
-    fn normal_equations(
-        &self,
-        s: &FitState,
-    ) -> (SMatrix<f64, VARIABLES, VARIABLES>, SVector<f64, VARIABLES>) {
+    fn normal_equations(&self, s: &FitState) -> (SMatrix<f64, VARIABLES, VARIABLES>, SVector<f64, VARIABLES>) {
         let states = self.states(s);
         let mut jtj = SMatrix::<f64, VARIABLES, VARIABLES>::zeros();
         let mut jtr = SVector::<f64, VARIABLES>::zeros();
@@ -88,28 +81,14 @@ impl Problem<'_> {
             let m = r * f.normal;
             let mut block = Block::zeros();
             let mut residual = SVector::<f64, 6>::zeros();
-            residual
-                .fixed_rows_mut::<3>(0)
-                .copy_from(&(c - self.positions[i]));
-            residual
-                .fixed_rows_mut::<3>(3)
-                .copy_from(&((m + self.normals[i]) * w));
-            block
-                .fixed_view_mut::<3, 3>(0, 0)
-                .copy_from(&Matrix3::identity());
-            block
-                .fixed_view_mut::<3, 3>(0, 3)
-                .copy_from(&(-(c - s.translation).cross_matrix()));
-            block
-                .fixed_view_mut::<3, 3>(3, 3)
-                .copy_from(&(-m.cross_matrix() * w));
+            residual.fixed_rows_mut::<3>(0).copy_from(&(c - self.positions[i]));
+            residual.fixed_rows_mut::<3>(3).copy_from(&((m + self.normals[i]) * w));
+            block.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+            block.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-(c - s.translation).cross_matrix()));
+            block.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-m.cross_matrix() * w));
             let mut column = |col: usize, axis: Vector3<f64>, pivot: Vector3<f64>| {
-                block
-                    .fixed_view_mut::<3, 1>(0, col)
-                    .copy_from(&axis.cross(&(c - pivot)));
-                block
-                    .fixed_view_mut::<3, 1>(3, col)
-                    .copy_from(&(axis.cross(&m) * w));
+                block.fixed_view_mut::<3, 1>(0, col).copy_from(&axis.cross(&(c - pivot)));
+                block.fixed_view_mut::<3, 1>(3, col).copy_from(&(axis.cross(&m) * w));
             };
             column(6, r * f.swivel_axis, r * f.knuckle.coords + s.translation);
             let axis = r * f.flexion_axis;

@@ -83,12 +83,7 @@ impl Problem<'_> {
         let plane = planes.finger_two_plane_normal;
         if planes.axis == AxisKnowledge::Anywhere {
             for y_sign in [1.0, -1.0] {
-                if let Some((cost, state)) = self.searched_start(
-                    &(planes.thumb_plane_normal * y_sign),
-                    &planes.palm_axis,
-                    None,
-                    PI,
-                ) {
+                if let Some((cost, state)) = self.searched_start(&(planes.thumb_plane_normal * y_sign), &planes.palm_axis, None, PI) {
                     starts.push(cost, state);
                 }
             }
@@ -96,10 +91,7 @@ impl Problem<'_> {
         }
         // Cost and palm axes (y, z) of each sign choice's unturned start.
         let mut unturned: [Option<UnturnedStart>; 4] = [None; 4];
-        for (k, (y_sign, z_sign)) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)]
-            .into_iter()
-            .enumerate()
-        {
+        for (k, (y_sign, z_sign)) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)].into_iter().enumerate() {
             let y = planes.thumb_plane_normal * y_sign;
             let z = planes.palm_axis * z_sign;
             if let Some((cost, state)) = self.start_for_axes(&y, &z, plane) {
@@ -108,15 +100,10 @@ impl Problem<'_> {
             }
         }
         if planes.axis == AxisKnowledge::Rough {
-            let lowest = unturned
-                .iter()
-                .flatten()
-                .map(|u| u.0)
-                .fold(f64::INFINITY, f64::min);
+            let lowest = unturned.iter().flatten().map(|u| u.0).fold(f64::INFINITY, f64::min);
             for (cost, y, z) in unturned.iter().flatten() {
                 if *cost <= COMPETITIVE * lowest {
-                    if let Some((cost, state)) = self.searched_start(y, z, plane, ROUGH_AXIS_SEARCH)
-                    {
+                    if let Some((cost, state)) = self.searched_start(y, z, plane, ROUGH_AXIS_SEARCH) {
                         starts.push(cost, state);
                     }
                 }
@@ -127,12 +114,7 @@ impl Problem<'_> {
     /// The closed-form start for palm axes `y`, `z` (unit, orthogonal), with the swivel read off
     /// finger 2's plane normal where known (`None` if that swivel is out of range) or else off
     /// the finger normals; and its cost.
-    fn start_for_axes(
-        &self,
-        y: &Vector3<f64>,
-        z: &Vector3<f64>,
-        finger_two_plane_normal: Option<Vector3<f64>>,
-    ) -> Option<(f64, FitState)> {
+    fn start_for_axes(&self, y: &Vector3<f64>, z: &Vector3<f64>, finger_two_plane_normal: Option<Vector3<f64>>) -> Option<(f64, FitState)> {
         let (lo, hi) = self.swivel_limits;
         let x = y.cross(z);
         let rotation = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, *y, *z]));
@@ -182,12 +164,7 @@ impl Problem<'_> {
         }
         for (cost, angle) in lowest.iter() {
             if cost.is_finite() {
-                golden_section(
-                    &mut cost_at,
-                    angle - spacing,
-                    angle + spacing,
-                    AXIS_GOLDEN_STEPS,
-                );
+                golden_section(&mut cost_at, angle - spacing, angle + spacing, AXIS_GOLDEN_STEPS);
             }
         }
         best.first().copied()
@@ -237,10 +214,7 @@ impl Problem<'_> {
     /// range, then golden-section steps around its best sample.
     fn swivel_from_positions(&self, rotation: &Rotation3<f64>) -> f64 {
         let (lo, hi) = self.swivel_limits;
-        let disagreement_at = |swivel: f64| {
-            self.best_offset(rotation, swivel)
-                .map_or(f64::INFINITY, |(d, _, _)| d)
-        };
+        let disagreement_at = |swivel: f64| self.best_offset(rotation, swivel).map_or(f64::INFINITY, |(d, _, _)| d);
         let spacing = (hi - lo) / (SWIVEL_SAMPLES - 1) as f64;
         let mut lowest = (f64::INFINITY, lo);
         for k in 0..SWIVEL_SAMPLES {
@@ -250,12 +224,7 @@ impl Problem<'_> {
                 lowest = (d, swivel);
             }
         }
-        let (swivel, _) = golden_section(
-            disagreement_at,
-            (lowest.1 - spacing).max(lo),
-            (lowest.1 + spacing).min(hi),
-            SWIVEL_GOLDEN_STEPS,
-        );
+        let (swivel, _) = golden_section(disagreement_at, (lowest.1 - spacing).max(lo), (lowest.1 + spacing).min(hi), SWIVEL_GOLDEN_STEPS);
         if disagreement_at(swivel) < lowest.0 {
             swivel
         } else {
@@ -271,11 +240,7 @@ impl Problem<'_> {
 
     /// The fingers' planar targets for fixed palm axes and swivel, the palm's horizontal offset
     /// they agree on best, and their [`disagreement`] there.
-    fn best_offset(
-        &self,
-        rotation: &Rotation3<f64>,
-        swivel: f64,
-    ) -> Option<(f64, [PlanarTarget; 3], Vector2<f64>)> {
+    fn best_offset(&self, rotation: &Rotation3<f64>, swivel: f64) -> Option<(f64, [PlanarTarget; 3], Vector2<f64>)> {
         let rt = rotation.transpose();
         let origin = self.positions[Finger::Thumb.index()];
         let planar: [PlanarTarget; 3] = std::array::from_fn(|i| {
@@ -289,11 +254,7 @@ impl Problem<'_> {
             let outward = d * c - Vector3::z() * s;
             PlanarTarget {
                 direction: d.xy(),
-                distal: point
-                    - along * f.pad_z
-                    - outward * f.pad_x
-                    - f.base.translation.vector
-                    - Vector3::z() * f.proximal_height,
+                distal: point - along * f.pad_z - outward * f.pad_x - f.base.translation.vector - Vector3::z() * f.proximal_height,
                 pad_angle,
                 length: f.proximal_length,
             }
@@ -306,11 +267,7 @@ impl Problem<'_> {
             normal_matrix += n * n.transpose();
             rhs += n * n.dot(&t.distal.xy());
         }
-        let (a, b, c) = (
-            normal_matrix[(0, 0)],
-            normal_matrix[(0, 1)],
-            normal_matrix[(1, 1)],
-        );
+        let (a, b, c) = (normal_matrix[(0, 0)], normal_matrix[(0, 1)], normal_matrix[(1, 1)]);
         let mean = 0.5 * (a + c);
         let spread = (0.5 * (a - c)).hypot(b);
         let (strong_value, weak_value) = (mean + spread, mean - spread);
@@ -330,28 +287,18 @@ impl Problem<'_> {
             let base = strong * (strong.dot(&rhs) / strong_value);
             let thumb = &planar[Finger::Thumb.index()];
             for finger in &planar[..2] {
-                for along in reach_circle_crossings(thumb, finger, &base, &weak)
-                    .into_iter()
-                    .flatten()
-                {
+                for along in reach_circle_crossings(thumb, finger, &base, &weak).into_iter().flatten() {
                     let offset = base + weak * along;
                     best.push(disagreement(&planar, &offset), offset);
                 }
             }
         }
-        best.first()
-            .map(|(disagreement, offset)| (*disagreement, planar, *offset))
+        best.first().map(|(disagreement, offset)| (*disagreement, planar, *offset))
     }
 
     /// The start with palm axes `rotation`, palm origin at horizontal `offset` (local frame) and
     /// the height and flexions that follow; and its cost.
-    fn placed(
-        &self,
-        rotation: &Rotation3<f64>,
-        swivel: f64,
-        planar: &[PlanarTarget; 3],
-        offset: Vector2<f64>,
-    ) -> (f64, FitState) {
+    fn placed(&self, rotation: &Rotation3<f64>, swivel: f64, planar: &[PlanarTarget; 3], offset: Vector2<f64>) -> (f64, FitState) {
         let reach: [f64; 3] = std::array::from_fn(|i| planar[i].reach(&offset));
         let height = (0..3).map(|i| planar[i].palm_height(reach[i])).sum::<f64>() / 3.0;
         let mut joints = [swivel, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
@@ -361,23 +308,14 @@ impl Problem<'_> {
             joints[2 + 2 * i] = f.limits[1].clamp(t.pad_angle - proximal);
         }
         let origin = self.positions[Finger::Thumb.index()];
-        let state = FitState {
-            rotation: *rotation,
-            translation: origin + rotation * Vector3::new(offset.x, offset.y, height),
-            joints,
-        };
+        let state = FitState { rotation: *rotation, translation: origin + rotation * Vector3::new(offset.x, offset.y, height), joints };
         (self.cost(&state), state)
     }
 }
 
 /// Golden-section search for a minimum of `f` in `[lo, hi]`; returns the better final point and
 /// its value.
-fn golden_section(
-    mut f: impl FnMut(f64) -> f64,
-    mut lo: f64,
-    mut hi: f64,
-    steps: usize,
-) -> (f64, f64) {
+fn golden_section(mut f: impl FnMut(f64) -> f64, mut lo: f64, mut hi: f64, steps: usize) -> (f64, f64) {
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
     let (mut a, mut b) = (hi - ratio * (hi - lo), lo + ratio * (hi - lo));
     let (mut fa, mut fb) = (f(a), f(b));
@@ -422,12 +360,7 @@ fn disagreement(planar: &[PlanarTarget; 3], offset: &Vector2<f64>) -> f64 {
 /// the (offset, height) plane: `(reach(offset))² + (D_z − height)² = l²` for both. Near swivel 0
 /// both reaches change at almost unit rate along `weak`, so the circles are first crossed as
 /// true circles, then the offset is polished by Newton steps on the height difference.
-fn reach_circle_crossings(
-    thumb: &PlanarTarget,
-    finger: &PlanarTarget,
-    base: &Vector2<f64>,
-    weak: &Vector2<f64>,
-) -> [Option<f64>; 2] {
+fn reach_circle_crossings(thumb: &PlanarTarget, finger: &PlanarTarget, base: &Vector2<f64>, weak: &Vector2<f64>) -> [Option<f64>; 2] {
     let rate = |t: &PlanarTarget| -t.direction.dot(weak);
     let (rate_thumb, rate_finger) = (rate(thumb), rate(finger));
     if rate_thumb.abs() < 0.5 || rate_finger.abs() < 0.5 {
@@ -436,10 +369,7 @@ fn reach_circle_crossings(
     // Circle centres (offset where the reach is zero, distal height) and radii in offset units.
     let centre = |t: &PlanarTarget, r: f64| Vector2::new(-t.reach(base) / r, t.distal.z);
     let (c0, c1) = (centre(thumb, rate_thumb), centre(finger, rate_finger));
-    let (r0, r1) = (
-        thumb.length / rate_thumb.abs(),
-        finger.length / rate_finger.abs(),
-    );
+    let (r0, r1) = (thumb.length / rate_thumb.abs(), finger.length / rate_finger.abs());
     let between = c1 - c0;
     let distance = between.norm();
     if distance < 1e-12 {

@@ -126,11 +126,7 @@ impl MirrorEquation {
             visit(theta);
         };
         for k in 0..SCAN {
-            let (before, here, after) = (
-                values[(k + SCAN - 1) % SCAN],
-                values[k],
-                values[(k + 1) % SCAN],
-            );
+            let (before, here, after) = (values[(k + SCAN - 1) % SCAN], values[k], values[(k + 1) % SCAN]);
             let theta = step * k as f64;
             if here == 0.0 {
                 visit(theta);
@@ -143,11 +139,7 @@ impl MirrorEquation {
                     theta,
                     theta + step,
                 ));
-            } else if here.abs() <= before.abs()
-                && here.abs() < after.abs()
-                && here * before > 0.0
-                && here.abs() <= threshold
-            {
+            } else if here.abs() <= before.abs() && here.abs() < after.abs() && here * before > 0.0 && here.abs() <= threshold {
                 // A minimum of |h| without a sign change: polish the extremum h′ = 0.
                 let extremum = polish(
                     |t| {
@@ -172,9 +164,7 @@ impl MirrorEquation {
             }
         }
         if !reported.get() {
-            let k = (0..SCAN)
-                .min_by(|&a, &b| values[a].abs().total_cmp(&values[b].abs()))
-                .unwrap_or(0);
+            let k = (0..SCAN).min_by(|&a, &b| values[a].abs().total_cmp(&values[b].abs())).unwrap_or(0);
             let theta = step * k as f64;
             visit(polish(
                 |t| {
@@ -206,11 +196,7 @@ fn polish(f: impl Fn(f64) -> [f64; 2], mut lo: f64, mut hi: f64) -> f64 {
             hi = t;
         }
         let newton = t - value / slope;
-        let next = if newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
+        let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
         let moved = (next - t).abs();
         t = next;
         if moved < RESOLUTION || hi - lo < RESOLUTION {
@@ -222,11 +208,7 @@ fn polish(f: impl Fn(f64) -> [f64; 2], mut lo: f64, mut hi: f64) -> f64 {
 
 /// A unit vector perpendicular to `v` (non-zero).
 fn any_perpendicular(v: &Vector3<f64>) -> Vector3<f64> {
-    let helper = if v.x.abs() < 0.9 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let helper = if v.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
     v.cross(&helper).normalize()
 }
 
@@ -242,11 +224,7 @@ fn reflect_direction(v: &Vector3<f64>, y: &Vector3<f64>) -> Vector3<f64> {
 /// Offers every palm-axes hypothesis under which a hand could touch the targets
 /// (`[finger 1, finger 2, thumb]`, normals outward from the object, unit) exactly; see the module
 /// documentation. Allocation-free.
-pub(super) fn exact_hypotheses(
-    positions: &[Vector3<f64>; 3],
-    normals: &[Vector3<f64>; 3],
-    mut visit: impl FnMut(&PalmPlanes),
-) {
+pub(super) fn exact_hypotheses(positions: &[Vector3<f64>; 3], normals: &[Vector3<f64>; 3], mut visit: impl FnMut(&PalmPlanes)) {
     let [p1, p2, pt] = positions;
     let [n1, n2, nt] = normals;
     let u = any_perpendicular(nt);
@@ -260,8 +238,7 @@ pub(super) fn exact_hypotheses(
         let offset = reflect_point(p1, pt, y) - p2;
         mirrored_direction.cross(&offset).dot(n2)
     };
-    let samples: [f64; 5] =
-        std::array::from_fn(|k| coplanarity(&thumb_plane_normal(2.0 * PI * k as f64 / 5.0)));
+    let samples: [f64; 5] = std::array::from_fn(|k| coplanarity(&thumb_plane_normal(2.0 * PI * k as f64 / 5.0)));
     let equation = MirrorEquation::from_samples(&samples);
     let mut offer = |theta: f64| {
         let y = thumb_plane_normal(theta);
@@ -269,11 +246,7 @@ pub(super) fn exact_hypotheses(
         let offset = reflect_point(p1, pt, &y) - p2;
         // Mirrored contacts closer than this (metres) say nothing about the plane's direction.
         const COINCIDENT: f64 = 1e-6;
-        let from_points = if offset.norm() > COINCIDENT {
-            offset.normalize().cross(n2)
-        } else {
-            Vector3::zeros()
-        };
+        let from_points = if offset.norm() > COINCIDENT { offset.normalize().cross(n2) } else { Vector3::zeros() };
         // Both normals are the common plane's for exact contacts; where both are well-conditioned
         // and still disagree, the root is (near-)double and both palm axes are only rough. An
         // ill-conditioned normal centres a search at most, and does not set the swivel.
@@ -282,8 +255,7 @@ pub(super) fn exact_hypotheses(
             let normal = normal / magnitude.max(1e-300);
             let axis = y.cross(&normal);
             let sine = axis.norm();
-            (magnitude > 1e-12 && sine > 1e-9)
-                .then(|| (normal, magnitude >= ILL_CONDITIONED, axis / sine, sine))
+            (magnitude > 1e-12 && sine > 1e-9).then(|| (normal, magnitude >= ILL_CONDITIONED, axis / sine, sine))
         });
         let [first, second] = candidates;
         let disagree = match (first, second) {
@@ -300,19 +272,11 @@ pub(super) fn exact_hypotheses(
                 thumb_plane_normal: y,
                 palm_axis: axis,
                 finger_two_plane_normal: reliable.then_some(normal),
-                axis: if known {
-                    AxisKnowledge::Known
-                } else {
-                    AxisKnowledge::Rough
-                },
+                axis: if known { AxisKnowledge::Known } else { AxisKnowledge::Rough },
             });
         }
         if disagree {
-            let other = if primary.map(|p| p.2) == first.map(|f| f.2) {
-                second
-            } else {
-                first
-            };
+            let other = if primary.map(|p| p.2) == first.map(|f| f.2) { second } else { first };
             if let Some((normal, _, axis, _)) = other {
                 visit(&PalmPlanes {
                     thumb_plane_normal: y,
@@ -356,17 +320,8 @@ pub(super) fn scanned_hypotheses(thumb_normal: &Vector3<f64>, mut visit: impl Fn
         let (s, c) = (golden * i as f64).sin_cos();
         let axis = Vector3::new(r * c, r * s, z);
         let normal = axis.cross(thumb_normal);
-        let thumb_plane_normal = if normal.norm() > 1e-6 {
-            normal.normalize()
-        } else {
-            any_perpendicular(&axis)
-        };
-        visit(&PalmPlanes {
-            thumb_plane_normal,
-            palm_axis: axis,
-            finger_two_plane_normal: None,
-            axis: AxisKnowledge::Known,
-        });
+        let thumb_plane_normal = if normal.norm() > 1e-6 { normal.normalize() } else { any_perpendicular(&axis) };
+        visit(&PalmPlanes { thumb_plane_normal, palm_axis: axis, finger_two_plane_normal: None, axis: AxisKnowledge::Known });
     }
 }
 
@@ -376,9 +331,7 @@ mod tests {
 
     #[test]
     fn five_samples_reproduce_the_trigonometric_polynomial() {
-        let truth = |t: f64| {
-            0.3 - 1.2 * t.cos() + 0.5 * t.sin() + 0.7 * (2.0 * t).cos() - 0.1 * (2.0 * t).sin()
-        };
+        let truth = |t: f64| 0.3 - 1.2 * t.cos() + 0.5 * t.sin() + 0.7 * (2.0 * t).cos() - 0.1 * (2.0 * t).sin();
         let samples: [f64; 5] = std::array::from_fn(|k| truth(2.0 * PI * k as f64 / 5.0));
         let equation = MirrorEquation::from_samples(&samples);
         for t in [0.1, 1.0, 2.5, 4.0, 6.0] {
@@ -391,9 +344,7 @@ mod tests {
         // (θ − 1)² − 0.03² in cosine form: 1 − cos(θ − 1) − 0.00045 has roots ≈ 1 ± 0.03, both
         // inside one 9° scan step.
         let (s, c) = 1.0f64.sin_cos();
-        let equation = MirrorEquation {
-            coefficients: [1.0 - 0.00045, -c, -s, 0.0, 0.0],
-        };
+        let equation = MirrorEquation { coefficients: [1.0 - 0.00045, -c, -s, 0.0, 0.0] };
         let mut roots = Vec::new();
         equation.near_roots(|t| roots.push(t));
         assert_eq!(roots.len(), 2, "{roots:?}");
@@ -406,17 +357,12 @@ mod tests {
     #[test]
     fn finds_all_four_roots() {
         // cos 2θ has roots at π/4 + kπ/2.
-        let equation = MirrorEquation {
-            coefficients: [0.0, 0.0, 0.0, 1.0, 0.0],
-        };
+        let equation = MirrorEquation { coefficients: [0.0, 0.0, 0.0, 1.0, 0.0] };
         let mut roots = Vec::new();
         equation.near_roots(|t| roots.push(t));
         assert_eq!(roots.len(), 4, "{roots:?}");
         for (k, r) in roots.iter().enumerate() {
-            assert!(
-                (r - (PI / 4.0 + k as f64 * PI / 2.0)).abs() < 1e-12,
-                "{roots:?}"
-            );
+            assert!((r - (PI / 4.0 + k as f64 * PI / 2.0)).abs() < 1e-12, "{roots:?}");
         }
     }
 
@@ -424,9 +370,7 @@ mod tests {
     fn reports_a_double_root_as_a_near_root() {
         // 1 − cos(θ − 0.1) touches zero at θ = 0.1, between two scan samples, without changing sign.
         let (s, c) = 0.1f64.sin_cos();
-        let equation = MirrorEquation {
-            coefficients: [1.0, -c, -s, 0.0, 0.0],
-        };
+        let equation = MirrorEquation { coefficients: [1.0, -c, -s, 0.0, 0.0] };
         let mut roots = Vec::new();
         equation.near_roots(|t| roots.push(t));
         assert_eq!(roots.len(), 1, "{roots:?}");

@@ -22,28 +22,17 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let hz = (hy * uniform(rng, 0.45, 0.9)).max(0.0045);
     let handle_exponent = uniform(rng, 2.0, 4.0);
     let butt_round = uniform(rng, 0.003, 0.012);
-    let handle_profile = Profile::new(&[
-        (0.0, uniform(rng, 0.9, 1.15)),
-        (0.5 * handle_len, uniform(rng, 0.95, 1.1)),
-        (handle_len, uniform(rng, 0.75, 1.0)),
-    ]);
+    let handle_profile =
+        Profile::new(&[(0.0, uniform(rng, 0.9, 1.15)), (0.5 * handle_len, uniform(rng, 0.95, 1.1)), (handle_len, uniform(rng, 0.75, 1.0))]);
 
     let width = uniform(rng, 0.012, 0.055);
     let spine_y = hy * uniform(rng, -0.2, 0.9);
     let edge_y = spine_y - width;
     let rounded_tip = rng.random_bool(0.35);
-    let tip_y = if rounded_tip {
-        spine_y - width * uniform(rng, 0.35, 0.6)
-    } else {
-        spine_y - width * uniform(rng, 0.0, 0.45)
-    };
+    let tip_y = if rounded_tip { spine_y - width * uniform(rng, 0.35, 0.6) } else { spine_y - width * uniform(rng, 0.0, 0.45) };
     let spine_drop_at = uniform(rng, 0.4, 0.9);
     let spine_drop_power = uniform(rng, 1.0, 2.5);
-    let belly_at = if rounded_tip {
-        uniform(rng, 0.55, 0.85)
-    } else {
-        uniform(rng, 0.2, 0.75)
-    };
+    let belly_at = if rounded_tip { uniform(rng, 0.55, 0.85) } else { uniform(rng, 0.2, 0.75) };
     let spine_t = uniform(rng, 0.0012, 0.0032);
     let grind = uniform(rng, 0.7, 1.6);
     const EDGE_HALF: f64 = 0.0001;
@@ -57,24 +46,10 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         .into_iter()
         .map(|x| {
             let f = handle_profile.eval(x) * dome(x, butt_round);
-            Section {
-                centre: Point::new(x, 0.0, 0.0),
-                u: Vector::y(),
-                v: Vector::z(),
-                a: hy * f,
-                b: hz * f,
-                exponent: handle_exponent,
-            }
+            Section { centre: Point::new(x, 0.0, 0.0), u: Vector::y(), v: Vector::z(), a: hy * f, b: hz * f, exponent: handle_exponent }
         })
         .collect();
-    tube(
-        &mut b,
-        handle,
-        Point::origin(),
-        &sections,
-        Point::new(handle_len, 0.0, 0.0),
-        20,
-    );
+    tube(&mut b, handle, Point::origin(), &sections, Point::new(handle_len, 0.0, 0.0), 20);
 
     // Blade: lens-shaped sections (edge → spine → edge) from inside the handle to the tip.
     let rise = |xi: f64, start: f64, power: f64| -> f64 {

@@ -29,57 +29,23 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let mut m: Vec<(f64, f64)> = Vec::new();
     let r0 = outer.eval(foot_round);
     m.extend(steps(0.0, r0 - foot_round, 3).skip(1).map(|r| (r, 0.0)));
-    m.extend(
-        arc(
-            (r0 - foot_round, foot_round),
-            (foot_round, foot_round),
-            -FRAC_PI_2,
-            0.0,
-            4,
-        )
-        .skip(1),
-    );
+    m.extend(arc((r0 - foot_round, foot_round), (foot_round, foot_round), -FRAC_PI_2, 0.0, 4).skip(1));
     let rim_z = height - 0.5 * wall;
-    m.extend(
-        steps(foot_round, rim_z, 14)
-            .skip(1)
-            .map(|z| (outer.eval(z), z)),
-    );
+    m.extend(steps(foot_round, rim_z, 14).skip(1).map(|z| (outer.eval(z), z)));
     let rim_r = outer.eval(rim_z) - 0.5 * wall;
     m.extend(arc((rim_r, rim_z), (0.5 * wall, 0.5 * wall), 0.0, PI, 6).skip(1));
     let inner_round = (foot_round + 0.002).min(0.5 * (r_bottom - wall));
     let floor_z = base + inner_round;
-    m.extend(
-        steps(rim_z, floor_z, 14)
-            .skip(1)
-            .map(|z| (outer.eval(z) - wall, z)),
-    );
+    m.extend(steps(rim_z, floor_z, 14).skip(1).map(|z| (outer.eval(z) - wall, z)));
     let ri = outer.eval(floor_z) - wall;
-    m.extend(
-        arc(
-            (ri - inner_round, floor_z),
-            (inner_round, inner_round),
-            0.0,
-            -FRAC_PI_2,
-            4,
-        )
-        .skip(1),
-    );
-    m.extend(
-        steps(ri - inner_round, 0.0, 3)
-            .skip(1)
-            .take(2)
-            .map(|r| (r, base)),
-    );
+    m.extend(arc((ri - inner_round, floor_z), (inner_round, inner_round), 0.0, -FRAC_PI_2, 4).skip(1));
+    m.extend(steps(ri - inner_round, 0.0, 3).skip(1).take(2).map(|r| (r, base)));
     revolve(&mut b, body, 0.0, &m, base, AROUND, upright);
 
     // Handle: a superellipse arc in the xz plane whose ends are sunk into the wall.
     let span = height * uniform(rng, 0.45, 0.78);
     let z_mid = height * uniform(rng, 0.45, 0.6);
-    let (z_hi, z_lo) = (
-        (z_mid + 0.5 * span).min(height - 0.012),
-        (z_mid - 0.5 * span).max(0.012),
-    );
+    let (z_hi, z_lo) = ((z_mid + 0.5 * span).min(height - 0.012), (z_mid - 0.5 * span).max(0.012));
     let reach_top = uniform(rng, 0.018, 0.04);
     let reach_bottom = reach_top * uniform(rng, 0.7, 1.1);
     let squareness = uniform(rng, 2.0, 5.0);
@@ -104,14 +70,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
             let next = path[(i + 1).min(path.len() - 1)];
             let tangent: Vector = (next - prev).normalize();
             let (u, v) = xz_path_frame(tangent);
-            Section {
-                centre: path[i],
-                u,
-                v,
-                a: half_width,
-                b: half_depth,
-                exponent: section_exponent,
-            }
+            Section { centre: path[i], u, v, a: half_width, b: half_depth, exponent: section_exponent }
         })
         .collect();
     tube(&mut b, handle, path[0], &sections, path[path.len() - 1], 16);

@@ -19,14 +19,8 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let base = uniform(rng, 0.003, 0.007);
     let corner = uniform(rng, 0.004, 0.02).min(0.6 * height);
     let sag = uniform(rng, -0.3, 0.3);
-    let wall_profile = Profile::new(&[
-        (corner, r_floor),
-        (
-            0.5 * (corner + height),
-            r_floor + (r_top - r_floor) * (0.5 + 0.5 * sag),
-        ),
-        (height, r_top),
-    ]);
+    let wall_profile =
+        Profile::new(&[(corner, r_floor), (0.5 * (corner + height), r_floor + (r_top - r_floor) * (0.5 + 0.5 * sag)), (height, r_top)]);
     let outer = |z: f64| wall_profile.eval(z);
 
     let mut b = MeshBuilder::new();
@@ -34,56 +28,17 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let handle = b.part("handle", Affordance::None);
 
     // Meridian: flat bottom → rounded corner → flared wall → rim → inside wall → cooking floor.
-    let mut m: Vec<(f64, f64)> = steps(0.0, r_floor - corner, 4)
-        .skip(1)
-        .map(|r| (r, 0.0))
-        .collect();
-    m.extend(
-        arc(
-            (r_floor - corner, corner),
-            (corner, corner),
-            -FRAC_PI_2,
-            0.0,
-            6,
-        )
-        .skip(1),
-    );
+    let mut m: Vec<(f64, f64)> = steps(0.0, r_floor - corner, 4).skip(1).map(|r| (r, 0.0)).collect();
+    m.extend(arc((r_floor - corner, corner), (corner, corner), -FRAC_PI_2, 0.0, 6).skip(1));
     let rim_z = height - 0.5 * wall;
     m.extend(steps(corner, rim_z, 10).skip(1).map(|z| (outer(z), z)));
-    m.extend(
-        arc(
-            (outer(rim_z) - 0.5 * wall, rim_z),
-            (0.5 * wall, 0.5 * wall),
-            0.0,
-            PI,
-            5,
-        )
-        .skip(1),
-    );
+    m.extend(arc((outer(rim_z) - 0.5 * wall, rim_z), (0.5 * wall, 0.5 * wall), 0.0, PI, 5).skip(1));
     let inner_corner = (corner - 0.5 * wall).max(0.002);
     let floor_z = base + inner_corner;
-    m.extend(
-        steps(rim_z, floor_z, 10)
-            .skip(1)
-            .map(|z| (outer(z) - wall, z)),
-    );
+    m.extend(steps(rim_z, floor_z, 10).skip(1).map(|z| (outer(z) - wall, z)));
     let ri = outer(floor_z) - wall;
-    m.extend(
-        arc(
-            (ri - inner_corner, floor_z),
-            (inner_corner, inner_corner),
-            0.0,
-            -FRAC_PI_2,
-            6,
-        )
-        .skip(1),
-    );
-    m.extend(
-        steps(ri - inner_corner, 0.0, 4)
-            .skip(1)
-            .take(3)
-            .map(|r| (r, base)),
-    );
+    m.extend(arc((ri - inner_corner, floor_z), (inner_corner, inner_corner), 0.0, -FRAC_PI_2, 6).skip(1));
+    m.extend(steps(ri - inner_corner, 0.0, 4).skip(1).take(3).map(|r| (r, base)));
     revolve(&mut b, body, 0.0, &m, base, AROUND, upright);
 
     // Handle: rounded-rectangle sections from the mid-wall outward, tilted up by `tilt`.
@@ -104,14 +59,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
             let grow = 1.0 + (end_growth - 1.0) * (d / handle_len);
             let f = dome(handle_len - d, end_round);
             let centre = Point::new(x_start, 0.0, attach_z) + tangent * d;
-            Section {
-                centre,
-                u,
-                v,
-                a: half_w * grow * f,
-                b: half_h * f.max(0.3),
-                exponent,
-            }
+            Section { centre, u, v, a: half_w * grow * f, b: half_h * f.max(0.3), exponent }
         })
         .collect();
     // The first ring lies on the wall's mid-surface, so the handle meets the wall flush.
@@ -119,11 +67,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let mid_wall = |z: f64| outer(z.clamp(corner, height)) - 0.5 * wall;
     for j in 0..HANDLE_AROUND {
         let p = sections[0].point(TAU * j as f64 / HANDLE_AROUND as f64);
-        rings.push(Point::new(
-            (mid_wall(p.z).powi(2) - p.y * p.y).sqrt(),
-            p.y,
-            p.z,
-        ));
+        rings.push(Point::new((mid_wall(p.z).powi(2) - p.y * p.y).sqrt(), p.y, p.z));
     }
     for s in &sections {
         for j in 0..HANDLE_AROUND {

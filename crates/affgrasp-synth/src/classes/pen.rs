@@ -46,21 +46,13 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         Style::Pencil => uniform(rng, 0.0003, 0.0007),
     };
     let end_round = radius * uniform(rng, 0.2, 0.85);
-    let grip = if style == Style::Pencil {
-        1.0
-    } else {
-        uniform(rng, 0.9, 1.1)
-    };
+    let grip = if style == Style::Pencil { 1.0 } else { uniform(rng, 0.9, 1.1) };
     let taper_end = uniform(rng, 0.92, 1.0);
     let hexagonal = style == Style::Pencil || rng.random_bool(0.15);
 
     let barrel_end = length - tip_len;
     let grip_start = barrel_end - uniform(rng, 0.015, 0.035);
-    let barrel = Profile::new(&[
-        (0.0, radius * taper_end),
-        (0.5 * grip_start, radius),
-        (grip_start, radius),
-    ]);
+    let barrel = Profile::new(&[(0.0, radius * taper_end), (0.5 * grip_start, radius), (grip_start, radius)]);
     let radius_at = |x: f64| -> f64 {
         if x <= grip_start {
             barrel.eval(x)
@@ -76,11 +68,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let place = move |r: f64, x: f64, theta: f64| {
         let sector = PI / 3.0;
         let hex = (sector / 2.0).cos() / ((theta.rem_euclid(sector)) - sector / 2.0).cos();
-        let k = if hexagonal && x < barrel_end {
-            1.0 + (hex - 1.0) * smoothstep(0.0, 0.6 * radius, r)
-        } else {
-            1.0
-        };
+        let k = if hexagonal && x < barrel_end { 1.0 + (hex - 1.0) * smoothstep(0.0, 0.6 * radius, r) } else { 1.0 };
         along_x(r * k, x, theta)
     };
 
@@ -89,28 +77,10 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     // Meridian along x: rounded end cap → barrel → grip → cone → tip.
     let mut m: Vec<(f64, f64)> = Vec::new();
     let r0 = radius_at(end_round);
-    m.extend(arc(
-        (r0 - end_round, end_round),
-        (end_round, end_round),
-        -FRAC_PI_2,
-        0.0,
-        5,
-    ));
-    m.extend(
-        steps(end_round, barrel_end, 24)
-            .skip(1)
-            .map(|x| (radius_at(x), x)),
-    );
-    m.extend(
-        steps(barrel_end, length - tip_r, 8)
-            .skip(1)
-            .map(|x| (radius_at(x), x)),
-    );
-    m.extend(
-        arc((0.0, length - tip_r), (tip_r, tip_r), 0.0, FRAC_PI_2, 3)
-            .skip(1)
-            .take(2),
-    );
+    m.extend(arc((r0 - end_round, end_round), (end_round, end_round), -FRAC_PI_2, 0.0, 5));
+    m.extend(steps(end_round, barrel_end, 24).skip(1).map(|x| (radius_at(x), x)));
+    m.extend(steps(barrel_end, length - tip_r, 8).skip(1).map(|x| (radius_at(x), x)));
+    m.extend(arc((0.0, length - tip_r), (tip_r, tip_r), 0.0, FRAC_PI_2, 3).skip(1).take(2));
     revolve(&mut b, body, 0.0, &m, length, HEX_FRIENDLY_AROUND, place);
 
     if style != Style::Pencil && rng.random_bool(0.5) {
@@ -119,11 +89,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         let half_w = uniform(rng, 0.0015, 0.003);
         let half_t = uniform(rng, 0.0005, 0.001);
         let x0 = uniform(rng, 0.004, 0.015);
-        let top = if hexagonal {
-            radius * (PI / 6.0).cos()
-        } else {
-            radius
-        };
+        let top = if hexagonal { radius * (PI / 6.0).cos() } else { radius };
         let z = (top * top - half_w * half_w).max(0.0).sqrt() + 0.4 * half_t;
         let end_r = 1.5 * half_w;
         let sections: Vec<Section> = domed_stations(clip_len, 0.0, end_r, 4, 10)
@@ -140,14 +106,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
                 }
             })
             .collect();
-        tube(
-            &mut b,
-            clip,
-            Point::new(x0, 0.0, z),
-            &sections,
-            Point::new(x0 + clip_len, 0.0, z),
-            12,
-        );
+        tube(&mut b, clip, Point::new(x0, 0.0, z), &sections, Point::new(x0 + clip_len, 0.0, z), 12);
     }
     b
 }

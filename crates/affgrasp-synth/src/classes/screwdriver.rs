@@ -23,11 +23,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let handle_r = uniform(rng, 0.009, 0.02);
     let handle_len = (length * uniform(rng, 0.38, 0.55)).clamp(0.05, 0.13);
     let flutes = rng.random_range(3..=8) as f64;
-    let flute_depth = if rng.random_bool(0.8) {
-        uniform(rng, 0.03, 0.12)
-    } else {
-        0.0
-    };
+    let flute_depth = if rng.random_bool(0.8) { uniform(rng, 0.03, 0.12) } else { 0.0 };
     let butt_round = handle_r * uniform(rng, 0.3, 0.75);
     let front_r = handle_r * uniform(rng, 0.55, 0.85);
     let shank_r = uniform(rng, 0.0015, 0.0045).min(0.4 * front_r);
@@ -40,22 +36,15 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
 
     let handle_profile = Profile::new(&[
         (0.0, handle_r * uniform(rng, 0.85, 1.0)),
-        (
-            handle_len * uniform(rng, 0.25, 0.45),
-            handle_r * uniform(rng, 1.0, 1.1),
-        ),
+        (handle_len * uniform(rng, 0.25, 0.45), handle_r * uniform(rng, 1.0, 1.1)),
         (handle_len * 0.75, handle_r),
         (handle_len * 0.92, front_r),
         (handle_len, front_r * 0.9),
     ]);
     let flute_end = 0.8 * handle_len;
     let handle_place = move |r: f64, x: f64, theta: f64| {
-        let fade = smoothstep(0.1 * handle_len, 0.2 * handle_len, x)
-            * (1.0 - smoothstep(flute_end - 0.1 * handle_len, flute_end, x));
-        let groove = flute_depth
-            * fade
-            * (0.5 + 0.5 * (flutes * theta).cos()).powi(4)
-            * smoothstep(0.5 * handle_r, handle_r, r);
+        let fade = smoothstep(0.1 * handle_len, 0.2 * handle_len, x) * (1.0 - smoothstep(flute_end - 0.1 * handle_len, flute_end, x));
+        let groove = flute_depth * fade * (0.5 + 0.5 * (flutes * theta).cos()).powi(4) * smoothstep(0.5 * handle_r, handle_r, r);
         along_x(r * (1.0 - groove), x, theta)
     };
 
@@ -65,19 +54,8 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
 
     // Handle meridian along x: domed butt → body → tapered front face.
     let r0 = handle_profile.eval(butt_round);
-    let mut m: Vec<(f64, f64)> = arc(
-        (r0 - butt_round, butt_round),
-        (butt_round, butt_round),
-        -FRAC_PI_2,
-        0.0,
-        6,
-    )
-    .collect();
-    m.extend(
-        steps(butt_round, handle_len, 30)
-            .skip(1)
-            .map(|x| (handle_profile.eval(x), x)),
-    );
+    let mut m: Vec<(f64, f64)> = arc((r0 - butt_round, butt_round), (butt_round, butt_round), -FRAC_PI_2, 0.0, 6).collect();
+    m.extend(steps(butt_round, handle_len, 30).skip(1).map(|x| (handle_profile.eval(x), x)));
     m.push((0.5 * front_r, handle_len));
     revolve(&mut b, handle, 0.0, &m, handle_len, AROUND, handle_place);
 
@@ -98,44 +76,20 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         match tip {
             Tip::Flat => {
                 let flat = smoothstep(0.0, 1.0, s);
-                affgrasp_geometry::Point::new(
-                    p.x,
-                    p.y * (1.0 + 0.35 * flat),
-                    p.z * (1.0 - 0.7 * flat),
-                )
+                affgrasp_geometry::Point::new(p.x, p.y * (1.0 + 0.35 * flat), p.z * (1.0 - 0.7 * flat))
             }
             Tip::Hex => {
                 let sector = PI / 3.0;
                 let hex = (sector / 2.0).cos() / ((theta.rem_euclid(sector)) - sector / 2.0).cos();
-                along_x(
-                    r * (1.0 + (hex - 1.0) * smoothstep(tip_start - 0.01, tip_start, x)),
-                    x,
-                    theta,
-                )
+                along_x(r * (1.0 + (hex - 1.0) * smoothstep(tip_start - 0.01, tip_start, x)), x, theta)
             }
             Tip::Cross => p,
         }
     };
     let mut m: Vec<(f64, f64)> = vec![(shank_r, shank_start)];
-    m.extend(
-        steps(shank_start, tip_start, 6)
-            .skip(1)
-            .map(|x| (shank_r, x)),
-    );
-    m.extend(
-        steps(tip_start, length, 8)
-            .skip(1)
-            .map(|x| (tip_profile(x), x)),
-    );
-    revolve(
-        &mut b,
-        shank,
-        shank_start,
-        &m,
-        length,
-        SHANK_AROUND,
-        shank_place,
-    );
+    m.extend(steps(shank_start, tip_start, 6).skip(1).map(|x| (shank_r, x)));
+    m.extend(steps(tip_start, length, 8).skip(1).map(|x| (tip_profile(x), x)));
+    revolve(&mut b, shank, shank_start, &m, length, SHANK_AROUND, shank_place);
     b
 }
 

@@ -29,14 +29,8 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let handle_exponent = uniform(rng, 2.5, 6.0);
     let width_profile = Profile::new(&[
         (0.0, end_half_width),
-        (
-            uniform(rng, 0.12, 0.3),
-            end_half_width * uniform(rng, 0.9, 1.1),
-        ),
-        (
-            uniform(rng, 0.6, 0.8),
-            neck_half_width * uniform(rng, 1.0, 1.6),
-        ),
+        (uniform(rng, 0.12, 0.3), end_half_width * uniform(rng, 0.9, 1.1)),
+        (uniform(rng, 0.6, 0.8), neck_half_width * uniform(rng, 1.0, 1.6)),
         (1.0, neck_half_width),
     ]);
     let z_neck = -0.5 * shell;
@@ -57,10 +51,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         Point::new(centre_x + u * a * c, u * half_width * narrow * s, z)
     };
     let inner = |u: f64| -depth * (1.0 - u.powf(bowl_power));
-    let mut m: Vec<(f64, f64)> = steps(0.0, 1.0, 12)
-        .skip(1)
-        .map(|u| (u, inner(u) - shell))
-        .collect();
+    let mut m: Vec<(f64, f64)> = steps(0.0, 1.0, 12).skip(1).map(|u| (u, inner(u) - shell)).collect();
     m.extend(steps(1.0, 0.0, 12).take(12).map(|u| (u, inner(u))));
     revolve(&mut b, bowl, -depth - shell, &m, -depth, 48, place);
 
@@ -71,8 +62,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         .map(|x| {
             let f = dome(x, end_round);
             let h = 1e-4;
-            let tangent: Vector =
-                Vector::new(2.0 * h, 0.0, path_z(x + h) - path_z(x - h)).normalize();
+            let tangent: Vector = Vector::new(2.0 * h, 0.0, path_z(x + h) - path_z(x - h)).normalize();
             let (u, v) = xz_path_frame(tangent);
             Section {
                 centre: Point::new(x, 0.0, path_z(x)),
@@ -84,13 +74,6 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
             }
         })
         .collect();
-    tube(
-        &mut b,
-        handle,
-        Point::new(0.0, 0.0, z_end),
-        &sections,
-        Point::new(neck_x, 0.0, z_neck),
-        16,
-    );
+    tube(&mut b, handle, Point::new(0.0, 0.0, z_end), &sections, Point::new(neck_x, 0.0, z_neck), 16);
     b
 }

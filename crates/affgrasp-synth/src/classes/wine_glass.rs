@@ -22,11 +22,7 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     let r_foot = uniform(rng, 0.025, 0.045);
     let foot_t = uniform(rng, 0.0025, 0.006);
     let r_stem = uniform(rng, 0.0028, 0.0055);
-    let knop = if rng.random_bool(0.4) {
-        uniform(rng, 1.3, 2.0)
-    } else {
-        1.0
-    };
+    let knop = if rng.random_bool(0.4) { uniform(rng, 1.3, 2.0) } else { 1.0 };
     let knop_at = uniform(rng, 0.2, 0.8);
 
     let z_bowl = height - bowl_h;
@@ -55,20 +51,12 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
     // rim → inside, down to a flat inner floor.
     let mut m: Vec<(f64, f64)> = vec![(r_neck, z_bowl)];
     let rim_z = height - 0.5 * wall;
-    m.extend(
-        steps(0.0, 1.0, 22)
-            .skip(1)
-            .map(|t| z_bowl + (rim_z - z_bowl) * (1.0 - (FRAC_PI_2 * t).cos()))
-            .map(|z| (outer(z), z)),
-    );
+    m.extend(steps(0.0, 1.0, 22).skip(1).map(|t| z_bowl + (rim_z - z_bowl) * (1.0 - (FRAC_PI_2 * t).cos())).map(|z| (outer(z), z)));
     let rim_r = outer(rim_z) - 0.5 * wall;
     m.extend(arc((rim_r, rim_z), (0.5 * wall, 0.5 * wall), 0.0, PI, 5).skip(1));
     let floor_z = z_bowl + bowl_floor;
-    let inside: Vec<(f64, f64)> = steps(rim_z, floor_z, 22)
-        .skip(1)
-        .map(|z| (outer(z) - wall, z))
-        .filter(|&(r, _)| r > 0.6 * r_neck)
-        .collect();
+    let inside: Vec<(f64, f64)> =
+        steps(rim_z, floor_z, 22).skip(1).map(|z| (outer(z) - wall, z)).filter(|&(r, _)| r > 0.6 * r_neck).collect();
     let inner_floor = inside.last().map_or(floor_z, |p| p.1);
     m.extend(inside);
     revolve(&mut b, bowl, z_bowl, &m, inner_floor, AROUND, upright);
@@ -85,30 +73,15 @@ pub(crate) fn build(rng: &mut ChaCha8Rng) -> MeshBuilder {
         (knop_z + knop_half, r_stem),
         (stem_hi, r_stem * 1.2),
     ]);
-    let m: Vec<(f64, f64)> = steps(stem_lo, stem_hi, 16)
-        .map(|z| (stem_profile.eval(z), z))
-        .collect();
+    let m: Vec<(f64, f64)> = steps(stem_lo, stem_hi, 16).map(|z| (stem_profile.eval(z), z)).collect();
     revolve(&mut b, stem, stem_lo, &m, stem_hi, 20, upright);
 
     // Foot: a low cone with a rounded edge.
     let edge = 0.45 * foot_t;
     let m: Vec<(f64, f64)> = [(0.5 * r_foot, 0.0), (r_foot - edge, 0.0)]
         .into_iter()
-        .chain(
-            arc(
-                (r_foot - edge, edge),
-                (edge, edge),
-                -FRAC_PI_2,
-                FRAC_PI_2,
-                4,
-            )
-            .skip(1),
-        )
-        .chain([
-            (0.6 * r_foot, 0.6 * foot_t + edge),
-            (2.2 * r_stem, foot_t + edge),
-            (1.4 * r_stem, foot_t + 1.5 * edge),
-        ])
+        .chain(arc((r_foot - edge, edge), (edge, edge), -FRAC_PI_2, FRAC_PI_2, 4).skip(1))
+        .chain([(0.6 * r_foot, 0.6 * foot_t + edge), (2.2 * r_stem, foot_t + edge), (1.4 * r_stem, foot_t + 1.5 * edge)])
         .collect();
     revolve(&mut b, foot, 0.0, &m, foot_t + 1.5 * edge, AROUND, upright);
     b

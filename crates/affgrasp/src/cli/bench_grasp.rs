@@ -47,7 +47,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "real_meshes": summarise(&real),
         "generated": generated["summary"].clone(),
     });
-    let report = json!({"summary": summary, "real_meshes": real, "generated": generated, "settings": {"instances": a.instances, "seed": a.seed}});
+    let report =
+        json!({"summary": summary, "real_meshes": real, "generated": generated, "settings": {"instances": a.instances, "seed": a.seed}});
     std::fs::create_dir_all(&a.out).map_err(|source| GeometryError::Io { path: a.out.clone(), source })?;
     let write = |name: &str, text: String| {
         let path = a.out.join(name);
@@ -138,20 +139,38 @@ fn generated(constrained: &Pipeline, unconstrained: &Pipeline, a: &Args) -> Resu
         }
         objects += specs.len();
         let n = specs.len();
-        per_class.insert(class.name().into(), json!({"task": task.name(), "objects": n, "constrained": rates(counts[0], n), "unconstrained": rates(counts[1], n)}));
+        per_class.insert(
+            class.name().into(),
+            json!({"task": task.name(), "objects": n, "constrained": rates(counts[0], n), "unconstrained": rates(counts[1], n)}),
+        );
     }
-    Ok(json!({"summary": {"objects": objects, "constrained": rates(totals[0], objects), "unconstrained": rates(totals[1], objects)}, "per_class": per_class}))
+    Ok(
+        json!({"summary": {"objects": objects, "constrained": rates(totals[0], objects), "unconstrained": rates(totals[1], objects)}, "per_class": per_class}),
+    )
 }
 
 /// A held-out generated instance turned into its orientation bin, observed in full, grasped;
 /// the task is judged against the generator's true part labels and the true approach cone.
-fn generated_one(pipeline: &Pipeline, class: ObjectClass, task: Task, instance: u64, bin: affgrasp_core::OrientationBin, seed: u64) -> Result<Outcome, CliError> {
+fn generated_one(
+    pipeline: &Pipeline,
+    class: ObjectClass,
+    task: Task,
+    instance: u64,
+    bin: affgrasp_core::OrientationBin,
+    seed: u64,
+) -> Result<Outcome, CliError> {
     let object = affgrasp_synth::generate(class, instance)?;
     let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
     let samples = sample_surface(&mesh, 30_000, seed ^ instance)?;
     let labels = object.face_affordances();
     let truth: Vec<bool> = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
-    let observation = Observation { cloud: samples.cloud, collision_mesh: mesh.clone(), collision_source: CollisionSource::Mesh, physical_mesh: mesh, camera: None };
+    let observation = Observation {
+        cloud: samples.cloud,
+        collision_mesh: mesh.clone(),
+        collision_source: CollisionSource::Mesh,
+        physical_mesh: mesh,
+        camera: None,
+    };
     let run = pipeline.grasp(&observation, task, seed)?;
     let Some(g) = run.grasp() else { return Ok(Outcome { found: false, held: false, task_ok: false }) };
     let avoid = psi(task, class)? == Preference::Avoid;
@@ -176,19 +195,41 @@ fn markdown(r: &Value) -> String {
     let mut md = String::from("# affgrasp grasping benchmark\n\n## Real meshes (../shared/meshes)\n\n");
     md += "| mesh | task | class found | bin found (true) | grasp | contacts in O_t | approach error ° | ε | arm | held | drift mm | detect s | plan s | settle s | total s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for row in r["real_meshes"].as_array().into_iter().flatten() {
-        let file = row["input"].as_str().map(|p| Path::new(p).file_name().map_or(p.to_string(), |n| n.to_string_lossy().into_owned())).unwrap_or_default();
+        let file = row["input"]
+            .as_str()
+            .map(|p| Path::new(p).file_name().map_or(p.to_string(), |n| n.to_string_lossy().into_owned()))
+            .unwrap_or_default();
         let truth = row["true_orientation_bin"].as_u64().map_or("sym.".to_string(), |b| b.to_string());
         md += &format!(
             "| {file} | {} | {}{} | {} ({truth}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            row["task"].as_str().unwrap_or(""), row["class"].as_str().unwrap_or(""), if row["class_correct"] == true { "" } else { " ✗" },
-            row["orientation_bin"], b(&row["found"]), b(&row["contacts_in_allowed_region"]), f(&row["approach_error_deg"], 1), f(&row["epsilon"], 4),
-            b(&row["arm_reachable"]), b(&row["settle"]["success"]), f(&(row["settle"]["drift_m"].as_f64().map(|d| d * 1e3)).into(), 1),
-            f(&row["timings_s"]["detect"], 2), f(&row["timings_s"]["plan"], 2), f(&row["timings_s"]["settle"], 2), f(&row["timings_s"]["total"], 2),
+            row["task"].as_str().unwrap_or(""),
+            row["class"].as_str().unwrap_or(""),
+            if row["class_correct"] == true { "" } else { " ✗" },
+            row["orientation_bin"],
+            b(&row["found"]),
+            b(&row["contacts_in_allowed_region"]),
+            f(&row["approach_error_deg"], 1),
+            f(&row["epsilon"], 4),
+            b(&row["arm_reachable"]),
+            b(&row["settle"]["success"]),
+            f(&(row["settle"]["drift_m"].as_f64().map(|d| d * 1e3)).into(), 1),
+            f(&row["timings_s"]["detect"], 2),
+            f(&row["timings_s"]["plan"], 2),
+            f(&row["timings_s"]["settle"], 2),
+            f(&row["timings_s"]["total"], 2),
         );
     }
     let s = &r["summary"]["real_meshes"];
     let percent = s["grasped_and_held_rate"].as_f64().map_or("–".to_string(), |x| format!("{:.0}", 100.0 * x));
-    md += &format!("\n{} of {} classified right, {} grasped, {} grasped and held ({percent} %); median {} s, max {} s per object.\n", s["class_correct"], s["meshes"], s["grasped"], s["grasped_and_held"], f(&s["median_total_s"], 2), f(&s["max_total_s"], 2));
+    md += &format!(
+        "\n{} of {} classified right, {} grasped, {} grasped and held ({percent} %); median {} s, max {} s per object.\n",
+        s["class_correct"],
+        s["meshes"],
+        s["grasped"],
+        s["grasped_and_held"],
+        f(&s["median_total_s"], 2),
+        f(&s["max_total_s"], 2)
+    );
     let g = &r["generated"];
     if g["summary"]["objects"] == 0 {
         md += "\n## Generated held-out objects\n\nNone were run (`--instances 0`).\n";
@@ -197,7 +238,13 @@ fn markdown(r: &Value) -> String {
     md += "\n## Generated held-out objects: with the task constraints vs without\n\nRates over the objects of each class: grasp found / held in settling / held with the task respected (true part labels, true approach cone).\n\n| class | task | objects | constrained | unconstrained |\n|---|---|---|---|---|\n";
     let side = |v: &Value| format!("{} / {} / {}", f(&v["grasped"], 2), f(&v["held"], 2), f(&v["held_and_task_respected"], 2));
     for (class, row) in g["per_class"].as_object().into_iter().flatten() {
-        md += &format!("| {class} | {} | {} | {} | {} |\n", row["task"].as_str().unwrap_or(""), row["objects"], side(&row["constrained"]), side(&row["unconstrained"]));
+        md += &format!(
+            "| {class} | {} | {} | {} | {} |\n",
+            row["task"].as_str().unwrap_or(""),
+            row["objects"],
+            side(&row["constrained"]),
+            side(&row["unconstrained"])
+        );
     }
     let s = &g["summary"];
     md += &format!("| **all** | | {} | {} | {} |\n", s["objects"], side(&s["constrained"]), side(&s["unconstrained"]));

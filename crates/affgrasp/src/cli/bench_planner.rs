@@ -31,7 +31,8 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let mut config = BenchConfig { instances: a.instances, rotations: a.rotations, seed: a.seed, ablations: !a.no_ablations, ..BenchConfig::default() };
+    let mut config =
+        BenchConfig { instances: a.instances, rotations: a.rotations, seed: a.seed, ablations: !a.no_ablations, ..BenchConfig::default() };
     if let Some(seconds) = a.time_budget_s {
         config.params.time_budget = Duration::try_from_secs_f64(seconds)
             .map_err(|_| CliError::Usage(format!("--time-budget-s wants a non-negative number of seconds, not {seconds}")))?;

@@ -36,7 +36,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     } else if c.class.is_rotationally_symmetric() {
         println!("{} (p = {p:.3}); rotationally symmetric, no orientation", c.class);
     } else {
-        println!("{} (p = {p:.3}), rotated {}° about z from its nominal frame (bin {})", c.class, c.orientation.index() * 10, c.orientation.index());
+        println!(
+            "{} (p = {p:.3}), rotated {}° about z from its nominal frame (bin {})",
+            c.class,
+            c.orientation.index() * 10,
+            c.orientation.index()
+        );
     }
     Ok(())
 }

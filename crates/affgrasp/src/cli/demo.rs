@@ -26,12 +26,19 @@ pub struct Args {
 /// or from this crate's location in the repository.
 fn bundled_examples() -> Result<Vec<(ObjectClass, PathBuf)>, CliError> {
     let candidates = [PathBuf::from("assets/examples"), Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/examples")];
-    let dir = candidates.iter().find(|d| d.is_dir()).ok_or_else(|| CliError::Usage("cannot find assets/examples; run from the repository root".into()))?;
+    let dir = candidates
+        .iter()
+        .find(|d| d.is_dir())
+        .ok_or_else(|| CliError::Usage("cannot find assets/examples; run from the repository root".into()))?;
     ObjectClass::ALL
         .iter()
         .map(|&c| {
             let path = dir.join(format!("{}.ply", c.name()));
-            if path.is_file() { Ok((c, path)) } else { Err(CliError::Usage(format!("bundled example {} is missing", path.display()))) }
+            if path.is_file() {
+                Ok((c, path))
+            } else {
+                Err(CliError::Usage(format!("bundled example {} is missing", path.display())))
+            }
         })
         .collect()
 }
@@ -41,7 +48,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
     std::fs::create_dir_all(&a.out).map_err(|source| affgrasp_geometry::GeometryError::Io { path: a.out.clone(), source })?;
     let mut rows = Vec::new();
     if !a.json {
-        println!("{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}", "object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s");
+        println!(
+            "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
+            "object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"
+        );
     }
     for (class, path) in bundled_examples()? {
         // The task is the user's to choose: here, the first one the object's class affords.
@@ -53,9 +63,17 @@ pub fn run(a: Args) -> Result<(), CliError> {
             let b = |v: &serde_json::Value| v.as_bool().map_or("–", |x| if x { "yes" } else { "no" });
             println!(
                 "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-                class.name(), task.name(), doc["class"].as_str().unwrap_or("?"), doc["orientation_bin"], b(&doc["found"]),
-                f(&doc["epsilon"], 4), b(&doc["contacts_in_allowed_region"]), f(&doc["approach_error_deg"], 1), b(&doc["arm_reachable"]),
-                b(&doc["settle"]["success"]), f(&doc["timings_s"]["total"], 2)
+                class.name(),
+                task.name(),
+                doc["class"].as_str().unwrap_or("?"),
+                doc["orientation_bin"],
+                b(&doc["found"]),
+                f(&doc["epsilon"], 4),
+                b(&doc["contacts_in_allowed_region"]),
+                f(&doc["approach_error_deg"], 1),
+                b(&doc["arm_reachable"]),
+                b(&doc["settle"]["success"]),
+                f(&doc["timings_s"]["total"], 2)
             );
         }
         rows.push(doc);

@@ -38,11 +38,16 @@ pub fn run(a: Args) -> Result<(), CliError> {
         write_npy(&a.out, &NpyArray::from_f32(vec![scores.len(), 5], &flat))?;
     } else {
         let scalars = Task::ALL.iter().map(|t| (format!("score_{}", t.name()), scores.iter().map(|s| s[t.index()]).collect())).collect();
-        write_ply(&a.out, &PlyData { points: cloud.points().to_vec(), normals: cloud.normals().map(<[_]>::to_vec), scalars, ..Default::default() })?;
+        write_ply(
+            &a.out,
+            &PlyData { points: cloud.points().to_vec(), normals: cloud.normals().map(<[_]>::to_vec), scalars, ..Default::default() },
+        )?;
     }
     let mean: Vec<f32> = (0..5).map(|t| scores.iter().map(|s| s[t]).sum::<f32>() / scores.len().max(1) as f32).collect();
     if a.json {
-        print_json(&serde_json::json!({"points": scores.len(), "out": a.out, "mean_scores": Task::ALL.iter().zip(&mean).map(|(t, m)| (t.name(), *m)).collect::<std::collections::BTreeMap<_, _>>()}));
+        print_json(
+            &serde_json::json!({"points": scores.len(), "out": a.out, "mean_scores": Task::ALL.iter().zip(&mean).map(|(t, m)| (t.name(), *m)).collect::<std::collections::BTreeMap<_, _>>()}),
+        );
     } else {
         let parts: Vec<String> = Task::ALL.iter().zip(&mean).map(|(t, m)| format!("{t} {m:.2}")).collect();
         println!("{} points scored (mean: {}) → {}", scores.len(), parts.join(", "), a.out.display());

@@ -71,8 +71,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         ("partial", "partial", predict(&co_partial, &test_partial, &params)?),
     ];
     // The pipeline's reading (four quarter turns), and the paper's single forward pass beside it.
-    let rows: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.quarter_turns))).collect();
-    let single_pass: Vec<(&str, &str, ClassificationReport)> = predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.single_pass))).collect();
+    let rows: Vec<(&str, &str, ClassificationReport)> =
+        predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.quarter_turns))).collect();
+    let single_pass: Vec<(&str, &str, ClassificationReport)> =
+        predictions.iter().map(|(tr, te, p)| (*tr, *te, report(&p.single_pass))).collect();
     let real = if a.meshes.join("manifest.json").exists() { evaluate_real_meshes(&a.meshes, &aff, &co, &thresholds)? } else { Vec::new() };
 
     let mut summary = json!({
@@ -125,7 +127,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let threshold = ThresholdFile {
         epsilon: TaskThresholds::new(thresholds)?,
         chosen_by: "per task, the ε ∈ {0, 0.1, …, 1} of that task's largest per-voxel F1 on the training split (affgrasp eval)".into(),
-        command: format!("cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}", a.objects_per_class, a.affordance_objects_per_class),
+        command: format!(
+            "cargo run --release -p affgrasp -- eval --objects-per-class {} --affordance-objects-per-class {}",
+            a.objects_per_class, a.affordance_objects_per_class
+        ),
     };
     write(THRESHOLD_FILE, serde_json::to_string_pretty(&threshold).expect("serialises") + "\n")?;
     let plots = write_report_plots(
@@ -156,7 +161,14 @@ fn markdown(r: &serde_json::Value) -> String {
     let mut md = String::from("# affgrasp evaluation\n\n");
     let eps = |key: &str| {
         let e = &s[key];
-        format!("cut {}, poke {}, pound {}, pour {}, support {}", f1d(&e["cut"]), f1d(&e["poke"]), f1d(&e["pound"]), f1d(&e["pour"]), f1d(&e["support"]))
+        format!(
+            "cut {}, poke {}, pound {}, pour {}, support {}",
+            f1d(&e["cut"]),
+            f1d(&e["poke"]),
+            f1d(&e["pound"]),
+            f1d(&e["pour"]),
+            f1d(&e["support"])
+        )
     };
     md += &format!(
         "Held-out test split of generated objects. Each task has its own affordance threshold ε, the one of its largest per-voxel F1 on training objects ({}). Affordance F1 is the mean over the five tasks (pooled over all voxels in brackets).\n\n",
@@ -165,7 +177,8 @@ fn markdown(r: &serde_json::Value) -> String {
     md += "Class and orientation: \"ours\" is the pipeline's reading, the CO-CNN's distributions averaged over the grid and its three quarter turns about z; \"one pass\" is a single forward pass, the paper's inference.\n\n";
     md += "| metric | paper | ours | ours, one pass |\n|---|---|---|---|\n";
     md += &format!("| affordance F1, full | 0.846 | {} ({}) | |\n", f(&s["affordance_f1_full"]), f(&s["affordance_f1_pooled_full"]));
-    md += &format!("| affordance F1, partial | 0.779 | {} ({}) | |\n", f(&s["affordance_f1_partial"]), f(&s["affordance_f1_pooled_partial"]));
+    md +=
+        &format!("| affordance F1, partial | 0.779 | {} ({}) | |\n", f(&s["affordance_f1_partial"]), f(&s["affordance_f1_pooled_partial"]));
     for (label, paper, key) in [
         ("class accuracy, full/full", "0.850", "class_accuracy_full"),
         ("class accuracy, full/partial", "0.620", "class_accuracy_full_on_partial"),
@@ -186,16 +199,26 @@ fn markdown(r: &serde_json::Value) -> String {
     );
     md += "## Affordance F1 per task\n\n| task | ε | full | partial |\n|---|---|---|---|\n";
     for t in ["cut", "poke", "pound", "pour", "support"] {
-        md += &format!("| {t} | {} | {} | {} |\n", f1d(&s["thresholds"][t]), f(&r["affordance"]["full"]["per_task"][t]["f1"]), f(&r["affordance"]["partial"]["per_task"][t]["f1"]));
+        md += &format!(
+            "| {t} | {} | {} | {} |\n",
+            f1d(&s["thresholds"][t]),
+            f(&r["affordance"]["full"]["per_task"][t]["f1"]),
+            f(&r["affordance"]["partial"]["per_task"][t]["f1"])
+        );
     }
     md += "\n## Sliding windows: what limits the affordance F1\n\n";
     md += "Every non-empty window of the test objects, its true label the majority affordance of its occupied voxels (\"none\" for parts that afford nothing; the AFF-CNN's training target). The ceiling is the F1 of Eq. 3–4 when every window votes its true label with probability 1: what a perfect window classifier would reach at the same thresholds.\n\n";
-    md += "| view | windows | window accuracy | window recall, mean over labels | affordance F1 | F1 ceiling |\n|---|---|---|---|---|---|\n";
+    md +=
+        "| view | windows | window accuracy | window recall, mean over labels | affordance F1 | F1 ceiling |\n|---|---|---|---|---|---|\n";
     for v in ["full", "partial"] {
         let w = &r["windows"][v];
         md += &format!(
             "| {v} | {} | {} | {} | {} | {} |\n",
-            w["scores"]["samples"], f(&w["scores"]["accuracy"]), f(&w["scores"]["macro_recall"]), f(&r["affordance"][v]["mean_task_f1"]), f(&w["ceiling"]["mean_task_f1"]),
+            w["scores"]["samples"],
+            f(&w["scores"]["accuracy"]),
+            f(&w["scores"]["macro_recall"]),
+            f(&r["affordance"][v]["mean_task_f1"]),
+            f(&w["ceiling"]["mean_task_f1"]),
         );
     }
     md += "\n## Classification and orientation (the pipeline's reading; weighted averages)\n\n| train | test | class P | class R | class F1 | class acc | ort P | ort R | ort F1 | ort acc | ort error mean ° |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -203,15 +226,29 @@ fn markdown(r: &serde_json::Value) -> String {
         let c = &row["report"];
         md += &format!(
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-            row["train"].as_str().unwrap_or(""), row["test"].as_str().unwrap_or(""),
-            f(&c["class"]["precision"]), f(&c["class"]["recall"]), f(&c["class"]["f1"]), f(&c["class"]["accuracy"]),
-            f(&c["orientation"]["precision"]), f(&c["orientation"]["recall"]), f(&c["orientation"]["f1"]), f(&c["orientation"]["accuracy"]),
+            row["train"].as_str().unwrap_or(""),
+            row["test"].as_str().unwrap_or(""),
+            f(&c["class"]["precision"]),
+            f(&c["class"]["recall"]),
+            f(&c["class"]["f1"]),
+            f(&c["class"]["accuracy"]),
+            f(&c["orientation"]["precision"]),
+            f(&c["orientation"]["recall"]),
+            f(&c["orientation"]["f1"]),
+            f(&c["orientation"]["accuracy"]),
             f(&c["orientation_error_deg_mean"]),
         );
     }
     md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 |\n|---|---|---|---|---|\n";
     for m in s["real_meshes"].as_array().into_iter().flatten() {
-        md += &format!("| {} | {} | {} | {} | {} |\n", m["file"].as_str().unwrap_or(""), m["class"].as_str().unwrap_or(""), m["predicted_class"].as_str().unwrap_or(""), f(&m["orientation_error_deg"]), f(&m["affordance_f1"]));
+        md += &format!(
+            "| {} | {} | {} | {} | {} |\n",
+            m["file"].as_str().unwrap_or(""),
+            m["class"].as_str().unwrap_or(""),
+            m["predicted_class"].as_str().unwrap_or(""),
+            f(&m["orientation_error_deg"]),
+            f(&m["affordance_f1"])
+        );
     }
     md
 }

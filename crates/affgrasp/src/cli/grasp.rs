@@ -161,8 +161,20 @@ fn document(q: &Query<'_>, run: &GraspRun, timings: Value) -> Value {
 
 pub fn print_summary(d: &Value) {
     let f = |v: &Value, digits: usize| v.as_f64().map_or("–".to_string(), |x| format!("{x:.digits$}"));
-    println!("class {} (p = {}), orientation bin {} ({}°)", d["class"].as_str().unwrap_or("?"), f(&d["class_probability"], 2), d["orientation_bin"], d["orientation_deg"]);
-    println!("O_t: {} of {} planner points allowed ({} afford {})", d["allowed_points"], d["planner_points"], d["afforded_points"], d["task"].as_str().unwrap_or("?"));
+    println!(
+        "class {} (p = {}), orientation bin {} ({}°)",
+        d["class"].as_str().unwrap_or("?"),
+        f(&d["class_probability"], 2),
+        d["orientation_bin"],
+        d["orientation_deg"]
+    );
+    println!(
+        "O_t: {} of {} planner points allowed ({} afford {})",
+        d["allowed_points"],
+        d["planner_points"],
+        d["afforded_points"],
+        d["task"].as_str().unwrap_or("?")
+    );
     if d["found"].as_bool() == Some(true) {
         println!(
             "grasp: ε = {}, approach error {}°, contacts in O_t: {}, arm reachable: {}",
@@ -172,7 +184,12 @@ pub fn print_summary(d: &Value) {
             d["arm_reachable"]
         );
         let s = &d["settle"];
-        println!("settling: {} (drift {} mm, rotation {}°)", if s["success"].as_bool() == Some(true) { "held" } else { "dropped" }, f(&(s["drift_m"].as_f64().unwrap_or(f64::NAN) * 1e3).into(), 1), f(&s["rotation_deg"], 1));
+        println!(
+            "settling: {} (drift {} mm, rotation {}°)",
+            if s["success"].as_bool() == Some(true) { "held" } else { "dropped" },
+            f(&(s["drift_m"].as_f64().unwrap_or(f64::NAN) * 1e3).into(), 1),
+            f(&s["rotation_deg"], 1)
+        );
     } else {
         println!("no grasp: {}", d["reason"].as_str().unwrap_or("?"));
     }

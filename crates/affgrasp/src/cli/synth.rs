@@ -32,7 +32,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
                     labels[v as usize] = label.id();
                 }
             }
-            write_ply(&a.out, &PlyData { points: mesh.vertices().to_vec(), labels: Some(labels), faces: Some(mesh.faces().to_vec()), ..Default::default() })?;
+            write_ply(
+                &a.out,
+                &PlyData {
+                    points: mesh.vertices().to_vec(),
+                    labels: Some(labels),
+                    faces: Some(mesh.faces().to_vec()),
+                    ..Default::default()
+                },
+            )?;
         }
         Some("obj") => write_obj(&a.out, mesh)?,
         _ => return Err(CliError::Usage(format!("--out {} must end in .ply or .obj", a.out.display()))),
