@@ -22,7 +22,7 @@ pub use error::GeometryError;
 pub use mesh::TriMesh;
 pub use partial_view::{partial_view, viewpoint_on_sphere, CameraParams, PartialView};
 pub use point_cloud::PointCloud;
-pub use sampling::{sample_surface, SurfaceSamples};
+pub use sampling::{sample_surface, SurfaceSamples, DENSE_SURFACE_POINTS};
 pub use transform::{recentre, rotate_about_z};
 
 /// Scalar type of all geometry (metres).

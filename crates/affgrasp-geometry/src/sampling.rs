@@ -4,6 +4,10 @@ use crate::{GeometryError, PointCloud, TriMesh};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+/// Points in the dense cloud `O` of a full view of a mesh: what the networks were trained on and
+/// what every command and binding samples by default.
+pub const DENSE_SURFACE_POINTS: usize = 30_000;
+
 /// A point on the surface of a mesh: where it is, its face's outward normal, and its face index.
 #[derive(Debug, Clone)]
 pub struct SurfaceSamples {

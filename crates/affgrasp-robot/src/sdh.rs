@@ -44,6 +44,10 @@ pub struct HandJoints {
 }
 
 impl HandJoints {
+    /// The joints' names in [`Self::to_array`] order (the grasp JSON's `joint_names`; the URDF's joints are `sdh_…_joint`).
+    pub const NAMES: [&'static str; 7] =
+        ["swivel", "finger1_proximal", "finger1_distal", "finger2_proximal", "finger2_distal", "thumb_proximal", "thumb_distal"];
+
     /// The values as `[swivel, f1 proximal, f1 distal, f2 proximal, f2 distal, thumb proximal, thumb distal]`.
     pub fn to_array(&self) -> [f64; 7] {
         let f = &self.flexion;

@@ -15,6 +15,9 @@
 mod conv1;
 mod conv2;
 mod heads;
+// The SIMD kernels are the one place in the workspace that needs `unsafe` (intrinsics behind
+// runtime feature detection); the workspace denies it everywhere else.
+#[allow(unsafe_code)]
 mod kernels;
 #[cfg(test)]
 mod tests;
