@@ -8,29 +8,67 @@ use std::path::PathBuf;
 pub enum PipelineError {
     /// A bundled or given file (weights, threshold) is missing or unreadable.
     #[error("{path}: {reason}")]
-    File { path: PathBuf, reason: String },
+    File {
+        /// The file.
+        path: PathBuf,
+        /// Why it cannot be used.
+        reason: String,
+    },
     /// The input points, mesh or parameters are unusable.
     #[error("invalid {name}: {reason}")]
-    InvalidInput { name: &'static str, reason: String },
+    InvalidInput {
+        /// What was unusable (`"observation"`, `"config"`, …).
+        name: &'static str,
+        /// Why, in words.
+        reason: String,
+    },
+    /// The observed points cannot be used: an empty cloud, a non-finite coordinate, too few
+    /// points for a normal (an input problem, whichever stage found it).
+    #[error("invalid points: {reason}")]
+    Points {
+        /// Why, in words.
+        reason: String,
+    },
+    /// A partial view was asked of a point-cloud file: only a mesh can be rendered by the
+    /// virtual camera.
+    #[error("a partial view renders a mesh from a virtual camera, but {} is a point cloud", path.display())]
+    PartialViewOfCloud {
+        /// The cloud file.
+        path: PathBuf,
+    },
     /// The task was asked of a class that, by ψ (paper Fig. 3), does not afford it.
     #[error("a {class} does not afford {task} (ψ is undefined for this pair)")]
-    TaskNotAfforded { class: ObjectClass, task: Task },
+    TaskNotAfforded {
+        /// The class.
+        class: ObjectClass,
+        /// The task it does not afford.
+        task: Task,
+    },
+    /// A mesh or cloud problem (loading, sampling, rendering).
     #[error(transparent)]
     Geometry(#[from] affgrasp_geometry::GeometryError),
+    /// Voxelization failed.
     #[error(transparent)]
     Voxel(#[from] affgrasp_voxel::VoxelError),
+    /// A network could not be loaded or run.
     #[error(transparent)]
     Cnn(#[from] affgrasp_cnn::CnnError),
+    /// Affordance detection or classification failed.
     #[error(transparent)]
     Detect(#[from] affgrasp_detect::DetectError),
+    /// ψ or the approach cone could not be built.
     #[error(transparent)]
     Constraints(#[from] affgrasp_constraints::ConstraintError),
+    /// The planner was given an unusable problem or parameters.
     #[error(transparent)]
     Planner(#[from] affgrasp_planner::PlannerError),
+    /// The hand or arm model failed.
     #[error(transparent)]
     Robot(#[from] affgrasp_robot::RobotError),
+    /// The MCAP log could not be written.
     #[error(transparent)]
     Log(#[from] affgrasp_log::LogError),
+    /// The physics check failed.
     #[error(transparent)]
     Sim(#[from] affgrasp_sim::SimError),
 }

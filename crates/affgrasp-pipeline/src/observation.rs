@@ -2,21 +2,49 @@
 //! the planner and the physics check use.
 
 use crate::{estimate_normals, voxel_shell, PipelineError};
-use affgrasp_geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, Point, PointCloud, TriMesh};
+use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
+use affgrasp_geometry::{
+    partial_view, sample_surface, viewpoint_on_sphere, CameraParams, Point, PointCloud, TriMesh, DENSE_SURFACE_POINTS,
+};
+use std::path::Path;
 
 /// How a mesh is observed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum View {
     /// `points` area-weighted samples of the whole surface (seeded).
-    Full { points: usize, seed: u64 },
+    Full {
+        /// Surface samples.
+        points: usize,
+        /// Seed of the sampling.
+        seed: u64,
+    },
     /// A virtual depth camera at viewpoint `viewpoint_on_sphere(view_seed)` (default camera).
-    Partial { view_seed: u64 },
+    Partial {
+        /// Seed of the viewpoint on the sphere (and of the camera's noise).
+        view_seed: u64,
+    },
+}
+
+impl View {
+    /// The whole surface with [`DENSE_SURFACE_POINTS`] samples drawn with `seed`, as the
+    /// networks were trained.
+    pub fn full(seed: u64) -> Self {
+        View::Full { points: DENSE_SURFACE_POINTS, seed }
+    }
+
+    /// `Some(view_seed)` for a partial view.
+    pub fn view_seed(self) -> Option<u64> {
+        match self {
+            View::Partial { view_seed } => Some(view_seed),
+            View::Full { .. } => None,
+        }
+    }
 }
 
 impl Default for View {
-    /// The whole surface with 30 000 points, as the networks were trained.
+    /// [`View::full`] with seed 0.
     fn default() -> Self {
-        View::Full { points: 30_000, seed: 0 }
+        View::full(0)
     }
 }
 
@@ -38,6 +66,7 @@ pub struct Observation {
     pub cloud: PointCloud,
     /// The surface the planner keeps the hand out of.
     pub collision_mesh: TriMesh,
+    /// Where [`Self::collision_mesh`] came from.
     pub collision_source: CollisionSource,
     /// The object the physics check holds: the true mesh when one was given (the world is
     /// what it is, whatever the camera saw), else the collision surface.
@@ -47,6 +76,20 @@ pub struct Observation {
 }
 
 impl Observation {
+    /// The one way from a file to an observation: a mesh file (OBJ, STL, PLY with faces) is
+    /// observed as `view` says ([`Self::of_mesh`]); a cloud file (PLY without faces, XYZ, NPY)
+    /// is used as it is ([`Self::of_cloud`]; the sampling of a full view does not apply, and a
+    /// partial view is [`PipelineError::PartialViewOfCloud`]).
+    pub fn from_file(path: &Path, view: View, shell_voxel: f64) -> Result<Self, PipelineError> {
+        if is_mesh_file(path)? {
+            Self::of_mesh(&load_mesh(path)?, view, shell_voxel)
+        } else if matches!(view, View::Partial { .. }) {
+            Err(PipelineError::PartialViewOfCloud { path: path.to_path_buf() })
+        } else {
+            Self::of_cloud(load_point_cloud(path)?, shell_voxel)
+        }
+    }
+
     /// Observes `mesh` as `view` says. A full view plans against the mesh; a partial view plans
     /// against the voxel shell of what the camera saw (nothing hidden is used), and the physics
     /// check still holds the real mesh.

@@ -11,7 +11,7 @@ use std::collections::HashSet;
 /// instead fill the space between a hammer's head and handle.
 pub fn voxel_shell(points: &[Point], voxel: f64) -> Result<TriMesh, PipelineError> {
     if points.is_empty() {
-        return Err(PipelineError::InvalidInput { name: "points", reason: "an empty cloud has no surface".into() });
+        return Err(PipelineError::Points { reason: "an empty cloud has no surface".into() });
     }
     if !(voxel.is_finite() && voxel > 0.0) {
         return Err(PipelineError::InvalidInput { name: "shell_voxel", reason: format!("must be positive, got {voxel}") });

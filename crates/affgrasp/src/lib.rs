@@ -15,3 +15,13 @@ pub use affgrasp_robot as robot;
 pub use affgrasp_sim as sim;
 pub use affgrasp_synth as synth;
 pub use affgrasp_voxel as voxel;
+/// The linear algebra every pose and point of the API is written in.
+pub use nalgebra;
+
+/// What a grasping program needs, in one `use affgrasp::prelude::*;`.
+pub mod prelude {
+    pub use affgrasp_core::{ObjectClass, OrientationBin, Task};
+    pub use affgrasp_geometry::io::{load_mesh, load_point_cloud};
+    pub use affgrasp_geometry::{PointCloud, TriMesh, DENSE_SURFACE_POINTS};
+    pub use affgrasp_pipeline::{GraspReport, GraspRequest, GraspRun, Observation, Pipeline, PipelineConfig, PipelineError, View};
+}

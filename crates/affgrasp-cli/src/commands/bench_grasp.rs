@@ -5,12 +5,12 @@
 
 use super::grasp::{grasp_file, Query};
 use super::{print_json, CliError};
-use affgrasp_constraints::{afforded_tasks, psi, ApproachConstraint, Preference};
-use affgrasp_core::{ObjectClass, Task};
-use affgrasp_dataset::{dataset_specs, DatasetPlan, Split};
-use affgrasp_eval::real_meshes::read_manifest;
-use affgrasp_geometry::{rotate_about_z, sample_surface, GeometryError};
-use affgrasp_pipeline::{CollisionSource, Observation, Pipeline};
+use affgrasp::constraints::{afforded_tasks, psi, ApproachConstraint, Preference};
+use affgrasp::core::{ObjectClass, Task};
+use affgrasp::dataset::{dataset_specs, DatasetPlan, Split};
+use affgrasp::eval::real_meshes::read_manifest;
+use affgrasp::geometry::{rotate_about_z, sample_surface, GeometryError};
+use affgrasp::pipeline::{CollisionSource, Observation, Pipeline};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -156,10 +156,10 @@ fn generated_one(
     class: ObjectClass,
     task: Task,
     instance: u64,
-    bin: affgrasp_core::OrientationBin,
+    bin: affgrasp::core::OrientationBin,
     seed: u64,
 ) -> Result<Outcome, CliError> {
-    let object = affgrasp_synth::generate(class, instance)?;
+    let object = affgrasp::synth::generate(class, instance)?;
     let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
     let samples = sample_surface(&mesh, 30_000, seed ^ instance)?;
     let labels = object.face_affordances();

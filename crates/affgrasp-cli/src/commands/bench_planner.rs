@@ -2,8 +2,8 @@
 //! pair with the true class, orientation and affordances, plus the paper's Fig. 19 ablations.
 
 use super::{print_json, CliError};
-use affgrasp_planner::bench::{run_benchmark, BenchConfig};
-use affgrasp_planner::PlannerRobot;
+use affgrasp::planner::bench::{run_benchmark, BenchConfig};
+use affgrasp::planner::PlannerRobot;
 use std::time::Duration;
 
 #[derive(Debug, clap::Args)]

@@ -1,8 +1,8 @@
 use super::input::{object_points, ViewOptions};
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
-use affgrasp_detect::classify;
-use affgrasp_voxel::voxelize;
+use affgrasp::detect::classify;
+use affgrasp::voxel::voxelize;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -31,7 +31,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "class_probability": p,
             "orientation_bin": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index()) },
             "orientation_deg": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index() * 10) },
-            "class_probabilities": affgrasp_core::ObjectClass::ALL.iter().zip(&c.class_probabilities).map(|(k, p)| (k.name(), *p)).collect::<std::collections::BTreeMap<_, _>>(),
+            "class_probabilities": affgrasp::core::ObjectClass::ALL.iter().zip(&c.class_probabilities).map(|(k, p)| (k.name(), *p)).collect::<std::collections::BTreeMap<_, _>>(),
         }));
     } else if c.class.is_rotationally_symmetric() {
         println!("{} (p = {p:.3}); rotationally symmetric, no orientation", c.class);

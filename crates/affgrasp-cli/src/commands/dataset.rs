@@ -1,5 +1,5 @@
 use super::{print_json, CliError};
-use affgrasp_dataset::{write_shards, SampleParams, ShardOptions};
+use affgrasp::dataset::{write_shards, SampleParams, ShardOptions};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 

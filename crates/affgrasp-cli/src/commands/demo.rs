@@ -2,11 +2,12 @@
 //! `affgrasp synth`) for the first task its class affords, with the bundled weights, writing one
 //! MCAP log per object for Foxglove and a summary table.
 
-use super::grasp::{grasp_file, Query};
-use super::{print_json, CliError};
-use affgrasp_constraints::afforded_tasks;
-use affgrasp_core::ObjectClass;
-use affgrasp_pipeline::Pipeline;
+use super::progress::Bar;
+use super::CliError;
+use affgrasp::constraints::afforded_tasks;
+use affgrasp::core::ObjectClass;
+use affgrasp::pipeline::{GraspReport, GraspRequest, Pipeline, View};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, clap::Args)]
@@ -20,6 +21,16 @@ pub struct Args {
     /// Print one JSON document instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+/// `demo --json`: every object's grasp report and the counts.
+#[derive(Debug, Serialize)]
+struct DemoReport {
+    version: u32,
+    objects: usize,
+    grasped: usize,
+    held: usize,
+    results: Vec<GraspReport>,
 }
 
 /// The bundled example objects `assets/examples/<class>.ply`, found from the working directory
@@ -45,45 +56,50 @@ fn bundled_examples() -> Result<Vec<(ObjectClass, PathBuf)>, CliError> {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let pipeline = Pipeline::bundled()?;
-    std::fs::create_dir_all(&a.out).map_err(|source| affgrasp_geometry::GeometryError::Io { path: a.out.clone(), source })?;
-    let mut rows = Vec::new();
-    if !a.json {
-        println!(
-            "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-            "object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"
-        );
-    }
-    for (class, path) in bundled_examples()? {
+    std::fs::create_dir_all(&a.out).map_err(|source| affgrasp::geometry::GeometryError::Io { path: a.out.clone(), source })?;
+    let examples = bundled_examples()?;
+    let bar = Bar::new("demo", examples.len(), a.json);
+    let mut results = Vec::new();
+    for (class, path) in examples {
         // The task is the user's to choose: here, the first one the object's class affords.
         let task = afforded_tasks(class)[0];
         let log = a.out.join(format!("{}.mcap", class.name()));
-        let (_, doc) = grasp_file(&pipeline, &Query { input: &path, task, partial: None, seed: a.seed, log: Some(&log) })?;
-        if !a.json {
-            let f = |v: &serde_json::Value, d: usize| v.as_f64().map_or("–".into(), |x| format!("{x:.d$}"));
-            let b = |v: &serde_json::Value| v.as_bool().map_or("–", |x| if x { "yes" } else { "no" });
-            println!(
-                "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-                class.name(),
-                task.name(),
-                doc["class"].as_str().unwrap_or("?"),
-                doc["orientation_bin"],
-                b(&doc["found"]),
-                f(&doc["epsilon"], 4),
-                b(&doc["contacts_in_allowed_region"]),
-                f(&doc["approach_error_deg"], 1),
-                b(&doc["arm_reachable"]),
-                b(&doc["settle"]["success"]),
-                f(&doc["timings_s"]["total"], 2)
-            );
-        }
-        rows.push(doc);
+        let request = GraspRequest { input: Some(&path), task, view: View::full(a.seed), seed: a.seed, log: Some(&log) };
+        let (_, report) = pipeline.grasp_file(&request)?;
+        bar.advance(1);
+        results.push((class, report));
     }
-    let found = rows.iter().filter(|d| d["found"] == true).count();
-    let held = rows.iter().filter(|d| d["settle"]["success"] == true).count();
+    bar.finish();
+    let grasped = results.iter().filter(|(_, r)| r.found).count();
+    let held = results.iter().filter(|(_, r)| r.held()).count();
     if a.json {
-        print_json(&serde_json::json!({"version": 1, "objects": rows.len(), "grasped": found, "held": held, "results": rows}));
-    } else {
-        println!("{found}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", rows.len(), a.out.display());
+        let results = results.into_iter().map(|(_, r)| r).collect::<Vec<_>>();
+        let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
+        println!("{}", serde_json::to_string(&report).expect("plain data serialises"));
+        return Ok(());
     }
+    println!(
+        "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
+        "object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"
+    );
+    for (class, r) in &results {
+        let f = |v: Option<f64>, d: usize| v.map_or("–".into(), |x| format!("{x:.d$}"));
+        let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" });
+        println!(
+            "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
+            class.name(),
+            r.task.name(),
+            r.class.name(),
+            r.orientation_bin,
+            b(Some(r.found)),
+            f(r.epsilon, 4),
+            b(r.contacts_in_allowed_region),
+            f(r.approach_error_deg, 1),
+            b(r.arm_reachable),
+            b(r.settle.as_ref().map(|s| s.success)),
+            f(Some(r.timings_s.total), 2)
+        );
+    }
+    println!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());
     Ok(())
 }

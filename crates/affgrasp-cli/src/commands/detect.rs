@@ -1,10 +1,10 @@
 use super::input::{object_points, ViewOptions};
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
-use affgrasp_core::Task;
-use affgrasp_detect::affordance_scores;
-use affgrasp_geometry::io::{write_npy, write_ply, NpyArray, PlyData};
-use affgrasp_voxel::voxelize;
+use affgrasp::core::Task;
+use affgrasp::detect::affordance_scores;
+use affgrasp::geometry::io::{write_npy, write_ply, NpyArray, PlyData};
+use affgrasp::voxel::voxelize;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]

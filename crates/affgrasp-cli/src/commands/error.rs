@@ -4,27 +4,27 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum CliError {
     #[error(transparent)]
-    Geometry(#[from] affgrasp_geometry::GeometryError),
+    Geometry(#[from] affgrasp::geometry::GeometryError),
     #[error(transparent)]
-    Voxel(#[from] affgrasp_voxel::VoxelError),
+    Voxel(#[from] affgrasp::voxel::VoxelError),
     #[error(transparent)]
-    Synth(#[from] affgrasp_synth::SynthError),
+    Synth(#[from] affgrasp::synth::SynthError),
     #[error(transparent)]
-    Dataset(#[from] affgrasp_dataset::DatasetError),
+    Dataset(#[from] affgrasp::dataset::DatasetError),
     #[error(transparent)]
-    Vocabulary(#[from] affgrasp_core::VocabularyError),
+    Vocabulary(#[from] affgrasp::core::VocabularyError),
     #[error(transparent)]
-    Eval(#[from] affgrasp_eval::EvalError),
+    Eval(#[from] affgrasp::eval::EvalError),
     #[error(transparent)]
-    Detect(#[from] affgrasp_detect::DetectError),
+    Detect(#[from] affgrasp::detect::DetectError),
     #[error(transparent)]
-    Planner(#[from] affgrasp_planner::PlannerError),
+    Planner(#[from] affgrasp::planner::PlannerError),
     #[error(transparent)]
-    Constraints(#[from] affgrasp_constraints::ConstraintError),
+    Constraints(#[from] affgrasp::constraints::ConstraintError),
     #[error(transparent)]
-    Pipeline(#[from] affgrasp_pipeline::PipelineError),
+    Pipeline(#[from] affgrasp::pipeline::PipelineError),
     #[error(transparent)]
-    Log(#[from] affgrasp_log::LogError),
+    Log(#[from] affgrasp::log::LogError),
     /// The pipeline ran but found no grasp (exit code 3); the reason.
     #[error("no grasp: {0}")]
     NoGrasp(String),

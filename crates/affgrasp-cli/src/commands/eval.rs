@@ -4,12 +4,12 @@
 
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
-use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
-use affgrasp_eval::affordance::count_affordances;
-use affgrasp_eval::classification::{predict, report, ClassificationReport};
-use affgrasp_eval::plots::{write_report_plots, PlotFile, ReportPlots};
-use affgrasp_eval::real_meshes::evaluate_real_meshes;
-use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
+use affgrasp::dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
+use affgrasp::eval::affordance::count_affordances;
+use affgrasp::eval::classification::{predict, report, ClassificationReport};
+use affgrasp::eval::plots::{write_report_plots, PlotFile, ReportPlots};
+use affgrasp::eval::real_meshes::evaluate_real_meshes;
+use affgrasp::pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -117,10 +117,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         "classification_single_pass": single_pass.iter().map(|(tr, te, r)| json!({"train": tr, "test": te, "report": r})).collect::<Vec<_>>(),
         "settings": {"objects_per_class": a.objects_per_class, "affordance_objects_per_class": a.affordance_objects_per_class, "surface_points": params.surface_points},
     });
-    std::fs::create_dir_all(&a.out).map_err(|source| affgrasp_geometry::GeometryError::Io { path: a.out.clone(), source })?;
+    std::fs::create_dir_all(&a.out).map_err(|source| affgrasp::geometry::GeometryError::Io { path: a.out.clone(), source })?;
     let write = |name: &str, text: String| {
         let path = a.out.join(name);
-        std::fs::write(&path, text).map_err(|source| affgrasp_geometry::GeometryError::Io { path, source })
+        std::fs::write(&path, text).map_err(|source| affgrasp::geometry::GeometryError::Io { path, source })
     };
     write("report.json", serde_json::to_string_pretty(&full).expect("serialises"))?;
     // The pipeline's thresholds: copy this file into the weights folder to ship them (docs/training.md).
@@ -267,9 +267,9 @@ fn tenths(epsilon: f32) -> serde_json::Value {
     json!((f64::from(epsilon) * 10.0).round() / 10.0)
 }
 
-/// Thresholds in [`affgrasp_core::Task::ALL`] order as a JSON object keyed by task name.
+/// Thresholds in [`affgrasp::core::Task::ALL`] order as a JSON object keyed by task name.
 fn task_map(thresholds: &[f32; 5]) -> serde_json::Value {
-    affgrasp_core::Task::ALL.iter().map(|t| (t.name().to_string(), tenths(thresholds[t.index()]))).collect::<serde_json::Map<_, _>>().into()
+    affgrasp::core::Task::ALL.iter().map(|t| (t.name().to_string(), tenths(thresholds[t.index()]))).collect::<serde_json::Map<_, _>>().into()
 }
 
 #[cfg(test)]

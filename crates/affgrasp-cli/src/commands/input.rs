@@ -1,8 +1,8 @@
 //! Turning an input file into the point cloud O that the pipeline starts from.
 
 use super::CliError;
-use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
-use affgrasp_geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, PointCloud};
+use affgrasp::geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
+use affgrasp::geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, PointCloud};
 use std::path::Path;
 
 /// How to see the input (shared by every command that reads an object).

@@ -1,7 +1,7 @@
 //! Finding and loading the bundled networks.
 
 use super::CliError;
-use affgrasp_cnn::CnnModel;
+use affgrasp::cnn::CnnModel;
 use std::path::{Path, PathBuf};
 
 /// The bundled weights folder: `assets/weights` from the working directory, else from this

@@ -1,6 +1,6 @@
 use super::{print_json, CliError};
-use affgrasp_core::ObjectClass;
-use affgrasp_geometry::io::{write_obj, write_ply, PlyData};
+use affgrasp::core::ObjectClass;
+use affgrasp::geometry::io::{write_obj, write_ply, PlyData};
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -21,7 +21,7 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let class: ObjectClass = a.class.parse()?;
-    let object = affgrasp_synth::generate(class, a.seed)?;
+    let object = affgrasp::synth::generate(class, a.seed)?;
     let mesh = &object.mesh;
     match a.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("ply") => {

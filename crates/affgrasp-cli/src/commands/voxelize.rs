@@ -1,7 +1,7 @@
 use super::input::{object_points, ViewOptions};
 use super::{print_json, CliError};
-use affgrasp_geometry::io::{write_npy, NpyArray};
-use affgrasp_voxel::{sliding_windows, voxelize, GRID};
+use affgrasp::geometry::io::{write_npy, NpyArray};
+use affgrasp::voxel::{sliding_windows, voxelize, GRID};
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]

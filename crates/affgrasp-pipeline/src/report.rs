@@ -1,0 +1,260 @@
+//! [`GraspReport`]: one grasp query as a typed, versioned document — the single source of
+//! `affgrasp grasp --json`, `demo`'s table, the benchmarks' rows and Python's result objects
+//! (its fields are documented for users in `docs/grasp-json.md`).
+
+use crate::{GraspRun, View};
+use affgrasp_core::{ObjectClass, Task};
+use affgrasp_robot::HandJoints;
+use affgrasp_sim::{PhaseResult, SettleReport};
+use nalgebra::Vector3;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
+pub const GRASP_REPORT_VERSION: u32 = 1;
+
+/// How a query was asked: what [`GraspReport`] records of its input.
+#[derive(Debug, Clone, Copy)]
+pub struct GraspRequest<'a> {
+    /// The file read, if the object came from one.
+    pub input: Option<&'a Path>,
+    /// The task.
+    pub task: Task,
+    /// How the object was observed.
+    pub view: View,
+    /// Seed of the surface sampling and of the planner.
+    pub seed: u64,
+    /// The MCAP log written, if any.
+    pub log: Option<&'a Path>,
+}
+
+/// One grasp query, from its input to the physics check. Serialised by [`Self::to_json`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GraspReport {
+    /// [`GRASP_REPORT_VERSION`].
+    pub version: u32,
+    /// The file read (`None` for an object given in memory).
+    pub input: Option<PathBuf>,
+    /// The task asked.
+    pub task: Task,
+    /// Whether the object was seen in a partial view.
+    pub partial: bool,
+    /// The partial view's viewpoint seed.
+    pub view_seed: Option<u64>,
+    /// Seed of the surface sampling and of the planner.
+    pub seed: u64,
+    /// Whether a grasp was found.
+    pub found: bool,
+    /// `found`, or why no grasp came out ([`GraspRun::reason`]).
+    pub reason: String,
+    /// The CO-CNN's class.
+    pub class: ObjectClass,
+    /// Its probability.
+    pub class_probability: f32,
+    /// The CO-CNN's orientation bin about z (0..36).
+    pub orientation_bin: usize,
+    /// The bin's angle (degrees).
+    pub orientation_deg: f64,
+    /// The affordance threshold ε used for A_t ([`GraspRun::epsilon`]).
+    pub affordance_threshold: f32,
+    /// Planner points that afford the task (A_t).
+    pub afforded_points: usize,
+    /// Planner points the fingers may touch (O_t).
+    pub allowed_points: usize,
+    /// Points handed to the planner.
+    pub planner_points: usize,
+    /// The grasp's Ferrari–Canny ε.
+    pub epsilon: Option<f64>,
+    /// Whether every contact lies in O_t.
+    pub contacts_in_allowed_region: Option<bool>,
+    /// ∠(a, e) in degrees.
+    pub approach_error_deg: Option<f64>,
+    /// Whether the KR5 reaches the grasp.
+    pub arm_reachable: Option<bool>,
+    /// The grasp itself.
+    pub grasp: Option<GraspPose>,
+    /// The physics check.
+    pub settle: Option<SettleSummary>,
+    /// The MCAP log written.
+    pub log: Option<PathBuf>,
+    /// Seconds per stage.
+    pub timings_s: ReportTimings,
+}
+
+/// g = (φ, T) with its contacts, in the object frame.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GraspPose {
+    /// φ in [`HandJoints::NAMES`] order (radians).
+    pub joints_rad: [f64; 7],
+    /// [`HandJoints::NAMES`].
+    pub joint_names: [&'static str; 7],
+    /// T's translation: the palm's position (metres).
+    pub palm_position_m: [f64; 3],
+    /// T's rotation as a unit quaternion (x, y, z, w).
+    pub palm_quaternion_xyzw: [f64; 4],
+    /// e: the palm normal, the direction the hand moves in.
+    pub approach: [f64; 3],
+    /// γ*: the three contacts in finger order (finger 1, finger 2, thumb).
+    pub contacts: Vec<ContactReport>,
+    /// R: the fingertip IK residual (metres).
+    pub ik_residual_m: f64,
+    /// O(γ*) of Eq. 5.
+    pub objective: f64,
+    /// A1 … A6 of the arm check's configuration (radians).
+    pub arm_joints_rad: [f64; 6],
+}
+
+/// One fingertip contact.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContactReport {
+    /// Index into the observed cloud.
+    pub point_index: usize,
+    /// Where the fingertip touches (metres).
+    pub position_m: [f64; 3],
+    /// The surface's outward normal there.
+    pub normal: [f64; 3],
+}
+
+/// What the physics check found (the whole [`SettleReport`] less its frames and forces).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SettleSummary {
+    /// Held through every phase.
+    pub success: bool,
+    /// The largest drift of the object in the palm frame after closing (metres).
+    pub drift_m: f64,
+    /// The largest rotation of the object relative to the palm after closing (degrees).
+    pub rotation_deg: f64,
+    /// Fingers pushing on the object at the end of closing.
+    pub fingers_in_contact: usize,
+    /// The simulated object's mass (kg).
+    pub object_mass_kg: f64,
+    /// Each phase's result, in order.
+    pub phases: Vec<PhaseResult>,
+}
+
+/// Seconds per stage of one query (wall clock; the only part of a report that depends on the
+/// machine).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct ReportTimings {
+    /// Loading the networks (0 when they were loaded before the query).
+    pub load: f64,
+    /// Reading and observing the input.
+    pub observe: f64,
+    /// VOXELIZE.
+    pub voxelize: f64,
+    /// The AFF-CNN over the sliding windows.
+    pub detect: f64,
+    /// The CO-CNN.
+    pub classify: f64,
+    /// O_t and D.
+    pub constraints: f64,
+    /// The planner.
+    pub plan: f64,
+    /// The physics check.
+    pub settle: f64,
+    /// Writing the MCAP log.
+    pub log: f64,
+    /// The whole query.
+    pub total: f64,
+}
+
+impl GraspReport {
+    /// The report of `run`, asked as `request`; `observe_s`, `log_s` and `total_s` are the
+    /// caller's clock (the pipeline times the stages in between).
+    pub fn new(request: &GraspRequest<'_>, run: &GraspRun, observe_s: f64, log_s: f64, total_s: f64) -> Self {
+        let c = &run.classification;
+        let g = run.grasp();
+        let t = &run.timings;
+        GraspReport {
+            version: GRASP_REPORT_VERSION,
+            input: request.input.map(Path::to_path_buf),
+            task: request.task,
+            partial: request.view.view_seed().is_some(),
+            view_seed: request.view.view_seed(),
+            seed: request.seed,
+            found: g.is_some(),
+            reason: run.reason(),
+            class: c.class,
+            class_probability: c.class_probabilities[c.class.index()],
+            orientation_bin: c.orientation.index(),
+            orientation_deg: c.orientation.index() as f64 * 10.0,
+            affordance_threshold: run.epsilon,
+            afforded_points: run.affords.iter().filter(|&&x| x).count(),
+            allowed_points: run.allowed.iter().filter(|&&x| x).count(),
+            planner_points: run.planner_points.len(),
+            epsilon: g.map(|g| g.epsilon),
+            contacts_in_allowed_region: run.contacts_in_allowed_region(),
+            approach_error_deg: run.approach_error_deg(),
+            arm_reachable: g.map(|g| g.arm.reachable),
+            grasp: GraspPose::of(run),
+            settle: run.settle.as_ref().map(SettleSummary::of),
+            log: request.log.map(Path::to_path_buf),
+            timings_s: ReportTimings {
+                load: 0.0,
+                observe: observe_s,
+                voxelize: t.voxelize_s,
+                detect: t.detect_s,
+                classify: t.classify_s,
+                constraints: t.constraints_s,
+                plan: t.plan_s,
+                settle: t.settle_s,
+                log: log_s,
+                total: total_s,
+            },
+        }
+    }
+
+    /// Whether the physics check held the object (`false` without a grasp).
+    pub fn held(&self) -> bool {
+        self.settle.as_ref().is_some_and(|s| s.success)
+    }
+
+    /// One line of JSON, keys in sorted order so that documents diff stably.
+    pub fn to_json(&self) -> String {
+        serde_json::to_value(self).and_then(|v| serde_json::to_string(&v)).expect("a grasp report is plain data")
+    }
+}
+
+impl GraspPose {
+    fn of(run: &GraspRun) -> Option<Self> {
+        let g = run.grasp()?;
+        let q = g.palm_pose.rotation.quaternion();
+        Some(GraspPose {
+            joints_rad: g.joints.to_array(),
+            joint_names: HandJoints::NAMES,
+            palm_position_m: xyz(&g.palm_pose.translation.vector),
+            palm_quaternion_xyzw: [q.i, q.j, q.k, q.w],
+            approach: xyz(&g.approach.into_inner()),
+            contacts: g
+                .targets
+                .iter()
+                .zip(g.contacts)
+                .map(|(t, i)| ContactReport {
+                    point_index: run.planner_points[i],
+                    position_m: xyz(&t.position.coords),
+                    normal: xyz(&t.normal.into_inner()),
+                })
+                .collect(),
+            ik_residual_m: g.residual,
+            objective: g.objective,
+            arm_joints_rad: g.arm.joints,
+        })
+    }
+}
+
+impl SettleSummary {
+    fn of(s: &SettleReport) -> Self {
+        SettleSummary {
+            success: s.success,
+            drift_m: s.drift_m,
+            rotation_deg: s.rotation_deg,
+            fingers_in_contact: s.fingers_in_contact,
+            object_mass_kg: s.object_mass_kg,
+            phases: s.phases.clone(),
+        }
+    }
+}
+
+fn xyz(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
