@@ -3,7 +3,7 @@
 //! `cargo bench -p affgrasp-planner --bench planner`
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
-use affgrasp_planner::bench::scene;
+use affgrasp_eval::scenes::scene;
 use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

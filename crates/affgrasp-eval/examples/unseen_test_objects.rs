@@ -13,6 +13,7 @@
 use affgrasp_cnn::CnnModel;
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, SampleSpec, Split};
 use affgrasp_eval::affordance::{count_affordances, AffordanceCounts};
+use affgrasp_eval::NoProgress;
 use std::path::PathBuf;
 
 /// `affgrasp eval`'s default `--affordance-objects-per-class`.
@@ -27,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = std::env::args().nth(1).map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights"), PathBuf::from);
     let aff = CnnModel::load(dir.join("aff_cnn.json"))?;
     let params = SampleParams::default();
-    let train = count_affordances(&aff, &specs(Split::Train, false, 0, SCORED), &params)?.affordances;
+    let train = count_affordances(&aff, &specs(Split::Train, false, 0, SCORED), &params, &NoProgress)?.affordances;
     let single = train.youden_threshold();
     let choices = [
         ("each task's F1 (shipped)", train.f1_thresholds_per_task(single)),
@@ -36,7 +37,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ];
     let views: Vec<(&str, AffordanceCounts)> = [("full", false), ("partial", true)]
         .into_iter()
-        .map(|(name, partial)| Ok((name, count_affordances(&aff, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params)?.affordances)))
+        .map(|(name, partial)| {
+            Ok((name, count_affordances(&aff, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params, &NoProgress)?.affordances))
+        })
         .collect::<Result<_, affgrasp_eval::EvalError>>()?;
     println!("test instances {SCORED}..{} of each class: {} full, {} partial objects", 2 * SCORED, views[0].1.objects, views[1].1.objects);
     println!("| thresholds chosen by | cut, poke, pound, pour, support | F1 full | F1 partial |\n|---|---|---|---|");

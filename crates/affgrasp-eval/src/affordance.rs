@@ -13,7 +13,7 @@
 
 use crate::metrics::{BinaryCounts, Confusion};
 use crate::windows::{add_windows, true_votes, window_labels};
-use crate::EvalError;
+use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
@@ -242,8 +242,14 @@ impl DetectionCounts {
     }
 }
 
-/// Runs the AFF-CNN pipeline on every sample and counts (samples in parallel).
-pub fn count_affordances(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<DetectionCounts, EvalError> {
+/// Runs the AFF-CNN pipeline on every sample and counts (samples in parallel), telling
+/// `progress` of each sample done.
+pub fn count_affordances(
+    model: &CnnModel,
+    specs: &[SampleSpec],
+    params: &SampleParams,
+    progress: &dyn Progress,
+) -> Result<DetectionCounts, EvalError> {
     specs
         .par_iter()
         .map(|spec| {
@@ -254,6 +260,7 @@ pub fn count_affordances(model: &CnnModel, specs: &[SampleSpec], params: &Sample
             c.affordances.add_object(&accumulate_scores(&votes), &sample.grid, &sample.labels);
             c.ceiling.add_object(&accumulate_scores(&truth), &sample.grid, &sample.labels);
             add_windows(&mut c.windows, &votes, &truth);
+            progress.advance(1);
             Ok(c)
         })
         .try_reduce(DetectionCounts::empty, |a, b| Ok(a.merged(&b)))

@@ -10,7 +10,7 @@
 //! of the quarter turns is measured and the paper's inference stays comparable.
 
 use crate::metrics::{ClassScores, Confusion};
-use crate::EvalError;
+use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
@@ -49,8 +49,8 @@ pub struct Predictions {
     pub single_pass: Vec<Prediction>,
 }
 
-/// Classifies every sample (in parallel).
-pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) -> Result<Predictions, EvalError> {
+/// Classifies every sample (in parallel), telling `progress` of each sample done.
+pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams, progress: &dyn Progress) -> Result<Predictions, EvalError> {
     let pairs: Vec<(Prediction, Prediction)> = specs
         .par_iter()
         .map(|spec| {
@@ -62,6 +62,7 @@ pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams) ->
                 predicted_class: c.class,
                 predicted_orientation: c.orientation,
             };
+            progress.advance(1);
             Ok((prediction(&r.quarter_turns), prediction(&r.single_pass)))
         })
         .collect::<Result<_, EvalError>>()?;

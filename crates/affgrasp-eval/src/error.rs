@@ -14,6 +14,37 @@ pub enum EvalError {
     Voxel(#[from] affgrasp_voxel::VoxelError),
     #[error(transparent)]
     Vocabulary(#[from] affgrasp_core::VocabularyError),
+    /// A network of the weights folder could not be loaded.
+    #[error("cannot load model {path}: {reason}")]
+    Model {
+        /// The model card.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
+    /// A report could not be written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The pipeline failed on a benchmark object (an error, not a grasp that was not found).
+    #[error(transparent)]
+    Pipeline(#[from] affgrasp_pipeline::PipelineError),
+    /// The planner was given an unusable problem or parameters.
+    #[error(transparent)]
+    Planner(#[from] affgrasp_planner::PlannerError),
+    /// ψ or the approach cone could not be built.
+    #[error(transparent)]
+    Constraints(#[from] affgrasp_constraints::ConstraintError),
+    /// A generated object could not be made.
+    #[error(transparent)]
+    Synth(#[from] affgrasp_synth::SynthError),
+    /// A benchmark's settings make no sense (no instances, too few points).
+    #[error("invalid benchmark settings: {0}")]
+    Settings(String),
     /// An affordance threshold at which nothing was counted.
     #[error("affordance threshold {0} is not one of the ROC's ε ∈ {{0, 0.1, …, 1}}")]
     Threshold(f32),

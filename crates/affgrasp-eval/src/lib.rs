@@ -1,19 +1,41 @@
-//! The paper's evaluation, on held-out generated objects (the 30 % test split) and on real meshes.
+//! The paper's evaluation and every benchmark, as typed reports with JSON and Markdown.
 //!
-//! * [`affordance`]: per-voxel F1 per task and overall, and the ROC over ε (Figs. 12, 16).
-//! * [`classification`]: precision, recall, F1, accuracy and confusion of class and orientation
-//!   (Figs. 17, 18), orientation scored only on classes that have one.
-//! * [`real_meshes`]: the same on the meshes of `../shared/meshes/`.
-//! * [`windows`]: the AFF-CNN on each sliding window against its true label, and the F1 ceiling
-//!   of a perfect window classifier.
-//! * [`metrics`]: the counting behind them.
+//! * [`run_evaluation`] → [`EvalReport`]: thresholds chosen on training objects, affordance F1
+//!   and ROC (Figs. 12, 16), class and orientation (Figs. 17, 18), the sliding windows, the real
+//!   meshes; written as `report.json`, `report.md`, PNG plots and the pipeline's threshold file.
+//! * [`run_planner_benchmark`] → [`PlannerBenchReport`]: the planner alone on generated scenes
+//!   with the true constraints, and the Fig. 19 ablations.
+//! * [`run_grasp_benchmark`] → [`GraspBenchReport`]: the whole pipeline with the physics check on
+//!   real meshes and on generated objects, with and without the task constraints.
+//! * [`TaskVerdict`]: the one rule by which every benchmark judges "task respected".
+//! * The parts: [`affordance`], [`classification`], [`real_meshes`], [`windows`], [`metrics`],
+//!   [`plots`], [`scenes`].
 
 pub mod affordance;
+mod bench_grasp;
+mod bench_planner;
 pub mod classification;
 mod error;
+mod evaluation;
+mod evaluation_markdown;
 pub mod metrics;
 pub mod plots;
+mod progress;
 pub mod real_meshes;
+pub mod scenes;
+mod stats;
+mod task_respected;
 pub mod windows;
 
+pub use bench_grasp::{
+    run_grasp_benchmark, GeneratedClassRow, GeneratedSection, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
+    GraspBenchSummary, GraspRates, RealMeshGrasp, RealMeshSummary,
+};
+pub use bench_planner::{run_planner_benchmark, AblationSummary, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport};
 pub use error::EvalError;
+pub use evaluation::{
+    run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings, EvalSummary, WindowSection,
+    WindowsSection, EVAL_REPORT_VERSION,
+};
+pub use progress::{NoProgress, Progress};
+pub use task_respected::TaskVerdict;

@@ -89,7 +89,7 @@ fn the_pipeline_counts_generated_objects() {
     let model = CnnModel::new(arch.clone(), NetworkWeights::random(&arch, 9).unwrap()).unwrap();
     let specs = [SampleSpec::new(ObjectClass::Knife, 1, 3, View::Full).unwrap()];
     let params = SampleParams { surface_points: 5000, ..Default::default() };
-    let counts = count_affordances(&model, &specs, &params).unwrap();
+    let counts = count_affordances(&model, &specs, &params, &affgrasp_eval::NoProgress).unwrap();
     let r = counts.affordances.report(&[0.0; 5]).unwrap();
     assert_eq!(r.objects, 1);
     assert!(r.per_task["cut"].voxels > 0 && r.per_task["pound"].voxels > 0);

@@ -14,8 +14,7 @@ const NEIGHBOURS: usize = 16;
 /// than 4 points or on a non-finite coordinate.
 pub fn estimate_normals(points: &[Point], viewpoint: Option<&Point>) -> Result<Vec<Vector>, PipelineError> {
     if points.len() < 4 {
-        return Err(PipelineError::Points { reason: format!("need at least 4 points to estimate normals, got {}", points.len()),
-        });
+        return Err(PipelineError::Points { reason: format!("need at least 4 points to estimate normals, got {}", points.len()) });
     }
     if let Some(i) = points.iter().position(|p| !p.coords.iter().all(|c| c.is_finite())) {
         return Err(PipelineError::Points { reason: format!("point {i} has a non-finite coordinate") });

@@ -15,7 +15,8 @@ use std::path::Path;
 use std::time::Instant;
 
 /// The loaded networks, robot and parameters. Load once, query many times; every query is
-/// deterministic in its seed.
+/// deterministic in its seed (the planner's budget counts work, not seconds).
+#[derive(Debug, Clone)]
 pub struct Pipeline {
     aff: CnnModel,
     co: CnnModel,
@@ -133,6 +134,12 @@ impl Pipeline {
 
     pub fn config(&self) -> &PipelineConfig {
         &self.config
+    }
+
+    /// The same networks and robot with other parameters (checked).
+    pub fn with_config(&self, config: PipelineConfig) -> Result<Self, PipelineError> {
+        config.validate()?;
+        Ok(Pipeline { config, ..self.clone() })
     }
 
     /// Replaces the parameters (checked).

@@ -11,10 +11,9 @@ impl Pipeline {
     /// its report (`timings_s.total` covers observation to log, not loading the networks).
     pub fn grasp_file(&self, request: &GraspRequest<'_>) -> Result<(GraspRun, GraspReport), PipelineError> {
         let started = Instant::now();
-        let input = request.input.ok_or(PipelineError::InvalidInput {
-            name: "request",
-            reason: "grasp_file needs the path of a mesh or cloud file".into(),
-        })?;
+        let input = request
+            .input
+            .ok_or(PipelineError::InvalidInput { name: "request", reason: "grasp_file needs the path of a mesh or cloud file".into() })?;
         let observation = Observation::from_file(input, request.view, self.config().shell_voxel)?;
         let observe_s = started.elapsed().as_secs_f64();
         let run = self.grasp(&observation, request.task, request.seed)?;

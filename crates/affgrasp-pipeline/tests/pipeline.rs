@@ -7,15 +7,7 @@ use std::sync::OnceLock;
 
 fn pipeline() -> &'static Pipeline {
     static P: OnceLock<Pipeline> = OnceLock::new();
-    P.get_or_init(|| {
-        let mut p = Pipeline::bundled().expect("the bundled weights load");
-        // Results are deterministic unless the planner's wall-clock budget runs out, which a
-        // loaded test machine must not decide.
-        let mut config = p.config().clone();
-        config.planner.time_budget = std::time::Duration::from_secs(120);
-        p.set_config(config).unwrap();
-        p
-    })
+    P.get_or_init(|| Pipeline::bundled().expect("the bundled weights load"))
 }
 
 fn mug() -> affgrasp_geometry::TriMesh {
@@ -88,22 +80,74 @@ fn a_bare_cloud_and_a_partial_view_are_planned_on_what_was_seen() {
     assert!(obs.cloud.normals().is_some(), "normals estimated");
     let run = p.plan(&obs, Task::Pour, 0).unwrap();
     assert_eq!(run.planner_points.len(), p.config().planner_points);
-    assert!(run.grasp().is_some() || !run.reason().is_empty());
+    assert_eq!(run.classification.class, ObjectClass::Mug);
+    let g = run.grasp().unwrap_or_else(|| panic!("no grasp on the bare cloud: {}", run.reason()));
+    assert_eq!(run.contacts_in_allowed_region(), Some(true));
+    assert!(g.epsilon >= p.config().planner.min_epsilon);
 
     let partial = Observation::of_mesh(&mesh, View::Partial { view_seed: 2 }, p.config().shell_voxel).unwrap();
     assert!(partial.camera.is_some());
     assert_eq!(partial.physical_mesh.faces().len(), mesh.faces().len(), "physics holds the real mug");
+    assert!(partial.cloud.len() < obs.cloud.len(), "a partial view sees less than the whole surface");
     let run = p.plan(&partial, Task::Pour, 0).unwrap();
-    if let Some(g) = run.grasp() {
-        assert!(g.contacts.iter().all(|&i| i < run.planner_points.len()));
-    }
+    let g = run.grasp().unwrap_or_else(|| panic!("no grasp on the partial view: {}", run.reason()));
+    assert!(g.contacts.iter().all(|&i| i < run.planner_points.len() && run.allowed[i]));
+}
+
+#[test]
+fn a_file_becomes_an_observation_one_way_and_a_cloud_file_has_no_partial_view() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = mug();
+    let ply = dir.path().join("mug.ply");
+    affgrasp_geometry::io::write_ply(
+        &ply,
+        &affgrasp_geometry::io::PlyData { points: mesh.vertices().to_vec(), faces: Some(mesh.faces().to_vec()), ..Default::default() },
+    )
+    .unwrap();
+    let seen = Observation::from_file(&ply, View::full(1), 0.004).unwrap();
+    assert_eq!(seen.collision_source, CollisionSource::Mesh);
+    assert_eq!(seen.cloud.len(), affgrasp_geometry::DENSE_SURFACE_POINTS);
+    let xyz = dir.path().join("mug.xyz");
+    let text: String = seen.cloud.points().iter().map(|p| format!("{} {} {}\n", p.x, p.y, p.z)).collect();
+    std::fs::write(&xyz, text).unwrap();
+    let cloud = Observation::from_file(&xyz, View::full(1), 0.004).unwrap();
+    assert_eq!(cloud.collision_source, CollisionSource::VoxelShell);
+    let e = Observation::from_file(&xyz, View::Partial { view_seed: 0 }, 0.004).unwrap_err();
+    assert!(matches!(e, PipelineError::PartialViewOfCloud { .. }) && e.to_string().contains("mug.xyz"), "{e}");
+}
+
+#[test]
+fn the_grasp_report_is_the_run_and_repeats_byte_for_byte_but_for_timings() {
+    let p = pipeline();
+    let dir = tempfile::tempdir().unwrap();
+    let ply = dir.path().join("mug.ply");
+    let mesh = mug();
+    affgrasp_geometry::io::write_ply(
+        &ply,
+        &affgrasp_geometry::io::PlyData { points: mesh.vertices().to_vec(), faces: Some(mesh.faces().to_vec()), ..Default::default() },
+    )
+    .unwrap();
+    let request = GraspRequest { input: Some(&ply), task: Task::Pour, view: View::full(4), seed: 4, log: None };
+    let (run, mut report) = p.grasp_file(&request).unwrap();
+    assert_eq!(report.version, GRASP_REPORT_VERSION);
+    assert_eq!((report.found, report.class), (run.grasp().is_some(), run.classification.class));
+    assert_eq!(report.epsilon, run.grasp().map(|g| g.epsilon));
+    assert_eq!(report.grasp.as_ref().map(|g| g.joint_names), run.grasp().map(|_| affgrasp_robot::HandJoints::NAMES));
+    assert_eq!(report.held(), run.settle.as_ref().is_some_and(|s| s.success));
+    let (_, mut again) = p.grasp_file(&request).unwrap();
+    report.timings_s = ReportTimings::default();
+    again.timings_s = ReportTimings::default();
+    assert_eq!(report.to_json(), again.to_json());
+    let doc: serde_json::Value = serde_json::from_str(&report.to_json()).unwrap();
+    assert_eq!(doc["task"], "pour");
+    assert_eq!(doc["input"], ply.to_str().unwrap());
 }
 
 #[test]
 fn bad_clouds_are_errors_naming_the_problem() {
     let p = pipeline();
     let e = PointCloud::new(vec![]).map_err(PipelineError::from).and_then(|c| Observation::of_cloud(c, 0.004)).unwrap_err();
-    assert!(e.to_string().contains("empty") || e.to_string().contains("point"), "{e}");
+    assert!(e.to_string().contains("empty"), "{e}");
     let nan = vec![Point::new(0.0, 0.0, 0.0), Point::new(f64::NAN, 0.0, 0.0), Point::new(0.0, 0.1, 0.0), Point::new(0.0, 0.0, 0.1)];
     let e = PointCloud::new(nan).map_err(PipelineError::from).and_then(|c| p.detect(&c).map(|_| ())).unwrap_err();
     assert!(e.to_string().to_lowercase().contains("finite") || e.to_string().contains("NaN"), "{e}");

@@ -2,16 +2,20 @@ use affgrasp_constraints::ConstraintError;
 use affgrasp_geometry::GeometryError;
 use affgrasp_quality::QualityError;
 use affgrasp_robot::RobotError;
-use affgrasp_synth::SynthError;
 use thiserror::Error;
 
-/// Why the planner (or its benchmark) could not run. A run that completes but finds no grasp is
+/// Why the planner could not run. A run that completes but finds no grasp is
 /// not an error: it is a [`crate::PlanOutcome`] saying why.
 #[derive(Debug, Error)]
 pub enum PlannerError {
     /// An input is malformed (lengths differ, a value is not finite, a parameter is out of range).
     #[error("invalid planner input `{name}`: {reason}")]
-    InvalidInput { name: &'static str, reason: String },
+    InvalidInput {
+        /// The input or parameter.
+        name: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// The task constraints could not be formed (undefined class/task pair, bad tolerance).
     #[error("task constraint: {0}")]
     Constraint(#[from] ConstraintError),
@@ -24,10 +28,4 @@ pub enum PlannerError {
     /// Sampling or transforming the object geometry failed.
     #[error("object geometry: {0}")]
     Geometry(#[from] GeometryError),
-    /// A benchmark object could not be generated.
-    #[error("benchmark object: {0}")]
-    Synth(#[from] SynthError),
-    /// The rayon pool for a fixed thread count could not be built.
-    #[error("thread pool: {0}")]
-    ThreadPool(String),
 }

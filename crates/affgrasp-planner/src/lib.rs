@@ -1,7 +1,6 @@
 #![doc = include_str!("../README.md")]
 
 mod arm;
-pub mod bench;
 mod error;
 mod hierarchy;
 mod objective;

@@ -28,10 +28,15 @@ pub struct PlannerParams {
     pub restarts_per_batch: usize,
     /// Candidates each restart hands to validation (its best distinct force-closure triples).
     pub candidates_per_restart: usize,
-    /// Batches tried before giving up.
+    /// Batches tried before giving up: the planner's budget, counted in work (each batch is
+    /// `restarts_per_batch` restarts of `iterations_per_level` proposals per hierarchy level),
+    /// so the same seed gives the same result on any machine and under any load.
     pub max_batches: usize,
-    /// Wall-clock budget, checked between batches (so results are deterministic unless it runs out).
-    pub time_budget: Duration,
+    /// A safety net, not a budget: when set, no new batch starts after this much wall-clock time,
+    /// and the run ends as [`crate::PlanOutcome::WallClockCap`] — the one outcome that depends on
+    /// the machine, and says so. 30 s by default, far beyond what `max_batches` takes here
+    /// (docs/planner.md).
+    pub wall_clock_cap: Option<Duration>,
     /// Contacts closer than this (metres) are one contact, not two.
     pub min_contact_separation: f64,
     /// Largest fingertip-IK residual R (metres) accepted for the final grasp.
@@ -49,7 +54,7 @@ pub struct PlannerParams {
     /// a fit with R < 1 mm, so no small tolerance works (docs/planner.md); but in the physics
     /// check grasps deeper than 12 mm mostly fail (the first pad to touch pushes the object out):
     /// 14 of the 17 such grasps of the settling benchmark dropped their object, against 20 of
-    /// the other 42 (`cargo run --release -p affgrasp-sim --example settle_bench`, docs/sim.md).
+    /// the other 42 (`cargo run --release -p affgrasp-eval --example settle_bench`, docs/sim.md).
     pub max_pad_penetration: f64,
     /// Restarts of the KR5 arm IK in the reachability check.
     pub arm_ik_restarts: usize,
@@ -70,7 +75,7 @@ impl Default for PlannerParams {
             restarts_per_batch: 8,
             candidates_per_restart: 3,
             max_batches: 8,
-            time_budget: Duration::from_secs(1),
+            wall_clock_cap: Some(Duration::from_secs(30)),
             min_contact_separation: 0.01,
             max_residual: 0.005,
             collision_tolerance: 0.001,

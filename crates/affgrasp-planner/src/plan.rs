@@ -59,8 +59,14 @@ pub enum PlanOutcome {
     NoReachableClosure,
     /// Force-closure triples were found, but every one failed a post-optimisation check.
     AllCandidatesRejected { rejections: RejectionCounts },
-    /// The time budget ran out before a valid grasp was found.
-    OutOfTime { elapsed_s: f64, rejections: RejectionCounts },
+    /// The wall-clock safety cap ([`PlannerParams::wall_clock_cap`]) stopped the search before
+    /// its work budget was spent: unlike every other outcome, this one depends on the machine.
+    WallClockCap {
+        /// Seconds run.
+        elapsed_s: f64,
+        /// Why the candidates validated so far were rejected.
+        rejections: RejectionCounts,
+    },
 }
 
 impl PlanOutcome {
@@ -80,7 +86,7 @@ impl PlanOutcome {
             PlanOutcome::NoForceClosure => "no force closure",
             PlanOutcome::NoReachableClosure => "no force closure the hand reaches inside D",
             PlanOutcome::AllCandidatesRejected { .. } => "all candidates rejected",
-            PlanOutcome::OutOfTime { .. } => "out of time",
+            PlanOutcome::WallClockCap { .. } => "wall-clock safety cap reached",
         }
     }
 }
@@ -126,8 +132,9 @@ pub struct PlanReport {
 }
 
 /// Plans a grasp for `problem`. Restarts run on the current rayon pool; the result is the same
-/// at every thread count for the same `params.seed`, unless the time budget runs out (checked
-/// only between batches).
+/// at every thread count and under any load for the same `params.seed` (the budget is
+/// [`PlannerParams::max_batches`]), unless the wall-clock safety cap stops it (checked only
+/// between batches, reported as [`PlanOutcome::WallClockCap`]).
 pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<PlanReport, PlannerError> {
     params.validate()?;
     let started = Instant::now();
@@ -151,9 +158,9 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     stats.setup_s = started.elapsed().as_secs_f64();
     let objective = Objective::new(problem, &robot.sdh, params);
     for batch in 0..params.max_batches {
-        if batch > 0 && started.elapsed() > params.time_budget {
+        if batch > 0 && params.wall_clock_cap.is_some_and(|cap| started.elapsed() > cap) {
             let elapsed_s = started.elapsed().as_secs_f64();
-            return finish(PlanOutcome::OutOfTime { elapsed_s, rejections: stats.rejections }, stats, progress);
+            return finish(PlanOutcome::WallClockCap { elapsed_s, rejections: stats.rejections }, stats, progress);
         }
         let search_start = Instant::now();
         let first = (batch * params.restarts_per_batch) as u64;

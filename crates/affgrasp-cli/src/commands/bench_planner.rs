@@ -1,10 +1,11 @@
 //! `affgrasp bench-planner`: the planner alone on generated objects of every defined (class, task)
-//! pair with the true class, orientation and affordances, plus the paper's Fig. 19 ablations.
+//! pair with the true class, orientation and affordances, plus the paper's Fig. 19 ablations
+//! ([`affgrasp::eval::run_planner_benchmark`]).
 
-use super::{print_json, CliError};
-use affgrasp::planner::bench::{run_benchmark, BenchConfig};
+use super::progress::Bar;
+use super::CliError;
+use affgrasp::eval::{run_planner_benchmark, PlannerBenchConfig};
 use affgrasp::planner::PlannerRobot;
-use std::time::Duration;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -20,40 +21,26 @@ pub struct Args {
     /// Skip the three ablations (no constraint, no approach, no contact constraint).
     #[arg(long)]
     no_ablations: bool,
-    /// The planner's wall-clock budget per run in seconds (default: the planner's own). A run
-    /// that has it all ends by its batch limit, so its result depends on the seed alone, however
-    /// busy the machine is.
-    #[arg(long)]
-    time_budget_s: Option<f64>,
     /// Print the whole report as one JSON object (with every run).
     #[arg(long)]
     json: bool,
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let mut config =
-        BenchConfig { instances: a.instances, rotations: a.rotations, seed: a.seed, ablations: !a.no_ablations, ..BenchConfig::default() };
-    if let Some(seconds) = a.time_budget_s {
-        config.params.time_budget = Duration::try_from_secs_f64(seconds)
-            .map_err(|_| CliError::Usage(format!("--time-budget-s wants a non-negative number of seconds, not {seconds}")))?;
-    }
-    let robot = PlannerRobot::new()?;
-    let report = run_benchmark(&config, &robot)?;
+    let config = PlannerBenchConfig {
+        instances: a.instances,
+        rotations: a.rotations,
+        seed: a.seed,
+        ablations: !a.no_ablations,
+        ..Default::default()
+    };
+    let bar = Bar::new("bench-planner", 0, a.json);
+    let report = run_planner_benchmark(&config, &PlannerRobot::new()?, &bar)?;
+    bar.finish();
     if a.json {
-        print_json(&serde_json::to_value(&report).expect("the report serialises"));
-        return Ok(());
-    }
-    println!(
-        "{} runs: {:.1} % found a valid grasp; median {:.3} s, p95 {:.3} s; arm reaches {:.1} % ({} threads)",
-        report.runs,
-        100.0 * report.success_rate,
-        report.median_s,
-        report.p95_s,
-        100.0 * report.arm_reachable_rate,
-        report.threads
-    );
-    for ab in &report.ablations {
-        println!("{}", serde_json::to_string(ab).expect("serialises"));
+        println!("{}", report.to_json());
+    } else {
+        print!("{}", report.to_markdown());
     }
     Ok(())
 }

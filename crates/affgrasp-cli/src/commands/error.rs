@@ -37,10 +37,10 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// 2 for usage errors, 3 for a run that found no grasp, 1 for everything else.
+    /// 2 for usage errors (a partial view of a cloud file among them), 3 for a run that found no grasp, 1 for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::Usage(_) => 2,
+            CliError::Usage(_) | CliError::Pipeline(affgrasp::pipeline::PipelineError::PartialViewOfCloud { .. }) => 2,
             CliError::NoGrasp(_) => 3,
             _ => 1,
         }

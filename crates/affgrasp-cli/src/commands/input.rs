@@ -1,8 +1,8 @@
-//! Turning an input file into the point cloud O that the pipeline starts from.
+//! How the commands that read one object (voxelize, detect, classify) see it.
 
 use super::CliError;
-use affgrasp::geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
-use affgrasp::geometry::{partial_view, sample_surface, viewpoint_on_sphere, CameraParams, PointCloud};
+use affgrasp::geometry::{PointCloud, DENSE_SURFACE_POINTS};
+use affgrasp::pipeline::{Observation, View};
 use std::path::Path;
 
 /// How to see the input (shared by every command that reads an object).
@@ -15,28 +15,26 @@ pub struct ViewOptions {
     #[arg(long, default_value_t = 0, requires = "partial")]
     pub view_seed: u64,
     /// Points sampled on a mesh surface for a full view.
-    #[arg(long = "points", default_value_t = 30_000)]
+    #[arg(long = "points", default_value_t = DENSE_SURFACE_POINTS)]
     pub surface_points: usize,
     /// Seed of the surface sampling.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
 }
 
-/// The dense cloud of a mesh (or its partial view), or the points of a cloud file.
-pub fn object_points(path: &Path, view: &ViewOptions) -> Result<PointCloud, CliError> {
-    if is_mesh_file(path)? {
-        let mesh = load_mesh(path)?;
-        if view.partial {
-            let v = partial_view(&mesh, &viewpoint_on_sphere(view.view_seed), &CameraParams::default(), view.view_seed)?;
-            Ok(v.cloud)
+impl ViewOptions {
+    /// The pipeline's view.
+    pub fn view(&self) -> View {
+        if self.partial {
+            View::Partial { view_seed: self.view_seed }
         } else {
-            Ok(sample_surface(&mesh, view.surface_points, view.seed)?.cloud)
+            View::Full { points: self.surface_points, seed: self.seed }
         }
-    } else if view.partial {
-        Err(CliError::Usage(format!("--partial needs a mesh to render; {} is a point cloud", path.display())))
-    } else {
-        let cloud = load_point_cloud(path)?;
-        cloud.validate_object()?;
-        Ok(cloud)
     }
+}
+
+/// The observed cloud O of a mesh or cloud file ([`Observation::from_file`]).
+pub fn object_points(path: &Path, view: &ViewOptions) -> Result<PointCloud, CliError> {
+    let shell_voxel = affgrasp::pipeline::PipelineConfig::default().shell_voxel;
+    Ok(Observation::from_file(path, view.view(), shell_voxel)?.cloud)
 }

@@ -11,6 +11,7 @@ mod eval;
 mod grasp;
 mod input;
 mod models;
+mod progress;
 mod synth;
 mod voxelize;
 

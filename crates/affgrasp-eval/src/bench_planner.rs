@@ -4,17 +4,18 @@
 //! Also the paper's Fig. 19 as numbers: the same scenes without any constraint, without the
 //! approach constraint, without the contact constraint, and with both.
 
-use crate::{plan, GraspProblem, PlanOutcome, PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_constraints::{afforded_tasks, psi, ApproachConstraint, Preference};
+use crate::scenes::{scene, Scene};
+use crate::{EvalError, Progress, TaskVerdict};
+use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
-use affgrasp_geometry::{rotate_about_z, sample_surface};
+use affgrasp_planner::{plan, PlanOutcome, PlanStats, PlannerError, PlannerParams, PlannerRobot};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
-pub struct BenchConfig {
+pub struct PlannerBenchConfig {
     /// Generated instances per (class, task) pair (synth seeds `seed`, `seed + 1`, ...).
     pub instances: usize,
     /// Random orientation bins per instance.
@@ -23,17 +24,19 @@ pub struct BenchConfig {
     pub points: usize,
     /// θ of the approach cone (degrees).
     pub tolerance_deg: f64,
+    /// Seed of the instances' rotations and of the planner.
     pub seed: u64,
     /// Also run the three ablations of Fig. 19.
     pub ablations: bool,
     /// Only these classes (all ten when empty).
     pub classes: Vec<ObjectClass>,
+    /// The planner's parameters (`seed` is the benchmark's).
     pub params: PlannerParams,
 }
 
-impl Default for BenchConfig {
+impl Default for PlannerBenchConfig {
     fn default() -> Self {
-        BenchConfig {
+        PlannerBenchConfig {
             instances: 2,
             rotations: 2,
             points: 1024,
@@ -61,7 +64,8 @@ pub enum Constraints {
 }
 
 impl Constraints {
-    const ALL: [Constraints; 4] = [Constraints::Both, Constraints::None, Constraints::NoApproach, Constraints::NoContact];
+    /// Every setting, the planner's own first.
+    pub const ALL: [Constraints; 4] = [Constraints::Both, Constraints::None, Constraints::NoApproach, Constraints::NoContact];
     fn contact(self) -> bool {
         matches!(self, Constraints::Both | Constraints::NoApproach)
     }
@@ -73,103 +77,98 @@ impl Constraints {
 /// One planning run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BenchRun {
+    /// The true class.
     pub class: &'static str,
+    /// The task.
     pub task: &'static str,
+    /// The generator's seed of the instance.
     pub instance_seed: u64,
+    /// The true orientation bin.
     pub orientation_bin: usize,
+    /// Which constraints the planner was given.
     pub constraints: Constraints,
     /// [`PlanOutcome::reason`].
     pub outcome: &'static str,
+    /// The run hit the planner's wall-clock safety cap, so its result depends on the machine.
+    pub wall_clock_capped: bool,
     /// A grasp whose contacts all lie in the true O_t, with ∠(a, e) ≤ θ, ε > 0, collision-free.
     pub success: bool,
-    /// The grasp touches the part to avoid, or approaches outside the true D.
+    /// The grasp touches the part to avoid, or approaches outside the true D ([`TaskVerdict`]).
     pub violates_task: Option<bool>,
+    /// [`TaskVerdict::contacts_violate`].
     pub contacts_violate: Option<bool>,
+    /// [`TaskVerdict::approach_violates`].
     pub approach_violates: Option<bool>,
+    /// The grasp's Ferrari–Canny ε.
     pub epsilon: Option<f64>,
+    /// Its fingertip IK residual (metres).
     pub residual: Option<f64>,
-    /// ∠(a, e) against the true a, degrees.
+    /// [`TaskVerdict::approach_angle_deg`].
     pub approach_angle_deg: Option<f64>,
+    /// Whether the KR5 reaches it.
     pub arm_reachable: Option<bool>,
+    /// The planner's wall-clock time (seconds).
     pub time_s: f64,
-    pub stats: crate::PlanStats,
+    /// Where the planner's effort went.
+    pub stats: PlanStats,
 }
 
 /// One constraint setting summarised (one entry per ablation of Fig. 19).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AblationSummary {
+    /// The setting.
     pub constraints: Constraints,
+    /// Runs planned.
     pub runs: usize,
+    /// Runs that returned a grasp.
     pub grasps: usize,
     /// Fraction of the grasps that violate the task (contacts on the part to avoid, or approach
-    /// outside D).
-    pub task_violation_rate: f64,
-    pub contact_violation_rate: f64,
-    pub approach_violation_rate: f64,
-    pub mean_epsilon: f64,
-    pub median_epsilon: f64,
-    pub median_s: f64,
+    /// outside D); `None` without grasps.
+    pub task_violation_rate: Option<f64>,
+    /// Fraction of the grasps with a contact on the part to avoid.
+    pub contact_violation_rate: Option<f64>,
+    /// Fraction of the grasps approaching outside the true D.
+    pub approach_violation_rate: Option<f64>,
+    /// Mean ε of the grasps.
+    pub mean_epsilon: Option<f64>,
+    /// Median ε of the grasps.
+    pub median_epsilon: Option<f64>,
+    /// Median planning time of the runs (seconds).
+    pub median_s: Option<f64>,
 }
 
-/// The benchmark's answer (JSON via serde).
+/// The benchmark's answer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct BenchReport {
+pub struct PlannerBenchReport {
     /// Runs with both constraints (the planner as specified).
     pub runs: usize,
-    pub success_rate: f64,
-    pub median_s: f64,
-    pub p95_s: f64,
+    /// Fraction of them that succeeded (`None` without runs).
+    pub success_rate: Option<f64>,
+    /// Median planning time (seconds).
+    pub median_s: Option<f64>,
+    /// 95th percentile of the planning time (seconds).
+    pub p95_s: Option<f64>,
     /// Fraction of successful grasps the KR5 reaches without touching the table.
-    pub arm_reachable_rate: f64,
-    /// Time inside ε, the fingertip IK, validation and the arm check, summed over the main runs.
+    pub arm_reachable_rate: Option<f64>,
+    /// Runs that hit the planner's wall-clock safety cap (their result depends on the machine).
+    pub wall_clock_capped: usize,
+    /// Seconds inside ε, summed over the main runs.
     pub epsilon_s: f64,
+    /// Seconds inside the fingertip IK.
     pub ik_s: f64,
+    /// Seconds in validation.
     pub validation_s: f64,
+    /// Seconds in the arm check.
     pub arm_s: f64,
+    /// The rayon threads the restarts ran on.
     pub threads: usize,
+    /// One summary per constraint setting (Fig. 19).
     pub ablations: Vec<AblationSummary>,
+    /// Every run.
     pub details: Vec<BenchRun>,
 }
 
-/// One benchmark scene: a generated object rotated into its observed orientation, its dense
-/// cloud, the true A_t per point, and the problem with the true O_t and D.
-#[derive(Debug, Clone)]
-pub struct Scene {
-    pub class: ObjectClass,
-    pub task: Task,
-    pub instance_seed: u64,
-    pub bin: OrientationBin,
-    pub problem: GraspProblem,
-    /// A_t per cloud point, from the generated object's face labels.
-    pub affords: Vec<bool>,
-}
-
-/// The scene of `class` instance `instance_seed` (synth seed; also the sampling seed) turned into
-/// orientation `bin`, sampled with `points` points, with approach cone half-angle `tolerance_deg`.
-pub fn scene(
-    class: ObjectClass,
-    task: Task,
-    instance_seed: u64,
-    bin: OrientationBin,
-    points: usize,
-    tolerance_deg: f64,
-) -> Result<Scene, PlannerError> {
-    let object = affgrasp_synth::generate(class, instance_seed)?;
-    let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
-    let samples = sample_surface(&mesh, points, instance_seed)?;
-    let labels = object.face_affordances();
-    let affords: Vec<bool> = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
-    let normals = samples
-        .cloud
-        .normals()
-        .ok_or(PlannerError::InvalidInput { name: "samples", reason: "surface sampling returned no normals".into() })?;
-    let allowed = GraspProblem::allowed_from_affordances(task, class, &affords)?;
-    let approach = ApproachConstraint::new(class, task, bin, tolerance_deg)?;
-    let problem = GraspProblem::new(samples.cloud.points().to_vec(), normals.to_vec(), allowed, Some(approach), mesh)?;
-    Ok(Scene { class, task, instance_seed, bin, problem, affords })
-}
-
-fn run(scene: &Scene, constraints: Constraints, config: &BenchConfig, robot: &PlannerRobot) -> Result<BenchRun, PlannerError> {
+fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, robot: &PlannerRobot) -> Result<BenchRun, EvalError> {
     let truth = scene
         .problem
         .approach()
@@ -178,7 +177,6 @@ fn run(scene: &Scene, constraints: Constraints, config: &BenchConfig, robot: &Pl
     let allowed = if constraints.contact() { scene.problem.allowed().to_vec() } else { vec![true; scene.affords.len()] };
     let problem = scene.problem.with_constraints(allowed, constraints.approach().then_some(truth))?;
     let report = plan(&problem, &config.params, robot)?;
-    let avoid = psi(scene.task, scene.class)? == Preference::Avoid;
     let mut result = BenchRun {
         class: scene.class.name(),
         task: scene.task.name(),
@@ -186,6 +184,7 @@ fn run(scene: &Scene, constraints: Constraints, config: &BenchConfig, robot: &Pl
         orientation_bin: scene.bin.index(),
         constraints,
         outcome: report.outcome.reason(),
+        wall_clock_capped: matches!(report.outcome, PlanOutcome::WallClockCap { .. }),
         success: false,
         violates_task: None,
         contacts_violate: None,
@@ -198,39 +197,21 @@ fn run(scene: &Scene, constraints: Constraints, config: &BenchConfig, robot: &Pl
         stats: report.stats,
     };
     if let PlanOutcome::Found(g) = &report.outcome {
-        let contacts_violate = avoid && g.contacts.iter().any(|&i| scene.affords[i]);
-        let angle = truth.angle_error_deg(&g.approach.into_inner())?;
-        let approach_violates = angle > truth.tolerance_deg;
-        result.contacts_violate = Some(contacts_violate);
-        result.approach_violates = Some(approach_violates);
-        result.violates_task = Some(contacts_violate || approach_violates);
+        let on_part = g.contacts.iter().map(|&i| scene.affords[i]);
+        let verdict = TaskVerdict::judge(scene.class, scene.task, on_part, &g.approach.into_inner(), &truth)?;
+        result.contacts_violate = Some(verdict.contacts_violate);
+        result.approach_violates = Some(verdict.approach_violates);
+        result.violates_task = Some(!verdict.respected());
         result.epsilon = Some(g.epsilon);
         result.residual = Some(g.residual);
-        result.approach_angle_deg = Some(angle);
+        result.approach_angle_deg = Some(verdict.approach_angle_deg);
         result.arm_reachable = Some(g.arm.reachable);
-        result.success = !contacts_violate && !approach_violates && g.epsilon > 0.0;
+        result.success = verdict.respected() && g.epsilon > 0.0;
     }
     Ok(result)
 }
 
-/// The `q`-quantile (nearest rank) of `values`; 0 for none.
-fn quantile(values: &[f64], q: f64) -> f64 {
-    if values.is_empty() {
-        return 0.0;
-    }
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    let rank = ((q * v.len() as f64).ceil() as usize).clamp(1, v.len());
-    v[rank - 1]
-}
-
-fn fraction(count: usize, of: usize) -> f64 {
-    if of == 0 {
-        0.0
-    } else {
-        count as f64 / of as f64
-    }
-}
+use crate::stats::{fixed, quantile, rate};
 
 fn summarise(constraints: Constraints, runs: &[&BenchRun]) -> AblationSummary {
     let grasps: Vec<&&BenchRun> = runs.iter().filter(|r| r.epsilon.is_some()).collect();
@@ -241,29 +222,32 @@ fn summarise(constraints: Constraints, runs: &[&BenchRun]) -> AblationSummary {
         constraints,
         runs: runs.len(),
         grasps: grasps.len(),
-        task_violation_rate: fraction(count(&|r| r.violates_task == Some(true)), grasps.len()),
-        contact_violation_rate: fraction(count(&|r| r.contacts_violate == Some(true)), grasps.len()),
-        approach_violation_rate: fraction(count(&|r| r.approach_violates == Some(true)), grasps.len()),
-        mean_epsilon: if eps.is_empty() { 0.0 } else { eps.iter().sum::<f64>() / eps.len() as f64 },
+        task_violation_rate: rate(count(&|r| r.violates_task == Some(true)), grasps.len()),
+        contact_violation_rate: rate(count(&|r| r.contacts_violate == Some(true)), grasps.len()),
+        approach_violation_rate: rate(count(&|r| r.approach_violates == Some(true)), grasps.len()),
+        mean_epsilon: (!eps.is_empty()).then(|| eps.iter().sum::<f64>() / eps.len() as f64),
         median_epsilon: quantile(&eps, 0.5),
         median_s: quantile(&times, 0.5),
     }
 }
 
 /// Runs the benchmark. Scenes are planned one after another (each plan uses the rayon pool for
-/// its restarts), so the timings are per-query latencies.
-pub fn run_benchmark(config: &BenchConfig, robot: &PlannerRobot) -> Result<BenchReport, PlannerError> {
+/// its restarts), so the timings are per-query latencies; `progress` hears of every scene.
+pub fn run_planner_benchmark(
+    config: &PlannerBenchConfig,
+    robot: &PlannerRobot,
+    progress: &dyn Progress,
+) -> Result<PlannerBenchReport, EvalError> {
     if config.instances == 0 || config.rotations == 0 || config.points < 3 {
-        return Err(PlannerError::InvalidInput {
-            name: "config",
-            reason: format!(
-                "need at least one instance and rotation and 3 points, got {}, {}, {}",
-                config.instances, config.rotations, config.points
-            ),
-        });
+        return Err(EvalError::Settings(format!(
+            "need at least one instance and rotation and 3 points, got {}, {}, {}",
+            config.instances, config.rotations, config.points
+        )));
     }
     let classes = if config.classes.is_empty() { ObjectClass::ALL.to_vec() } else { config.classes.clone() };
     let settings: &[Constraints] = if config.ablations { &Constraints::ALL } else { &Constraints::ALL[..1] };
+    let pairs: usize = classes.iter().map(|&c| afforded_tasks(c).len()).sum();
+    progress.phase("planner", pairs * config.instances * config.rotations);
     let mut details = Vec::new();
     for class in classes {
         for task in afforded_tasks(class) {
@@ -278,6 +262,7 @@ pub fn run_benchmark(config: &BenchConfig, robot: &PlannerRobot) -> Result<Bench
                     for &constraints in settings {
                         details.push(run(&scene, constraints, config, robot)?);
                     }
+                    progress.advance(1);
                 }
             }
         }
@@ -286,14 +271,15 @@ pub fn run_benchmark(config: &BenchConfig, robot: &PlannerRobot) -> Result<Bench
     let times: Vec<f64> = main.iter().map(|r| r.time_s).collect();
     let successes = main.iter().filter(|r| r.success).count();
     let reachable = main.iter().filter(|r| r.success && r.arm_reachable == Some(true)).count();
-    let sum = |f: &dyn Fn(&crate::PlanStats) -> f64| main.iter().map(|r| f(&r.stats)).sum::<f64>();
+    let sum = |f: &dyn Fn(&PlanStats) -> f64| main.iter().map(|r| f(&r.stats)).sum::<f64>();
     let ablations = settings.iter().map(|&c| summarise(c, &details.iter().filter(|r| r.constraints == c).collect::<Vec<_>>())).collect();
-    Ok(BenchReport {
+    Ok(PlannerBenchReport {
         runs: main.len(),
-        success_rate: fraction(successes, main.len()),
+        success_rate: rate(successes, main.len()),
         median_s: quantile(&times, 0.5),
         p95_s: quantile(&times, 0.95),
-        arm_reachable_rate: fraction(reachable, successes),
+        arm_reachable_rate: rate(reachable, successes),
+        wall_clock_capped: details.iter().filter(|r| r.wall_clock_capped).count(),
         epsilon_s: sum(&|s| s.search.epsilon_s),
         ik_s: sum(&|s| s.search.ik_s),
         validation_s: sum(&|s| s.validation_s),
@@ -302,4 +288,53 @@ pub fn run_benchmark(config: &BenchConfig, robot: &PlannerRobot) -> Result<Bench
         ablations,
         details,
     })
+}
+
+impl PlannerBenchReport {
+    /// The whole report (every run included) as one line of JSON, keys sorted.
+    pub fn to_json(&self) -> String {
+        serde_json::to_value(self).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+    }
+
+    /// The headline and the Fig. 19 table (one row per constraint setting).
+    pub fn to_markdown(&self) -> String {
+        let percent = |r: Option<f64>| fixed(r.map(|x| 100.0 * x), 1);
+        let mut md = format!(
+            "{} runs with both constraints: {} % found a valid grasp; median {} s, p95 {} s; the arm reaches {} % of them ({} threads; {} runs hit the wall-clock safety cap).\n\n",
+            self.runs,
+            percent(self.success_rate),
+            fixed(self.median_s, 3),
+            fixed(self.p95_s, 3),
+            percent(self.arm_reachable_rate),
+            self.threads,
+            self.wall_clock_capped,
+        );
+        md += "| constraints | grasps found | violate the task | contacts on the part to avoid | approach outside D | mean ε | median s |\n|---|---|---|---|---|---|---|\n";
+        for a in &self.ablations {
+            md += &format!(
+                "| {} | {}/{} | {} % | {} % | {} % | {} | {} |\n",
+                a.constraints.label(),
+                a.grasps,
+                a.runs,
+                percent(a.task_violation_rate),
+                percent(a.contact_violation_rate),
+                percent(a.approach_violation_rate),
+                fixed(a.mean_epsilon, 3),
+                fixed(a.median_s, 3),
+            );
+        }
+        md
+    }
+}
+
+impl Constraints {
+    /// The setting as the report's table names it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Constraints::Both => "both (the planner)",
+            Constraints::None => "none",
+            Constraints::NoApproach => "no approach constraint",
+            Constraints::NoContact => "no contact constraint",
+        }
+    }
 }

@@ -4,14 +4,14 @@
 //! constraints. For the real meshes it also times the setup alone (decomposition and world,
 //! measured as a run whose phases last one step each).
 //!
-//! `cargo run --release -p affgrasp-sim --example settle_bench`
+//! `cargo run --release -p affgrasp-eval --example settle_bench`
 //!
 //! A few parameters can be overridden for comparisons: `IT` (solver iterations), `DT` (step),
 //! `ARM` (joint armature), `G` (gravity), `SA` (shake amplitude), `V=1` prints every phase.
 use affgrasp_constraints::afforded_tasks;
 use affgrasp_core::{ObjectClass, OrientationBin};
+use affgrasp_eval::scenes::scene;
 use affgrasp_geometry::{rotate_about_z, sample_surface, TriMesh};
-use affgrasp_planner::bench::scene;
 use affgrasp_planner::{plan, Grasp, GraspProblem, PlannerParams, PlannerRobot};
 use affgrasp_sim::{settle, SettleParams, SettleReport};
 use std::time::Instant;

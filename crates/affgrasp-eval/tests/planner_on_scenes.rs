@@ -1,7 +1,7 @@
 //! Fixed-seed behaviour of the planner on generated objects with ground-truth constraints.
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
-use affgrasp_planner::bench::scene;
+use affgrasp_eval::scenes::scene;
 use affgrasp_planner::{plan, PlanOutcome, PlannerParams, PlannerRobot};
 use nalgebra::Vector3;
 
@@ -15,7 +15,7 @@ fn bin(b: u32) -> OrientationBin {
 /// Default parameters with a wall-clock budget too long to run out on a loaded machine: the
 /// budget is the one input that is not reproducible, and these tests are about behaviour.
 fn params() -> PlannerParams {
-    PlannerParams { time_budget: std::time::Duration::from_secs(600), ..PlannerParams::default() }
+    PlannerParams::default()
 }
 
 #[test]

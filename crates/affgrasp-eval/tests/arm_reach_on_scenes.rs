@@ -1,7 +1,7 @@
 //! The KR5 reachability check of planned grasps.
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
-use affgrasp_planner::bench::scene;
+use affgrasp_eval::scenes::scene;
 use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
 
 /// Regression: the arm check counted the fingertips' own table contact (a fingertip grasp of a
@@ -12,7 +12,7 @@ fn arm_check_ignores_the_fingertips_table_contact() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::nearest(180.0), 1024, 30.0).unwrap();
     // The search stops on batches, not on the wall clock, so a loaded machine gives the same grasp.
-    let params = PlannerParams { time_budget: std::time::Duration::from_secs(600), ..PlannerParams::default() };
+    let params = PlannerParams::default();
     let report = plan(&s.problem, &params, &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("a knife/cut grasp: {:?}", report.outcome));
     assert!(grasp.table_clearance < 0.0, "the fingertips reach the table plane: {}", grasp.table_clearance);

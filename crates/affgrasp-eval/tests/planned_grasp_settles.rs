@@ -2,8 +2,8 @@
 //! from the object does not; the run is bit-for-bit repeatable.
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
+use affgrasp_eval::scenes::scene;
 use affgrasp_geometry::rotate_about_z;
-use affgrasp_planner::bench::scene;
 use affgrasp_planner::{plan, Grasp, PlannerParams, PlannerRobot};
 use affgrasp_robot::Sdh;
 use affgrasp_sim::{settle, SettleParams};
@@ -16,7 +16,7 @@ fn mug_grasp() -> (Sdh, affgrasp_geometry::TriMesh, Grasp) {
     let s = scene(ObjectClass::Mug, Task::Pour, 0, bin, 1024, 30.0).unwrap();
     // A budget that cannot run out on a loaded machine: the budget is the planner's one
     // non-reproducible input.
-    let params = PlannerParams { time_budget: std::time::Duration::from_secs(600), ..PlannerParams::default() };
+    let params = PlannerParams::default();
     let report = plan(&s.problem, &params, &robot).unwrap();
     let grasp = report.outcome.grasp().cloned().unwrap_or_else(|| panic!("no grasp: {:?}", report.outcome));
     let mesh = rotate_about_z(&affgrasp_synth::generate(ObjectClass::Mug, 0).unwrap().mesh, bin.angle_rad());

@@ -1,0 +1,372 @@
+//! The paper's whole evaluation as one call: thresholds chosen on training objects, affordance
+//! F1 and windows on the held-out test split, class and orientation (Figs. 12, 16–18), the real
+//! meshes — typed as [`EvalReport`], written as JSON, Markdown, PNG plots and the pipeline's
+//! threshold file.
+
+use crate::affordance::{count_affordances, AffordanceReport, RocPoint, TaskPoint};
+use crate::classification::{predict, report, ClassificationReport};
+use crate::metrics::{ClassScores, Confusion};
+use crate::plots::{write_report_plots, ReportPlots};
+use crate::real_meshes::{evaluate_real_meshes, RealMeshResult};
+use crate::{EvalError, Progress};
+use affgrasp_cnn::CnnModel;
+use affgrasp_core::Task;
+use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
+use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Version of [`EvalSummary`] (bumped on any change of its keys or their meaning).
+pub const EVAL_REPORT_VERSION: u32 = 1;
+
+/// What to evaluate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvalConfig {
+    /// Instances per class generated for classification (their 30 % test split is used).
+    pub objects_per_class: u64,
+    /// Instances per class generated for affordance detection (slower: every sliding window).
+    pub affordance_objects_per_class: u64,
+    /// Real meshes with a `manifest.json` (skipped when it has none).
+    pub meshes: PathBuf,
+}
+
+impl Default for EvalConfig {
+    /// The sizes the published report uses.
+    fn default() -> Self {
+        EvalConfig { objects_per_class: 1000, affordance_objects_per_class: 100, meshes: PathBuf::from("../shared/meshes") }
+    }
+}
+
+/// The four networks of a weights folder that the evaluation reads.
+#[derive(Debug, Clone)]
+pub struct EvalModels {
+    /// `aff_cnn.json`.
+    pub aff: CnnModel,
+    /// `co_cnn_full.json`: the CO-CNN trained on full views.
+    pub co_full: CnnModel,
+    /// `co_cnn_partial.json`: fine-tuned on partial views.
+    pub co_partial: CnnModel,
+    /// `co_cnn.json`: the one shipped for the pipeline.
+    pub co: CnnModel,
+}
+
+impl EvalModels {
+    /// Loads the four model cards of `dir`, naming the file that fails.
+    pub fn load(dir: &Path) -> Result<Self, EvalError> {
+        let load = |name: &str| {
+            let path = dir.join(name);
+            CnnModel::load(&path).map_err(|e| EvalError::Model { path, reason: e.to_string() })
+        };
+        Ok(EvalModels {
+            aff: load("aff_cnn.json")?,
+            co_full: load("co_cnn_full.json")?,
+            co_partial: load("co_cnn_partial.json")?,
+            co: load("co_cnn.json")?,
+        })
+    }
+}
+
+/// The headline numbers (`affgrasp eval --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EvalSummary {
+    /// [`EVAL_REPORT_VERSION`].
+    pub version: u32,
+    /// Each task's ε, the one of its largest per-voxel F1 on training objects (what ships).
+    pub thresholds: BTreeMap<String, f64>,
+    /// Affordance F1, mean over tasks, full views. The mean, not the pool: pooling voxels lets
+    /// the many voxels of containers (pour) hide a failure on the small parts of tools.
+    pub affordance_f1_full: f64,
+    /// The same on partial views.
+    pub affordance_f1_partial: f64,
+    /// One ε for every task by the macro-averaged Youden's J on training objects.
+    pub single_threshold: f64,
+    /// Mean-over-tasks F1 at [`Self::single_threshold`], full views.
+    pub affordance_f1_full_single_threshold: f64,
+    /// The same on partial views.
+    pub affordance_f1_partial_single_threshold: f64,
+    /// Each task's ε by its own Youden's J on training objects.
+    pub youden_thresholds: BTreeMap<String, f64>,
+    /// Mean-over-tasks F1 at [`Self::youden_thresholds`], full views.
+    pub affordance_f1_full_youden_thresholds: f64,
+    /// The same on partial views.
+    pub affordance_f1_partial_youden_thresholds: f64,
+    /// F1 pooled over all voxels, full views.
+    pub affordance_f1_pooled_full: f64,
+    /// The same on partial views.
+    pub affordance_f1_pooled_partial: f64,
+    /// The AFF-CNN's accuracy on single windows against their majority label, full views.
+    pub window_accuracy_full: f64,
+    /// The same on partial views.
+    pub window_accuracy_partial: f64,
+    /// The F1 a perfect window classifier would reach, full views.
+    pub affordance_f1_ceiling_full: f64,
+    /// The same on partial views.
+    pub affordance_f1_ceiling_partial: f64,
+    /// The real meshes.
+    pub real_meshes: Vec<RealMeshResult>,
+    /// Class accuracy, trained and tested on full views (the pipeline's four-pose reading).
+    pub class_accuracy_full: f64,
+    /// Class accuracy, trained and tested on partial views.
+    pub class_accuracy_partial: f64,
+    /// Class accuracy, trained on full, tested on partial views.
+    pub class_accuracy_full_on_partial: f64,
+    /// Orientation accuracy, full / full.
+    pub orientation_accuracy_full: f64,
+    /// Orientation accuracy, partial / partial.
+    pub orientation_accuracy_partial: f64,
+    /// Orientation accuracy, full / partial.
+    pub orientation_accuracy_full_on_partial: f64,
+    /// [`Self::class_accuracy_full`] with one forward pass (the paper's inference).
+    pub class_accuracy_full_single_pass: f64,
+    /// [`Self::class_accuracy_partial`], one pass.
+    pub class_accuracy_partial_single_pass: f64,
+    /// [`Self::class_accuracy_full_on_partial`], one pass.
+    pub class_accuracy_full_on_partial_single_pass: f64,
+    /// [`Self::orientation_accuracy_full`], one pass.
+    pub orientation_accuracy_full_single_pass: f64,
+    /// [`Self::orientation_accuracy_partial`], one pass.
+    pub orientation_accuracy_partial_single_pass: f64,
+    /// [`Self::orientation_accuracy_full_on_partial`], one pass.
+    pub orientation_accuracy_full_on_partial_single_pass: f64,
+}
+
+/// Affordance detection in full (`report.json`'s `affordance`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AffordanceSection {
+    /// Test split, full views, at the shipped thresholds.
+    pub full: AffordanceReport,
+    /// Test split, partial views.
+    pub partial: AffordanceReport,
+    /// The training objects' ROC macro-averaged over tasks (where the single ε was chosen).
+    pub threshold_selection_roc_train: Vec<RocPoint>,
+    /// The training objects' curves per task (where each task's ε was chosen).
+    pub per_task_curves_train: BTreeMap<String, Vec<TaskPoint>>,
+}
+
+/// The sliding windows of one view.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WindowSection {
+    /// The AFF-CNN's winner against each window's true label, scored.
+    pub scores: ClassScores,
+    /// Its confusion matrix.
+    pub confusion: Confusion,
+    /// A perfect window classifier's affordance results.
+    pub ceiling: AffordanceReport,
+}
+
+/// Windows of both views.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WindowsSection {
+    /// Full views.
+    pub full: WindowSection,
+    /// Partial views.
+    pub partial: WindowSection,
+}
+
+/// One row of Figs. 17–18: a CO-CNN trained on `train` views, tested on `test` views.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassificationRow {
+    /// `"full"` or `"partial"`.
+    pub train: &'static str,
+    /// `"full"` or `"partial"`.
+    pub test: &'static str,
+    /// The scores.
+    pub report: ClassificationReport,
+}
+
+/// How the evaluation was sized.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EvalSettings {
+    /// [`EvalConfig::objects_per_class`].
+    pub objects_per_class: u64,
+    /// [`EvalConfig::affordance_objects_per_class`].
+    pub affordance_objects_per_class: u64,
+    /// Surface samples per object.
+    pub surface_points: usize,
+}
+
+/// Everything the evaluation measured (`report.json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EvalReport {
+    /// The headline numbers.
+    pub summary: EvalSummary,
+    /// Affordance detection.
+    pub affordance: AffordanceSection,
+    /// The sliding windows.
+    pub windows: WindowsSection,
+    /// Class and orientation as the pipeline reads them (four quarter turns).
+    pub classification: Vec<ClassificationRow>,
+    /// The same with one forward pass.
+    pub classification_single_pass: Vec<ClassificationRow>,
+    /// How it was sized.
+    pub settings: EvalSettings,
+    /// The single ε, unrounded (for the plots).
+    #[serde(skip)]
+    single_epsilon: f32,
+    /// The shipped thresholds in [`Task::ALL`] order (for the plots and the threshold file).
+    #[serde(skip)]
+    task_epsilons: [f32; 5],
+}
+
+/// The three rows of Figs. 17–18 in the order (full, full), (full, partial), (partial, partial).
+const ROWS: [(&str, &str); 3] = [("full", "full"), ("full", "partial"), ("partial", "partial")];
+
+/// Runs the evaluation. Thresholds are chosen on training objects, never on the test split: each
+/// task's ε by its own F1 (what the pipeline ships); beside it, one ε for every task by the
+/// macro-averaged Youden's J, and each task's by its own Youden's J.
+pub fn run_evaluation(models: &EvalModels, config: &EvalConfig, progress: &dyn Progress) -> Result<EvalReport, EvalError> {
+    let params = SampleParams::default();
+    let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
+    let n_aff = config.affordance_objects_per_class;
+    let counted = |name: &str, split, partial| {
+        let s = specs(n_aff, split, partial);
+        progress.phase(name, s.len());
+        count_affordances(&models.aff, &s, &params, progress)
+    };
+    let train = counted("thresholds", Split::Train, false)?.affordances;
+    let single_epsilon = train.youden_threshold();
+    let thresholds = train.f1_thresholds_per_task(single_epsilon);
+    let youden_per_task = train.youden_thresholds_per_task(single_epsilon);
+    let train_report = train.report(&thresholds)?;
+    let detect_full = counted("affordance full", Split::Test, false)?;
+    let detect_partial = counted("affordance part.", Split::Test, true)?;
+    let aff_full = detect_full.affordances.report(&thresholds)?;
+    let aff_partial = detect_partial.affordances.report(&thresholds)?;
+    let window = |d: &crate::affordance::DetectionCounts| -> Result<WindowSection, EvalError> {
+        Ok(WindowSection { scores: d.windows.scores(), confusion: d.windows.clone(), ceiling: d.ceiling.report(&thresholds)? })
+    };
+    let windows = WindowsSection { full: window(&detect_full)?, partial: window(&detect_partial)? };
+
+    let mut rows = Vec::new();
+    let mut single_pass = Vec::new();
+    for (train_view, test_view) in ROWS {
+        let model = if train_view == "full" { &models.co_full } else { &models.co_partial };
+        let s = specs(config.objects_per_class, Split::Test, test_view == "partial");
+        progress.phase(&format!("class {train_view}/{test_view}"), s.len());
+        let p = predict(model, &s, &params, progress)?;
+        rows.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.quarter_turns) });
+        single_pass.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.single_pass) });
+    }
+    let real = if config.meshes.join("manifest.json").exists() {
+        evaluate_real_meshes(&config.meshes, &models.aff, &models.co, &thresholds)?
+    } else {
+        Vec::new()
+    };
+    let accuracy = |r: &[ClassificationRow], row: usize| (r[row].report.class.accuracy, r[row].report.orientation.accuracy);
+    let summary = EvalSummary {
+        version: EVAL_REPORT_VERSION,
+        thresholds: task_map(&thresholds),
+        affordance_f1_full: aff_full.mean_task_f1,
+        affordance_f1_partial: aff_partial.mean_task_f1,
+        single_threshold: tenths(single_epsilon),
+        affordance_f1_full_single_threshold: detect_full.affordances.mean_task_f1_at(&[single_epsilon; 5])?,
+        affordance_f1_partial_single_threshold: detect_partial.affordances.mean_task_f1_at(&[single_epsilon; 5])?,
+        youden_thresholds: task_map(&youden_per_task),
+        affordance_f1_full_youden_thresholds: detect_full.affordances.mean_task_f1_at(&youden_per_task)?,
+        affordance_f1_partial_youden_thresholds: detect_partial.affordances.mean_task_f1_at(&youden_per_task)?,
+        affordance_f1_pooled_full: aff_full.overall_f1,
+        affordance_f1_pooled_partial: aff_partial.overall_f1,
+        window_accuracy_full: windows.full.scores.accuracy,
+        window_accuracy_partial: windows.partial.scores.accuracy,
+        affordance_f1_ceiling_full: windows.full.ceiling.mean_task_f1,
+        affordance_f1_ceiling_partial: windows.partial.ceiling.mean_task_f1,
+        real_meshes: real,
+        class_accuracy_full: accuracy(&rows, 0).0,
+        class_accuracy_partial: accuracy(&rows, 2).0,
+        class_accuracy_full_on_partial: accuracy(&rows, 1).0,
+        orientation_accuracy_full: accuracy(&rows, 0).1,
+        orientation_accuracy_partial: accuracy(&rows, 2).1,
+        orientation_accuracy_full_on_partial: accuracy(&rows, 1).1,
+        class_accuracy_full_single_pass: accuracy(&single_pass, 0).0,
+        class_accuracy_partial_single_pass: accuracy(&single_pass, 2).0,
+        class_accuracy_full_on_partial_single_pass: accuracy(&single_pass, 1).0,
+        orientation_accuracy_full_single_pass: accuracy(&single_pass, 0).1,
+        orientation_accuracy_partial_single_pass: accuracy(&single_pass, 2).1,
+        orientation_accuracy_full_on_partial_single_pass: accuracy(&single_pass, 1).1,
+    };
+    Ok(EvalReport {
+        summary,
+        affordance: AffordanceSection {
+            full: aff_full,
+            partial: aff_partial,
+            threshold_selection_roc_train: train_report.roc,
+            per_task_curves_train: train_report.per_task_curves,
+        },
+        windows,
+        classification: rows,
+        classification_single_pass: single_pass,
+        settings: EvalSettings {
+            objects_per_class: config.objects_per_class,
+            affordance_objects_per_class: n_aff,
+            surface_points: params.surface_points,
+        },
+        single_epsilon,
+        task_epsilons: thresholds,
+    })
+}
+
+impl EvalReport {
+    /// The whole report as pretty JSON, keys in sorted order (`report.json`).
+    pub fn to_json(&self) -> String {
+        serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
+    }
+
+    /// The summary as one line of JSON, keys in sorted order (`affgrasp eval --json`).
+    pub fn summary_json(&self) -> String {
+        serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+    }
+
+    /// The thresholds to ship next to the weights ([`THRESHOLD_FILE`]); `command` is how the
+    /// evaluation was run, recorded so a reader can regenerate them.
+    pub fn threshold_file(&self, command: String) -> Result<ThresholdFile, EvalError> {
+        let epsilon = TaskThresholds::new(self.task_epsilons).map_err(|e| EvalError::Settings(e.to_string()))?;
+        Ok(ThresholdFile {
+            epsilon,
+            chosen_by: "per task, the ε ∈ {0, 0.1, …, 1} of that task's largest per-voxel F1 on the training split (affgrasp eval)".into(),
+            command,
+        })
+    }
+
+    /// Writes `report.json`, `report.md` with its PNG plots, and [`THRESHOLD_FILE`] (copy it into
+    /// the weights folder to ship the thresholds; docs/training.md) into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<(), EvalError> {
+        std::fs::create_dir_all(dir).map_err(|source| EvalError::Write { path: dir.to_path_buf(), source })?;
+        let write = |name: &str, text: String| {
+            let path = dir.join(name);
+            std::fs::write(&path, text).map_err(|source| EvalError::Write { path, source })
+        };
+        write("report.json", self.to_json())?;
+        let command = format!(
+            "cargo run --release -- eval --objects-per-class {} --affordance-objects-per-class {}",
+            self.settings.objects_per_class, self.settings.affordance_objects_per_class
+        );
+        let threshold = serde_json::to_string_pretty(&self.threshold_file(command)?).expect("plain data serialises");
+        write(THRESHOLD_FILE, threshold + "\n")?;
+        let classification: Vec<(&str, &str, ClassificationReport)> =
+            self.classification.iter().map(|r| (r.train, r.test, r.report.clone())).collect();
+        let plots = write_report_plots(
+            dir,
+            &ReportPlots {
+                affordance_full: &self.affordance.full,
+                affordance_partial: &self.affordance.partial,
+                threshold_roc_train: &self.affordance.threshold_selection_roc_train,
+                single_epsilon: self.single_epsilon,
+                per_task_curves_train: &self.affordance.per_task_curves_train,
+                thresholds: &self.task_epsilons,
+                classification: &classification,
+            },
+        )?;
+        write("report.md", self.to_markdown() + &crate::evaluation_markdown::plots_markdown(&plots))
+    }
+}
+
+/// A threshold of the ROC grid to one decimal (f32 0.2 would print as 0.20000000298…).
+fn tenths(epsilon: f32) -> f64 {
+    (f64::from(epsilon) * 10.0).round() / 10.0
+}
+
+/// Thresholds in [`Task::ALL`] order keyed by task name.
+fn task_map(thresholds: &[f32; 5]) -> BTreeMap<String, f64> {
+    Task::ALL.iter().map(|t| (t.name().to_string(), tenths(thresholds[t.index()]))).collect()
+}
