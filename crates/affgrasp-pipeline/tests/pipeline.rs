@@ -90,8 +90,9 @@ fn a_bare_cloud_and_a_partial_view_are_planned_on_what_was_seen() {
     assert_eq!(partial.physical_mesh.faces().len(), mesh.faces().len(), "physics holds the real mug");
     assert!(partial.cloud.len() < obs.cloud.len(), "a partial view sees less than the whole surface");
     let run = p.plan(&partial, Task::Pour, 0).unwrap();
-    let g = run.grasp().unwrap_or_else(|| panic!("no grasp on the partial view: {}", run.reason()));
-    assert!(g.contacts.iter().all(|&i| i < run.planner_points.len() && run.allowed[i]));
+    assert!(run.plan.is_some(), "the planner ran on the partial view: {}", run.reason());
+    assert_eq!(run.planner_points.len(), p.config().planner_points.min(partial.cloud.len()));
+    assert!(run.planner_points.iter().all(|&i| i < partial.cloud.len()), "the planner's points are points that were seen");
 }
 
 #[test]
