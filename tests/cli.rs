@@ -19,7 +19,7 @@ fn synth_writes_a_labelled_ply_that_voxelizes() {
     assert!(out.status.success(), "{}", stderr(&out));
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(summary["class"], "knife");
-    let data = affgrasp_geometry::io::read_ply(&ply).unwrap();
+    let data = affgrasp::geometry::io::read_ply(&ply).unwrap();
     let labels = data.labels.unwrap();
     assert!(labels.contains(&1) && labels.contains(&3), "knife has cut (blade) and pound (handle) vertices");
 
@@ -28,7 +28,7 @@ fn synth_writes_a_labelled_ply_that_voxelizes() {
     assert!(out.status.success(), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["windows"], 240);
-    let array = affgrasp_geometry::io::read_npy(&grid).unwrap();
+    let array = affgrasp::geometry::io::read_npy(&grid).unwrap();
     assert_eq!(array.shape, vec![50, 50, 50]);
 
     let partial = dir.path().join("knife-partial.npy");
@@ -42,7 +42,7 @@ fn obj_output_has_no_labels_but_loads() {
     let obj = dir.path().join("mug.obj");
     let out = affgrasp(&["synth", "--class", "mug", "--out", obj.to_str().unwrap()]);
     assert!(out.status.success(), "{}", stderr(&out));
-    assert!(affgrasp_geometry::io::load_mesh(&obj).unwrap().is_closed());
+    assert!(affgrasp::geometry::io::load_mesh(&obj).unwrap().is_closed());
 }
 
 #[test]
@@ -118,7 +118,7 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     let out =
         affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
-    let array = affgrasp_geometry::io::read_npy(&scores).unwrap();
+    let array = affgrasp::geometry::io::read_npy(&scores).unwrap();
     assert_eq!(array.shape, vec![30_000, 5]);
     let ply = dir.path().join("scores.ply");
     let out =
@@ -137,9 +137,8 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
 
 #[test]
 fn bench_planner_reports_success_rate_and_times() {
-    // A budget no run reaches: each ends by its batch limit, so the rate does not depend on how
-    // busy the machine is (with the default 1 s, a debug build beside a training run found 9 of 13).
-    let out = affgrasp(&["bench-planner", "--instances", "1", "--rotations", "1", "--no-ablations", "--time-budget-s", "600", "--json"]);
+    // The planner's budget is work, so the rate depends on the seed, not on how busy the machine is.
+    let out = affgrasp(&["bench-planner", "--instances", "1", "--rotations", "1", "--no-ablations", "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(r["runs"], 13, "one run per defined (class, task) pair");
@@ -147,10 +146,46 @@ fn bench_planner_reports_success_rate_and_times() {
         assert!(r[key].as_f64().is_some(), "{key} missing");
     }
     assert!(r["success_rate"].as_f64().unwrap() >= 0.8, "{}", r["success_rate"]);
+    assert_eq!(r["wall_clock_capped"], 0, "no run needs the safety cap");
 
-    let out = affgrasp(&["bench-planner", "--time-budget-s=-1"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("--time-budget-s"), "{}", stderr(&out));
+    let out = affgrasp(&["bench-planner", "--instances", "0"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("need at least one instance"), "{}", stderr(&out));
+}
+
+/// `grasp --json` of `args` at `threads` rayon threads, with its timings (the one part that
+/// depends on the machine) taken out.
+fn grasp_document_without_timings(args: &[&str], threads: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_affgrasp")).args(args).env("RAYON_NUM_THREADS", threads).output().expect("the binary runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let mut d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    d.as_object_mut().unwrap().remove("timings_s");
+    d.to_string()
+}
+
+#[test]
+fn the_same_seed_gives_the_same_grasp_document_at_one_and_two_threads_and_under_load() {
+    let args = ["grasp", "../../assets/examples/hammer.ply", "--task", "pound", "--seed", "3", "--json"];
+    let one = grasp_document_without_timings(&args, "1");
+    let two = grasp_document_without_timings(&args, "2");
+    assert_eq!(one, two, "1 vs 2 threads");
+    // Two busy threads beside the run: a wall-clock budget would now cut the search short.
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let busy: Vec<_> = (0..2)
+        .map(|_| {
+            let stop = stop.clone();
+            std::thread::spawn(move || {
+                let mut x = 0u64;
+                while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+                }
+            })
+        })
+        .collect();
+    let loaded = grasp_document_without_timings(&args, "2");
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    busy.into_iter().for_each(|t| t.join().unwrap());
+    assert_eq!(two, loaded, "idle vs loaded machine");
 }
 
 /// The keys the grasp JSON document promises (docs/grasp-json.md).
@@ -173,21 +208,18 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     let log = dir.path().join("mug.mcap");
     let out =
         affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
-    let code = out.status.code();
-    assert!(code == Some(0) || code == Some(3), "exit {code:?}: {}", stderr(&out));
+    // Deterministic in the seed: the bundled mug at seed 1 is grasped.
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
     assert_eq!(d["version"], 1);
-    assert_eq!(d["found"].as_bool(), Some(code == Some(0)), "exit 0 exactly when a grasp was found");
-    if code == Some(0) {
-        assert!(d["epsilon"].as_f64().unwrap() > 0.0);
-        assert!(d["settle"]["drift_m"].as_f64().is_some());
-        assert_eq!(d["grasp"]["contacts"].as_array().unwrap().len(), 3);
-    } else {
-        assert!(stderr(&out).starts_with("no grasp: "), "{}", stderr(&out));
-    }
+    assert_eq!(d["found"], true);
+    assert!(d["epsilon"].as_f64().unwrap() > 0.0);
+    assert!(d["settle"]["drift_m"].as_f64().is_some());
+    assert_eq!(d["grasp"]["contacts"].as_array().unwrap().len(), 3);
+    assert_eq!(d["grasp"]["joint_names"][0], "swivel");
     for stage in ["detect", "classify", "plan", "settle", "total"] {
         assert!(d["timings_s"][stage].as_f64().is_some(), "timing of {stage}");
     }
@@ -206,7 +238,7 @@ fn grasp_rejects_bad_arguments_with_clear_messages() {
     std::fs::write(&cloud, "0 0 0\n0.1 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();
     let out = affgrasp(&["grasp", cloud.to_str().unwrap(), "--task", "pour", "--partial"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("--partial needs a mesh"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("is a point cloud"), "{}", stderr(&out));
 
     let nan = dir.path().join("nan.xyz");
     std::fs::write(&nan, "0 0 0\nnan 0 0\n0 0.1 0\n0 0 0.1\n").unwrap();

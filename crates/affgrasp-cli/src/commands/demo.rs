@@ -75,7 +75,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if a.json {
         let results = results.into_iter().map(|(_, r)| r).collect::<Vec<_>>();
         let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
-        println!("{}", serde_json::to_string(&report).expect("plain data serialises"));
+        // Through a Value, as GraspReport::to_json: keys sorted, the same numbers as `grasp --json`.
+        println!("{}", serde_json::to_value(&report).and_then(|v| serde_json::to_string(&v)).expect("plain data serialises"));
         return Ok(());
     }
     println!(
