@@ -11,7 +11,13 @@ echo "== Python environment (.venv)"
 . .venv/bin/activate
 python -m pip install --quiet --disable-pip-version-check -r python/requirements-test.txt
 
-echo "== Rust tests"
+echo "== Format (rustfmt.toml)"
+cargo fmt --all -- --check
+
+echo "== Lints (workspace lints, clippy; the rust-version is checked by clippy's incompatible_msrv)"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+echo "== Rust tests (with CI=true, a test that needs ../shared/meshes fails when it is missing)"
 cargo test --workspace --quiet
 
 echo "== Python module (release build)"
