@@ -1,10 +1,21 @@
-"""Type stubs of the compiled module ``affgrasp._affgrasp``. Checked against the module by
-``mypy.stubtest`` in the test suite."""
+"""Type stubs of the compiled module ``affgrasp._affgrasp`` (Rust, PyO3). Checked against the
+module by ``mypy.stubtest`` in the test suite.
+
+Conventions: lengths in metres, angles in degrees where the name says ``_deg`` and radians
+elsewhere, objects in their own frame (z up, resting on the table plane at their lowest point).
+Voxel grids are ``(50, 50, 50)`` uint8 arrays of 0/1 indexed ``[x, y, z]``. Every array a getter
+or function returns is a new array.
+
+Signatures follow one style: the object (mesh, cloud, path, grid) and, where there is one, the
+task are positional; every option is keyword-only, in the order ``normals, seed, partial,
+view_seed, log`` wherever these are shared.
+"""
+
+from os import PathLike
+from typing import Any, Literal, TypedDict, final
 
 import numpy as np
-from typing import Any, final
 import numpy.typing as npt
-from os import PathLike
 
 __all__ = [
     "AffgraspError",
@@ -12,6 +23,7 @@ __all__ = [
     "Classification",
     "CnnModel",
     "CnnModelError",
+    "DENSE_SURFACE_POINTS",
     "Dataset",
     "DatasetGenerationError",
     "Detection",
@@ -20,12 +32,16 @@ __all__ = [
     "GraspQualityError",
     "GraspResult",
     "JOINT_NAMES",
+    "ORIENTATION_BIN_COUNT",
+    "ObjectClass",
     "PartCrops",
     "Pipeline",
     "PipelineError",
+    "SYMMETRIC_CLASSES",
     "SettleResult",
     "SynthesisError",
     "TASKS",
+    "Task",
     "VocabularyInputError",
     "VoxelGridError",
     "__version__",
@@ -44,256 +60,492 @@ __all__ = [
 ]
 
 __version__: str
-GRID: int
+"""The version of the affgrasp crates the module was built from."""
 
-class AffgraspError(ValueError): ...
-class GeometryInputError(AffgraspError): ...
-class VoxelGridError(AffgraspError): ...
-class VocabularyInputError(AffgraspError): ...
+# --- vocabulary ---------------------------------------------------------------------------
+
+Task = Literal["cut", "poke", "pound", "pour", "support"]
+"""A task (paper Sec. III); at runtime the same ``typing.Literal``, built from ``TASKS``."""
+
+ObjectClass = Literal["bottle", "can", "hammer", "knife", "mug", "pan", "pen", "screwdriver", "spoon", "wine_glass"]
+"""An object class (paper Sec. III); at runtime the same ``typing.Literal``, built from ``CLASSES``."""
+
+TASKS: list[Task]
+"""The five tasks in the networks' order (columns of ``Detection.scores``)."""
+
+CLASSES: list[ObjectClass]
+"""The ten classes in the CO-CNN's order (entries of ``Classification.class_probabilities``)."""
+
+SYMMETRIC_CLASSES: list[ObjectClass]
+"""The classes that are rotationally symmetric about z: their orientation bin is undefined."""
+
+ORIENTATION_BIN_COUNT: int
+"""Orientation bins about z (36, 10° each)."""
+
+GRID: int
+"""Voxels per side of every grid (50)."""
+
+DENSE_SURFACE_POINTS: int
+"""Surface samples of a full view of a mesh (30 000): what the networks were trained on and what
+``Pipeline`` and ``Dataset`` sample by default."""
+
+JOINT_NAMES: list[str]
+"""The seven SDH joints in the order of ``GraspResult.joints``."""
+
+# --- errors -------------------------------------------------------------------------------
+
+class AffgraspError(ValueError):
+    """Base class of every affgrasp error (a ``ValueError``). Besides its subclasses, only
+    ``FileNotFoundError`` / ``OSError`` (files) and ``TypeError`` / ``OverflowError`` (arguments
+    of the wrong Python type or range) come out of the module."""
+
+class GeometryInputError(AffgraspError):
+    """A mesh or point cloud that cannot be used: wrong shape or dtype, NaN or infinite values,
+    an empty or degenerate cloud, too few points for normals, a bad face index, a malformed file,
+    a partial view of a cloud."""
+
+class VoxelGridError(AffgraspError):
+    """A voxel grid, window or crop that cannot be built (wrong shape, cells other than 0/1)."""
+
+class VocabularyInputError(AffgraspError):
+    """An unknown class, task, label or orientation bin, e.g. the task ``"stab"``."""
+
+class SynthesisError(AffgraspError):
+    """A procedural object that could not be generated."""
+
+class DatasetGenerationError(AffgraspError):
+    """A dataset request that cannot be served (an unknown split, a batch size of 0, ...)."""
+
+class GraspQualityError(AffgraspError):
+    """Contacts or parameters for which grasp quality is undefined."""
+
+class CnnModelError(AffgraspError):
+    """A model file, card or input grid that the CNN engine cannot use (a missing file is a
+    ``FileNotFoundError``)."""
+
+class PipelineError(AffgraspError):
+    """A pipeline that cannot be loaded or configured (weights, thresholds), or a stage that
+    failed on usable input."""
+
+# --- geometry -----------------------------------------------------------------------------
 
 _F64 = npt.NDArray[np.float64]
+_F32 = npt.NDArray[np.float32]
 _I64 = npt.NDArray[np.int64]
 _U8 = npt.NDArray[np.uint8]
+_Bool = npt.NDArray[np.bool_]
+_Path = str | PathLike[str]
+_Vec3 = tuple[float, float, float] | list[float]
 
-def load_mesh(path: str | PathLike[str]) -> tuple[_F64, _I64]: ...
-def load_point_cloud(path: str | PathLike[str]) -> tuple[_F64, _F64 | None]: ...
-def sample_surface(vertices: _F64, faces: _I64, count: int, seed: int = 0) -> tuple[_F64, _F64, _I64]: ...
+def load_mesh(path: _Path) -> tuple[_F64, _I64]:
+    """Loads an OBJ, STL or PLY mesh: ``(vertices (V, 3) float64, faces (F, 3) int64)``.
+    Raises ``FileNotFoundError`` / ``OSError`` for a file that cannot be read and
+    ``GeometryInputError`` for one that does not parse."""
+
+def load_point_cloud(path: _Path) -> tuple[_F64, _F64 | None]:
+    """Loads a point cloud (PLY, XYZ, NPY, or a mesh file's vertices): ``(points (N, 3)
+    float64, normals (N, 3) float64 or None)``."""
+
+def sample_surface(vertices: _F64, faces: _I64, count: int, *, seed: int = 0) -> tuple[_F64, _F64, _I64]:
+    """``count`` area-weighted samples of the mesh's surface, seeded: ``(points (count, 3)
+    float64, outward unit normals (count, 3) float64, face index (count,) int64)``."""
+
 def partial_view(
     vertices: _F64,
     faces: _I64,
-    viewpoint: tuple[float, float, float] | list[float],
+    viewpoint: _Vec3,
+    *,
     resolution: int = 160,
     distance_radii: float = 3.0,
     depth_noise_std: float = 0.0,
     noise_seed: int = 0,
-) -> tuple[_F64, _F64, _I64, list[float]]: ...
-def viewpoint_on_sphere(seed: int) -> list[float]: ...
-def voxelize(points: _F64) -> tuple[_U8, list[float], float]: ...
-def voxel_of(points: _F64, origin: tuple[float, float, float] | list[float], voxel_size: float) -> _I64: ...
-def sliding_windows() -> tuple[_I64, _I64]: ...
-def extract_windows(grid: _U8) -> tuple[_U8, npt.NDArray[np.bool_]]: ...
-def window_labels(grid: _U8, labels: _U8) -> _I64: ...
+) -> tuple[_F64, _F64, _I64, list[float]]:
+    """What a virtual depth camera sees of the mesh: ``(points (N, 3) float64, outward normals
+    (N, 3) float64, face index (N,) int64, camera position [x, y, z])``. ``viewpoint`` is the
+    direction from the object's centre to the camera (any length), ``resolution`` the rays per
+    image side, ``distance_radii`` the camera's distance in bounding-sphere radii,
+    ``depth_noise_std`` Gaussian depth noise in metres (seeded by ``noise_seed``)."""
 
-class SynthesisError(AffgraspError): ...
-class DatasetGenerationError(AffgraspError): ...
+def viewpoint_on_sphere(seed: int) -> list[float]:
+    """A unit direction ``[x, y, z]`` drawn uniformly on the sphere from ``seed`` (the viewpoint
+    of ``Pipeline``'s partial view with ``view_seed=seed``)."""
 
-CLASSES: list[str]
-TASKS: list[str]
+# --- voxels -------------------------------------------------------------------------------
 
-def synth(class_name: str, seed: int) -> tuple[_F64, _I64, _U8, _I64, list[str]]: ...
+def voxelize(points: _F64) -> tuple[_U8, list[float], float]:
+    """VOXELIZE (Algorithm 1, line 1): ``(grid (50, 50, 50) uint8, origin [x, y, z] in metres,
+    voxel_size in metres)``. ``points`` is (N, 3) float64."""
+
+def voxel_of(points: _F64, origin: _Vec3, voxel_size: float) -> _I64:
+    """GET-VOXEL for many points: an (N, 3) int64 array of voxel indices, rows of -1 for points
+    outside the grid given by ``origin`` and ``voxel_size`` (metres)."""
+
+def sliding_windows() -> tuple[_I64, _I64]:
+    """The 240 sliding windows (λ ∈ {15..40}) as ``(sizes (W,) int64, starts (W, 3) int64)``, in
+    the engine's order."""
+
+def extract_windows(grid: _U8) -> tuple[_U8, _Bool]:
+    """Every window of ``grid`` rescaled to 50³: ``(windows (W, 50, 50, 50) uint8, empty (W,)
+    bool)``."""
+
+def window_labels(grid: _U8, labels: _U8) -> _I64:
+    """The majority affordance id of each window's occupied voxels (the AFF-CNN's window
+    target), -1 for an empty window: (W,) int64 in ``sliding_windows`` order. ``labels`` holds
+    one affordance id per voxel of ``grid`` (both (50, 50, 50) uint8)."""
+
+# --- generated objects and data sets ------------------------------------------------------
+
+_Split = Literal["train", "test"]
+
+def synth(class_name: ObjectClass, seed: int) -> tuple[_F64, _I64, _U8, _I64, list[str]]:
+    """Instance ``seed`` of ``class_name`` in its nominal frame: ``(vertices (V, 3) float64,
+    faces (F, 3) int64, face_labels (F,) uint8 affordance ids, face_parts (F,) int64,
+    part_names)``; ``synth(...)[:2]`` is a mesh for ``Pipeline``."""
 
 @final
 class Dataset:
+    """Whole-object samples of the 70/30 split, generated on demand in parallel. Iterating gives
+    dicts of ``grids`` (B, 50, 50, 50) uint8, ``labels`` (B, 50, 50, 50) uint8 per-voxel
+    affordance ids, and ``classes``, ``orientations``, ``instances`` (B,) int64."""
+
     def __new__(
         cls,
-        split: str,
+        split: _Split,
         objects_per_class: int,
+        *,
         partial: bool = False,
         epoch: int = 0,
         batch_size: int = 50,
         shuffle: bool = True,
-        surface_points: int = 30000,
-    ) -> Dataset: ...
-    def __len__(self) -> int: ...
+        surface_points: int = ...,
+    ) -> Dataset:
+        """The samples of ``split`` among ``objects_per_class`` instances per class: full views
+        (``surface_points`` samples, default ``DENSE_SURFACE_POINTS``) or partial ones, in
+        batches of ``batch_size``, shuffled per ``epoch``."""
+    def __len__(self) -> int:
+        """Samples in one pass."""
     def __iter__(self) -> Dataset: ...
     def __next__(self) -> dict[str, npt.NDArray[np.generic]]: ...
 
 @final
 class PartCrops:
+    """AFF-CNN part crops: iterating gives dicts of ``grids`` (B, 50, 50, 50) uint8, ``tasks``
+    (B,) int64 (index into ``TASKS``) and ``classes`` (B,) int64. A batch holds the crops of
+    ``batch_objects`` objects: for every part that affords a task, one plain crop and
+    ``augmented`` augmented ones."""
+
     def __new__(
         cls,
-        split: str,
+        split: _Split,
         objects_per_class: int,
+        *,
         partial: bool = False,
         epoch: int = 0,
         batch_objects: int = 16,
         augmented: int = 2,
         shuffle: bool = True,
-        surface_points: int = 30000,
-    ) -> PartCrops: ...
-    def __len__(self) -> int: ...
+        surface_points: int = ...,
+    ) -> PartCrops:
+        """The crops of ``split``'s objects (arguments as for ``Dataset``)."""
+    def __len__(self) -> int:
+        """Objects in one pass."""
     def __iter__(self) -> PartCrops: ...
     def __next__(self) -> dict[str, npt.NDArray[np.generic]]: ...
 
-class GraspQualityError(AffgraspError): ...
+# --- grasp quality ------------------------------------------------------------------------
 
 def ferrari_canny(
     points: _F64,
     normals: _F64,
+    *,
     mu: float = 0.5,
     edges: int = 8,
     torque_scale: float | None = None,
-    center: tuple[float, float, float] | list[float] | None = None,
-) -> float: ...
+    center: _Vec3 | None = None,
+) -> float:
+    """Ferrari–Canny ε of point contacts with Coulomb friction ``mu`` (L1 wrench space, the
+    friction cone linearised into ``edges`` edges). ``points`` and ``normals`` are (k, 3)
+    float64; the normals point out of the surface (the contact force pushes along their
+    negation). ``center`` defaults to the points' mean, ``torque_scale`` to 1. ε > 0 is force
+    closure."""
 
-class CnnModelError(AffgraspError): ...
+# --- CNN engine ---------------------------------------------------------------------------
 
 @final
 class CnnModel:
+    """A network (AFF-CNN or CO-CNN) loaded from a model card or an ONNX file."""
+
     @staticmethod
-    def load(path: str | PathLike[str]) -> CnnModel: ...
+    def load(path: _Path) -> CnnModel:
+        """Loads a model card (``.json``) with the safetensors or ONNX weights it names, or a
+        bare ``.onnx``. A missing file is a ``FileNotFoundError``, anything else unusable a
+        ``CnnModelError``."""
     @property
-    def grid_size(self) -> int: ...
+    def grid_size(self) -> int:
+        """Voxels per side of the input grid."""
     @property
-    def heads(self) -> list[tuple[str, list[str]]]: ...
-    def forward(self, grids: _U8) -> dict[str, npt.NDArray[np.float32]]: ...
+    def heads(self) -> list[tuple[str, list[str]]]:
+        """``(head name, label names)`` per output head, in output order."""
+    def forward(self, grids: _U8) -> dict[str, _F32]:
+        """Runs ``grids`` ((N, n, n, n) uint8 of 0/1, indexed [x, y, z], n = ``grid_size``;
+        read in place when C-contiguous) through the network: ``{head name: (N, labels)
+        float32 probabilities}``. Releases the GIL; parallel over the grids."""
 
-class PipelineError(AffgraspError): ...
+# --- the pipeline -------------------------------------------------------------------------
 
-JOINT_NAMES: list[str]
-
-_Object = _F64 | tuple[_F64, _I64] | str | PathLike[str]
+_Object = _F64 | tuple[_F64, _I64] | _Path
 
 @final
 class Detection:
+    """Affordance scores of every observed point (Algorithm 1, lines 1–11), for one task."""
+
     @property
-    def task(self) -> str: ...
+    def task(self) -> Task:
+        """The task ``afforded`` is about."""
     @property
-    def threshold(self) -> float: ...
+    def threshold(self) -> float:
+        """ε: a point affords the task when its score exceeds it."""
     @property
-    def points(self) -> _F64: ...
+    def points(self) -> _F64:
+        """(N, 3) float64 observed points: the given cloud, or a mesh's surface samples or
+        partial view."""
     @property
-    def scores(self) -> npt.NDArray[np.float32]: ...
+    def scores(self) -> _F32:
+        """(N, 5) float32 scores in [0, 1] of each point's voxel, columns in ``TASKS`` order."""
     @property
-    def afforded(self) -> npt.NDArray[np.bool_]: ...
-    def __len__(self) -> int: ...
+    def afforded(self) -> _Bool:
+        """(N,) bool A_t: ``scores[:, TASKS.index(task)] > threshold``."""
+    def __len__(self) -> int:
+        """N, the number of observed points."""
 
 @final
 class Classification:
+    """The object's class and z-orientation as the CO-CNN sees them (Algorithm 1, lines 12–13:
+    the mean over the grid and its three quarter turns about z)."""
+
     @property
-    def class_name(self) -> str: ...
+    def class_name(self) -> ObjectClass:
+        """The most probable class."""
     @property
-    def class_probabilities(self) -> npt.NDArray[np.float32]: ...
+    def class_probabilities(self) -> _F32:
+        """(10,) float32 class probabilities in ``CLASSES`` order."""
     @property
-    def orientation_bin(self) -> int: ...
+    def orientation_bin(self) -> int:
+        """The most probable orientation bin, 0..36; bin k covers k·10°."""
     @property
-    def orientation_deg(self) -> float: ...
+    def orientation_deg(self) -> float:
+        """The bin's angle about z in degrees, from the class's nominal frame."""
     @property
-    def orientation_probabilities(self) -> npt.NDArray[np.float32]: ...
+    def orientation_probabilities(self) -> _F32:
+        """(36,) float32 orientation-bin probabilities."""
+
+class _Phase(TypedDict):
+    name: str
+    drift_m: float
+    rotation_deg: float
+    max_drift_m: float
+    max_rotation_deg: float
+    held: bool
 
 @final
 class SettleResult:
+    """The rapier settling check of a planned grasp (the grasp report's ``settle`` section, and
+    the fingers' forces)."""
+
     @property
-    def success(self) -> bool: ...
+    def success(self) -> bool:
+        """Closing put at least two fingers on the object and every later phase held it."""
     @property
-    def drift_m(self) -> float: ...
+    def drift_m(self) -> float:
+        """The largest drift of the object's centre of mass in the palm frame after closing (m)."""
     @property
-    def rotation_deg(self) -> float: ...
+    def rotation_deg(self) -> float:
+        """The largest rotation of the object relative to the palm after closing (degrees)."""
     @property
-    def fingers_in_contact(self) -> int: ...
+    def fingers_in_contact(self) -> int:
+        """Fingers pushing on the object at the end of closing (0..3)."""
     @property
-    def finger_forces_n(self) -> _F64: ...
+    def finger_forces_n(self) -> _F64:
+        """(3,) float64 contact force of each finger at the end of closing (N)."""
     @property
-    def object_mass_kg(self) -> float: ...
+    def object_mass_kg(self) -> float:
+        """The simulated object's mass (kg)."""
     @property
-    def phases(self) -> list[dict[str, Any]]: ...
+    def phases(self) -> list[_Phase]:
+        """One dict per phase (``close``, ``gravity ±x/±y/±z``, ``shake``)."""
 
 @final
 class GraspResult:
+    """One ``Pipeline.plan`` / ``Pipeline.grasp`` query. Its scalars are read from the grasp
+    report (``report()``, the document of ``affgrasp grasp --json``); the properties marked
+    "None without a grasp" are None when ``found`` is False."""
+
     @property
-    def found(self) -> bool: ...
+    def found(self) -> bool:
+        """Whether the planner found a grasp."""
     @property
-    def reason(self) -> str: ...
+    def reason(self) -> str:
+        """``"found"``, or why no grasp came out."""
     @property
-    def task(self) -> str: ...
+    def task(self) -> Task:
+        """The task asked."""
     @property
-    def class_name(self) -> str: ...
+    def class_name(self) -> ObjectClass:
+        """The CO-CNN's class."""
     @property
-    def orientation_bin(self) -> int: ...
+    def orientation_bin(self) -> int:
+        """The CO-CNN's z-orientation bin (0..36, 10° each)."""
     @property
-    def classification(self) -> Classification: ...
+    def classification(self) -> Classification:
+        """The whole classification, probabilities included."""
     @property
-    def detection(self) -> Detection: ...
+    def detection(self) -> Detection:
+        """The per-point affordance scores of the observed cloud for ``task`` (threshold:
+        ``affordance_threshold``)."""
     @property
-    def affordance_threshold(self) -> float: ...
+    def affordance_threshold(self) -> float:
+        """The ε of A_t: the task's, moved for ψ = −1 (not the grasp quality ``epsilon``)."""
     @property
-    def epsilon(self) -> float | None: ...
+    def epsilon(self) -> float | None:
+        """The grasp's Ferrari–Canny ε (> 0: force closure); None without a grasp."""
     @property
-    def contacts(self) -> _F64 | None: ...
+    def contacts(self) -> _F64 | None:
+        """(3, 3) float64 fingertip contact points (finger 1, finger 2, thumb); None without a grasp."""
     @property
-    def contact_normals(self) -> _F64 | None: ...
+    def contact_normals(self) -> _F64 | None:
+        """(3, 3) float64 outward unit surface normals at the contacts; None without a grasp."""
     @property
-    def contact_indices(self) -> _I64 | None: ...
+    def contact_indices(self) -> _I64 | None:
+        """(3,) int64 rows of ``planner_points`` the contacts are; None without a grasp."""
     @property
-    def joints(self) -> _F64 | None: ...
+    def joints(self) -> _F64 | None:
+        """(7,) float64 SDH joint angles in radians, in ``JOINT_NAMES`` order; None without a grasp."""
     @property
-    def palm_pose(self) -> _F64 | None: ...
+    def palm_pose(self) -> _F64 | None:
+        """(4, 4) float64 homogeneous palm pose in the object frame; None without a grasp."""
     @property
-    def approach(self) -> _F64 | None: ...
+    def approach(self) -> _F64 | None:
+        """(3,) float64 unit approach direction e (the palm normal); None without a grasp."""
     @property
-    def approach_error_deg(self) -> float | None: ...
+    def approach_error_deg(self) -> float | None:
+        """∠(a, e) in degrees between D's axis and the grasp's approach; None without a grasp."""
     @property
-    def preferred_approach(self) -> _F64 | None: ...
+    def preferred_approach(self) -> _F64 | None:
+        """(3,) float64 unit axis a of the approach cone D; None when the class does not afford
+        the task."""
     @property
-    def approach_tolerance_deg(self) -> float | None: ...
+    def approach_tolerance_deg(self) -> float | None:
+        """θ, D's half-angle in degrees; None when the class does not afford the task."""
     @property
-    def contacts_in_allowed_region(self) -> bool | None: ...
+    def contacts_in_allowed_region(self) -> bool | None:
+        """Whether every contact lies in O_t; None without a grasp."""
     @property
-    def arm_reachable(self) -> bool | None: ...
+    def arm_reachable(self) -> bool | None:
+        """Whether the KR5 arm reaches the palm pose above the table; None without a grasp."""
     @property
-    def arm_joints(self) -> _F64 | None: ...
+    def arm_joints(self) -> _F64 | None:
+        """(6,) float64 KR5 joints A1…A6 in radians (the closest configuration when
+        unreachable); None without a grasp."""
     @property
-    def ik_residual_m(self) -> float | None: ...
+    def ik_residual_m(self) -> float | None:
+        """The fingertip IK residual R in metres; None without a grasp."""
     @property
-    def planner_points(self) -> _F64: ...
+    def planner_points(self) -> _F64:
+        """(M, 3) float64 the planner's contact candidates: an even subsample (M ≤ 1024) of the
+        observed cloud."""
     @property
-    def planner_indices(self) -> _I64: ...
+    def planner_indices(self) -> _I64:
+        """(M,) int64 rows of ``detection.points`` that ``planner_points`` are."""
     @property
-    def affords(self) -> npt.NDArray[np.bool_]: ...
+    def affords(self) -> _Bool:
+        """(M,) bool A_t per planner point."""
     @property
-    def allowed(self) -> npt.NDArray[np.bool_]: ...
+    def allowed(self) -> _Bool:
+        """(M,) bool O_t per planner point: where the fingertips may go; empty (0,) when the
+        class does not afford the task."""
     @property
-    def collision_source(self) -> str: ...
+    def collision_source(self) -> Literal["mesh", "voxel_shell"]:
+        """What the planner kept the hand out of: the mesh (a full view of a mesh) or the voxel
+        shell of the observed points (a partial view or a cloud)."""
     @property
-    def timings(self) -> dict[str, float]: ...
+    def timings(self) -> dict[str, float]:
+        """Seconds per stage: ``observe``, ``voxelize``, ``detect``, ``classify``,
+        ``constraints``, ``plan``, ``settle`` (0 without physics), ``log`` (0 without a log) and
+        ``total``: the report's ``timings_s`` less ``load``."""
     @property
-    def settle(self) -> SettleResult | None: ...
+    def settle(self) -> SettleResult | None:
+        """The physics check (``Pipeline.grasp`` with a grasp found), else None."""
+    def to_json(self) -> str:
+        """The grasp report as one line of JSON, keys sorted: the document ``affgrasp grasp
+        --json`` prints (docs/grasp-json.md)."""
+    def report(self) -> dict[str, Any]:
+        """The grasp report as a dict (``json.loads(self.to_json())``)."""
 
 @final
 class Pipeline:
-    def __new__(
-        cls, weights: str | PathLike[str] | None = None, affordance_thresholds: float | dict[str, float] | None = None
-    ) -> Pipeline: ...
+    """The loaded AFF-CNN and CO-CNN, the SDH/KR5 robot and the pipeline's parameters. Load once,
+    query many times; each query is deterministic in its seeds. Every query releases the GIL."""
+
+    def __new__(cls, weights: _Path | None = None, *, affordance_thresholds: float | dict[Task, float] | None = None) -> Pipeline:
+        """The bundled weights (compiled into the module), or those of the folder ``weights``
+        (``aff_cnn.json``, ``co_cnn.json``, ``affordance_threshold.json``).
+        ``affordance_thresholds`` replaces the ε per task that ships with the weights: one float
+        in [0, 1) for every task, or a dict from each of the five tasks to its ε."""
     @property
-    def affordance_thresholds(self) -> dict[str, float]: ...
+    def affordance_thresholds(self) -> dict[Task, float]:
+        """ε per task: a point affords a task when its score exceeds the task's ε."""
     def detect(
         self,
         mesh_or_points: _Object,
-        task: str,
-        normals: _F64 | None = None,
+        task: Task,
         *,
+        normals: _F64 | None = None,
         seed: int = 0,
         partial: bool = False,
         view_seed: int = 0,
-    ) -> Detection: ...
+    ) -> Detection:
+        """Affordance scores of every observed point for ``task``. ``mesh_or_points``: an (N, 3)
+        float64 cloud (with optional ``normals`` (N, 3)), a ``(vertices, faces)`` mesh or a
+        path to a mesh or cloud file. A mesh is observed by ``DENSE_SURFACE_POINTS`` surface
+        samples drawn with ``seed``, or with ``partial=True`` by a virtual depth camera at
+        ``viewpoint_on_sphere(view_seed)``."""
     def classify(
         self,
         mesh_or_points: _Object,
-        normals: _F64 | None = None,
         *,
+        normals: _F64 | None = None,
         seed: int = 0,
         partial: bool = False,
         view_seed: int = 0,
-    ) -> Classification: ...
+    ) -> Classification:
+        """The CO-CNN's class and z-orientation of the object (the object and the options as
+        for ``detect``)."""
     def plan(
         self,
         mesh_or_points: _Object,
-        task: str,
-        seed: int = 0,
-        normals: _F64 | None = None,
+        task: Task,
         *,
-        log: str | PathLike[str] | None = None,
+        normals: _F64 | None = None,
+        seed: int = 0,
         partial: bool = False,
         view_seed: int = 0,
-    ) -> GraspResult: ...
+        log: _Path | None = None,
+    ) -> GraspResult:
+        """Algorithm 1 without physics: detection, classification, O_t and D, and the fingertip
+        planner seeded by ``seed`` (also the surface sampling's seed). A class that does not
+        afford the task, or no grasp found, is a result with ``found == False`` and a
+        ``reason``, not an error. ``log`` writes the run as an MCAP file (its folder must
+        exist). The object and the other options as for ``detect``."""
     def grasp(
         self,
         mesh_or_points: _Object,
-        task: str,
-        seed: int = 0,
-        log: str | PathLike[str] | None = None,
-        partial: bool = False,
-        view_seed: int = 0,
+        task: Task,
         *,
         normals: _F64 | None = None,
-    ) -> GraspResult: ...
+        seed: int = 0,
+        partial: bool = False,
+        view_seed: int = 0,
+        log: _Path | None = None,
+    ) -> GraspResult:
+        """``plan``, then the rapier settling check of the grasp when one was found
+        (``GraspResult.settle``); the same arguments."""

@@ -20,7 +20,8 @@ import pytest
 import affgrasp
 
 # A task each class affords (ψ, paper Fig. 3).
-ASSETS = pathlib.Path(__file__).resolve().parents[2] / "assets"
+REPO = pathlib.Path(__file__).resolve().parents[2]
+ASSETS = REPO / "assets"
 TASK_OF = {
     "bottle": "pour", "can": "pour", "mug": "pour", "wine_glass": "pour", "hammer": "pound",
     "knife": "cut", "pan": "support", "pen": "poke", "screwdriver": "poke", "spoon": "support",
@@ -117,7 +118,7 @@ def test_detect_on_array_mesh_and_files_agree(pipeline, tmp_path):
     assert ((on_array.scores >= 0) & (on_array.scores <= 1)).all()
     assert on_array.afforded.dtype == np.bool_
     assert (on_array.afforded == (on_array.scores[:, affgrasp.TASKS.index("cut")] > on_array.threshold)).all()
-    assert np.array_equal(pipeline.detect(points, "cut", normals).scores, on_array.scores), "normals do not change scores"
+    assert np.array_equal(pipeline.detect(points, "cut", normals=normals).scores, on_array.scores), "normals do not change scores"
 
     on_mesh = pipeline.detect((v, f), "cut", seed=3)
     assert np.array_equal(on_mesh.points, points), "a mesh is observed by the same seeded surface samples"
@@ -183,6 +184,8 @@ def test_a_task_the_class_does_not_afford_is_a_result_without_a_grasp(pipeline, 
 def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
     v, f = mug
     points, normals, _ = affgrasp.sample_surface(v, f, 2000, seed=0)
+    cloud_file = tmp_path / "cloud.npy"
+    np.save(cloud_file, points)
     cases = [
         (lambda: pipeline.detect(np.zeros((0, 3)), "pour"), affgrasp.GeometryInputError, "empty or too small"),
         (lambda: pipeline.plan(np.array([[0, 0, 0], [np.nan, 1, 1], [1, 0, 0], [0, 1, 0.0]]), "pour"),
@@ -192,6 +195,9 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
         (lambda: pipeline.detect(points.astype(complex), "pour"), affgrasp.GeometryInputError, "real numbers"),
         (lambda: pipeline.detect(points, "stab"), affgrasp.VocabularyInputError, "unknown task `stab`"),
         (lambda: pipeline.grasp(points, "pour", partial=True), affgrasp.GeometryInputError, "partial=True"),
+        (lambda: pipeline.detect(cloud_file, "pour", partial=True), affgrasp.GeometryInputError, "is a point cloud"),
+        (lambda: pipeline.plan(points, "pour", seed=-1), OverflowError, "negative"),
+        (lambda: pipeline.plan(points, 3), TypeError, "task"),
         (lambda: pipeline.grasp(affgrasp.synth("mug", 1), "pour"), affgrasp.GeometryInputError, r"\[:2\]"),
         (lambda: pipeline.plan((v, f.astype(float)), "pour"), affgrasp.GeometryInputError, "integer"),
         (lambda: pipeline.plan((v, f + len(v)), "pour"), affgrasp.GeometryInputError, "vertex"),
@@ -214,6 +220,85 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
         with pytest.raises(exception, match=message):
             call()
     assert issubclass(affgrasp.PipelineError, affgrasp.AffgraspError)
+
+
+def test_every_error_is_an_affgrasp_error_or_a_documented_builtin():
+    """docs/python.md: AffgraspError subclasses, FileNotFoundError / OSError for files, TypeError /
+    OverflowError for arguments of the wrong Python type or range; nothing else."""
+    subclasses = {name for name in dir(affgrasp) if isinstance(getattr(affgrasp, name), type)
+                  and issubclass(getattr(affgrasp, name), BaseException)}
+    assert subclasses == {"AffgraspError", "GeometryInputError", "VoxelGridError", "VocabularyInputError", "SynthesisError",
+                          "DatasetGenerationError", "GraspQualityError", "CnnModelError", "PipelineError"}
+    assert all(issubclass(getattr(affgrasp, name), affgrasp.AffgraspError) for name in subclasses)
+    assert issubclass(affgrasp.AffgraspError, ValueError)
+    with pytest.raises(FileNotFoundError, match="missing.json"):
+        affgrasp.CnnModel.load("missing.json")
+
+
+def plain_floats(x):
+    """Float32 values as the report writes them (shortest float32 repr) for comparison."""
+    return float(np.float32(x)) if x is not None else None
+
+
+def assert_result_is_its_report(r, physics):
+    doc = r.report()
+    assert doc == json.loads(r.to_json())
+    assert doc["version"] == 1 and doc["task"] == r.task and doc["class"] == r.class_name
+    for key in ("found", "reason", "orientation_bin", "epsilon", "contacts_in_allowed_region", "approach_error_deg", "arm_reachable"):
+        assert doc[key] == getattr(r, key), key
+    assert plain_floats(doc["affordance_threshold"]) == plain_floats(r.affordance_threshold)
+    assert plain_floats(doc["class_probability"]) == plain_floats(r.classification.class_probabilities.max())
+    assert doc["orientation_deg"] == r.classification.orientation_deg
+    assert doc["planner_points"] == len(r.planner_points)
+    assert doc["afforded_points"] == int(r.affords.sum()) and doc["allowed_points"] == int(r.allowed.sum())
+    assert {k: v for k, v in doc["timings_s"].items() if k != "load"} == r.timings and doc["timings_s"]["load"] == 0
+    if r.found:
+        g = doc["grasp"]
+        assert g["joints_rad"] == r.joints.tolist() and g["joint_names"] == affgrasp.JOINT_NAMES
+        assert g["arm_joints_rad"] == r.arm_joints.tolist() and g["ik_residual_m"] == r.ik_residual_m
+        assert g["approach"] == r.approach.tolist()
+        assert [c["position_m"] for c in g["contacts"]] == r.contacts.tolist()
+        assert [c["point_index"] for c in g["contacts"]] == r.planner_indices[r.contact_indices].tolist()
+        assert np.allclose(g["palm_position_m"], r.palm_pose[:3, 3])
+    else:
+        assert doc["grasp"] is None
+    s = r.settle
+    if physics and r.found:
+        assert {k: doc["settle"][k] for k in ("success", "drift_m", "rotation_deg", "fingers_in_contact", "object_mass_kg")} == \
+            {"success": s.success, "drift_m": s.drift_m, "rotation_deg": s.rotation_deg,
+             "fingers_in_contact": s.fingers_in_contact, "object_mass_kg": s.object_mass_kg}
+        assert doc["settle"]["phases"] == s.phases
+    else:
+        assert doc["settle"] is None and s is None
+    return doc
+
+
+def test_a_result_is_its_grasp_report(pipeline, mug, tmp_path):
+    doc = assert_result_is_its_report(pipeline.grasp(mug, "pour", seed=2), physics=True)
+    assert doc["input"] is None and doc["partial"] is False and doc["view_seed"] is None and doc["seed"] == 2 and doc["log"] is None
+    log = tmp_path / "plan.mcap"
+    path = ASSETS / "examples" / "mug.ply"
+    doc = assert_result_is_its_report(pipeline.plan(path, "pour", partial=True, view_seed=3, log=log), physics=False)
+    assert doc["input"] == str(path) and doc["partial"] is True and doc["view_seed"] == 3 and doc["log"] == str(log)
+    doc = assert_result_is_its_report(pipeline.grasp(mug, "cut"), physics=True)
+    if doc["class"] == "mug":  # ψ(cut, mug) is undefined: a report without a grasp
+        assert doc["found"] is False and doc["grasp"] is None
+
+
+@pytest.mark.parametrize("view", [[], ["--partial", "--view-seed", "3"]], ids=["full", "partial"])
+def test_the_report_is_the_document_of_the_command_line_tool(pipeline, view):
+    """`GraspResult.to_json()` and `affgrasp grasp --json` are one document (timings aside)."""
+    path = "assets/examples/mug.ply"
+    out = subprocess.run(
+        ["cargo", "run", "--release", "-q", "-p", "affgrasp-cli", "--", "grasp", path, "--task", "pour", "--seed", "1", "--json", *view],
+        cwd=REPO, capture_output=True, text=True,
+    )
+    assert out.returncode in (0, 3), out.stderr  # 3: no grasp, the document is printed all the same
+    cli = json.loads(out.stdout)
+    ours = pipeline.grasp(REPO / path, "pour", seed=1, partial=bool(view), view_seed=3 if view else 0).report()
+    assert cli.pop("timings_s").keys() == ours.pop("timings_s").keys()
+    assert ours.pop("input") == str(REPO / path) and cli.pop("input") == path
+    assert cli == ours
 
 
 def test_the_bundled_thresholds_are_those_eval_chose_per_task():

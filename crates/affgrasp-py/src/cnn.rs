@@ -1,6 +1,6 @@
 //! `CnnModel`: the AFF-CNN / CO-CNN inference engine on numpy grids.
 
-use crate::errors::CnnModelError;
+use crate::errors::{CnnModelError, OrPyErr};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray4, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -10,10 +10,6 @@ use std::path::PathBuf;
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CnnModel>()?;
     Ok(())
-}
-
-fn err(e: affgrasp_cnn::CnnError) -> PyErr {
-    CnnModelError::new_err(e.to_string())
 }
 
 /// A network loaded from a model card (`.json`, weights beside it) or an ONNX file.
@@ -27,7 +23,7 @@ impl CnnModel {
     /// Loads a model card (`.json`) with its safetensors/ONNX weights, or a bare `.onnx`.
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
-        let inner = py.detach(|| affgrasp_cnn::CnnModel::load(&path)).map_err(err)?;
+        let inner = py.detach(|| affgrasp_cnn::CnnModel::load(&path)).py_err()?;
         Ok(Self { inner })
     }
 
@@ -43,8 +39,9 @@ impl CnnModel {
         self.inner.architecture().heads.iter().map(|h| (h.name.clone(), h.labels.clone())).collect()
     }
 
-    /// Runs `grids` ((N, n, n, n) uint8, 0/1, indexed [x, y, z]) through the network: returns
-    /// `{head name: (N, labels) float32 probabilities}`. Releases the GIL; parallel over grids.
+    /// Runs `grids` ((N, n, n, n) uint8, 0/1, indexed [x, y, z]; read in place when
+    /// C-contiguous) through the network: returns `{head name: (N, labels) float32
+    /// probabilities}`. Releases the GIL; parallel over grids.
     fn forward<'py>(&self, py: Python<'py>, grids: PyReadonlyArray4<'py, u8>) -> PyResult<Bound<'py, PyDict>> {
         let n = self.inner.grid_size();
         let shape = grids.shape().to_vec();
@@ -59,7 +56,7 @@ impl CnnModel {
                 &owned
             }
         };
-        let out = py.detach(|| self.inner.forward_stacked(cells)).map_err(err)?;
+        let out = py.detach(|| self.inner.forward_stacked(cells)).py_err()?;
         let d = PyDict::new(py);
         for h in out.heads {
             let rows = Array2::from_shape_vec((out.grids, h.labels.len()), h.probabilities).expect("N × labels");

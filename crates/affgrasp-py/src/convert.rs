@@ -3,8 +3,17 @@
 use crate::errors::GeometryInputError;
 use affgrasp_geometry::{Point, Vector};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::prelude::*;
+
+/// A 2-D float64 numpy array (points, vectors, vertices).
+pub(crate) type F64Array2<'py> = Bound<'py, PyArray2<f64>>;
+/// A 2-D int64 numpy array (faces, voxel indices, window starts).
+pub(crate) type I64Array2<'py> = Bound<'py, PyArray2<i64>>;
+/// A 1-D int64 numpy array (indices, ids).
+pub(crate) type I64Array1<'py> = Bound<'py, PyArray1<i64>>;
+/// Points, their normals and the face each lies on: what sampling and partial views return.
+pub(crate) type SurfaceArrays<'py> = (F64Array2<'py>, F64Array2<'py>, I64Array1<'py>);
 
 /// An N×3 float64 array as points (read in place; NaN is caught by the geometry types).
 pub(crate) fn points_from(array: &PyReadonlyArray2<'_, f64>, what: &str) -> PyResult<Vec<Point>> {

@@ -3,6 +3,7 @@
 
 use crate::errors::DatasetGenerationError;
 use affgrasp_dataset::{dataset_specs, make_sample, part_crops, DatasetPlan, SampleParams, SampleSpec, Split};
+use affgrasp_geometry::DENSE_SURFACE_POINTS;
 use affgrasp_voxel::{CropAugmentation, GRID};
 use numpy::ndarray::{Array1, Array4};
 use numpy::IntoPyArray;
@@ -73,7 +74,7 @@ pub struct Dataset {
 #[pymethods]
 impl Dataset {
     #[new]
-    #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=30000))]
+    #[pyo3(signature = (split, objects_per_class, *, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
     fn new(
         split: &str,
         objects_per_class: u64,
@@ -135,7 +136,7 @@ pub struct PartCrops {
 #[pymethods]
 impl PartCrops {
     #[new]
-    #[pyo3(signature = (split, objects_per_class, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=30000))]
+    #[pyo3(signature = (split, objects_per_class, *, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         split: &str,

@@ -1,5 +1,10 @@
-//! Rust errors as Python exceptions: every affgrasp error is an `affgrasp.AffgraspError`
-//! (a `ValueError`), with one subclass per domain; missing files are `FileNotFoundError`.
+//! Rust errors as Python exceptions, chosen by the error's typed variant (never by its text).
+//!
+//! Every error of affgrasp's own is an `affgrasp.AffgraspError` (a `ValueError`), with one
+//! subclass per domain. Three built-ins are used where Python users expect them: a missing file
+//! is a `FileNotFoundError`, any other failed read or write an `OSError`, and an argument of the
+//! wrong Python type (or an integer out of range for its parameter) is raised by PyO3 as a
+//! `TypeError` (`OverflowError`). docs/python.md lists them.
 
 use affgrasp_core::VocabularyError;
 use affgrasp_geometry::GeometryError;
@@ -8,7 +13,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 
-create_exception!(affgrasp, AffgraspError, PyValueError, "Base class of every affgrasp error.");
+create_exception!(affgrasp, AffgraspError, PyValueError, "Base class of every affgrasp error (a ValueError).");
 create_exception!(affgrasp, GeometryInputError, AffgraspError, "A mesh or point cloud that cannot be used.");
 create_exception!(affgrasp, VoxelGridError, AffgraspError, "A voxel grid, window or crop that cannot be built.");
 create_exception!(affgrasp, SynthesisError, AffgraspError, "A procedural object that could not be generated.");
@@ -42,13 +47,19 @@ pub(crate) trait IntoPyErr {
     fn into_py_err(self) -> PyErr;
 }
 
+/// `FileNotFoundError` for a missing file, `OSError` for any other I/O failure.
+fn io_error(source: &std::io::Error, message: String) -> PyErr {
+    if source.kind() == std::io::ErrorKind::NotFound {
+        PyFileNotFoundError::new_err(message)
+    } else {
+        PyOSError::new_err(message)
+    }
+}
+
 impl IntoPyErr for GeometryError {
     fn into_py_err(self) -> PyErr {
         match &self {
-            GeometryError::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
-                PyFileNotFoundError::new_err(self.to_string())
-            }
-            GeometryError::Io { .. } => PyOSError::new_err(self.to_string()),
+            GeometryError::Io { source, .. } => io_error(source, self.to_string()),
             _ => GeometryInputError::new_err(self.to_string()),
         }
     }
@@ -69,19 +80,26 @@ impl IntoPyErr for VocabularyError {
     }
 }
 
-/// Input problems keep their domain's exception (a bad cloud is a `GeometryInputError` whichever
-/// stage found it, an unwritable log an `OSError`); everything else is a `PipelineError`.
+impl IntoPyErr for affgrasp_cnn::CnnError {
+    fn into_py_err(self) -> PyErr {
+        match &self {
+            affgrasp_cnn::CnnError::Io { source, .. } => io_error(source, self.to_string()),
+            _ => CnnModelError::new_err(self.to_string()),
+        }
+    }
+}
+
+/// Input problems keep their domain's exception (bad observed points are a `GeometryInputError`
+/// whichever stage found them, an unwritable log an `OSError`); everything else is a
+/// `PipelineError`.
 impl IntoPyErr for affgrasp_pipeline::PipelineError {
     fn into_py_err(self) -> PyErr {
         use affgrasp_pipeline::PipelineError as E;
         match self {
             E::Geometry(g) => g.into_py_err(),
             E::Voxel(v) => v.into_py_err(),
-            E::InvalidInput { name: "points", .. } => GeometryInputError::new_err(self.to_string()),
-            E::Log(affgrasp_log::LogError::Io { ref source, .. }) if source.kind() == std::io::ErrorKind::NotFound => {
-                PyFileNotFoundError::new_err(self.to_string())
-            }
-            E::Log(affgrasp_log::LogError::Io { .. }) => PyOSError::new_err(self.to_string()),
+            E::Points { .. } | E::PartialViewOfCloud { .. } => GeometryInputError::new_err(self.to_string()),
+            E::Log(affgrasp_log::LogError::Io { ref source, .. }) => io_error(source, self.to_string()),
             other => PipelineError::new_err(other.to_string()),
         }
     }

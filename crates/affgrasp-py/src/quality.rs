@@ -17,7 +17,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// (the contact force pushes along their negation). `center` defaults to the points' mean,
 /// `torque_scale` to 1. Returns ε > 0 for force closure, ≤ 0 otherwise.
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu=0.5, edges=8, torque_scale=None, center=None))]
+#[pyo3(signature = (points, normals, *, mu=0.5, edges=8, torque_scale=None, center=None))]
 fn ferrari_canny(
     py: Python<'_>,
     points: PyReadonlyArray2<'_, f64>,

@@ -1,29 +1,24 @@
 //! `synth`: a procedural object as numpy arrays.
 
-use crate::convert::points_to;
+use crate::convert::{points_to, F64Array2, I64Array1, I64Array2};
 use crate::errors::{OrPyErr, SynthesisError};
 use crate::geometry::faces_to;
 use affgrasp_core::ObjectClass;
-use numpy::{IntoPyArray, PyArray1, PyArray2};
+use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(synth, m)?)?;
-    m.add("CLASSES", ObjectClass::ALL.iter().map(|c| c.name()).collect::<Vec<_>>())?;
-    m.add("TASKS", affgrasp_core::Task::ALL.iter().map(|t| t.name()).collect::<Vec<_>>())?;
     Ok(())
 }
+
+/// Vertices, faces, face affordance ids, face part indices and part names.
+type SynthArrays<'py> = (F64Array2<'py>, I64Array2<'py>, Bound<'py, PyArray1<u8>>, I64Array1<'py>, Vec<&'static str>);
 
 /// Generates instance `seed` of `class_name` in its nominal frame. Returns
 /// `(vertices N×3, faces M×3, face_labels M uint8 affordance ids, face_parts M, part_names)`.
 #[pyfunction]
-#[allow(clippy::type_complexity)]
-fn synth<'py>(
-    py: Python<'py>,
-    class_name: &str,
-    seed: u64,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>, Bound<'py, PyArray1<u8>>, Bound<'py, PyArray1<i64>>, Vec<&'static str>)>
-{
+fn synth<'py>(py: Python<'py>, class_name: &str, seed: u64) -> PyResult<SynthArrays<'py>> {
     let class: ObjectClass = class_name.parse().py_err()?;
     let object = py.detach(|| affgrasp_synth::generate(class, seed)).map_err(|e| SynthesisError::new_err(e.to_string()))?;
     let labels: Vec<u8> = object.face_affordances().iter().map(|a| a.id()).collect();

@@ -19,6 +19,9 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
+/// Every window rescaled to 50³, and which windows are empty.
+type WindowArrays<'py> = (Bound<'py, PyArray4<u8>>, Bound<'py, PyArray1<bool>>);
+
 /// A grid as a `(50, 50, 50)` uint8 array indexed `[x, y, z]` (the buffer moves to numpy).
 pub(crate) fn grid_to<'py>(py: Python<'py>, cells: Vec<u8>) -> Bound<'py, PyArray3<u8>> {
     Array3::from_shape_vec((GRID, GRID, GRID), cells).expect("GRID³ cells").into_pyarray(py)
@@ -69,10 +72,7 @@ fn sliding_windows(py: Python<'_>) -> (Bound<'_, PyArray1<i64>>, Bound<'_, PyArr
 
 /// Every window of `grid` rescaled to 50³: returns `(windows (W,50,50,50) uint8, empty (W,) bool)`.
 #[pyfunction]
-fn extract_windows<'py>(
-    py: Python<'py>,
-    grid: PyReadonlyArray3<'py, u8>,
-) -> PyResult<(Bound<'py, PyArray4<u8>>, Bound<'py, PyArray1<bool>>)> {
+fn extract_windows<'py>(py: Python<'py>, grid: PyReadonlyArray3<'py, u8>) -> PyResult<WindowArrays<'py>> {
     let grid = grid_from(&grid)?;
     let (cells, empty) = py.detach(|| {
         let w = windows();

@@ -2,31 +2,55 @@
 //! CO-CNN's class and z-orientation, lines 12–13) as frozen Python objects.
 
 use crate::convert::points_to;
-use affgrasp_core::Task;
+use affgrasp_core::{OrientationBin, Task};
 use affgrasp_geometry::Point;
+use affgrasp_pipeline::GraspRun;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
+use std::sync::Arc;
 
-/// Affordance scores of every observed point.
+/// Where a [`Detection`]'s scores live: a detection of its own (`Pipeline.detect`), or the one
+/// inside a grasp run (`GraspResult.detection`, shared, not copied).
+#[derive(Clone)]
+pub(crate) enum ScoresOf {
+    Cloud(Arc<affgrasp_pipeline::Detection>),
+    Run(Arc<GraspRun>),
+}
+
+impl ScoresOf {
+    fn get(&self) -> &affgrasp_pipeline::Detection {
+        match self {
+            ScoresOf::Cloud(d) => d,
+            ScoresOf::Run(run) => &run.detection,
+        }
+    }
+}
+
+/// Affordance scores of every observed point, for one task.
 #[pyclass(module = "affgrasp", frozen)]
 pub struct Detection {
     task: Task,
     threshold: f32,
-    points: Vec<Point>,
-    /// `score(GET-VOXEL(p), ·)` per point, in `Task::ALL` order.
-    scores: Vec<[f32; 5]>,
+    /// The observed cloud O.
+    points: Arc<Vec<Point>>,
+    scores: ScoresOf,
 }
 
 impl Detection {
-    pub(crate) fn new(task: Task, threshold: f32, points: Vec<Point>, scores: Vec<[f32; 5]>) -> Self {
+    pub(crate) fn new(task: Task, threshold: f32, points: Arc<Vec<Point>>, scores: ScoresOf) -> Self {
         Detection { task, threshold, points, scores }
+    }
+
+    /// A_t per point: `affgrasp_pipeline::Detection::afforded`.
+    fn afforded_points(&self) -> Vec<bool> {
+        self.scores.get().afforded(self.task, self.threshold)
     }
 }
 
 #[pymethods]
 impl Detection {
-    /// The task `afforded` is about.
+    /// The task `afforded` is about (one of `TASKS`).
     #[getter]
     fn task(&self) -> &'static str {
         self.task.name()
@@ -38,24 +62,25 @@ impl Detection {
         self.threshold
     }
 
-    /// The observed points (N, 3): the given cloud, or a mesh's surface samples or partial view.
+    /// (N, 3) float64 observed points in metres: the given cloud, or a mesh's surface samples or
+    /// partial view.
     #[getter]
     fn points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         points_to(py, &self.points)
     }
 
-    /// (N, 5) float32 scores of each point's voxel, columns in `TASKS` order.
+    /// (N, 5) float32 scores in [0, 1] of each point's voxel, columns in `TASKS` order.
     #[getter]
     fn scores<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f32>> {
-        let flat: Vec<f32> = self.scores.iter().flatten().copied().collect();
-        Array2::from_shape_vec((self.scores.len(), Task::ALL.len()), flat).expect("N×5 shape").into_pyarray(py)
+        let per_point = &self.scores.get().point_scores;
+        let flat: Vec<f32> = per_point.iter().flatten().copied().collect();
+        Array2::from_shape_vec((per_point.len(), Task::ALL.len()), flat).expect("N×5 shape").into_pyarray(py)
     }
 
-    /// (N,) bool: A_t(p) = score(p, task) > threshold.
+    /// (N,) bool A_t: `scores[:, TASKS.index(task)] > threshold`.
     #[getter]
     fn afforded<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
-        let t = self.task.index();
-        self.scores.iter().map(|s| s[t] > self.threshold).collect::<Vec<bool>>().into_pyarray(py)
+        self.afforded_points().into_pyarray(py)
     }
 
     fn __len__(&self) -> usize {
@@ -63,8 +88,7 @@ impl Detection {
     }
 
     fn __repr__(&self) -> String {
-        let t = self.task.index();
-        let n = self.scores.iter().filter(|s| s[t] > self.threshold).count();
+        let n = self.afforded_points().iter().filter(|&&a| a).count();
         format!("Detection(task={:?}, threshold={}, {n} of {} points afforded)", self.task.name(), self.threshold, self.points.len())
     }
 }
@@ -95,16 +119,16 @@ impl Classification {
         self.inner.class_probabilities.clone().into_pyarray(py)
     }
 
-    /// The most probable of the 36 z-orientation bins (bin k covers k·10°).
+    /// The most probable of the `ORIENTATION_BIN_COUNT` (36) z-orientation bins; bin k covers k·10°.
     #[getter]
     fn orientation_bin(&self) -> usize {
         self.inner.orientation.index()
     }
 
-    /// The bin's angle about z, in degrees.
+    /// The bin's angle about z in degrees (10 per bin), from the class's nominal frame.
     #[getter]
     fn orientation_deg(&self) -> f64 {
-        self.inner.orientation.index() as f64 * affgrasp_core::OrientationBin::DEGREES_PER_BIN
+        self.inner.orientation.index() as f64 * OrientationBin::DEGREES_PER_BIN
     }
 
     /// (36,) float32 orientation-bin probabilities.

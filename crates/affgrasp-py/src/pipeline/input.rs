@@ -1,20 +1,17 @@
 //! What `Pipeline` methods accept as an object: an (N, 3) array (a cloud), a
-//! `(vertices, faces)` pair (a mesh) or a path to a mesh or cloud file, and how each is observed.
+//! `(vertices, faces)` pair (a mesh) or a path to a mesh or cloud file, and how each is observed
+//! (by `affgrasp_pipeline::Observation`, as the command-line tool observes it).
 
 use crate::convert::{points_from, vectors_from};
 use crate::errors::{GeometryInputError, OrPyErr};
 use crate::geometry::mesh_from;
-use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_geometry::{PointCloud, TriMesh};
 use affgrasp_pipeline::{Observation, View};
 use numpy::{PyArrayDescrMethods, PyReadonlyArray2, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use std::path::PathBuf;
-
-/// Surface samples of a full view of a mesh: what the networks were trained on (as the CLI).
-const FULL_VIEW_POINTS: usize = 30_000;
+use std::path::{Path, PathBuf};
 
 /// The object as given, before it is observed.
 pub(crate) enum Object {
@@ -24,13 +21,25 @@ pub(crate) enum Object {
     File(PathBuf),
 }
 
-/// How the object is to be observed: the keyword arguments shared by every method.
+/// How the object is to be observed: the keyword arguments `seed`, `partial` and `view_seed`
+/// shared by every method.
 #[derive(Clone, Copy)]
 pub(crate) struct ViewRequest {
-    /// Seed of a full view's surface sampling.
+    /// Seed of a full view's surface sampling (and of the planner).
     pub seed: u64,
     pub partial: bool,
     pub view_seed: u64,
+}
+
+impl ViewRequest {
+    /// The pipeline's view: [`View::full`] with `seed`, or a partial view from `view_seed`.
+    pub(crate) fn view(self) -> View {
+        if self.partial {
+            View::Partial { view_seed: self.view_seed }
+        } else {
+            View::full(self.seed)
+        }
+    }
 }
 
 impl Object {
@@ -66,58 +75,39 @@ impl Object {
         )))
     }
 
-    /// Reads a file: a mesh when its format has faces (OBJ, STL, PLY with faces), else a cloud.
-    /// Call without the GIL.
-    pub(crate) fn load(self) -> PyResult<Loaded> {
+    /// The file the object came from, if any (recorded in the grasp report).
+    pub(crate) fn path(&self) -> Option<&Path> {
         match self {
-            Object::Cloud(cloud) => Ok(Loaded::Cloud(cloud)),
-            Object::Mesh(mesh) => Ok(Loaded::Mesh(mesh)),
-            Object::File(path) => {
-                if is_mesh_file(&path).py_err()? {
-                    Ok(Loaded::Mesh(load_mesh(&path).py_err()?))
-                } else {
-                    Ok(Loaded::Cloud(load_point_cloud(&path).py_err()?))
-                }
-            }
-        }
-    }
-}
-
-/// The object, files read.
-pub(crate) enum Loaded {
-    Cloud(PointCloud),
-    Mesh(TriMesh),
-}
-
-impl Loaded {
-    /// The observation the planner works on (normals estimated for a cloud without them). Call
-    /// without the GIL: sampling, rendering and the voxel shell take time.
-    pub(crate) fn observe(self, view: ViewRequest, shell_voxel: f64) -> PyResult<Observation> {
-        match self {
-            Loaded::Mesh(mesh) => {
-                let v = if view.partial {
-                    View::Partial { view_seed: view.view_seed }
-                } else {
-                    View::Full { points: FULL_VIEW_POINTS, seed: view.seed }
-                };
-                Observation::of_mesh(&mesh, v, shell_voxel).py_err()
-            }
-            Loaded::Cloud(_) if view.partial => Err(partial_needs_mesh()),
-            Loaded::Cloud(cloud) => Observation::of_cloud(cloud, shell_voxel).py_err(),
+            Object::File(path) => Some(path),
+            Object::Cloud(_) | Object::Mesh(_) => None,
         }
     }
 
-    /// Only the observed cloud O (what detection and classification read): a cloud as given, a
-    /// mesh as [`Self::observe`] would see it.
+    /// The observation the planner works on (normals estimated for a cloud without them): a
+    /// file through [`Observation::from_file`], a mesh through [`Observation::of_mesh`], a cloud
+    /// as it is. Call without the GIL: reading, sampling, rendering and the voxel shell take time.
+    pub(crate) fn observe(&self, view: ViewRequest, shell_voxel: f64) -> PyResult<Observation> {
+        match self {
+            Object::File(path) => Observation::from_file(path, view.view(), shell_voxel).py_err(),
+            Object::Mesh(mesh) => Observation::of_mesh(mesh, view.view(), shell_voxel).py_err(),
+            Object::Cloud(_) if view.partial => Err(partial_needs_mesh()),
+            Object::Cloud(cloud) => Observation::of_cloud(cloud.clone(), shell_voxel).py_err(),
+        }
+    }
+
+    /// Only the observed cloud O (what detection and classification read): a cloud as given,
+    /// anything else as [`Self::observe`] would see it.
     pub(crate) fn observed_cloud(self, view: ViewRequest, shell_voxel: f64) -> PyResult<PointCloud> {
         match self {
-            Loaded::Cloud(_) if view.partial => Err(partial_needs_mesh()),
-            Loaded::Cloud(cloud) => Ok(cloud),
-            mesh => Ok(mesh.observe(view, shell_voxel)?.cloud),
+            Object::Cloud(_) if view.partial => Err(partial_needs_mesh()),
+            Object::Cloud(cloud) => Ok(cloud),
+            other => Ok(other.observe(view, shell_voxel)?.cloud),
         }
     }
 }
 
+/// A partial view asked of an in-memory cloud (a cloud file is the pipeline's
+/// `PipelineError::PartialViewOfCloud`): a `GeometryInputError` as well.
 fn partial_needs_mesh() -> PyErr {
     GeometryInputError::new_err(
         "partial=True renders a mesh from a virtual camera, but a point cloud was given (pass a mesh or a mesh file)",

@@ -9,14 +9,16 @@ mod result;
 use crate::errors::OrPyErr;
 use affgrasp_core::Task;
 use affgrasp_log::McapLogger;
-use affgrasp_pipeline::{log_run, GraspRun, Observation, TaskThresholds};
-use detection::{Classification, Detection};
+use affgrasp_pipeline::{log_run, GraspReport, GraspRequest, GraspRun, Observation, TaskThresholds};
+use affgrasp_robot::HandJoints;
+use detection::{Classification, Detection, ScoresOf};
 use input::{Object, ViewRequest};
 use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
 use pyo3::prelude::*;
-use result::{CallTimings, GraspResult, SettleResult, JOINT_NAMES};
+use result::{GraspResult, SettleResult};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -25,7 +27,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Classification>()?;
     m.add_class::<GraspResult>()?;
     m.add_class::<SettleResult>()?;
-    m.add("JOINT_NAMES", JOINT_NAMES.to_vec())?;
+    m.add("JOINT_NAMES", HandJoints::NAMES.to_vec())?;
     Ok(())
 }
 
@@ -65,7 +67,7 @@ impl Pipeline {
     /// replaces the ε per task that ships with the weights: one float for every task, or a dict
     /// from each of the five task names to its ε.
     #[new]
-    #[pyo3(signature = (weights=None, affordance_thresholds=None))]
+    #[pyo3(signature = (weights=None, *, affordance_thresholds=None))]
     fn new(py: Python<'_>, weights: Option<PathBuf>, affordance_thresholds: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         if let Some(dir) = &weights {
             if !dir.is_dir() {
@@ -92,10 +94,11 @@ impl Pipeline {
         self.inner.config().affordance_thresholds.into()
     }
 
-    /// Affordance scores of every observed point. `mesh_or_points`: an (N, 3) float64 array, a
-    /// `(vertices, faces)` pair or a mesh/cloud file; a mesh is observed by `seed`-ed surface
-    /// samples, or from a virtual camera at `viewpoint_on_sphere(view_seed)` with `partial`.
-    #[pyo3(signature = (mesh_or_points, task, normals=None, *, seed=0, partial=false, view_seed=0))]
+    /// Affordance scores of every observed point for `task`. `mesh_or_points`: an (N, 3)
+    /// float64 array (with optional `normals`), a `(vertices, faces)` pair or a mesh/cloud file;
+    /// a mesh is observed by `seed`-ed surface samples, or with `partial` from a virtual camera
+    /// at `viewpoint_on_sphere(view_seed)`.
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0))]
     #[allow(clippy::too_many_arguments)]
     fn detect(
         &self,
@@ -112,16 +115,17 @@ impl Pipeline {
         let view = ViewRequest { seed, partial, view_seed };
         let shell = self.inner.config().shell_voxel;
         let (cloud, detection) = py.detach(|| {
-            let cloud = object.load()?.observed_cloud(view, shell)?;
+            let cloud = object.observed_cloud(view, shell)?;
             let detection = self.inner.detect(&cloud).py_err()?;
             Ok::<_, PyErr>((cloud, detection))
         })?;
-        Ok(Detection::new(task, self.inner.config().affordance_thresholds.get(task), cloud.points().to_vec(), detection.point_scores))
+        let threshold = self.inner.config().affordance_thresholds.get(task);
+        Ok(Detection::new(task, threshold, Arc::new(cloud.points().to_vec()), ScoresOf::Cloud(Arc::new(detection))))
     }
 
     /// The CO-CNN's class and z-orientation of the object, the mean of four quarter turns of its
-    /// grid about z (inputs as for `detect`).
-    #[pyo3(signature = (mesh_or_points, normals=None, *, seed=0, partial=false, view_seed=0))]
+    /// grid about z (the object and the options as for `detect`).
+    #[pyo3(signature = (mesh_or_points, *, normals=None, seed=0, partial=false, view_seed=0))]
     fn classify(
         &self,
         py: Python<'_>,
@@ -135,7 +139,7 @@ impl Pipeline {
         let view = ViewRequest { seed, partial, view_seed };
         let shell = self.inner.config().shell_voxel;
         let classification = py.detach(|| {
-            let cloud = object.load()?.observed_cloud(view, shell)?;
+            let cloud = object.observed_cloud(view, shell)?;
             self.inner.classify(&cloud).py_err()
         })?;
         Ok(Classification::new(classification))
@@ -144,36 +148,37 @@ impl Pipeline {
     /// Algorithm 1 without physics: detection, classification, O_t and D, the fingertip
     /// planner seeded by `seed` (also the surface sampling's seed for a mesh). A class that does
     /// not afford the task, or no grasp found, is a result with `found == False` and a `reason`.
-    /// `log` writes the run as an MCAP file.
-    #[pyo3(signature = (mesh_or_points, task, seed=0, normals=None, *, log=None, partial=false, view_seed=0))]
+    /// `log` writes the run as an MCAP file. The object and the other options as for `detect`.
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
         py: Python<'_>,
         mesh_or_points: &Bound<'_, PyAny>,
         task: &str,
-        seed: u64,
         normals: Option<&Bound<'_, PyAny>>,
-        log: Option<PathBuf>,
+        seed: u64,
         partial: bool,
         view_seed: u64,
+        log: Option<PathBuf>,
     ) -> PyResult<GraspResult> {
         self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::No)
     }
 
-    /// `plan`, then the rapier settling check of the grasp when one was found (`settle`).
-    #[pyo3(signature = (mesh_or_points, task, seed=0, log=None, partial=false, view_seed=0, *, normals=None))]
+    /// `plan`, then the rapier settling check of the grasp when one was found (`settle`); the
+    /// same arguments.
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None))]
     #[allow(clippy::too_many_arguments)]
     fn grasp(
         &self,
         py: Python<'_>,
         mesh_or_points: &Bound<'_, PyAny>,
         task: &str,
+        normals: Option<&Bound<'_, PyAny>>,
         seed: u64,
-        log: Option<PathBuf>,
         partial: bool,
         view_seed: u64,
-        normals: Option<&Bound<'_, PyAny>>,
+        log: Option<PathBuf>,
     ) -> PyResult<GraspResult> {
         self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::Settle)
     }
@@ -200,7 +205,7 @@ impl Pipeline {
         let object = Object::from_py(mesh_or_points, normals)?;
         py.detach(|| {
             let started = Instant::now();
-            let observation = object.load()?.observe(view, self.inner.config().shell_voxel)?;
+            let observation = object.observe(view, self.inner.config().shell_voxel)?;
             let observe_s = started.elapsed().as_secs_f64();
             let run = match physics {
                 Physics::No => self.inner.plan(&observation, task, view.seed),
@@ -212,8 +217,9 @@ impl Pipeline {
                 self.write_log(path, &observation, &run).py_err()?;
             }
             let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
-            let call = CallTimings { observe_s, log_s, total_s: started.elapsed().as_secs_f64() };
-            Ok(GraspResult::new(run, observation.cloud.points().to_vec(), observation.collision_source, call))
+            let request = GraspRequest { input: object.path(), task, view: view.view(), seed: view.seed, log: log.as_deref() };
+            let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
+            Ok(GraspResult::new(run, report, observation.cloud.points().to_vec(), observation.collision_source))
         })
     }
 

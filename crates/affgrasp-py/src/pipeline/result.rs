@@ -1,45 +1,33 @@
 //! `GraspResult` and `SettleResult`: everything one `Pipeline.plan` / `Pipeline.grasp` call
-//! produced, as frozen Python objects whose getters build fresh numpy arrays.
+//! produced, as frozen Python objects. Every scalar they share with the grasp report
+//! (`affgrasp_pipeline::GraspReport`, the document of `affgrasp grasp --json`) is read from it;
+//! the arrays are built fresh by each getter.
 
-use super::detection::{Classification, Detection};
+use super::detection::{Classification, Detection, ScoresOf};
 use crate::convert::points_to;
 use affgrasp_geometry::Point;
-use affgrasp_pipeline::{CollisionSource, GraspRun};
+use affgrasp_pipeline::{CollisionSource, GraspReport, GraspRun, SettleSummary};
 use affgrasp_planner::Grasp;
-use affgrasp_sim::SettleReport;
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-
-/// The seven SDH joints in the order of `GraspResult.joints` (`HandJoints::to_array`).
-pub(crate) const JOINT_NAMES: [&str; 7] =
-    ["swivel", "finger1_proximal", "finger1_distal", "finger2_proximal", "finger2_distal", "thumb_proximal", "thumb_distal"];
-
-/// Seconds spent outside `affgrasp_pipeline` in one call.
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct CallTimings {
-    /// Reading the file and building the observation (sampling, rendering, normals, shell).
-    pub observe_s: f64,
-    /// Writing the MCAP log (0 without `log`).
-    pub log_s: f64,
-    /// The whole call, GIL released.
-    pub total_s: f64,
-}
+use std::sync::Arc;
 
 /// One grasp query's result.
 #[pyclass(module = "affgrasp", frozen)]
 pub struct GraspResult {
-    run: GraspRun,
+    run: Arc<GraspRun>,
+    /// The report of the run: the single source of the scalars below and of `to_json`.
+    report: GraspReport,
     /// The observed cloud O (the planner's points are a subsample).
-    points: Vec<Point>,
+    points: Arc<Vec<Point>>,
     collision_source: CollisionSource,
-    call: CallTimings,
 }
 
 impl GraspResult {
-    pub(crate) fn new(run: GraspRun, points: Vec<Point>, collision_source: CollisionSource, call: CallTimings) -> Self {
-        GraspResult { run, points, collision_source, call }
+    pub(crate) fn new(run: GraspRun, report: GraspReport, points: Vec<Point>, collision_source: CollisionSource) -> Self {
+        GraspResult { run: Arc::new(run), report, points: Arc::new(points), collision_source }
     }
 
     fn grasp(&self) -> Option<&Grasp> {
@@ -56,30 +44,31 @@ impl GraspResult {
     /// Whether the planner found a grasp.
     #[getter]
     fn found(&self) -> bool {
-        self.grasp().is_some()
+        self.report.found
     }
 
     /// `"found"`, or why no grasp came out.
     #[getter]
     fn reason(&self) -> String {
-        self.run.reason()
+        self.report.reason.clone()
     }
 
+    /// The task asked (one of `TASKS`).
     #[getter]
     fn task(&self) -> &'static str {
-        self.run.task.name()
+        self.report.task.name()
     }
 
     /// The CO-CNN's class (one of `CLASSES`).
     #[getter]
     fn class_name(&self) -> &'static str {
-        self.run.classification.class.name()
+        self.report.class.name()
     }
 
     /// The CO-CNN's z-orientation bin (0..36, 10° each).
     #[getter]
     fn orientation_bin(&self) -> usize {
-        self.run.classification.orientation.index()
+        self.report.orientation_bin
     }
 
     /// The whole classification, probabilities included.
@@ -88,31 +77,32 @@ impl GraspResult {
         Classification::new(self.run.classification.clone())
     }
 
-    /// The per-point affordance scores of the observed cloud for this task.
+    /// The per-point affordance scores of the observed cloud for this task (threshold:
+    /// `affordance_threshold`).
     #[getter]
     fn detection(&self) -> Detection {
-        Detection::new(self.run.task, self.run.epsilon, self.points.clone(), self.run.detection.point_scores.clone())
+        Detection::new(self.report.task, self.report.affordance_threshold, Arc::clone(&self.points), ScoresOf::Run(Arc::clone(&self.run)))
     }
 
     /// The affordance threshold ε of A_t (not to be confused with the grasp quality `epsilon`).
     #[getter]
     fn affordance_threshold(&self) -> f32 {
-        self.run.epsilon
+        self.report.affordance_threshold
     }
 
     /// The grasp's Ferrari–Canny ε (> 0: force closure), None without a grasp.
     #[getter]
     fn epsilon(&self) -> Option<f64> {
-        self.grasp().map(|g| g.epsilon)
+        self.report.epsilon
     }
 
-    /// (3, 3) contact positions (finger 1, finger 2, thumb), None without a grasp.
+    /// (3, 3) float64 contact positions in metres (finger 1, finger 2, thumb), None without a grasp.
     #[getter]
     fn contacts<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
         self.grasp().map(|g| points_to(py, &g.targets.map(|t| t.position)))
     }
 
-    /// (3, 3) outward surface normals at the contacts, None without a grasp.
+    /// (3, 3) float64 outward unit surface normals at the contacts, None without a grasp.
     #[getter]
     fn contact_normals<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
         self.grasp().map(|g| crate::convert::vectors_to(py, &g.targets.map(|t| t.normal.into_inner())))
@@ -124,13 +114,13 @@ impl GraspResult {
         self.grasp().map(|g| g.contacts.map(|i| i as i64).to_vec().into_pyarray(py))
     }
 
-    /// (7,) hand joint angles in radians, in `JOINT_NAMES` order, None without a grasp.
+    /// (7,) float64 hand joint angles in radians, in `JOINT_NAMES` order, None without a grasp.
     #[getter]
     fn joints<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.grasp().map(|g| g.joints.to_array().to_vec().into_pyarray(py))
     }
 
-    /// (4, 4) homogeneous palm pose in the object frame, None without a grasp.
+    /// (4, 4) float64 homogeneous palm pose in the object frame (metres), None without a grasp.
     #[getter]
     fn palm_pose<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
         self.grasp().map(|g| {
@@ -139,7 +129,7 @@ impl GraspResult {
         })
     }
 
-    /// (3,) the grasp's approach direction e (the palm normal), None without a grasp.
+    /// (3,) float64 unit approach direction e of the grasp (the palm normal), None without a grasp.
     #[getter]
     fn approach<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.grasp().map(|g| vec3(py, &g.approach.into_inner()))
@@ -148,10 +138,10 @@ impl GraspResult {
     /// ∠(a, e) in degrees between D's axis and the grasp's approach, None without a grasp.
     #[getter]
     fn approach_error_deg(&self) -> Option<f64> {
-        self.run.approach_error_deg()
+        self.report.approach_error_deg
     }
 
-    /// (3,) D's axis a, None when the class does not afford the task.
+    /// (3,) float64 unit axis a of D, None when the class does not afford the task.
     #[getter]
     fn preferred_approach<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.run.approach.as_ref().map(|d| vec3(py, &d.direction.into_inner()))
@@ -166,17 +156,17 @@ impl GraspResult {
     /// Whether every contact lies in O_t, None without a grasp.
     #[getter]
     fn contacts_in_allowed_region(&self) -> Option<bool> {
-        self.run.contacts_in_allowed_region()
+        self.report.contacts_in_allowed_region
     }
 
     /// Whether the KR5 arm reaches the palm pose above the table, None without a grasp.
     #[getter]
     fn arm_reachable(&self) -> Option<bool> {
-        self.grasp().map(|g| g.arm.reachable)
+        self.report.arm_reachable
     }
 
-    /// (6,) KR5 joints A1…A6 in radians (of the closest configuration when unreachable), None
-    /// without a grasp.
+    /// (6,) float64 KR5 joints A1…A6 in radians (of the closest configuration when unreachable),
+    /// None without a grasp.
     #[getter]
     fn arm_joints<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
         self.grasp().map(|g| g.arm.joints.to_vec().into_pyarray(py))
@@ -185,10 +175,10 @@ impl GraspResult {
     /// The fingertip IK residual R in metres, None without a grasp.
     #[getter]
     fn ik_residual_m(&self) -> Option<f64> {
-        self.grasp().map(|g| g.residual)
+        self.report.grasp.as_ref().map(|g| g.ik_residual_m)
     }
 
-    /// (M, 3) the planner's contact candidates: an even subsample of the observed cloud.
+    /// (M, 3) float64 the planner's contact candidates: an even subsample of the observed cloud.
     #[getter]
     fn planner_points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let pts: Vec<Point> = self.run.planner_points.iter().filter_map(|&i| self.points.get(i).copied()).collect();
@@ -225,21 +215,22 @@ impl GraspResult {
     }
 
     /// Seconds per stage: observe, voxelize, detect, classify, constraints, plan, settle (0
-    /// without physics), log (0 without a log) and total (the whole call).
+    /// without physics), log (0 without a log) and total (the whole call); the report's
+    /// `timings_s` less `load`.
     #[getter]
     fn timings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let t = &self.run.timings;
+        let t = &self.report.timings_s;
         let d = PyDict::new(py);
         for (k, v) in [
-            ("observe", self.call.observe_s),
-            ("voxelize", t.voxelize_s),
-            ("detect", t.detect_s),
-            ("classify", t.classify_s),
-            ("constraints", t.constraints_s),
-            ("plan", t.plan_s),
-            ("settle", t.settle_s),
-            ("log", self.call.log_s),
-            ("total", self.call.total_s),
+            ("observe", t.observe),
+            ("voxelize", t.voxelize),
+            ("detect", t.detect),
+            ("classify", t.classify),
+            ("constraints", t.constraints),
+            ("plan", t.plan),
+            ("settle", t.settle),
+            ("log", t.log),
+            ("total", t.total),
         ] {
             d.set_item(k, v)?;
         }
@@ -249,33 +240,42 @@ impl GraspResult {
     /// The physics check (`Pipeline.grasp` with a grasp found), else None.
     #[getter]
     fn settle(&self) -> Option<SettleResult> {
-        self.run.settle.as_ref().map(SettleResult::new)
+        let summary = self.report.settle.as_ref()?;
+        let forces = self.run.settle.as_ref().map_or([0.0; 3], |s| s.finger_forces_n);
+        Some(SettleResult { summary: summary.clone(), finger_forces_n: forces })
+    }
+
+    /// The grasp report as one line of JSON: the document `affgrasp grasp --json` prints
+    /// (docs/grasp-json.md), keys sorted.
+    fn to_json(&self) -> String {
+        self.report.to_json()
+    }
+
+    /// The grasp report (`to_json`) as a dict.
+    fn report<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("json")?.call_method1("loads", (self.report.to_json(),))
     }
 
     fn __repr__(&self) -> String {
-        let quality = self.epsilon().map_or("None".to_string(), |e| format!("{e:.4}"));
-        let held = self.run.settle.as_ref().map_or("None", |s| if s.success { "True" } else { "False" });
+        let r = &self.report;
+        let quality = r.epsilon.map_or("None".to_string(), |e| format!("{e:.4}"));
+        let held = r.settle.as_ref().map_or("None", |s| if s.success { "True" } else { "False" });
         format!(
             "GraspResult(task={:?}, class_name={:?}, found={}, reason={:?}, epsilon={quality}, held={held})",
-            self.task(),
-            self.class_name(),
-            if self.found() { "True" } else { "False" },
-            self.reason()
+            r.task.name(),
+            r.class.name(),
+            if r.found { "True" } else { "False" },
+            r.reason
         )
     }
 }
 
-/// The rapier settling check of a planned grasp.
+/// The rapier settling check of a planned grasp: the report's `settle` section, and the
+/// fingers' forces.
 #[pyclass(module = "affgrasp", frozen)]
 pub struct SettleResult {
-    /// The report without its frames (those are for the log).
-    report: SettleReport,
-}
-
-impl SettleResult {
-    fn new(report: &SettleReport) -> Self {
-        SettleResult { report: SettleReport { frames: Vec::new(), ..report.clone() } }
-    }
+    summary: SettleSummary,
+    finger_forces_n: [f64; 3],
 }
 
 #[pymethods]
@@ -283,44 +283,44 @@ impl SettleResult {
     /// Closing put at least two fingers on the object and every later phase held it.
     #[getter]
     fn success(&self) -> bool {
-        self.report.success
+        self.summary.success
     }
 
     /// The largest drift of the object's centre of mass in the palm frame after closing (m).
     #[getter]
     fn drift_m(&self) -> f64 {
-        self.report.drift_m
+        self.summary.drift_m
     }
 
     /// The largest rotation of the object relative to the palm after closing (degrees).
     #[getter]
     fn rotation_deg(&self) -> f64 {
-        self.report.rotation_deg
+        self.summary.rotation_deg
     }
 
-    /// Fingers pushing on the object at the end of closing.
+    /// Fingers pushing on the object at the end of closing (0..3).
     #[getter]
     fn fingers_in_contact(&self) -> usize {
-        self.report.fingers_in_contact
+        self.summary.fingers_in_contact
     }
 
-    /// (3,) contact force of each finger at the end of closing (N).
+    /// (3,) float64 contact force of each finger at the end of closing (N).
     #[getter]
     fn finger_forces_n<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        self.report.finger_forces_n.to_vec().into_pyarray(py)
+        self.finger_forces_n.to_vec().into_pyarray(py)
     }
 
     /// The simulated object's mass (kg).
     #[getter]
     fn object_mass_kg(&self) -> f64 {
-        self.report.object_mass_kg
+        self.summary.object_mass_kg
     }
 
     /// One dict per phase (`close`, the six gravity directions, `shake`): name, drift_m,
     /// rotation_deg, max_drift_m, max_rotation_deg, held.
     #[getter]
     fn phases<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
-        self.report
+        self.summary
             .phases
             .iter()
             .map(|p| {
@@ -337,12 +337,13 @@ impl SettleResult {
     }
 
     fn __repr__(&self) -> String {
+        let s = &self.summary;
         format!(
             "SettleResult(success={}, drift_m={:.4}, rotation_deg={:.1}, fingers_in_contact={})",
-            if self.report.success { "True" } else { "False" },
-            self.report.drift_m,
-            self.report.rotation_deg,
-            self.report.fingers_in_contact
+            if s.success { "True" } else { "False" },
+            s.drift_m,
+            s.rotation_deg,
+            s.fingers_in_contact
         )
     }
 }
