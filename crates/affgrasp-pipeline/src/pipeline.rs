@@ -45,25 +45,34 @@ impl Detection {
 /// Seconds spent in each stage of [`Pipeline::grasp`].
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct StageTimings {
+    /// VOXELIZE (line 1).
     pub voxelize_s: f64,
+    /// The AFF-CNN over the sliding windows and the scores (lines 2–8).
     pub detect_s: f64,
+    /// The CO-CNN (lines 12–13).
     pub classify_s: f64,
+    /// A_t, O_t and D (lines 9–11, 14–15).
     pub constraints_s: f64,
+    /// The planner (line 16).
     pub plan_s: f64,
-    /// 0 when nothing was settled.
+    /// The physics check; 0 when nothing was settled.
     pub settle_s: f64,
+    /// The whole query.
     pub total_s: f64,
 }
 
 /// Everything one grasp query produced.
 #[derive(Debug, Clone)]
 pub struct GraspRun {
+    /// The task asked.
     pub task: Task,
     /// The affordance threshold used for A_t: the task's configured ε, or for ψ = −1 higher where an
     /// avoided part would otherwise cover the object and lower where it would be missing (see
     /// [`PipelineConfig::min_allowed_fraction`] and [`PipelineConfig::min_avoided_fraction`]).
     pub epsilon: f32,
+    /// Algorithm 1, lines 1–8.
     pub detection: Detection,
+    /// The CO-CNN's class and orientation.
     pub classification: Classification,
     /// Indices into the observed cloud of the points handed to the planner.
     pub planner_points: Vec<usize>,
@@ -78,6 +87,7 @@ pub struct GraspRun {
     pub plan: Option<PlanReport>,
     /// The physics check of the grasp ([`Pipeline::grasp`] with a grasp found; else `None`).
     pub settle: Option<SettleReport>,
+    /// Seconds per stage.
     pub timings: StageTimings,
 }
 
@@ -132,6 +142,7 @@ impl Pipeline {
         Ok(Pipeline { aff, co, robot: PlannerRobot::new()?, config })
     }
 
+    /// The parameters every query uses.
     pub fn config(&self) -> &PipelineConfig {
         &self.config
     }
@@ -149,6 +160,7 @@ impl Pipeline {
         Ok(())
     }
 
+    /// The SDH, the KR5 and the workcell.
     pub fn robot(&self) -> &PlannerRobot {
         &self.robot
     }

@@ -27,8 +27,9 @@ pub struct ArmReach {
     pub reachable: bool,
     /// A1 … A6 of the solution (or of the closest configuration found).
     pub joints: [f64; 6],
-    /// Palm position and orientation error of that configuration (m, rad).
+    /// Palm position error of that configuration (metres).
     pub position_error: f64,
+    /// Palm orientation error of that configuration (radians).
     pub orientation_error: f64,
     /// Smallest distance of the arm links (except the base and A1 turret) and the hand's palm,
     /// knuckle and proximal links to the table plane, for a reached pose (metres); `None` when

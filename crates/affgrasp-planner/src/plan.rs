@@ -51,14 +51,20 @@ pub enum PlanOutcome {
     Found(Box<Grasp>),
     /// O_t has fewer distinct points than the three fingertips need (none at all when
     /// `allowed_points` is 0): "no allowed contact region".
-    NoAllowedContactRegion { allowed_points: usize },
+    NoAllowedContactRegion {
+        /// Points of O_t.
+        allowed_points: usize,
+    },
     /// No evaluated triple was force closure.
     NoForceClosure,
     /// Force-closure triples were found, but the hand fits none of them within
     /// [`PlannerParams::max_residual`] with its approach inside D.
     NoReachableClosure,
     /// Force-closure triples were found, but every one failed a post-optimisation check.
-    AllCandidatesRejected { rejections: RejectionCounts },
+    AllCandidatesRejected {
+        /// How many candidates each check rejected.
+        rejections: RejectionCounts,
+    },
     /// The wall-clock safety cap ([`PlannerParams::wall_clock_cap`]) stopped the search before
     /// its work budget was spent: unlike every other outcome, this one depends on the machine.
     WallClockCap {
@@ -94,18 +100,27 @@ impl PlanOutcome {
 /// Where a run's time and effort went.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct PlanStats {
+    /// What the restarts evaluated, summed over them.
     pub search: SearchStats,
+    /// Nodes of the contact hierarchy.
     pub hierarchy_nodes: usize,
+    /// Restarts run.
     pub restarts: usize,
+    /// Batches run (at most [`PlannerParams::max_batches`]).
     pub batches: usize,
+    /// Candidates handed to the post-optimisation checks.
     pub candidates_validated: usize,
+    /// How many of them each check rejected.
     pub rejections: RejectionCounts,
     /// Seconds building the hierarchy and the object collider.
     pub setup_s: f64,
     /// Seconds in the restarts (wall clock).
     pub search_s: f64,
+    /// Seconds in the post-optimisation checks.
     pub validation_s: f64,
+    /// Seconds in the KR5 reachability check.
     pub arm_s: f64,
+    /// Seconds of the whole run.
     pub total_s: f64,
 }
 
@@ -125,7 +140,9 @@ pub struct PlanProgress {
 /// A run's outcome and statistics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanReport {
+    /// A grasp, or why none.
     pub outcome: PlanOutcome,
+    /// Where the effort went.
     pub stats: PlanStats,
     /// The search's progress (one entry per iteration; validation does not add entries).
     pub progress: Vec<PlanProgress>,

@@ -7,8 +7,11 @@ use affgrasp_robot::{CollisionModel, Kr5Arm, Sdh, Workcell};
 /// The SDH (fingertip IK, collision shapes), the KR5 carrying it, and the workcell.
 #[derive(Debug, Clone)]
 pub struct PlannerRobot {
+    /// The hand: kinematics, fingertip IK, collision shapes.
     pub sdh: Sdh,
+    /// The KR5 sixx R850 that carries it.
     pub arm: Kr5Arm,
+    /// Where the arm stands and the table it reaches over.
     pub workcell: Workcell,
     pub(crate) hand_collision: CollisionModel,
     pub(crate) arm_collision: CollisionModel,

@@ -40,11 +40,17 @@ pub enum Rejection {
 /// How many candidates each check rejected.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct RejectionCounts {
+    /// The fingertip IK residual exceeds [`crate::PlannerParams::max_residual`].
     pub residual: usize,
+    /// The approach e lies outside D.
     pub approach_angle: usize,
+    /// A hand joint beyond its limits.
     pub joint_limits: usize,
+    /// The palm, knuckles or proximal links inside the object.
     pub hand_object_collision: usize,
+    /// A pad deeper than [`crate::PlannerParams::max_pad_penetration`] into the object.
     pub pad_penetration: usize,
+    /// ε below [`crate::PlannerParams::min_epsilon`].
     pub low_quality: usize,
 }
 
