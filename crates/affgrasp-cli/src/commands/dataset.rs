@@ -1,6 +1,9 @@
+//! `affgrasp dataset`: the training and test data as NumPy shards.
+
+use super::progress::Bar;
 use super::{print_json, CliError};
 use affgrasp::dataset::{write_shards, SampleParams, ShardOptions};
-use indicatif::{ProgressBar, ProgressStyle};
+use affgrasp::geometry::DENSE_SURFACE_POINTS;
 use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
@@ -18,7 +21,7 @@ pub struct Args {
     #[arg(long, default_value_t = 2)]
     augmented_crops: usize,
     /// Points sampled on each surface for full views.
-    #[arg(long, default_value_t = 30_000)]
+    #[arg(long, default_value_t = DENSE_SURFACE_POINTS)]
     surface_points: usize,
     /// Print a JSON summary instead of a progress bar.
     #[arg(long)]
@@ -35,14 +38,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
         augmented_crops: a.augmented_crops,
         params: SampleParams { surface_points: a.surface_points, ..Default::default() },
     };
-    let bar = if a.json { ProgressBar::hidden() } else { ProgressBar::new(0) };
-    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} samples, {elapsed} elapsed, ETA {eta}").expect("valid template"));
+    let bar = Bar::new("dataset", 0, a.json);
     let start = std::time::Instant::now();
-    let index = write_shards(&a.out, &options, &|done, total| {
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
-    })?;
-    bar.finish_and_clear();
+    let index = write_shards(&a.out, &options, &|done, total| bar.set(done, total))?;
+    bar.finish();
     let samples: usize = index.shards.iter().map(|s| s.samples).sum();
     let crops: usize = index.shards.iter().map(|s| s.crops).sum();
     let secs = start.elapsed().as_secs_f64();

@@ -27,6 +27,12 @@ impl Bar {
         self.0.inc(items as u64);
     }
 
+    /// `done` of `total` items.
+    pub fn set(&self, done: usize, total: usize) {
+        self.0.set_length(total as u64);
+        self.0.set_position(done as u64);
+    }
+
     /// Clears the bar.
     pub fn finish(&self) {
         self.0.finish_and_clear();
