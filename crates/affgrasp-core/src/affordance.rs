@@ -7,10 +7,15 @@ use std::str::FromStr;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Task {
+    /// Cutting with a thin part that has a flat edge, such as a blade.
     Cut,
+    /// Poking with a long pointy part, such as a screwdriver's shank.
     Poke,
+    /// Pounding with a part of compact solid mass, such as a hammer head or a tool handle.
     Pound,
+    /// Pouring from a container part, as found on mugs, cups and wine glasses.
     Pour,
+    /// Supporting food on a thin, flat part, such as a plate, a pan or a spoon's bowl.
     Support,
 }
 
@@ -68,10 +73,15 @@ pub enum Affordance {
     /// The part affords none of the five tasks (a mug handle, a hammer handle, a glass stem).
     #[default]
     None = 0,
+    /// The part affords [`Task::Cut`] (a blade).
     Cut = 1,
+    /// The part affords [`Task::Poke`] (a shank or tip).
     Poke = 2,
+    /// The part affords [`Task::Pound`] (a hammer head, a solid handle).
     Pound = 3,
+    /// The part affords [`Task::Pour`] (a container).
     Pour = 4,
+    /// The part affords [`Task::Support`] (a flat vessel such as a pan or a spoon's bowl).
     Support = 5,
 }
 

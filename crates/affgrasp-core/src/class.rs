@@ -14,15 +14,25 @@ use std::str::FromStr;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ObjectClass {
+    /// A bottle: upright, opening at +z; rotationally symmetric about z.
     Bottle,
+    /// A can: upright, opening at +z; rotationally symmetric about z.
     Can,
+    /// A hammer: lying on its side, handle toward −x, head's striking face toward +y.
     Hammer,
+    /// A knife: lying, blade flat toward +x, cutting edge toward −y.
     Knife,
+    /// A mug: upright, opening at +z, handle toward +x.
     Mug,
+    /// A pan: cooking surface up, handle toward +x.
     Pan,
+    /// A pen: lying, long axis along x, tip toward +x.
     Pen,
+    /// A screwdriver: lying, handle toward −x, shank toward +x.
     Screwdriver,
+    /// A spoon: lying, handle toward −x, bowl toward +x with its concave side up.
     Spoon,
+    /// A wine glass: upright, opening at +z; rotationally symmetric about z.
     WineGlass,
 }
 
