@@ -33,8 +33,12 @@ impl Default for CameraParams {
 /// A partial view: the visible points with normals, the face each was seen on, and the camera.
 #[derive(Debug, Clone)]
 pub struct PartialView {
+    /// The visible surface points (metres, the mesh's frame), one per pixel that hit the mesh,
+    /// each with the outward normal of the face it lies on.
     pub cloud: PointCloud,
+    /// Index of the mesh face each point was seen on, parallel to the cloud's points.
     pub faces: Vec<u32>,
+    /// The camera's position (metres, the mesh's frame).
     pub camera: Point,
 }
 

@@ -11,6 +11,7 @@ pub const DENSE_SURFACE_POINTS: usize = 30_000;
 /// A point on the surface of a mesh: where it is, its face's outward normal, and its face index.
 #[derive(Debug, Clone)]
 pub struct SurfaceSamples {
+    /// The sampled points (metres, the mesh's frame), each with its face's outward unit normal.
     pub cloud: PointCloud,
     /// Index of the face each point was drawn from.
     pub faces: Vec<u32>,

@@ -1,4 +1,5 @@
 //! Small shared fixtures for the geometry tests.
+// Each test file uses only some of these fixtures.
 #![allow(dead_code)]
 
 use affgrasp_geometry::{Point, TriMesh};
@@ -27,13 +28,17 @@ pub fn cube(half: [f64; 3]) -> TriMesh {
     TriMesh::new(v, faces).unwrap()
 }
 
-/// `../shared/meshes` beside the repository, when present.
+/// `../shared/meshes` beside the repository. When it is missing: a panic under CI (`CI=true`),
+/// where the real-mesh checks must run; elsewhere `None`, after a note on stderr that the calling
+/// test is skipped.
 pub fn shared_meshes() -> Option<PathBuf> {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
     if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("note: ../shared/meshes not found; skipping real-mesh checks");
-        None
+        return Some(dir);
     }
+    if std::env::var("CI").is_ok_and(|ci| ci == "true") {
+        panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+    }
+    eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+    None
 }

@@ -32,6 +32,7 @@ fn ply_with_faces_and_labels_round_trips() {
 fn real_meshes_load_closed_enough_and_in_metres() {
     let Some(dir) = shared_meshes() else { return };
     let manifest: serde_json_like::Manifest = serde_json_like::read(&dir.join("manifest.json"));
+    assert!(!manifest.files.is_empty(), "the manifest of {} lists no meshes", dir.display());
     for file in manifest.files {
         let obj = load_mesh(dir.join(&file)).unwrap();
         let ply = read_ply(dir.join(file.replace(".obj", ".ply"))).unwrap();

@@ -47,7 +47,8 @@ proptest! {
             let toi = parry3d::query::RayCast::cast_local_ray(&shape, &ray, 10.0, false).unwrap() as f64;
             prop_assert!((toi - seg.norm()).abs() < tol.max(1e-6) * 10.0);
         }
-        // The far side is never seen: no point has a normal facing away from the camera direction.
+        // The box lies inside the camera's field of view, so some of it is always seen (and the
+        // checks above ran on at least one point).
         prop_assert!(!view.cloud.is_empty());
     }
 }

@@ -8,10 +8,15 @@ use std::path::Path;
 /// Element types affgrasp reads and writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum NpyDtype {
+    /// `u8` (`|u1`), e.g. occupancy grids and affordance labels.
     U8,
+    /// Little-endian `u16` (`<u2`).
     U16,
+    /// Little-endian `i64` (`<i8`).
     I64,
+    /// Little-endian `f32` (`<f4`).
     F32,
+    /// Little-endian `f64` (`<f8`).
     F64,
 }
 
@@ -50,8 +55,11 @@ impl NpyDtype {
 /// An array's raw little-endian bytes with its dtype and shape.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NpyArray {
+    /// The element type.
     pub dtype: NpyDtype,
+    /// The size of each axis, outermost first (C order).
     pub shape: Vec<usize>,
+    /// The elements' little-endian bytes in C order: `shape.iter().product() · dtype size` bytes.
     pub data: Vec<u8>,
 }
 

@@ -10,7 +10,9 @@ use std::path::Path;
 /// What a PLY file holds: vertices, and where present normals, per-vertex labels and faces.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PlyData {
+    /// Vertex positions (the `x`, `y`, `z` properties), in the file's units (metres in affgrasp's files).
     pub points: Vec<Point>,
+    /// Per-vertex normals (`nx`, `ny`, `nz`), when the file has them.
     pub normals: Option<Vec<Vector>>,
     /// The per-vertex `label` property (affordance ids in affgrasp's files).
     pub labels: Option<Vec<u8>>,
