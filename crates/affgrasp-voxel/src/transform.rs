@@ -17,7 +17,7 @@ impl GridTransform {
     pub fn fit(lo: &Point, hi: &Point) -> Result<Self, VoxelError> {
         let ext = hi - lo;
         let longest = ext.max();
-        if !(longest > 1e-9) || !longest.is_finite() {
+        if !(longest > 1e-9 && longest.is_finite()) {
             return Err(GeometryError::Degenerate { extent: [ext.x, ext.y, ext.z] }.into());
         }
         Self::centred(&nalgebra::center(lo, hi), longest / GRID as f64)

@@ -4,7 +4,9 @@ use affgrasp_geometry::{Point, PointCloud};
 /// A voxel grid with the transform that made it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Voxelization {
+    /// The occupancy grid: a voxel is 1 when at least one point lies in it.
     pub grid: VoxelGrid,
+    /// The fit that maps the cloud's metres to this grid's voxels (and back).
     pub transform: GridTransform,
 }
 

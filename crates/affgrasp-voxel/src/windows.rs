@@ -9,7 +9,9 @@ pub const MIN_OVERLAP: f64 = 0.3;
 /// A cube of side `size` voxels starting at voxel `start` of the object's grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Window {
+    /// The side λ in voxels (one of [`WINDOW_SIZES`] in the sliding-window pass).
     pub size: usize,
+    /// The voxel of the object's grid at the window's lowest corner, `(x, y, z)`.
     pub start: [usize; 3],
 }
 

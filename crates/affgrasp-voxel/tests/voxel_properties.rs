@@ -1,3 +1,6 @@
+//! Properties of VOXELIZE and GET-VOXEL, quarter turns, window extraction and coverage, voxel
+//! labels and part crops.
+
 use affgrasp_geometry::{Point, PointCloud};
 use affgrasp_voxel::*;
 use proptest::prelude::*;
@@ -84,9 +87,9 @@ fn windows_cover_every_voxel_at_every_size() {
     for size in WINDOW_SIZES {
         let mut covered = vec![false; GRID * GRID * GRID];
         for w in windows.iter().filter(|w| w.size == size) {
-            for i in 0..covered.len() {
+            for (i, c) in covered.iter_mut().enumerate() {
                 if w.contains(VoxelGrid::voxel(i)) {
-                    covered[i] = true;
+                    *c = true;
                 }
             }
         }
