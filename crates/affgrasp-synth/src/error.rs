@@ -10,12 +10,22 @@ pub enum SynthError {
     /// both so that it can be reproduced.
     #[error("generated {class} mesh for seed {seed} is invalid: {source}")]
     InvalidMesh {
+        /// The class that was generated.
         class: ObjectClass,
+        /// The seed of the failing instance.
         seed: u64,
+        /// Why the assembled mesh was rejected.
         #[source]
         source: GeometryError,
     },
     /// More parts than a `u16` face label can address (generators use a handful).
     #[error("generated {class} object for seed {seed} has {count} parts, more than the u16 part labels can index")]
-    TooManyParts { class: ObjectClass, seed: u64, count: usize },
+    TooManyParts {
+        /// The class that was generated.
+        class: ObjectClass,
+        /// The seed of the failing instance.
+        seed: u64,
+        /// How many parts the instance had.
+        count: usize,
+    },
 }

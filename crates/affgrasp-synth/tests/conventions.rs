@@ -25,7 +25,9 @@ fn centroid(points: &[Point]) -> Point {
     Point::from(points.iter().fold(nalgebra::Vector3::zeros(), |s, p| s + p.coords) / points.len() as f64)
 }
 
+/// The least and greatest coordinate along `axis`; `points` must not be empty.
 fn span(points: &[Point], axis: usize) -> (f64, f64) {
+    assert!(!points.is_empty(), "the span of no points along axis {axis}");
     points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[axis]), hi.max(p[axis])))
 }
 
@@ -49,7 +51,8 @@ fn containers_are_open_at_plus_z() {
                 .iter()
                 .filter(|p| ((p.x - c.x).powi(2) + (p.y - c.y).powi(2)).sqrt() < 0.003)
                 .map(|p| p.z)
-                .fold(f64::NEG_INFINITY, f64::max);
+                .reduce(f64::max)
+                .unwrap_or_else(|| panic!("{class} seed {}: no vertex within 3 mm of the axis", o.seed));
             assert!(top - axis_top > 0.01, "{class} seed {}: cavity only {:.4} m deep", o.seed, top - axis_top);
         });
     }
@@ -137,7 +140,8 @@ fn spoon_bowl_is_concave_up() {
             .iter()
             .filter(|p| ((p.x - c.x).powi(2) + (p.y - c.y).powi(2)).sqrt() < 0.004)
             .map(|p| p.z)
-            .fold(f64::NEG_INFINITY, f64::max);
+            .reduce(f64::max)
+            .unwrap_or_else(|| panic!("spoon seed {}: no bowl vertex within 4 mm of its centre", o.seed));
         assert!(rim - centre_top > 0.003, "spoon seed {}: bowl only {:.4} m deep", o.seed, rim - centre_top);
     });
 }

@@ -1,5 +1,6 @@
 //! The real meshes of `shared/meshes` must fall inside each class's generated size range.
-//! Skips with a note when the shared folder is absent.
+//! Skips with a note when the shared folder is absent, except under CI (`CI=true`), where a
+//! missing folder fails.
 
 use affgrasp_core::ObjectClass;
 use affgrasp_synth::generate;
@@ -9,9 +10,18 @@ const SEEDS: u64 = 300;
 /// Slack on the generated span: a real mesh may lie up to 10 % beyond the extreme instances.
 const SLACK: f64 = 0.10;
 
+/// `../shared/meshes` beside the repository. When it is missing: a panic under CI (`CI=true`),
+/// where the comparison must run; elsewhere `None`, after a note on stderr that the test is skipped.
 fn meshes_dir() -> Option<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
-    dir.join("manifest.json").is_file().then_some(dir)
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    if std::env::var("CI").is_ok_and(|ci| ci == "true") {
+        panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+    }
+    eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+    None
 }
 
 /// Vertices of an OBJ file (only the `v` lines matter for extents).
@@ -50,13 +60,12 @@ fn measures(class: ObjectClass, e: [f64; 3]) -> [f64; 3] {
 
 #[test]
 fn real_meshes_lie_within_the_generated_size_ranges() {
-    let Some(dir) = meshes_dir() else {
-        println!("note: shared/meshes not found beside the repository; skipping the real-mesh comparison");
-        return;
-    };
+    let Some(dir) = meshes_dir() else { return };
     let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    let meshes = manifest["meshes"].as_array().unwrap();
+    assert!(!meshes.is_empty(), "the manifest of {} lists no meshes", dir.display());
     let mut failures = Vec::new();
-    for entry in manifest["meshes"].as_array().unwrap() {
+    for entry in meshes {
         let class: ObjectClass = entry["class"].as_str().unwrap().parse().unwrap();
         let angle = -entry["rotation_deg_about_z"].as_f64().unwrap().to_radians();
         let (s, c) = angle.sin_cos();
