@@ -8,7 +8,9 @@ use rand_chacha::ChaCha8Rng;
 /// An AFF-CNN training example: a part's crop and the task the part affords.
 #[derive(Debug, Clone)]
 pub struct PartCrop {
+    /// The part's bounding sub-volume rescaled to fill the grid (possibly augmented).
     pub grid: VoxelGrid,
+    /// The task the part affords: the AFF-CNN's target for this crop.
     pub task: Task,
 }
 

@@ -9,15 +9,22 @@ pub enum View {
     /// The whole surface, densely sampled.
     Full,
     /// A virtual depth camera from the viewpoint drawn from `view_seed`.
-    Partial { view_seed: u64 },
+    Partial {
+        /// Seeds the viewpoint on the unit sphere and the camera's depth noise.
+        view_seed: u64,
+    },
 }
 
 /// One sample to make: an instance, its rotation, and the view.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct SampleSpec {
+    /// The object's class.
     pub class: ObjectClass,
+    /// The generator seed of the instance: `affgrasp_synth::generate(class, instance)`.
     pub instance: u64,
+    /// The rotation about +z applied to the nominal pose before the object is seen.
     pub orientation: OrientationBin,
+    /// Whether the whole surface or one camera's view is seen.
     pub view: View,
 }
 
@@ -46,6 +53,7 @@ impl Default for SampleParams {
 /// A made sample: the points seen (with their labels), the voxel grid, and per-voxel labels.
 #[derive(Debug, Clone)]
 pub struct Sample {
+    /// What was made.
     pub spec: SampleSpec,
     /// The points seen, in the rotated object's frame (metres).
     pub points: Vec<Point>,
@@ -53,7 +61,9 @@ pub struct Sample {
     pub point_labels: Vec<u8>,
     /// Which part of the generated object each point lies on.
     pub point_parts: Vec<u16>,
+    /// VOXELIZE of the points: the networks' input.
     pub grid: VoxelGrid,
+    /// The fit between the points' metres and the grid's voxels.
     pub transform: GridTransform,
     /// Majority affordance id per voxel (0 for none or empty).
     pub labels: Vec<u8>,

@@ -8,32 +8,45 @@ use std::path::{Path, PathBuf};
 /// What to write.
 #[derive(Debug, Clone, Copy)]
 pub struct ShardOptions {
+    /// Instances `0..objects_per_class` of every class are split into train and test.
     pub objects_per_class: u64,
     /// Samples per shard file.
     pub shard_size: usize,
     /// Augmented crops per part (besides the plain one); 0 writes no crops at all.
     pub augmented_crops: usize,
+    /// Sampling density and camera of every sample.
     pub params: SampleParams,
 }
 
 /// `index.json`: what the directory holds.
 #[derive(Debug, Clone, Serialize)]
 pub struct ShardIndex {
+    /// The layout's name and version, `"affgrasp-dataset-1"`.
     pub format: &'static str,
+    /// [`ShardOptions::objects_per_class`] of the run that wrote the directory.
     pub objects_per_class: u64,
+    /// The grid's side in voxels (every grid array is N×grid×grid×grid).
     pub grid: usize,
+    /// Class names in index order (the class indices of the `meta` arrays).
     pub classes: Vec<&'static str>,
+    /// Task names in index order (the task indices of the `crops_meta` arrays).
     pub tasks: Vec<&'static str>,
+    /// Every shard written, train before test, full before partial.
     pub shards: Vec<ShardEntry>,
 }
 
 /// One shard's files.
 #[derive(Debug, Clone, Serialize)]
 pub struct ShardEntry {
+    /// The split its samples belong to.
     pub split: Split,
+    /// Whether its samples are partial views (else full views).
     pub partial: bool,
+    /// Samples in its `grids`, `labels` and `meta` files.
     pub samples: usize,
+    /// Part crops in its `crops` and `crops_meta` files (0, with no files, when none are written).
     pub crops: usize,
+    /// The shared start of its file names, e.g. `train-full-00000`.
     pub prefix: String,
 }
 

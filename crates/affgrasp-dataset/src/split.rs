@@ -5,7 +5,9 @@ use affgrasp_core::{ObjectClass, OrientationBin};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Split {
+    /// The 70 % of instances the networks are trained on.
     Train,
+    /// The 30 % of instances held out for evaluation.
     Test,
 }
 
@@ -35,9 +37,13 @@ pub fn instances(class: ObjectClass, objects_per_class: u64, split: Split) -> Ve
 /// at an orientation drawn from `epoch` (so every epoch sees new rotations), fully or partially.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct DatasetPlan {
+    /// Instances `0..objects_per_class` of every class are considered.
     pub objects_per_class: u64,
+    /// Only the instances that fall in this split are kept.
     pub split: Split,
+    /// Partial views (each from a drawn viewpoint) rather than full views.
     pub partial: bool,
+    /// Draws the orientations (and viewpoints); a new epoch gives new ones.
     pub epoch: u64,
 }
 

@@ -1,3 +1,5 @@
+//! Samples, part crops and shards: reproducible, labelled where occupied, and readable back.
+
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_dataset::*;
 use affgrasp_voxel::CropAugmentation;
@@ -36,7 +38,8 @@ fn crops_carry_the_part_tasks() {
     assert_eq!(crops.len(), 6, "two parts × (1 plain + 2 augmented)");
     let mug = make_sample(&SampleSpec::new(ObjectClass::Mug, 2, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
     let mug_crops = part_crops(&mug, 0, &CropAugmentation::default(), 0).unwrap();
-    assert!(mug_crops.iter().all(|c| c.task == Task::Pour), "the handle affords nothing and is not cropped");
+    assert_eq!(mug_crops.len(), 1, "only the body is cropped: the handle affords nothing");
+    assert_eq!(mug_crops[0].task, Task::Pour);
 }
 
 #[test]
@@ -53,7 +56,7 @@ fn shards_round_trip_through_npy() {
     let total: usize = index.shards.iter().map(|s| s.samples).sum();
     assert_eq!(total, 4 * 10 * 2, "every instance, full and partial");
     let first = &index.shards[0];
-    let meta = affgrasp_geometry::io::read_npy(&dir.join(format!("{}.meta.npy", first.prefix))).unwrap();
+    let meta = affgrasp_geometry::io::read_npy(dir.join(format!("{}.meta.npy", first.prefix))).unwrap();
     assert_eq!(meta.shape, vec![first.samples, 5]);
     assert!(dir.join("index.json").exists());
 }
