@@ -1,4 +1,5 @@
-//! The two inner loops, each in a portable and an x86-64 AVX2 + FMA version.
+//! The two inner loops, each in a portable version and two x86-64 SIMD versions (AVX2 + FMA with
+//! 8-lane registers, AVX-512F with 16-lane registers).
 //!
 //! **conv1 cell** ([`Kernel::conv1_cell_max`]): for each conv1 output `q` of one pool1 cell,
 //! `b1 + Σ_(kx,ky) T[kx][ky][pattern]`, where `pattern` is the `kernel` bits of padded input row
@@ -15,7 +16,10 @@
 //! order; they differ only in that the SIMD ones fuse each multiply-add (one rounding instead of
 //! two), so on one machine every result is reproducible whatever the thread count.
 //!
-//! The AVX-512 versions do the same with 16-lane registers (conv2: 6 rows × 64 channels).
+//! Both SIMD versions are one algorithm: the macro `simd_kernels!` writes it once and is instantiated for
+//! each register type. They differ in register width and in how much they keep in flight (conv1:
+//! 2 or 4 outputs summed side by side; conv2: 6 rows × 16 or 6 rows × 64 channels), neither of
+//! which changes any result.
 
 use super::conv2::BLOCK_ROWS;
 
@@ -120,24 +124,10 @@ impl Kernel {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `detect` chose this variant only where the CPU has AVX-512F; the assertions
             // above bound every access.
-            Kernel::Avx512 if c1.is_multiple_of(16) && c1 <= 64 => unsafe {
-                match c1 / 16 {
-                    1 => avx512::conv1_cell_max::<1>(cell, table, bias, out),
-                    2 => avx512::conv1_cell_max::<2>(cell, table, bias, out),
-                    3 => avx512::conv1_cell_max::<3>(cell, table, bias, out),
-                    _ => avx512::conv1_cell_max::<4>(cell, table, bias, out),
-                }
-            },
+            Kernel::Avx512 if avx512::holds_row_in_registers(c1) => unsafe { avx512::conv1_cell_max(cell, table, bias, out) },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: as above (AVX-512F CPUs also have AVX2 and FMA).
-            Kernel::Avx2Fma | Kernel::Avx512 if c1.is_multiple_of(8) && c1 <= 32 => unsafe {
-                match c1 / 8 {
-                    1 => avx2::conv1_cell_max::<1>(cell, table, bias, out),
-                    2 => avx2::conv1_cell_max::<2>(cell, table, bias, out),
-                    3 => avx2::conv1_cell_max::<3>(cell, table, bias, out),
-                    _ => avx2::conv1_cell_max::<4>(cell, table, bias, out),
-                }
-            },
+            Kernel::Avx2Fma | Kernel::Avx512 if avx2::holds_row_in_registers(c1) => unsafe { avx2::conv1_cell_max(cell, table, bias, out) },
             _ => portable_conv1_cell_max(cell, table, bias, out, scratch),
         }
     }
@@ -204,287 +194,262 @@ fn portable(deviation: &[f32], c1: usize, block: &[(usize, usize)], slab: &[f32]
     }
 }
 
+/// Writes one SIMD module, `mod $name`, holding `conv1_cell_max` and `accumulate_block` for one
+/// x86-64 register type: the target features to compile for, the register type and its lane count,
+/// how many conv1 outputs are summed side by side and how many registers of channels one conv2 row
+/// keeps in its main loop, and the intrinsics that load, store, add, max, fuse a multiply-add,
+/// broadcast one value and zero a register.
 #[cfg(target_arch = "x86_64")]
-// Register arrays are indexed in lockstep (`acc[r][j]`, `w[j]`); index loops say that best.
-#[allow(clippy::needless_range_loop)]
-mod avx2 {
-    use super::{CellPatch, MAX_CONV1_KERNEL};
-    use std::arch::x86_64::*;
+macro_rules! simd_kernels {
+    (
+        mod $name:ident {
+            features: $features:literal,
+            register: $register:ty,
+            lanes: $lanes:literal,
+            conv1_outputs_at_once: $outputs_at_once:literal,
+            conv2_registers_per_row: $registers_per_row:literal,
+            load: $load:ident,
+            store: $store:ident,
+            add: $add:ident,
+            max: $max:ident,
+            fmadd: $fmadd:ident,
+            splat: $splat:ident,
+            zero: $zero:ident $(,)?
+        }
+    ) => {
+        // Register arrays are indexed in lockstep (`acc[r][j]`, `w[j]`); index loops say that best.
+        #[allow(clippy::needless_range_loop)]
+        mod $name {
+            use super::{CellPatch, BLOCK_ROWS, MAX_CONV1_KERNEL};
+            use std::arch::x86_64::*;
 
-    /// `V` = c1 / 8 vectors per channel row, kept in registers.
-    ///
-    /// # Safety
-    /// The CPU must support AVX2; the caller's assertions must hold (`table` =
-    /// `[k²·2^k][8V]`, `bias` and `out` of length 8V, `cell.bits` covering the cell).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn conv1_cell_max<const V: usize>(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
-        let (mask, c1) = (cell.tap_mask(), 8 * V);
-        let tp = table.as_ptr();
-        let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
-        // SAFETY (whole body): table offsets are below k²·2^k·c1 by construction; bias and out
-        // hold c1 values (the caller's assertions).
-        unsafe {
-            let mut b = [_mm256_setzero_ps(); V];
-            let mut best = [_mm256_set1_ps(f32::NEG_INFINITY); V];
-            for j in 0..V {
-                b[j] = _mm256_loadu_ps(bias.as_ptr().add(8 * j));
+            /// `f32` values per register.
+            const LANES: usize = $lanes;
+            /// Most registers one conv1 channel row may take (the cases `conv1_cell_max` instantiates).
+            const MAX_ROW_REGISTERS: usize = 4;
+            /// conv1 outputs summed side by side: independent sums hide the addition latency.
+            const OUTPUTS_AT_ONCE: usize = $outputs_at_once;
+            /// Registers of channels one conv2 row keeps per main-loop step.
+            const REGISTERS_PER_ROW: usize = $registers_per_row;
+
+            /// Whether `conv1_cell_max` takes `c1` channels: a whole number of registers, at most
+            /// [`MAX_ROW_REGISTERS`].
+            pub(super) fn holds_row_in_registers(c1: usize) -> bool {
+                c1.is_multiple_of(LANES) && c1 <= MAX_ROW_REGISTERS * LANES
             }
-            for dx in 0..cell.extent[0] {
-                for dy in 0..cell.extent[1] {
-                    let count = cell.live_rows(dx, dy, &mut live);
-                    let mut dz = 0;
-                    // 2 outputs at once: independent sums hide the addition latency.
-                    while dz + 2 <= cell.extent[2] {
-                        let mut v = [b; 2];
-                        for &(bits, table_row) in &live[..count] {
-                            for (p, vp) in v.iter_mut().enumerate() {
-                                let t = tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
+
+            /// The pre-ReLU max of one cell (see the module documentation of `kernels`), with the
+            /// channel row kept in `c1 / LANES` registers.
+            ///
+            /// # Safety
+            /// The CPU must support this module's target features; `holds_row_in_registers(c1)`
+            /// and the caller's assertions must hold (`table` = `[k²·2^k][c1]`, `bias` and `out`
+            /// of length `c1`, `cell.bits` covering the cell).
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn conv1_cell_max(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
+                // SAFETY: forwarded from this function's contract.
+                unsafe {
+                    match bias.len() / LANES {
+                        1 => conv1_cell_max_in::<1>(cell, table, bias, out),
+                        2 => conv1_cell_max_in::<2>(cell, table, bias, out),
+                        3 => conv1_cell_max_in::<3>(cell, table, bias, out),
+                        _ => conv1_cell_max_in::<4>(cell, table, bias, out),
+                    }
+                }
+            }
+
+            /// [`conv1_cell_max`] with `V` = c1 / LANES registers per channel row.
+            ///
+            /// # Safety
+            /// As for [`conv1_cell_max`], with `c1 == V · LANES`.
+            #[target_feature(enable = $features)]
+            #[inline]
+            unsafe fn conv1_cell_max_in<const V: usize>(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
+                let (mask, c1) = (cell.tap_mask(), LANES * V);
+                let tp = table.as_ptr();
+                let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
+                // SAFETY (whole body): table offsets are below k²·2^k·c1 by construction; bias and out
+                // hold c1 values (the caller's assertions).
+                unsafe {
+                    let mut b: [$register; V] = [$zero(); V];
+                    let mut best: [$register; V] = [$splat(f32::NEG_INFINITY); V];
+                    for j in 0..V {
+                        b[j] = $load(bias.as_ptr().add(LANES * j));
+                    }
+                    for dx in 0..cell.extent[0] {
+                        for dy in 0..cell.extent[1] {
+                            let count = cell.live_rows(dx, dy, &mut live);
+                            let mut dz = 0;
+                            while dz + OUTPUTS_AT_ONCE <= cell.extent[2] {
+                                let mut v = [b; OUTPUTS_AT_ONCE];
+                                for &(bits, table_row) in &live[..count] {
+                                    for (p, vp) in v.iter_mut().enumerate() {
+                                        let t = tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
+                                        for j in 0..V {
+                                            vp[j] = $add(vp[j], $load(t.add(LANES * j)));
+                                        }
+                                    }
+                                }
+                                for vp in &v {
+                                    for j in 0..V {
+                                        best[j] = $max(best[j], vp[j]);
+                                    }
+                                }
+                                dz += OUTPUTS_AT_ONCE;
+                            }
+                            for dz in dz..cell.extent[2] {
+                                let mut v = b;
+                                for &(bits, table_row) in &live[..count] {
+                                    let t = tp.add((table_row + ((bits >> dz) & mask) as usize) * c1);
+                                    for j in 0..V {
+                                        v[j] = $add(v[j], $load(t.add(LANES * j)));
+                                    }
+                                }
                                 for j in 0..V {
-                                    vp[j] = _mm256_add_ps(vp[j], _mm256_loadu_ps(t.add(8 * j)));
+                                    best[j] = $max(best[j], v[j]);
                                 }
                             }
                         }
-                        for vp in &v {
-                            for j in 0..V {
-                                best[j] = _mm256_max_ps(best[j], vp[j]);
+                    }
+                    for j in 0..V {
+                        $store(out.as_mut_ptr().add(LANES * j), best[j]);
+                    }
+                }
+            }
+
+            /// The conv2 correction of one block (see the module documentation of `kernels`).
+            ///
+            /// # Safety
+            /// The CPU must support this module's target features; `block.len() <= BLOCK_ROWS`,
+            /// every `(d, o)` must satisfy `d + c1 <= deviation.len()` and `o + stride <= out.len()`,
+            /// `slab.len() == c1 * stride`, and `stride` must be a multiple of `LANES`.
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn accumulate_block(
+                deviation: &[f32],
+                c1: usize,
+                block: &[(usize, usize)],
+                slab: &[f32],
+                stride: usize,
+                out: &mut [f32],
+            ) {
+                let mut d = [0usize; BLOCK_ROWS];
+                let mut o = [0usize; BLOCK_ROWS];
+                for (r, &(dr, or)) in block.iter().enumerate() {
+                    d[r] = dr;
+                    o[r] = or;
+                }
+                let (dp, wp, op) = (deviation.as_ptr(), slab.as_ptr(), out.as_mut_ptr());
+                // SAFETY: forwarded from this function's contract.
+                unsafe {
+                    match block.len() {
+                        1 => rows::<1>(dp, &d, wp, c1, stride, op, &o),
+                        2 => rows::<2>(dp, &d, wp, c1, stride, op, &o),
+                        3 => rows::<3>(dp, &d, wp, c1, stride, op, &o),
+                        4 => rows::<4>(dp, &d, wp, c1, stride, op, &o),
+                        5 => rows::<5>(dp, &d, wp, c1, stride, op, &o),
+                        6 => rows::<6>(dp, &d, wp, c1, stride, op, &o),
+                        _ => {}
+                    }
+                }
+            }
+
+            /// [`accumulate_block`] for a block of `R` rows: [`REGISTERS_PER_ROW`] registers of
+            /// channels at a time, then the rest one register at a time.
+            ///
+            /// # Safety
+            /// As for [`accumulate_block`], for the first `R` entries of `d` and `o`.
+            #[target_feature(enable = $features)]
+            #[inline]
+            unsafe fn rows<const R: usize>(
+                dp: *const f32,
+                d: &[usize; BLOCK_ROWS],
+                wp: *const f32,
+                c1: usize,
+                stride: usize,
+                op: *mut f32,
+                o: &[usize; BLOCK_ROWS],
+            ) {
+                // SAFETY (whole body): offsets stay within the bounds the caller guarantees.
+                unsafe {
+                    let mut lane0 = 0;
+                    while lane0 + REGISTERS_PER_ROW * LANES <= stride {
+                        let mut acc: [[$register; REGISTERS_PER_ROW]; R] = [[$zero(); REGISTERS_PER_ROW]; R];
+                        for c in 0..c1 {
+                            let w = wp.add(c * stride + lane0);
+                            let mut wv: [$register; REGISTERS_PER_ROW] = [$zero(); REGISTERS_PER_ROW];
+                            for j in 0..REGISTERS_PER_ROW {
+                                wv[j] = $load(w.add(LANES * j));
+                            }
+                            for r in 0..R {
+                                let dv = $splat(*dp.add(d[r] + c));
+                                for j in 0..REGISTERS_PER_ROW {
+                                    acc[r][j] = $fmadd(dv, wv[j], acc[r][j]);
+                                }
                             }
                         }
-                        dz += 2;
-                    }
-                    for dz in dz..cell.extent[2] {
-                        let mut v = b;
-                        for &(bits, table_row) in &live[..count] {
-                            let t = tp.add((table_row + ((bits >> dz) & mask) as usize) * c1);
-                            for j in 0..V {
-                                v[j] = _mm256_add_ps(v[j], _mm256_loadu_ps(t.add(8 * j)));
+                        for r in 0..R {
+                            let t = op.add(o[r] + lane0);
+                            for j in 0..REGISTERS_PER_ROW {
+                                $store(t.add(LANES * j), $add($load(t.add(LANES * j)), acc[r][j]));
                             }
                         }
-                        for j in 0..V {
-                            best[j] = _mm256_max_ps(best[j], v[j]);
+                        lane0 += REGISTERS_PER_ROW * LANES;
+                    }
+                    while lane0 < stride {
+                        let mut acc: [$register; R] = [$zero(); R];
+                        for c in 0..c1 {
+                            let w0 = $load(wp.add(c * stride + lane0));
+                            for r in 0..R {
+                                acc[r] = $fmadd($splat(*dp.add(d[r] + c)), w0, acc[r]);
+                            }
                         }
+                        for r in 0..R {
+                            let t = op.add(o[r] + lane0);
+                            $store(t, $add($load(t), acc[r]));
+                        }
+                        lane0 += LANES;
                     }
                 }
             }
-            for j in 0..V {
-                _mm256_storeu_ps(out.as_mut_ptr().add(8 * j), best[j]);
-            }
         }
-    }
+    };
+}
 
-    /// # Safety
-    /// The CPU must support AVX2 and FMA; every `(d, o)` must satisfy `d + c1 <= deviation.len()`
-    /// and `o + stride <= out.len()`, `slab.len() == c1 * stride`, `stride % 8 == 0`.
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn accumulate_block(
-        deviation: &[f32],
-        c1: usize,
-        block: &[(usize, usize)],
-        slab: &[f32],
-        stride: usize,
-        out: &mut [f32],
-    ) {
-        let mut d = [0usize; 6];
-        let mut o = [0usize; 6];
-        for (r, &(dr, or)) in block.iter().enumerate() {
-            d[r] = dr;
-            o[r] = or;
-        }
-        let (dp, wp, op) = (deviation.as_ptr(), slab.as_ptr(), out.as_mut_ptr());
-        // SAFETY: forwarded from this function's contract.
-        unsafe {
-            match block.len() {
-                1 => rows::<1>(dp, &d, wp, c1, stride, op, &o),
-                2 => rows::<2>(dp, &d, wp, c1, stride, op, &o),
-                3 => rows::<3>(dp, &d, wp, c1, stride, op, &o),
-                4 => rows::<4>(dp, &d, wp, c1, stride, op, &o),
-                5 => rows::<5>(dp, &d, wp, c1, stride, op, &o),
-                6 => rows::<6>(dp, &d, wp, c1, stride, op, &o),
-                _ => {}
-            }
-        }
-    }
+// `accumulate_block` instantiates `rows::<R>` for R = 1..=6.
+const _: () = assert!(BLOCK_ROWS == 6);
 
-    #[target_feature(enable = "avx2,fma")]
-    #[inline]
-    unsafe fn rows<const R: usize>(dp: *const f32, d: &[usize; 6], wp: *const f32, c1: usize, stride: usize, op: *mut f32, o: &[usize; 6]) {
-        // SAFETY (whole body): offsets stay within the bounds the caller guarantees.
-        unsafe {
-            let mut lane0 = 0;
-            while lane0 + 16 <= stride {
-                let mut acc = [[_mm256_setzero_ps(); 2]; R];
-                for c in 0..c1 {
-                    let w0 = _mm256_loadu_ps(wp.add(c * stride + lane0));
-                    let w1 = _mm256_loadu_ps(wp.add(c * stride + lane0 + 8));
-                    for r in 0..R {
-                        let dv = _mm256_broadcast_ss(&*dp.add(d[r] + c));
-                        acc[r][0] = _mm256_fmadd_ps(dv, w0, acc[r][0]);
-                        acc[r][1] = _mm256_fmadd_ps(dv, w1, acc[r][1]);
-                    }
-                }
-                for r in 0..R {
-                    let t = op.add(o[r] + lane0);
-                    _mm256_storeu_ps(t, _mm256_add_ps(_mm256_loadu_ps(t), acc[r][0]));
-                    _mm256_storeu_ps(t.add(8), _mm256_add_ps(_mm256_loadu_ps(t.add(8)), acc[r][1]));
-                }
-                lane0 += 16;
-            }
-            if lane0 < stride {
-                let mut acc = [_mm256_setzero_ps(); R];
-                for c in 0..c1 {
-                    let w0 = _mm256_loadu_ps(wp.add(c * stride + lane0));
-                    for r in 0..R {
-                        acc[r] = _mm256_fmadd_ps(_mm256_broadcast_ss(&*dp.add(d[r] + c)), w0, acc[r]);
-                    }
-                }
-                for r in 0..R {
-                    let t = op.add(o[r] + lane0);
-                    _mm256_storeu_ps(t, _mm256_add_ps(_mm256_loadu_ps(t), acc[r]));
-                }
-            }
-        }
+#[cfg(target_arch = "x86_64")]
+simd_kernels! {
+    mod avx2 {
+        features: "avx2,fma",
+        register: __m256,
+        lanes: 8,
+        conv1_outputs_at_once: 2,
+        conv2_registers_per_row: 2,
+        load: _mm256_loadu_ps,
+        store: _mm256_storeu_ps,
+        add: _mm256_add_ps,
+        max: _mm256_max_ps,
+        fmadd: _mm256_fmadd_ps,
+        splat: _mm256_set1_ps,
+        zero: _mm256_setzero_ps,
     }
 }
 
 #[cfg(target_arch = "x86_64")]
-// Register arrays are indexed in lockstep (`acc[r][j]`, `w[j]`); index loops say that best.
-#[allow(clippy::needless_range_loop)]
-mod avx512 {
-    use super::{CellPatch, MAX_CONV1_KERNEL};
-    use std::arch::x86_64::*;
-
-    /// `V` = c1 / 16 vectors per channel row, kept in registers.
-    ///
-    /// # Safety
-    /// The CPU must support AVX-512F; the caller's assertions must hold (`table` =
-    /// `[k²·2^k][16V]`, `bias` and `out` of length 16V, `cell.bits` covering the cell).
-    #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn conv1_cell_max<const V: usize>(cell: &CellPatch, table: &[f32], bias: &[f32], out: &mut [f32]) {
-        let (mask, c1) = (cell.tap_mask(), 16 * V);
-        let tp = table.as_ptr();
-        let mut live = [(0, 0); MAX_CONV1_KERNEL.pow(2)];
-        // SAFETY (whole body): table offsets are below k²·2^k·c1 by construction; bias and out
-        // hold c1 values (the caller's assertions).
-        unsafe {
-            let mut b = [_mm512_setzero_ps(); V];
-            let mut best = [_mm512_set1_ps(f32::NEG_INFINITY); V];
-            for j in 0..V {
-                b[j] = _mm512_loadu_ps(bias.as_ptr().add(16 * j));
-            }
-            for dx in 0..cell.extent[0] {
-                for dy in 0..cell.extent[1] {
-                    let count = cell.live_rows(dx, dy, &mut live);
-                    let mut dz = 0;
-                    // 4 outputs at once: independent sums hide the addition latency.
-                    while dz + 4 <= cell.extent[2] {
-                        let mut v = [b; 4];
-                        for &(bits, table_row) in &live[..count] {
-                            for (p, vp) in v.iter_mut().enumerate() {
-                                let t = tp.add((table_row + ((bits >> (dz + p)) & mask) as usize) * c1);
-                                for j in 0..V {
-                                    vp[j] = _mm512_add_ps(vp[j], _mm512_loadu_ps(t.add(16 * j)));
-                                }
-                            }
-                        }
-                        for vp in &v {
-                            for j in 0..V {
-                                best[j] = _mm512_max_ps(best[j], vp[j]);
-                            }
-                        }
-                        dz += 4;
-                    }
-                    for dz in dz..cell.extent[2] {
-                        let mut v = b;
-                        for &(bits, table_row) in &live[..count] {
-                            let t = tp.add((table_row + ((bits >> dz) & mask) as usize) * c1);
-                            for j in 0..V {
-                                v[j] = _mm512_add_ps(v[j], _mm512_loadu_ps(t.add(16 * j)));
-                            }
-                        }
-                        for j in 0..V {
-                            best[j] = _mm512_max_ps(best[j], v[j]);
-                        }
-                    }
-                }
-            }
-            for j in 0..V {
-                _mm512_storeu_ps(out.as_mut_ptr().add(16 * j), best[j]);
-            }
-        }
-    }
-
-    /// # Safety
-    /// The CPU must support AVX-512F; every `(d, o)` must satisfy `d + c1 <= deviation.len()`
-    /// and `o + stride <= out.len()`, `slab.len() == c1 * stride`, `stride % 16 == 0`.
-    #[target_feature(enable = "avx512f")]
-    pub(super) unsafe fn accumulate_block(
-        deviation: &[f32],
-        c1: usize,
-        block: &[(usize, usize)],
-        slab: &[f32],
-        stride: usize,
-        out: &mut [f32],
-    ) {
-        let mut d = [0usize; 6];
-        let mut o = [0usize; 6];
-        for (r, &(dr, or)) in block.iter().enumerate() {
-            d[r] = dr;
-            o[r] = or;
-        }
-        let (dp, wp, op) = (deviation.as_ptr(), slab.as_ptr(), out.as_mut_ptr());
-        // SAFETY: forwarded from this function's contract.
-        unsafe {
-            match block.len() {
-                1 => rows::<1>(dp, &d, wp, c1, stride, op, &o),
-                2 => rows::<2>(dp, &d, wp, c1, stride, op, &o),
-                3 => rows::<3>(dp, &d, wp, c1, stride, op, &o),
-                4 => rows::<4>(dp, &d, wp, c1, stride, op, &o),
-                5 => rows::<5>(dp, &d, wp, c1, stride, op, &o),
-                6 => rows::<6>(dp, &d, wp, c1, stride, op, &o),
-                _ => {}
-            }
-        }
-    }
-
-    #[target_feature(enable = "avx512f")]
-    #[inline]
-    unsafe fn rows<const R: usize>(dp: *const f32, d: &[usize; 6], wp: *const f32, c1: usize, stride: usize, op: *mut f32, o: &[usize; 6]) {
-        // SAFETY (whole body): offsets stay within the bounds the caller guarantees.
-        unsafe {
-            let mut lane0 = 0;
-            while lane0 + 64 <= stride {
-                let mut acc = [[_mm512_setzero_ps(); 4]; R];
-                for c in 0..c1 {
-                    let w = wp.add(c * stride + lane0);
-                    let wv = [_mm512_loadu_ps(w), _mm512_loadu_ps(w.add(16)), _mm512_loadu_ps(w.add(32)), _mm512_loadu_ps(w.add(48))];
-                    for r in 0..R {
-                        let dv = _mm512_set1_ps(*dp.add(d[r] + c));
-                        for j in 0..4 {
-                            acc[r][j] = _mm512_fmadd_ps(dv, wv[j], acc[r][j]);
-                        }
-                    }
-                }
-                for r in 0..R {
-                    let t = op.add(o[r] + lane0);
-                    for j in 0..4 {
-                        _mm512_storeu_ps(t.add(16 * j), _mm512_add_ps(_mm512_loadu_ps(t.add(16 * j)), acc[r][j]));
-                    }
-                }
-                lane0 += 64;
-            }
-            while lane0 < stride {
-                let mut acc = [_mm512_setzero_ps(); R];
-                for c in 0..c1 {
-                    let w0 = _mm512_loadu_ps(wp.add(c * stride + lane0));
-                    for r in 0..R {
-                        acc[r] = _mm512_fmadd_ps(_mm512_set1_ps(*dp.add(d[r] + c)), w0, acc[r]);
-                    }
-                }
-                for r in 0..R {
-                    let t = op.add(o[r] + lane0);
-                    _mm512_storeu_ps(t, _mm512_add_ps(_mm512_loadu_ps(t), acc[r]));
-                }
-                lane0 += 16;
-            }
-        }
+simd_kernels! {
+    mod avx512 {
+        features: "avx512f",
+        register: __m512,
+        lanes: 16,
+        conv1_outputs_at_once: 4,
+        conv2_registers_per_row: 4,
+        load: _mm512_loadu_ps,
+        store: _mm512_storeu_ps,
+        add: _mm512_add_ps,
+        max: _mm512_max_ps,
+        fmadd: _mm512_fmadd_ps,
+        splat: _mm512_set1_ps,
+        zero: _mm512_setzero_ps,
     }
 }
