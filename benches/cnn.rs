@@ -7,7 +7,7 @@
 //! comparable with the sliding-window example and `python/bench/bench_cnn.py`.
 
 use affgrasp_cnn::{Architecture, CnnModel, NetworkWeights, PoolRounding};
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
 
 const N: usize = 50;
 
@@ -55,5 +55,8 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// `criterion_group!` defines an undocumented `pub fn`; in a private module it is no public item.
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(group::benches);

@@ -76,25 +76,36 @@ pub struct HeadSpec {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Architecture {
+    /// Which of the two networks this is; fixes the number of heads (1 or 2).
     pub kind: NetworkKind,
     /// Side length `n` of the cubic binary input grid.
     pub grid_size: usize,
+    /// The first convolution (one input channel: the occupancy grid).
     pub conv1: ConvSpec,
+    /// The max-pooling after conv1's ReLU.
     pub pool1: PoolSpec,
+    /// The second convolution (`conv1.channels` input channels).
     pub conv2: ConvSpec,
+    /// The max-pooling after conv2's ReLU, whose output is flattened into the heads.
     pub pool2: PoolSpec,
     /// Rounding of both pooling layers.
     pub pool_rounding: PoolRounding,
+    /// The output towers, in output order (one for the AFF-CNN, two for the CO-CNN).
     pub heads: Vec<HeadSpec>,
 }
 
 /// The spatial side length after each layer, and the flattened feature count.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LayerDims {
+    /// The input grid's side.
     pub grid: usize,
+    /// conv1's output side, `grid + 2·p1 − k1 + 1`.
     pub conv1: usize,
+    /// pool1's output side.
     pub pool1: usize,
+    /// conv2's output side, `pool1 + 2·p2 − k2 + 1`.
     pub conv2: usize,
+    /// pool2's output side.
     pub pool2: usize,
     /// `conv2.channels · pool2³`: the input width of every head's first fully connected layer.
     pub features: usize,

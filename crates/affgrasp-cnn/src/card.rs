@@ -29,7 +29,9 @@ pub const CARD_VERSION: u32 = 1;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum WeightsFormat {
+    /// A safetensors file with PyTorch `state_dict` tensor names (`conv1.weight`, `<head>.fc1.bias`, ...).
     Safetensors,
+    /// An ONNX model whose graph must match the card's architecture.
     Onnx,
 }
 
@@ -39,6 +41,7 @@ pub enum WeightsFormat {
 pub struct WeightsRef {
     /// Path of the weights file, relative to the card.
     pub file: String,
+    /// The file's container format.
     pub format: WeightsFormat,
     /// Lower-case hex sha256 of the whole weights file.
     pub sha256: String,
@@ -48,8 +51,11 @@ pub struct WeightsRef {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModelCard {
+    /// The card format's version; must be [`CARD_VERSION`].
     pub card_version: u32,
+    /// The network the weights are for.
     pub architecture: Architecture,
+    /// The weights file.
     pub weights: WeightsRef,
 }
 

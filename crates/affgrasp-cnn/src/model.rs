@@ -21,7 +21,9 @@ pub struct CnnModel {
 /// One head's probabilities for a batch of grids.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeadOutput {
+    /// The head's name ([`crate::HeadSpec::name`]).
     pub name: String,
+    /// Its labels, in output order.
     pub labels: Vec<String>,
     /// `[grid][label]`, row-major: `probabilities[i * labels.len() + j]`.
     pub probabilities: Vec<f32>,
@@ -37,7 +39,9 @@ impl HeadOutput {
 /// Every head's probabilities for a batch of grids, heads in architecture order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BatchOutput {
+    /// Grids in the batch (rows of every head's output).
     pub grids: usize,
+    /// One output per head, in architecture order.
     pub heads: Vec<HeadOutput>,
 }
 
@@ -99,10 +103,12 @@ impl CnnModel {
         Self::new(arch, weights)
     }
 
+    /// The network's description.
     pub fn architecture(&self) -> &Architecture {
         &self.architecture
     }
 
+    /// The checked weights the model runs.
     pub fn weights(&self) -> &NetworkWeights {
         &self.weights
     }

@@ -10,8 +10,11 @@ use crate::{Architecture, CnnError, NetworkWeights, PoolRounding, PoolSpec};
 /// A dense cubic feature map, `[channel][x][y][z]` (PyTorch's C, D, H, W with D = x, H = y, W = z).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Volume {
+    /// Number of feature channels.
     pub channels: usize,
+    /// Side length of each channel's cube.
     pub side: usize,
+    /// `channels · side³` values, `[channel][x][y][z]`.
     pub data: Vec<f32>,
 }
 

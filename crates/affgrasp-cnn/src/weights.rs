@@ -20,7 +20,9 @@ use rand_chacha::ChaCha8Rng;
 /// One named tensor the architecture requires.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TensorSlot {
+    /// The tensor's name (`conv1.weight`, `<head>.fc2.bias`, ...).
     pub name: String,
+    /// Its shape in PyTorch's layout.
     pub shape: Vec<usize>,
 }
 
@@ -29,9 +31,11 @@ pub struct TensorSlot {
 pub struct HeadWeights {
     /// `[hidden][features]`.
     pub fc1_weight: Vec<f32>,
+    /// `[hidden]`.
     pub fc1_bias: Vec<f32>,
     /// `[labels][hidden]`.
     pub fc2_weight: Vec<f32>,
+    /// `[labels]`.
     pub fc2_bias: Vec<f32>,
 }
 
@@ -41,9 +45,11 @@ pub struct HeadWeights {
 pub struct NetworkWeights {
     /// `[c1][k1][k1][k1]` (one input channel).
     pub conv1_weight: Vec<f32>,
+    /// `[c1]`.
     pub conv1_bias: Vec<f32>,
     /// `[c2][c1][k2][k2][k2]`.
     pub conv2_weight: Vec<f32>,
+    /// `[c2]`.
     pub conv2_bias: Vec<f32>,
     /// One per [`Architecture::heads`] entry, same order.
     pub heads: Vec<HeadWeights>,
