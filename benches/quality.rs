@@ -5,7 +5,7 @@
 use affgrasp_quality::{
     epsilon_if_force_closure, ferrari_canny, is_force_closure, min_grip_force, Contact, GripForceParams, QualityParams, WrenchSpace,
 };
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_main, Criterion};
 use nalgebra::{Point3, Vector3};
 use std::hint::black_box;
 
@@ -74,5 +74,8 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+// `criterion_group!` defines an undocumented `pub fn`; in a private module it is no public item.
+mod group {
+    criterion::criterion_group!(benches, super::bench);
+}
+criterion_main!(group::benches);

@@ -10,13 +10,28 @@ pub enum QualityError {
     NoContacts,
     /// A contact position or normal has a NaN or infinite coordinate.
     #[error("contact {index}: the {field} has a non-finite coordinate")]
-    NonFiniteContact { index: usize, field: &'static str },
+    NonFiniteContact {
+        /// The contact's index in the grasp.
+        index: usize,
+        /// `"position"` or `"outward normal"`.
+        field: &'static str,
+    },
     /// A contact normal is (numerically) zero, so it has no direction.
     #[error("contact {index}: the outward normal is zero (length {length:e})")]
-    ZeroNormal { index: usize, length: f64 },
+    ZeroNormal {
+        /// The contact's index in the grasp.
+        index: usize,
+        /// The normal's length.
+        length: f64,
+    },
     /// A contact normal is not of unit length (tolerance [`crate::NORMAL_LENGTH_TOLERANCE`]).
     #[error("contact {index}: the outward normal has length {length}, expected 1 (normalise it first)")]
-    NonUnitNormal { index: usize, length: f64 },
+    NonUnitNormal {
+        /// The contact's index in the grasp.
+        index: usize,
+        /// The normal's length.
+        length: f64,
+    },
     /// The friction coefficient is not a positive finite number.
     #[error("friction coefficient must be positive and finite, got {0}")]
     InvalidFriction(f64),
@@ -34,7 +49,12 @@ pub enum QualityError {
     NoTorqueRadius(&'static str),
     /// The L∞ wrench space of this grasp would have too many Minkowski-sum points.
     #[error("the L-infinity wrench space would have {count} Minkowski-sum points, more than the limit of {limit}")]
-    TooManyMinkowskiPoints { count: usize, limit: usize },
+    TooManyMinkowskiPoints {
+        /// Points the sum would have (`usize::MAX` when that overflows).
+        count: usize,
+        /// The most that is accepted.
+        limit: usize,
+    },
     /// A wrench or direction given directly has a non-finite coordinate, or the set is empty.
     #[error("invalid wrench input: {0}")]
     InvalidWrenches(&'static str),
@@ -52,8 +72,18 @@ pub enum QualityError {
     HullFailed(&'static str),
     /// Clarabel could not be set up for a wrench program.
     #[error("clarabel rejected the {problem} problem: {message}")]
-    SolverSetup { problem: &'static str, message: String },
+    SolverSetup {
+        /// Which wrench program (e.g. `"ray-shooting"`, `"minimum-norm"`).
+        problem: &'static str,
+        /// Clarabel's error.
+        message: String,
+    },
     /// Clarabel stopped without a usable answer.
     #[error("clarabel did not solve the {problem} problem (status {status})")]
-    SolverFailed { problem: &'static str, status: String },
+    SolverFailed {
+        /// Which wrench program (e.g. `"ray-shooting"`, `"minimum-norm"`).
+        problem: &'static str,
+        /// Clarabel's final status (`"PrimalInfeasible"`, `"MaxIterations"`, ...).
+        status: String,
+    },
 }

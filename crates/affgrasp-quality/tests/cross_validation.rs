@@ -58,6 +58,7 @@ fn clarabel_force_closure_agrees_with_the_sign_of_epsilon() {
 
 #[test]
 fn negative_epsilon_is_minus_the_distance_to_the_hull() {
+    let mut checked = 0;
     for (contacts, params) in common::random_grasps(8, 60) {
         let eps = ferrari_canny(&contacts, &params).unwrap();
         if eps < 0.0 {
@@ -67,8 +68,10 @@ fn negative_epsilon_is_minus_the_distance_to_the_hull() {
             // A facet hyperplane separating the origin bounds the distance from below.
             let worst = hull.facets.iter().map(|f| f.offset).fold(f64::INFINITY, f64::min);
             assert!(hull.facets.is_empty() || d >= -worst - 1e-9);
+            checked += 1;
         }
     }
+    assert!(checked >= 10, "only {checked} of the random grasps are not force closure");
 }
 
 /// One contact whose lever arm is zero: its wrenches are the cone edges (n + μ·t, 0), an

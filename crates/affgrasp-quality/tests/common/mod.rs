@@ -1,4 +1,5 @@
 //! Seeded random grasps on simple shapes, shared by the integration tests.
+// Each test file uses only some of these helpers.
 #![allow(dead_code)]
 
 use affgrasp_quality::{Contact, QualityParams};
