@@ -5,7 +5,7 @@
 
 use affgrasp_robot::fingertip_ik::targets_from_hand;
 use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandJoints, Sdh};
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_main, Criterion};
 use nalgebra::{Isometry3, Unit, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -52,5 +52,8 @@ fn fingertip_ik(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, fingertip_ik);
-criterion_main!(benches);
+// `criterion_group!` defines an undocumented `pub fn`; in a private module it is no public item.
+mod group {
+    criterion::criterion_group!(benches, super::fingertip_ik);
+}
+criterion_main!(group::benches);

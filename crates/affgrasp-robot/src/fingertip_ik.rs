@@ -36,7 +36,9 @@ mod thumb_plane;
 /// A contact the hand should make: a point on the object surface and the surface's outward normal.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactTarget {
+    /// The surface point (metres, the object's frame; the fitted palm pose is in this frame too).
     pub position: Point3<f64>,
+    /// The surface's outward unit normal there; the pad's normal should oppose it.
     pub normal: Unit<Vector3<f64>>,
 }
 

@@ -34,6 +34,7 @@ pub struct ArmIkOptions {
     /// direction, the rest random within the limits (ChaCha8 seeded with `seed`), stopping at
     /// the first that converges.
     pub restarts: usize,
+    /// Damped least-squares iterations per start.
     pub max_iterations: usize,
     /// Damping λ of the least-squares step far from the target (metres); fades near it.
     pub damping: f64,
@@ -41,6 +42,7 @@ pub struct ArmIkOptions {
     pub position_tolerance: f64,
     /// ... and this angle (radians) of the target.
     pub orientation_tolerance: f64,
+    /// Seeds the random restarts.
     pub seed: u64,
 }
 
@@ -54,9 +56,23 @@ impl Default for ArmIkOptions {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ArmIkOutcome {
     /// Joints (A1 … A6, within limits) putting the palm at the target within tolerance.
-    Reached { joints: [f64; 6], position_error: f64, orientation_error: f64 },
+    Reached {
+        /// A1 … A6 (radians).
+        joints: [f64; 6],
+        /// Distance of the palm from the target (metres).
+        position_error: f64,
+        /// Angle between the palm's orientation and the target's (radians).
+        orientation_error: f64,
+    },
     /// No start converged; the closest configuration found and its errors.
-    Unreachable { closest: [f64; 6], position_error: f64, orientation_error: f64 },
+    Unreachable {
+        /// A1 … A6 (radians, within limits) of the closest configuration.
+        closest: [f64; 6],
+        /// Distance of its palm from the target (metres).
+        position_error: f64,
+        /// Angle between its palm's orientation and the target's (radians).
+        orientation_error: f64,
+    },
 }
 
 impl ArmIkOutcome {
@@ -74,8 +90,9 @@ impl ArmIkOutcome {
 pub struct ArmIkSolution {
     /// A1 … A6, within limits.
     pub joints: [f64; 6],
-    /// Palm position (m) and orientation (rad) error, within the requested tolerances.
+    /// Distance of the palm from the target (metres), within the requested tolerance.
     pub position_error: f64,
+    /// Angle between the palm's orientation and the target's (radians), within the requested tolerance.
     pub orientation_error: f64,
 }
 

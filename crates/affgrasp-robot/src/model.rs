@@ -21,7 +21,9 @@ pub enum JointKind {
 /// Position limits of a joint (radians or metres) and its velocity limit if the URDF gives one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointLimits {
+    /// The least position (rad for revolute, m for prismatic joints).
     pub lower: f64,
+    /// The greatest position, same unit; never below `lower`.
     pub upper: f64,
     /// `None` where the URDF says 0 (our URDFs use 0 for "not specified by the reference").
     pub max_velocity: Option<f64>,
@@ -44,14 +46,18 @@ impl JointLimits {
 pub struct Mimic {
     /// Index (into [`KinematicModel::joints`]) of the independent joint this one follows.
     pub target: usize,
+    /// Factor on the target's value.
     pub multiplier: f64,
+    /// Added after scaling (rad for revolute, m for prismatic joints).
     pub offset: f64,
 }
 
 /// One joint of the tree.
 #[derive(Debug, Clone)]
 pub struct Joint {
+    /// The URDF joint name.
     pub name: String,
+    /// How the joint moves.
     pub kind: JointKind,
     /// Index of the parent link.
     pub parent: usize,
@@ -83,6 +89,7 @@ impl Joint {
 /// One rigid link: its inertial summary and collision shapes (in the link frame).
 #[derive(Debug, Clone)]
 pub struct Link {
+    /// The URDF link name.
     pub name: String,
     /// The joint whose child this link is; `None` for the root.
     pub parent_joint: Option<usize>,
@@ -90,6 +97,7 @@ pub struct Link {
     pub mass: Option<f64>,
     /// Centre of mass in the link frame.
     pub center_of_mass: Point3<f64>,
+    /// The collision primitives, each placed in the link frame.
     pub collision: Vec<LinkShape>,
 }
 

@@ -39,7 +39,10 @@ impl Finger {
 /// [`Finger::ALL`] order, `[proximal, distal]` flexion. Positive flexion closes toward the palm centre.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HandJoints {
+    /// The knuckle angle: finger 1 turns by it about the palm normal, finger 2 by its opposite
+    /// (a mimic joint), the thumb not at all.
     pub swivel: f64,
+    /// `[proximal, distal]` flexion of finger 1, finger 2 and the thumb.
     pub flexion: [[f64; 2]; 3],
 }
 
@@ -64,7 +67,9 @@ impl HandJoints {
 /// pad's outward unit normal (pointing from the finger into the object it touches).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FingertipContact {
+    /// The contact point on the pad (metres, the palm frame).
     pub position: Point3<f64>,
+    /// The pad's outward unit normal (palm frame).
     pub normal: Unit<Vector3<f64>>,
 }
 

@@ -8,10 +8,30 @@ use std::f64::consts::FRAC_PI_2;
 /// (the URDF convention).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Primitive {
-    Box { half_extents: Vector3<f64> },
-    Cylinder { radius: f64, half_length: f64 },
-    Capsule { radius: f64, half_length: f64 },
-    Sphere { radius: f64 },
+    /// A box centred on its frame's origin.
+    Box {
+        /// Half the edge lengths along local x, y, z.
+        half_extents: Vector3<f64>,
+    },
+    /// A solid cylinder centred on its frame's origin, axis along local z.
+    Cylinder {
+        /// Radius of the circular faces.
+        radius: f64,
+        /// Half the distance between the circular faces.
+        half_length: f64,
+    },
+    /// A cylinder with hemispherical caps, centred on its frame's origin, axis along local z.
+    Capsule {
+        /// Radius of the cylinder and of the caps.
+        radius: f64,
+        /// Half the length of the cylindrical part (the caps' centres lie at ±half_length).
+        half_length: f64,
+    },
+    /// A sphere centred on its frame's origin.
+    Sphere {
+        /// Its radius.
+        radius: f64,
+    },
 }
 
 /// One collision primitive of a link, placed in the link frame.
@@ -19,6 +39,7 @@ pub enum Primitive {
 pub struct LinkShape {
     /// Primitive frame in the link frame.
     pub origin: Isometry3<f64>,
+    /// The shape, in the primitive frame.
     pub primitive: Primitive,
 }
 
