@@ -6,22 +6,50 @@ use thiserror::Error;
 pub enum ConstraintError {
     /// ψ(t, c) is not defined: the class does not afford the task (an empty cell of Fig. 3).
     #[error("a {class} does not afford the task `{task}`: ψ({task}, {class}) is undefined")]
-    UndefinedPair { class: ObjectClass, task: Task },
+    UndefinedPair {
+        /// The object's class.
+        class: ObjectClass,
+        /// The task it was asked to afford.
+        task: Task,
+    },
     /// The affordance predicate and the point cloud differ in length.
     #[error("the affordance predicate has {affords} entries but the cloud has {points} points")]
-    LengthMismatch { affords: usize, points: usize },
+    LengthMismatch {
+        /// Entries of the predicate A_t.
+        affords: usize,
+        /// Points of the cloud.
+        points: usize,
+    },
     /// A point of the cloud has a non-finite coordinate.
     #[error("point {index} of the cloud has a non-finite coordinate")]
-    NonFinitePoint { index: usize },
+    NonFinitePoint {
+        /// The point's index in the cloud.
+        index: usize,
+    },
     /// No point may be touched for this task.
     #[error("no point of the {class} may be touched for `{task}`: the contact set O_t is empty")]
-    EmptyContactSet { class: ObjectClass, task: Task },
+    EmptyContactSet {
+        /// The object's class.
+        class: ObjectClass,
+        /// The task (ψ = −1 and every point affords it, or the cloud is empty).
+        task: Task,
+    },
     /// Fewer allowed points than a grasp needs.
     #[error("the contact set has {found} points, fewer than the {min} a grasp needs")]
-    TooFewContactPoints { found: usize, min: usize },
+    TooFewContactPoints {
+        /// Points in the contact set.
+        found: usize,
+        /// The fewest accepted ([`crate::ContactSetLimits::min_points`]).
+        min: usize,
+    },
     /// The allowed points are packed too closely for the fingertips.
     #[error("the contact set spans {extent:.4} m, less than the {min:.4} m the fingertips need")]
-    ContactSetTooSmall { extent: f64, min: f64 },
+    ContactSetTooSmall {
+        /// The longest side of the contact set's bounding box, metres.
+        extent: f64,
+        /// The smallest accepted ([`crate::ContactSetLimits::min_extent`]), metres.
+        min: f64,
+    },
     /// The contact-set limits themselves are unusable.
     #[error("invalid contact-set limits: {0}")]
     InvalidLimits(&'static str),
