@@ -8,7 +8,9 @@ use affgrasp_voxel::VoxelGrid;
 /// distributions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Classification {
+    /// The most probable class.
     pub class: ObjectClass,
+    /// The most probable orientation bin (meaningless for rotationally symmetric classes).
     pub orientation: OrientationBin,
     /// In [`ObjectClass::ALL`] order.
     pub class_probabilities: Vec<f32>,
@@ -27,7 +29,7 @@ pub struct Readings {
 }
 
 /// Orientation bins per quarter turn (90° of 10° bins).
-const BINS_PER_QUARTER_TURN: usize = OrientationBin::COUNT as usize / 4;
+const BINS_PER_QUARTER_TURN: usize = OrientationBin::COUNT / 4;
 
 /// Algorithm 1, line 13: the CO-CNN's class and orientation of the object in `grid`.
 ///

@@ -8,8 +8,16 @@ pub enum DetectError {
     Cnn(#[from] affgrasp_cnn::CnnError),
     /// The model is not the network this step needs (wrong heads, labels or grid size).
     #[error("the model is not a usable {expected}: {reason}")]
-    WrongModel { expected: &'static str, reason: String },
+    WrongModel {
+        /// The network that was needed (`"a CO-CNN"`, `"an AFF-CNN"`).
+        expected: &'static str,
+        /// What about the model does not fit.
+        reason: String,
+    },
     /// The network returned a probability vector that is not finite.
     #[error("the {head} head returned a non-finite probability")]
-    NonFinite { head: &'static str },
+    NonFinite {
+        /// The head's name (`"affordance"`, `"class"` or `"orientation"`).
+        head: &'static str,
+    },
 }

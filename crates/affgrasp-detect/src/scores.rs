@@ -11,6 +11,7 @@ pub const NONE_LABEL: &str = "none";
 /// One window's AFF-CNN output.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindowVote {
+    /// The window of the object's grid that was rescaled and read.
     pub window: Window,
     /// `p(t | Ṽ)` in task order, then `p(none | Ṽ)` (0 for a five-output AFF-CNN).
     pub probabilities: [f32; 6],

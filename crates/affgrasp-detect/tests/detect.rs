@@ -1,3 +1,6 @@
+//! Affordance scores (Eq. 3 and 4, with and without the "none" output), classification over
+//! four quarter turns, and clear errors for the wrong network.
+
 use affgrasp_cnn::{Architecture, CnnModel, NetworkWeights, PoolRounding};
 use affgrasp_core::Task;
 use affgrasp_detect::*;
