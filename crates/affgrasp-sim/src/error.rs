@@ -9,23 +9,47 @@ use thiserror::Error;
 pub enum SimError {
     /// A [`crate::SettleParams`] field is non-finite, non-positive or out of its range.
     #[error("invalid settle parameter `{name}`: {reason}")]
-    InvalidParam { name: &'static str, reason: String },
+    InvalidParam {
+        /// The field's name.
+        name: &'static str,
+        /// Why its value was rejected.
+        reason: String,
+    },
     /// The palm pose or a joint value is NaN or infinite.
     #[error("non-finite {what}: {detail}")]
-    NonFinite { what: &'static str, detail: String },
+    NonFinite {
+        /// Which input (`"palm pose"` or `"hand joint"`).
+        what: &'static str,
+        /// The offending value, and for a joint which entry it is.
+        detail: String,
+    },
     /// The object mesh has no volume to simulate (flat, a line, a point, or tiny).
     #[error("degenerate object mesh: {reason}")]
-    DegenerateMesh { reason: String },
+    DegenerateMesh {
+        /// What is degenerate about it.
+        reason: String,
+    },
     /// The convex decomposition of the mesh failed or produced nothing usable.
     #[error("convex decomposition of the object failed: {reason}")]
-    Decomposition { reason: String },
+    Decomposition {
+        /// Why the decomposition is unusable.
+        reason: String,
+    },
     /// The hand model lacks a link or joint the simulation needs.
     #[error("the hand model has no {what} `{name}`")]
-    MissingModelPart { what: &'static str, name: String },
+    MissingModelPart {
+        /// `"link"` or `"joint"`.
+        what: &'static str,
+        /// The URDF name that was looked for.
+        name: String,
+    },
     /// The hand model has a structure the simulation cannot build (a prismatic joint, a moving
     /// link without mass or collision shape, ...).
     #[error("unsupported hand model: {reason}")]
-    UnsupportedModel { reason: String },
+    UnsupportedModel {
+        /// What the simulation cannot build.
+        reason: String,
+    },
     /// The hand model rejected the joints (a value outside its limits).
     #[error("hand kinematics: {0}")]
     Robot(#[from] RobotError),

@@ -108,15 +108,27 @@ mod tests {
         assert!(shape.volume > 0.0 && shape.volume < 2.0 * 0.06 * 0.04 * 0.1, "{}", shape.volume);
     }
 
-    /// The real scans beside the repository (`../shared/meshes`), when present: each decomposes,
-    /// and the hulls hold at least the solid's volume (they fill cavities, so they may hold more).
+    /// `../shared/meshes` beside the repository. When it is missing: a panic under CI
+    /// (`CI=true`), where the real scans must be checked; elsewhere `None`, after a note on stderr
+    /// that the test is skipped.
+    fn shared_meshes() -> Option<std::path::PathBuf> {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
+        if dir.is_dir() {
+            return Some(dir);
+        }
+        if std::env::var("CI").is_ok_and(|ci| ci == "true") {
+            panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+        }
+        eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
+        None
+    }
+
+    /// The real scans beside the repository (`../shared/meshes`): each decomposes, and the hulls
+    /// hold at least the solid's volume (they fill cavities, so they may hold more).
     #[test]
     fn real_scans_decompose() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            eprintln!("note: {} not found; skipping real-mesh decomposition", dir.display());
-            return;
-        };
+        let Some(dir) = shared_meshes() else { return };
+        let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
         let mut files: Vec<_> = entries
             .flatten()
             .flat_map(|d| std::fs::read_dir(d.path()).into_iter().flatten().flatten())
@@ -124,7 +136,7 @@ mod tests {
             .filter(|p| p.extension().is_some_and(|e| e == "obj"))
             .collect();
         files.sort();
-        assert!(!files.is_empty());
+        assert!(!files.is_empty(), "no .obj file in the class folders of {}", dir.display());
         for file in files {
             let mesh = affgrasp_geometry::io::load_mesh(&file).unwrap();
             let shape = decompose(&mesh, &SettleParams::default()).unwrap();

@@ -47,8 +47,9 @@ pub struct SettleParams {
     pub shake_frequency_hz: f64,
     /// Shake duration (s); the sinusoid is faded in and out by a sin² window.
     pub shake_s: f64,
-    /// Flexion motor stiffness (N·m/rad) and damping (N·m·s/rad), force-based.
+    /// Flexion motor stiffness (N·m/rad), force-based.
     pub finger_stiffness: f64,
+    /// Flexion motor damping (N·m·s/rad), force-based.
     pub finger_damping: f64,
     /// Largest torque a flexion motor gives (N·m); this bounds the squeeze.
     pub finger_max_torque: f64,

@@ -18,16 +18,21 @@ pub struct PhaseResult {
     /// Rotation of the object relative to the palm from its reference at the end of the phase
     /// (degrees).
     pub rotation_deg: f64,
-    /// The largest drift and rotation during the phase.
+    /// The largest drift during the phase (m).
     pub max_drift_m: f64,
+    /// The largest rotation during the phase (degrees).
     pub max_rotation_deg: f64,
+    /// For `"close"`: at least two fingers press on the object; for the later phases: the
+    /// largest drift and rotation stayed within the thresholds.
     pub held: bool,
 }
 
 /// The pose of one hand link (URDF link name) in the world = object frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkPose {
+    /// The link's name in the hand's URDF.
     pub name: String,
+    /// The link frame's pose in the world = object frame.
     pub pose: Isometry3<f64>,
 }
 

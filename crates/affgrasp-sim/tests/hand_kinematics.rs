@@ -30,7 +30,9 @@ fn cube() -> TriMesh {
     TriMesh::new(v, f).unwrap()
 }
 
+/// The largest translation (m) and rotation (rad) between paired poses; both lists must pair up.
 fn max_error(a: &[Isometry3<f64>], b: &[Isometry3<f64>]) -> (f64, f64) {
+    assert!(!a.is_empty() && a.len() == b.len(), "{} poses against {}", a.len(), b.len());
     a.iter().zip(b).fold((0.0, 0.0), |(t, r), (x, y)| {
         (t.max((x.translation.vector - y.translation.vector).norm()), r.max(x.rotation.angle_to(&y.rotation)))
     })
