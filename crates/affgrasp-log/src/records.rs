@@ -9,15 +9,18 @@ use serde::Serialize;
 /// CO-CNN output: the object class, the score of every class, and the z-orientation bin.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Classification {
+    /// The class the CO-CNN chose.
     pub class: ObjectClass,
     /// One score per class in [`ObjectClass::ALL`] order.
     pub class_scores: Vec<f64>,
+    /// The orientation bin the CO-CNN chose (rotation about +z from the nominal class frame).
     pub orientation: OrientationBin,
 }
 
 /// The planner's state after one iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlannerProgress {
+    /// Index of the iteration just finished.
     pub iteration: u64,
     /// Best O(γ) found so far.
     pub best_objective: f64,

@@ -10,20 +10,28 @@ use serde::Serialize;
 /// An arrow from `tail` along `direction`; its total length is `|direction|`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Arrow {
+    /// Where the arrow starts (metres, the entity's frame).
     pub tail: Point3<f64>,
+    /// Where it points; its norm is the arrow's total length (metres).
     pub direction: Vector3<f64>,
+    /// Diameter of the shaft (metres).
     pub shaft_diameter: f64,
-    /// Length of the head; capped at the arrow's length.
+    /// Length of the head (metres); capped at the arrow's length.
     pub head_length: f64,
+    /// Diameter of the head's base (metres).
     pub head_diameter: f64,
+    /// Fill colour.
     pub color: Color,
 }
 
 /// A box centred at `pose`'s origin with edge lengths `size` along its axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cuboid {
+    /// The box's centre and axes in the entity's frame.
     pub pose: Isometry3<f64>,
+    /// Edge lengths along the box's own x, y, z axes (metres).
     pub size: Vector3<f64>,
+    /// Fill colour.
     pub color: Color,
 }
 
@@ -41,10 +49,13 @@ pub enum LineKind {
 /// A line through `points` (in the entity's frame).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polyline {
+    /// How consecutive points are joined.
     pub kind: LineKind,
+    /// The vertices (metres, the entity's frame).
     pub points: Vec<Point3<f64>>,
     /// Thickness in metres.
     pub thickness: f64,
+    /// Line colour.
     pub color: Color,
 }
 
@@ -89,10 +100,13 @@ impl Polyline {
 /// A camera-facing text label centred at `position`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Label {
+    /// The text's centre (metres, the entity's frame).
     pub position: Point3<f64>,
+    /// What it says.
     pub text: String,
     /// Height of a line of text in metres.
     pub font_size: f64,
+    /// Text colour.
     pub color: Color,
 }
 
@@ -100,15 +114,21 @@ pub struct Label {
 /// replaces it.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SceneEntity {
+    /// Names the entity on its topic: a later entity with the same id replaces it.
     pub id: String,
+    /// The frame its primitives are given in (a [`crate::FrameTransform`] child, or the root).
     pub frame_id: String,
     /// Follow later changes of `frame_id`'s pose (Foxglove's `frame_locked`): for bodies that
     /// move, such as the simulated hand's links. `false` fixes the entity where its frame was
     /// at the message's time.
     pub frame_locked: bool,
+    /// Arrows, e.g. the approach direction or contact normals.
     pub arrows: Vec<Arrow>,
+    /// Boxes.
     pub cuboids: Vec<Cuboid>,
+    /// Lines, e.g. the wireframe of the approach cone D.
     pub lines: Vec<Polyline>,
+    /// Text labels.
     pub labels: Vec<Label>,
 }
 

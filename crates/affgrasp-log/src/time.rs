@@ -3,7 +3,9 @@ use serde::Serialize;
 /// Foxglove `time` / `duration`: whole seconds and nanoseconds in `[0, 1e9)`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Stamp {
+    /// Whole seconds.
     pub sec: u64,
+    /// Nanoseconds past `sec`, below 10⁹.
     pub nsec: u32,
 }
 

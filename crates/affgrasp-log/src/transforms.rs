@@ -7,8 +7,11 @@ use serde::Serialize;
 /// The pose of frame `child` in frame `parent` (e.g. a hand link in the palm frame).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrameTransform {
+    /// The frame the pose is expressed in.
     pub parent: String,
+    /// The frame whose pose it is.
     pub child: String,
+    /// `child`'s pose in `parent`: maps `child` coordinates to `parent` coordinates (metres).
     pub pose: Isometry3<f64>,
 }
 

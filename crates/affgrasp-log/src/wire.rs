@@ -32,9 +32,13 @@ pub(crate) struct Pose {
 /// An RGBA colour, each channel in `[0, 1]` (`foxglove.Color`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Color {
+    /// Red, 0 to 1.
     pub r: f64,
+    /// Green, 0 to 1.
     pub g: f64,
+    /// Blue, 0 to 1.
     pub b: f64,
+    /// Opacity (alpha): 0 transparent, 1 opaque.
     pub a: f64,
 }
 

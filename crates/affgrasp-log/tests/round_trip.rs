@@ -1,3 +1,6 @@
+//! Logs written by [`McapLogger`] read back with the `mcap` crate: the messages, schemas and
+//! payloads expected, the same bytes for the same calls, and typed errors for bad input.
+
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_log::*;
 use nalgebra::{Isometry3, Point3, Vector3};
