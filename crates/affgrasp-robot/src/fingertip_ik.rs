@@ -3,13 +3,13 @@
 //! The fit is the reachability R of the planner's Eq. 5 and its palm axis is e(γ), so it is built
 //! for speed and determinism, allocation-free:
 //!
-//! 1. Palm axes from the hand's mirror symmetry ([`thumb_plane`]): the thumb's flexion plane
+//! 1. Palm axes from the hand's mirror symmetry (`thumb_plane`): the thumb's flexion plane
 //!    mirrors finger 1's onto finger 2's, which makes finger 2's target normal line coplanar with
 //!    finger 1's mirrored one — a degree-2 trigonometric equation in the thumb plane's angle,
 //!    solved by scan and Newton steps. Its roots give the palm axes up to sign, and the swivel.
-//! 2. Closed-form starts for each sign choice ([`start`]): planar two-link IK of every finger,
+//! 2. Closed-form starts for each sign choice (`start`): planar two-link IK of every finger,
 //!    the palm offset from the flexion planes and reach circles. Each start is scored by the cost.
-//! 3. Projected Levenberg–Marquardt ([`refine`]) on all 13 variables with an analytic Jacobian,
+//! 3. Projected Levenberg–Marquardt (`refine`) on all 13 variables with an analytic Jacobian,
 //!    from the best start where it is already close.
 //! 4. Contacts no hand makes exactly (sampled on a real surface) leave the fit poor; then palm
 //!    axes scanned over a hemisphere add closed-form starts, and the best starts of both kinds are

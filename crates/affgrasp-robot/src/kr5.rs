@@ -1,6 +1,6 @@
 //! The KUKA KR5 sixx R850 carrying the SDH: arm forward kinematics to the flange and palm, and
 //! arm inverse kinematics for a palm pose: the closed-form configurations of its spherical-wrist
-//! structure ([`crate::kr5_closed_form`]), polished and limit-checked by damped least squares,
+//! structure (`kr5_closed_form`), polished and limit-checked by damped least squares,
 //! which also searches from seeded restarts when the closed form has no answer within the limits.
 
 use crate::kr5_closed_form::{within_limits, ClosedFormKr5};
