@@ -5,7 +5,10 @@ labels read from the module."""
 
 import ast
 import inspect
+import json
 import pathlib
+import subprocess
+import sys
 import typing
 
 import affgrasp
@@ -129,3 +132,34 @@ def test_every_public_name_of_the_stub_has_a_docstring():
 
     visit(stub_tree().body, "")
     assert not missing, f"no docstring in the stub for {missing}"
+
+
+PYTHON_DIR = pathlib.Path(__file__).resolve().parents[1]
+
+
+def test_training_reads_its_labels_from_the_module():
+    from train import data, labels
+
+    assert labels.CLASSES == affgrasp.CLASSES and labels.TASKS == affgrasp.TASKS
+    assert labels.SYMMETRIC_CLASSES == affgrasp.SYMMETRIC_CLASSES
+    assert labels.AFF_LABELS == [*affgrasp.TASKS, "none"] and labels.NONE_LABEL == len(affgrasp.TASKS)
+    assert labels.ORIENTATION_BINS == [str(10 * b) for b in range(36)] and labels.GRID == affgrasp.GRID
+    assert data.NUM_AFF_LABELS == len(labels.AFF_LABELS)
+    # The shipped cards carry exactly these labels.
+    weights = PYTHON_DIR.parent / "assets" / "weights"
+    aff = json.loads((weights / "aff_cnn.json").read_text())["architecture"]["heads"]
+    co = json.loads((weights / "co_cnn.json").read_text())["architecture"]["heads"]
+    assert [h["labels"] for h in aff] == [labels.AFF_LABELS]
+    assert [h["labels"] for h in co] == [labels.CLASSES, labels.ORIENTATION_BINS]
+
+
+def test_the_tools_that_need_no_torch_import_without_it():
+    """With torch made unimportable, the data streams and the two analysis tools still import."""
+    script = ("import sys; sys.modules['torch'] = None\n"
+              "import train.labels, train.data, train.quarter_turn_windows, train.mug_handle_views, bench.bench_cnn\n")
+    subprocess.run([sys.executable, "-c", script], cwd=PYTHON_DIR, check=True)
+
+
+def test_no_sys_path_edits_in_the_training_and_benchmark_code():
+    for path in [*PYTHON_DIR.glob("train/*.py"), *PYTHON_DIR.glob("bench/*.py")]:
+        assert "sys.path" not in path.read_text(), path

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Short-run check behind the choice of optimizer: the paper's SGD (lr 0.001, momentum 0.9) on
-the first CO-CNN stage, against the Adam (lr 0.001) run that train_all.py made with the same
+the first CO-CNN stage, against the Adam (lr 0.001) run that train.train_all made with the same
 seed, data stream, initial weights and batch size (its co_full log). Prints and writes the mean
 class / orientation loss over the first and last ten of the compared steps.
 
-    python python/train/compare_optimizers.py --steps 30 --batch-size 16 --adam-log python/train/runs/co_full/log.jsonl
+    cd python && python -m train.compare_optimizers --steps 30 --batch-size 16 --adam-log train/runs/co_full/log.jsonl
 
 The Adam run must use --batch-size equal to this one's, the default seed, and start at step 0 of
 a fresh co_full stage (its learning rate decays by step policy; over the first steps compared here
@@ -15,21 +15,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
+import numpy as np
+import torch
+
+from train.data import Source
+from train.plot import read_log
+from train.stage import StageConfig, run_stage
+
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-
-import numpy as np  # noqa: E402
-import torch  # noqa: E402
-
-from data import Source  # noqa: E402
-from plot import read_log  # noqa: E402
-from stage import StageConfig, run_stage  # noqa: E402
 
 WINDOW = 10
-SEED = 20170  # train_all.py's default --seed, which seeds co_full
+SEED = 20170  # train.train_all's default --seed, which seeds co_full
 
 
 def summarise(rows: list[dict]) -> dict:

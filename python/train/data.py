@@ -13,12 +13,15 @@ from __future__ import annotations
 import queue
 import threading
 from dataclasses import dataclass
-from typing import Callable, Iterable, Iterator
+from typing import TYPE_CHECKING, Callable, Iterable, Iterator
 
 import numpy as np
-import torch
 
 import affgrasp
+from train.labels import AFF_LABELS, NONE_LABEL
+
+if TYPE_CHECKING:
+    import torch
 
 
 @dataclass(frozen=True)
@@ -61,17 +64,12 @@ class Source:
         return ("classes", "orientations") if self.kind == "objects" else ("tasks",)
 
 
-# The AFF-CNN's outputs: the five tasks, then "none" (a window of parts that afford nothing, such
-# as a hammer's or a pan's handle; see docs/training.md).
-NONE_LABEL = 5
-
-
 def window_samples(raw: dict, per_object: int, epoch: int) -> dict:
     """``per_object`` of the 240 sliding windows of every object in a ``Dataset`` batch, drawn
     uniformly from its non-empty ones (what inference sees), extracted and resized by the Rust
     engine's own ``extract_windows``, each labelled by the engine's ``window_labels`` (the
     majority affordance of the window's occupied voxels: task index 0-4 for affordance ids 1-5,
-    ``NONE_LABEL`` for id 0). Reproducible from the objects' (class, instance) and ``epoch``."""
+    ``NONE_LABEL`` (the AFF-CNN's output ``none``) for id 0). Reproducible from the objects' (class, instance) and ``epoch``."""
     grids, tasks = [], []
     for grid, labels, cls, instance in zip(raw["grids"], raw["labels"], raw["classes"], raw["instances"]):
         cells, empty = affgrasp.extract_windows(grid)
@@ -89,7 +87,7 @@ def source_seed(stage_seed: int, index: int) -> int:
     return stage_seed + 1000 * index
 
 
-NUM_AFF_LABELS = NONE_LABEL + 1
+NUM_AFF_LABELS = len(AFF_LABELS)
 BALANCE_BATCHES_PER_WEIGHT = 12
 
 
@@ -189,7 +187,10 @@ class BatchStream:
 
 
 def grids_tensor(grids: np.ndarray) -> torch.Tensor:
-    """(B, 50, 50, 50) uint8 grid indexed [x, y, z] → (B, 1, 50, 50, 50) float32, channels_last_3d."""
+    """(B, 50, 50, 50) uint8 grid indexed [x, y, z] → (B, 1, 50, 50, 50) float32, channels_last_3d.
+    (PyTorch is imported here: the data streams themselves need only numpy and affgrasp.)"""
+    import torch
+
     x = torch.from_numpy(np.ascontiguousarray(grids)).unsqueeze(1).float()
     return x.contiguous(memory_format=torch.channels_last_3d)
 

@@ -7,10 +7,10 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from data import Source, grids_tensor, test_samples
-from models import AFF_LABELS, CLASSES, SYMMETRIC_CLASSES, Net
+from train.data import Source, grids_tensor, test_samples
+from train.labels import AFF_LABELS, CLASSES, ORIENTATION_BIN_COUNT, SYMMETRIC_IDS
+from train.models import Net
 
-SYMMETRIC_IDS = [CLASSES.index(c) for c in SYMMETRIC_CLASSES]
 CHUNK = 25
 
 
@@ -39,7 +39,7 @@ def evaluate_co(net: Net, source: Source, limit: int) -> dict:
         for i, name in enumerate(CLASSES) if (classes == i).any()
     }
     # Within one bin either side (±10°): how far the misses are.
-    bin_error = np.minimum((po - orientations) % 36, (orientations - po) % 36)
+    bin_error = np.minimum((po - orientations) % ORIENTATION_BIN_COUNT, (orientations - po) % ORIENTATION_BIN_COUNT)
     return {
         "samples": int(len(classes)),
         "class_accuracy": float((pc == classes).mean()),

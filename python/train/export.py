@@ -8,13 +8,15 @@ from __future__ import annotations
 import hashlib
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import onnx
 import torch
 from safetensors.torch import save_file
 
-from models import Net
+if TYPE_CHECKING:  # only annotations: the engine's fixture script imports this module on its own
+    from train.models import Net
 
 CARD_VERSION = 1
 ONNX_TOLERANCE = 1e-5

@@ -13,20 +13,16 @@ from __future__ import annotations
 import torch
 import torch.nn as nn
 
-TASKS = ["cut", "poke", "pound", "pour", "support"]
-# AFF-CNN outputs: the tasks and "none" (windows whose parts afford nothing; docs/training.md).
-AFF_LABELS = [*TASKS, "none"]
-CLASSES = ["bottle", "can", "hammer", "knife", "mug", "pan", "pen", "screwdriver", "spoon", "wine_glass"]
-ORIENTATION_BINS = [str(10 * b) for b in range(36)]
-# Rotationally symmetric about z: their orientation bin is undefined, so its loss is masked.
-SYMMETRIC_CLASSES = ["bottle", "can", "wine_glass"]
-GRID = 50
+from train.labels import AFF_LABELS, CLASSES, GRID, ORIENTATION_BINS, SYMMETRIC_CLASSES, TASKS  # noqa: F401 (re-exported)
+
 HIDDEN = 64
 
 
-def architecture(kind: str) -> dict:
+def architecture(kind: str, pool_rounding: str = "ceil") -> dict:
     """The paper's architecture as a model-card ``architecture`` entry (Caffe's ceil rounding:
-    50 → conv 52 → pool 13 → conv 15 → pool 4, so the towers see 64·4³ = 4096 features)."""
+    50 → conv 52 → pool 13 → conv 15 → pool 4, so the towers see 64·4³ = 4096 features;
+    ``pool_rounding="floor"`` for PyTorch's default). Training and the CNN benchmark
+    (python/bench/bench_cnn.py) build their networks from it."""
     if kind == "aff-cnn":
         heads = [{"name": "affordance", "hidden": HIDDEN, "labels": AFF_LABELS}]
     elif kind == "co-cnn":
@@ -44,7 +40,7 @@ def architecture(kind: str) -> dict:
         "pool1": {"kernel": 4, "stride": 4},
         "conv2": conv(64),
         "pool2": {"kernel": 4, "stride": 4},
-        "pool_rounding": "ceil",
+        "pool_rounding": pool_rounding,
         "heads": heads,
     }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How much of the mug's partial-view orientation error is a handle the camera cannot see.
 
-    python python/train/mug_handle_views.py            # needs the affgrasp wheel, not PyTorch
+    cd python && python -m train.mug_handle_views      # needs the affgrasp module, not PyTorch
 
 A mug's body is rotationally symmetric about z, so its orientation bin is observable only through
 the handle. For the held-out partial views of mugs (test split, epoch 0, 300 objects per class
@@ -15,10 +15,11 @@ from pathlib import Path
 import numpy as np
 
 import affgrasp
+from train.labels import CLASSES, ORIENTATION_BIN_COUNT
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "assets" / "weights" / "co_cnn.json"
-MUG = affgrasp.CLASSES.index("mug")
-BINS = 36
+MUG = CLASSES.index("mug")
+BINS = ORIENTATION_BIN_COUNT
 
 
 def main() -> None:

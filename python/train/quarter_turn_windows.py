@@ -2,7 +2,7 @@
 """Whether the AFF-CNN gains from reading each sliding window in four quarter turns, as the
 CO-CNN does (``affgrasp_detect::classify``).
 
-    python python/train/quarter_turn_windows.py        # needs the affgrasp wheel, not PyTorch
+    cd python && python -m train.quarter_turn_windows   # needs the affgrasp module, not PyTorch
 
 For held-out objects (test split, epoch 0, 300 objects per class before the split) it draws 8
 windows per object as training does (``data.window_samples``), runs the shipped AFF-CNN on each
@@ -11,19 +11,14 @@ and compares the single pass with the mean of the four distributions: accuracy, 
 averaged over the labels present.
 """
 
-import sys
 from pathlib import Path
 
 import numpy as np
 
 import affgrasp
+from train.data import window_samples
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-
-from data import window_samples  # noqa: E402
-
-WEIGHTS = HERE.parents[1] / "assets" / "weights" / "aff_cnn.json"
+WEIGHTS = Path(__file__).resolve().parents[2] / "assets" / "weights" / "aff_cnn.json"
 WINDOWS = 640
 
 

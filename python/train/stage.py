@@ -14,10 +14,11 @@ import safetensors.torch
 import torch
 import torch.nn.functional as F
 
-from data import BatchStream, Source, grids_tensor, label_counts, mix, source_seed
-from models import CLASSES, SYMMETRIC_CLASSES, Net, architecture, copy_trunk
+from train import labels
+from train.data import BatchStream, Source, grids_tensor, label_counts, mix, source_seed
+from train.models import Net, architecture, copy_trunk
 
-SYMMETRIC_IDS = torch.tensor([CLASSES.index(c) for c in SYMMETRIC_CLASSES])
+SYMMETRIC_IDS = torch.tensor(labels.SYMMETRIC_IDS)
 CHECKPOINT_EVERY_S = 180.0
 
 

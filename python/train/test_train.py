@@ -11,15 +11,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 import torch
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
+from train.labels import CLASSES
+from train.models import Net, architecture, copy_trunk
+from train.stage import losses, orientation_loss, task_weights
 
-from models import CLASSES, Net, architecture, copy_trunk  # noqa: E402
-from stage import losses, orientation_loss, task_weights  # noqa: E402
-
-FIXTURES = HERE.parents[1] / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
+FIXTURES = Path(__file__).resolve().parents[2] / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
 
 
 @pytest.mark.parametrize("name", ["tiny_co_floor", "reduced_co_ceil", "tiny_aff_ceil", "reduced_aff_floor"])
@@ -64,8 +63,7 @@ def test_copy_trunk_copies_convolutions_only():
 
 
 def test_resumed_stream_continues_at_its_position():
-    pytest.importorskip("affgrasp")
-    from data import BatchStream, Source
+    from train.data import BatchStream, Source
 
     source = Source("crops", "train", 3, surface_points=3000)
     stream = BatchStream(source, batch_size=16, seed=1)
@@ -89,7 +87,7 @@ def test_export_writes_a_card_with_the_weights_hash(tmp_path):
     pytest.importorskip("onnxruntime")
     import hashlib
 
-    from export import export
+    from train.export import export
 
     torch.manual_seed(0)
     net = Net(architecture("aff-cnn"))
@@ -107,7 +105,7 @@ def test_export_writes_a_card_with_the_weights_hash(tmp_path):
 def test_stages_are_checked_and_a_subset_keeps_the_earlier_records(tmp_path):
     import argparse
 
-    import train_all
+    from train import train_all
 
     with pytest.raises(argparse.ArgumentTypeError, match="unknown stage"):
         train_all.parse_stages("aff,co_half")
@@ -121,9 +119,7 @@ def test_stages_are_checked_and_a_subset_keeps_the_earlier_records(tmp_path):
 
 
 def test_a_fine_tune_alone_starts_from_given_weights_and_finds_earlier_candidates_in_out(tmp_path, monkeypatch):
-    import sys
-
-    import train_all
+    from train import train_all
 
     monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", str(tmp_path / "out"), "--runs", str(tmp_path / "runs"),
                                       "--stages", "co_partial", "--init-co-partial", str(tmp_path / "shipped.safetensors")])
@@ -168,7 +164,7 @@ def test_a_weighted_affordance_loss_counts_rare_labels_more_and_logs_the_plain_o
 
 
 def test_aff_balance_must_be_a_non_negative_number(monkeypatch):
-    import train_all
+    from train import train_all
 
     for bad in ("-0.5", "nan"):
         monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", "x", "--aff-balance", bad])
@@ -180,8 +176,7 @@ def test_aff_balance_must_be_a_non_negative_number(monkeypatch):
 
 
 def test_label_counts_count_the_batches_training_starts_with():
-    pytest.importorskip("affgrasp")
-    from data import BALANCE_BATCHES_PER_WEIGHT, BatchStream, Source, label_counts
+    from train.data import BALANCE_BATCHES_PER_WEIGHT, BatchStream, Source, label_counts
 
     source = Source("crops", "train", 3, surface_points=3000)
     counts = label_counts([(source, 1)], batch_size=8, epoch=0, seed=7)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Trains CO-CNN and AFF-CNN end to end and exports them for the Rust engine.
 
-    python python/train/train_all.py --out assets/weights            # fresh run
-    python python/train/train_all.py --out assets/weights --resume   # continue after an interruption
+    cd python
+    python -m train.train_all --out ../assets/weights            # fresh run
+    python -m train.train_all --out ../assets/weights --resume   # continue after an interruption
 
 Stages (each checkpointed in RUNS/<stage>/, resumable), in this order:
   1. co_full     CO-CNN from scratch on full views, L = L_class + L_ort (symmetric classes masked)
@@ -31,19 +32,18 @@ import platform
 import sys
 from pathlib import Path
 
+import numpy as np
+import safetensors.torch
+import torch
+
+from train.data import Source, test_samples
+from train.evaluate import evaluate_aff, evaluate_co
+from train.export import export
+from train.models import Net, architecture
+from train.plot import plot_aff, plot_co, read_log
+from train.stage import StageConfig, run_stage
+
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-
-import numpy as np  # noqa: E402
-import safetensors.torch  # noqa: E402
-import torch  # noqa: E402
-
-from data import Source, test_samples  # noqa: E402
-from evaluate import evaluate_aff, evaluate_co  # noqa: E402
-from export import export  # noqa: E402
-from models import Net, architecture  # noqa: E402
-from plot import plot_aff, plot_co, read_log  # noqa: E402
-from stage import StageConfig, run_stage  # noqa: E402
 
 SHARES = {"co_full": 0.45, "co_partial": 0.25, "aff": 0.30}
 LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a stage
@@ -238,7 +238,7 @@ def main() -> None:
     configs = [c for c in stage_configs(a) if c.name in a.stages]
     check_starting_weights(a, configs)
     # A fresh run with these arguments reproduces the files (--resume only continues one).
-    command = " ".join(["python", "python/train/train_all.py", *(x for x in sys.argv[1:] if x != "--resume")])
+    command = " ".join(["python", "-m", "train.train_all", *(x for x in sys.argv[1:] if x != "--resume")])
     report = previous_report(a) if set(a.stages) != set(SHARES) else {"stages": {}, "co_cnn_candidates": {}, "exported": {}, "stage_commands": {}}
     report.update({
         "command": command,
