@@ -16,10 +16,10 @@
 //! order; they differ only in that the SIMD ones fuse each multiply-add (one rounding instead of
 //! two), so on one machine every result is reproducible whatever the thread count.
 //!
-//! Both SIMD versions are one algorithm: the macro `simd_kernels!` writes it once and is instantiated for
-//! each register type. They differ in register width and in how much they keep in flight (conv1:
-//! 2 or 4 outputs summed side by side; conv2: 6 rows × 16 or 6 rows × 64 channels), neither of
-//! which changes any result.
+//! Both SIMD versions are one algorithm, written once in the macro `simd_kernels!` and
+//! instantiated for each register type. They differ in register width and in how much they keep
+//! in flight (conv1: 2 or 4 outputs summed side by side; conv2: 6 rows × 16 or 6 rows × 64
+//! channels), neither of which changes any result.
 
 use super::conv2::BLOCK_ROWS;
 
