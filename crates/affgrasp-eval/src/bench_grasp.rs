@@ -4,8 +4,9 @@
 //! every point allowed and no approach cone). "Task respected" is judged by [`TaskVerdict`].
 
 use crate::real_meshes::read_manifest;
+use crate::report::{create_dir, write_file};
 use crate::stats::{fixed, quantile, rate};
-use crate::{EvalError, Progress, TaskVerdict};
+use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_dataset::{dataset_specs, DatasetPlan, Split};
@@ -289,24 +290,22 @@ impl GraspBenchReport {
     pub fn to_json(&self) -> String {
         serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
     }
+}
 
-    /// The summary as one line of JSON, keys sorted (`bench-grasp --json`).
-    pub fn summary_json(&self) -> String {
+impl Report for GraspBenchReport {
+    fn summary_json(&self) -> String {
         serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
     }
 
-    /// Writes `report.json` and `report.md` into `dir`.
-    pub fn write(&self, dir: &Path) -> Result<(), EvalError> {
-        std::fs::create_dir_all(dir).map_err(|source| EvalError::Write { path: dir.to_path_buf(), source })?;
-        for (name, text) in [("report.json", self.to_json()), ("report.md", self.to_markdown())] {
-            let path = dir.join(name);
-            std::fs::write(&path, text).map_err(|source| EvalError::Write { path, source })?;
-        }
-        Ok(())
+    /// `report.json` and `report.md`.
+    fn write(&self, dir: &Path) -> Result<(), EvalError> {
+        create_dir(dir)?;
+        write_file(dir, "report.json", self.to_json())?;
+        write_file(dir, "report.md", self.to_markdown())
     }
 
     /// The per-mesh table, the real meshes' summary line and the generated objects' table.
-    pub fn to_markdown(&self) -> String {
+    fn to_markdown(&self) -> String {
         let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" });
         let mut md = String::from("# affgrasp grasping benchmark\n\n## Real meshes (../shared/meshes)\n\n");
         md += "| mesh | task | class found | bin found (true) | grasp | contacts in O_t | approach error ° | ε | arm | held | drift mm | detect s | plan s | settle s | total s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

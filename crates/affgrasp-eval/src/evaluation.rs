@@ -8,7 +8,8 @@ use crate::classification::{predict, report, ClassificationReport};
 use crate::metrics::{ClassScores, Confusion};
 use crate::plots::{write_report_plots, ReportPlots};
 use crate::real_meshes::{evaluate_real_meshes, RealMeshResult};
-use crate::{EvalError, Progress};
+use crate::report::{create_dir, write_file};
+use crate::{EvalError, Progress, Report};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
@@ -312,11 +313,6 @@ impl EvalReport {
         serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
     }
 
-    /// The summary as one line of JSON, keys in sorted order (`affgrasp eval --json`).
-    pub fn summary_json(&self) -> String {
-        serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
-    }
-
     /// The thresholds to ship next to the weights ([`THRESHOLD_FILE`]); `command` is how the
     /// evaluation was run, recorded so a reader can regenerate them.
     pub fn threshold_file(&self, command: String) -> Result<ThresholdFile, EvalError> {
@@ -327,15 +323,22 @@ impl EvalReport {
             command,
         })
     }
+}
 
-    /// Writes `report.json`, `report.md` with its PNG plots, and [`THRESHOLD_FILE`] (copy it into
-    /// the weights folder to ship the thresholds; docs/training.md) into `dir`.
-    pub fn write(&self, dir: &Path) -> Result<(), EvalError> {
-        std::fs::create_dir_all(dir).map_err(|source| EvalError::Write { path: dir.to_path_buf(), source })?;
-        let write = |name: &str, text: String| {
-            let path = dir.join(name);
-            std::fs::write(&path, text).map_err(|source| EvalError::Write { path, source })
-        };
+impl Report for EvalReport {
+    fn summary_json(&self) -> String {
+        serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+    }
+
+    fn to_markdown(&self) -> String {
+        crate::evaluation_markdown::markdown(self)
+    }
+
+    /// `report.json`, `report.md` with its PNG plots, and [`THRESHOLD_FILE`] (copy it into the
+    /// weights folder to ship the thresholds; docs/training.md).
+    fn write(&self, dir: &Path) -> Result<(), EvalError> {
+        create_dir(dir)?;
+        let write = |name: &str, text: String| write_file(dir, name, text);
         write("report.json", self.to_json())?;
         let command = format!(
             "cargo run --release -- eval --objects-per-class {} --affordance-objects-per-class {}",

@@ -22,6 +22,7 @@ pub mod metrics;
 pub mod plots;
 mod progress;
 pub mod real_meshes;
+mod report;
 pub mod scenes;
 mod stats;
 mod task_respected;
@@ -38,4 +39,5 @@ pub use evaluation::{
     WindowsSection, EVAL_REPORT_VERSION,
 };
 pub use progress::{NoProgress, Progress};
+pub use report::Report;
 pub use task_respected::TaskVerdict;

@@ -215,6 +215,23 @@ impl GraspReport {
     }
 }
 
+impl ReportTimings {
+    /// Every stage but the total, in pipeline order, with its name as the JSON has it.
+    pub fn stages(&self) -> [(&'static str, f64); 9] {
+        [
+            ("load", self.load),
+            ("observe", self.observe),
+            ("voxelize", self.voxelize),
+            ("detect", self.detect),
+            ("classify", self.classify),
+            ("constraints", self.constraints),
+            ("plan", self.plan),
+            ("settle", self.settle),
+            ("log", self.log),
+        ]
+    }
+}
+
 impl GraspPose {
     fn of(run: &GraspRun) -> Option<Self> {
         let g = run.grasp()?;

@@ -3,7 +3,7 @@
 //! ([`affgrasp::eval::run_grasp_benchmark`]). Writes `report.json` and `report.md`.
 
 use super::progress::Bar;
-use super::CliError;
+use super::{finish_report, CliError};
 use affgrasp::eval::{run_grasp_benchmark, GraspBenchConfig};
 use affgrasp::pipeline::Pipeline;
 use std::path::PathBuf;
@@ -33,11 +33,5 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let bar = Bar::new("bench-grasp", 0, a.json);
     let report = run_grasp_benchmark(&pipeline, &config, &bar)?;
     bar.finish();
-    report.write(&a.out)?;
-    if a.json {
-        println!("{}", report.summary_json());
-    } else {
-        println!("{}", report.to_markdown());
-    }
-    Ok(())
+    finish_report(&report, &a.out, a.json)
 }

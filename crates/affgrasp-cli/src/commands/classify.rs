@@ -1,4 +1,6 @@
-use super::input::{object_points, ViewOptions};
+//! `affgrasp classify`: the CO-CNN's class and z-orientation of one object.
+
+use super::input::ObjectArgs;
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
 use affgrasp::detect::classify;
@@ -7,10 +9,8 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up.
-    input: PathBuf,
     #[command(flatten)]
-    view: ViewOptions,
+    object: ObjectArgs,
     /// Weights folder (uses its co_cnn.json).
     #[arg(long)]
     weights: Option<PathBuf>,
@@ -21,7 +21,7 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let co = load(&a.weights.unwrap_or_else(default_weights_dir), "co_cnn.json")?;
-    let cloud = object_points(&a.input, &a.view)?;
+    let cloud = a.object.points()?;
     let v = voxelize(&cloud)?;
     let c = classify(&co, &v.grid)?;
     let p = c.class_probabilities[c.class.index()];

@@ -1,4 +1,6 @@
-use super::input::{object_points, ViewOptions};
+//! `affgrasp detect`: per-point affordance scores of every task (the AFF-CNN over the sliding windows).
+
+use super::input::ObjectArgs;
 use super::models::{default_weights_dir, load};
 use super::{print_json, CliError};
 use affgrasp::core::Task;
@@ -9,13 +11,11 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres.
-    input: PathBuf,
+    #[command(flatten)]
+    object: ObjectArgs,
     /// Output: .ply (points with float properties score_cut … score_support) or .npy (N×5 float32 in task order).
     #[arg(long)]
     out: PathBuf,
-    #[command(flatten)]
-    view: ViewOptions,
     /// Weights folder (uses its aff_cnn.json).
     #[arg(long)]
     weights: Option<PathBuf>,
@@ -30,7 +30,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Err(CliError::Usage(format!("--out {} must end in .ply or .npy", a.out.display())));
     }
     let aff = load(&a.weights.unwrap_or_else(default_weights_dir), "aff_cnn.json")?;
-    let cloud = object_points(&a.input, &a.view)?;
+    let cloud = a.object.points()?;
     let v = voxelize(&cloud)?;
     let scores = affordance_scores(&aff, &v.grid)?.point_scores(&v.transform, cloud.points());
     if ext.as_deref() == Some("npy") {

@@ -4,7 +4,7 @@
 
 use super::models::default_weights_dir;
 use super::progress::Bar;
-use super::CliError;
+use super::{finish_report, CliError};
 use affgrasp::eval::{run_evaluation, EvalConfig, EvalModels};
 use std::path::PathBuf;
 
@@ -41,11 +41,5 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let bar = Bar::new("eval", 0, a.json);
     let report = run_evaluation(&models, &config, &bar)?;
     bar.finish();
-    report.write(&a.out)?;
-    if a.json {
-        println!("{}", report.summary_json());
-    } else {
-        println!("{}", report.to_markdown());
-    }
-    Ok(())
+    finish_report(&report, &a.out, a.json)
 }

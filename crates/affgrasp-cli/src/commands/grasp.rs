@@ -80,18 +80,6 @@ fn print_summary(r: &GraspReport) {
         }
         _ => println!("no grasp: {}", r.reason),
     }
-    let t = &r.timings_s;
-    let stages = [
-        ("load", t.load),
-        ("observe", t.observe),
-        ("voxelize", t.voxelize),
-        ("detect", t.detect),
-        ("classify", t.classify),
-        ("constraints", t.constraints),
-        ("plan", t.plan),
-        ("settle", t.settle),
-        ("log", t.log),
-    ];
-    let parts: Vec<String> = stages.iter().map(|(name, s)| format!("{name} {s:.3}")).collect();
-    println!("time: {:.2} s ({})", t.total, parts.join(", "));
+    let parts: Vec<String> = r.timings_s.stages().iter().map(|(name, s)| format!("{name} {s:.3}")).collect();
+    println!("time: {:.2} s ({})", r.timings_s.total, parts.join(", "));
 }

@@ -3,7 +3,16 @@
 use super::CliError;
 use affgrasp::geometry::{PointCloud, DENSE_SURFACE_POINTS};
 use affgrasp::pipeline::{Observation, View};
-use std::path::Path;
+use std::path::PathBuf;
+
+/// The object a command reads, and how it is seen.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ObjectArgs {
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up.
+    pub input: PathBuf,
+    #[command(flatten)]
+    pub view: ViewOptions,
+}
 
 /// How to see the input (shared by every command that reads an object).
 #[derive(Debug, Clone, Copy, clap::Args)]
@@ -33,8 +42,10 @@ impl ViewOptions {
     }
 }
 
-/// The observed cloud O of a mesh or cloud file ([`Observation::from_file`]).
-pub fn object_points(path: &Path, view: &ViewOptions) -> Result<PointCloud, CliError> {
-    let shell_voxel = affgrasp::pipeline::PipelineConfig::default().shell_voxel;
-    Ok(Observation::from_file(path, view.view(), shell_voxel)?.cloud)
+impl ObjectArgs {
+    /// The observed cloud O of the file ([`Observation::from_file`]).
+    pub fn points(&self) -> Result<PointCloud, CliError> {
+        let shell_voxel = affgrasp::pipeline::PipelineConfig::default().shell_voxel;
+        Ok(Observation::from_file(&self.input, self.view.view(), shell_voxel)?.cloud)
+    }
 }

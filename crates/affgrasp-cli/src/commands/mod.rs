@@ -67,6 +67,17 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
+/// Writes `report`'s files into `out` and prints its summary (`--json`) or its Markdown.
+fn finish_report(report: &impl affgrasp::eval::Report, out: &std::path::Path, json: bool) -> Result<(), CliError> {
+    report.write(out)?;
+    if json {
+        println!("{}", report.summary_json());
+    } else {
+        println!("{}", report.to_markdown());
+    }
+    Ok(())
+}
+
 /// Prints `value` as one line of JSON.
 fn print_json(value: &serde_json::Value) {
     println!("{}", serde_json::to_string(value).expect("JSON values serialise"));

@@ -1,4 +1,6 @@
-use super::input::{object_points, ViewOptions};
+//! `affgrasp voxelize`: the 50³ grid of one object, as a NumPy file.
+
+use super::input::ObjectArgs;
 use super::{print_json, CliError};
 use affgrasp::geometry::io::{write_npy, NpyArray};
 use affgrasp::voxel::{sliding_windows, voxelize, GRID};
@@ -6,10 +8,8 @@ use std::path::PathBuf;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres.
-    input: PathBuf,
     #[command(flatten)]
-    view: ViewOptions,
+    object: ObjectArgs,
     /// Output grid: a (50, 50, 50) uint8 .npy indexed [x, y, z].
     #[arg(long)]
     out: PathBuf,
@@ -19,7 +19,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let cloud = object_points(&a.input, &a.view)?;
+    let cloud = a.object.points()?;
     let v = voxelize(&cloud)?;
     write_npy(&a.out, &NpyArray::from_u8(vec![GRID, GRID, GRID], v.grid.cells()))?;
     let windows = sliding_windows();
@@ -27,7 +27,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let o = v.transform.origin;
     if a.json {
         print_json(&serde_json::json!({
-            "input": a.input, "out": a.out, "points": cloud.len(), "partial": a.view.partial,
+            "input": a.object.input, "out": a.out, "points": cloud.len(), "partial": a.object.view.partial,
             "occupied_voxels": v.grid.occupied_count(), "voxel_size_m": v.transform.voxel_size,
             "origin_m": [o.x, o.y, o.z], "windows": windows.len(), "non_empty_windows": occupied_windows,
         }));

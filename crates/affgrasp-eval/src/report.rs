@@ -1,0 +1,26 @@
+//! [`Report`]: what every long evaluation or benchmark hands to whoever ran it.
+
+use crate::EvalError;
+use std::path::Path;
+
+/// A finished evaluation or benchmark: a one-line JSON summary, the whole as Markdown, and its
+/// files (`report.json`, `report.md`, plots) in a folder.
+pub trait Report {
+    /// The headline numbers as one line of JSON, keys sorted (`--json`).
+    fn summary_json(&self) -> String;
+    /// The whole report as Markdown (`report.md`, and the command's output without `--json`).
+    fn to_markdown(&self) -> String;
+    /// Writes the report's files into `dir` (created if missing).
+    fn write(&self, dir: &Path) -> Result<(), EvalError>;
+}
+
+/// Writes `name` with `text` into `dir`.
+pub(crate) fn write_file(dir: &Path, name: &str, text: String) -> Result<(), EvalError> {
+    let path = dir.join(name);
+    std::fs::write(&path, text).map_err(|source| EvalError::Write { path, source })
+}
+
+/// Creates `dir` and its parents.
+pub(crate) fn create_dir(dir: &Path) -> Result<(), EvalError> {
+    std::fs::create_dir_all(dir).map_err(|source| EvalError::Write { path: dir.to_path_buf(), source })
+}
