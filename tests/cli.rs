@@ -205,7 +205,7 @@ const GRASP_KEYS: [&str; 10] = [
 #[test]
 fn grasp_prints_the_versioned_document_and_writes_a_log() {
     let dir = tempfile::tempdir().unwrap();
-    let log = dir.path().join("mug.mcap");
+    let log = dir.path().join("logs/mug.mcap");
     let out =
         affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
     // Deterministic in the seed: the bundled mug at seed 1 is grasped.
