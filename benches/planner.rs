@@ -5,7 +5,7 @@
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
 use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_main, Criterion};
 use std::hint::black_box;
 
 fn planner(c: &mut Criterion) {
@@ -22,5 +22,8 @@ fn planner(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, planner);
-criterion_main!(benches);
+// `criterion_group!` defines an undocumented `pub fn`; in a private module it is no public item.
+mod group {
+    criterion::criterion_group!(benches, super::planner);
+}
+criterion_main!(group::benches);

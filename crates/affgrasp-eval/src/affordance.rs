@@ -35,10 +35,13 @@ fn threshold_indices(thresholds: &[f32; 5]) -> Result<[usize; 5], EvalError> {
     Ok(k)
 }
 
-/// Counts per task and threshold.
+/// Voxel counts per task (in [`Task::ALL`] order) and per threshold of [`THRESHOLDS`], pooled
+/// over objects: everything the F1 values and ROC curves of Figs. 12 and 16 are computed from.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct AffordanceCounts {
     counts: [[BinaryCounts; THRESHOLDS.len()]; 5],
+    /// How many objects were added ([`Self::add_object`]), including those whose labels afford
+    /// none of the tasks and so add no voxel count.
     pub objects: usize,
 }
 
@@ -86,8 +89,8 @@ impl AffordanceCounts {
         RocPoint { threshold: THRESHOLDS[k], tpr, fpr, youden_j: tpr - fpr }
     }
 
-    /// The threshold with the largest macro-averaged Youden's J ([`Self::macro_roc`]; the first
-    /// on ties).
+    /// The threshold with the largest Youden's J of the macro-averaged ROC (the points of
+    /// [`AffordanceReport::roc`]; the first on ties).
     pub fn youden_threshold(&self) -> f32 {
         let j: Vec<f64> = (0..THRESHOLDS.len()).map(|k| self.macro_roc(k).youden_j).collect();
         let best = (1..j.len()).fold(0, |b, k| if j[k] > j[b] { k } else { b });
@@ -176,18 +179,30 @@ impl AffordanceCounts {
 /// F1, precision and recall of one task, and how many voxels truly afford it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TaskScore {
+    /// Per-voxel F1 at the task's threshold, 2·TP / (2·TP + FP + FN) over the occupied voxels of
+    /// the objects that afford the task; 0 when no voxel affords it.
     pub f1: f64,
+    /// TP / (TP + FP): the share of voxels scored above ε whose majority label is the task.
     pub precision: f64,
+    /// TP / (TP + FN): the share of the task's voxels scored above ε.
     pub recall: f64,
+    /// Occupied voxels whose majority label is the task (TP + FN), summed over objects; 0 means
+    /// the task does not occur and its F1 is left out of the mean.
     pub voxels: u64,
 }
 
-/// One point of the ROC.
+/// One point of the ROC over ε (Fig. 12). In [`AffordanceReport::roc`] the rates are
+/// macro-averaged over the tasks that occur; the plots also build one per task from a
+/// [`TaskPoint`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RocPoint {
+    /// The threshold ε, one of [`THRESHOLDS`]: a voxel is positive when its score exceeds it.
     pub threshold: f32,
+    /// True-positive rate (recall, sensitivity) in [0, 1].
     pub tpr: f64,
+    /// False-positive rate FP / (FP + TN) in [0, 1].
     pub fpr: f64,
+    /// Youden's J = `tpr − fpr`, in [−1, 1]; its largest value picks the single ε.
     pub youden_j: f64,
 }
 
@@ -195,9 +210,13 @@ pub struct RocPoint {
 /// which a threshold per task could be chosen.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TaskPoint {
+    /// The threshold ε, one of [`THRESHOLDS`].
     pub threshold: f32,
+    /// The task's per-voxel F1 at ε (the criterion of [`AffordanceCounts::f1_thresholds_per_task`]).
     pub f1: f64,
+    /// The task's true-positive rate (recall) at ε.
     pub tpr: f64,
+    /// The task's false-positive rate at ε.
     pub fpr: f64,
 }
 
@@ -210,10 +229,15 @@ pub struct AffordanceReport {
     pub overall_f1: f64,
     /// Mean of the F1 of the tasks that occur.
     pub mean_task_f1: f64,
+    /// Each task's scores at its threshold, keyed by task name (`"cut"`, `"poke"`, …): the bars
+    /// of Fig. 16. A task with `voxels == 0` did not occur.
     pub per_task: BTreeMap<String, TaskScore>,
+    /// The ROC of Fig. 12, one point per threshold of [`THRESHOLDS`] in increasing order, the
+    /// rates macro-averaged over the tasks that occur (independent of the chosen thresholds).
     pub roc: Vec<RocPoint>,
     /// Per task, its F1 and ROC point at every threshold of [`THRESHOLDS`].
     pub per_task_curves: BTreeMap<String, Vec<TaskPoint>>,
+    /// How many objects were counted ([`AffordanceCounts::objects`]).
     pub objects: usize,
 }
 

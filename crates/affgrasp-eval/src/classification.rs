@@ -5,9 +5,10 @@
 //! orientation metrics. The error in degrees is the smallest angle between the true and the
 //! predicted bin.
 //!
-//! Every sample is read both ways the detector can: as the pipeline does ([`classify`]: the mean
-//! over four quarter turns of the grid) and by the paper's single forward pass, so that the gain
-//! of the quarter turns is measured and the paper's inference stays comparable.
+//! Every sample is read both ways the detector can: as the pipeline does
+//! ([`affgrasp_detect::classify`]: the mean over four quarter turns of the grid) and by the
+//! paper's single forward pass, so that the gain of the quarter turns is measured and the paper's
+//! inference stays comparable.
 
 use crate::metrics::{ClassScores, Confusion};
 use crate::{EvalError, Progress};
@@ -21,11 +22,24 @@ use serde::Serialize;
 /// Class and orientation results over a set of samples.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClassificationReport {
+    /// Class accuracy and support-weighted / macro precision, recall and F1 over all samples
+    /// (Fig. 17).
     pub class: ClassScores,
+    /// The class confusion matrix (rows true, columns predicted), labels in
+    /// [`ObjectClass::ALL`] order: the heat map of Fig. 17.
     pub class_confusion: Confusion,
+    /// Orientation-bin accuracy and averaged scores, over the samples of classes with a defined
+    /// orientation only (Fig. 18). An exact bin match is required: a neighbouring bin counts as
+    /// wrong here.
     pub orientation: ClassScores,
+    /// The 36 × 36 orientation-bin confusion matrix, labelled by the bin's rotation about +z in
+    /// degrees (`"0"`, `"10"`, …, `"350"`), over the same samples: the heat map of Fig. 18.
     pub orientation_confusion: Confusion,
+    /// Mean angular error in degrees between true and predicted bin (0–180, a multiple of 10);
+    /// 0 when no sample has a defined orientation.
     pub orientation_error_deg_mean: f64,
+    /// Median of the same errors in degrees (the upper median for an even count); 0 when there
+    /// is none.
     pub orientation_error_deg_median: f64,
     /// Share of orientation estimates within one bin (10°) of the truth.
     pub orientation_within_10_deg: f64,
@@ -34,9 +48,14 @@ pub struct ClassificationReport {
 /// One sample's truth and prediction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prediction {
+    /// The class the sample was generated as.
     pub class: ObjectClass,
+    /// The orientation bin it was generated in (a rotation of 10°·bin about +z); meaningless,
+    /// and ignored by [`report`], for rotationally symmetric classes.
     pub orientation: OrientationBin,
+    /// The CO-CNN's class.
     pub predicted_class: ObjectClass,
+    /// The CO-CNN's orientation bin.
     pub predicted_orientation: OrientationBin,
 }
 

@@ -5,9 +5,14 @@ use serde::Serialize;
 /// True/false positives/negatives of one binary decision.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct BinaryCounts {
+    /// True positives: predicted positive, actually positive.
     pub tp: u64,
+    /// False positives: predicted positive, actually negative.
     pub fp: u64,
+    /// True negatives: predicted negative, actually negative.
     pub tn: u64,
+    /// False negatives: predicted negative, actually positive (`fn` is a keyword; the JSON key
+    /// is `fn_` too).
     pub fn_: u64,
 }
 
@@ -64,23 +69,33 @@ fn ratio(a: u64, b: u64) -> f64 {
 /// A square confusion matrix, `counts[actual][predicted]`.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Confusion {
+    /// The name of each row and column, in index order.
     pub labels: Vec<String>,
+    /// `labels.len()` rows of `labels.len()` counts: `counts[a][p]` samples of true label `a`
+    /// were predicted as `p`.
     pub counts: Vec<Vec<u64>>,
 }
 
 /// Per-label and averaged precision, recall and F1 plus accuracy.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClassScores {
+    /// Share of samples on the diagonal (0 for an empty matrix).
     pub accuracy: f64,
-    /// Averages weighted by each label's support (so weighted recall equals accuracy, as in the
-    /// paper's Figs. 17–18).
+    /// Precision averaged over labels weighted by each label's support (so weighted recall
+    /// equals accuracy, as in the paper's Figs. 17–18).
     pub precision: f64,
+    /// Recall averaged with the same weights: [`Self::accuracy`] up to rounding.
     pub recall: f64,
+    /// Per-label F1 averaged with the same weights (not the F1 of the averaged precision and
+    /// recall).
     pub f1: f64,
-    /// Unweighted means over labels that occur.
+    /// Unweighted mean over the labels that occur (support > 0) of their precision.
     pub macro_precision: f64,
+    /// Unweighted mean of their recall.
     pub macro_recall: f64,
+    /// Unweighted mean of their F1.
     pub macro_f1: f64,
+    /// Samples counted (the matrix's total).
     pub samples: u64,
 }
 

@@ -21,13 +21,22 @@ pub const SURFACE_POINTS: usize = 30_000;
 /// One real mesh's results.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RealMeshResult {
+    /// The labelled PLY that was evaluated ([`ManifestEntry::labels`]), relative to the
+    /// manifest's folder.
     pub file: String,
+    /// The manifest's class name.
     pub class: String,
+    /// The CO-CNN's class name (four quarter turns, as the pipeline reads it).
     pub predicted_class: String,
+    /// Whether the two classes agree.
     pub class_correct: bool,
-    /// `None` for rotationally symmetric classes.
+    /// The manifest's orientation bin (a rotation of 10°·bin about +z, `0..36`); `None` for
+    /// rotationally symmetric classes.
     pub orientation_bin: Option<usize>,
+    /// The CO-CNN's orientation bin, `0..36` (reported even for symmetric classes).
     pub predicted_orientation_bin: usize,
+    /// The smallest angle between true and predicted bin in degrees (0–180); `None` where the
+    /// orientation is undefined.
     pub orientation_error_deg: Option<f64>,
     /// Pooled F1 over the tasks its parts afford, each at its evaluation threshold.
     pub affordance_f1: f64,
@@ -45,8 +54,9 @@ pub struct ManifestEntry {
     pub file: String,
     /// The same mesh as PLY with a per-vertex affordance label.
     pub labels: String,
+    /// The true class by name (`"mug"`, `"knife"`, …, as [`ObjectClass`] parses it).
     pub class: String,
-    /// `None` for rotationally symmetric classes.
+    /// The true orientation bin, `0..36`; `None` for rotationally symmetric classes.
     pub orientation_bin: Option<u32>,
 }
 

@@ -1,3 +1,8 @@
+//! The evaluation's counting on hand-built grids and votes and on one generated knife: per-voxel
+//! affordance counts, F1 and ROC with a threshold per task, the sliding windows' true labels and
+//! their perfect-classifier ceiling, and the class and orientation metrics (symmetric classes
+//! left out of orientation).
+
 use affgrasp_cnn::{Architecture, CnnModel, NetworkWeights, PoolRounding};
 use affgrasp_core::OrientationBin;
 use affgrasp_core::{ObjectClass, Task};

@@ -20,7 +20,9 @@ pub const BARS_HEIGHT: u32 = 360;
 /// A grouped bar chart.
 #[derive(Debug, Clone, Copy)]
 pub struct Bars<'a> {
+    /// Drawn centred at the top; the image widens to fit it.
     pub title: &'a str,
+    /// The y axis' title, drawn upright left of the [0, 1] axis (e.g. `"F1"`).
     pub y_label: &'a str,
     /// One group of bars per category, left to right.
     pub categories: &'a [String],

@@ -29,10 +29,12 @@ impl Canvas {
         Self { width, height, rgb: background.repeat(n) }
     }
 
+    /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.width
     }
 
+    /// Height in pixels.
     pub fn height(&self) -> u32 {
         self.height
     }

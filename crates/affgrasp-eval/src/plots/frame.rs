@@ -17,9 +17,13 @@ pub const MUTED: Rgb = [150, 150, 150];
 /// The pixel rectangle the data is drawn in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Area {
+    /// Column of the area's first pixel, from the image's left edge.
     pub left: u32,
+    /// Row of the area's first pixel, from the image's top edge (rows grow downwards).
     pub top: u32,
+    /// Width in pixels; x = 1 maps to column `left + width − 1`.
     pub width: u32,
+    /// Height in pixels; y = 0 maps to row `top + height − 1`.
     pub height: u32,
 }
 
@@ -34,10 +38,12 @@ impl Area {
         i64::from(self.top) + ((1.0 - y) * f64::from(self.height - 1)).round() as i64
     }
 
+    /// The first column right of the area (`left + width`, exclusive).
     pub fn right(&self) -> i64 {
         i64::from(self.left + self.width)
     }
 
+    /// The first row below the area (`top + height`, exclusive), where the x axis' ticks start.
     pub fn bottom(&self) -> i64 {
         i64::from(self.top + self.height)
     }
@@ -46,7 +52,9 @@ impl Area {
 /// A rendered chart and where its data area lies (so callers and tests can find the data).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Chart {
+    /// The whole image: title, axes, legend and data.
     pub canvas: Canvas,
+    /// Where the data is drawn within it; [`Area::px`] and [`Area::py`] find a value's pixel.
     pub area: Area,
 }
 

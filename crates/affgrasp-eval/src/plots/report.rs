@@ -15,14 +15,19 @@ use std::path::Path;
 /// What the report's plots are drawn from.
 #[derive(Debug, Clone, Copy)]
 pub struct ReportPlots<'a> {
+    /// Affordance results on the test objects' full views: their macro ROC (Fig. 12) and their
+    /// per-task F1 (Fig. 16).
     pub affordance_full: &'a AffordanceReport,
+    /// The same on partial views.
     pub affordance_partial: &'a AffordanceReport,
     /// The training objects' ROC macro-averaged over tasks, and the one ε its Youden's J chose.
     pub threshold_roc_train: &'a [RocPoint],
+    /// That single ε, ringed on all three curves of `roc.png`; one of the ROC's thresholds.
     pub single_epsilon: f32,
     /// The training objects' curves per task, and each task's ε chosen on them (in
     /// [`Task::ALL`] order): the thresholds the report's F1 values use.
     pub per_task_curves_train: &'a BTreeMap<String, Vec<TaskPoint>>,
+    /// Each task's ε, in [`Task::ALL`] order, ringed on its curve in `roc_per_task.png`.
     pub thresholds: &'a [f32; 5],
     /// `(training views, test views, results)`, e.g. `("full", "partial", …)`; the view names
     /// go into file names, so they may hold only ASCII letters, digits, `-` and `_`.
@@ -32,7 +37,9 @@ pub struct ReportPlots<'a> {
 /// One written plot: its file name (inside the folder) and a caption for the report.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PlotFile {
+    /// The PNG's file name, e.g. `"roc.png"`, relative to the folder it was written to.
     pub file: String,
+    /// One line for `report.md` saying what the plot shows and which paper figure it mirrors.
     pub caption: String,
 }
 

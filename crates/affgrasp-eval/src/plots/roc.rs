@@ -24,8 +24,12 @@ const SAME_THRESHOLD: f32 = 1e-6;
 /// One curve of an ROC plot and the threshold ringed on it.
 #[derive(Debug, Clone, Copy)]
 pub struct RocCurve<'a> {
+    /// The legend entry.
     pub name: &'a str,
+    /// The curve's points in any order (drawn sorted by threshold); only their FPR, TPR and
+    /// threshold are used, each rate in [0, 1].
     pub points: &'a [RocPoint],
+    /// The ε to ring; one of the points must have this threshold (within 10⁻⁶).
     pub chosen: f32,
 }
 
@@ -33,8 +37,11 @@ pub struct RocCurve<'a> {
 /// thresholds were chosen).
 #[derive(Debug, Clone, Copy)]
 pub struct Roc<'a> {
+    /// Drawn centred at the top; the image widens to fit it.
     pub title: &'a str,
+    /// The curves, coloured by [`super::SERIES`] in order, so at most that many.
     pub curves: &'a [RocCurve<'a>],
+    /// The legend entry of the rings, e.g. `"each task's ε (max F1)"`.
     pub ring_label: &'a str,
     /// Also mark each curve's point of largest Youden's J (the lowest threshold on ties) with a
     /// black square, for plots whose rings were chosen otherwise.
