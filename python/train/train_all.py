@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import sys
 from pathlib import Path
@@ -238,7 +239,11 @@ def main() -> None:
     configs = [c for c in stage_configs(a) if c.name in a.stages]
     check_starting_weights(a, configs)
     # A fresh run with these arguments reproduces the files (--resume only continues one).
-    command = " ".join(["python", "-m", "train.train_all", *(x for x in sys.argv[1:] if x != "--resume")])
+    # Relative paths in the arguments are relative to where the run started.
+    where = os.path.relpath(Path.cwd(), HERE.parents[1])
+    command = ("" if where == "." else f"cd {where} && ") + " ".join(
+        ["python", "-m", "train.train_all", *(x for x in sys.argv[1:] if x != "--resume")]
+    )
     report = previous_report(a) if set(a.stages) != set(SHARES) else {"stages": {}, "co_cnn_candidates": {}, "exported": {}, "stage_commands": {}}
     report.update({
         "command": command,
