@@ -119,7 +119,7 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
         affgrasp(&["detect", mesh.to_str().unwrap(), "--out", scores.to_str().unwrap(), "--weights", weights.to_str().unwrap(), "--json"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let array = affgrasp::geometry::io::read_npy(&scores).unwrap();
-    assert_eq!(array.shape, vec![30_000, 5]);
+    assert_eq!(array.shape, vec![affgrasp::geometry::DENSE_SURFACE_POINTS, 5]);
     let ply = dir.path().join("scores.ply");
     let out =
         affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);

@@ -1,6 +1,6 @@
 use crate::DatasetError;
 use affgrasp_core::{ObjectClass, OrientationBin};
-use affgrasp_geometry::{partial_view, rotate_about_z, sample_surface, viewpoint_on_sphere, CameraParams, Point};
+use affgrasp_geometry::{partial_view, rotate_about_z, sample_surface, viewpoint_on_sphere, CameraParams, Point, DENSE_SURFACE_POINTS};
 use affgrasp_voxel::{voxel_labels, voxelize, GridTransform, VoxelGrid};
 
 /// How an object is seen.
@@ -46,7 +46,7 @@ pub struct SampleParams {
 
 impl Default for SampleParams {
     fn default() -> Self {
-        Self { surface_points: 30_000, camera: CameraParams::default() }
+        Self { surface_points: DENSE_SURFACE_POINTS, camera: CameraParams::default() }
     }
 }
 

@@ -10,13 +10,10 @@ use affgrasp_cnn::CnnModel;
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_detect::{affordance_scores, classify};
 use affgrasp_geometry::io::read_ply;
-use affgrasp_geometry::{sample_surface, TriMesh};
+use affgrasp_geometry::{sample_surface, TriMesh, DENSE_SURFACE_POINTS};
 use affgrasp_voxel::{voxel_labels, voxelize};
 use serde::Serialize;
 use std::path::Path;
-
-/// Points sampled on each real mesh.
-pub const SURFACE_POINTS: usize = 30_000;
 
 /// One real mesh's results.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -86,7 +83,7 @@ fn evaluate_one(
     let bad = |reason: &str| EvalError::Manifest { path: dir.join(&entry.labels), reason: reason.to_string() };
     let vertex_labels = ply.labels.clone().ok_or_else(|| bad("no per-vertex label"))?;
     let mesh = TriMesh::new(ply.points, ply.faces.ok_or_else(|| bad("no faces"))?)?;
-    let samples = sample_surface(&mesh, SURFACE_POINTS, 0)?;
+    let samples = sample_surface(&mesh, DENSE_SURFACE_POINTS, 0)?;
     let point_labels: Vec<u8> = samples
         .faces
         .iter()

@@ -17,7 +17,7 @@ fn mug() -> affgrasp_geometry::TriMesh {
 #[test]
 fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let p = pipeline();
-    let obs = Observation::of_mesh(&mug(), View::Full { points: 30_000, seed: 1 }, p.config().shell_voxel).unwrap();
+    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
     let run = p.grasp(&obs, Task::Pour, 4).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Mug);
     let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
@@ -64,7 +64,7 @@ fn a_threshold_file_with_a_field_it_does_not_know_is_an_error_naming_it() {
 #[test]
 fn a_task_the_detected_class_does_not_afford_is_a_reason_not_an_error() {
     let p = pipeline();
-    let obs = Observation::of_mesh(&mug(), View::Full { points: 30_000, seed: 1 }, p.config().shell_voxel).unwrap();
+    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
     let run = p.plan(&obs, Task::Cut, 0).unwrap();
     assert!(run.grasp().is_none() && run.plan.is_none() && run.allowed.is_empty());
     assert_eq!(run.reason(), "the detected class mug does not afford cut");
@@ -192,7 +192,7 @@ fn the_voxel_shell_of_a_solid_block_is_closed() {
 fn an_avoided_part_never_leaves_the_hand_nothing_to_hold() {
     let p = pipeline();
     let pan = affgrasp_synth::generate(ObjectClass::Pan, 5).unwrap().mesh;
-    let obs = Observation::of_mesh(&pan, View::Full { points: 30_000, seed: 2 }, p.config().shell_voxel).unwrap();
+    let obs = Observation::of_mesh(&pan, View::full(2), p.config().shell_voxel).unwrap();
     let run = p.plan(&obs, Task::Support, 0).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Pan);
     let allowed = run.allowed.iter().filter(|&&a| a).count();
