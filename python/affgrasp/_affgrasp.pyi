@@ -534,8 +534,8 @@ class Pipeline:
         """Algorithm 1 without physics: detection, classification, O_t and D, and the fingertip
         planner seeded by ``seed`` (also the surface sampling's seed). A class that does not
         afford the task, or no grasp found, is a result with ``found == False`` and a
-        ``reason``, not an error. ``log`` writes the run as an MCAP file (its folder must
-        exist). The object and the other options as for ``detect``."""
+        ``reason``, not an error. ``log`` writes the run as an MCAP file, creating its folder
+        when it is missing. The object and the other options as for ``detect``."""
     def grasp(
         self,
         mesh_or_points: _Object,

@@ -206,7 +206,7 @@ def test_bad_input_raises_clear_errors(pipeline, mug, tmp_path):
         (lambda: pipeline.plan(points[:3], "pour"), affgrasp.GeometryInputError, "at least 4 points"),
         (lambda: pipeline.detect(points.tolist(), "pour"), TypeError, "got list"),
         (lambda: pipeline.grasp(tmp_path / "missing.obj", "pour"), FileNotFoundError, "missing.obj"),
-        (lambda: pipeline.plan(points, "pour", log=tmp_path / "no" / "dir.mcap"), FileNotFoundError, "log file"),
+        (lambda: pipeline.plan(points, "pour", log=cloud_file / "log.mcap"), OSError, "log's folder"),
         (lambda: affgrasp.Pipeline(weights=tmp_path / "none"), FileNotFoundError, "weights folder"),
         (lambda: affgrasp.Pipeline(weights=tmp_path), affgrasp.PipelineError, "affordance_threshold.json"),
         (lambda: affgrasp.Pipeline(affordance_thresholds=1.5), affgrasp.PipelineError, r"affordance threshold: must lie in \[0, 1\), got 1.5"),
@@ -357,7 +357,7 @@ def test_log_writes_a_valid_mcap_of_the_run(pipeline, mug, tmp_path):
     cls = next(json.loads(m.data) for _, c, m in messages if c.topic == "/detect/classification")
     assert cls["class"] == r.class_name
 
-    plan_path = tmp_path / "plan.mcap"
+    plan_path = tmp_path / "new" / "folder" / "plan.mcap"  # the folder is created, as by `grasp --log`
     planned = pipeline.plan(mug, "pour", log=str(plan_path))
     plan_messages = read_log(plan_path)
     assert_every_message_valid(plan_messages)

@@ -13,7 +13,7 @@ use affgrasp_pipeline::{log_run, GraspReport, GraspRequest, GraspRun, Observatio
 use affgrasp_robot::HandJoints;
 use detection::{Classification, Detection, ScoresOf};
 use input::{Object, ViewRequest};
-use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError};
 use pyo3::prelude::*;
 use result::{GraspResult, SettleResult};
 use std::collections::BTreeMap;
@@ -148,7 +148,8 @@ impl Pipeline {
     /// Algorithm 1 without physics: detection, classification, O_t and D, the fingertip
     /// planner seeded by `seed` (also the surface sampling's seed for a mesh). A class that does
     /// not afford the task, or no grasp found, is a result with `found == False` and a `reason`.
-    /// `log` writes the run as an MCAP file. The object and the other options as for `detect`.
+    /// `log` writes the run as an MCAP file (creating its folder). The object and the other
+    /// options as for `detect`.
     #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
@@ -214,6 +215,7 @@ impl Pipeline {
             .py_err()?;
             let clock = Instant::now();
             if let Some(path) = &log {
+                create_parent(path)?;
                 self.write_log(path, &observation, &run).py_err()?;
             }
             let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
@@ -228,5 +230,16 @@ impl Pipeline {
         log_run(&mut logger, observation, run, &self.inner.robot().sdh)?;
         logger.finish()?;
         Ok(())
+    }
+}
+
+/// Creates the folder the log will be written in when it is missing, as `affgrasp grasp --log`
+/// does (`Pipeline::grasp_file`); a folder that cannot be made is an `OSError`.
+fn create_parent(path: &Path) -> PyResult<()> {
+    match path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        Some(dir) => {
+            std::fs::create_dir_all(dir).map_err(|e| PyOSError::new_err(format!("cannot create the log's folder {}: {e}", dir.display())))
+        }
+        None => Ok(()),
     }
 }
