@@ -3,7 +3,6 @@
 #![allow(dead_code)]
 
 use affgrasp_geometry::{Point, TriMesh};
-use std::path::PathBuf;
 
 /// A closed axis-aligned box centred at the origin, outward-facing triangles.
 pub fn cube(half: [f64; 3]) -> TriMesh {
@@ -28,17 +27,8 @@ pub fn cube(half: [f64; 3]) -> TriMesh {
     TriMesh::new(v, faces).unwrap()
 }
 
-/// `../shared/meshes` beside the repository. When it is missing: a panic under CI (`CI=true`),
-/// where the real-mesh checks must run; elsewhere `None`, after a note on stderr that the calling
-/// test is skipped.
-pub fn shared_meshes() -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var("CI").is_ok_and(|ci| ci == "true") {
-        panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-    }
-    eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-    None
-}
+#[path = "../../../tests/support/shared_meshes.rs"]
+mod shared;
+// Like the fixtures above, only the test files that read the real meshes use it.
+#[allow(unused_imports)]
+pub use shared::shared_meshes;

@@ -69,8 +69,12 @@ pub(crate) fn decompose(mesh: &TriMesh, params: &SettleParams) -> Result<ObjectS
 
 #[cfg(test)]
 mod tests {
+    mod shared {
+        include!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/support/shared_meshes.rs"));
+    }
     use super::*;
     use affgrasp_geometry::Point;
+    use shared::shared_meshes;
 
     /// The 12 triangles of an axis-aligned box, outward-facing, optionally without its top.
     fn box_mesh(h: [f64; 3], open_top: bool) -> TriMesh {
@@ -106,21 +110,6 @@ mod tests {
         let shape = decompose(&mesh, &SettleParams::default()).unwrap();
         assert!(shape.parts >= 1);
         assert!(shape.volume > 0.0 && shape.volume < 2.0 * 0.06 * 0.04 * 0.1, "{}", shape.volume);
-    }
-
-    /// `../shared/meshes` beside the repository. When it is missing: a panic under CI
-    /// (`CI=true`), where the real scans must be checked; elsewhere `None`, after a note on stderr
-    /// that the test is skipped.
-    fn shared_meshes() -> Option<std::path::PathBuf> {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
-        if dir.is_dir() {
-            return Some(dir);
-        }
-        if std::env::var("CI").is_ok_and(|ci| ci == "true") {
-            panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-        }
-        eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-        None
     }
 
     /// The real scans beside the repository (`../shared/meshes`): each decomposes, and the hulls

@@ -4,25 +4,15 @@
 
 use affgrasp_core::ObjectClass;
 use affgrasp_synth::generate;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+
+#[path = "../../../tests/support/shared_meshes.rs"]
+mod shared;
+use shared::shared_meshes as meshes_dir;
 
 const SEEDS: u64 = 300;
 /// Slack on the generated span: a real mesh may lie up to 10 % beyond the extreme instances.
 const SLACK: f64 = 0.10;
-
-/// `../shared/meshes` beside the repository. When it is missing: a panic under CI (`CI=true`),
-/// where the comparison must run; elsewhere `None`, after a note on stderr that the test is skipped.
-fn meshes_dir() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/meshes");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    if std::env::var("CI").is_ok_and(|ci| ci == "true") {
-        panic!("CI=true, but the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-    }
-    eprintln!("skipped: the real meshes folder ../shared/meshes ({}) is missing", dir.display());
-    None
-}
 
 /// Vertices of an OBJ file (only the `v` lines matter for extents).
 fn obj_vertices(path: &Path) -> Vec<[f64; 3]> {
