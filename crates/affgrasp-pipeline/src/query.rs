@@ -2,7 +2,7 @@
 //! settle, log, report.
 
 use crate::{log_run, GraspReport, GraspRequest, GraspRun, Observation, Pipeline, PipelineError};
-use affgrasp_log::McapLogger;
+use affgrasp_log::{LogError, McapLogger};
 use std::path::Path;
 use std::time::Instant;
 
@@ -21,10 +21,7 @@ impl Pipeline {
         let run = self.grasp(&observation, request.task, request.seed)?;
         let clock = Instant::now();
         if let Some(path) = request.log {
-            create_parent(path)?;
-            let mut log = McapLogger::create(path)?;
-            log_run(&mut log, &observation, &run, &self.robot().sdh)?;
-            log.finish()?;
+            self.write_log(path, &observation, &run)?;
         }
         let log_s = clock.elapsed().as_secs_f64();
         let report = GraspReport::new(request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
@@ -32,10 +29,16 @@ impl Pipeline {
     }
 }
 
-/// Creates the folder `path` will be written in, if it has one that is missing.
-fn create_parent(path: &Path) -> Result<(), PipelineError> {
-    match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(dir) => std::fs::create_dir_all(dir).map_err(|e| PipelineError::File { path: dir.to_path_buf(), reason: e.to_string() }),
-        None => Ok(()),
+impl Pipeline {
+    /// Writes everything `run` holds about `observation` as an MCAP log at `path` ([`log_run`]),
+    /// creating the log's folder when it is missing.
+    pub fn write_log(&self, path: &Path, observation: &Observation, run: &GraspRun) -> Result<(), PipelineError> {
+        if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|source| LogError::Io { path: format!("{} (the log's folder)", dir.display()), source })?;
+        }
+        let mut log = McapLogger::create(path)?;
+        log_run(&mut log, observation, run, &self.robot().sdh)?;
+        log.finish()?;
+        Ok(())
     }
 }

@@ -8,16 +8,15 @@ mod result;
 
 use crate::errors::OrPyErr;
 use affgrasp_core::Task;
-use affgrasp_log::McapLogger;
-use affgrasp_pipeline::{log_run, GraspReport, GraspRequest, GraspRun, Observation, TaskThresholds};
+use affgrasp_pipeline::{GraspReport, GraspRequest, TaskThresholds};
 use affgrasp_robot::HandJoints;
 use detection::{Classification, Detection, ScoresOf};
 use input::{Object, ViewRequest};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError};
+use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
 use pyo3::prelude::*;
 use result::{GraspResult, SettleResult};
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -215,31 +214,12 @@ impl Pipeline {
             .py_err()?;
             let clock = Instant::now();
             if let Some(path) = &log {
-                create_parent(path)?;
-                self.write_log(path, &observation, &run).py_err()?;
+                self.inner.write_log(path, &observation, &run).py_err()?;
             }
             let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
             let request = GraspRequest { input: object.path(), task, view: view.view(), seed: view.seed, log: log.as_deref() };
             let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
             Ok(GraspResult::new(run, report, observation.cloud.points().to_vec(), observation.collision_source))
         })
-    }
-
-    fn write_log(&self, path: &Path, observation: &Observation, run: &GraspRun) -> Result<(), affgrasp_pipeline::PipelineError> {
-        let mut logger = McapLogger::create(path)?;
-        log_run(&mut logger, observation, run, &self.inner.robot().sdh)?;
-        logger.finish()?;
-        Ok(())
-    }
-}
-
-/// Creates the folder the log will be written in when it is missing, as `affgrasp grasp --log`
-/// does (`Pipeline::grasp_file`); a folder that cannot be made is an `OSError`.
-fn create_parent(path: &Path) -> PyResult<()> {
-    match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(dir) => {
-            std::fs::create_dir_all(dir).map_err(|e| PyOSError::new_err(format!("cannot create the log's folder {}: {e}", dir.display())))
-        }
-        None => Ok(()),
     }
 }
