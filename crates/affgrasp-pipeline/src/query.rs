@@ -34,7 +34,8 @@ impl Pipeline {
     /// creating the log's folder when it is missing.
     pub fn write_log(&self, path: &Path, observation: &Observation, run: &GraspRun) -> Result<(), PipelineError> {
         if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|source| LogError::Io { path: format!("{} (the log's folder)", dir.display()), source })?;
+            std::fs::create_dir_all(dir)
+                .map_err(|source| LogError::Io { path: format!("{} (the log's folder)", dir.display()), source })?;
         }
         let mut log = McapLogger::create(path)?;
         log_run(&mut log, observation, run, &self.robot().sdh)?;
