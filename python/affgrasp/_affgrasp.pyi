@@ -27,6 +27,7 @@ __all__ = [
     "Dataset",
     "DatasetGenerationError",
     "Detection",
+    "EvaluationError",
     "GRID",
     "GeometryInputError",
     "GraspQualityError",
@@ -45,6 +46,9 @@ __all__ = [
     "VocabularyInputError",
     "VoxelGridError",
     "__version__",
+    "bench_grasp",
+    "bench_planner",
+    "evaluate",
     "extract_windows",
     "ferrari_canny",
     "load_mesh",
@@ -126,6 +130,10 @@ class CnnModelError(AffgraspError):
 class PipelineError(AffgraspError):
     """A pipeline that cannot be loaded or configured (weights, thresholds), or a stage that
     failed on usable input."""
+
+class EvaluationError(AffgraspError):
+    """An evaluation or benchmark that cannot run: bad settings, a malformed mesh manifest, a
+    plot that cannot be drawn."""
 
 # --- geometry -----------------------------------------------------------------------------
 
@@ -549,3 +557,39 @@ class Pipeline:
     ) -> GraspResult:
         """``plan``, then the rapier settling check of the grasp when one was found
         (``GraspResult.settle``); the same arguments."""
+
+# --- evaluation and benchmarks --------------------------------------------------------------
+
+def evaluate(
+    weights: _Path,
+    *,
+    objects_per_class: int = 1000,
+    affordance_objects_per_class: int = 100,
+    meshes: _Path | None = None,
+    out: _Path | None = None,
+) -> dict[str, Any]:
+    """The paper's evaluation (``affgrasp eval``) with the networks of the folder ``weights``
+    (aff_cnn.json, co_cnn_full.json, co_cnn_partial.json, co_cnn.json): thresholds chosen on
+    training objects, affordance F1 and ROC, class and orientation accuracy on the held-out test
+    split, and the real meshes of ``meshes`` (default ``../shared/meshes``; skipped without a manifest.json). ``out`` writes
+    report.json, report.md, the plots and affordance_threshold.json there. Returns report.json as
+    a dict (its ``summary`` is ``affgrasp eval --json``). Releases the GIL; minutes at the default
+    sizes."""
+
+def bench_planner(*, instances: int = 2, rotations: int = 2, seed: int = 0, ablations: bool = True) -> dict[str, Any]:
+    """The planner alone on generated scenes of every (class, task) pair with their true
+    constraints, and with ``ablations`` the paper's Fig. 19 ablations (``affgrasp
+    bench-planner --json``): the report with every run. Deterministic in ``seed``."""
+
+def bench_grasp(
+    *,
+    weights: _Path | None = None,
+    meshes: _Path | None = None,
+    instances: int = 5,
+    seed: int = 0,
+    out: _Path | None = None,
+) -> dict[str, Any]:
+    """The whole pipeline with the physics check (``affgrasp bench-grasp``) on the real meshes of
+    ``meshes`` (default ``../shared/meshes``) and on ``instances`` held-out generated objects per class, with and without the
+    task constraints; bundled weights unless ``weights``. ``out`` writes report.json and
+    report.md there. Returns report.json as a dict."""

@@ -26,12 +26,12 @@ pub enum EvalError {
     #[error(transparent)]
     Vocabulary(#[from] affgrasp_core::VocabularyError),
     /// A network of the weights folder could not be loaded.
-    #[error("cannot load model {path}: {reason}")]
+    #[error("cannot load model {path}: {source}")]
     Model {
         /// The model card.
         path: PathBuf,
         /// Why.
-        reason: String,
+        source: affgrasp_cnn::CnnError,
     },
     /// A report could not be written.
     #[error("cannot write {path}: {source}")]

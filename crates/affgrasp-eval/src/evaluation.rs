@@ -57,7 +57,7 @@ impl EvalModels {
     pub fn load(dir: &Path) -> Result<Self, EvalError> {
         let load = |name: &str| {
             let path = dir.join(name);
-            CnnModel::load(&path).map_err(|e| EvalError::Model { path, reason: e.to_string() })
+            CnnModel::load(&path).map_err(|source| EvalError::Model { path, source })
         };
         Ok(EvalModels {
             aff: load("aff_cnn.json")?,

@@ -28,6 +28,13 @@ create_exception!(
     "A pipeline that cannot be loaded or configured, or a stage that failed on usable input."
 );
 
+create_exception!(
+    affgrasp,
+    EvaluationError,
+    AffgraspError,
+    "An evaluation or benchmark that cannot run: bad settings, a malformed mesh manifest, a plot that cannot be drawn."
+);
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("AffgraspError", py.get_type::<AffgraspError>())?;
@@ -39,6 +46,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("GraspQualityError", py.get_type::<GraspQualityError>())?;
     m.add("DatasetGenerationError", py.get_type::<DatasetGenerationError>())?;
     m.add("PipelineError", py.get_type::<PipelineError>())?;
+    m.add("EvaluationError", py.get_type::<EvaluationError>())?;
     Ok(())
 }
 
@@ -101,6 +109,25 @@ impl IntoPyErr for affgrasp_pipeline::PipelineError {
             E::Points { .. } | E::PartialViewOfCloud { .. } => GeometryInputError::new_err(self.to_string()),
             E::Log(affgrasp_log::LogError::Io { ref source, .. }) => io_error(source, self.to_string()),
             other => PipelineError::new_err(other.to_string()),
+        }
+    }
+}
+
+/// The stages' errors keep their own exceptions (a pipeline error as above, an unreadable model
+/// card a `CnnModelError` or `FileNotFoundError`, an unwritable report an `OSError`); the
+/// evaluation's own problems are an `EvaluationError`.
+impl IntoPyErr for affgrasp_eval::EvalError {
+    fn into_py_err(self) -> PyErr {
+        use affgrasp_eval::EvalError as E;
+        match self {
+            E::Pipeline(p) => p.into_py_err(),
+            E::Geometry(g) => g.into_py_err(),
+            E::Voxel(v) => v.into_py_err(),
+            E::Vocabulary(v) => v.into_py_err(),
+            E::Model { source: affgrasp_cnn::CnnError::Io { ref source, .. }, .. } => io_error(source, self.to_string()),
+            E::Model { .. } => CnnModelError::new_err(self.to_string()),
+            E::Write { ref source, .. } | E::PlotWrite { ref source, .. } => io_error(source, self.to_string()),
+            other => EvaluationError::new_err(other.to_string()),
         }
     }
 }

@@ -14,6 +14,7 @@ mod cnn;
 mod convert;
 mod dataset;
 mod errors;
+mod evaluation;
 mod geometry;
 mod pipeline;
 mod quality;
@@ -35,5 +36,6 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     quality::register(m)?;
     cnn::register(m)?;
     pipeline::register(m)?;
+    evaluation::register(m)?;
     Ok(())
 }

@@ -1,0 +1,100 @@
+//! The evaluation and the benchmarks, as `affgrasp eval`, `bench-planner` and `bench-grasp` run
+//! them: each returns its whole report as a dict (the `report.json` of the command) and can write
+//! the same files. The GIL is released while they run.
+
+use crate::errors::OrPyErr;
+use affgrasp_eval::{
+    run_evaluation, run_grasp_benchmark, run_planner_benchmark, EvalConfig, EvalModels, GraspBenchConfig, NoProgress, PlannerBenchConfig,
+    Report,
+};
+use affgrasp_pipeline::Pipeline;
+use affgrasp_planner::PlannerRobot;
+use pyo3::prelude::*;
+use std::path::PathBuf;
+
+/// The paper's evaluation with the networks of `weights` (a folder with aff_cnn.json,
+/// co_cnn_full.json, co_cnn_partial.json and co_cnn.json) and the real meshes of `meshes` (default
+/// `../shared/meshes`); `out` writes report.json, report.md,
+/// the plots and the threshold file there. Returns report.json as a dict.
+#[pyfunction]
+#[pyo3(signature = (weights, *, objects_per_class=1000, affordance_objects_per_class=100, meshes=None, out=None))]
+fn evaluate<'py>(
+    py: Python<'py>,
+    weights: PathBuf,
+    objects_per_class: u64,
+    affordance_objects_per_class: u64,
+    meshes: Option<PathBuf>,
+    out: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let config = EvalConfig { objects_per_class, affordance_objects_per_class, meshes: meshes.unwrap_or_else(default_meshes) };
+    let json = py
+        .detach(|| {
+            let report = run_evaluation(&EvalModels::load(&weights)?, &config, &NoProgress)?;
+            out.as_deref().map(|dir| report.write(dir)).transpose()?;
+            Ok::<_, affgrasp_eval::EvalError>(report.to_json())
+        })
+        .py_err()?;
+    json_dict(py, &json)
+}
+
+/// The planner alone on generated scenes with their true constraints, and (with `ablations`) the
+/// Fig. 19 ablations. Returns the report with every run as a dict.
+#[pyfunction]
+#[pyo3(signature = (*, instances=2, rotations=2, seed=0, ablations=true))]
+fn bench_planner(py: Python<'_>, instances: usize, rotations: usize, seed: u64, ablations: bool) -> PyResult<Bound<'_, PyAny>> {
+    let config = PlannerBenchConfig { instances, rotations, seed, ablations, ..Default::default() };
+    let json = py
+        .detach(|| {
+            let robot = PlannerRobot::new()?;
+            Ok::<_, affgrasp_eval::EvalError>(run_planner_benchmark(&config, &robot, &NoProgress)?.to_json())
+        })
+        .py_err()?;
+    json_dict(py, &json)
+}
+
+/// The whole pipeline with the physics check on the real meshes of `meshes` (default
+/// `../shared/meshes`) and on `instances`
+/// held-out generated objects per class, with and without the task constraints (bundled
+/// weights, or those of `weights`). `out` writes report.json and report.md there.
+#[pyfunction]
+#[pyo3(signature = (*, weights=None, meshes=None, instances=5, seed=0, out=None))]
+fn bench_grasp(
+    py: Python<'_>,
+    weights: Option<PathBuf>,
+    meshes: Option<PathBuf>,
+    instances: usize,
+    seed: u64,
+    out: Option<PathBuf>,
+) -> PyResult<Bound<'_, PyAny>> {
+    let config = GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), instances, seed };
+    let json = py
+        .detach(|| {
+            let pipeline = match &weights {
+                Some(dir) => Pipeline::load(dir),
+                None => Pipeline::bundled(),
+            }?;
+            let report = run_grasp_benchmark(&pipeline, &config, &NoProgress)?;
+            out.as_deref().map(|dir| report.write(dir)).transpose()?;
+            Ok::<_, affgrasp_eval::EvalError>(report.to_json())
+        })
+        .py_err()?;
+    json_dict(py, &json)
+}
+
+/// `../shared/meshes`, where the project keeps its real test meshes (relative to the working
+/// directory, as the command-line tool's default).
+fn default_meshes() -> PathBuf {
+    EvalConfig::default().meshes
+}
+
+/// A JSON document as Python objects.
+fn json_dict<'py>(py: Python<'py>, json: &str) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (json,))
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(bench_planner, m)?)?;
+    m.add_function(wrap_pyfunction!(bench_grasp, m)?)?;
+    Ok(())
+}

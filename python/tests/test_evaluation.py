@@ -1,0 +1,40 @@
+"""The evaluation and benchmarks from Python: the same reports as the command-line tool."""
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+import affgrasp
+
+ROOT = Path(__file__).resolve().parents[2]
+FIXTURES = ROOT / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
+
+
+def test_bench_planner_returns_the_report_the_cli_prints(tmp_path):
+    report = affgrasp.bench_planner(instances=1, rotations=1, ablations=False)
+    assert report["runs"] == 13, "one run per defined (class, task) pair"
+    assert report["wall_clock_capped"] == 0
+    assert 0.8 <= report["success_rate"] <= 1.0
+    assert {r["constraints"] for r in report["details"]} == {"both"}
+    again = affgrasp.bench_planner(instances=1, rotations=1, ablations=False)
+    strip = lambda r: [{k: v for k, v in run.items() if k not in ("time_s", "stats")} for run in r["details"]]
+    assert strip(again) == strip(report), "deterministic in the seed"
+
+
+def test_bench_grasp_without_objects_reports_no_rates_and_writes_its_files(tmp_path):
+    report = affgrasp.bench_grasp(meshes=tmp_path / "no_meshes", instances=0, out=tmp_path / "out")
+    assert report["summary"]["real_meshes"]["meshes"] == 0
+    assert report["summary"]["real_meshes"]["grasped_and_held_rate"] is None, "a rate over nothing is null, not 0"
+    assert report["summary"]["generated"]["objects"] == 0
+    written = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert written == report
+    assert "None were run" in (tmp_path / "out" / "report.md").read_text()
+
+
+def test_evaluate_needs_all_four_networks_and_names_the_missing_one(tmp_path):
+    with pytest.raises(FileNotFoundError, match="aff_cnn.json"):
+        affgrasp.evaluate(tmp_path)
+    with pytest.raises(affgrasp.EvaluationError, match="need at least one instance"):
+        affgrasp.bench_planner(instances=0)
