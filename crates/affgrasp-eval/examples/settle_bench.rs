@@ -87,14 +87,9 @@ fn main() {
     summary("generated scenes", &reports, &mut times);
 
     let dir = std::env::var("AFFGRASP_MESHES").unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/meshes").into());
-    let Ok(classes) = std::fs::read_dir(&dir) else { return };
-    let mut files: Vec<_> = classes
-        .flatten()
-        .flat_map(|d| std::fs::read_dir(d.path()).into_iter().flatten().flatten())
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "obj"))
-        .collect();
-    files.sort();
+    let dir = std::path::PathBuf::from(dir);
+    let Ok(manifest) = affgrasp_eval::real_meshes::read_manifest(&dir) else { return };
+    let files: Vec<_> = manifest.iter().map(|entry| dir.join(&entry.file)).collect();
     let (mut reports, mut times, mut setup) = (Vec::new(), Vec::new(), Vec::new());
     for file in files {
         let mesh = affgrasp_geometry::io::load_mesh(&file).expect("mesh");

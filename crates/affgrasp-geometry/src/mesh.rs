@@ -10,6 +10,29 @@ pub struct TriMesh {
 }
 
 impl TriMesh {
+    /// A closed axis-aligned box centred at the origin with half-extents `half` (metres):
+    /// 8 vertices, 12 outward-facing triangles. A table top, an obstacle, a test object.
+    pub fn cuboid(half: [f64; 3]) -> Result<Self, GeometryError> {
+        let [a, b, c] = half;
+        let corner =
+            |i: usize| Point::new(if i & 1 == 0 { -a } else { a }, if i & 2 == 0 { -b } else { b }, if i & 4 == 0 { -c } else { c });
+        let faces = vec![
+            [0, 2, 1],
+            [1, 2, 3], // -z
+            [4, 5, 6],
+            [5, 7, 6], // +z
+            [0, 1, 4],
+            [1, 5, 4], // -y
+            [2, 6, 3],
+            [3, 6, 7], // +y
+            [0, 4, 2],
+            [2, 4, 6], // -x
+            [1, 3, 5],
+            [3, 7, 5], // +x
+        ];
+        TriMesh::new((0..8).map(corner).collect(), faces)
+    }
+
     /// A mesh from vertices and faces; fails on non-finite coordinates, out-of-range indices, or
     /// a mesh without any face.
     pub fn new(vertices: Vec<Point>, faces: Vec<[u32; 3]>) -> Result<Self, GeometryError> {

@@ -1,6 +1,6 @@
 //! Collision distances on constructed cases: separated (positive) and penetrating (negative).
 
-use affgrasp_geometry::{Point, TriMesh};
+use affgrasp_geometry::TriMesh;
 use affgrasp_robot::collision::SDH_ALLOWED_PAIRS;
 use affgrasp_robot::{CollisionModel, HandJoints, Kr5Arm, ObjectCollider, Sdh};
 use nalgebra::Isometry3;
@@ -8,24 +8,7 @@ use std::f64::consts::FRAC_PI_2;
 
 /// An axis-aligned cube of half-size `h` centred at the origin, outward-facing triangles.
 fn cube(h: f64) -> TriMesh {
-    let v: Vec<Point> = (0..8)
-        .map(|i| Point::new(if i & 1 == 0 { -h } else { h }, if i & 2 == 0 { -h } else { h }, if i & 4 == 0 { -h } else { h }))
-        .collect();
-    let faces = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    TriMesh::new(v, faces).unwrap()
+    TriMesh::cuboid([h; 3]).unwrap()
 }
 
 const THUMB_DISTAL_INNER_X: f64 = -0.03811 + 0.0145;

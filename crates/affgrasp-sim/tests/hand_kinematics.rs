@@ -5,29 +5,11 @@
 use affgrasp_geometry::TriMesh;
 use affgrasp_robot::{Finger, HandJoints, Sdh};
 use affgrasp_sim::{settle, SettleParams};
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Isometry3, Vector3};
 
 /// A 4 cm cube at the origin.
 fn cube() -> TriMesh {
-    let h = 0.02;
-    let v: Vec<Point3<f64>> = (0..8)
-        .map(|i| Point3::new(if i & 1 == 0 { -h } else { h }, if i & 2 == 0 { -h } else { h }, if i & 4 == 0 { -h } else { h }))
-        .collect();
-    let f = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    TriMesh::new(v, f).unwrap()
+    TriMesh::cuboid([0.02; 3]).unwrap()
 }
 
 /// The largest translation (m) and rotation (rad) between paired poses; both lists must pair up.
