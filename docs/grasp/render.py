@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Renders a grasp from an `affgrasp grasp --log` MCAP file as a PNG (the picture in the README).
 
-    cargo run --release -p affgrasp -- grasp assets/examples/mug.ply --task pour --log out/mug.mcap
+    cargo run --release -- grasp assets/examples/mug.ply --task pour --log out/mug.mcap
     python docs/grasp/render.py out/mug.mcap docs/grasp/mug_pour.png
 
 Needs numpy, matplotlib and mcap. Draws what the log holds: the observed points coloured by
