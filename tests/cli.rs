@@ -246,3 +246,23 @@ fn grasp_rejects_bad_arguments_with_clear_messages() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert_eq!(stderr(&out).trim().lines().count(), 1);
 }
+
+#[test]
+fn regression_a_closed_stdout_ends_the_tool_quietly_instead_of_a_panic() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = dir.path().join("mug.ply");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_affgrasp"))
+        .args(["synth", "--class", "mug", "--out", mesh.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader goes away before the tool prints (`| head -c 0`)
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(status.success(), "{status:?}: {err}");
+}

@@ -6,8 +6,13 @@ use clap::Parser;
 
 fn main() {
     let args = commands::Cli::parse();
-    if let Err(e) = commands::run(args) {
-        eprintln!("{}", e.message());
-        std::process::exit(e.exit_code());
+    match commands::run(args) {
+        Ok(()) => {}
+        // The reader went away (`affgrasp … | head`): nothing more to say to anyone.
+        Err(commands::CliError::Stdout(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+        Err(e) => {
+            eprintln!("{}", e.message());
+            std::process::exit(e.exit_code());
+        }
     }
 }

@@ -38,9 +38,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let report = run_planner_benchmark(&config, &PlannerRobot::new()?, &bar)?;
     bar.finish();
     if a.json {
-        println!("{}", report.to_json());
+        say!("{}", report.to_json());
     } else {
-        print!("{}", report.to_markdown());
+        say_raw!("{}", report.to_markdown());
     }
     Ok(())
 }

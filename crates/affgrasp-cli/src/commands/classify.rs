@@ -32,11 +32,11 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "orientation_bin": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index()) },
             "orientation_deg": if c.class.is_rotationally_symmetric() { None } else { Some(c.orientation.index() * 10) },
             "class_probabilities": affgrasp::core::ObjectClass::ALL.iter().zip(&c.class_probabilities).map(|(k, p)| (k.name(), *p)).collect::<std::collections::BTreeMap<_, _>>(),
-        }));
+        }))?;
     } else if c.class.is_rotationally_symmetric() {
-        println!("{} (p = {p:.3}); rotationally symmetric, no orientation", c.class);
+        say!("{} (p = {p:.3}); rotationally symmetric, no orientation", c.class);
     } else {
-        println!(
+        say!(
             "{} (p = {p:.3}), rotated {}° about z from its nominal frame (bin {})",
             c.class,
             c.orientation.index() * 10,

@@ -46,9 +46,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let crops: usize = index.shards.iter().map(|s| s.crops).sum();
     let secs = start.elapsed().as_secs_f64();
     if a.json {
-        print_json(&serde_json::json!({"out": a.out, "samples": samples, "crops": crops, "shards": index.shards.len(), "seconds": secs}));
+        print_json(&serde_json::json!({"out": a.out, "samples": samples, "crops": crops, "shards": index.shards.len(), "seconds": secs}))?;
     } else {
-        println!("{samples} samples and {crops} part crops in {} shards → {} ({secs:.1} s)", index.shards.len(), a.out.display());
+        say!("{samples} samples and {crops} part crops in {} shards → {} ({secs:.1} s)", index.shards.len(), a.out.display());
     }
     Ok(())
 }

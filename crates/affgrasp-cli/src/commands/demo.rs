@@ -76,17 +76,27 @@ pub fn run(a: Args) -> Result<(), CliError> {
         let results = results.into_iter().map(|(_, r)| r).collect::<Vec<_>>();
         let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
         // Through a Value, as GraspReport::to_json: keys sorted, the same numbers as `grasp --json`.
-        println!("{}", serde_json::to_value(&report).and_then(|v| serde_json::to_string(&v)).expect("plain data serialises"));
+        say!("{}", serde_json::to_value(&report).and_then(|v| serde_json::to_string(&v)).expect("plain data serialises"));
         return Ok(());
     }
-    println!(
+    say!(
         "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-        "object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"
+        "object",
+        "task",
+        "class found",
+        "bin",
+        "grasp",
+        "ε",
+        "in O_t",
+        "appr °",
+        "arm",
+        "settled",
+        "time s"
     );
     for (class, r) in &results {
         let f = |v: Option<f64>, d: usize| v.map_or("–".into(), |x| format!("{x:.d$}"));
         let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" });
-        println!(
+        say!(
             "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
             class.name(),
             r.task.name(),
@@ -101,6 +111,6 @@ pub fn run(a: Args) -> Result<(), CliError> {
             f(Some(r.timings_s.total), 2)
         );
     }
-    println!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());
+    say!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());
     Ok(())
 }

@@ -47,10 +47,10 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if a.json {
         print_json(
             &serde_json::json!({"points": scores.len(), "out": a.out, "mean_scores": Task::ALL.iter().zip(&mean).map(|(t, m)| (t.name(), *m)).collect::<std::collections::BTreeMap<_, _>>()}),
-        );
+        )?;
     } else {
         let parts: Vec<String> = Task::ALL.iter().zip(&mean).map(|(t, m)| format!("{t} {m:.2}")).collect();
-        println!("{} points scored (mean: {}) → {}", scores.len(), parts.join(", "), a.out.display());
+        say!("{} points scored (mean: {}) → {}", scores.len(), parts.join(", "), a.out.display());
     }
     Ok(())
 }

@@ -31,6 +31,9 @@ pub enum CliError {
     /// A model file that cannot be loaded.
     #[error("cannot load model {0}")]
     Model(String),
+    /// Stdout could not be written (closed by a pipe into `head`, a full disk).
+    #[error("cannot write to stdout: {0}")]
+    Stdout(std::io::Error),
     /// The arguments make no sense together (exit code 2).
     #[error("{0}")]
     Usage(String),

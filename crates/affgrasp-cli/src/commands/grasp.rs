@@ -49,9 +49,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
     report.timings_s.load = load_s;
     report.timings_s.total = started.elapsed().as_secs_f64();
     if a.json {
-        println!("{}", report.to_json());
+        say!("{}", report.to_json());
     } else {
-        print_summary(&report);
+        print_summary(&report)?;
     }
     if report.found {
         Ok(())
@@ -61,14 +61,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
 }
 
 /// A few lines for a person: class, O_t, the grasp and its physics check, the timings.
-fn print_summary(r: &GraspReport) {
+fn print_summary(r: &GraspReport) -> Result<(), CliError> {
     let f = |v: Option<f64>, digits: usize| v.map_or("–".to_string(), |x| format!("{x:.digits$}"));
-    println!("class {} (p = {:.2}), orientation bin {} ({}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
-    println!("O_t: {} of {} planner points allowed ({} afford {})", r.allowed_points, r.planner_points, r.afforded_points, r.task);
+    say!("class {} (p = {:.2}), orientation bin {} ({}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
+    say!("O_t: {} of {} planner points allowed ({} afford {})", r.allowed_points, r.planner_points, r.afforded_points, r.task);
     match &r.settle {
         Some(s) if r.found => {
             let yes_no = |b: Option<bool>| b.map_or("–", |x| if x { "true" } else { "false" });
-            println!(
+            say!(
                 "grasp: ε = {}, approach error {}°, contacts in O_t: {}, arm reachable: {}",
                 f(r.epsilon, 4),
                 f(r.approach_error_deg, 1),
@@ -76,10 +76,11 @@ fn print_summary(r: &GraspReport) {
                 yes_no(r.arm_reachable)
             );
             let verdict = if s.success { "held" } else { "dropped" };
-            println!("settling: {verdict} (drift {:.1} mm, rotation {:.1}°)", s.drift_m * 1e3, s.rotation_deg);
+            say!("settling: {verdict} (drift {:.1} mm, rotation {:.1}°)", s.drift_m * 1e3, s.rotation_deg);
         }
-        _ => println!("no grasp: {}", r.reason),
+        _ => say!("no grasp: {}", r.reason),
     }
     let parts: Vec<String> = r.timings_s.stages().iter().map(|(name, s)| format!("{name} {s:.3}")).collect();
-    println!("time: {:.2} s ({})", r.timings_s.total, parts.join(", "));
+    say!("time: {:.2} s ({})", r.timings_s.total, parts.join(", "));
+    Ok(())
 }

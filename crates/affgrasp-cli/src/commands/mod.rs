@@ -1,5 +1,19 @@
 //! Subcommands of the `affgrasp` tool, one file each.
 
+/// `println!` that returns [`CliError::Stdout`] instead of panicking when stdout is closed.
+macro_rules! say {
+    ($($arg:tt)*) => {
+        $crate::commands::write_stdout(format_args!("{}\n", format_args!($($arg)*)))?
+    };
+}
+
+/// `print!` (no newline) that returns [`CliError::Stdout`] instead of panicking.
+macro_rules! say_raw {
+    ($($arg:tt)*) => {
+        $crate::commands::write_stdout(format_args!($($arg)*))?
+    };
+}
+
 mod bench_grasp;
 mod bench_planner;
 mod classify;
@@ -71,14 +85,22 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
 fn finish_report(report: &impl affgrasp::eval::Report, out: &std::path::Path, json: bool) -> Result<(), CliError> {
     report.write(out)?;
     if json {
-        println!("{}", report.summary_json());
+        say!("{}", report.summary_json());
     } else {
-        println!("{}", report.to_markdown());
+        say!("{}", report.to_markdown());
     }
     Ok(())
 }
 
 /// Prints `value` as one line of JSON.
-fn print_json(value: &serde_json::Value) {
-    println!("{}", serde_json::to_string(value).expect("JSON values serialise"));
+fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
+    say!("{}", serde_json::to_string(value).expect("JSON values serialise"));
+    Ok(())
+}
+
+/// Writes to stdout; a stdout that was closed (a pipe into `head`) is [`CliError::Stdout`], which
+/// ends the tool quietly instead of the panic of `println!`.
+fn write_stdout(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    use std::io::Write;
+    std::io::stdout().lock().write_fmt(args).map_err(CliError::Stdout)
 }

@@ -53,9 +53,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "vertices": mesh.vertices().len(), "faces": mesh.faces().len(),
             "extent_m": [ext.x, ext.y, ext.z],
             "parts": object.parts.iter().map(|p| serde_json::json!({"name": p.name, "affordance": p.affordance.name()})).collect::<Vec<_>>(),
-        }));
+        }))?;
     } else {
-        println!(
+        say!(
             "{class} #{}: {} vertices, {} faces, {:.3} × {:.3} × {:.3} m, parts: {} → {}",
             a.seed,
             mesh.vertices().len(),

@@ -30,9 +30,9 @@ pub fn run(a: Args) -> Result<(), CliError> {
             "input": a.object.input, "out": a.out, "points": cloud.len(), "partial": a.object.view.partial,
             "occupied_voxels": v.grid.occupied_count(), "voxel_size_m": v.transform.voxel_size,
             "origin_m": [o.x, o.y, o.z], "windows": windows.len(), "non_empty_windows": occupied_windows,
-        }));
+        }))?;
     } else {
-        println!(
+        say!(
             "{} points → {} occupied voxels of {GRID}³ ({:.2} mm voxels); {occupied_windows} of {} windows hold points → {}",
             cloud.len(),
             v.grid.occupied_count(),
