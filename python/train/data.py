@@ -34,7 +34,7 @@ class Source:
     split: str
     objects_per_class: int
     partial: bool = False
-    surface_points: int = 30000
+    surface_points: int = affgrasp.DENSE_SURFACE_POINTS
     crop_objects_per_batch: int = 16
     crop_augmented: int = 2
     windows_per_object: int = 4
