@@ -1,6 +1,6 @@
 //! Planning latency on two generated scenes with their true constraints.
 //!
-//! `cargo bench -p affgrasp-planner --bench planner`
+//! `cargo bench -p affgrasp-eval --bench planner`
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;

@@ -5,7 +5,7 @@
 
 use crate::real_meshes::read_manifest;
 use crate::report::{create_dir, write_file};
-use crate::stats::{fixed, quantile, rate};
+use crate::stats::{fixed, quantile, rate, upper_median};
 use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
@@ -15,6 +15,9 @@ use affgrasp_pipeline::{CollisionSource, GraspReport, GraspRequest, Observation,
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// Version of [`GraspBenchSummary`] (bumped on any change of its keys or their meaning).
+pub const GRASP_BENCH_REPORT_VERSION: u32 = 1;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -109,7 +112,7 @@ pub struct GeneratedSection {
 /// The headline numbers (`bench-grasp --json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GraspBenchSummary {
-    /// Version of this document.
+    /// [`GRASP_BENCH_REPORT_VERSION`].
     pub version: u32,
     /// The real meshes.
     pub real_meshes: RealMeshSummary,
@@ -148,7 +151,11 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
     let real = real_meshes(pipeline, config, progress)?;
     let generated = generated(pipeline, &unconstrained, config, progress)?;
     Ok(GraspBenchReport {
-        summary: GraspBenchSummary { version: 1, real_meshes: summarise(&real), generated: generated.summary.clone() },
+        summary: GraspBenchSummary {
+            version: GRASP_BENCH_REPORT_VERSION,
+            real_meshes: summarise(&real),
+            generated: generated.summary.clone(),
+        },
         real_meshes: real,
         generated,
         settings: GraspBenchSettings { instances: config.instances, seed: config.seed },
@@ -192,7 +199,7 @@ fn summarise(rows: &[RealMeshGrasp]) -> RealMeshSummary {
         grasped: count(&|r| r.report.found),
         grasped_and_held: held,
         grasped_and_held_rate: rate(held, rows.len()),
-        median_total_s: quantile(&totals, 0.5),
+        median_total_s: upper_median(&totals),
         max_total_s: quantile(&totals, 1.0),
     }
 }
@@ -228,13 +235,14 @@ fn generated(
     progress: &dyn Progress,
 ) -> Result<GeneratedSection, EvalError> {
     let test = dataset_specs(&DatasetPlan { objects_per_class: 1000, split: Split::Test, partial: false, epoch: 0 });
-    progress.phase("generated", ObjectClass::ALL.len() * config.instances);
+    let per_class_specs: Vec<(ObjectClass, Vec<_>)> =
+        ObjectClass::ALL.iter().map(|&c| (c, test.iter().filter(|s| s.class == c).take(config.instances).collect())).collect();
+    progress.phase("generated", per_class_specs.iter().map(|(_, s)| s.len()).sum());
     let mut per_class = BTreeMap::new();
     let mut totals = [Counts::default(); 2];
     let mut objects = 0;
-    for class in ObjectClass::ALL {
+    for (class, specs) in per_class_specs {
         let task = afforded_tasks(class)[0];
-        let specs: Vec<_> = test.iter().filter(|s| s.class == class).take(config.instances).collect();
         let mut counts = [Counts::default(); 2];
         for spec in &specs {
             for (k, pipeline) in [constrained, unconstrained].into_iter().enumerate() {

@@ -4,14 +4,17 @@
 //! Also the paper's Fig. 19 as numbers: the same scenes without any constraint, without the
 //! approach constraint, without the contact constraint, and with both.
 
+use crate::report::{create_dir, write_file};
 use crate::scenes::{scene, Scene};
-use crate::{EvalError, Progress, TaskVerdict};
+use crate::stats::{fixed, quantile, rate};
+use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_planner::{plan, PlanOutcome, PlanStats, PlannerError, PlannerParams, PlannerRobot};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
+use std::path::Path;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,7 +33,7 @@ pub struct PlannerBenchConfig {
     pub ablations: bool,
     /// Only these classes (all ten when empty).
     pub classes: Vec<ObjectClass>,
-    /// The planner's parameters (`seed` is the benchmark's).
+    /// The planner's parameters (their `seed` is replaced by [`Self::seed`]).
     pub params: PlannerParams,
 }
 
@@ -150,7 +153,8 @@ pub struct PlannerBenchReport {
     pub p95_s: Option<f64>,
     /// Fraction of successful grasps the KR5 reaches without touching the table.
     pub arm_reachable_rate: Option<f64>,
-    /// Runs that hit the planner's wall-clock safety cap (their result depends on the machine).
+    /// Runs of every constraint setting that hit the planner's wall-clock safety cap (their
+    /// result depends on the machine).
     pub wall_clock_capped: usize,
     /// Seconds inside ε, summed over the main runs.
     pub epsilon_s: f64,
@@ -176,7 +180,8 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
         .ok_or(PlannerError::InvalidInput { name: "scene", reason: "benchmark scenes carry their true approach constraint".into() })?;
     let allowed = if constraints.contact() { scene.problem.allowed().to_vec() } else { vec![true; scene.affords.len()] };
     let problem = scene.problem.with_constraints(allowed, constraints.approach().then_some(truth))?;
-    let report = plan(&problem, &config.params, robot)?;
+    let params = PlannerParams { seed: config.seed, ..config.params.clone() };
+    let report = plan(&problem, &params, robot)?;
     let mut result = BenchRun {
         class: scene.class.name(),
         task: scene.task.name(),
@@ -210,8 +215,6 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
     }
     Ok(result)
 }
-
-use crate::stats::{fixed, quantile, rate};
 
 fn summarise(constraints: Constraints, runs: &[&BenchRun]) -> AblationSummary {
     let grasps: Vec<&&BenchRun> = runs.iter().filter(|r| r.epsilon.is_some()).collect();
@@ -291,16 +294,31 @@ pub fn run_planner_benchmark(
 }
 
 impl PlannerBenchReport {
-    /// The whole report (every run included) as one line of JSON, keys sorted.
+    /// The whole report (every run included) as pretty JSON, keys sorted (`report.json`).
     pub fn to_json(&self) -> String {
+        serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
+    }
+}
+
+impl Report for PlannerBenchReport {
+    /// The whole report (every run included) as one line of JSON, keys sorted
+    /// (`bench-planner --json`).
+    fn summary_json(&self) -> String {
         serde_json::to_value(self).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
     }
 
+    /// `report.json` and `report.md`.
+    fn write(&self, dir: &Path) -> Result<(), EvalError> {
+        create_dir(dir)?;
+        write_file(dir, "report.json", self.to_json())?;
+        write_file(dir, "report.md", self.to_markdown())
+    }
+
     /// The headline and the Fig. 19 table (one row per constraint setting).
-    pub fn to_markdown(&self) -> String {
+    fn to_markdown(&self) -> String {
         let percent = |r: Option<f64>| fixed(r.map(|x| 100.0 * x), 1);
         let mut md = format!(
-            "{} runs with both constraints: {} % found a valid grasp; median {} s, p95 {} s; the arm reaches {} % of them ({} threads; {} runs hit the wall-clock safety cap).\n\n",
+            "{} runs with both constraints: {} % found a valid grasp; median {} s, p95 {} s; the arm reaches {} % of them ({} threads; {} runs of all settings hit the wall-clock safety cap).\n\n",
             self.runs,
             percent(self.success_rate),
             fixed(self.median_s, 3),

@@ -109,7 +109,7 @@ pub fn report(predictions: &[Prediction]) -> ClassificationReport {
         orientation: bins.scores(),
         orientation_confusion: bins,
         orientation_error_deg_mean: errors.iter().sum::<f64>() / n,
-        orientation_error_deg_median: errors.get(errors.len() / 2).copied().unwrap_or(0.0),
+        orientation_error_deg_median: crate::stats::upper_median(&errors).unwrap_or(0.0),
         orientation_within_10_deg: errors.iter().filter(|&&e| e <= 10.0).count() as f64 / n,
     }
 }

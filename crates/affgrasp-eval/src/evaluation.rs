@@ -250,7 +250,7 @@ pub fn run_evaluation(models: &EvalModels, config: &EvalConfig, progress: &dyn P
         single_pass.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.single_pass) });
     }
     let real = if config.meshes.join("manifest.json").exists() {
-        evaluate_real_meshes(&config.meshes, &models.aff, &models.co, &thresholds)?
+        evaluate_real_meshes(&config.meshes, &models.aff, &models.co, &thresholds, progress)?
     } else {
         Vec::new()
     };
@@ -316,7 +316,7 @@ impl EvalReport {
     /// The thresholds to ship next to the weights ([`THRESHOLD_FILE`]); `command` is how the
     /// evaluation was run, recorded so a reader can regenerate them.
     pub fn threshold_file(&self, command: String) -> Result<ThresholdFile, EvalError> {
-        let epsilon = TaskThresholds::new(self.task_epsilons).map_err(|e| EvalError::Settings(e.to_string()))?;
+        let epsilon = TaskThresholds::new(self.task_epsilons)?;
         Ok(ThresholdFile {
             epsilon,
             chosen_by: "per task, the ε ∈ {0, 0.1, …, 1} of that task's largest per-voxel F1 on the training split (affgrasp eval)".into(),

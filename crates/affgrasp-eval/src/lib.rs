@@ -30,7 +30,7 @@ pub mod windows;
 
 pub use bench_grasp::{
     run_grasp_benchmark, GeneratedClassRow, GeneratedSection, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
-    GraspBenchSummary, GraspRates, RealMeshGrasp, RealMeshSummary,
+    GraspBenchSummary, GraspRates, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
 };
 pub use bench_planner::{run_planner_benchmark, AblationSummary, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport};
 pub use error::EvalError;

@@ -67,8 +67,23 @@ pub fn read_manifest(dir: &Path) -> Result<Vec<ManifestEntry>, EvalError> {
 
 /// Evaluates every mesh listed in `dir/manifest.json`, each task at its affordance threshold
 /// (in [`affgrasp_core::Task::ALL`] order).
-pub fn evaluate_real_meshes(dir: &Path, aff: &CnnModel, co: &CnnModel, thresholds: &[f32; 5]) -> Result<Vec<RealMeshResult>, EvalError> {
-    read_manifest(dir)?.iter().map(|entry| evaluate_one(dir, entry, aff, co, thresholds)).collect()
+pub fn evaluate_real_meshes(
+    dir: &Path,
+    aff: &CnnModel,
+    co: &CnnModel,
+    thresholds: &[f32; 5],
+    progress: &dyn crate::Progress,
+) -> Result<Vec<RealMeshResult>, EvalError> {
+    let manifest = read_manifest(dir)?;
+    progress.phase("real meshes", manifest.len());
+    manifest
+        .iter()
+        .map(|entry| {
+            let result = evaluate_one(dir, entry, aff, co, thresholds);
+            progress.advance(1);
+            result
+        })
+        .collect()
 }
 
 fn evaluate_one(

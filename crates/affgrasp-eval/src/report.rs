@@ -8,7 +8,8 @@ use std::path::Path;
 pub trait Report {
     /// The headline numbers as one line of JSON, keys sorted (`--json`).
     fn summary_json(&self) -> String;
-    /// The whole report as Markdown (`report.md`, and the command's output without `--json`).
+    /// The whole report as Markdown: the command's output without `--json`, and `report.md`
+    /// (which may add a section of plots).
     fn to_markdown(&self) -> String;
     /// Writes the report's files into `dir` (created if missing).
     fn write(&self, dir: &Path) -> Result<(), EvalError>;

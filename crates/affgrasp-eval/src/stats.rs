@@ -17,6 +17,13 @@ pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
     Some(v[rank - 1])
 }
 
+/// The median, the upper one for an even count (the middle element of the sorted values).
+pub fn upper_median(values: &[f64]) -> Option<f64> {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied()
+}
+
 /// `value` with `digits` decimals, or a dash when there is none.
 pub fn fixed(value: Option<f64>, digits: usize) -> String {
     value.map_or("–".to_string(), |x| format!("{x:.digits$}"))
@@ -39,5 +46,7 @@ mod tests {
         let v = [4.0, 1.0, 3.0, 2.0];
         assert_eq!(quantile(&v, 0.5), Some(2.0));
         assert_eq!(quantile(&v, 0.95), Some(4.0));
+        assert_eq!(upper_median(&v), Some(3.0));
+        assert_eq!(upper_median(&[2.0, 1.0, 3.0]), Some(2.0));
     }
 }

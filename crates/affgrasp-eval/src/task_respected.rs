@@ -5,10 +5,9 @@
 use affgrasp_constraints::{psi, ApproachConstraint, ConstraintError, Preference};
 use affgrasp_core::{ObjectClass, Task};
 use nalgebra::Vector3;
-use serde::Serialize;
 
 /// How a grasp stands against the true task constraints.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TaskVerdict {
     /// A contact lies on a part that truly affords the task while ψ(t, c) = −1 says to avoid it.
     pub contacts_violate: bool,

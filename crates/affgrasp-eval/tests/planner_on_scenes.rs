@@ -12,17 +12,11 @@ fn bin(b: u32) -> OrientationBin {
     OrientationBin::new(b).unwrap()
 }
 
-/// Default parameters with a wall-clock budget too long to run out on a loaded machine: the
-/// budget is the one input that is not reproducible, and these tests are about behaviour.
-fn params() -> PlannerParams {
-    PlannerParams::default()
-}
-
 #[test]
 fn knife_for_cut_puts_all_contacts_on_the_handle() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Knife, Task::Cut, 0, bin(18), POINTS, THETA_DEG).unwrap();
-    let report = plan(&s.problem, &params(), &robot).unwrap();
+    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("no grasp: {:?}", report.outcome));
     // The blade affords cutting; every contact must be on a non-cutting (handle) face.
     assert!(s.affords.iter().any(|&a| a), "the knife has blade points");
@@ -38,7 +32,7 @@ fn pan_for_support_approaches_from_above_the_table() {
     // a_n(pan, support) = −z: the hand moves down onto the handle, from the side away from the table.
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Pan, Task::Support, 0, bin(9), POINTS, THETA_DEG).unwrap();
-    let report = plan(&s.problem, &params(), &robot).unwrap();
+    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("no grasp: {:?}", report.outcome));
     let down = grasp.approach.dot(&-Vector3::z());
     assert!(down >= THETA_DEG.to_radians().cos() - 1e-12, "e·(−z) = {down}");
@@ -53,7 +47,7 @@ fn empty_contact_set_returns_no_allowed_contact_region() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Knife, Task::Cut, 0, bin(0), 256, THETA_DEG).unwrap();
     let problem = s.problem.with_constraints(vec![false; s.affords.len()], s.problem.approach().copied()).unwrap();
-    let report = plan(&problem, &params(), &robot).unwrap();
+    let report = plan(&problem, &PlannerParams::default(), &robot).unwrap();
     assert_eq!(report.outcome, PlanOutcome::NoAllowedContactRegion { allowed_points: 0 });
     assert_eq!(report.outcome.reason(), "no allowed contact region");
 }
@@ -62,7 +56,7 @@ fn empty_contact_set_returns_no_allowed_contact_region() {
 fn same_seed_gives_the_same_grasp_twice_and_at_one_or_two_threads() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Can, Task::Pour, 0, bin(5), 512, THETA_DEG).unwrap();
-    let params = PlannerParams { seed: 11, ..params() };
+    let params = PlannerParams { seed: 11, ..PlannerParams::default() };
     let on = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| plan(&s.problem, &params, &robot).unwrap().outcome)
@@ -78,7 +72,7 @@ fn another_seed_explores_differently() {
     // Guards the determinism test against a planner that ignores its seed.
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Can, Task::Pour, 0, bin(5), 512, THETA_DEG).unwrap();
-    let run = |seed| plan(&s.problem, &PlannerParams { seed, ..params() }, &robot).unwrap();
+    let run = |seed| plan(&s.problem, &PlannerParams { seed, ..PlannerParams::default() }, &robot).unwrap();
     let a = run(1);
     let b = run(2);
     assert_ne!(a.stats.search.evaluations + a.stats.search.cache_hits, 0);

@@ -14,6 +14,14 @@ pub enum PipelineError {
         /// Why it cannot be used.
         reason: String,
     },
+    /// A network of the weights folder cannot be loaded.
+    #[error("cannot load model {}: {source}", path.display())]
+    Model {
+        /// The model card.
+        path: PathBuf,
+        /// Why (a missing file is [`affgrasp_cnn::CnnError::Io`]).
+        source: affgrasp_cnn::CnnError,
+    },
     /// The input points, mesh or parameters are unusable.
     #[error("invalid {name}: {reason}")]
     InvalidInput {

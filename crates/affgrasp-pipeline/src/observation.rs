@@ -81,12 +81,25 @@ impl Observation {
     /// is used as it is ([`Self::of_cloud`]; the sampling of a full view does not apply, and a
     /// partial view is [`PipelineError::PartialViewOfCloud`]).
     pub fn from_file(path: &Path, view: View, shell_voxel: f64) -> Result<Self, PipelineError> {
-        if is_mesh_file(path)? {
-            Self::of_mesh(&load_mesh(path)?, view, shell_voxel)
-        } else if matches!(view, View::Partial { .. }) {
-            Err(PipelineError::PartialViewOfCloud { path: path.to_path_buf() })
-        } else {
-            Self::of_cloud(load_point_cloud(path)?, shell_voxel)
+        match ObjectFile::read(path, view)? {
+            ObjectFile::Mesh(mesh) => Self::of_mesh(&mesh, view, shell_voxel),
+            ObjectFile::Cloud(cloud) => Self::of_cloud(cloud, shell_voxel),
+        }
+    }
+
+    /// Only the observed cloud O of a file, as [`Self::from_file`] would see it, without what the
+    /// planner needs on top (normals estimated for a cloud, the voxel shell): what detection,
+    /// classification and voxelization read.
+    pub fn cloud_from_file(path: &Path, view: View) -> Result<PointCloud, PipelineError> {
+        match ObjectFile::read(path, view)? {
+            ObjectFile::Mesh(mesh) => match view {
+                View::Full { points, seed } => Ok(sample_surface(&mesh, points, seed)?.cloud),
+                View::Partial { view_seed } => Ok(seen_by_camera(&mesh, view_seed)?.cloud),
+            },
+            ObjectFile::Cloud(cloud) => {
+                cloud.validate_object()?;
+                Ok(cloud)
+            }
         }
     }
 
@@ -106,8 +119,7 @@ impl Observation {
                 })
             }
             View::Partial { view_seed } => {
-                let seen = partial_view(mesh, &viewpoint_on_sphere(view_seed), &CameraParams::default(), view_seed)?;
-                seen.cloud.validate_object()?;
+                let seen = seen_by_camera(mesh, view_seed)?;
                 let cloud = with_normals(seen.cloud, Some(&seen.camera))?;
                 Ok(Observation {
                     collision_mesh: voxel_shell(cloud.points(), shell_voxel)?,
@@ -134,6 +146,32 @@ impl Observation {
             camera: None,
         })
     }
+}
+
+/// What a file holds: a mesh (OBJ, STL, PLY with faces) or a cloud.
+enum ObjectFile {
+    Mesh(TriMesh),
+    Cloud(PointCloud),
+}
+
+impl ObjectFile {
+    /// Reads `path` to be seen as `view` (a partial view of a cloud file is an error).
+    fn read(path: &Path, view: View) -> Result<Self, PipelineError> {
+        if is_mesh_file(path)? {
+            Ok(ObjectFile::Mesh(load_mesh(path)?))
+        } else if matches!(view, View::Partial { .. }) {
+            Err(PipelineError::PartialViewOfCloud { path: path.to_path_buf() })
+        } else {
+            Ok(ObjectFile::Cloud(load_point_cloud(path)?))
+        }
+    }
+}
+
+/// The virtual depth camera's view of `mesh` from `viewpoint_on_sphere(view_seed)`, checked.
+fn seen_by_camera(mesh: &TriMesh, view_seed: u64) -> Result<affgrasp_geometry::PartialView, PipelineError> {
+    let seen = partial_view(mesh, &viewpoint_on_sphere(view_seed), &CameraParams::default(), view_seed)?;
+    seen.cloud.validate_object()?;
+    Ok(seen)
 }
 
 /// The cloud, with normals estimated when it has none.

@@ -123,7 +123,7 @@ impl Pipeline {
     pub fn load(weights_dir: &Path) -> Result<Self, PipelineError> {
         let model = |name: &str| {
             let path = weights_dir.join(name);
-            CnnModel::load(&path).map_err(|e| PipelineError::File { path, reason: e.to_string() })
+            CnnModel::load(&path).map_err(|source| PipelineError::Model { path, source })
         };
         let threshold = ThresholdFile::read(&weights_dir.join(THRESHOLD_FILE))?;
         let config = PipelineConfig { affordance_thresholds: threshold.epsilon, ..PipelineConfig::default() };

@@ -107,6 +107,9 @@ impl IntoPyErr for affgrasp_pipeline::PipelineError {
             E::Geometry(g) => g.into_py_err(),
             E::Voxel(v) => v.into_py_err(),
             E::Points { .. } | E::PartialViewOfCloud { .. } => GeometryInputError::new_err(self.to_string()),
+            E::Model { source: affgrasp_cnn::CnnError::Io { ref source, .. }, .. } => io_error(source, self.to_string()),
+            E::Model { .. } => CnnModelError::new_err(self.to_string()),
+            E::Cnn(c) => c.into_py_err(),
             E::Log(affgrasp_log::LogError::Io { ref source, .. }) => io_error(source, self.to_string()),
             other => PipelineError::new_err(other.to_string()),
         }
@@ -114,8 +117,10 @@ impl IntoPyErr for affgrasp_pipeline::PipelineError {
 }
 
 /// The stages' errors keep their own exceptions (a pipeline error as above, an unreadable model
-/// card a `CnnModelError` or `FileNotFoundError`, an unwritable report an `OSError`); the
-/// evaluation's own problems are an `EvaluationError`.
+/// card a `CnnModelError` or `FileNotFoundError`, an unwritable report an `OSError`, a generator
+/// or dataset failure a `SynthesisError` / `DatasetGenerationError`); the evaluation's own
+/// problems, and the planner's, detector's and constraints' failures inside a benchmark, are an
+/// `EvaluationError`.
 impl IntoPyErr for affgrasp_eval::EvalError {
     fn into_py_err(self) -> PyErr {
         use affgrasp_eval::EvalError as E;
@@ -127,6 +132,8 @@ impl IntoPyErr for affgrasp_eval::EvalError {
             E::Model { source: affgrasp_cnn::CnnError::Io { ref source, .. }, .. } => io_error(source, self.to_string()),
             E::Model { .. } => CnnModelError::new_err(self.to_string()),
             E::Write { ref source, .. } | E::PlotWrite { ref source, .. } => io_error(source, self.to_string()),
+            E::Synth(_) => SynthesisError::new_err(self.to_string()),
+            E::Dataset(_) => DatasetGenerationError::new_err(self.to_string()),
             other => EvaluationError::new_err(other.to_string()),
         }
     }

@@ -19,6 +19,10 @@ pub struct Args {
     /// Seed of the sampling and the planner.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json); default: the
+    /// weights compiled into the tool.
+    #[arg(long)]
+    weights: Option<PathBuf>,
     /// Where the report goes.
     #[arg(long, default_value = "out/bench-grasp")]
     out: PathBuf,
@@ -28,7 +32,10 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
-    let pipeline = Pipeline::bundled()?;
+    let pipeline = match &a.weights {
+        Some(dir) => Pipeline::load(dir)?,
+        None => Pipeline::bundled()?,
+    };
     let config = GraspBenchConfig { meshes: a.meshes, instances: a.instances, seed: a.seed };
     let bar = Bar::new("bench-grasp", 0, a.json);
     let report = run_grasp_benchmark(&pipeline, &config, &bar)?;

@@ -4,7 +4,7 @@
 
 use super::progress::Bar;
 use super::CliError;
-use affgrasp::eval::{run_planner_benchmark, PlannerBenchConfig};
+use affgrasp::eval::{run_planner_benchmark, PlannerBenchConfig, Report};
 use affgrasp::planner::PlannerRobot;
 
 #[derive(Debug, clap::Args)]
@@ -38,7 +38,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let report = run_planner_benchmark(&config, &PlannerRobot::new()?, &bar)?;
     bar.finish();
     if a.json {
-        say!("{}", report.to_json());
+        say!("{}", report.summary_json());
     } else {
         say_raw!("{}", report.to_markdown());
     }

@@ -3,7 +3,7 @@
 //! MCAP log per object for Foxglove and a summary table.
 
 use super::progress::Bar;
-use super::CliError;
+use super::{write_stdout, CliError};
 use affgrasp::constraints::afforded_tasks;
 use affgrasp::core::ObjectClass;
 use affgrasp::pipeline::{GraspReport, GraspRequest, Pipeline, View};
@@ -59,6 +59,12 @@ pub fn run(a: Args) -> Result<(), CliError> {
     std::fs::create_dir_all(&a.out).map_err(|source| affgrasp::geometry::GeometryError::Io { path: a.out.clone(), source })?;
     let examples = bundled_examples()?;
     let bar = Bar::new("demo", examples.len(), a.json);
+    if !a.json {
+        say!(
+            "{}",
+            row(["object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"].map(String::from))
+        );
+    }
     let mut results = Vec::new();
     for (class, path) in examples {
         // The task is the user's to choose: here, the first one the object's class affords.
@@ -67,50 +73,46 @@ pub fn run(a: Args) -> Result<(), CliError> {
         let request = GraspRequest { input: Some(&path), task, view: View::full(a.seed), seed: a.seed, log: Some(&log) };
         let (_, report) = pipeline.grasp_file(&request)?;
         bar.advance(1);
-        results.push((class, report));
+        if !a.json {
+            // Each row as its object is done, above the progress bar.
+            bar.suspend(|| write_stdout(format_args!("{}\n", row(cells(class, &report)))))?;
+        }
+        results.push(report);
     }
     bar.finish();
-    let grasped = results.iter().filter(|(_, r)| r.found).count();
-    let held = results.iter().filter(|(_, r)| r.held()).count();
+    let grasped = results.iter().filter(|r| r.found).count();
+    let held = results.iter().filter(|r| r.held()).count();
     if a.json {
-        let results = results.into_iter().map(|(_, r)| r).collect::<Vec<_>>();
         let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
         // Through a Value, as GraspReport::to_json: keys sorted, the same numbers as `grasp --json`.
         say!("{}", serde_json::to_value(&report).and_then(|v| serde_json::to_string(&v)).expect("plain data serialises"));
         return Ok(());
     }
-    say!(
-        "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-        "object",
-        "task",
-        "class found",
-        "bin",
-        "grasp",
-        "ε",
-        "in O_t",
-        "appr °",
-        "arm",
-        "settled",
-        "time s"
-    );
-    for (class, r) in &results {
-        let f = |v: Option<f64>, d: usize| v.map_or("–".into(), |x| format!("{x:.d$}"));
-        let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" });
-        say!(
-            "{:<12} {:<8} {:<12} {:>4} {:>6} {:>8} {:>6} {:>7} {:>5} {:>8} {:>6}",
-            class.name(),
-            r.task.name(),
-            r.class.name(),
-            r.orientation_bin,
-            b(Some(r.found)),
-            f(r.epsilon, 4),
-            b(r.contacts_in_allowed_region),
-            f(r.approach_error_deg, 1),
-            b(r.arm_reachable),
-            b(r.settle.as_ref().map(|s| s.success)),
-            f(Some(r.timings_s.total), 2)
-        );
-    }
     say!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());
     Ok(())
+}
+
+/// One line of the table, each cell padded to its column.
+fn row(cells: [String; 11]) -> String {
+    let [object, task, class, bin, grasp, eps, in_ot, appr, arm, settled, time] = cells;
+    format!("{object:<12} {task:<8} {class:<12} {bin:>4} {grasp:>6} {eps:>8} {in_ot:>6} {appr:>7} {arm:>5} {settled:>8} {time:>6}")
+}
+
+/// The table's cells of one object.
+fn cells(class: ObjectClass, r: &GraspReport) -> [String; 11] {
+    let f = |v: Option<f64>, d: usize| v.map_or("–".into(), |x| format!("{x:.d$}"));
+    let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" }).to_string();
+    [
+        class.name().to_string(),
+        r.task.name().to_string(),
+        r.class.name().to_string(),
+        r.orientation_bin.to_string(),
+        b(Some(r.found)),
+        f(r.epsilon, 4),
+        b(r.contacts_in_allowed_region),
+        f(r.approach_error_deg, 1),
+        b(r.arm_reachable),
+        b(r.settle.as_ref().map(|s| s.success)),
+        f(Some(r.timings_s.total), 2),
+    ]
 }

@@ -17,14 +17,11 @@ pub enum CliError {
     Eval(#[from] affgrasp::eval::EvalError),
     #[error(transparent)]
     Detect(#[from] affgrasp::detect::DetectError),
+    /// The planner's robot models could not be loaded.
     #[error(transparent)]
     Planner(#[from] affgrasp::planner::PlannerError),
     #[error(transparent)]
-    Constraints(#[from] affgrasp::constraints::ConstraintError),
-    #[error(transparent)]
     Pipeline(#[from] affgrasp::pipeline::PipelineError),
-    #[error(transparent)]
-    Log(#[from] affgrasp::log::LogError),
     /// The pipeline ran but found no grasp (exit code 3); the reason.
     #[error("no grasp: {0}")]
     NoGrasp(String),

@@ -63,7 +63,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// A few lines for a person: class, O_t, the grasp and its physics check, the timings.
 fn print_summary(r: &GraspReport) -> Result<(), CliError> {
     let f = |v: Option<f64>, digits: usize| v.map_or("–".to_string(), |x| format!("{x:.digits$}"));
-    say!("class {} (p = {:.2}), orientation bin {} ({}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
+    say!("class {} (p = {:.2}), orientation bin {} ({:.1}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
     say!("O_t: {} of {} planner points allowed ({} afford {})", r.allowed_points, r.planner_points, r.afforded_points, r.task);
     match &r.settle {
         Some(s) if r.found => {

@@ -43,9 +43,8 @@ impl ViewOptions {
 }
 
 impl ObjectArgs {
-    /// The observed cloud O of the file ([`Observation::from_file`]).
+    /// The observed cloud O of the file ([`Observation::cloud_from_file`]).
     pub fn points(&self) -> Result<PointCloud, CliError> {
-        let shell_voxel = affgrasp::pipeline::PipelineConfig::default().shell_voxel;
-        Ok(Observation::from_file(&self.input, self.view.view(), shell_voxel)?.cloud)
+        Ok(Observation::cloud_from_file(&self.input, self.view.view())?)
     }
 }

@@ -33,6 +33,11 @@ impl Bar {
         self.0.set_position(done as u64);
     }
 
+    /// Runs `f` (which prints to stdout) with the bar cleared, then redraws it.
+    pub fn suspend<R>(&self, f: impl FnOnce() -> R) -> R {
+        self.0.suspend(f)
+    }
+
     /// Clears the bar.
     pub fn finish(&self) {
         self.0.finish_and_clear();
