@@ -20,9 +20,10 @@ pub struct GraspRequest<'a> {
     pub input: Option<&'a Path>,
     /// The task.
     pub task: Task,
-    /// How the object was observed.
+    /// How the object was observed (a full view carries its own sampling seed).
     pub view: View,
-    /// Seed of the surface sampling and of the planner.
+    /// The planner's seed. The CLI and Python sample a full view with the same seed
+    /// ([`View::full`]`(seed)`), and the report records only this one.
     pub seed: u64,
     /// The MCAP log written, if any.
     pub log: Option<&'a Path>,
