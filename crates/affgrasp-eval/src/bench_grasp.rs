@@ -5,12 +5,14 @@
 
 use crate::real_meshes::read_manifest;
 use crate::report::{create_dir, write_file};
+use crate::scenes::{labelled_samples, LabelledSamples};
 use crate::stats::{fixed, quantile, rate, upper_median};
 use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_dataset::{dataset_specs, DatasetPlan, Split};
-use affgrasp_geometry::{rotate_about_z, sample_surface, DENSE_SURFACE_POINTS};
+use affgrasp_geometry::DENSE_SURFACE_POINTS;
+use affgrasp_pipeline::sorted_json;
 use affgrasp_pipeline::{CollisionSource, GraspReport, GraspRequest, Observation, Pipeline, View};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -273,11 +275,8 @@ fn generated_one(
     bin: OrientationBin,
     seed: u64,
 ) -> Result<Outcome, EvalError> {
-    let object = affgrasp_synth::generate(class, instance)?;
-    let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
-    let samples = sample_surface(&mesh, DENSE_SURFACE_POINTS, seed ^ instance)?;
-    let labels = object.face_affordances();
-    let truth: Vec<bool> = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
+    let LabelledSamples { mesh, samples, affords: truth } =
+        labelled_samples(class, task, instance, bin, DENSE_SURFACE_POINTS, seed ^ instance)?;
     let observation = Observation {
         cloud: samples.cloud,
         collision_mesh: mesh.clone(),
@@ -296,13 +295,13 @@ fn generated_one(
 impl GraspBenchReport {
     /// The whole report as pretty JSON, keys sorted (`report.json`).
     pub fn to_json(&self) -> String {
-        serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
+        sorted_json(self, true)
     }
 }
 
 impl Report for GraspBenchReport {
     fn summary_json(&self) -> String {
-        serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+        sorted_json(&self.summary, false)
     }
 
     /// `report.json` and `report.md`.

@@ -10,6 +10,7 @@ use crate::stats::{fixed, quantile, rate};
 use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
+use affgrasp_pipeline::sorted_json;
 use affgrasp_planner::{plan, PlanOutcome, PlanStats, PlannerError, PlannerParams, PlannerRobot};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -296,7 +297,7 @@ pub fn run_planner_benchmark(
 impl PlannerBenchReport {
     /// The whole report (every run included) as pretty JSON, keys sorted (`report.json`).
     pub fn to_json(&self) -> String {
-        serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
+        sorted_json(self, true)
     }
 }
 
@@ -304,7 +305,7 @@ impl Report for PlannerBenchReport {
     /// The whole report (every run included) as one line of JSON, keys sorted
     /// (`bench-planner --json`).
     fn summary_json(&self) -> String {
-        serde_json::to_value(self).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+        sorted_json(self, false)
     }
 
     /// `report.json` and `report.md`.

@@ -13,6 +13,7 @@ use crate::{EvalError, Progress, Report};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
+use affgrasp_pipeline::sorted_json;
 use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -310,7 +311,7 @@ pub fn run_evaluation(models: &EvalModels, config: &EvalConfig, progress: &dyn P
 impl EvalReport {
     /// The whole report as pretty JSON, keys in sorted order (`report.json`).
     pub fn to_json(&self) -> String {
-        serde_json::to_value(self).and_then(|v| serde_json::to_string_pretty(&v)).expect("a report is plain data")
+        sorted_json(self, true)
     }
 
     /// The thresholds to ship next to the weights ([`THRESHOLD_FILE`]); `command` is how the
@@ -327,7 +328,7 @@ impl EvalReport {
 
 impl Report for EvalReport {
     fn summary_json(&self) -> String {
-        serde_json::to_value(&self.summary).and_then(|v| serde_json::to_string(&v)).expect("a report is plain data")
+        sorted_json(&self.summary, false)
     }
 
     fn to_markdown(&self) -> String {
@@ -346,8 +347,6 @@ impl Report for EvalReport {
         );
         let threshold = serde_json::to_string_pretty(&self.threshold_file(command)?).expect("plain data serialises");
         write(THRESHOLD_FILE, threshold + "\n")?;
-        let classification: Vec<(&str, &str, ClassificationReport)> =
-            self.classification.iter().map(|r| (r.train, r.test, r.report.clone())).collect();
         let plots = write_report_plots(
             dir,
             &ReportPlots {
@@ -357,7 +356,7 @@ impl Report for EvalReport {
                 single_epsilon: self.single_epsilon,
                 per_task_curves_train: &self.affordance.per_task_curves_train,
                 thresholds: &self.task_epsilons,
-                classification: &classification,
+                classification: &self.classification,
             },
         )?;
         write("report.md", self.to_markdown() + &crate::evaluation_markdown::plots_markdown(&plots))

@@ -4,7 +4,7 @@
 use crate::EvalError;
 use affgrasp_constraints::ApproachConstraint;
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
-use affgrasp_geometry::{rotate_about_z, sample_surface};
+use affgrasp_geometry::{rotate_about_z, sample_surface, SurfaceSamples, TriMesh};
 use affgrasp_planner::{GraspProblem, PlannerError};
 
 /// One scene.
@@ -34,11 +34,7 @@ pub fn scene(
     points: usize,
     tolerance_deg: f64,
 ) -> Result<Scene, EvalError> {
-    let object = affgrasp_synth::generate(class, instance_seed)?;
-    let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
-    let samples = sample_surface(&mesh, points, instance_seed)?;
-    let labels = object.face_affordances();
-    let affords: Vec<bool> = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
+    let LabelledSamples { mesh, samples, affords } = labelled_samples(class, task, instance_seed, bin, points, instance_seed)?;
     let normals = samples
         .cloud
         .normals()
@@ -47,4 +43,33 @@ pub fn scene(
     let approach = ApproachConstraint::new(class, task, bin, tolerance_deg)?;
     let problem = GraspProblem::new(samples.cloud.points().to_vec(), normals.to_vec(), allowed, Some(approach), mesh)?;
     Ok(Scene { class, task, instance_seed, bin, problem, affords })
+}
+
+/// A generated object turned into an orientation bin, sampled, with the generator's truth.
+#[derive(Debug, Clone)]
+pub struct LabelledSamples {
+    /// The object's mesh, turned.
+    pub mesh: TriMesh,
+    /// Its dense cloud (with normals and face indices).
+    pub samples: SurfaceSamples,
+    /// A_t per sample: whether its face's part affords the task.
+    pub affords: Vec<bool>,
+}
+
+/// `class` instance `instance_seed` turned into `bin`, sampled with `points` points drawn with
+/// `sample_seed`, each labelled by whether its face's part affords `task`.
+pub fn labelled_samples(
+    class: ObjectClass,
+    task: Task,
+    instance_seed: u64,
+    bin: OrientationBin,
+    points: usize,
+    sample_seed: u64,
+) -> Result<LabelledSamples, EvalError> {
+    let object = affgrasp_synth::generate(class, instance_seed)?;
+    let mesh = rotate_about_z(&object.mesh, bin.angle_rad());
+    let samples = sample_surface(&mesh, points, sample_seed)?;
+    let labels = object.face_affordances();
+    let affords = samples.faces.iter().map(|&f| labels[f as usize] == task.affordance()).collect();
+    Ok(LabelledSamples { mesh, samples, affords })
 }

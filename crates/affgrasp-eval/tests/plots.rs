@@ -8,6 +8,7 @@ use affgrasp_eval::plots::{
     bars_png, confusion_png, heat_colour, render_bars, render_confusion, render_roc, roc_png, write_report_plots, Bars, Canvas,
     ConfusionStyle, ReportPlots, Roc, RocCurve, BARS_HEIGHT, MUTED, ROC_SIDE, SERIES,
 };
+use affgrasp_eval::ClassificationRow;
 use affgrasp_eval::EvalError;
 use std::path::{Path, PathBuf};
 
@@ -274,7 +275,8 @@ fn the_report_plots_are_all_written() {
         Prediction { class: ObjectClass::Mug, orientation: bin(3), predicted_class: ObjectClass::Mug, predicted_orientation: bin(3) },
         Prediction { class: ObjectClass::Knife, orientation: bin(20), predicted_class: ObjectClass::Pen, predicted_orientation: bin(21) },
     ];
-    let rows = vec![("full", "full", report(&preds)), ("full", "partial", report(&preds[..1]))];
+    let row = |train, test, report| ClassificationRow { train, test, report };
+    let rows = vec![row("full", "full", report(&preds)), row("full", "partial", report(&preds[..1]))];
     let data = ReportPlots {
         affordance_full: &empty,
         affordance_partial: &empty,
@@ -303,7 +305,7 @@ fn the_report_plots_are_all_written() {
         assert!(w > 100 && h > 100, "{}: {w}×{h}", f.file);
         assert!(!f.caption.is_empty());
     }
-    let bad_rows = vec![("full views", "full", report(&preds))];
+    let bad_rows = vec![row("full views", "full", report(&preds))];
     let bad = ReportPlots { classification: &bad_rows, ..data };
     assert!(is_data_error(write_report_plots(&dir, &bad)), "a view name with a space");
     let no_curves = std::collections::BTreeMap::new();

@@ -13,6 +13,14 @@ use std::path::{Path, PathBuf};
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
 pub const GRASP_REPORT_VERSION: u32 = 1;
 
+/// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
+/// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
+/// numbers print alike everywhere.
+pub fn sorted_json<T: Serialize>(value: &T, pretty: bool) -> String {
+    let value = serde_json::to_value(value).expect("reports are plain data");
+    if pretty { serde_json::to_string_pretty(&value) } else { serde_json::to_string(&value) }.expect("a JSON value serialises")
+}
+
 /// How a query was asked: what [`GraspReport`] records of its input.
 #[derive(Debug, Clone, Copy)]
 pub struct GraspRequest<'a> {
@@ -212,7 +220,7 @@ impl GraspReport {
 
     /// One line of JSON, keys in sorted order so that documents diff stably.
     pub fn to_json(&self) -> String {
-        serde_json::to_value(self).and_then(|v| serde_json::to_string(&v)).expect("a grasp report is plain data")
+        sorted_json(self, false)
     }
 }
 

@@ -84,8 +84,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let held = results.iter().filter(|r| r.held()).count();
     if a.json {
         let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
-        // Through a Value, as GraspReport::to_json: keys sorted, the same numbers as `grasp --json`.
-        say!("{}", serde_json::to_value(&report).and_then(|v| serde_json::to_string(&v)).expect("plain data serialises"));
+        // Keys sorted, the same numbers as `grasp --json`.
+        say!("{}", affgrasp::pipeline::sorted_json(&report, false));
         return Ok(());
     }
     say!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());

@@ -6,7 +6,7 @@ use super::confusion::{confusion_png, ConfusionStyle};
 use super::frame::bad;
 use super::roc::{roc_png, Roc, RocCurve};
 use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
-use crate::classification::ClassificationReport;
+use crate::evaluation::ClassificationRow;
 use crate::EvalError;
 use affgrasp_core::Task;
 use std::collections::BTreeMap;
@@ -29,9 +29,9 @@ pub struct ReportPlots<'a> {
     pub per_task_curves_train: &'a BTreeMap<String, Vec<TaskPoint>>,
     /// Each task's ε, in [`Task::ALL`] order, ringed on its curve in `roc_per_task.png`.
     pub thresholds: &'a [f32; 5],
-    /// `(training views, test views, results)`, e.g. `("full", "partial", …)`; the view names
-    /// go into file names, so they may hold only ASCII letters, digits, `-` and `_`.
-    pub classification: &'a [(&'a str, &'a str, ClassificationReport)],
+    /// The classification rows; their view names (`train`, `test`) go into file names, so they
+    /// may hold only ASCII letters, digits, `-` and `_`.
+    pub classification: &'a [ClassificationRow],
 }
 
 /// One written plot: its file name (inside the folder) and a caption for the report.
@@ -107,8 +107,8 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         caption: "Affordance F1 per task, full against partial views (cf. paper Fig. 16)".into(),
     });
 
-    for (train, test, r) in data.classification {
-        let (train, test) = (file_part(train)?, file_part(test)?);
+    for row in data.classification {
+        let (train, test, r) = (file_part(row.train)?, file_part(row.test)?, &row.report);
         let file = format!("confusion_class_{train}_{test}.png");
         let title = format!("Class confusion, train {train} / test {test} views (Fig. 17)");
         let c = &r.class_confusion;
