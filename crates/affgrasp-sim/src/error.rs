@@ -15,13 +15,20 @@ pub enum SimError {
         /// Why its value was rejected.
         reason: String,
     },
-    /// The palm pose or a joint value is NaN or infinite.
+    /// The palm pose, a joint value or a [`crate::TableGrasp`] field is NaN or infinite.
     #[error("non-finite {what}: {detail}")]
     NonFinite {
-        /// Which input (`"palm pose"` or `"hand joint"`).
+        /// Which input (`"palm pose"`, `"hand joint"`, `"table height"` or `"pre-grasp palm pose"`).
         what: &'static str,
         /// The offending value, and for a joint which entry it is.
         detail: String,
+    },
+    /// The [`crate::TableGrasp`]'s table top does not meet the object: it cuts into it or lies
+    /// too far below it.
+    #[error("invalid table: {reason}")]
+    InvalidTable {
+        /// Where the table top is and where the object is.
+        reason: String,
     },
     /// The object mesh has no volume to simulate (flat, a line, a point, or tiny).
     #[error("degenerate object mesh: {reason}")]

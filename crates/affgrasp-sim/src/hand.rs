@@ -20,6 +20,9 @@ use rapier3d::prelude::*;
 pub(crate) const HAND_GROUP: Group = Group::GROUP_1;
 /// Collision group of the object.
 pub(crate) const OBJECT_GROUP: Group = Group::GROUP_2;
+/// Collision group of the table ([`crate::settle_on_table`]): it touches the fingers and the
+/// object (the kinematic palm gets no response from a static collider anyway).
+pub(crate) const TABLE_GROUP: Group = Group::GROUP_3;
 
 /// One motorised flexion joint: its target moves open → planned → planned + squeeze.
 #[derive(Debug, Clone, Copy)]
@@ -32,8 +35,8 @@ pub(crate) struct Motor {
 /// The hand in the world: bodies, colliders by finger, motors, and where each URDF link sits.
 pub(crate) struct HandBodies {
     pub palm: RigidBodyHandle,
-    /// Palm pose T (world = object frame).
-    pub palm_pose: Isometry3<f64>,
+    /// The collision shapes on the palm body (the palm and the welded knuckles).
+    pub palm_colliders: Vec<ColliderHandle>,
     /// Per model link: its body and the link frame in that body's frame.
     pub links: Vec<(RigidBodyHandle, Isometry3<f64>)>,
     pub link_names: Vec<String>,
@@ -54,7 +57,7 @@ fn align_x(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
         .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI))
 }
 
-/// Builds the hand at `palm_pose` with the swivel at its planned value and the flexion joints
+/// Builds the hand with its palm at `palm_pose` (T, or the pre-grasp pose) with the swivel at its planned value and the flexion joints
 /// open, into `world`.
 pub(crate) fn build_hand(
     world: &mut PhysicsWorld,
@@ -161,9 +164,10 @@ pub(crate) fn build_hand(
             finger_colliders[finger.index()].extend(&link_colliders[index]);
         }
     }
+    let palm_colliders = placed.iter().zip(&link_colliders).filter(|((body, _), _)| *body == palm).flat_map(|(_, c)| c.clone()).collect();
     Ok(HandBodies {
         palm,
-        palm_pose: *palm_pose,
+        palm_colliders,
         links: placed,
         link_names: links.iter().map(|l| l.name.clone()).collect(),
         finger_colliders,
@@ -198,7 +202,8 @@ fn attach_colliders(
     placed: &[(RigidBodyHandle, Isometry3<f64>)],
     params: &SettleParams,
 ) -> Vec<Vec<ColliderHandle>> {
-    let groups = InteractionGroups::new(HAND_GROUP, OBJECT_GROUP, InteractionTestMode::And);
+    // The table group is only present in `settle_on_table`'s world.
+    let groups = InteractionGroups::new(HAND_GROUP, OBJECT_GROUP | TABLE_GROUP, InteractionTestMode::And);
     let mut out = vec![Vec::new(); links.len()];
     for ((link, &(body, link_in_body)), colliders) in links.iter().zip(placed).zip(&mut out) {
         let mass = link.mass.unwrap_or(0.0);

@@ -9,17 +9,25 @@
 //! [`SettleParams::max_drift_m`] of where it was after closing (in the palm frame) and its
 //! orientation within [`SettleParams::max_rotation_deg`]. See `docs/sim.md`.
 //!
+//! [`settle_on_table`] runs the same check as a pick from a table: the object first settles on a
+//! static table under gravity, the open hand approaches T from a pre-grasp pose, closes with
+//! gravity on, lifts the object by [`SettleParams::lift_height_m`] (reported as a
+//! [`LiftResult`]), and then faces the same six gravity directions and shake.
+//!
 //! Friction is μ = 0.5 everywhere, the μ the quality crate scores ε with.
 
 mod error;
 mod hand;
 mod object;
 mod params;
+mod recorder;
 mod report;
 mod schedule;
 mod settle;
+mod table;
 
 pub use error::SimError;
 pub use params::SettleParams;
-pub use report::{LinkPose, PhaseResult, SettleReport, SimFrame};
+pub use report::{LiftResult, LinkPose, PhaseResult, SettleReport, SimFrame};
 pub use settle::settle;
+pub use table::{settle_on_table, TableGrasp};

@@ -3,7 +3,7 @@
 use crate::SimError;
 use serde::Serialize;
 
-/// Everything [`crate::settle`] can be tuned with. Units: SI (kg, m, s, rad, N·m).
+/// Everything [`crate::settle`] and [`crate::settle_on_table`] can be tuned with. Units: SI (kg, m, s, rad, N·m).
 ///
 /// The defaults are chosen so that a good planned grasp of a household object (0.05–0.5 kg)
 /// passes and a grasp that does not enclose the object fails by a wide margin; the whole run
@@ -71,6 +71,27 @@ pub struct SettleParams {
     pub max_convex_parts: u32,
     /// Interval between recorded [`crate::SimFrame`]s (s), rounded to whole steps.
     pub frame_interval_s: f64,
+    /// [`crate::settle_on_table`] only: how long the object settles on the table under gravity
+    /// before the hand moves (s).
+    pub table_settle_s: f64,
+    /// [`crate::settle_on_table`] only: the palm's straight approach from the pre-grasp pose to
+    /// T, fingers open, along a smoothstep in time (s).
+    pub approach_s: f64,
+    /// [`crate::settle_on_table`] only: how far the palm rises (+z) after closing (m).
+    pub lift_height_m: f64,
+    /// [`crate::settle_on_table`] only: duration of the rise, along a smoothstep (s).
+    pub lift_s: f64,
+    /// [`crate::settle_on_table`] only: how long the palm then holds still before the lift is
+    /// judged (s).
+    pub lift_hold_s: f64,
+    /// [`crate::settle_on_table`] only: the object's centre of mass must end the hold at least
+    /// this far above its height at rest on the table (m); at most `lift_height_m`.
+    pub lift_min_rise_m: f64,
+    /// [`crate::settle_on_table`] only: during the lift and its hold the object's centre of
+    /// mass may move at most this far in the palm frame from where it was after closing (m) ...
+    pub lift_max_drift_m: f64,
+    /// ... and turn at most this much relative to the palm (degrees).
+    pub lift_max_rotation_deg: f64,
 }
 
 impl Default for SettleParams {
@@ -99,6 +120,14 @@ impl Default for SettleParams {
             decomposition_resolution: 20,
             max_convex_parts: 16,
             frame_interval_s: 1.0 / 30.0,
+            table_settle_s: 0.3,
+            approach_s: 0.5,
+            lift_height_m: 0.10,
+            lift_s: 1.0,
+            lift_hold_s: 1.0,
+            lift_min_rise_m: 0.08,
+            lift_max_drift_m: 0.02,
+            lift_max_rotation_deg: 15.0,
         }
     }
 }
@@ -126,6 +155,14 @@ impl SettleParams {
             ("max_drift_m", self.max_drift_m),
             ("max_rotation_deg", self.max_rotation_deg),
             ("frame_interval_s", self.frame_interval_s),
+            ("table_settle_s", self.table_settle_s),
+            ("approach_s", self.approach_s),
+            ("lift_height_m", self.lift_height_m),
+            ("lift_s", self.lift_s),
+            ("lift_hold_s", self.lift_hold_s),
+            ("lift_min_rise_m", self.lift_min_rise_m),
+            ("lift_max_drift_m", self.lift_max_drift_m),
+            ("lift_max_rotation_deg", self.lift_max_rotation_deg),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -138,10 +175,15 @@ impl SettleParams {
         if self.timestep_s > 0.02 {
             return Err(invalid("timestep_s", format!("{} s is too coarse for finger contacts (at most 0.02 s)", self.timestep_s)));
         }
-        if self.max_rotation_deg > 180.0 {
+        for (name, value) in [("max_rotation_deg", self.max_rotation_deg), ("lift_max_rotation_deg", self.lift_max_rotation_deg)] {
+            if value > 180.0 {
+                return Err(invalid(name, format!("an angle between orientations is at most 180°, got {value}")));
+            }
+        }
+        if self.lift_min_rise_m > self.lift_height_m {
             return Err(invalid(
-                "max_rotation_deg",
-                format!("an angle between orientations is at most 180°, got {}", self.max_rotation_deg),
+                "lift_min_rise_m",
+                format!("{} m can never be reached by a lift of lift_height_m = {} m", self.lift_min_rise_m, self.lift_height_m),
             ));
         }
         if self.solver_iterations == 0 || self.solver_iterations > 100 {
@@ -153,16 +195,27 @@ impl SettleParams {
         if self.max_convex_parts == 0 || self.max_convex_parts > 1024 {
             return Err(invalid("max_convex_parts", format!("must be in 1..=1024, got {}", self.max_convex_parts)));
         }
-        let steps = self.total_s() / self.timestep_s;
+        self.check_step_count(self.total_s())
+    }
+
+    /// Simulated time of the whole [`crate::settle`] run (s).
+    pub fn total_s(&self) -> f64 {
+        self.close_s + self.squeeze_s + self.settle_s + 6.0 * self.hold_s + self.shake_s
+    }
+
+    /// Simulated time of the whole [`crate::settle_on_table`] run (s): table settle, approach,
+    /// the [`Self::total_s`] phases and the lift with its hold.
+    pub fn table_total_s(&self) -> f64 {
+        self.table_settle_s + self.approach_s + self.total_s() + self.lift_s + self.lift_hold_s
+    }
+
+    /// Rejects a run of `total_s` seconds that would take more than [`MAX_STEPS`] steps.
+    pub(crate) fn check_step_count(&self, total_s: f64) -> Result<(), SimError> {
+        let steps = total_s / self.timestep_s;
         if steps > MAX_STEPS {
             return Err(invalid("timestep_s", format!("the run would take {steps:.0} steps (at most {MAX_STEPS})")));
         }
         Ok(())
-    }
-
-    /// Simulated time of the whole run (s).
-    pub fn total_s(&self) -> f64 {
-        self.close_s + self.squeeze_s + self.settle_s + 6.0 * self.hold_s + self.shake_s
     }
 }
 

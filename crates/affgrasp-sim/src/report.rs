@@ -7,9 +7,16 @@ use serde::Serialize;
 /// in the palm frame (from its start pose) and `held` says that at least two fingers press on
 /// the object; for the later phases the drift is measured from the pose at the end of closing
 /// and `held` says that the largest drift during the phase stayed within the thresholds.
+///
+/// [`crate::settle_on_table`] adds phases before closing, measured in the world frame:
+/// `"table settle"` (drift from the start pose) and `"approach"` (drift from the pose at rest
+/// on the table); each is `held` unless the object moved more than `max_drift_m` or turned more
+/// than `max_rotation_deg` (it tipped over, or the approaching hand knocked it away). Its
+/// `"lift"` phase is measured like the later phases, against the lift thresholds, and is `held`
+/// when the [`LiftResult`] succeeds.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PhaseResult {
-    /// `"close"`, `"gravity +x"`, `"gravity -x"`, `"gravity +y"`, `"gravity -y"`, `"gravity +z"`,
+    /// `"table settle"`, `"approach"`, `"close"`, `"lift"`, `"gravity +x"`, `"gravity -x"`, `"gravity +y"`, `"gravity -y"`, `"gravity +z"`,
     /// `"gravity -z"` or `"shake"`.
     pub name: &'static str,
     /// Distance of the object's centre of mass from its reference, in the palm frame, at the end
@@ -27,6 +34,23 @@ pub struct PhaseResult {
     pub held: bool,
 }
 
+/// The outcome of [`crate::settle_on_table`]'s lift: the palm rises `lift_height_m` and holds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LiftResult {
+    /// The object rose at least `lift_min_rise_m` and stayed within `lift_max_drift_m` and
+    /// `lift_max_rotation_deg` of its pose in the palm frame after closing.
+    pub success: bool,
+    /// Rise of the object's centre of mass at the end of the hold over its height at rest on the
+    /// table, at the end of `"table settle"` (m).
+    pub raised_m: f64,
+    /// The largest drift of the object's centre of mass in the palm frame during the lift and
+    /// its hold, from its position after closing (m).
+    pub max_drift_m: f64,
+    /// The largest rotation of the object relative to the palm during the lift and its hold,
+    /// from its orientation after closing (degrees).
+    pub max_rotation_deg: f64,
+}
+
 /// The pose of one hand link (URDF link name) in the world = object frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkPose {
@@ -39,7 +63,7 @@ pub struct LinkPose {
 /// A recorded instant, for logging the settling over time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimFrame {
-    /// Simulated time (s) since the hand was placed.
+    /// Simulated time (s) since the start of the run.
     pub t_s: f64,
     /// Object pose in the world = object frame (identity at t = 0).
     pub object: Isometry3<f64>,
@@ -47,17 +71,21 @@ pub struct SimFrame {
     pub links: Vec<LinkPose>,
 }
 
-/// The outcome of [`crate::settle`]. Serialising it writes everything but the frames.
+/// The outcome of [`crate::settle`] or [`crate::settle_on_table`]. Serialising it writes
+/// everything but the frames (and, for [`crate::settle`], the table protocol's `None` fields).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SettleReport {
-    /// Closing put at least two fingers on the object and every later phase held it within
-    /// `max_drift_m` and `max_rotation_deg`.
+    /// Every phase held: closing put at least two fingers on the object and every later phase
+    /// held it within `max_drift_m` and `max_rotation_deg` (for [`crate::settle_on_table`]
+    /// also: the object rested on the table, the approach did not knock it away, and the lift
+    /// succeeded).
     pub success: bool,
     /// The largest drift of the object's centre of mass in the palm frame after closing (m).
     pub drift_m: f64,
     /// The largest rotation of the object relative to the palm after closing (degrees).
     pub rotation_deg: f64,
-    /// `close`, the six gravity directions, `shake`, in that order.
+    /// `close`, the six gravity directions, `shake`, in that order ([`crate::settle_on_table`]:
+    /// `table settle`, `approach`, `close`, `lift`, the six gravity directions, `shake`).
     pub phases: Vec<PhaseResult>,
     /// Fingers whose proximal or distal link pushes on the object at the end of closing.
     pub fingers_in_contact: usize,
@@ -70,6 +98,15 @@ pub struct SettleReport {
     pub convex_parts: usize,
     /// Physics steps taken.
     pub steps: usize,
+    /// [`crate::settle_on_table`]: the lift; `None` for [`crate::settle`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lift: Option<LiftResult>,
+    /// [`crate::settle_on_table`]: how deep the kinematic palm's colliders reached below the
+    /// table top at any step from the approach on (m, 0 when never; reported, not judged: the
+    /// kinematic palm gets no contact response from the static table). `None` for
+    /// [`crate::settle`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub palm_table_penetration_m: Option<f64>,
     /// Subsampled poses over time (every `frame_interval_s`, plus the first and last step).
     #[serde(skip)]
     pub frames: Vec<SimFrame>,

@@ -1,25 +1,34 @@
-//! The timeline of a run: phases with their step counts, gravity, motor targets and the shake.
+//! The timeline of a run: phases with their step counts, gravity, motor targets and the palm's
+//! motions (approach, lift, shake).
 
 use crate::SettleParams;
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Translation3, Vector3};
 use std::f64::consts::PI;
 
-/// What acts during a phase.
+/// What acts during a phase (gravity is the phase's own field).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum PhaseKind {
-    /// Gravity off; the fingers close and squeeze.
+    /// The object settles on the table; the hand waits open at the pre-grasp pose.
+    TableSettle,
+    /// The palm moves from the pre-grasp pose to T, fingers open.
+    Approach,
+    /// The fingers close and squeeze; the palm is still at T.
     Close,
-    /// Gravity along this unit direction.
-    Gravity(Vector3<f64>),
-    /// Gravity along −z while the palm shakes.
+    /// The palm rises `lift_height_m` and holds.
+    Lift,
+    /// Nothing moves but what gravity moves.
+    Hold,
+    /// The palm shakes.
     Shake,
 }
 
-/// One phase and its length in steps.
+/// One phase, its gravity and its length in steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Phase {
     pub name: &'static str,
     pub kind: PhaseKind,
+    /// Gravitational acceleration during the phase (m/s², world frame).
+    pub gravity: Vector3<f64>,
     pub steps: usize,
 }
 
@@ -28,11 +37,37 @@ fn steps(seconds: f64, dt: f64) -> usize {
     ((seconds / dt).round() as usize).max(1)
 }
 
-/// The phases in order: close (approach, squeeze, settle), gravity ±x, ±y, ±z, shake.
+/// [`crate::settle`]'s phases in order: close (approach, squeeze, settle) with gravity off,
+/// gravity ±x, ±y, ±z, shake.
 pub(crate) fn phases(params: &SettleParams) -> Vec<Phase> {
+    let mut out = vec![close(params, Vector3::zeros())];
+    holds_and_shake(params, &mut out);
+    out
+}
+
+/// [`crate::settle_on_table`]'s phases in order: table settle, approach, close and lift under
+/// gravity −z, then the same holds and shake as [`phases`].
+pub(crate) fn table_phases(params: &SettleParams) -> Vec<Phase> {
     let dt = params.timestep_s;
-    let mut out =
-        vec![Phase { name: "close", kind: PhaseKind::Close, steps: steps(params.close_s + params.squeeze_s + params.settle_s, dt) }];
+    let down = -Vector3::z() * params.gravity;
+    let mut out = vec![
+        Phase { name: "table settle", kind: PhaseKind::TableSettle, gravity: down, steps: steps(params.table_settle_s, dt) },
+        Phase { name: "approach", kind: PhaseKind::Approach, gravity: down, steps: steps(params.approach_s, dt) },
+        close(params, down),
+        Phase { name: "lift", kind: PhaseKind::Lift, gravity: down, steps: steps(params.lift_s, dt) + steps(params.lift_hold_s, dt) },
+    ];
+    holds_and_shake(params, &mut out);
+    out
+}
+
+fn close(params: &SettleParams, gravity: Vector3<f64>) -> Phase {
+    let seconds = params.close_s + params.squeeze_s + params.settle_s;
+    Phase { name: "close", kind: PhaseKind::Close, gravity, steps: steps(seconds, params.timestep_s) }
+}
+
+/// Appends gravity along ±x, ±y, ±z for `hold_s` each, then the shake with gravity along −z.
+fn holds_and_shake(params: &SettleParams, out: &mut Vec<Phase>) {
+    let dt = params.timestep_s;
     let directions = [
         ("gravity +x", Vector3::x()),
         ("gravity -x", -Vector3::x()),
@@ -42,10 +77,9 @@ pub(crate) fn phases(params: &SettleParams) -> Vec<Phase> {
         ("gravity -z", -Vector3::z()),
     ];
     for (name, direction) in directions {
-        out.push(Phase { name, kind: PhaseKind::Gravity(direction), steps: steps(params.hold_s, dt) });
+        out.push(Phase { name, kind: PhaseKind::Hold, gravity: direction * params.gravity, steps: steps(params.hold_s, dt) });
     }
-    out.push(Phase { name: "shake", kind: PhaseKind::Shake, steps: steps(params.shake_s, dt) });
-    out
+    out.push(Phase { name: "shake", kind: PhaseKind::Shake, gravity: -Vector3::z() * params.gravity, steps: steps(params.shake_s, dt) });
 }
 
 /// 3x² − 2x³ on [0, 1], clamped: zero slope at both ends.
@@ -62,6 +96,22 @@ pub(crate) fn flexion_target(open: f64, planned: f64, t: f64, params: &SettlePar
     } else {
         planned + params.squeeze_rad * smoothstep((t - params.close_s) / params.squeeze_s)
     }
+}
+
+/// The palm on the approach, a fraction `s` of its steps done: translation linear and rotation
+/// slerped from `from` to `to` along a smoothstep, exactly `to` at `s` ≥ 1.
+pub(crate) fn approach_pose(from: &Isometry3<f64>, to: &Isometry3<f64>, s: f64) -> Isometry3<f64> {
+    if s >= 1.0 {
+        *to
+    } else {
+        from.lerp_slerp(to, smoothstep(s))
+    }
+}
+
+/// The palm's rise (world +z) at time `t` since the start of the lift: `lift_height_m` along a
+/// smoothstep over `lift_s`, then held.
+pub(crate) fn lift_offset(t: f64, params: &SettleParams) -> Translation3<f64> {
+    Translation3::new(0.0, 0.0, params.lift_height_m * smoothstep(t / params.lift_s))
 }
 
 /// The palm's displacement (world frame) at time `t` since the start of the shake: a sinusoid
@@ -96,6 +146,37 @@ mod tests {
         assert!(shake_offset(p.shake_s, &p).norm() < 1e-12);
         let peak = (0..1000).map(|i| shake_offset(p.shake_s * i as f64 / 1000.0, &p).amax()).fold(0.0, f64::max);
         assert!(peak > 0.8 * p.shake_amplitude_m && peak <= p.shake_amplitude_m + 1e-15, "peak {peak}");
+    }
+
+    #[test]
+    fn approach_and_lift_start_still_and_end_exactly_on_target() {
+        let p = SettleParams::default();
+        let from = Isometry3::new(Vector3::new(0.1, 0.2, 0.5), Vector3::new(0.3, 0.0, 0.0));
+        let to = Isometry3::new(Vector3::new(0.0, 0.0, 0.2), Vector3::new(0.0, 3.0, 0.0));
+        assert!((approach_pose(&from, &to, 0.0).translation.vector - from.translation.vector).norm() < 1e-15);
+        assert_eq!(approach_pose(&from, &to, 1.0), to);
+        let mid = approach_pose(&from, &to, 0.5);
+        assert!((mid.translation.vector - 0.5 * (from.translation.vector + to.translation.vector)).norm() < 1e-12);
+        let half = from.rotation.angle_to(&mid.rotation);
+        assert!((half - 0.5 * from.rotation.angle_to(&to.rotation)).abs() < 1e-9, "slerp halfway: {half}");
+        assert_eq!(lift_offset(0.0, &p).vector, Vector3::zeros());
+        assert_eq!(lift_offset(p.lift_s + 0.3, &p).vector, Vector3::new(0.0, 0.0, p.lift_height_m));
+    }
+
+    #[test]
+    fn table_phases_add_settle_approach_and_lift_around_the_same_close_and_holds() {
+        let p = SettleParams::default();
+        let table = table_phases(&p);
+        let names: Vec<_> = table.iter().map(|ph| ph.name).collect();
+        let tail = ["gravity +x", "gravity -x", "gravity +y", "gravity -y", "gravity +z", "gravity -z", "shake"];
+        assert_eq!(names[..4], ["table settle", "approach", "close", "lift"]);
+        assert_eq!(names[4..], tail);
+        assert_eq!(table[2].gravity, -Vector3::z() * p.gravity);
+        assert_eq!(phases(&p)[0].gravity, Vector3::zeros());
+        assert_eq!(table[2].steps, phases(&p)[0].steps);
+        assert_eq!(table[4..], phases(&p)[1..]);
+        let total: usize = table.iter().map(|ph| ph.steps).sum();
+        assert_eq!(total, (p.table_total_s() / p.timestep_s).round() as usize);
     }
 
     #[test]

@@ -1,14 +1,18 @@
-//! The run: place the hand, close, hold under six gravity directions, shake, measure.
+//! The run: place the hand, close, hold under six gravity directions, shake, measure; with a
+//! table ([`crate::settle_on_table`]) the object first settles on it, the palm approaches, and
+//! the hand lifts the object before the holds.
 
-use crate::hand::{build_hand, HandBodies, HAND_GROUP, OBJECT_GROUP};
+use crate::hand::{build_hand, HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
 use crate::object::decompose;
-use crate::report::{LinkPose, PhaseResult, SettleReport, SimFrame};
-use crate::schedule::{flexion_target, phases, shake_offset, PhaseKind};
-use crate::{SettleParams, SimError};
-use affgrasp_geometry::parry_bridge::{isometry_from_parry, isometry_to_parry, vector_from_parry, vector_to_parry};
+use crate::recorder::{body_pose, observe, Frame, Recorder};
+use crate::report::{LiftResult, LinkPose, SettleReport, SimFrame};
+use crate::schedule::{approach_pose, flexion_target, lift_offset, phases, shake_offset, table_phases, PhaseKind};
+use crate::table::{insert_table, palm_below_table};
+use crate::{SettleParams, SimError, TableGrasp};
+use affgrasp_geometry::parry_bridge::{isometry_to_parry, vector_to_parry};
 use affgrasp_geometry::TriMesh;
 use affgrasp_robot::{HandJoints, Sdh};
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3};
 use rapier3d::prelude::*;
 
 /// A finger whose contact force on the object exceeds this counts as touching it (N); smaller
@@ -32,6 +36,19 @@ pub fn settle(
 ) -> Result<SettleReport, SimError> {
     params.validate()?;
     check_finite(palm_pose, joints)?;
+    simulate(sdh, mesh, palm_pose, joints, None, params)
+}
+
+/// Both protocols: without `table` [`settle`]'s, with it [`crate::settle_on_table`]'s (inputs
+/// already checked).
+pub(crate) fn simulate(
+    sdh: &Sdh,
+    mesh: &TriMesh,
+    palm_pose: &Isometry3<f64>,
+    joints: &HandJoints,
+    table: Option<&TableGrasp>,
+    params: &SettleParams,
+) -> Result<SettleReport, SimError> {
     let object_shape = decompose(mesh, params)?;
     let dt = params.timestep_s;
 
@@ -41,76 +58,104 @@ pub fn settle(
     world.integration_parameters.num_solver_iterations = params.solver_iterations;
 
     let object = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
+    let object_filter = if table.is_some() { HAND_GROUP | TABLE_GROUP } else { HAND_GROUP };
     let object_collider = world.insert_collider(
         ColliderBuilder::new(object_shape.shape.clone())
             .density(params.density as f32)
             .friction(params.friction as f32)
             .restitution(0.0)
-            .collision_groups(InteractionGroups::new(OBJECT_GROUP, HAND_GROUP, InteractionTestMode::And)),
+            .collision_groups(InteractionGroups::new(OBJECT_GROUP, object_filter, InteractionTestMode::And)),
         Some(object),
     );
-    let hand = build_hand(&mut world, sdh, palm_pose, joints, params)?;
+    if let Some(table) = table {
+        insert_table(&mut world, mesh, table.table_z, params);
+    }
+    // With a table the hand waits at the pre-grasp pose; the approach brings it to T.
+    let start_pose = table.map_or(*palm_pose, |t| t.pregrasp_palm_pose);
+    let hand = build_hand(&mut world, sdh, &start_pose, joints, params)?;
     let object_mass_kg = object_shape.volume * params.density;
 
     let frame_every = ((params.frame_interval_s / dt).round() as usize).max(1);
     let mut frames = vec![frame(&world, &hand, object, 0.0)];
     let mut next_frame = frame_every;
-    let mut recorder = Recorder::new(&world, &hand, object);
+    let mut recorder = Recorder::new(&world, &hand, object, Frame::Palm);
+    let mut penetration = table.map(|t| palm_below_table(&world, &hand, t.table_z));
     let mut results = Vec::new();
     let mut step = 0usize;
     let mut fingers_in_contact = 0;
     let mut finger_forces_n = [0.0; 3];
-    let mut shake_start = 0usize;
-    for phase in phases(params) {
-        let gravity = match phase.kind {
-            PhaseKind::Close => Vector3::zeros(),
-            PhaseKind::Gravity(direction) => direction * params.gravity,
-            PhaseKind::Shake => -Vector3::z() * params.gravity,
-        };
-        world.gravity = vector_to_parry(&gravity);
-        if phase.kind == PhaseKind::Shake {
-            shake_start = step;
+    // The palm's pose at the start of the current phase, and the object's height at rest.
+    let mut base = start_pose;
+    let mut rest_height = 0.0;
+    let mut lift = None;
+    let phase_list = if table.is_some() { table_phases(params) } else { phases(params) };
+    for phase in &phase_list {
+        world.gravity = vector_to_parry(&phase.gravity);
+        match phase.kind {
+            // Before closing the drift is the object's motion in the scene (from its start, then
+            // from its rest on the table); closing measures it in the palm.
+            PhaseKind::TableSettle | PhaseKind::Approach => recorder = Recorder::new(&world, &hand, object, Frame::World),
+            PhaseKind::Close => recorder = Recorder::new(&world, &hand, object, Frame::Palm),
+            PhaseKind::Lift | PhaseKind::Hold | PhaseKind::Shake => {}
         }
         recorder.start_phase();
-        for _ in 0..phase.steps {
-            let t_next = (step + 1) as f64 * dt;
+        for k in 0..phase.steps {
+            let t = (k + 1) as f64 * dt;
             match phase.kind {
-                PhaseKind::Close => drive_fingers(&mut world, &hand, t_next, params),
-                PhaseKind::Shake => {
-                    let offset = shake_offset((step + 1 - shake_start) as f64 * dt, params);
-                    let pose = Translation3::from(offset) * hand.palm_pose;
-                    if let Some(palm) = world.bodies.get_mut(hand.palm) {
-                        palm.set_next_kinematic_position(isometry_to_parry(&pose));
-                    }
+                PhaseKind::Close => drive_fingers(&mut world, &hand, t, params),
+                PhaseKind::Approach => {
+                    set_palm(&mut world, &hand, &approach_pose(&start_pose, palm_pose, (k + 1) as f64 / phase.steps as f64))
                 }
-                PhaseKind::Gravity(_) => {}
+                PhaseKind::Lift => set_palm(&mut world, &hand, &(lift_offset(t, params) * base)),
+                PhaseKind::Shake => set_palm(&mut world, &hand, &(Translation3::from(shake_offset(t, params)) * base)),
+                PhaseKind::TableSettle | PhaseKind::Hold => {}
             }
             world.step();
             step += 1;
             recorder.measure(&world, &hand, object);
+            if let (Some(depth), Some(t)) = (penetration.as_mut(), table) {
+                *depth = f64::max(*depth, palm_below_table(&world, &hand, t.table_z));
+            }
             if step == next_frame {
                 frames.push(frame(&world, &hand, object, step as f64 * dt));
                 next_frame += frame_every;
             }
         }
-        if phase.kind == PhaseKind::Close {
-            finger_forces_n = finger_forces(&world, &hand, object_collider, dt);
-            fingers_in_contact = finger_forces_n.iter().filter(|&&f| f > CONTACT_FORCE_N).count();
-            let close = recorder.phase_result(phase.name, fingers_in_contact >= 2);
-            results.push(close);
-            // Drift after closing is measured from here.
-            recorder.rebase_to(relative(&world, &hand, object));
-        } else {
-            let (drift, rotation) = recorder.phase_max();
-            let held = drift <= params.max_drift_m && rotation <= params.max_rotation_deg;
-            results.push(recorder.phase_result(phase.name, held));
+        let (drift, rotation) = recorder.phase_max();
+        let within = drift <= params.max_drift_m && rotation <= params.max_rotation_deg;
+        match phase.kind {
+            PhaseKind::TableSettle => {
+                rest_height = observe(&world, &hand, object, Frame::World).0.z;
+                results.push(recorder.phase_result(phase.name, within));
+            }
+            PhaseKind::Approach => {
+                base = *palm_pose;
+                results.push(recorder.phase_result(phase.name, within));
+            }
+            PhaseKind::Close => {
+                finger_forces_n = finger_forces(&world, &hand, object_collider, dt);
+                fingers_in_contact = finger_forces_n.iter().filter(|&&f| f > CONTACT_FORCE_N).count();
+                results.push(recorder.phase_result(phase.name, fingers_in_contact >= 2));
+                // Drift after closing is measured from here.
+                recorder = Recorder::new(&world, &hand, object, Frame::Palm);
+            }
+            PhaseKind::Lift => {
+                base = lift_offset(params.lift_s, params) * base;
+                let raised_m = observe(&world, &hand, object, Frame::World).0.z - rest_height;
+                let success =
+                    raised_m >= params.lift_min_rise_m && drift <= params.lift_max_drift_m && rotation <= params.lift_max_rotation_deg;
+                lift = Some(LiftResult { success, raised_m, max_drift_m: drift, max_rotation_deg: rotation });
+                results.push(recorder.phase_result(phase.name, success));
+            }
+            PhaseKind::Hold | PhaseKind::Shake => results.push(recorder.phase_result(phase.name, within)),
         }
     }
     if step + frame_every != next_frame {
         frames.push(frame(&world, &hand, object, step as f64 * dt));
     }
-    let drift_m = results.iter().skip(1).map(|r| r.max_drift_m).fold(0.0, f64::max);
-    let rotation_deg = results.iter().skip(1).map(|r| r.max_rotation_deg).fold(0.0, f64::max);
+    let after_close = results.iter().position(|r| r.name == "close").map_or(0, |i| i + 1);
+    let drift_m = results.iter().skip(after_close).map(|r| r.max_drift_m).fold(0.0, f64::max);
+    let rotation_deg = results.iter().skip(after_close).map(|r| r.max_rotation_deg).fold(0.0, f64::max);
     Ok(SettleReport {
         success: results.iter().all(|r| r.held),
         drift_m,
@@ -121,16 +166,24 @@ pub fn settle(
         object_mass_kg,
         convex_parts: object_shape.parts,
         steps: step,
+        lift,
+        palm_table_penetration_m: penetration,
         frames,
     })
 }
 
-fn check_finite(palm_pose: &Isometry3<f64>, joints: &HandJoints) -> Result<(), SimError> {
-    let q = palm_pose.rotation.quaternion();
-    let pose_values = palm_pose.translation.vector.iter().chain(q.coords.iter());
-    if !pose_values.into_iter().all(|v| v.is_finite()) {
-        return Err(SimError::NonFinite { what: "palm pose", detail: format!("{palm_pose:?}") });
+/// Rejects a non-finite pose; `what` names it in the error.
+pub(crate) fn check_finite_pose(pose: &Isometry3<f64>, what: &'static str) -> Result<(), SimError> {
+    let q = pose.rotation.quaternion();
+    let values = pose.translation.vector.iter().chain(q.coords.iter());
+    if !values.into_iter().all(|v| v.is_finite()) {
+        return Err(SimError::NonFinite { what, detail: format!("{pose:?}") });
     }
+    Ok(())
+}
+
+pub(crate) fn check_finite(palm_pose: &Isometry3<f64>, joints: &HandJoints) -> Result<(), SimError> {
+    check_finite_pose(palm_pose, "palm pose")?;
     let values = joints.to_array();
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         return Err(SimError::NonFinite {
@@ -144,7 +197,14 @@ fn check_finite(palm_pose: &Isometry3<f64>, joints: &HandJoints) -> Result<(), S
     Ok(())
 }
 
-/// Sets every flexion motor's target for time `t`.
+/// Moves the kinematic palm to `pose` over the next step.
+fn set_palm(world: &mut PhysicsWorld, hand: &HandBodies, pose: &Isometry3<f64>) {
+    if let Some(palm) = world.bodies.get_mut(hand.palm) {
+        palm.set_next_kinematic_position(isometry_to_parry(pose));
+    }
+}
+
+/// Sets every flexion motor's target for time `t` since the start of closing.
 fn drive_fingers(world: &mut PhysicsWorld, hand: &HandBodies, t: f64, params: &SettleParams) {
     for motor in &hand.motors {
         let target = flexion_target(motor.open, motor.planned, t, params);
@@ -166,10 +226,6 @@ fn finger_forces(world: &PhysicsWorld, hand: &HandBodies, object: ColliderHandle
     })
 }
 
-fn body_pose(world: &PhysicsWorld, body: RigidBodyHandle) -> Isometry3<f64> {
-    world.bodies.get(body).map_or_else(Isometry3::identity, |rb| isometry_from_parry(rb.position()))
-}
-
 fn frame(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle, t_s: f64) -> SimFrame {
     let links = hand
         .links
@@ -178,61 +234,4 @@ fn frame(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle, t_s: 
         .map(|(&(body, link_in_body), name)| LinkPose { name: name.clone(), pose: body_pose(world, body) * link_in_body })
         .collect();
     SimFrame { t_s, object: body_pose(world, object), links }
-}
-
-/// The object's centre of mass and orientation in the palm frame.
-fn relative(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle) -> (Point3<f64>, UnitQuaternion<f64>) {
-    let palm = body_pose(world, hand.palm);
-    let pose = body_pose(world, object);
-    let local_com = world.bodies.get(object).map_or_else(Vector3::zeros, |rb| vector_from_parry(rb.local_center_of_mass()));
-    let com = pose * Point3::from(local_com);
-    (palm.inverse_transform_point(&com), palm.rotation.inverse() * pose.rotation)
-}
-
-/// Tracks the drift from a reference pose (start, then end of closing) and its maximum per phase.
-struct Recorder {
-    reference: (Point3<f64>, UnitQuaternion<f64>),
-    current: (f64, f64),
-    phase_max: (f64, f64),
-}
-
-impl Recorder {
-    fn new(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle) -> Self {
-        Recorder { reference: relative(world, hand, object), current: (0.0, 0.0), phase_max: (0.0, 0.0) }
-    }
-
-    fn start_phase(&mut self) {
-        self.phase_max = self.current;
-    }
-
-    fn measure(&mut self, world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle) {
-        let (com, rotation) = relative(world, hand, object);
-        // A state rapier could not keep finite (it quarantines such bodies) counts as lost.
-        let finite = |v: f64| if v.is_finite() { v } else { f64::INFINITY };
-        let drift = finite((com - self.reference.0).norm());
-        let angle = finite(self.reference.1.angle_to(&rotation).to_degrees());
-        self.current = (drift, angle);
-        self.phase_max = (self.phase_max.0.max(drift), self.phase_max.1.max(angle));
-    }
-
-    fn rebase_to(&mut self, reference: (Point3<f64>, UnitQuaternion<f64>)) {
-        self.reference = reference;
-        self.current = (0.0, 0.0);
-        self.phase_max = (0.0, 0.0);
-    }
-
-    fn phase_max(&self) -> (f64, f64) {
-        self.phase_max
-    }
-
-    fn phase_result(&self, name: &'static str, held: bool) -> PhaseResult {
-        PhaseResult {
-            name,
-            drift_m: self.current.0,
-            rotation_deg: self.current.1,
-            max_drift_m: self.phase_max.0,
-            max_rotation_deg: self.phase_max.1,
-            held,
-        }
-    }
 }

@@ -1,0 +1,159 @@
+//! The table protocol (`settle_on_table`): the object rests on the table and stays there when the
+//! hand misses it; a top-down pinch of a small box lifts it; the run repeats bit for bit; bad
+//! table inputs are typed errors.
+
+use affgrasp_geometry::TriMesh;
+use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_sim::{settle, settle_on_table, SettleParams, SettleReport, SimError, TableGrasp};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
+
+/// A 3 × 10 × 6 cm box at the origin (90 g at the default density).
+fn small_box() -> TriMesh {
+    TriMesh::cuboid([0.015, 0.05, 0.03]).unwrap()
+}
+
+/// A top-down pinch of [`small_box`]: the palm's approach axis (palm z) points down, fingers 1
+/// and 2 on the box's +x face and the thumb on its −x face at mid-height, the fingers nearly
+/// straight (proximal −0.0116 rad, distal vertical) so the pads meet the 3 cm box.
+fn pinch() -> (Isometry3<f64>, HandJoints) {
+    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let palm = Isometry3::from_parts(Translation3::new(0.0095, 0.0, 0.2315), down);
+    (palm, HandJoints { swivel: 0.0, flexion: [[-0.0116, 0.0116]; 3] })
+}
+
+/// The table under `mesh` and a pre-grasp 10 cm above `palm` (back along the approach axis).
+fn table_for(mesh: &TriMesh, palm: &Isometry3<f64>) -> TableGrasp {
+    TableGrasp { table_z: mesh.aabb().0.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm }
+}
+
+fn run(palm: &Isometry3<f64>, joints: &HandJoints, table: &TableGrasp) -> Result<SettleReport, SimError> {
+    let sdh = Sdh::new().unwrap();
+    settle_on_table(&sdh, &small_box(), palm, joints, table, &SettleParams::default())
+}
+
+fn names(report: &SettleReport) -> Vec<&'static str> {
+    report.phases.iter().map(|p| p.name).collect()
+}
+
+const TABLE_PHASES: [&str; 11] = [
+    "table settle",
+    "approach",
+    "close",
+    "lift",
+    "gravity +x",
+    "gravity -x",
+    "gravity +y",
+    "gravity -y",
+    "gravity +z",
+    "gravity -z",
+    "shake",
+];
+
+#[test]
+fn a_top_down_pinch_lifts_the_box_off_the_table_and_holds_it() {
+    let (palm, joints) = pinch();
+    let table = table_for(&small_box(), &palm);
+    let report = run(&palm, &joints, &table).unwrap();
+    assert_eq!(names(&report), TABLE_PHASES);
+    let lift = report.lift.unwrap();
+    assert!(lift.success, "{report:#?}");
+    assert!(lift.raised_m >= 0.08 && lift.raised_m < 0.11, "raised {} m", lift.raised_m);
+    assert!(lift.max_drift_m <= 0.02 && lift.max_rotation_deg <= 15.0, "{lift:?}");
+    assert!(report.success, "{report:#?}");
+    assert!(report.phases.iter().all(|p| p.held));
+    assert_eq!(report.fingers_in_contact, 3, "{:?}", report.finger_forces_n);
+    // The box rests on the table before the hand arrives: it hardly moves in either phase.
+    assert!(report.phases[0].max_drift_m < 2e-3 && report.phases[1].max_drift_m < 2e-3, "{:?}", &report.phases[..2]);
+    assert_eq!(report.palm_table_penetration_m, Some(0.0));
+    let params = SettleParams::default();
+    assert_eq!(report.steps, (params.table_total_s() / params.timestep_s).round() as usize);
+    assert!((report.frames.last().unwrap().t_s - params.table_total_s()).abs() < 1e-9);
+    // The frames follow the palm: at the start it waits at the pre-grasp pose.
+    let palm_index = Sdh::new().unwrap().model().root();
+    let start = report.frames[0].links[palm_index].pose;
+    assert!((start.translation.vector - table.pregrasp_palm_pose.translation.vector).norm() < 1e-6);
+}
+
+#[test]
+fn a_hand_that_misses_the_box_leaves_it_resting_on_the_table() {
+    let (palm, joints) = pinch();
+    // The same pinch 30 cm to the side: the fingers close on air, the lift raises nothing.
+    let aside = Translation3::new(0.3, 0.0, 0.0) * palm;
+    let mesh = small_box();
+    let report = run(&aside, &joints, &table_for(&mesh, &aside)).unwrap();
+    assert_eq!(names(&report), TABLE_PHASES);
+    assert!(!report.success);
+    assert_eq!(report.fingers_in_contact, 0);
+    let lift = report.lift.unwrap();
+    assert!(!lift.success);
+    assert!(lift.raised_m.abs() < 1e-3, "raised {} m", lift.raised_m);
+    assert!(report.phases[0].held && report.phases[1].held, "{:?}", &report.phases[..2]);
+    assert!(!report.phases[2].held, "closing on nothing is not a grasp");
+    // Through the lift the box stayed where it was placed, on the table top (its centre half its
+    // height above it). The sideways gravity phases afterwards slide the unheld box off the table.
+    let p = SettleParams::default();
+    let lift_end = p.table_settle_s + p.approach_s + p.close_s + p.squeeze_s + p.settle_s + p.lift_s + p.lift_hold_s;
+    let rest = report.frames.iter().rev().find(|f| f.t_s <= lift_end + 1e-9).unwrap();
+    assert!(lift_end - rest.t_s < p.frame_interval_s);
+    assert!(rest.object.translation.vector.norm() < 2e-3, "box moved to {:?}", rest.object.translation.vector);
+    assert!(rest.object.rotation.angle() < 0.01, "box turned {} rad", rest.object.rotation.angle());
+    assert!(report.phases[4..].iter().any(|p| !p.held));
+}
+
+#[test]
+fn the_same_inputs_give_identical_reports() {
+    let (palm, joints) = pinch();
+    let table = table_for(&small_box(), &palm);
+    let first = run(&palm, &joints, &table).unwrap();
+    let second = run(&palm, &joints, &table).unwrap();
+    assert_eq!(first, second);
+    assert_eq!(format!("{first:?}"), format!("{second:?}"), "bit for bit, frames included");
+}
+
+#[test]
+fn the_old_protocol_reports_no_lift_and_keeps_its_phases() {
+    let (palm, joints) = pinch();
+    let params = SettleParams::default();
+    let report = settle(&Sdh::new().unwrap(), &small_box(), &palm, &joints, &params).unwrap();
+    assert_eq!(report.lift, None);
+    assert_eq!(report.palm_table_penetration_m, None);
+    assert_eq!(names(&report), TABLE_PHASES[2..].iter().filter(|&&n| n != "lift").copied().collect::<Vec<_>>());
+    assert_eq!(report.steps, (params.total_s() / params.timestep_s).round() as usize);
+    assert!(report.success, "the pinch holds without a table too: {report:#?}");
+}
+
+#[test]
+fn bad_table_inputs_are_typed_errors() {
+    let (palm, joints) = pinch();
+    let good = table_for(&small_box(), &palm);
+    let err = run(&palm, &joints, &TableGrasp { table_z: f64::NAN, ..good }).unwrap_err();
+    assert!(matches!(err, SimError::NonFinite { what: "table height", .. }), "{err}");
+    let nan_translation = Isometry3::from_parts(Translation3::new(0.0, f64::INFINITY, 0.3), palm.rotation);
+    let err = run(&palm, &joints, &TableGrasp { pregrasp_palm_pose: nan_translation, ..good }).unwrap_err();
+    assert!(matches!(err, SimError::NonFinite { what: "pre-grasp palm pose", .. }), "{err}");
+    let nan_rotation = Isometry3::from_parts(palm.translation, UnitQuaternion::new_unchecked(Quaternion::new(f64::NAN, 0.0, 0.0, 0.0)));
+    let err = run(&palm, &joints, &TableGrasp { pregrasp_palm_pose: nan_rotation, ..good }).unwrap_err();
+    assert!(matches!(err, SimError::NonFinite { what: "pre-grasp palm pose", .. }), "{err}");
+    // A table top through the middle of the box, or far below it.
+    for table_z in [0.0, -0.2] {
+        let err = run(&palm, &joints, &TableGrasp { table_z, ..good }).unwrap_err();
+        assert!(matches!(err, SimError::InvalidTable { .. }), "{err}");
+        assert!(err.to_string().contains("lowest vertex"), "{err}");
+    }
+    // The protocol's own parameters are checked by name.
+    let sdh = Sdh::new().unwrap();
+    let base = SettleParams::default();
+    let cases = [
+        ("lift_s", SettleParams { lift_s: 0.0, ..base }),
+        ("approach_s", SettleParams { approach_s: f64::NAN, ..base }),
+        ("lift_min_rise_m", SettleParams { lift_min_rise_m: 0.2, ..base }),
+        ("lift_max_rotation_deg", SettleParams { lift_max_rotation_deg: 200.0, ..base }),
+        ("timestep_s", SettleParams { lift_hold_s: 1.0e4, ..base }),
+    ];
+    for (name, params) in cases {
+        match settle_on_table(&sdh, &small_box(), &palm, &joints, &good, &params) {
+            Err(SimError::InvalidParam { name: got, .. }) => assert_eq!(got, name),
+            other => panic!("{name}: expected InvalidParam, got {other:?}"),
+        }
+    }
+}
