@@ -102,7 +102,7 @@ pub struct SettleReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lift: Option<LiftResult>,
     /// [`crate::settle_on_table`]: how deep the kinematic palm's colliders reached below the
-    /// table top at any step from the approach on (m, 0 when never; reported, not judged: the
+    /// table top at any step, the start at the pre-grasp pose included (m, 0 when never; reported, not judged: the
     /// kinematic palm gets no contact response from the static table). `None` for
     /// [`crate::settle`].
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -101,6 +101,32 @@ fn a_hand_that_misses_the_box_leaves_it_resting_on_the_table() {
 }
 
 #[test]
+fn fingertips_that_reach_below_the_table_top_catch_on_it_and_do_not_close() {
+    let (palm, joints) = pinch();
+    // 3 cm lower: the straight fingers would end 1.4 cm inside the table; its top stops them
+    // splayed outside the box. Without a table the same grasp closes and holds.
+    let low = Translation3::new(0.0, 0.0, -0.03) * palm;
+    let report = run(&low, &joints, &table_for(&small_box(), &low)).unwrap();
+    assert_eq!(report.fingers_in_contact, 0, "{:?}", report.finger_forces_n);
+    assert!(!report.phases[2].held && !report.success);
+    assert_eq!(report.palm_table_penetration_m, Some(0.0), "the palm itself stays above the table");
+    let free = settle(&Sdh::new().unwrap(), &small_box(), &low, &joints, &SettleParams::default()).unwrap();
+    assert!(free.success && free.fingers_in_contact == 3, "{free:#?}");
+}
+
+#[test]
+fn a_palm_driven_into_the_table_is_reported_not_stopped() {
+    let (palm, joints) = pinch();
+    // Beside the box and 30 cm lower: the palm's underside (palm z 0 at world z −0.0685, its
+    // 7.7 cm box above) ends 11 cm below the table top; the kinematic palm goes through it.
+    let sunk = Translation3::new(0.3, 0.0, -0.3) * palm;
+    let report = run(&sunk, &joints, &table_for(&small_box(), &sunk)).unwrap();
+    let depth = report.palm_table_penetration_m.unwrap();
+    assert!((0.1..0.2).contains(&depth), "palm {depth} m below the table top");
+    assert!(!report.success);
+}
+
+#[test]
 fn the_same_inputs_give_identical_reports() {
     let (palm, joints) = pinch();
     let table = table_for(&small_box(), &palm);
