@@ -61,6 +61,22 @@ impl ApproachConstraint {
         Ok(Self { direction: unit(&direction)?, tolerance_deg })
     }
 
+    /// The cone tilted down toward −z by `tilt_deg` (its half-angle unchanged): a horizontal a
+    /// becomes a from above and to the side. For an object resting on a table, where a horizontal
+    /// approach puts the palm or the wrist into the table top, the tilt θ gives the nearest cone
+    /// of the same half-angle whose rim still holds the nominal a (`docs/constraints.md`). A
+    /// vertical a has no horizontal part to tilt: an error.
+    pub fn tilted_down(&self, tilt_deg: f64) -> Result<Self, ConstraintError> {
+        let a = self.direction.into_inner();
+        let horizontal = Vector3::new(a.x, a.y, 0.0);
+        if horizontal.norm() < 1e-9 || !tilt_deg.is_finite() {
+            return Err(ConstraintError::InvalidDirection);
+        }
+        let axis = Unit::new_normalize(Vector3::z().cross(&horizontal));
+        // Turning about z × horizontal by +tilt moves a horizontal direction toward −z.
+        Self::from_direction(Rotation3::from_axis_angle(&axis, tilt_deg.to_radians()) * a, self.tolerance_deg)
+    }
+
     /// ∠(a, d) in degrees, in [0, 180].
     pub fn angle_error_deg(&self, d: &Vector3<f64>) -> Result<f64, ConstraintError> {
         let d = unit(d)?;
@@ -80,4 +96,21 @@ fn unit(v: &Vector3<f64>) -> Result<Unit<Vector3<f64>>, ConstraintError> {
         return Err(ConstraintError::InvalidDirection);
     }
     Unit::try_new(*v, 1e-12).ok_or(ConstraintError::InvalidDirection)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tilting_turns_a_horizontal_direction_down_and_keeps_the_half_angle() {
+        let d = ApproachConstraint::from_direction(-Vector3::y(), 30.0).unwrap();
+        let t = d.tilted_down(30.0).unwrap();
+        assert!((t.direction.z + 0.5).abs() < 1e-12, "{:?}", t.direction);
+        assert!((t.direction.y + 0.75f64.sqrt()).abs() < 1e-12);
+        assert_eq!(t.tolerance_deg, 30.0);
+        assert!(t.contains(&-Vector3::y()).unwrap(), "the nominal direction stays on the rim");
+        let down = ApproachConstraint::from_direction(-Vector3::z(), 30.0).unwrap();
+        assert!(down.tilted_down(30.0).is_err());
+    }
 }

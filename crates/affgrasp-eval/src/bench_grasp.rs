@@ -175,7 +175,7 @@ fn real_meshes(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Pr
         let class: ObjectClass = entry.class.parse()?;
         let task = afforded_tasks(class)[0];
         let file = config.meshes.join(&entry.file);
-        let request = GraspRequest { input: Some(&file), task, view: View::full(config.seed), seed: config.seed, log: None };
+        let request = GraspRequest { input: Some(&file), task, view: View::full(config.seed), seed: config.seed, log: None, placement: None };
         let (_, report) = pipeline.grasp_file(&request)?;
         let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
         let found = OrientationBin::new(report.orientation_bin as u32)?;
@@ -283,6 +283,8 @@ fn generated_one(
         collision_source: CollisionSource::Mesh,
         physical_mesh: mesh,
         camera: None,
+        placement: None,
+        obstacles: Vec::new(),
     };
     let run = pipeline.grasp(&observation, task, seed)?;
     let Some(g) = run.grasp() else { return Ok(Outcome { found: false, held: false, task_respected: false }) };

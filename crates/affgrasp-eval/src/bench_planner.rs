@@ -211,7 +211,7 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
         result.epsilon = Some(g.epsilon);
         result.residual = Some(g.residual);
         result.approach_angle_deg = Some(verdict.approach_angle_deg);
-        result.arm_reachable = Some(g.arm.reachable);
+        result.arm_reachable = Some(g.arm.reachable());
         result.success = verdict.respected() && g.epsilon > 0.0;
     }
     Ok(result)

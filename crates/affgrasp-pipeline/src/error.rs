@@ -70,6 +70,9 @@ pub enum PipelineError {
     /// The planner was given an unusable problem or parameters.
     #[error(transparent)]
     Planner(#[from] affgrasp_planner::PlannerError),
+    /// The arm's motion planner failed (its parameters; a path that does not exist is not an error).
+    #[error("motion: {0}")]
+    Motion(#[from] affgrasp_motion::MotionError),
     /// The hand or arm model failed.
     #[error(transparent)]
     Robot(#[from] affgrasp_robot::RobotError),

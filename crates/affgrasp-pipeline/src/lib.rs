@@ -4,6 +4,7 @@ mod bundled;
 mod config;
 mod error;
 mod log;
+mod motion;
 mod normals;
 mod observation;
 mod pipeline;
@@ -19,6 +20,9 @@ pub use log::{log_run, settle_start_ns};
 pub use normals::estimate_normals;
 pub use observation::{CollisionSource, Observation, View};
 pub use pipeline::{Detection, GraspRun, Pipeline, StageTimings};
-pub use report::{sorted_json, ContactReport, GraspPose, GraspReport, GraspRequest, ReportTimings, SettleSummary, GRASP_REPORT_VERSION};
+pub use report::{
+    sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, PathPointReport, PlacementReport, ReportTimings,
+    SettleSummary, GRASP_REPORT_VERSION,
+};
 pub use shell::voxel_shell;
 pub use thresholds::TaskThresholds;

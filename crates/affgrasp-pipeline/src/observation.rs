@@ -6,6 +6,7 @@ use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_geometry::{
     partial_view, sample_surface, viewpoint_on_sphere, CameraParams, Point, PointCloud, TriMesh, DENSE_SURFACE_POINTS,
 };
+use affgrasp_robot::{BoxObstacle, ObjectPlacement};
 use std::path::Path;
 
 /// How a mesh is observed.
@@ -73,9 +74,23 @@ pub struct Observation {
     pub physical_mesh: TriMesh,
     /// The camera position of a partial view.
     pub camera: Option<Point>,
+    /// Where the object rests on the workcell's table (`None`: the workcell's default).
+    pub placement: Option<ObjectPlacement>,
+    /// Boxes on the table the arm must go around (world frame).
+    pub obstacles: Vec<BoxObstacle>,
 }
 
 impl Observation {
+    /// The same observation resting at `placement` on the table (checked when planning).
+    pub fn resting_at(self, placement: ObjectPlacement) -> Self {
+        Observation { placement: Some(placement), ..self }
+    }
+
+    /// The same observation with box obstacles on the table (world frame).
+    pub fn with_obstacles(self, obstacles: Vec<BoxObstacle>) -> Self {
+        Observation { obstacles, ..self }
+    }
+
     /// The one way from a file to an observation: a mesh file (OBJ, STL, PLY with faces) is
     /// observed as `view` says ([`Self::of_mesh`]); a cloud file (PLY without faces, XYZ, NPY)
     /// is used as it is ([`Self::of_cloud`]; the sampling of a full view does not apply, and a
@@ -116,6 +131,8 @@ impl Observation {
                     collision_source: CollisionSource::Mesh,
                     physical_mesh: mesh.clone(),
                     camera: None,
+                    placement: None,
+                    obstacles: Vec::new(),
                 })
             }
             View::Partial { view_seed } => {
@@ -127,6 +144,8 @@ impl Observation {
                     collision_source: CollisionSource::VoxelShell,
                     physical_mesh: mesh.clone(),
                     camera: Some(seen.camera),
+                    placement: None,
+                    obstacles: Vec::new(),
                 })
             }
         }
@@ -144,6 +163,8 @@ impl Observation {
             collision_mesh: shell,
             collision_source: CollisionSource::VoxelShell,
             camera: None,
+            placement: None,
+            obstacles: Vec::new(),
         })
     }
 }

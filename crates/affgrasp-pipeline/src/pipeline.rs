@@ -7,8 +7,12 @@ use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
-use affgrasp_planner::{plan, Grasp, GraspProblem, PlanReport, PlannerRobot};
-use affgrasp_sim::{settle, SettleReport};
+use crate::motion::{arm_scene, motion_to, table_grasp};
+use affgrasp_motion::MotionOutcome;
+use affgrasp_planner::{plan_with, ArmCheck, Grasp, GraspProblem, PlanOutcome, PlanReport, PlannerRobot};
+use affgrasp_robot::ObjectPlacement;
+use affgrasp_sim::{settle_on_table, SettleReport};
+use nalgebra::Isometry3;
 use affgrasp_voxel::{voxelize, Voxelization};
 use serde::Serialize;
 use std::path::Path;
@@ -53,8 +57,10 @@ pub struct StageTimings {
     pub classify_s: f64,
     /// A_t, O_t and D (lines 9–11, 14–15).
     pub constraints_s: f64,
-    /// The planner (line 16).
+    /// The planner (line 16), the arm's motion planning included.
     pub plan_s: f64,
+    /// Of that, planning the arm's motion (every candidate offered).
+    pub motion_s: f64,
     /// The physics check; 0 when nothing was settled.
     pub settle_s: f64,
     /// The whole query.
@@ -81,8 +87,19 @@ pub struct GraspRun {
     /// O_t per planner point (empty when the class does not afford the task; all `true`
     /// without constraints).
     pub allowed: Vec<bool>,
-    /// D (`None` when the class does not afford the task, or without constraints).
+    /// D (`None` when the class does not afford the task, or without constraints); tilted
+    /// when [`Self::approach_tilt_deg`] is not 0.
     pub approach: Option<ApproachConstraint>,
+    /// How far D was tilted down from the nominal a (degrees, 0 or θ; see
+    /// [`PipelineConfig::tilt_unreachable_approach`]).
+    pub approach_tilt_deg: f64,
+    /// Where the object rests on the table.
+    pub placement: ObjectPlacement,
+    /// The object frame's pose in the world (robot base) frame.
+    pub object_pose: Isometry3<f64>,
+    /// The arm's motion to the grasp (`None` without a grasp, or when the arm was checked only at
+    /// the end and cannot reach it).
+    pub motion: Option<MotionOutcome>,
     /// The planner's report (`None` when the class does not afford the task).
     pub plan: Option<PlanReport>,
     /// The physics check of the grasp ([`Pipeline::grasp`] with a grasp found; else `None`).
@@ -101,7 +118,18 @@ impl GraspRun {
     pub fn reason(&self) -> String {
         match &self.plan {
             None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
-            Some(p) => p.outcome.reason().to_string(),
+            Some(p) => match (&p.outcome, &self.motion) {
+                (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => format!("all candidates rejected; the last: {f}"),
+                (outcome, _) => outcome.reason().to_string(),
+            },
+        }
+    }
+
+    /// The arm's planned motion, if there is one.
+    pub fn arm_motion(&self) -> Option<&affgrasp_motion::ArmMotion> {
+        match &self.motion {
+            Some(MotionOutcome::Planned(m)) => Some(m),
+            _ => None,
         }
     }
 
@@ -190,12 +218,14 @@ impl Pipeline {
     }
 
     /// [`Self::plan`], then the physics check of the grasp (if one was found) on the
-    /// observation's physical mesh.
+    /// observation's physical mesh, resting on the table: the hand comes in from the pre-grasp,
+    /// closes, lifts the object 10 cm, then holds it under the six gravity directions and a shake.
     pub fn grasp(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
         let mut run = self.plan(observation, task, seed)?;
         if let Some(g) = run.grasp() {
             let clock = Instant::now();
-            let report = settle(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &self.config.settle)?;
+            let table = table_grasp(g, observation.physical_mesh.aabb().0.z, self.config.motion.retreat_m);
+            let report = settle_on_table(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &table, &self.config.settle)?;
             run.settle = Some(report);
             run.timings.settle_s = clock.elapsed().as_secs_f64();
             run.timings.total_s += run.timings.settle_s;
@@ -210,6 +240,8 @@ impl Pipeline {
         let started = Instant::now();
         let mut timings = StageTimings::default();
         let cloud = &observation.cloud;
+        let placement = observation.placement.unwrap_or(self.robot.workcell.default_object);
+        let (scene, object_pose) = arm_scene(&self.robot, &observation.collision_mesh, &placement, &observation.obstacles)?;
         let clock = Instant::now();
         let voxels = self.voxelize(cloud)?;
         timings.voxelize_s = clock.elapsed().as_secs_f64();
@@ -246,6 +278,10 @@ impl Pipeline {
             affords,
             allowed: Vec::new(),
             approach: None,
+            approach_tilt_deg: 0.0,
+            placement,
+            object_pose,
+            motion: None,
             plan: None,
             settle: None,
             timings,
@@ -270,16 +306,70 @@ impl Pipeline {
         })?;
         let points: Vec<Point> = run.planner_points.iter().map(|&i| cloud.points()[i]).collect();
         let point_normals = run.planner_points.iter().map(|&i| normals[i]).collect();
-        let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?;
+        let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?
+            .with_placement(placement)
+            .with_obstacles(observation.obstacles.clone());
         run.timings.constraints_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
-        run.plan = Some(plan(&problem, &params, &self.robot)?);
+        let (report, motion) = self.plan_with_motion(&problem, &params, &scene)?;
+        run.plan = Some(report);
+        run.motion = motion;
+        let retry = self.config.tilt_unreachable_approach
+            && run.plan.as_ref().is_some_and(|p| matches!(p.outcome, PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure));
+        if let (true, Some(nominal)) = (retry, approach) {
+            if let Ok(tilted) = nominal.tilted_down(nominal.tolerance_deg) {
+                let problem = problem.with_constraints(run.allowed.clone(), Some(tilted))?;
+                let (report, motion) = self.plan_with_motion(&problem, &params, &scene)?;
+                if report.outcome.grasp().is_some() {
+                    run.timings.motion_s += motion_s(&run.plan);
+                    run.plan = Some(report);
+                    run.motion = motion;
+                    run.approach = Some(tilted);
+                    run.approach_tilt_deg = nominal.tolerance_deg;
+                }
+            }
+        }
+        run.timings.motion_s += motion_s(&run.plan);
         run.timings.plan_s = clock.elapsed().as_secs_f64();
         run.timings.total_s = started.elapsed().as_secs_f64();
         Ok(run)
     }
+}
+
+impl Pipeline {
+    /// The planner with the arm's motion as its last check (with the arm in the search), or
+    /// followed by it (the arm checked at the end): the plan and the last motion planned.
+    fn plan_with_motion(
+        &self,
+        problem: &GraspProblem,
+        params: &affgrasp_planner::PlannerParams,
+        scene: &affgrasp_robot::ArmScene,
+    ) -> Result<(PlanReport, Option<MotionOutcome>), PipelineError> {
+        let motion_params = (&self.config.motion, self.config.settle.open_rad, params.seed);
+        let mut last = None;
+        let report = plan_with(problem, params, &self.robot, |grasp| {
+            if params.arm_check == ArmCheck::AtEnd {
+                return Ok::<bool, PipelineError>(true);
+            }
+            let outcome = motion_to(&self.robot, scene, grasp, motion_params)?;
+            let planned = matches!(outcome, MotionOutcome::Planned(_));
+            last = Some(outcome);
+            Ok(planned)
+        })?;
+        if let (ArmCheck::AtEnd, Some(g)) = (params.arm_check, report.outcome.grasp()) {
+            if g.arm.reachable() {
+                last = Some(motion_to(&self.robot, scene, g, motion_params)?);
+            }
+        }
+        Ok((report, last))
+    }
+}
+
+/// Seconds the planner spent on the arm (its reach check and the motion planning) in `plan`.
+fn motion_s(plan: &Option<PlanReport>) -> f64 {
+    plan.as_ref().map_or(0.0, |p| p.stats.arm_s)
 }
 
 /// `count` indices spread evenly over `0..len` (all of them when `len ≤ count`).

@@ -16,7 +16,8 @@ impl Pipeline {
         let input = request
             .input
             .ok_or(PipelineError::InvalidInput { name: "request", reason: "grasp_file needs the path of a mesh or cloud file".into() })?;
-        let observation = Observation::from_file(input, request.view, self.config().shell_voxel)?;
+        let mut observation = Observation::from_file(input, request.view, self.config().shell_voxel)?;
+        observation.placement = request.placement;
         let observe_s = started.elapsed().as_secs_f64();
         let run = self.grasp(&observation, request.task, request.seed)?;
         let clock = Instant::now();

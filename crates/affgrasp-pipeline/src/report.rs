@@ -4,6 +4,7 @@
 
 use crate::{GraspRun, View};
 use affgrasp_core::{ObjectClass, Task};
+use affgrasp_motion::MotionOutcome;
 use affgrasp_robot::HandJoints;
 use affgrasp_sim::{PhaseResult, SettleReport};
 use nalgebra::Vector3;
@@ -11,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 1;
+pub const GRASP_REPORT_VERSION: u32 = 2;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -35,6 +36,8 @@ pub struct GraspRequest<'a> {
     pub seed: u64,
     /// The MCAP log written, if any.
     pub log: Option<&'a Path>,
+    /// Where the object rests on the table (`None`: the workcell's default).
+    pub placement: Option<affgrasp_robot::ObjectPlacement>,
 }
 
 /// One grasp query, from its input to the physics check. Serialised by [`Self::to_json`].
@@ -78,8 +81,13 @@ pub struct GraspReport {
     pub contacts_in_allowed_region: Option<bool>,
     /// ∠(a, e) in degrees.
     pub approach_error_deg: Option<f64>,
-    /// Whether the KR5 reaches the grasp.
+    /// How far D was tilted down from the nominal approach a because the arm could not execute
+    /// it with the object resting on the table (degrees; 0: not tilted).
+    pub approach_tilt_deg: f64,
+    /// Whether the KR5 reaches the grasp along a planned collision-free motion ([`ArmReport::reachable`]).
     pub arm_reachable: Option<bool>,
+    /// The arm: where the object rests, and with a grasp its configuration and timed motion.
+    pub arm: ArmReport,
     /// The grasp itself.
     pub grasp: Option<GraspPose>,
     /// The physics check.
@@ -109,8 +117,52 @@ pub struct GraspPose {
     pub ik_residual_m: f64,
     /// O(γ*) of Eq. 5.
     pub objective: f64,
-    /// A1 … A6 of the arm check's configuration (radians).
-    pub arm_joints_rad: [f64; 6],
+}
+
+/// The KR5's part of a query.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ArmReport {
+    /// Where the object rests on the table.
+    pub object_pose: PlacementReport,
+    /// The arm reaches the grasp collision-free and a collision-free motion home → pre-grasp →
+    /// grasp → lift was planned (`false` without a grasp).
+    pub reachable: bool,
+    /// Why the motion failed, when a grasp was found but no motion to it.
+    pub reason: Option<String>,
+    /// The closed-form IK branch at the grasp, e.g. `front/elbow-up/wrist-positive`.
+    pub ik_branch: Option<String>,
+    /// A1 … A6 at the grasp (radians).
+    pub joints: Option<[f64; 6]>,
+    /// The timed waypoints from home to the lifted object.
+    pub path: Vec<PathPointReport>,
+    /// Summed joint-space length of the path (radians, Euclidean).
+    pub path_length_rad: Option<f64>,
+    /// Duration of the timed path (s), stops at every waypoint included.
+    pub duration_s: Option<f64>,
+    /// Seconds spent planning the motion (wall clock, like `timings_s`).
+    pub planning_s: Option<f64>,
+}
+
+/// An object placement on the table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PlacementReport {
+    /// World x of the object frame (metres).
+    pub x_m: f64,
+    /// World y of the object frame (metres).
+    pub y_m: f64,
+    /// Turn about +z (degrees).
+    pub yaw_deg: f64,
+}
+
+/// One timed waypoint of the arm's path.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PathPointReport {
+    /// Time since the motion began (s).
+    pub t: f64,
+    /// A1 … A6 (radians).
+    pub joints: [f64; 6],
+    /// `transit`, `approach` or `lift`: the part of the motion this waypoint ends.
+    pub phase: affgrasp_motion::PathPhase,
 }
 
 /// One fingertip contact.
@@ -139,6 +191,9 @@ pub struct SettleSummary {
     pub object_mass_kg: f64,
     /// Each phase's result, in order.
     pub phases: Vec<PhaseResult>,
+    /// The lift off the table: raised ≥ 8 cm and kept in the hand (the protocol's `success`
+    /// also needs every later phase).
+    pub lift: Option<affgrasp_sim::LiftResult>,
 }
 
 /// Seconds per stage of one query (wall clock; the only part of a report that depends on the
@@ -157,8 +212,10 @@ pub struct ReportTimings {
     pub classify: f64,
     /// O_t and D.
     pub constraints: f64,
-    /// The planner.
+    /// The planner, the arm's motion planning included.
     pub plan: f64,
+    /// Of that, the arm's reach checks and motion planning.
+    pub motion: f64,
     /// The physics check.
     pub settle: f64,
     /// Writing the MCAP log.
@@ -194,7 +251,9 @@ impl GraspReport {
             epsilon: g.map(|g| g.epsilon),
             contacts_in_allowed_region: run.contacts_in_allowed_region(),
             approach_error_deg: run.approach_error_deg(),
-            arm_reachable: g.map(|g| g.arm.reachable),
+            approach_tilt_deg: run.approach_tilt_deg,
+            arm_reachable: g.map(|_| run.arm_motion().is_some()),
+            arm: ArmReport::of(run),
             grasp: GraspPose::of(run),
             settle: run.settle.as_ref().map(SettleSummary::of),
             log: request.log.map(Path::to_path_buf),
@@ -206,6 +265,7 @@ impl GraspReport {
                 classify: t.classify_s,
                 constraints: t.constraints_s,
                 plan: t.plan_s,
+                motion: t.motion_s,
                 settle: t.settle_s,
                 log: log_s,
                 total: total_s,
@@ -213,7 +273,13 @@ impl GraspReport {
         }
     }
 
-    /// Whether the physics check held the object (`false` without a grasp).
+    /// Whether the physics check lifted the object off the table and kept it in the hand (`false`
+    /// without a grasp).
+    pub fn lifted(&self) -> bool {
+        self.settle.as_ref().and_then(|s| s.lift).is_some_and(|l| l.success)
+    }
+
+    /// Whether the physics check held the object through the whole protocol (`false` without a grasp).
     pub fn held(&self) -> bool {
         self.settle.as_ref().is_some_and(|s| s.success)
     }
@@ -227,6 +293,7 @@ impl GraspReport {
 impl ReportTimings {
     /// Every stage but the total, in pipeline order, with its name as the JSON has it.
     pub fn stages(&self) -> [(&'static str, f64); 9] {
+        // `motion` is part of `plan`, so it is not a stage of its own here.
         [
             ("load", self.load),
             ("observe", self.observe),
@@ -263,7 +330,6 @@ impl GraspPose {
                 .collect(),
             ik_residual_m: g.residual,
             objective: g.objective,
-            arm_joints_rad: g.arm.joints,
         })
     }
 }
@@ -277,7 +343,48 @@ impl SettleSummary {
             fingers_in_contact: s.fingers_in_contact,
             object_mass_kg: s.object_mass_kg,
             phases: s.phases.clone(),
+            lift: s.lift,
         }
+    }
+}
+
+impl ArmReport {
+    fn of(run: &GraspRun) -> Self {
+        let p = &run.placement;
+        let mut report = ArmReport {
+            object_pose: PlacementReport { x_m: p.x_m, y_m: p.y_m, yaw_deg: p.yaw_deg },
+            reachable: false,
+            reason: None,
+            ik_branch: None,
+            joints: None,
+            path: Vec::new(),
+            path_length_rad: None,
+            duration_s: None,
+            planning_s: None,
+        };
+        if run.grasp().is_none() {
+            return report;
+        }
+        match &run.motion {
+            None => report.reason = Some("no arm configuration reaches the grasp without collision".into()),
+            Some(MotionOutcome::Failed(f)) => report.reason = Some(f.to_string()),
+            Some(MotionOutcome::Planned(m)) => {
+                report.reachable = true;
+                report.ik_branch = Some(m.grasp.branch.to_string());
+                report.joints = Some(m.grasp.joints);
+                report.path = m
+                    .trajectory
+                    .points()
+                    .iter()
+                    .zip(&m.phases)
+                    .map(|(p, phase)| PathPointReport { t: p.t, joints: p.joints, phase: *phase })
+                    .collect();
+                report.path_length_rad = Some(m.trajectory.length_rad());
+                report.duration_s = Some(m.trajectory.duration());
+                report.planning_s = Some(m.planning_s);
+            }
+        }
+        report
     }
 }
 

@@ -1,124 +1,75 @@
-//! Arm reachability: the KR5 IK for the palm pose with the object on the table in front of the
-//! robot, and the arm's clearance from the table. Checked and reported, not required.
+//! The arm term (issue #16): the KR5 must reach the grasp, collision-free, with the object
+//! resting on the table at its placement. The planner scores candidates with it during the
+//! search ([`ArmCheck::InSearch`]), so that the search climbs toward grasps the arm can execute,
+//! or checks only the grasp it returns ([`ArmCheck::AtEnd`], the design before #16, kept for
+//! the ablation).
 //!
-//! The object's observed frame is placed on the table unturned (the observed frame already
-//! carries the object's rotation); its position is free within the workcell region, so a few
-//! placements are tried in a fixed order and the first the arm reaches is reported. At each
-//! placement every closed-form arm configuration is tried (elbow up or down, wrist flipped or
-//! not, ...): the first clear of the table counts.
+//! The IK is the KR5's closed form (every branch), seeded by the arm's home configuration: the
+//! branches that are clear of the table, the obstacles, the object (arm links) and the arm itself
+//! are kept, nearest home first, so the motion planner starts from the branch with the least
+//! travel.
 
-use crate::{PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_robot::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, HandJoints};
+use crate::PlannerError;
+use affgrasp_robot::{ArmConfiguration, ArmPhase, ArmScene, HandJoints};
 use nalgebra::Isometry3;
 use serde::Serialize;
 
-/// Links standing on the table by construction (the base and the turret turning on it).
-const TABLE_MOUNTED_LINKS: [&str; 2] = ["kr5_base_link", "kr5_link_1"];
-
-/// Object placements tried: a grid of this many x columns and y rows over the workcell's object
-/// region, nearest its centre first (see `Workcell::placements`).
-const PLACEMENT_GRID: (usize, usize) = (5, 5);
+/// Where the planner checks the arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ArmCheck {
+    /// Candidates the arm cannot reach collision-free score below every reachable one during the
+    /// search, and a grasp counts as found only if the arm reaches it.
+    InSearch,
+    /// The search ignores the arm; the returned grasp's reach is only reported (the ablation).
+    AtEnd,
+}
 
 /// The arm's answer for one grasp.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ArmReach {
-    /// Whether the arm IK put the palm at the grasp pose with no arm link, palm, knuckle or
-    /// proximal link below the table (beyond the collision tolerance), for some placement.
-    pub reachable: bool,
-    /// A1 … A6 of the solution (or of the closest configuration found).
-    pub joints: [f64; 6],
-    /// Palm position error of that configuration (metres).
-    pub position_error: f64,
-    /// Palm orientation error of that configuration (radians).
-    pub orientation_error: f64,
-    /// Smallest distance of the arm links (except the base and A1 turret) and the hand's palm,
-    /// knuckle and proximal links to the table plane, for a reached pose (metres); `None` when
-    /// not reached. The distal links are left out: their table contact belongs to the grasp
-    /// itself and is reported as `Grasp::table_clearance` (a fingertip grasp of an object lying
-    /// on the table puts the fingertip ends at the table plane wherever the arm is).
-    pub table_clearance: Option<f64>,
-    /// World (x, y) of the object's frame for this answer: the first reachable placement, or the
-    /// workcell's default spot when none is.
-    pub object_xy: (f64, f64),
-    /// How many placements were tried (1: the default spot was reachable).
-    pub placements_tried: usize,
+    /// The object's pose in the world (robot base) frame.
+    pub object_pose: Isometry3<f64>,
+    /// The palm's pose in the world frame.
+    pub palm_pose: Isometry3<f64>,
+    /// Every closed-form configuration that puts the palm there without contact, nearest the
+    /// home configuration first; empty when the arm cannot reach the grasp.
+    pub configurations: Vec<ArmConfiguration>,
 }
 
-/// Tries the workcell placements in order and returns the first reachable one, else the answer
-/// at the default spot (the first placement).
-pub(crate) fn check_reach(
-    robot: &PlannerRobot,
-    params: &PlannerParams,
-    table_z: f64,
-    palm_pose: &Isometry3<f64>,
-    hand: &HandJoints,
-) -> Result<ArmReach, PlannerError> {
-    let placements = robot.workcell.placements(PLACEMENT_GRID.0, PLACEMENT_GRID.1);
-    let mut first: Option<ArmReach> = None;
-    for (tried, &(x, y)) in placements.iter().enumerate() {
-        let mut reach = reach_at(robot, params, (x, y), table_z, palm_pose, hand)?;
-        reach.placements_tried = tried + 1;
-        if reach.reachable {
-            return Ok(reach);
-        }
-        first.get_or_insert(reach).placements_tried = tried + 1;
+impl ArmReach {
+    /// Whether some configuration reaches the grasp collision-free.
+    pub fn reachable(&self) -> bool {
+        !self.configurations.is_empty()
     }
-    first.ok_or(PlannerError::InvalidInput { name: "workcell", reason: "the workcell offers no object placement".into() })
 }
 
-/// The arm's answer with the object's frame at world `(x, y)` on the table; `lowest_z` is the
-/// object's lowest point in its own frame.
-fn reach_at(
-    robot: &PlannerRobot,
-    params: &PlannerParams,
-    (x, y): (f64, f64),
-    lowest_z: f64,
-    palm_pose: &Isometry3<f64>,
-    hand: &HandJoints,
-) -> Result<ArmReach, PlannerError> {
-    let object_pose = robot.workcell.object_pose(x, y, 0.0, lowest_z)?;
-    let target = object_pose * palm_pose;
-    let options = ArmIkOptions { restarts: params.arm_ik_restarts, seed: params.seed, ..ArmIkOptions::default() };
-    let mut solutions = robot.arm.ik_solutions(&target, &options)?;
-    if solutions.is_empty() {
-        // No closed-form configuration within the limits: the restarts get their chance.
-        match robot.arm.solve_ik(&target, &options)? {
-            ArmIkOutcome::Reached { joints, position_error, orientation_error } => {
-                solutions.push(ArmIkSolution { joints, position_error, orientation_error })
-            }
-            ArmIkOutcome::Unreachable { closest, position_error, orientation_error } => {
-                return Ok(ArmReach {
-                    reachable: false,
-                    joints: closest,
-                    position_error,
-                    orientation_error,
-                    table_clearance: None,
-                    object_xy: (x, y),
-                    placements_tried: 1,
-                })
-            }
-        }
+/// The scene and seed the arm term uses during one planning run.
+pub(crate) struct ArmTerm {
+    pub scene: ArmScene,
+    pub home: [f64; 6],
+    /// Allowed penetration (the planner's collision tolerance, as a negative margin).
+    pub margin: f64,
+}
+
+/// The shortfall charged (metres) when no arm configuration puts the palm at the grasp at all:
+/// more than any contact depth the workcell's links produce, so the search prefers a grasp the
+/// arm reaches with a collision over one it cannot reach.
+const OUT_OF_REACH_SHORTFALL: f64 = 0.2;
+
+impl ArmTerm {
+    /// How far the arm is from reaching the grasp cleanly (metres): the deepest contact of its
+    /// best configuration, or [`OUT_OF_REACH_SHORTFALL`] when none reaches it.
+    pub fn shortfall(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<f64, PlannerError> {
+        let palm_pose = self.scene.object_pose() * palm_in_object;
+        Ok(self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)?.unwrap_or(OUT_OF_REACH_SHORTFALL))
     }
-    let mut skip: Vec<&str> = robot.distal_links();
-    skip.extend(TABLE_MOUNTED_LINKS);
-    let mut first: Option<ArmReach> = None;
-    for s in solutions {
-        let poses = robot.arm.link_poses(&s.joints, hand)?;
-        let clearance =
-            robot.arm_collision.table_distance(&poses, robot.workcell.table_top_z, &skip)?.map_or(f64::INFINITY, |p| p.distance);
-        let reach = ArmReach {
-            reachable: clearance >= -params.collision_tolerance,
-            joints: s.joints,
-            position_error: s.position_error,
-            orientation_error: s.orientation_error,
-            table_clearance: Some(clearance),
-            object_xy: (x, y),
-            placements_tried: 1,
-        };
-        if reach.reachable {
-            return Ok(reach);
-        }
-        first.get_or_insert(reach);
+
+    /// The arm's answer for the palm at `palm_in_object` (object frame) with the hand at `hand`.
+    pub fn reach(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmReach, PlannerError> {
+        let object_pose = *self.scene.object_pose();
+        let palm_pose = object_pose * palm_in_object;
+        let configurations = self.scene.reach(&palm_pose, hand, ArmPhase::Grasp, self.margin, &self.home)?;
+        Ok(ArmReach { object_pose, palm_pose, configurations })
     }
-    Ok(first.expect("at least one solution"))
 }

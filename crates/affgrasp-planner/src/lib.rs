@@ -11,11 +11,11 @@ mod robot;
 mod search;
 mod validate;
 
-pub use arm::ArmReach;
+pub use arm::{ArmCheck, ArmReach};
 pub use error::PlannerError;
 pub use objective::SearchStats;
 pub use params::PlannerParams;
-pub use plan::{plan, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};
+pub use plan::{plan, plan_with, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};
 pub use problem::GraspProblem;
 pub use robot::PlannerRobot;
 pub use validate::{Rejection, RejectionCounts};

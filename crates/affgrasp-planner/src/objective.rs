@@ -1,13 +1,15 @@
 //! The objective of Eq. 5, O(γ) = Q(γ) / (R(γ) + β(1 − a·e(γ)) + α), for an ordered contact
 //! triple γ = (finger 1, finger 2, thumb), with the cheap rejections in front of the costly parts.
 
+use crate::arm::ArmTerm;
 use crate::{GraspProblem, PlannerError, PlannerParams};
 use affgrasp_quality::{epsilon_if_force_closure, Contact};
 use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandFit, Sdh};
 use std::time::Instant;
 
 /// What one triple scored. Scores order every triple in tiers: feasible force-closure triples
-/// (R ≤ max_residual and ∠(a, e) ≤ θ) by O(γ), then infeasible force-closure triples by O(γ),
+/// (R ≤ max_residual, ∠(a, e) ≤ θ and, with the arm in the search, reached by the arm without
+/// contact) by O(γ), then infeasible force-closure triples by O(γ),
 /// then non-closure triples, then rejected ones — so the search climbs toward feasible grasps.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Verdict {
@@ -59,6 +61,12 @@ pub struct SearchStats {
     pub epsilon_s: f64,
     /// Seconds inside the fingertip IK.
     pub ik_s: f64,
+    /// Arm checks (IK and collision) of otherwise feasible triples during the search.
+    pub arm_calls: usize,
+    /// Of those, the triples the arm could not reach collision-free.
+    pub arm_unreachable: usize,
+    /// Seconds inside the arm checks.
+    pub arm_s: f64,
 }
 
 impl SearchStats {
@@ -72,11 +80,16 @@ impl SearchStats {
         self.ik_calls += other.ik_calls;
         self.epsilon_s += other.epsilon_s;
         self.ik_s += other.ik_s;
+        self.arm_calls += other.arm_calls;
+        self.arm_unreachable += other.arm_unreachable;
+        self.arm_s += other.arm_s;
     }
 }
 
 pub(crate) struct Objective<'a> {
     pub problem: &'a GraspProblem,
+    /// The arm term, when the arm is checked during the search.
+    pub arm: Option<&'a ArmTerm>,
     pub sdh: &'a Sdh,
     pub params: &'a PlannerParams,
     pub ik_options: FingertipIkOptions,
@@ -87,10 +100,10 @@ pub(crate) struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
-    pub fn new(problem: &'a GraspProblem, sdh: &'a Sdh, params: &'a PlannerParams) -> Self {
+    pub fn new(problem: &'a GraspProblem, sdh: &'a Sdh, params: &'a PlannerParams, arm: Option<&'a ArmTerm>) -> Self {
         let sin_cone = problem.quality.friction.atan().sin();
         let cos_tolerance = problem.approach.map_or(-1.0, |a| a.tolerance_deg.to_radians().cos());
-        Objective { problem, sdh, params, ik_options: FingertipIkOptions::default(), sin_cone, cos_tolerance }
+        Objective { problem, arm, sdh, params, ik_options: FingertipIkOptions::default(), sin_cone, cos_tolerance }
     }
 
     /// The fingertip targets of a triple, in [`affgrasp_robot::Finger::ALL`] order.
@@ -131,8 +144,20 @@ impl<'a> Objective<'a> {
             }
             None => (0.0, true),
         };
-        let objective = epsilon / (fit.residual + misalignment + self.params.alpha);
-        let feasible = within_cone && fit.residual <= self.params.max_residual;
+        let mut feasible = within_cone && fit.residual <= self.params.max_residual;
+        let mut arm_penalty = 0.0;
+        if let (true, Some(arm)) = (feasible, self.arm) {
+            let start = Instant::now();
+            let reachable = arm.reach(&fit.palm_pose, &fit.joints)?.reachable();
+            stats.arm_calls += 1;
+            stats.arm_s += start.elapsed().as_secs_f64();
+            if !reachable {
+                stats.arm_unreachable += 1;
+                feasible = false;
+                arm_penalty = self.params.arm_penalty + arm.shortfall(&fit.palm_pose, &fit.joints)?;
+            }
+        }
+        let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty);
         Ok(Verdict::Scored { epsilon, fit, objective, feasible })
     }
 

@@ -1,6 +1,6 @@
 //! The planner's documented parameters.
 
-use crate::PlannerError;
+use crate::{ArmCheck, PlannerError};
 use std::time::Duration;
 
 /// Everything that tunes [`crate::plan`]. The defaults are the values the benchmark reports.
@@ -56,8 +56,17 @@ pub struct PlannerParams {
     /// 14 of the 17 such grasps of the settling benchmark dropped their object, against 20 of
     /// the other 42 (`cargo run --release -p affgrasp-eval --example settle_bench`, docs/sim.md).
     pub max_pad_penetration: f64,
-    /// Restarts of the KR5 arm IK in the reachability check.
-    pub arm_ik_restarts: usize,
+    /// Where the arm is checked: during the search (the default) or only on the returned grasp.
+    pub arm_check: ArmCheck,
+    /// Added to the denominator of Eq. 5 (metres, like R) for a candidate the arm cannot reach
+    /// collision-free, on top of its dropping below every reachable candidate, together with the
+    /// depth of the arm's deepest contact there (or 0.2 m when it cannot reach the pose at all):
+    /// 0.02, four times α, so that among unreachable candidates the search climbs toward
+    /// shallower contacts and still prefers the better grasps.
+    pub arm_penalty: f64,
+    /// Validated grasps the caller's acceptance check (the pipeline's motion planner) may turn
+    /// down before the run gives up: each costs a motion-planning attempt.
+    pub max_acceptance_attempts: usize,
     /// The seed; the same seed gives the same grasp at any thread count.
     pub seed: u64,
 }
@@ -81,7 +90,9 @@ impl Default for PlannerParams {
             collision_tolerance: 0.001,
             max_pad_penetration: 0.012,
             min_epsilon: 0.005,
-            arm_ik_restarts: 8,
+            arm_check: ArmCheck::InSearch,
+            arm_penalty: 0.02,
+            max_acceptance_attempts: 4,
             seed: 0,
         }
     }
@@ -99,6 +110,7 @@ impl PlannerParams {
             ("collision_tolerance", self.collision_tolerance),
             ("max_pad_penetration", self.max_pad_penetration),
             ("min_epsilon", self.min_epsilon),
+            ("arm_penalty", self.arm_penalty),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
@@ -123,7 +135,7 @@ impl PlannerParams {
             ("restarts_per_batch", self.restarts_per_batch),
             ("candidates_per_restart", self.candidates_per_restart),
             ("max_batches", self.max_batches),
-            ("arm_ik_restarts", self.arm_ik_restarts),
+            ("max_acceptance_attempts", self.max_acceptance_attempts),
         ];
         for (name, v) in positive {
             if v == 0 {

@@ -1,13 +1,13 @@
 //! The planner: hierarchy → batches of parallel restarts → validation of the best candidates →
 //! arm reachability, with the reason when no grasp comes out.
 
-use crate::arm::{check_reach, ArmReach};
+use crate::arm::{ArmCheck, ArmReach, ArmTerm};
 use crate::hierarchy::ContactHierarchy;
 use crate::objective::{Objective, SearchStats};
 use crate::search::{run_restart, sort_candidates, Candidate};
-use crate::validate::{validate, RejectionCounts};
+use crate::validate::{validate, Rejection, RejectionCounts};
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_robot::{ContactTarget, HandJoints, ObjectCollider};
+use affgrasp_robot::{ArmScene, ContactTarget, HandJoints, ObjectCollider};
 use nalgebra::{Isometry3, Unit, Vector3};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -60,6 +60,12 @@ pub enum PlanOutcome {
     /// Force-closure triples were found, but the hand fits none of them within
     /// [`PlannerParams::max_residual`] with its approach inside D.
     NoReachableClosure,
+    /// Force-closure triples the hand reaches inside D were found, but the arm reaches none of
+    /// them without contact from where the object rests (with the arm in the search).
+    ArmUnreachable {
+        /// Triples the arm was checked for.
+        arm_checks: usize,
+    },
     /// Force-closure triples were found, but every one failed a post-optimisation check.
     AllCandidatesRejected {
         /// How many candidates each check rejected.
@@ -91,6 +97,7 @@ impl PlanOutcome {
             PlanOutcome::NoAllowedContactRegion { .. } => "no allowed contact region",
             PlanOutcome::NoForceClosure => "no force closure",
             PlanOutcome::NoReachableClosure => "no force closure the hand reaches inside D",
+            PlanOutcome::ArmUnreachable { .. } => "the arm reaches none of the grasps found without collision from where the object rests",
             PlanOutcome::AllCandidatesRejected { .. } => "all candidates rejected",
             PlanOutcome::WallClockCap { .. } => "wall-clock safety cap reached",
         }
@@ -118,7 +125,8 @@ pub struct PlanStats {
     pub search_s: f64,
     /// Seconds in the post-optimisation checks.
     pub validation_s: f64,
-    /// Seconds in the KR5 reachability check.
+    /// Seconds in the KR5 reachability check of the grasp returned and the caller's acceptance
+    /// check (the pipeline's motion planning), summed over the candidates offered.
     pub arm_s: f64,
     /// Seconds of the whole run.
     pub total_s: f64,
@@ -153,6 +161,20 @@ pub struct PlanReport {
 /// [`PlannerParams::max_batches`]), unless the wall-clock safety cap stops it (checked only
 /// between batches, reported as [`PlanOutcome::WallClockCap`]).
 pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<PlanReport, PlannerError> {
+    plan_with(problem, params, robot, |_| Ok::<bool, PlannerError>(true))
+}
+
+/// [`plan`] with a last check of each validated grasp by the caller: `accept` returns whether
+/// the grasp is taken (the pipeline plans the arm's motion there). A grasp turned down counts as
+/// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted) and the next candidate is validated;
+/// after [`PlannerParams::max_acceptance_attempts`] refusals the run ends as
+/// [`PlanOutcome::AllCandidatesRejected`].
+pub fn plan_with<E: From<PlannerError>>(
+    problem: &GraspProblem,
+    params: &PlannerParams,
+    robot: &PlannerRobot,
+    mut accept: impl FnMut(&Grasp) -> Result<bool, E>,
+) -> Result<PlanReport, E> {
     params.validate()?;
     let started = Instant::now();
     let mut stats = PlanStats::default();
@@ -162,6 +184,7 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
         stats.total_s = started.elapsed().as_secs_f64();
         Ok(PlanReport { outcome, stats, progress })
     };
+    let arm = arm_term(problem, params, robot)?;
     if allowed.len() < 3 {
         return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats, progress);
     }
@@ -171,9 +194,10 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
         // Three or more allowed points, but fewer than three distinct ones.
         return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats, progress);
     };
-    let collider = ObjectCollider::from_mesh(&problem.mesh, Isometry3::identity())?;
+    let collider = ObjectCollider::from_mesh(&problem.mesh, Isometry3::identity()).map_err(PlannerError::from)?;
     stats.setup_s = started.elapsed().as_secs_f64();
-    let objective = Objective::new(problem, &robot.sdh, params);
+    let in_search = (params.arm_check == ArmCheck::InSearch).then_some(&arm);
+    let objective = Objective::new(problem, &robot.sdh, params, in_search);
     for batch in 0..params.max_batches {
         if batch > 0 && params.wall_clock_cap.is_some_and(|cap| started.elapsed() > cap) {
             let elapsed_s = started.elapsed().as_secs_f64();
@@ -196,46 +220,72 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
         stats.restarts += params.restarts_per_batch;
         stats.batches += 1;
         sort_candidates(&mut candidates);
-        let validation_start = Instant::now();
         for candidate in &candidates {
             stats.candidates_validated += 1;
-            match validate(candidate, problem, params, robot, &collider)? {
-                Err(rejection) => stats.rejections.count(rejection),
-                Ok(clearances) => {
-                    stats.validation_s += validation_start.elapsed().as_secs_f64();
-                    let arm_start = Instant::now();
-                    let fit = &candidate.fit;
-                    let arm = check_reach(robot, params, problem.table_z, &fit.palm_pose, &fit.joints)?;
-                    stats.arm_s = arm_start.elapsed().as_secs_f64();
-                    let grasp = Grasp {
-                        contacts: candidate.triple,
-                        targets: Objective::new(problem, &robot.sdh, params).targets(candidate.triple),
-                        joints: fit.joints,
-                        palm_pose: fit.palm_pose,
-                        approach: fit.approach(),
-                        approach_angle_deg: clearances.approach_angle_deg,
-                        epsilon: candidate.epsilon,
-                        residual: fit.residual,
-                        objective: candidate.objective,
-                        object_clearance: clearances.object,
-                        pad_clearance: clearances.pads,
-                        table_clearance: clearances.table,
-                        arm,
-                    };
-                    return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
+            let validation_start = Instant::now();
+            let clearances = validate(candidate, problem, params, robot, &collider)?;
+            stats.validation_s += validation_start.elapsed().as_secs_f64();
+            let clearances = match clearances {
+                Err(rejection) => {
+                    stats.rejections.count(rejection);
+                    continue;
                 }
+                Ok(c) => c,
+            };
+            let arm_start = Instant::now();
+            let fit = &candidate.fit;
+            let reach = arm.reach(&fit.palm_pose, &fit.joints)?;
+            if params.arm_check == ArmCheck::InSearch && !reach.reachable() {
+                stats.arm_s += arm_start.elapsed().as_secs_f64();
+                stats.rejections.count(Rejection::ArmUnreachable);
+                continue;
+            }
+            let grasp = Grasp {
+                contacts: candidate.triple,
+                targets: objective.targets(candidate.triple),
+                joints: fit.joints,
+                palm_pose: fit.palm_pose,
+                approach: fit.approach(),
+                approach_angle_deg: clearances.approach_angle_deg,
+                epsilon: candidate.epsilon,
+                residual: fit.residual,
+                objective: candidate.objective,
+                object_clearance: clearances.object,
+                pad_clearance: clearances.pads,
+                table_clearance: clearances.table,
+                arm: reach,
+            };
+            let accepted = accept(&grasp)?;
+            stats.arm_s += arm_start.elapsed().as_secs_f64();
+            if accepted {
+                return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
+            }
+            stats.rejections.count(Rejection::NotAccepted);
+            if stats.rejections.not_accepted >= params.max_acceptance_attempts {
+                return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
             }
         }
-        stats.validation_s += validation_start.elapsed().as_secs_f64();
     }
     let outcome = if stats.candidates_validated > 0 {
         PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }
+    } else if stats.search.arm_calls > 0 && stats.search.arm_unreachable == stats.search.arm_calls {
+        PlanOutcome::ArmUnreachable { arm_checks: stats.search.arm_calls }
     } else if stats.search.ik_calls > 0 {
         PlanOutcome::NoReachableClosure
     } else {
         PlanOutcome::NoForceClosure
     };
     finish(outcome, stats, progress)
+}
+
+/// The arm term of this run: the workcell scene with the object resting at the problem's
+/// placement (an error when that placement is off the table or inside the robot's base).
+fn arm_term(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<ArmTerm, PlannerError> {
+    let cell = &robot.workcell;
+    let placement = problem.placement.unwrap_or(cell.default_object);
+    let object_pose = cell.object_pose(&placement, problem.mesh.vertices())?;
+    let scene = ArmScene::new(&robot.arm, cell, &problem.mesh, object_pose, &problem.obstacles)?;
+    Ok(ArmTerm { scene, home: cell.home_joints_rad, margin: -params.collision_tolerance })
 }
 
 /// Appends one batch's restart traces to `progress`: at each iteration the best over the

@@ -6,6 +6,7 @@ use affgrasp_constraints::{allowed_points, ApproachConstraint};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_geometry::TriMesh;
 use affgrasp_quality::{torque_scale_for_surface, QualityParams};
+use affgrasp_robot::{BoxObstacle, ObjectPlacement};
 use nalgebra::{Point3, Unit, Vector3};
 
 /// One planning query, in the observed object frame (metres, z up, the object resting on the
@@ -20,6 +21,10 @@ pub struct GraspProblem {
     pub(crate) mesh: TriMesh,
     pub(crate) quality: QualityParams,
     pub(crate) table_z: f64,
+    /// Where the object rests on the workcell's table (`None`: the workcell's default).
+    pub(crate) placement: Option<ObjectPlacement>,
+    /// Boxes on the table the arm must avoid (world frame).
+    pub(crate) obstacles: Vec<BoxObstacle>,
 }
 
 impl GraspProblem {
@@ -64,7 +69,17 @@ impl GraspProblem {
         let center = Point3::from(points.iter().map(|p| p.coords).sum::<Vector3<f64>>() / points.len() as f64);
         let scale = torque_scale_for_surface(&center, &points)?;
         let table_z = mesh.aabb().0.z;
-        Ok(GraspProblem { points, normals: units, allowed, approach, mesh, quality: QualityParams::new(center, scale), table_z })
+        Ok(GraspProblem {
+            points,
+            normals: units,
+            allowed,
+            approach,
+            mesh,
+            quality: QualityParams::new(center, scale),
+            table_z,
+            placement: None,
+            obstacles: Vec::new(),
+        })
     }
 
     /// The O_t flags from a per-point affordance predicate A_t (Eq. 2 via
@@ -101,6 +116,32 @@ impl GraspProblem {
     /// Height of the table plane in the object frame: the lowest mesh vertex.
     pub fn table_z(&self) -> f64 {
         self.table_z
+    }
+
+    /// The same problem with the object resting at `placement` on the workcell's table (checked
+    /// when planning: off the table or inside the robot's base is an error).
+    pub fn with_placement(self, placement: ObjectPlacement) -> Self {
+        GraspProblem { placement: Some(placement), ..self }
+    }
+
+    /// The same problem with box obstacles on the table (world frame) that the arm must avoid.
+    pub fn with_obstacles(self, obstacles: Vec<BoxObstacle>) -> Self {
+        GraspProblem { obstacles, ..self }
+    }
+
+    /// Where the object rests (`None`: the workcell's default placement).
+    pub fn placement(&self) -> Option<&ObjectPlacement> {
+        self.placement.as_ref()
+    }
+
+    /// The box obstacles on the table.
+    pub fn obstacles(&self) -> &[BoxObstacle] {
+        &self.obstacles
+    }
+
+    /// The object's surface mesh (object frame).
+    pub fn mesh(&self) -> &TriMesh {
+        &self.mesh
     }
 
     /// The same problem with another O_t (ablations) or approach constraint.

@@ -14,15 +14,14 @@ pub struct PlannerRobot {
     /// Where the arm stands and the table it reaches over.
     pub workcell: Workcell,
     pub(crate) hand_collision: CollisionModel,
-    pub(crate) arm_collision: CollisionModel,
     /// Hand links with collision shapes: (name, is a distal link).
     hand_links: Vec<(String, bool)>,
 }
 
 impl PlannerRobot {
-    /// The bundled SDH and KR5 in the default workcell.
+    /// The bundled SDH and KR5 in the bundled workcell (`assets/workcell/kr5_table.json`).
     pub fn new() -> Result<Self, PlannerError> {
-        Self::with_workcell(Workcell::default())
+        Self::with_workcell(Workcell::bundled()?)
     }
 
     /// The bundled robot in `workcell`.
@@ -30,10 +29,9 @@ impl PlannerRobot {
         let sdh = Sdh::new()?;
         let arm = Kr5Arm::new()?;
         let hand_collision = CollisionModel::new(sdh.model(), &SDH_ALLOWED_PAIRS);
-        let arm_collision = CollisionModel::new(arm.model(), &SDH_ALLOWED_PAIRS);
         let hand_links =
             sdh.model().links().iter().filter(|l| !l.collision.is_empty()).map(|l| (l.name.clone(), l.name.ends_with("_distal"))).collect();
-        Ok(PlannerRobot { sdh, arm, workcell, hand_collision, arm_collision, hand_links })
+        Ok(PlannerRobot { sdh, arm, workcell, hand_collision, hand_links })
     }
 
     /// Palm, knuckles, proximal links: must not touch the object.

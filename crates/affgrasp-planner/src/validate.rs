@@ -12,8 +12,9 @@
 //! **Table.** The hand's clearance from the table plane is measured and reported, not required
 //! here: a fingertip grasp of a thin object lying on the table (a knife handle 15 mm high, with
 //! the pad 14.5 mm from the fingertip) always puts the fingertip ends at the table. The arm
-//! check ([`crate::ArmReach`]) counts arm links and the palm, knuckle and proximal links below
-//! the table as unreachable; only the fingertip (distal) links may touch it.
+//! check ([`crate::ArmReach`], in the workcell's scene) counts the arm and the palm, knuckle and
+//! proximal links touching the table, an obstacle or (arm links) the object as unreachable; only
+//! the fingertip (distal) links may touch the table.
 
 use crate::search::Candidate;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
@@ -35,6 +36,10 @@ pub enum Rejection {
     PadPenetration,
     /// ε below [`PlannerParams::min_epsilon`].
     LowQuality,
+    /// No arm configuration reaches the grasp without contact (with the arm in the search).
+    ArmUnreachable,
+    /// The caller's acceptance check turned it down (the pipeline: no collision-free motion).
+    NotAccepted,
 }
 
 /// How many candidates each check rejected.
@@ -52,6 +57,10 @@ pub struct RejectionCounts {
     pub pad_penetration: usize,
     /// ε below [`crate::PlannerParams::min_epsilon`].
     pub low_quality: usize,
+    /// No arm configuration reaches the grasp without contact.
+    pub arm_unreachable: usize,
+    /// Turned down by the caller's acceptance check (no collision-free motion).
+    pub not_accepted: usize,
 }
 
 impl RejectionCounts {
@@ -63,12 +72,21 @@ impl RejectionCounts {
             Rejection::HandObjectCollision => self.hand_object_collision += 1,
             Rejection::PadPenetration => self.pad_penetration += 1,
             Rejection::LowQuality => self.low_quality += 1,
+            Rejection::ArmUnreachable => self.arm_unreachable += 1,
+            Rejection::NotAccepted => self.not_accepted += 1,
         }
     }
 
     /// Candidates rejected in all.
     pub fn total(&self) -> usize {
-        self.residual + self.approach_angle + self.joint_limits + self.hand_object_collision + self.pad_penetration + self.low_quality
+        self.residual
+            + self.approach_angle
+            + self.joint_limits
+            + self.hand_object_collision
+            + self.pad_penetration
+            + self.low_quality
+            + self.arm_unreachable
+            + self.not_accepted
     }
 }
 

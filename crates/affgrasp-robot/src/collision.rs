@@ -27,7 +27,7 @@ pub struct Proximity {
 /// An object to test the robot against, placed in the robot's world frame.
 #[derive(Clone)]
 pub struct ObjectCollider {
-    shape: SharedShape,
+    pub(crate) shape: SharedShape,
     pose: Isometry3<f64>,
     /// Closed triangle meshes can tell when a link is wholly inside.
     closed_mesh: bool,
@@ -67,9 +67,9 @@ impl ObjectCollider {
 /// The robot's collision shapes and which link pairs may touch (and are never checked).
 #[derive(Clone)]
 pub struct CollisionModel {
-    link_names: Vec<String>,
+    pub(crate) link_names: Vec<String>,
     /// (link index, shape pose in the link frame, shape).
-    shapes: Vec<(usize, Isometry3<f64>, SharedShape)>,
+    pub(crate) shapes: Vec<(usize, Isometry3<f64>, SharedShape)>,
     /// `ignored[a * n + b]`: the pair (a, b) is skipped by self-collision.
     ignored: Vec<bool>,
 }
@@ -241,7 +241,7 @@ impl CollisionModel {
 
 /// Signed distance between two placed shapes: parry's distance when apart, minus the contact
 /// depth when they overlap.
-fn signed_distance(p1: &parry3d::math::Pose, s1: &dyn Shape, p2: &parry3d::math::Pose, s2: &dyn Shape) -> Result<f64, RobotError> {
+pub(crate) fn signed_distance(p1: &parry3d::math::Pose, s1: &dyn Shape, p2: &parry3d::math::Pose, s2: &dyn Shape) -> Result<f64, RobotError> {
     let unsupported = || RobotError::InvalidInput { name: "shapes", reason: "parry has no distance query for this shape pair".into() };
     let d = query::distance(p1, s1, p2, s2).map_err(|_| unsupported())?.distance;
     if d > 0.0 {

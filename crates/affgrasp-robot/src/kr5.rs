@@ -3,7 +3,7 @@
 //! structure (`kr5_closed_form`), polished and limit-checked by damped least squares,
 //! which also searches from seeded restarts when the closed form has no answer within the limits.
 
-use crate::kr5_closed_form::{within_limits, ClosedFormKr5};
+use crate::kr5_closed_form::{within_limits, ClosedFormKr5, IkBranch};
 use crate::model::{JointKind, KinematicModel};
 use crate::sdh::HandJoints;
 use crate::RobotError;
@@ -88,6 +88,8 @@ impl ArmIkOutcome {
 /// One arm configuration that reaches a palm pose ([`Kr5Arm::ik_solutions`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ArmIkSolution {
+    /// Which closed-form configuration it is.
+    pub branch: IkBranch,
     /// A1 … A6, within limits.
     pub joints: [f64; 6],
     /// Distance of the palm from the target (metres), within the requested tolerance.
@@ -288,7 +290,7 @@ impl Kr5Arm {
     fn closed_form_solutions(&self, target: &Isometry3<f64>, options: &ArmIkOptions) -> Vec<ArmIkSolution> {
         let Some(closed) = &self.closed_form else { return Vec::new() };
         let mut out: Vec<ArmIkSolution> = Vec::new();
-        for raw in closed.solve(target) {
+        for (branch, raw) in closed.solve(target) {
             let wrapped: Option<Vec<f64>> = (0..6).map(|i| within_limits(raw[i], self.limits[i])).collect();
             let Some(wrapped) = wrapped else { continue };
             // The closed form is exact for the model; the descent only removes rounding.
@@ -296,7 +298,7 @@ impl Kr5Arm {
             let converged = position_error <= options.position_tolerance && orientation_error <= options.orientation_tolerance;
             let new = out.iter().all(|s| s.joints.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-6));
             if converged && new {
-                out.push(ArmIkSolution { joints: q, position_error, orientation_error });
+                out.push(ArmIkSolution { branch, joints: q, position_error, orientation_error });
             }
         }
         out

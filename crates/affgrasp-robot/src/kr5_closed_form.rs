@@ -109,9 +109,9 @@ impl ClosedFormKr5 {
     }
 
     /// Every configuration (up to eight, joint limits not applied) that puts the palm at
-    /// `target`, in a fixed order: A1 toward the wrist centre, then away; elbow branches; wrist
-    /// branches.
-    pub(crate) fn solve(&self, target: &Isometry3<f64>) -> Vec<[f64; 6]> {
+    /// `target`, with its branch, in a fixed order: A1 toward the wrist centre, then away; elbow
+    /// branches; wrist branches.
+    pub(crate) fn solve(&self, target: &Isometry3<f64>) -> Vec<(IkBranch, [f64; 6])> {
         let wrist = target * self.wrist_in_palm;
         let offset = Vector2::new(wrist.x, wrist.y) - self.base_xy;
         let azimuth = offset.y.atan2(offset.x);
@@ -131,16 +131,42 @@ impl ClosedFormKr5 {
             for theta3 in [b.atan2(a) + spread, b.atan2(a) - spread] {
                 let g = e + rotate_in_plane(f, theta3);
                 let theta2 = g.y.atan2(g.x) - d.y.atan2(d.x);
+                // The elbow lies above the shoulder → wrist line when it is on the line's upper side.
+                let elbow = rotate_in_plane(e, theta2);
+                let side = (d.x * elbow.y - d.y * elbow.x) * if d.x < 0.0 { -1.0 } else { 1.0 };
                 let upper = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), turn)
                     * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), theta2 + theta3);
                 let wrist_rotation = (upper.inverse() * target.rotation * self.palm_rotation.inverse()).to_rotation_matrix();
                 for [a4, a5, a6] in xyx_angles(wrist_rotation.matrix()) {
                     let s = self.signs;
-                    out.push([s[0] * turn, s[1] * theta2, s[2] * theta3, s[3] * a4, s[4] * a5, s[5] * a6]);
+                    let joints = [s[0] * turn, s[1] * theta2, s[2] * theta3, s[3] * a4, s[4] * a5, s[5] * a6];
+                    let branch = IkBranch { front: radius >= 0.0, elbow_up: side > 0.0, wrist_positive: joints[4] >= 0.0 };
+                    out.push((branch, joints));
                 }
             }
         }
         out
+    }
+}
+
+/// Which of the closed form's configurations an arm solution is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct IkBranch {
+    /// A1 turns the arm toward the wrist centre (`false`: away from it, reaching over backwards).
+    pub front: bool,
+    /// The elbow (A3) lies above the line from the shoulder (A2) to the wrist centre.
+    pub elbow_up: bool,
+    /// A5 ≥ 0 (the two wrist solutions differ in A5's sign).
+    pub wrist_positive: bool,
+}
+
+impl std::fmt::Display for IkBranch {
+    /// `front/elbow-up/wrist-positive` and the like.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let shoulder = if self.front { "front" } else { "back" };
+        let elbow = if self.elbow_up { "elbow-up" } else { "elbow-down" };
+        let wrist = if self.wrist_positive { "wrist-positive" } else { "wrist-negative" };
+        write!(f, "{shoulder}/{elbow}/{wrist}")
     }
 }
 
@@ -166,7 +192,7 @@ mod tests {
         for _ in 0..200 {
             let q: [f64; 6] = std::array::from_fn(|i| rng.random_range(limits[i].0..limits[i].1));
             let target = arm.palm_pose(&q).unwrap();
-            let solutions = closed.solve(&target);
+            let solutions: Vec<[f64; 6]> = closed.solve(&target).into_iter().map(|(_, q)| q).collect();
             assert!(!solutions.is_empty());
             for s in &solutions {
                 let pose = arm.palm_pose_unchecked(s);

@@ -19,7 +19,10 @@ pub mod collision;
 pub mod kr5;
 mod kr5_closed_form;
 pub mod workcell;
+mod arm_scene;
 
 pub use collision::{CollisionModel, ObjectCollider, Proximity};
 pub use kr5::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, Kr5Arm};
-pub use workcell::Workcell;
+pub use arm_scene::{joint_distance, ArmConfiguration, ArmContact, ArmPhase, ArmScene, BoxObstacle};
+pub use kr5_closed_form::IkBranch;
+pub use workcell::{ObjectPlacement, Table, Workcell, BUNDLED_WORKCELL_JSON};

@@ -302,6 +302,19 @@ impl Sdh {
         q
     }
 
+    /// The hand opened from `joints` before it closes on an object: every flexion joint moved
+    /// `open_rad` toward open, stopping at its open limit; the swivel unchanged. The motion
+    /// planner moves the hand in like this and the physics check closes it from here.
+    pub fn opened(&self, joints: &HandJoints, open_rad: f64) -> HandJoints {
+        let mut out = *joints;
+        for (i, finger) in self.fingers.iter().enumerate() {
+            for k in 0..2 {
+                out.flexion[i][k] = (joints.flexion[i][k] - open_rad).max(finger.limits[k].lower);
+            }
+        }
+        out
+    }
+
     /// `joints` with every value clamped into its limits.
     pub fn clamp(&self, joints: &HandJoints) -> HandJoints {
         let mut out = *joints;

@@ -69,15 +69,12 @@ pub(crate) fn build_hand(
     let model = sdh.model();
     // Planned values of every joint (mimic included); this also checks the limits.
     let planned = model.joint_values(&sdh.model_q(joints))?;
-    let mut open = *joints;
+    let open = sdh.opened(joints, params.open_rad);
     let mut flexion_joints = Vec::with_capacity(6);
     for finger in Finger::ALL {
-        let limits = sdh.flexion_limits(finger);
         for (k, name) in flexion_joint_names(finger).into_iter().enumerate() {
             let index = model.joint_index(&name).map_err(|_| SimError::MissingModelPart { what: "joint", name: name.clone() })?;
-            let value = &mut open.flexion[finger.index()][k];
-            *value = (*value - params.open_rad).max(limits[k].lower);
-            flexion_joints.push((index, *value));
+            flexion_joints.push((index, open.flexion[finger.index()][k]));
         }
     }
     let open_poses = sdh.link_poses(&Isometry3::identity(), &open)?;

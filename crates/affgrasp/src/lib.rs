@@ -8,6 +8,7 @@ pub use affgrasp_detect as detect;
 pub use affgrasp_eval as eval;
 pub use affgrasp_geometry as geometry;
 pub use affgrasp_log as log;
+pub use affgrasp_motion as motion;
 pub use affgrasp_pipeline as pipeline;
 pub use affgrasp_planner as planner;
 pub use affgrasp_quality as quality;

@@ -29,6 +29,8 @@ struct DemoReport {
     version: u32,
     objects: usize,
     grasped: usize,
+    reached: usize,
+    lifted: usize,
     held: usize,
     results: Vec<GraspReport>,
 }
@@ -62,7 +64,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if !a.json {
         say!(
             "{}",
-            row(["object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "arm", "settled", "time s"].map(String::from))
+            row(["object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "reach", "lift", "held", "time s"].map(String::from))
         );
     }
     let mut results = Vec::new();
@@ -70,7 +72,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         // The task is the user's to choose: here, the first one the object's class affords.
         let task = afforded_tasks(class)[0];
         let log = a.out.join(format!("{}.mcap", class.name()));
-        let request = GraspRequest { input: Some(&path), task, view: View::full(a.seed), seed: a.seed, log: Some(&log) };
+        let request = GraspRequest { input: Some(&path), task, view: View::full(a.seed), seed: a.seed, log: Some(&log), placement: None };
         let (_, report) = pipeline.grasp_file(&request)?;
         bar.advance(1);
         if !a.json {
@@ -81,25 +83,31 @@ pub fn run(a: Args) -> Result<(), CliError> {
     }
     bar.finish();
     let grasped = results.iter().filter(|r| r.found).count();
+    let reached = results.iter().filter(|r| r.arm.reachable).count();
+    let lifted = results.iter().filter(|r| r.lifted()).count();
     let held = results.iter().filter(|r| r.held()).count();
     if a.json {
-        let report = DemoReport { version: 1, objects: results.len(), grasped, held, results };
+        let report = DemoReport { version: 2, objects: results.len(), grasped, reached, lifted, held, results };
         // Keys sorted, the same numbers as `grasp --json`.
         say!("{}", affgrasp::pipeline::sorted_json(&report, false));
         return Ok(());
     }
-    say!("{grasped}/{} grasped, {held} held in settling; logs in {} (open them in Foxglove)", results.len(), a.out.display());
+    say!(
+        "{grasped}/{} grasped, {reached} reached by the arm, {lifted} lifted off the table, {held} held through the whole protocol; logs in {} (open them in Foxglove)",
+        results.len(),
+        a.out.display()
+    );
     Ok(())
 }
 
 /// One line of the table, each cell padded to its column.
-fn row(cells: [String; 11]) -> String {
-    let [object, task, class, bin, grasp, eps, in_ot, appr, arm, settled, time] = cells;
-    format!("{object:<12} {task:<8} {class:<12} {bin:>4} {grasp:>6} {eps:>8} {in_ot:>6} {appr:>7} {arm:>5} {settled:>8} {time:>6}")
+fn row(cells: [String; 12]) -> String {
+    let [object, task, class, bin, grasp, eps, in_ot, appr, reach, lift, held, time] = cells;
+    format!("{object:<12} {task:<8} {class:<12} {bin:>4} {grasp:>6} {eps:>8} {in_ot:>6} {appr:>7} {reach:>5} {lift:>5} {held:>5} {time:>6}")
 }
 
 /// The table's cells of one object.
-fn cells(class: ObjectClass, r: &GraspReport) -> [String; 11] {
+fn cells(class: ObjectClass, r: &GraspReport) -> [String; 12] {
     let f = |v: Option<f64>, d: usize| v.map_or("–".into(), |x| format!("{x:.d$}"));
     let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" }).to_string();
     [
@@ -112,6 +120,7 @@ fn cells(class: ObjectClass, r: &GraspReport) -> [String; 11] {
         b(r.contacts_in_allowed_region),
         f(r.approach_error_deg, 1),
         b(r.arm_reachable),
+        b(r.settle.as_ref().map(|_| r.lifted())),
         b(r.settle.as_ref().map(|s| s.success)),
         f(Some(r.timings_s.total), 2),
     ]

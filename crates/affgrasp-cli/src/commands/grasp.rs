@@ -5,6 +5,7 @@
 use super::CliError;
 use affgrasp::core::Task;
 use affgrasp::pipeline::{GraspReport, GraspRequest, Pipeline, View};
+use affgrasp::robot::ObjectPlacement;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -31,9 +32,25 @@ pub struct Args {
     /// weights compiled into the tool (assets/weights at build time).
     #[arg(long)]
     weights: Option<PathBuf>,
+    /// Where the object rests on the table: x,y in metres (world = robot base frame) and the
+    /// turn about z in degrees, e.g. `0.55,0.1,30`; default: the workcell's spot (0.55, 0, 0°).
+    #[arg(long, value_name = "X,Y,YAW", value_parser = parse_object_pose, allow_hyphen_values = true)]
+    object_pose: Option<ObjectPlacement>,
     /// Print one JSON document (see docs/grasp-json.md).
     #[arg(long)]
     json: bool,
+}
+
+/// `x,y,yaw` → a placement (range checks come later, from the workcell).
+fn parse_object_pose(text: &str) -> Result<ObjectPlacement, String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().map_err(|_| format!("`{v}` is not a number")))
+        .collect::<Result<_, _>>()?;
+    match values[..] {
+        [x, y, yaw] => Ok(ObjectPlacement::new(x, y, yaw)),
+        _ => Err(format!("expected three numbers x,y,yaw (metres, metres, degrees), got {}", values.len())),
+    }
 }
 
 pub fn run(a: Args) -> Result<(), CliError> {
@@ -44,7 +61,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     };
     let load_s = started.elapsed().as_secs_f64();
     let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::full(a.seed) };
-    let request = GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref() };
+    let request =
+        GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref(), placement: a.object_pose };
     let (_, mut report) = pipeline.grasp_file(&request)?;
     report.timings_s.load = load_s;
     report.timings_s.total = started.elapsed().as_secs_f64();
@@ -69,14 +87,29 @@ fn print_summary(r: &GraspReport) -> Result<(), CliError> {
         Some(s) if r.found => {
             let yes_no = |b: Option<bool>| b.map_or("–", |x| if x { "true" } else { "false" });
             say!(
-                "grasp: ε = {}, approach error {}°, contacts in O_t: {}, arm reachable: {}",
+                "grasp: ε = {}, approach error {}°, contacts in O_t: {}",
                 f(r.epsilon, 4),
                 f(r.approach_error_deg, 1),
-                yes_no(r.contacts_in_allowed_region),
-                yes_no(r.arm_reachable)
+                yes_no(r.contacts_in_allowed_region)
             );
+            let arm = &r.arm;
+            match (&arm.ik_branch, arm.duration_s) {
+                (Some(branch), Some(duration)) => say!(
+                    "arm: reached ({branch}), path {} rad, {duration:.2} s of motion, planned in {} s",
+                    f(arm.path_length_rad, 2),
+                    f(arm.planning_s, 3)
+                ),
+                _ => say!("arm: not reached: {}", arm.reason.as_deref().unwrap_or("no motion")),
+            }
+            let lifted = s.lift.is_some_and(|l| l.success);
             let verdict = if s.success { "held" } else { "dropped" };
-            say!("settling: {verdict} (drift {:.1} mm, rotation {:.1}°)", s.drift_m * 1e3, s.rotation_deg);
+            say!(
+                "physics: lift {} ({} cm), protocol {verdict} (drift {:.1} mm, rotation {:.1}°)",
+                if lifted { "held" } else { "failed" },
+                f(s.lift.map(|l| l.raised_m * 100.0), 1),
+                s.drift_m * 1e3,
+                s.rotation_deg
+            );
         }
         _ => say!("no grasp: {}", r.reason),
     }

@@ -1,0 +1,329 @@
+//! The KR5 carrying the SDH in its workcell: the table, box obstacles on it and the object
+//! resting there, all in the world frame, with the one collision predicate that the planner's arm
+//! term and the motion planner share ([`ArmScene::contact`]).
+//!
+//! Which contacts count depends on what the robot is doing ([`ArmPhase`]): in transit every link
+//! must keep clear of everything; on the approach the pads arrive at the object and may touch it
+//! and the table; at the grasp the hand holds the object (the planner checked the hand against the
+//! object in the object frame with its own tolerances); while carrying it the object moves with
+//! the hand. The base and the A1 turret stand on the table by construction.
+
+use crate::collision::{signed_distance, CollisionModel, SDH_ALLOWED_PAIRS};
+use crate::{HandJoints, IkBranch, Kr5Arm, ObjectCollider, RobotError, Workcell};
+use affgrasp_geometry::parry_bridge::isometry_to_parry;
+use affgrasp_geometry::TriMesh;
+use nalgebra::{Isometry3, Vector3};
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
+use parry3d::math::Pose;
+use parry3d::shape::SharedShape;
+
+/// Links standing on the table by construction (the base and the turret turning on it).
+const TABLE_MOUNTED_LINKS: [&str; 2] = ["kr5_base_link", "kr5_link_1"];
+
+/// A box on the table the arm must keep clear of (world frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxObstacle {
+    /// Pose of the box's centre.
+    pub pose: Isometry3<f64>,
+    /// Half its edge lengths (metres).
+    pub half_extents: Vector3<f64>,
+}
+
+/// What the robot is doing, which decides the contacts that are allowed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ArmPhase {
+    /// Moving between home and the pre-grasp: nothing may touch anything.
+    Transit,
+    /// Moving straight in to the grasp with the hand open: the distal links (the pads) may touch
+    /// the object and the table.
+    Approach,
+    /// At the grasp: the hand may touch the object, the distal links the table.
+    Grasp,
+    /// Lifting the object: it moves with the hand, so only the table and the obstacles count
+    /// (the distal links may touch the table as the lift begins).
+    Carry,
+}
+
+/// The first contact [`ArmScene::contact`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmContact {
+    /// The robot link.
+    pub link: String,
+    /// `table`, `object`, `obstacle N` (from 0) or another robot link.
+    pub with: String,
+    /// Signed distance (metres; negative = penetration), below the margin asked for.
+    pub distance: f64,
+}
+
+/// An arm configuration that puts the palm at a target without a contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmConfiguration {
+    /// A1 … A6 (radians).
+    pub joints: [f64; 6],
+    /// Which closed-form configuration it is.
+    pub branch: IkBranch,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Role {
+    /// Base and turret: skip the table.
+    Mounted,
+    Arm,
+    HandBody,
+    /// Distal links, carrying the pads.
+    HandDistal,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Table,
+    Obstacle(usize),
+    Object,
+}
+
+/// What a robot link met: an obstacle or another link.
+#[derive(Debug, Clone, Copy)]
+enum Other {
+    Obstacle(Kind),
+    Link(usize),
+}
+
+#[derive(Clone)]
+struct Obstacle {
+    kind: Kind,
+    shape: SharedShape,
+    pose: Pose,
+    aabb: Aabb,
+}
+
+/// The robot in its workcell with the object and any obstacles.
+#[derive(Clone)]
+pub struct ArmScene {
+    arm: Kr5Arm,
+    collision: CollisionModel,
+    workcell: Workcell,
+    object_pose: Isometry3<f64>,
+    obstacles: Vec<Obstacle>,
+    roles: Vec<Role>,
+}
+
+impl std::fmt::Debug for ArmScene {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ArmScene").field("object_pose", &self.object_pose).field("obstacles", &self.obstacles.len()).finish()
+    }
+}
+
+impl ArmScene {
+    /// The arm in `workcell` with `object` (vertices in its own frame) resting at `object_pose`
+    /// (world frame, e.g. from [`Workcell::object_pose`]) and the box `obstacles`.
+    pub fn new(
+        arm: &Kr5Arm,
+        workcell: &Workcell,
+        object: &TriMesh,
+        object_pose: Isometry3<f64>,
+        obstacles: &[BoxObstacle],
+    ) -> Result<Self, RobotError> {
+        let mut placed = Vec::with_capacity(obstacles.len() + 2);
+        let (table_pose, half) = workcell.table_box();
+        placed.push(Obstacle::new(Kind::Table, cuboid(&half)?, &table_pose));
+        for (i, b) in obstacles.iter().enumerate() {
+            if !(b.pose.translation.vector.iter().chain(b.pose.rotation.coords.iter()).all(|v| v.is_finite())) {
+                return Err(RobotError::InvalidInput { name: "obstacle", reason: format!("obstacle {i}'s pose is not finite") });
+            }
+            placed.push(Obstacle::new(Kind::Obstacle(i), cuboid(&b.half_extents)?, &b.pose));
+        }
+        let object_collider = ObjectCollider::from_mesh(object, object_pose)?;
+        placed.push(Obstacle::new(Kind::Object, object_collider.shape.clone(), &object_pose));
+        let model = arm.model();
+        let roles = model
+            .links()
+            .iter()
+            .map(|l| match l.name.as_str() {
+                n if TABLE_MOUNTED_LINKS.contains(&n) => Role::Mounted,
+                n if n.starts_with("sdh_") && n.ends_with("_distal") => Role::HandDistal,
+                n if n.starts_with("sdh_") => Role::HandBody,
+                _ => Role::Arm,
+            })
+            .collect();
+        Ok(ArmScene {
+            arm: arm.clone(),
+            collision: CollisionModel::new(model, &SDH_ALLOWED_PAIRS),
+            workcell: workcell.clone(),
+            object_pose,
+            obstacles: placed,
+            roles,
+        })
+    }
+
+    /// The arm.
+    pub fn arm(&self) -> &Kr5Arm {
+        &self.arm
+    }
+
+    /// The workcell.
+    pub fn workcell(&self) -> &Workcell {
+        &self.workcell
+    }
+
+    /// The object's pose in the world frame.
+    pub fn object_pose(&self) -> &Isometry3<f64> {
+        &self.object_pose
+    }
+
+    /// The deepest contact in `phase`: the smallest signed distance (metres) over every pair
+    /// [`Self::contact`] checks whose bounding boxes come within `reach` of each other, or `None`
+    /// when no pair does. The planner's arm term grades unreachable grasps by it.
+    pub fn deepest_contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, reach: f64) -> Result<Option<f64>, RobotError> {
+        let mut deepest: Option<f64> = None;
+        self.visit_pairs(arm, hand, phase, reach, &mut |_, _, d| {
+            deepest = Some(deepest.map_or(d, |x| x.min(d)));
+            false
+        })?;
+        Ok(deepest)
+    }
+
+    /// The first link whose signed distance to something it must avoid in `phase` is below
+    /// `margin` (metres; negative allows that much penetration), or `None` when the configuration
+    /// is clear. Errors when a joint is beyond its limits.
+    pub fn contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, margin: f64) -> Result<Option<ArmContact>, RobotError> {
+        let mut found = None;
+        let name = |link: usize| self.collision.link_names[link].clone();
+        self.visit_pairs(arm, hand, phase, margin, &mut |link, with, d| {
+            if d < margin {
+                let with = match with {
+                    Other::Obstacle(kind) => kind.name(),
+                    Other::Link(other) => name(other),
+                };
+                found = Some(ArmContact { link: name(link), with, distance: d });
+                return true;
+            }
+            false
+        })?;
+        Ok(found)
+    }
+
+    /// Calls `visit(link, other, signed distance)` for every pair checked in `phase` whose
+    /// bounding boxes come within `margin` (at least 0) of each other, until it returns `true`.
+    fn visit_pairs(
+        &self,
+        arm: &[f64; 6],
+        hand: &HandJoints,
+        phase: ArmPhase,
+        margin: f64,
+        visit: &mut dyn FnMut(usize, Other, f64) -> bool,
+    ) -> Result<(), RobotError> {
+        let poses = self.arm.link_poses(arm, hand)?;
+        let loosen = margin.max(0.0) as f32;
+        let placed: Vec<(usize, Pose, &SharedShape, Aabb)> = self
+            .collision
+            .shapes
+            .iter()
+            .map(|(link, local, shape)| {
+                let pose = isometry_to_parry(&(poses[*link] * local));
+                let aabb = shape.compute_aabb(&pose).loosened(loosen);
+                (*link, pose, shape, aabb)
+            })
+            .collect();
+        for (link, pose, shape, aabb) in &placed {
+            for o in &self.obstacles {
+                if !checked(self.roles[*link], o.kind, phase) || !aabb.intersects(&o.aabb) {
+                    continue;
+                }
+                let d = signed_distance(pose, shape.as_ref(), &o.pose, o.shape.as_ref())?;
+                if visit(*link, Other::Obstacle(o.kind), d) {
+                    return Ok(());
+                }
+            }
+        }
+        for (i, (la, pa, sa, aa)) in placed.iter().enumerate() {
+            for (lb, pb, sb, ab) in &placed[i + 1..] {
+                if !self.collision.checks_pair(*la, *lb) || !aa.intersects(ab) {
+                    continue;
+                }
+                let d = signed_distance(pa, sa.as_ref(), pb, sb.as_ref())?;
+                if visit(*la, Other::Link(*lb), d) {
+                    return Ok(());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Every closed-form arm configuration that puts the palm at `palm` (world frame) with no
+    /// contact in `phase` below `margin`, nearest `seed` first (largest joint difference, ties in
+    /// the closed form's branch order): the arm's IK seeded by the configuration it comes from.
+    pub fn reach(
+        &self,
+        palm: &Isometry3<f64>,
+        hand: &HandJoints,
+        phase: ArmPhase,
+        margin: f64,
+        seed: &[f64; 6],
+    ) -> Result<Vec<ArmConfiguration>, RobotError> {
+        let options = crate::ArmIkOptions::default();
+        let mut out = Vec::new();
+        for s in self.arm.ik_solutions(palm, &options)? {
+            if self.contact(&s.joints, hand, phase, margin)?.is_none() {
+                out.push(ArmConfiguration { joints: s.joints, branch: s.branch });
+            }
+        }
+        out.sort_by(|a, b| joint_distance(&a.joints, seed).total_cmp(&joint_distance(&b.joints, seed)));
+        Ok(out)
+    }
+}
+
+impl ArmScene {
+    /// How far the arm is from reaching `palm` cleanly: over the closed-form configurations, the
+    /// smallest depth (metres, ≥ 0) of the deepest contact in `phase`; `None` when no
+    /// configuration within the joint limits puts the palm there at all.
+    pub fn reach_shortfall(&self, palm: &Isometry3<f64>, hand: &HandJoints, phase: ArmPhase) -> Result<Option<f64>, RobotError> {
+        let mut best: Option<f64> = None;
+        for s in self.arm.ik_solutions(palm, &crate::ArmIkOptions::default())? {
+            let depth = self.deepest_contact(&s.joints, hand, phase, 0.0)?.map_or(0.0, |d| (-d).max(0.0));
+            best = Some(best.map_or(depth, |b| b.min(depth)));
+        }
+        Ok(best)
+    }
+}
+
+/// The largest absolute joint difference (radians).
+pub fn joint_distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+/// Whether a link of `role` is checked against an obstacle of `kind` in `phase`.
+fn checked(role: Role, kind: Kind, phase: ArmPhase) -> bool {
+    match (kind, role, phase) {
+        (Kind::Table, Role::Mounted, _) => false,
+        (Kind::Table, Role::HandDistal, ArmPhase::Approach | ArmPhase::Grasp | ArmPhase::Carry) => false,
+        (Kind::Object, _, ArmPhase::Carry) => false,
+        (Kind::Object, Role::HandBody | Role::HandDistal, ArmPhase::Grasp) => false,
+        (Kind::Object, Role::HandDistal, ArmPhase::Approach) => false,
+        _ => true,
+    }
+}
+
+fn cuboid(half: &Vector3<f64>) -> Result<SharedShape, RobotError> {
+    if !(half.iter().all(|h| h.is_finite() && *h > 0.0)) {
+        return Err(RobotError::InvalidInput { name: "obstacle", reason: format!("half extents must be positive, got {half:?}") });
+    }
+    Ok(SharedShape::cuboid(half.x as f32, half.y as f32, half.z as f32))
+}
+
+impl Obstacle {
+    fn new(kind: Kind, shape: SharedShape, pose: &Isometry3<f64>) -> Self {
+        let pose = isometry_to_parry(pose);
+        let aabb = shape.compute_aabb(&pose);
+        Obstacle { kind, shape, pose, aabb }
+    }
+}
+
+impl Kind {
+    fn name(self) -> String {
+        match self {
+            Kind::Table => "table".into(),
+            Kind::Obstacle(i) => format!("obstacle {i}"),
+            Kind::Object => "object".into(),
+        }
+    }
+}

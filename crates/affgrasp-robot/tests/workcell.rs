@@ -1,0 +1,73 @@
+//! The bundled workcell: its description, object placements, and the arm scene's collision rules.
+
+use affgrasp_geometry::TriMesh;
+use affgrasp_robot::{ArmPhase, ArmScene, BoxObstacle, HandJoints, Kr5Arm, ObjectPlacement, Workcell};
+use nalgebra::{Isometry3, Vector3};
+
+fn small_box() -> TriMesh {
+    TriMesh::cuboid([0.03, 0.03, 0.05]).unwrap()
+}
+
+#[test]
+fn the_home_configuration_holds_the_hand_above_the_table_pointing_down_and_clear_of_everything() {
+    let cell = Workcell::bundled().unwrap();
+    let arm = Kr5Arm::new().unwrap();
+    let object = small_box();
+    let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+    let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
+    let home = cell.home_joints_rad;
+    assert_eq!(scene.contact(&home, &HandJoints::default(), ArmPhase::Transit, 0.01).unwrap(), None);
+    let palm = arm.palm_pose(&home).unwrap();
+    let e = palm.rotation * Vector3::z();
+    assert!(e.z < -0.99, "palm normal {e:?} should point down");
+    assert!(palm.translation.z > 0.3, "palm {:?} should be well above the table", palm.translation);
+}
+
+#[test]
+fn an_object_rests_on_the_table_top_at_its_lowest_vertex() {
+    let cell = Workcell::bundled().unwrap();
+    let object = small_box();
+    let pose = cell.object_pose(&ObjectPlacement::new(0.5, 0.1, 30.0), object.vertices()).unwrap();
+    let lowest = object.vertices().iter().map(|v| (pose * v).z).fold(f64::INFINITY, f64::min);
+    assert!((lowest - cell.table_top_z()).abs() < 1e-12);
+    assert!((pose.translation.x - 0.5).abs() < 1e-12 && (pose.translation.y - 0.1).abs() < 1e-12);
+}
+
+#[test]
+fn bad_object_placements_are_refused_with_the_reason() {
+    let cell = Workcell::bundled().unwrap();
+    let object = small_box();
+    let message = |x: f64, y: f64, yaw: f64| cell.object_pose(&ObjectPlacement::new(x, y, yaw), object.vertices()).unwrap_err().to_string();
+    assert!(message(f64::NAN, 0.0, 0.0).contains("finite"), "{}", message(f64::NAN, 0.0, 0.0));
+    assert!(message(0.5, 0.0, f64::INFINITY).contains("finite"));
+    let off = message(2.0, 0.0, 0.0);
+    assert!(off.contains("beyond the table") && off.contains("below"), "{off}");
+    let base = message(0.05, 0.0, 0.0);
+    assert!(base.contains("keep-out"), "{base}");
+}
+
+#[test]
+fn a_box_obstacle_around_the_hand_is_a_contact_and_the_table_mounted_base_is_not() {
+    let cell = Workcell::bundled().unwrap();
+    let arm = Kr5Arm::new().unwrap();
+    let object = small_box();
+    let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+    let home = cell.home_joints_rad;
+    let palm = arm.palm_pose(&home).unwrap();
+    let obstacle = BoxObstacle { pose: Isometry3::translation(palm.translation.x, palm.translation.y, palm.translation.z), half_extents: Vector3::repeat(0.05) };
+    let scene = ArmScene::new(&arm, &cell, &object, pose, &[obstacle]).unwrap();
+    let contact = scene.contact(&home, &HandJoints::default(), ArmPhase::Transit, 0.0).unwrap().expect("the box encloses the palm");
+    assert_eq!(contact.with, "obstacle 0");
+    let bad = BoxObstacle { pose: Isometry3::translation(f64::NAN, 0.0, 0.0), half_extents: Vector3::repeat(0.05) };
+    assert!(ArmScene::new(&arm, &cell, &object, pose, &[bad]).unwrap_err().to_string().contains("not finite"));
+}
+
+#[test]
+fn a_malformed_workcell_file_names_the_problem() {
+    let err = Workcell::from_json_str("{\"table\": 3}", "cell.json").unwrap_err().to_string();
+    assert!(err.contains("cell.json") && err.contains("workcell"), "{err}");
+    let mut text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"size_xy_m\": [1.2, 1.2]", "\"size_xy_m\": [-1.2, 1.2]");
+    assert!(Workcell::from_json_str(&text, "cell.json").unwrap_err().to_string().contains("positive"));
+    text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"top_z_m\": 0.0,", "");
+    assert!(Workcell::from_json_str(&text, "cell.json").unwrap_err().to_string().contains("top_z_m"));
+}
