@@ -362,7 +362,14 @@ class SettleResult:
 
     @property
     def success(self) -> bool:
-        """Closing put at least two fingers on the object and every later phase held it."""
+        """The whole protocol held: the lift, and every phase before and after it."""
+    @property
+    def lifted(self) -> bool | None:
+        """The lift off the table held: the object rose ≥ 8 cm and stayed within 2 cm / 15° of
+        its place in the hand; None for a check without the table."""
+    @property
+    def raised_m(self) -> float | None:
+        """How far the object's centre of mass rose in the lift (m); None without the table."""
     @property
     def drift_m(self) -> float:
         """The largest drift of the object's centre of mass in the palm frame after closing (m)."""
@@ -380,7 +387,8 @@ class SettleResult:
         """The simulated object's mass (kg)."""
     @property
     def phases(self) -> list[_Phase]:
-        """One dict per phase (``close``, ``gravity ±x/±y/±z``, ``shake``)."""
+        """One dict per phase (``table settle``, ``approach``, ``close``, ``lift``,
+        ``gravity ±x/±y/±z``, ``shake``)."""
 
 @final
 class GraspResult:
@@ -449,11 +457,42 @@ class GraspResult:
         """Whether every contact lies in O_t; None without a grasp."""
     @property
     def arm_reachable(self) -> bool | None:
-        """Whether the KR5 arm reaches the palm pose above the table; None without a grasp."""
+        """Whether the KR5 reaches the grasp along a planned collision-free motion; None
+        without a grasp."""
     @property
     def arm_joints(self) -> _F64 | None:
-        """(6,) float64 KR5 joints A1…A6 in radians (the closest configuration when
-        unreachable); None without a grasp."""
+        """(6,) float64 KR5 joints A1…A6 at the grasp in radians; None without a reached grasp."""
+    @property
+    def ik_branch(self) -> str | None:
+        """The closed-form IK branch at the grasp, e.g. ``"front/elbow-up/wrist-positive"``;
+        None without a reached grasp."""
+    @property
+    def arm_reason(self) -> str | None:
+        """Why the arm does not reach the grasp found; None otherwise."""
+    @property
+    def arm_path(self) -> _F64:
+        """(N, 7) float64 the arm's timed path home → pre-grasp → grasp → lifted: each row
+        ``t`` (s) then A1…A6 (rad); (0, 7) without a motion."""
+    @property
+    def arm_path_phases(self) -> list[str]:
+        """The part of the motion each row of ``arm_path`` ends: ``"transit"``,
+        ``"approach"`` or ``"lift"``."""
+    @property
+    def arm_duration_s(self) -> float | None:
+        """Duration of the timed path (s); None without a motion."""
+    @property
+    def arm_path_length_rad(self) -> float | None:
+        """Joint-space length of the path (rad); None without a motion."""
+    @property
+    def arm_planning_s(self) -> float | None:
+        """Seconds spent planning the motion (wall clock); None without a motion."""
+    @property
+    def object_pose(self) -> tuple[float, float, float]:
+        """Where the object rests on the table: (x m, y m, yaw degrees) in the robot's base frame."""
+    @property
+    def approach_tilt_deg(self) -> float:
+        """How far D was tilted down from the nominal approach because the arm could not
+        execute it with the object on the table (degrees; 0: not tilted)."""
     @property
     def ik_residual_m(self) -> float | None:
         """The fingertip IK residual R in metres; None without a grasp."""
@@ -538,12 +577,17 @@ class Pipeline:
         partial: bool = False,
         view_seed: int = 0,
         log: _Path | None = None,
+        object_pose: tuple[float, float, float] | None = None,
     ) -> GraspResult:
         """Algorithm 1 without physics: detection, classification, O_t and D, and the fingertip
         planner seeded by ``seed`` (also the surface sampling's seed). A class that does not
         afford the task, or no grasp found, is a result with ``found == False`` and a
-        ``reason``, not an error. ``log`` writes the run as an MCAP file, creating its folder
-        when it is missing. The object and the other options as for ``detect``."""
+        ``reason``, not an error. The grasp counts as found only when the KR5 reaches it along
+        a collision-free motion (``arm_path``). ``log`` writes the run as an MCAP file, creating
+        its folder when it is missing. ``object_pose=(x, y, yaw_deg)`` places the object on the
+        workcell's table (metres in the robot's base frame; default the workcell's spot,
+        (0.55, 0, 0)); off the table, inside the robot's base or not finite is a
+        ``PipelineError``. The object and the other options as for ``detect``."""
     def grasp(
         self,
         mesh_or_points: _Object,
@@ -554,9 +598,12 @@ class Pipeline:
         partial: bool = False,
         view_seed: int = 0,
         log: _Path | None = None,
+        object_pose: tuple[float, float, float] | None = None,
     ) -> GraspResult:
-        """``plan``, then the rapier settling check of the grasp when one was found
-        (``GraspResult.settle``); the same arguments."""
+        """``plan``, then the rapier check of the grasp when one was found
+        (``GraspResult.settle``): the object rests on the table, the hand comes in from the
+        pre-grasp, closes, lifts it 10 cm and holds it under six gravity directions and a
+        shake; the same arguments."""
 
 # --- evaluation and benchmarks --------------------------------------------------------------
 

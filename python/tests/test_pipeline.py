@@ -82,13 +82,21 @@ def assert_consistent(r, task, physics):
         assert np.allclose(pose[:3, :3] @ pose[:3, :3].T, np.eye(3), atol=1e-9)
         assert r.approach.shape == (3,) and np.isclose(np.linalg.norm(r.approach), 1)
         assert r.approach_error_deg <= r.approach_tolerance_deg + 1e-9, "the planner keeps e inside D"
-        assert isinstance(r.arm_reachable, bool) and r.arm_joints.shape == (6,)
+        assert r.arm_reachable is True and r.arm_joints.shape == (6,), "a grasp is found only where the arm reaches it"
+        assert "elbow" in r.ik_branch and r.arm_reason is None
+        path = r.arm_path
+        assert path.shape[1] == 7 and path.shape[0] >= 3 and np.all(np.diff(path[:, 0]) > 0)
+        assert r.arm_path_phases[0] == "transit" and r.arm_path_phases[-1] == "lift"
+        assert np.isclose(r.arm_duration_s, path[-1, 0]) and r.arm_path_length_rad > 0 and r.arm_planning_s >= 0
         assert r.timings["plan"] > 0
         if physics:
             s = r.settle
             assert s is not None and isinstance(s.success, bool)
             assert s.drift_m >= 0 and s.rotation_deg >= 0 and 0 <= s.fingers_in_contact <= 3
-            assert [p["name"] for p in s.phases][0] == "close" and len(s.phases) == 8
+            names = [p["name"] for p in s.phases]
+            assert names[:4] == ["table settle", "approach", "close", "lift"] and len(names) == 11
+            assert isinstance(s.lifted, bool) and s.raised_m is not None
+            assert not s.success or s.lifted, "the whole protocol includes the lift"
             assert r.timings["settle"] > 0
         else:
             assert r.settle is None and r.timings["settle"] == 0
@@ -243,7 +251,12 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 1 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 2 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["approach_tilt_deg"] == r.approach_tilt_deg
+    arm = doc["arm"]
+    assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose
+    assert arm["ik_branch"] == r.ik_branch and arm["duration_s"] == r.arm_duration_s
+    assert [[p["t"], *p["joints"]] for p in arm["path"]] == r.arm_path.tolist()
     for key in ("found", "reason", "orientation_bin", "epsilon", "contacts_in_allowed_region", "approach_error_deg", "arm_reachable"):
         assert doc[key] == getattr(r, key), key
     assert plain_floats(doc["affordance_threshold"]) == plain_floats(r.affordance_threshold)
@@ -255,7 +268,7 @@ def assert_result_is_its_report(r, physics):
     if r.found:
         g = doc["grasp"]
         assert g["joints_rad"] == r.joints.tolist() and g["joint_names"] == affgrasp.JOINT_NAMES
-        assert g["arm_joints_rad"] == r.arm_joints.tolist() and g["ik_residual_m"] == r.ik_residual_m
+        assert doc["arm"]["joints"] == r.arm_joints.tolist() and g["ik_residual_m"] == r.ik_residual_m
         assert g["approach"] == r.approach.tolist()
         assert [c["position_m"] for c in g["contacts"]] == r.contacts.tolist()
         assert [c["point_index"] for c in g["contacts"]] == r.planner_indices[r.contact_indices].tolist()
@@ -347,9 +360,10 @@ def test_log_writes_a_valid_mcap_of_the_run(pipeline, mug, tmp_path):
     assert_every_message_valid(messages)
     topics = Counter(c.topic for _, c, _ in messages)
     stages = {"/object/points", "/object/voxels", "/detect/classification", "/constraints/allowed",
-              "/constraints/approach", "/planner/progress", "/tf", "/hand/links", "/grasp/contacts",
-              "/sim/object", "/sim/settling", "/sim/verdict"}
-    assert set(topics) == (stages if r.found else stages - {"/tf", "/hand/links", "/grasp/contacts", "/sim/object", "/sim/settling", "/sim/verdict"})
+              "/constraints/approach", "/planner/progress", "/tf", "/workcell/table", "/hand/links", "/grasp/contacts",
+              "/arm/path", "/sim/object", "/sim/settling", "/sim/verdict"}
+    with_grasp = {"/hand/links", "/grasp/contacts", "/arm/path", "/sim/object", "/sim/settling", "/sim/verdict"}
+    assert set(topics) == (stages if r.found else stages - with_grasp)
     cloud = next(json.loads(m.data) for _, c, m in messages if c.topic == "/object/points")
     names = [f["name"] for f in cloud["fields"]]
     assert names == ["x", "y", "z"] + [f"score_{t}" for t in affgrasp.TASKS] + ["afforded"]
@@ -370,7 +384,7 @@ def summary(r):
     def plain(x):
         return x.tolist() if isinstance(x, np.ndarray) else x
     keys = ["found", "reason", "class_name", "orientation_bin", "epsilon", "contacts", "contact_normals",
-            "contact_indices", "joints", "palm_pose", "approach", "approach_error_deg", "arm_reachable",
+            "contact_indices", "joints", "palm_pose", "approach", "approach_error_deg", "arm_reachable", "arm_path", "ik_branch",
             "allowed", "affords", "planner_indices"]
     out = {k: plain(getattr(r, k)) for k in keys}
     out["scores"] = r.detection.scores.tolist()
@@ -409,3 +423,16 @@ def test_heavy_calls_release_the_gil(pipeline, mug):
         ticks += 1
     worker.join()
     assert done and ticks > 10_000, f"the main thread ran only {ticks} loop iterations during detect"
+
+
+def test_object_pose_places_the_object_on_the_table(pipeline, mug):
+    far = pipeline.plan(mug, "pour", object_pose=(1.3, 0.0, 0.0))
+    assert not far.found and "arm reaches none" in far.reason, far.reason
+    assert far.object_pose == (1.3, 0.0, 0.0)
+    turned = pipeline.plan(mug, "pour", object_pose=(0.5, 0.1, 40.0))
+    assert turned.object_pose == (0.5, 0.1, 40.0)
+    if turned.found:
+        assert turned.arm_reachable is True
+    for bad, words in (((float("nan"), 0.0, 0.0), "finite"), ((2.0, 0.0, 0.0), "beyond the table"), ((0.05, 0.0, 0.0), "keep-out")):
+        with pytest.raises(affgrasp.PipelineError, match=words):
+            pipeline.plan(mug, "pour", object_pose=bad)

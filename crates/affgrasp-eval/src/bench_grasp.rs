@@ -175,7 +175,8 @@ fn real_meshes(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Pr
         let class: ObjectClass = entry.class.parse()?;
         let task = afforded_tasks(class)[0];
         let file = config.meshes.join(&entry.file);
-        let request = GraspRequest { input: Some(&file), task, view: View::full(config.seed), seed: config.seed, log: None, placement: None };
+        let request =
+            GraspRequest { input: Some(&file), task, view: View::full(config.seed), seed: config.seed, log: None, placement: None };
         let (_, report) = pipeline.grasp_file(&request)?;
         let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
         let found = OrientationBin::new(report.orientation_bin as u32)?;

@@ -11,7 +11,7 @@ use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_pipeline::sorted_json;
-use affgrasp_planner::{plan, PlanOutcome, PlanStats, PlannerError, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, ArmCheck, PlanOutcome, PlanStats, PlannerError, PlannerParams, PlannerRobot};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
@@ -91,11 +91,17 @@ pub struct BenchRun {
     pub orientation_bin: usize,
     /// Which constraints the planner was given.
     pub constraints: Constraints,
+    /// Where the planner checked the arm (the ablation of issue #16: `at_end` is the design
+    /// before it, the arm checked only on the grasp returned).
+    pub arm_check: ArmCheck,
+    /// How far D was tilted down because the arm could not execute the nominal a (degrees).
+    pub approach_tilt_deg: f64,
     /// [`PlanOutcome::reason`].
     pub outcome: &'static str,
     /// The run hit the planner's wall-clock safety cap, so its result depends on the machine.
     pub wall_clock_capped: bool,
-    /// A grasp whose contacts all lie in the true O_t, with ∠(a, e) ≤ θ, ε > 0, collision-free.
+    /// A grasp whose contacts all lie in the true O_t, with ∠(a, e) ≤ θ (of the true cone, tilted
+    /// as the run tilted it), ε > 0, collision-free.
     pub success: bool,
     /// The grasp touches the part to avoid, or approaches outside the true D ([`TaskVerdict`]).
     pub violates_task: Option<bool>,
@@ -109,7 +115,7 @@ pub struct BenchRun {
     pub residual: Option<f64>,
     /// [`TaskVerdict::approach_angle_deg`].
     pub approach_angle_deg: Option<f64>,
-    /// Whether the KR5 reaches it.
+    /// Whether the KR5 reaches it without contact, the object resting on the table.
     pub arm_reachable: Option<bool>,
     /// The planner's wall-clock time (seconds).
     pub time_s: f64,
@@ -141,6 +147,21 @@ pub struct AblationSummary {
     pub median_s: Option<f64>,
 }
 
+/// The main runs again with [`ArmCheck::AtEnd`]: the search ignores the arm.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ArmAblation {
+    /// Runs planned.
+    pub runs: usize,
+    /// Fraction that succeeded (a valid grasp, the arm not asked).
+    pub success_rate: Option<f64>,
+    /// Fraction of the successful grasps the arm reaches without contact.
+    pub arm_reachable_rate: Option<f64>,
+    /// Fraction of the runs with a successful grasp the arm reaches: what a robot executes.
+    pub executable_rate: Option<f64>,
+    /// Median planning time (seconds).
+    pub median_s: Option<f64>,
+}
+
 /// The benchmark's answer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PlannerBenchReport {
@@ -152,8 +173,13 @@ pub struct PlannerBenchReport {
     pub median_s: Option<f64>,
     /// 95th percentile of the planning time (seconds).
     pub p95_s: Option<f64>,
-    /// Fraction of successful grasps the KR5 reaches without touching the table.
+    /// Fraction of successful grasps the KR5 reaches without contact (1 by construction with the
+    /// arm in the search).
     pub arm_reachable_rate: Option<f64>,
+    /// Runs whose D was tilted down because the nominal a was not executable.
+    pub tilted_runs: usize,
+    /// The same scenes with the arm checked only at the end (the design before issue #16).
+    pub arm_at_end: ArmAblation,
     /// Runs of every constraint setting that hit the planner's wall-clock safety cap (their
     /// result depends on the machine).
     pub wall_clock_capped: usize,
@@ -173,7 +199,12 @@ pub struct PlannerBenchReport {
     pub details: Vec<BenchRun>,
 }
 
-fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, robot: &PlannerRobot) -> Result<BenchRun, EvalError> {
+fn run(
+    scene: &Scene,
+    (constraints, arm_check): (Constraints, ArmCheck),
+    config: &PlannerBenchConfig,
+    robot: &PlannerRobot,
+) -> Result<BenchRun, EvalError> {
     let truth = scene
         .problem
         .approach()
@@ -181,7 +212,7 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
         .ok_or(PlannerError::InvalidInput { name: "scene", reason: "benchmark scenes carry their true approach constraint".into() })?;
     let allowed = if constraints.contact() { scene.problem.allowed().to_vec() } else { vec![true; scene.affords.len()] };
     let problem = scene.problem.with_constraints(allowed, constraints.approach().then_some(truth))?;
-    let params = PlannerParams { seed: config.seed, ..config.params.clone() };
+    let params = PlannerParams { seed: config.seed, arm_check, ..config.params.clone() };
     let report = plan(&problem, &params, robot)?;
     let mut result = BenchRun {
         class: scene.class.name(),
@@ -189,6 +220,8 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
         instance_seed: scene.instance_seed,
         orientation_bin: scene.bin.index(),
         constraints,
+        arm_check,
+        approach_tilt_deg: report.approach_tilt_deg,
         outcome: report.outcome.reason(),
         wall_clock_capped: matches!(report.outcome, PlanOutcome::WallClockCap { .. }),
         success: false,
@@ -204,6 +237,7 @@ fn run(scene: &Scene, constraints: Constraints, config: &PlannerBenchConfig, rob
     };
     if let PlanOutcome::Found(g) = &report.outcome {
         let on_part = g.contacts.iter().map(|&i| scene.affords[i]);
+        let truth = crate::task_respected::as_planned(&truth, report.approach_tilt_deg)?;
         let verdict = TaskVerdict::judge(scene.class, scene.task, on_part, &g.approach.into_inner(), &truth)?;
         result.contacts_violate = Some(verdict.contacts_violate);
         result.approach_violates = Some(verdict.approach_violates);
@@ -264,25 +298,33 @@ pub fn run_planner_benchmark(
                     let bin = OrientationBin::nearest(10.0 * rng.random_range(0..OrientationBin::COUNT) as f64);
                     let scene = scene(class, task, instance_seed, bin, config.points, config.tolerance_deg)?;
                     for &constraints in settings {
-                        details.push(run(&scene, constraints, config, robot)?);
+                        details.push(run(&scene, (constraints, ArmCheck::InSearch), config, robot)?);
                     }
+                    details.push(run(&scene, (Constraints::Both, ArmCheck::AtEnd), config, robot)?);
                     progress.advance(1);
                 }
             }
         }
     }
-    let main: Vec<&BenchRun> = details.iter().filter(|r| r.constraints == Constraints::Both).collect();
+    let in_search = |r: &&BenchRun| r.arm_check == ArmCheck::InSearch;
+    let main: Vec<&BenchRun> = details.iter().filter(|r| r.constraints == Constraints::Both).filter(in_search).collect();
+    let at_end: Vec<&BenchRun> = details.iter().filter(|r| r.arm_check == ArmCheck::AtEnd).collect();
     let times: Vec<f64> = main.iter().map(|r| r.time_s).collect();
     let successes = main.iter().filter(|r| r.success).count();
     let reachable = main.iter().filter(|r| r.success && r.arm_reachable == Some(true)).count();
     let sum = |f: &dyn Fn(&PlanStats) -> f64| main.iter().map(|r| f(&r.stats)).sum::<f64>();
-    let ablations = settings.iter().map(|&c| summarise(c, &details.iter().filter(|r| r.constraints == c).collect::<Vec<_>>())).collect();
+    let ablations = settings
+        .iter()
+        .map(|&c| summarise(c, &details.iter().filter(in_search).filter(|r| r.constraints == c).collect::<Vec<_>>()))
+        .collect();
     Ok(PlannerBenchReport {
         runs: main.len(),
         success_rate: rate(successes, main.len()),
         median_s: quantile(&times, 0.5),
         p95_s: quantile(&times, 0.95),
         arm_reachable_rate: rate(reachable, successes),
+        tilted_runs: main.iter().filter(|r| r.approach_tilt_deg > 0.0).count(),
+        arm_at_end: arm_ablation(&at_end),
         wall_clock_capped: details.iter().filter(|r| r.wall_clock_capped).count(),
         epsilon_s: sum(&|s| s.search.epsilon_s),
         ik_s: sum(&|s| s.search.ik_s),
@@ -292,6 +334,19 @@ pub fn run_planner_benchmark(
         ablations,
         details,
     })
+}
+
+fn arm_ablation(runs: &[&BenchRun]) -> ArmAblation {
+    let successes = runs.iter().filter(|r| r.success).count();
+    let executable = runs.iter().filter(|r| r.success && r.arm_reachable == Some(true)).count();
+    let times: Vec<f64> = runs.iter().map(|r| r.time_s).collect();
+    ArmAblation {
+        runs: runs.len(),
+        success_rate: rate(successes, runs.len()),
+        arm_reachable_rate: rate(executable, successes),
+        executable_rate: rate(executable, runs.len()),
+        median_s: quantile(&times, 0.5),
+    }
 }
 
 impl PlannerBenchReport {
@@ -328,6 +383,16 @@ impl Report for PlannerBenchReport {
             self.threads,
             self.wall_clock_capped,
         );
+        let e = &self.arm_at_end;
+        md += &format!(
+            "The arm in the search vs the arm checked only at the end (the design before issue #16), same scenes: {} % vs {} % of the runs give a valid grasp the arm reaches ({} % of the at-end grasps are reachable; median {} s vs {} s). {} runs tilted D down by θ because the nominal approach was not executable.\n\n",
+            percent(rate(main_executable(self), self.runs)),
+            percent(e.executable_rate),
+            percent(e.arm_reachable_rate),
+            fixed(self.median_s, 3),
+            fixed(e.median_s, 3),
+            self.tilted_runs,
+        );
         md += "| constraints | grasps found | violate the task | contacts on the part to avoid | approach outside D | mean ε | median s |\n|---|---|---|---|---|---|---|\n";
         for a in &self.ablations {
             md += &format!(
@@ -344,6 +409,14 @@ impl Report for PlannerBenchReport {
         }
         md
     }
+}
+
+/// Main runs with a successful grasp the arm reaches.
+fn main_executable(r: &PlannerBenchReport) -> usize {
+    r.details
+        .iter()
+        .filter(|d| d.constraints == Constraints::Both && d.arm_check == ArmCheck::InSearch && d.success && d.arm_reachable == Some(true))
+        .count()
 }
 
 impl Constraints {

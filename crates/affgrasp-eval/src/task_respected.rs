@@ -45,6 +45,17 @@ impl TaskVerdict {
     }
 }
 
+/// The true cone D as the run used it: tilted down by `tilt_deg` when the planner tilted the
+/// nominal approach because the arm could not execute it ([`ApproachConstraint::tilted_down`],
+/// documented in `docs/constraints.md`), else unchanged. The half-angle θ is never widened.
+pub fn as_planned(true_cone: &ApproachConstraint, tilt_deg: f64) -> Result<ApproachConstraint, ConstraintError> {
+    if tilt_deg == 0.0 {
+        Ok(*true_cone)
+    } else {
+        true_cone.tilted_down(tilt_deg)
+    }
+}
+
 /// The elevation of a unit direction above the xy-plane (degrees).
 fn elevation_deg(v: &Vector3<f64>) -> f64 {
     v.z.clamp(-1.0, 1.0).asin().to_degrees()

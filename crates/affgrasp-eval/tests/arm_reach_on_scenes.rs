@@ -1,22 +1,50 @@
-//! The KR5 reachability check of planned grasps.
+//! The arm in the search (issue #16) on generated scenes resting on the workcell's table.
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
-use affgrasp_planner::{plan, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, ArmCheck, PlannerParams, PlannerRobot};
 
-/// Regression: the arm check counted the fingertips' own table contact (a fingertip grasp of a
-/// knife lying on the table puts the distal links at the table plane wherever the arm is) as an
-/// arm–table collision, so top-down knife grasps the KR5 reaches were reported unreachable.
+const SCENES: [(ObjectClass, Task, f64); 4] = [
+    (ObjectClass::Mug, Task::Pour, 0.0),
+    (ObjectClass::Hammer, Task::Pound, 90.0),
+    (ObjectClass::Pan, Task::Support, 0.0),
+    (ObjectClass::Bottle, Task::Pour, 0.0),
+];
+
+/// Every grasp found is one the KR5 reaches without contact, fingertips included: a fingertip
+/// planned below the table top stops on it when the hand closes, so the table is solid for
+/// the fingertips too (before #16 the distal links were let into it).
 #[test]
-fn arm_check_ignores_the_fingertips_table_contact() {
+fn every_grasp_found_is_reached_by_the_arm_with_the_fingertips_above_the_table() {
     let robot = PlannerRobot::new().unwrap();
-    let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::nearest(180.0), 1024, 30.0).unwrap();
-    // The search stops on batches, not on the wall clock, so a loaded machine gives the same grasp.
     let params = PlannerParams::default();
-    let report = plan(&s.problem, &params, &robot).unwrap();
-    let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("a knife/cut grasp: {:?}", report.outcome));
-    assert!(grasp.table_clearance < 0.0, "the fingertips reach the table plane: {}", grasp.table_clearance);
-    assert!(grasp.approach.z < -0.9, "top-down approach");
-    assert!(grasp.arm.reachable, "{:?}", grasp.arm);
-    assert!(grasp.arm.table_clearance.is_some_and(|c| c > 0.0), "{:?}", grasp.arm);
+    let mut found = 0;
+    for (class, task, deg) in SCENES {
+        let s = scene(class, task, 0, OrientationBin::nearest(deg), 1024, 30.0).unwrap();
+        let report = plan(&s.problem, &params, &robot).unwrap();
+        let Some(grasp) = report.outcome.grasp() else { continue };
+        found += 1;
+        assert!(grasp.arm.reachable(), "{class}: {:?}", grasp.arm);
+        assert!(grasp.table_clearance >= -params.collision_tolerance - 1e-9, "{class}: {}", grasp.table_clearance);
+        let home = robot.workcell.home_joints_rad;
+        let d = |q: &[f64; 6]| affgrasp_robot::joint_distance(q, &home);
+        let configurations = &grasp.arm.configurations;
+        assert!(configurations.windows(2).all(|w| d(&w[0].joints) <= d(&w[1].joints)), "nearest home first");
+    }
+    assert!(found >= 3, "{found} of {} scenes grasped", SCENES.len());
+}
+
+/// The ablation: with the arm checked only at the end the search returns grasps regardless,
+/// and on these scenes some of them the arm cannot reach.
+#[test]
+fn with_the_arm_checked_only_at_the_end_some_grasps_are_out_of_the_arms_reach() {
+    let robot = PlannerRobot::new().unwrap();
+    let params = PlannerParams { arm_check: ArmCheck::AtEnd, ..PlannerParams::default() };
+    let mut unreachable = 0;
+    for (class, task, deg) in SCENES {
+        let s = scene(class, task, 0, OrientationBin::nearest(deg), 1024, 30.0).unwrap();
+        let report = plan(&s.problem, &params, &robot).unwrap();
+        unreachable += usize::from(report.outcome.grasp().is_some_and(|g| !g.arm.reachable()));
+    }
+    assert!(unreachable > 0, "the search without the arm found only grasps the arm reaches");
 }

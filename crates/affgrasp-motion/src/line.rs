@@ -3,21 +3,8 @@
 
 use crate::edge::{edge_free, CheckCount};
 use crate::{MotionError, MotionParams};
-use affgrasp_robot::{joint_distance, ArmIkOptions, ArmPhase, ArmScene, HandJoints};
+use affgrasp_robot::{joint_distance, nearest_turns, ArmIkOptions, ArmPhase, ArmScene, HandJoints};
 use nalgebra::{Isometry3, Translation3, Vector3};
-use std::f64::consts::TAU;
-
-/// `q` with each angle moved by whole turns to lie nearest `reference` within `limits`.
-pub(crate) fn nearest_turns(q: &[f64; 6], reference: &[f64; 6], limits: &[(f64, f64); 6]) -> [f64; 6] {
-    std::array::from_fn(|i| {
-        let (lo, hi) = limits[i];
-        (-2..=2)
-            .map(|k| q[i] + TAU * k as f64)
-            .filter(|a| *a >= lo && *a <= hi)
-            .min_by(|a, b| (a - reference[i]).abs().total_cmp(&(b - reference[i]).abs()))
-            .unwrap_or(q[i])
-    })
-}
 
 /// Joint waypoints from `start` (which puts the palm at `from`) as the palm moves by `offset`
 /// (world frame) in steps of at most `params.line_step_m`; `Ok(Err(reason))` when the line cannot

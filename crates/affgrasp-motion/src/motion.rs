@@ -20,6 +20,9 @@ pub struct MotionRequest<'a> {
     pub home: [f64; 6],
     /// The palm's pose at the grasp (world frame).
     pub palm: Isometry3<f64>,
+    /// How far the pre-grasp lies back from the grasp along −e (metres; the planner's
+    /// `pregrasp_retreat_m`, 0.10 by default).
+    pub retreat_m: f64,
     /// Arm configurations that put the palm there without contact, in order of preference (the
     /// first whose approach, lift and transit all succeed is used).
     pub grasp_configurations: Vec<ArmConfiguration>,
@@ -39,6 +42,17 @@ pub enum PathPhase {
     Approach,
     /// A waypoint of the straight lift.
     Lift,
+}
+
+impl PathPhase {
+    /// `transit`, `approach` or `lift`, as the grasp document writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            PathPhase::Transit => "transit",
+            PathPhase::Approach => "approach",
+            PathPhase::Lift => "lift",
+        }
+    }
 }
 
 /// A planned motion.
@@ -96,6 +110,28 @@ pub enum MotionOutcome {
     Failed(MotionFailure),
 }
 
+/// Steps of the closing check: the hand's flexion moves linearly from open to closed.
+const CLOSING_STEPS: usize = 10;
+
+/// Whether the hand, closing at the grasp from open to closed, meets the table or an obstacle
+/// (the object it closes on does not count): the reason if so.
+fn closing_blocked(
+    scene: &ArmScene,
+    grasp: &ArmConfiguration,
+    request: &MotionRequest<'_>,
+    params: &MotionParams,
+) -> Result<Option<String>, MotionError> {
+    let (open, closed) = (request.hand_open.to_array(), request.hand_closed.to_array());
+    for k in 1..=CLOSING_STEPS {
+        let s = k as f64 / CLOSING_STEPS as f64;
+        let hand = HandJoints::from_array(std::array::from_fn(|i| open[i] + (closed[i] - open[i]) * s));
+        if let Some(c) = scene.contact(&grasp.joints, &hand, ArmPhase::Grasp, params.line_margin_m)? {
+            return Ok(Some(format!("closing the hand: {} meets the {}", c.link, c.with)));
+        }
+    }
+    Ok(None)
+}
+
 /// Plans the motion of `request`. The same request and `params.seed` give the same motion on
 /// any machine (every budget counts work).
 pub fn plan_motion(request: &MotionRequest<'_>, params: &MotionParams) -> Result<MotionOutcome, MotionError> {
@@ -103,9 +139,14 @@ pub fn plan_motion(request: &MotionRequest<'_>, params: &MotionParams) -> Result
     let started = Instant::now();
     let scene = request.scene;
     let finite = request.home.iter().all(|v| v.is_finite())
+        && request.retreat_m.is_finite()
+        && request.retreat_m > 0.0
         && request.palm.translation.vector.iter().chain(request.palm.rotation.coords.iter()).all(|v| v.is_finite());
     if !finite {
-        return Err(MotionError::InvalidInput { name: "request", reason: "the home joints and the palm pose must be finite".into() });
+        return Err(MotionError::InvalidInput {
+            name: "request",
+            reason: "the home joints and the palm pose must be finite and the retreat positive".into(),
+        });
     }
     if let Some(c) = scene.contact(&request.home, &request.hand_open, ArmPhase::Transit, params.transit_margin_m)? {
         return Ok(MotionOutcome::Failed(MotionFailure::HomeInCollision(c)));
@@ -120,7 +161,7 @@ pub fn plan_motion(request: &MotionRequest<'_>, params: &MotionParams) -> Result
             scene,
             grasp.joints,
             &request.palm,
-            -e * params.retreat_m,
+            -e * request.retreat_m,
             (&request.hand_open, ArmPhase::Approach),
             params,
             &mut count,
@@ -133,6 +174,10 @@ pub fn plan_motion(request: &MotionRequest<'_>, params: &MotionParams) -> Result
             }
         };
         approach.reverse();
+        if let Some(reason) = closing_blocked(scene, grasp, request, params)? {
+            failure = blocked(reason);
+            continue;
+        }
         let lift = follow_line(
             scene,
             grasp.joints,

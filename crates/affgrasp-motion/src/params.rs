@@ -9,8 +9,6 @@ pub const KR5_SPEC_SPEED_DEG_S: [f64; 6] = [375.0, 300.0, 375.0, 410.0, 410.0, 6
 /// Everything that tunes [`crate::plan_motion`]. Distances in metres, angles in radians.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionParams {
-    /// How far the pre-grasp is retracted from the grasp along −e (≥ 0.08 m asked; 0.10 m).
-    pub retreat_m: f64,
     /// How far the object is lifted straight up after closing.
     pub lift_m: f64,
     /// Spacing of the IK waypoints on the straight approach and lift lines (palm travel).
@@ -45,7 +43,6 @@ pub struct MotionParams {
 impl Default for MotionParams {
     fn default() -> Self {
         MotionParams {
-            retreat_m: 0.10,
             lift_m: 0.10,
             line_step_m: 0.01,
             max_line_joint_step: 0.2,
@@ -66,7 +63,6 @@ impl MotionParams {
     /// Checks every parameter, naming the first bad one.
     pub fn validate(&self) -> Result<(), MotionError> {
         let positive = [
-            ("retreat_m", self.retreat_m),
             ("lift_m", self.lift_m),
             ("line_step_m", self.line_step_m),
             ("max_line_joint_step", self.max_line_joint_step),
@@ -86,7 +82,9 @@ impl MotionParams {
             }
         }
         if self.speed_fraction > 1.0 {
-            return Err(MotionError::InvalidInput { name: "speed_fraction", reason: format!("must be ≤ 1, got {}", self.speed_fraction) });
+            return Err(MotionError::InvalidInput {
+                name: "speed_fraction", reason: format!("must be ≤ 1, got {}", self.speed_fraction)
+            });
         }
         if self.rrt_max_samples == 0 {
             return Err(MotionError::InvalidInput { name: "rrt_max_samples", reason: "must be at least 1".into() });

@@ -66,11 +66,6 @@ pub struct PipelineConfig {
     pub min_avoided_fraction: f64,
     /// The arm's motion to the grasp (its `seed` is overwritten by each call's seed).
     pub motion: MotionParams,
-    /// For an object resting on the table, a horizontal approach direction a the arm cannot
-    /// execute (the planner's outcome says the arm reaches no grasp, or the hand none inside D) is
-    /// tried once more tilted down by θ: the nearest cone of the same half-angle that still holds
-    /// a on its rim (`docs/constraints.md` has the measurements). `false` keeps a as it is.
-    pub tilt_unreachable_approach: bool,
     /// Plan with O_t and D (the paper's task constraints). `false` runs the same planner with
     /// every point allowed and no approach cone: the baseline of the benchmarks.
     pub constrained: bool,
@@ -86,7 +81,6 @@ impl Default for PipelineConfig {
             shell_voxel: 0.004,
             settle: SettleParams::default(),
             motion: MotionParams::default(),
-            tilt_unreachable_approach: true,
             constrained: true,
             min_allowed_fraction: 0.1,
             min_avoided_fraction: 0.05,

@@ -4,6 +4,7 @@ mod bundled;
 mod config;
 mod error;
 mod log;
+mod log_arm;
 mod motion;
 mod normals;
 mod observation;

@@ -1,30 +1,41 @@
-//! A grasp run as an MCAP log for Foxglove: one topic per stage, all in the frame `object`.
+//! A grasp run as an MCAP log for Foxglove: one topic per stage. The object's stages are in the
+//! frame `object`; the arm's in the frame `world` (the KR5's base frame), with `object` placed in
+//! it, so Foxglove can show everything in `world` (or everything but the arm in `object`).
 //!
 //! | topic | message | content |
 //! |---|---|---|
+//! | `/tf` | `foxglove.FrameTransforms` | at 0: `world` → `object` (the object's pose on the table) and `world` → `arm/<link>` for every KR5 + SDH link at home; with the planned hand `object` → every SDH link of the grasp; during the arm's motion `world` → `arm/<link>` every 1/30 s; during settling `object` → `sim/object` and `sim/<link>` |
+//! | `/workcell/table` | `foxglove.SceneUpdate` | at 0: the table as a box in `world`; the KR5 + SDH links' collision primitives as boxes, each frame-locked to `arm/<link>` |
 //! | `/object/points` | `foxglove.PointCloud` | O with fields `score_<task>` and `afforded` (A_t of the asked task) |
 //! | `/object/voxels` | `foxglove.VoxelGrid` | VOXELIZE(O), field `occupancy` |
 //! | `/detect/classification` | `affgrasp.Classification` | CO-CNN class scores and orientation bin |
 //! | `/constraints/allowed` | `foxglove.PointCloud` | the planner's points with field `allowed` (O_t) |
 //! | `/constraints/approach` | `foxglove.SceneUpdate` | a and the cone D; the grasp's approach e |
 //! | `/planner/progress` | `affgrasp.PlannerProgress` | best O(γ) and its ε per iteration (at most 500 messages) |
-//! | `/tf` | `foxglove.FrameTransforms` | `object` → every SDH link of the planned grasp; during settling `object` → `sim/object` and `sim/<link>` |
 //! | `/hand/links` | `foxglove.SceneUpdate` | the links' collision primitives as boxes, each in its link frame |
 //! | `/grasp/contacts` | `foxglove.SceneUpdate` | the three contacts and their normals |
+//! | `/arm/path` | `foxglove.SceneUpdate` | the palm's path (origin of `sdh_palm`) along the arm's trajectory, a line in `world` |
 //! | `/sim/object` | `foxglove.PointCloud` | 2000 of the object's points in the moving frame `sim/object`, per frame |
 //! | `/sim/settling` | `foxglove.SceneUpdate` | the simulated hand's links, in the moving frames `sim/<link>` |
 //! | `/sim/verdict` | `foxglove.SceneUpdate` | held or dropped, with the drift, at the end |
 //!
-//! Stages are stamped one after another (0.1 s apart, progress 1 ms per message, settling in
-//! simulated time) so Foxglove's timeline plays the run in order.
+//! Stages are stamped one after another (0.1 s apart, progress 1 ms per message, the arm's motion
+//! in trajectory time from `arm_start_ns()`, settling in simulated time from
+//! [`settle_start_ns`]) so Foxglove's timeline plays the run in order. During the motion the hand
+//! is open (the planned grasp opened by `open_rad`, as the motion planner moves it) until the
+//! grasp waypoint (the last `Approach` one) and closed on the planned joints from there; the
+//! object's frame stays where it rests. Without a motion (no grasp, or no path to it) only the
+//! stamp-0 `/tf` and `/workcell/table` are written of the arm.
 
+use crate::log_arm::{log_arm_motion, log_workcell, motion_of, to_ns, LogRobot};
 use crate::{GraspRun, Observation, PipelineError};
 use affgrasp_core::Task;
 use affgrasp_log::{
     Arrow, Classification as ClassMsg, Color, Cuboid, FrameTransform, Label, McapLogger, PlannerProgress, Polyline, SceneEntity,
     VoxelGridLayout,
 };
-use affgrasp_robot::{Primitive, Sdh};
+use affgrasp_planner::PlannerRobot;
+use affgrasp_robot::{KinematicModel, Primitive, Sdh};
 use affgrasp_voxel::GRID;
 use nalgebra::{Isometry3, Vector3};
 use std::io::{Seek, Write};
@@ -32,17 +43,25 @@ use std::io::{Seek, Write};
 const STAGE_NS: u64 = 100_000_000;
 const PROGRESS_NS: u64 = 1_000_000;
 const MAX_PROGRESS_MESSAGES: usize = 500;
-const FRAME: &str = "object";
+/// The object's frame (the input's).
+pub(crate) const FRAME: &str = "object";
 /// Points of the object drawn per settling frame.
 const SIM_POINTS: usize = 2000;
 
-/// Writes everything `run` holds about `observation` into `log` (the caller finishes it).
+/// Writes everything `run` holds about `observation` into `log` (the caller finishes it): `robot`
+/// is the pipeline's SDH, KR5 and workcell, and `open_rad` how far the hand is opened on the way
+/// in (the physics check's [`affgrasp_sim::SettleParams::open_rad`]).
 pub fn log_run<W: Write + Seek>(
     log: &mut McapLogger<W>,
     observation: &Observation,
     run: &GraspRun,
-    sdh: &Sdh,
+    robot: &PlannerRobot,
+    open_rad: f64,
 ) -> Result<(), PipelineError> {
+    let robot = LogRobot { sdh: &robot.sdh, arm: &robot.arm, workcell: &robot.workcell, open_rad };
+    let robot = &robot;
+    let sdh = robot.sdh;
+    log_workcell(log, run, robot)?;
     let points = observation.cloud.points();
     let afforded: Vec<f64> = run.detection.point_scores.iter().map(|s| f64::from(u8::from(s[run.task.index()] > run.epsilon))).collect();
     let scores: Vec<(String, Vec<f64>)> = Task::ALL
@@ -100,8 +119,11 @@ pub fn log_run<W: Write + Seek>(
         log.log_scene("/hand/links", t_hand, &hand_entities(sdh, ""))?;
         log.log_scene("/grasp/contacts", t_hand, &[contacts_entity(g)])?;
     }
+    if let Some(motion) = motion_of(run) {
+        log_arm_motion(log, robot, motion, arm_start_ns())?;
+    }
     if let Some(report) = &run.settle {
-        log_settling(log, observation, sdh, report)?;
+        log_settling(log, observation, sdh, report, settle_start_ns(run))?;
     }
     Ok(())
 }
@@ -113,9 +135,9 @@ fn log_settling<W: Write + Seek>(
     observation: &Observation,
     sdh: &Sdh,
     report: &affgrasp_sim::SettleReport,
+    start: u64,
 ) -> Result<(), PipelineError> {
-    let start = settle_start_ns();
-    let stamp = |t_s: f64| start + (t_s.max(0.0) * 1e9).round() as u64;
+    let stamp = |t_s: f64| start.saturating_add(to_ns(t_s));
     let all = observation.cloud.points();
     let stride = all.len().div_ceil(SIM_POINTS).max(1);
     let shown: Vec<_> = all.iter().step_by(stride).copied().collect();
@@ -156,9 +178,19 @@ fn log_settling<W: Write + Seek>(
     Ok(())
 }
 
-/// The stamp after which the settling simulation is logged.
-pub fn settle_start_ns() -> u64 {
+/// The stamp at which the arm's motion starts (after the planner's stages and the planned hand).
+pub(crate) fn arm_start_ns() -> u64 {
     3 * STAGE_NS + MAX_PROGRESS_MESSAGES as u64 * PROGRESS_NS + 2 * STAGE_NS
+}
+
+/// The stamp from which `run`'s settling simulation is logged: after the arm's motion (its
+/// trajectory's duration and a stage's gap) when the run has one, else where the motion would
+/// start.
+pub fn settle_start_ns(run: &GraspRun) -> u64 {
+    match motion_of(run) {
+        Some((m, _)) => arm_start_ns().saturating_add(to_ns(m.trajectory.duration())).saturating_add(STAGE_NS),
+        None => arm_start_ns(),
+    }
 }
 
 /// `object` → `<prefix><link>` for every link.
@@ -171,10 +203,15 @@ pub(crate) fn link_transforms(sdh: &Sdh, poses: &[Isometry3<f64>], prefix: &str)
         .collect()
 }
 
-/// Each link's collision primitives as boxes in the link's frame `<prefix><link>`.
+/// Each SDH link's collision primitives as grey boxes in the link's frame `<prefix><link>`.
 pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
-    let grey = Color { r: 0.7, g: 0.7, b: 0.75, a: 0.8 };
-    sdh.model()
+    link_entities(sdh.model(), prefix, Color { r: 0.7, g: 0.7, b: 0.75, a: 0.8 })
+}
+
+/// Each link's collision primitives of `model` as boxes of `color`, frame-locked to the link's
+/// frame `<prefix><link>` (links without collision shapes are left out).
+pub(crate) fn link_entities(model: &KinematicModel, prefix: &str, color: Color) -> Vec<SceneEntity> {
+    model
         .links()
         .iter()
         .filter(|l| !l.collision.is_empty())
@@ -194,7 +231,7 @@ pub(crate) fn hand_entities(sdh: &Sdh, prefix: &str) -> Vec<SceneEntity> {
                         }
                         Primitive::Sphere { radius } => Vector3::repeat(2.0 * radius),
                     };
-                    Cuboid { pose: s.origin, size, color: grey }
+                    Cuboid { pose: s.origin, size, color }
                 })
                 .collect(),
             ..SceneEntity::default()

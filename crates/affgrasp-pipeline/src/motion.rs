@@ -16,11 +16,12 @@ pub(crate) fn motion_to(
     grasp: &Grasp,
     (params, open_rad, seed): (&MotionParams, f64, u64),
 ) -> Result<MotionOutcome, PipelineError> {
-    let ArmReach { palm_pose, configurations, .. } = &grasp.arm;
+    let ArmReach { palm_pose, configurations, retreat_m, .. } = &grasp.arm;
     let request = MotionRequest {
         scene,
         home: robot.workcell.home_joints_rad,
         palm: *palm_pose,
+        retreat_m: *retreat_m,
         grasp_configurations: configurations.clone(),
         hand_open: robot.sdh.opened(&grasp.joints, open_rad),
         hand_closed: grasp.joints,
@@ -41,8 +42,8 @@ pub(crate) fn arm_scene(
 }
 
 /// The physics check's table and approach for `grasp` (object frame): the table top at the
-/// physical mesh's lowest point, the palm coming in from the pre-grasp `retreat_m` back along −e.
-pub(crate) fn table_grasp(grasp: &Grasp, table_z: f64, retreat_m: f64) -> TableGrasp {
-    let back = Translation3::from(-grasp.approach.into_inner() * retreat_m);
+/// physical mesh's lowest point, the palm coming in from the pre-grasp back along −e.
+pub(crate) fn table_grasp(grasp: &Grasp, table_z: f64) -> TableGrasp {
+    let back = Translation3::from(-grasp.approach.into_inner() * grasp.arm.retreat_m);
     TableGrasp { table_z, pregrasp_palm_pose: back * grasp.palm_pose }
 }

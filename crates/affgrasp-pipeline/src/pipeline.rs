@@ -1,5 +1,6 @@
 //! The pipeline: load once, then observe → detect and classify → constrain → plan → settle.
 
+use crate::motion::{arm_scene, motion_to, table_grasp};
 use crate::threshold::{avoid_threshold, AvoidFractions};
 use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use affgrasp_cnn::CnnModel;
@@ -7,13 +8,12 @@ use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
-use crate::motion::{arm_scene, motion_to, table_grasp};
 use affgrasp_motion::MotionOutcome;
 use affgrasp_planner::{plan_with, ArmCheck, Grasp, GraspProblem, PlanOutcome, PlanReport, PlannerRobot};
 use affgrasp_robot::ObjectPlacement;
 use affgrasp_sim::{settle_on_table, SettleReport};
-use nalgebra::Isometry3;
 use affgrasp_voxel::{voxelize, Voxelization};
+use nalgebra::Isometry3;
 use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
@@ -91,7 +91,7 @@ pub struct GraspRun {
     /// when [`Self::approach_tilt_deg`] is not 0.
     pub approach: Option<ApproachConstraint>,
     /// How far D was tilted down from the nominal a (degrees, 0 or θ; see
-    /// [`PipelineConfig::tilt_unreachable_approach`]).
+    /// [`affgrasp_planner::PlannerParams::tilt_unreachable_approach`]).
     pub approach_tilt_deg: f64,
     /// Where the object rests on the table.
     pub placement: ObjectPlacement,
@@ -119,7 +119,9 @@ impl GraspRun {
         match &self.plan {
             None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
             Some(p) => match (&p.outcome, &self.motion) {
-                (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => format!("all candidates rejected; the last: {f}"),
+                (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
+                    format!("all candidates rejected; the last: {f}")
+                }
                 (outcome, _) => outcome.reason().to_string(),
             },
         }
@@ -224,8 +226,9 @@ impl Pipeline {
         let mut run = self.plan(observation, task, seed)?;
         if let Some(g) = run.grasp() {
             let clock = Instant::now();
-            let table = table_grasp(g, observation.physical_mesh.aabb().0.z, self.config.motion.retreat_m);
-            let report = settle_on_table(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &table, &self.config.settle)?;
+            let table = table_grasp(g, observation.physical_mesh.aabb().0.z);
+            let report =
+                settle_on_table(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &table, &self.config.settle)?;
             run.settle = Some(report);
             run.timings.settle_s = clock.elapsed().as_secs_f64();
             run.timings.total_s += run.timings.settle_s;
@@ -314,24 +317,11 @@ impl Pipeline {
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
         let (report, motion) = self.plan_with_motion(&problem, &params, &scene)?;
+        run.approach = report.approach;
+        run.approach_tilt_deg = report.approach_tilt_deg;
         run.plan = Some(report);
         run.motion = motion;
-        let retry = self.config.tilt_unreachable_approach
-            && run.plan.as_ref().is_some_and(|p| matches!(p.outcome, PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure));
-        if let (true, Some(nominal)) = (retry, approach) {
-            if let Ok(tilted) = nominal.tilted_down(nominal.tolerance_deg) {
-                let problem = problem.with_constraints(run.allowed.clone(), Some(tilted))?;
-                let (report, motion) = self.plan_with_motion(&problem, &params, &scene)?;
-                if report.outcome.grasp().is_some() {
-                    run.timings.motion_s += motion_s(&run.plan);
-                    run.plan = Some(report);
-                    run.motion = motion;
-                    run.approach = Some(tilted);
-                    run.approach_tilt_deg = nominal.tolerance_deg;
-                }
-            }
-        }
-        run.timings.motion_s += motion_s(&run.plan);
+        run.timings.motion_s = motion_s(&run.plan);
         run.timings.plan_s = clock.elapsed().as_secs_f64();
         run.timings.total_s = started.elapsed().as_secs_f64();
         Ok(run)
@@ -367,7 +357,7 @@ impl Pipeline {
     }
 }
 
-/// Seconds the planner spent on the arm (its reach check and the motion planning) in `plan`.
+/// Seconds the planner spent on the arm (its reach checks and the motion planning) in `plan`.
 fn motion_s(plan: &Option<PlanReport>) -> f64 {
     plan.as_ref().map_or(0.0, |p| p.stats.arm_s)
 }

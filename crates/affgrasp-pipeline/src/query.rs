@@ -39,7 +39,7 @@ impl Pipeline {
                 .map_err(|source| LogError::Io { path: format!("{} (the log's folder)", dir.display()), source })?;
         }
         let mut log = McapLogger::create(path)?;
-        log_run(&mut log, observation, run, &self.robot().sdh)?;
+        log_run(&mut log, observation, run, self.robot(), self.config().settle.open_rad)?;
         log.finish()?;
         Ok(())
     }

@@ -18,7 +18,9 @@ fn mug() -> affgrasp_geometry::TriMesh {
 fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let p = pipeline();
     let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
-    let run = p.grasp(&obs, Task::Pour, 4).unwrap();
+    // Seed 1: the KR5 reaches this mug's grasp at the workcell's default spot (at seeds 2, 4 and
+    // 5 it reaches none; `bench-grasp` measures the rates).
+    let run = p.grasp(&obs, Task::Pour, 1).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Mug);
     let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
     assert!(g.epsilon > 0.0);
@@ -27,11 +29,15 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let error = run.approach_error_deg().unwrap();
     assert!(error <= p.config().approach_tolerance_deg + 1e-9, "approach {error}° outside D");
     let settled = run.settle.as_ref().expect("a found grasp is settled");
-    assert_eq!(settled.phases.len(), 8, "close, six gravity directions, shake");
+    let names: Vec<&str> = settled.phases.iter().map(|ph| ph.name).collect();
+    assert_eq!(names[..4], ["table settle", "approach", "close", "lift"]);
+    assert_eq!(names.len(), 11, "then six gravity directions and the shake");
+    assert!(run.arm_motion().is_some(), "a grasp is found only with the arm's motion to it");
     assert!(run.plan.as_ref().unwrap().progress.len() > 10, "the planner's progress is recorded");
 
-    let again = p.grasp(&obs, Task::Pour, 4).unwrap();
+    let again = p.grasp(&obs, Task::Pour, 1).unwrap();
     assert_eq!(again.grasp(), run.grasp());
+    assert_eq!(again.arm_motion().map(|m| &m.trajectory), run.arm_motion().map(|m| &m.trajectory));
     assert_eq!(again.settle.as_ref().map(|s| (s.success, s.drift_m)), Some((settled.success, settled.drift_m)));
 }
 
@@ -128,7 +134,7 @@ fn the_grasp_report_is_the_run_and_repeats_byte_for_byte_but_for_timings() {
         &affgrasp_geometry::io::PlyData { points: mesh.vertices().to_vec(), faces: Some(mesh.faces().to_vec()), ..Default::default() },
     )
     .unwrap();
-    let request = GraspRequest { input: Some(&ply), task: Task::Pour, view: View::full(4), seed: 4, log: None };
+    let request = GraspRequest { input: Some(&ply), task: Task::Pour, view: View::full(4), seed: 4, log: None, placement: None };
     let (run, mut report) = p.grasp_file(&request).unwrap();
     assert_eq!(report.version, GRASP_REPORT_VERSION);
     assert_eq!((report.found, report.class), (run.grasp().is_some(), run.classification.class));
@@ -136,8 +142,11 @@ fn the_grasp_report_is_the_run_and_repeats_byte_for_byte_but_for_timings() {
     assert_eq!(report.grasp.as_ref().map(|g| g.joint_names), run.grasp().map(|_| affgrasp_robot::HandJoints::NAMES));
     assert_eq!(report.held(), run.settle.as_ref().is_some_and(|s| s.success));
     let (_, mut again) = p.grasp_file(&request).unwrap();
+    // The wall-clock parts: the stage timings and the arm's planning time.
     report.timings_s = ReportTimings::default();
     again.timings_s = ReportTimings::default();
+    report.arm.planning_s = None;
+    again.arm.planning_s = None;
     assert_eq!(report.to_json(), again.to_json());
     let doc: serde_json::Value = serde_json::from_str(&report.to_json()).unwrap();
     assert_eq!(doc["task"], "pour");

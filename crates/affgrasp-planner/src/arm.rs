@@ -32,8 +32,11 @@ pub struct ArmReach {
     pub object_pose: Isometry3<f64>,
     /// The palm's pose in the world frame.
     pub palm_pose: Isometry3<f64>,
-    /// Every closed-form configuration that puts the palm there without contact, nearest the
-    /// home configuration first; empty when the arm cannot reach the grasp.
+    /// How far back along −e the pre-grasp lies ([`crate::PlannerParams::pregrasp_retreat_m`]).
+    pub retreat_m: f64,
+    /// Every closed-form configuration that puts the palm there without contact and from which
+    /// the arm reaches the pre-grasp too, nearest the home configuration first; empty when the
+    /// arm cannot reach the grasp.
     pub configurations: Vec<ArmConfiguration>,
 }
 
@@ -50,6 +53,8 @@ pub(crate) struct ArmTerm {
     pub home: [f64; 6],
     /// Allowed penetration (the planner's collision tolerance, as a negative margin).
     pub margin: f64,
+    /// [`crate::PlannerParams::pregrasp_retreat_m`].
+    pub retreat_m: f64,
 }
 
 /// The shortfall charged (metres) when no arm configuration puts the palm at the grasp at all:
@@ -69,7 +74,7 @@ impl ArmTerm {
     pub fn reach(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmReach, PlannerError> {
         let object_pose = *self.scene.object_pose();
         let palm_pose = object_pose * palm_in_object;
-        let configurations = self.scene.reach(&palm_pose, hand, ArmPhase::Grasp, self.margin, &self.home)?;
-        Ok(ArmReach { object_pose, palm_pose, configurations })
+        let configurations = self.scene.reach_with_pregrasp(&palm_pose, hand, self.margin, (self.retreat_m, &self.home))?;
+        Ok(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations })
     }
 }

@@ -64,6 +64,16 @@ pub struct PlannerParams {
     /// 0.02, four times α, so that among unreachable candidates the search climbs toward
     /// shallower contacts and still prefers the better grasps.
     pub arm_penalty: f64,
+    /// How far back from the grasp along −e the pre-grasp lies (metres): the arm must reach it
+    /// too, and the motion comes in from there in a straight line. 0.10 (issue #16 asks ≥ 0.08).
+    pub pregrasp_retreat_m: f64,
+    /// For an object resting on the table, a horizontal approach direction a the arm cannot
+    /// execute (no grasp inside D that the arm reaches, or that the hand reaches, or the arm
+    /// turned down at least half of the triples the hand could take) is tried once
+    /// more with D tilted down by θ: the nearest cone of the same half-angle that still holds a
+    /// on its rim, a from above and to the side (`docs/constraints.md` has the measurements).
+    /// `false` keeps D as it is.
+    pub tilt_unreachable_approach: bool,
     /// Validated grasps the caller's acceptance check (the pipeline's motion planner) may turn
     /// down before the run gives up: each costs a motion-planning attempt.
     pub max_acceptance_attempts: usize,
@@ -92,6 +102,8 @@ impl Default for PlannerParams {
             min_epsilon: 0.005,
             arm_check: ArmCheck::InSearch,
             arm_penalty: 0.02,
+            pregrasp_retreat_m: 0.10,
+            tilt_unreachable_approach: true,
             max_acceptance_attempts: 4,
             seed: 0,
         }
@@ -111,6 +123,7 @@ impl PlannerParams {
             ("max_pad_penetration", self.max_pad_penetration),
             ("min_epsilon", self.min_epsilon),
             ("arm_penalty", self.arm_penalty),
+            ("pregrasp_retreat_m", self.pregrasp_retreat_m),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

@@ -7,6 +7,7 @@ use crate::objective::{Objective, SearchStats};
 use crate::search::{run_restart, sort_candidates, Candidate};
 use crate::validate::{validate, Rejection, RejectionCounts};
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
+use affgrasp_constraints::ApproachConstraint;
 use affgrasp_robot::{ArmScene, ContactTarget, HandJoints, ObjectCollider};
 use nalgebra::{Isometry3, Unit, Vector3};
 use rayon::prelude::*;
@@ -154,6 +155,11 @@ pub struct PlanReport {
     pub stats: PlanStats,
     /// The search's progress (one entry per iteration; validation does not add entries).
     pub progress: Vec<PlanProgress>,
+    /// How far D was tilted down from the problem's a (degrees): 0, or θ when the arm could not
+    /// execute any grasp inside the problem's D ([`PlannerParams::tilt_unreachable_approach`]).
+    pub approach_tilt_deg: f64,
+    /// The D the grasp was planned in (the problem's, or its tilted copy).
+    pub approach: Option<ApproachConstraint>,
 }
 
 /// Plans a grasp for `problem`. Restarts run on the current rayon pool; the result is the same
@@ -168,12 +174,49 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
 /// the grasp is taken (the pipeline plans the arm's motion there). A grasp turned down counts as
 /// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted) and the next candidate is validated;
 /// after [`PlannerParams::max_acceptance_attempts`] refusals the run ends as
-/// [`PlanOutcome::AllCandidatesRejected`].
+/// [`PlanOutcome::AllCandidatesRejected`]. When the arm executes no grasp inside D (outcome
+/// [`PlanOutcome::ArmUnreachable`] or [`PlanOutcome::NoReachableClosure`], or all candidates
+/// rejected after the arm turned down at least half of the triples the hand could take) and
+/// [`PlannerParams::tilt_unreachable_approach`] is set, the search runs once more with D tilted
+/// down by θ ([`ApproachConstraint::tilted_down`]); its grasp, if any, is returned with
+/// [`PlanReport::approach_tilt_deg`] = θ.
 pub fn plan_with<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
     mut accept: impl FnMut(&Grasp) -> Result<bool, E>,
+) -> Result<PlanReport, E> {
+    let report = plan_in_cone(problem, params, robot, &mut accept)?;
+    let search = &report.stats.search;
+    // The arm turned down most of the triples the hand could take: the cone is not executable.
+    let arm_bound = search.arm_calls > 0 && 2 * search.arm_unreachable >= search.arm_calls;
+    let unexecutable = match report.outcome {
+        PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure => true,
+        PlanOutcome::AllCandidatesRejected { .. } => arm_bound,
+        _ => false,
+    };
+    let Some(tilted) =
+        problem.approach.filter(|_| params.tilt_unreachable_approach && unexecutable).and_then(|a| a.tilted_down(a.tolerance_deg).ok())
+    else {
+        return Ok(report);
+    };
+    let tilted_problem = problem.with_constraints(problem.allowed.clone(), Some(tilted))?;
+    let mut second = plan_in_cone(&tilted_problem, params, robot, &mut accept)?;
+    if second.outcome.grasp().is_none() {
+        return Ok(report);
+    }
+    second.approach_tilt_deg = tilted.tolerance_deg;
+    second.stats.total_s += report.stats.total_s;
+    second.stats.arm_s += report.stats.arm_s;
+    Ok(second)
+}
+
+/// One planning run inside the problem's own D.
+fn plan_in_cone<E: From<PlannerError>>(
+    problem: &GraspProblem,
+    params: &PlannerParams,
+    robot: &PlannerRobot,
+    accept: &mut impl FnMut(&Grasp) -> Result<bool, E>,
 ) -> Result<PlanReport, E> {
     params.validate()?;
     let started = Instant::now();
@@ -182,7 +225,7 @@ pub fn plan_with<E: From<PlannerError>>(
     let mut progress: Vec<PlanProgress> = Vec::new();
     let finish = |outcome, mut stats: PlanStats, progress: Vec<PlanProgress>| {
         stats.total_s = started.elapsed().as_secs_f64();
-        Ok(PlanReport { outcome, stats, progress })
+        Ok(PlanReport { outcome, stats, progress, approach_tilt_deg: 0.0, approach: problem.approach })
     };
     let arm = arm_term(problem, params, robot)?;
     if allowed.len() < 3 {
@@ -285,7 +328,7 @@ fn arm_term(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     let placement = problem.placement.unwrap_or(cell.default_object);
     let object_pose = cell.object_pose(&placement, problem.mesh.vertices())?;
     let scene = ArmScene::new(&robot.arm, cell, &problem.mesh, object_pose, &problem.obstacles)?;
-    Ok(ArmTerm { scene, home: cell.home_joints_rad, margin: -params.collision_tolerance })
+    Ok(ArmTerm { scene, home: cell.home_joints_rad, margin: -params.collision_tolerance, retreat_m: params.pregrasp_retreat_m })
 }
 
 /// Appends one batch's restart traces to `progress`: at each iteration the best over the

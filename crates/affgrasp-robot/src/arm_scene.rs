@@ -3,12 +3,14 @@
 //! term and the motion planner share ([`ArmScene::contact`]).
 //!
 //! Which contacts count depends on what the robot is doing ([`ArmPhase`]): in transit every link
-//! must keep clear of everything; on the approach the pads arrive at the object and may touch it
-//! and the table; at the grasp the hand holds the object (the planner checked the hand against the
-//! object in the object frame with its own tolerances); while carrying it the object moves with
-//! the hand. The base and the A1 turret stand on the table by construction.
+//! must keep clear of everything; on the approach the pads arrive at the object and may touch it;
+//! at the grasp the hand holds the object (the planner checked the hand against the object in the
+//! object frame with its own tolerances); while carrying it the object moves with the hand. The
+//! table is solid in every phase, for the fingertips too: a fingertip planned below the table top
+//! stops on it when the hand closes (the physics check shows that), so such a grasp is not one
+//! the robot can execute. The base and the A1 turret stand on the table by construction.
 
-use crate::collision::{signed_distance, CollisionModel, SDH_ALLOWED_PAIRS};
+use crate::collision::{signed_distance, CollisionModel, KR5_SDH_ALLOWED_PAIRS};
 use crate::{HandJoints, IkBranch, Kr5Arm, ObjectCollider, RobotError, Workcell};
 use affgrasp_geometry::parry_bridge::isometry_to_parry;
 use affgrasp_geometry::TriMesh;
@@ -35,12 +37,11 @@ pub enum ArmPhase {
     /// Moving between home and the pre-grasp: nothing may touch anything.
     Transit,
     /// Moving straight in to the grasp with the hand open: the distal links (the pads) may touch
-    /// the object and the table.
+    /// the object.
     Approach,
-    /// At the grasp: the hand may touch the object, the distal links the table.
+    /// At the grasp, and while the hand closes: the hand may touch the object.
     Grasp,
-    /// Lifting the object: it moves with the hand, so only the table and the obstacles count
-    /// (the distal links may touch the table as the lift begins).
+    /// Lifting the object: it moves with the hand, so only the table and the obstacles count.
     Carry,
 }
 
@@ -147,7 +148,7 @@ impl ArmScene {
             .collect();
         Ok(ArmScene {
             arm: arm.clone(),
-            collision: CollisionModel::new(model, &SDH_ALLOWED_PAIRS),
+            collision: CollisionModel::new(model, &KR5_SDH_ALLOWED_PAIRS),
             workcell: workcell.clone(),
             object_pose,
             obstacles: placed,
@@ -272,7 +273,41 @@ impl ArmScene {
     }
 }
 
+/// Largest joint change (radians) between the grasp configuration and the pre-grasp one that
+/// [`ArmScene::reach_with_pregrasp`] accepts as the same arm posture: over a retreat of ~10 cm
+/// the arm's joints move by a few tenths of a radian; a larger jump is another branch.
+const PREGRASP_JUMP_RAD: f64 = 1.0;
+
 impl ArmScene {
+    /// [`Self::reach`], keeping only the configurations from which the arm also reaches the
+    /// pre-grasp `retreat_m` back along the palm normal −e without contact (with `hand`, in
+    /// [`ArmPhase::Approach`]), in about the same posture: a grasp reached only with the wrist
+    /// folded against the base cannot be approached.
+    pub fn reach_with_pregrasp(
+        &self,
+        palm: &Isometry3<f64>,
+        hand: &HandJoints,
+        margin: f64,
+        (retreat_m, seed): (f64, &[f64; 6]),
+    ) -> Result<Vec<ArmConfiguration>, RobotError> {
+        let e = palm.rotation * Vector3::z();
+        let pregrasp = nalgebra::Translation3::from(-e * retreat_m) * palm;
+        let solutions = self.arm.ik_solutions(&pregrasp, &crate::ArmIkOptions::default())?;
+        let limits = self.arm.arm_limits();
+        let mut out = Vec::new();
+        for c in self.reach(palm, hand, ArmPhase::Grasp, margin, seed)? {
+            let nearest = solutions
+                .iter()
+                .map(|s| nearest_turns(&s.joints, &c.joints, &limits))
+                .min_by(|a, b| joint_distance(a, &c.joints).total_cmp(&joint_distance(b, &c.joints)));
+            let Some(q) = nearest.filter(|q| joint_distance(q, &c.joints) <= PREGRASP_JUMP_RAD) else { continue };
+            if self.contact(&q, hand, ArmPhase::Approach, margin)?.is_none() {
+                out.push(c);
+            }
+        }
+        Ok(out)
+    }
+
     /// How far the arm is from reaching `palm` cleanly: over the closed-form configurations, the
     /// smallest depth (metres, ≥ 0) of the deepest contact in `phase`; `None` when no
     /// configuration within the joint limits puts the palm there at all.
@@ -286,6 +321,19 @@ impl ArmScene {
     }
 }
 
+/// `q` with each angle moved by whole turns to lie nearest `reference` within `limits` (the
+/// closed form returns angles nearest zero; a path needs them nearest where the arm is).
+pub fn nearest_turns(q: &[f64; 6], reference: &[f64; 6], limits: &[(f64, f64); 6]) -> [f64; 6] {
+    std::array::from_fn(|i| {
+        let (lo, hi) = limits[i];
+        (-2..=2)
+            .map(|k| q[i] + std::f64::consts::TAU * k as f64)
+            .filter(|a| *a >= lo && *a <= hi)
+            .min_by(|a, b| (a - reference[i]).abs().total_cmp(&(b - reference[i]).abs()))
+            .unwrap_or(q[i])
+    })
+}
+
 /// The largest absolute joint difference (radians).
 pub fn joint_distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
@@ -293,14 +341,13 @@ pub fn joint_distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
 
 /// Whether a link of `role` is checked against an obstacle of `kind` in `phase`.
 fn checked(role: Role, kind: Kind, phase: ArmPhase) -> bool {
-    match (kind, role, phase) {
-        (Kind::Table, Role::Mounted, _) => false,
-        (Kind::Table, Role::HandDistal, ArmPhase::Approach | ArmPhase::Grasp | ArmPhase::Carry) => false,
-        (Kind::Object, _, ArmPhase::Carry) => false,
-        (Kind::Object, Role::HandBody | Role::HandDistal, ArmPhase::Grasp) => false,
-        (Kind::Object, Role::HandDistal, ArmPhase::Approach) => false,
-        _ => true,
-    }
+    !matches!(
+        (kind, role, phase),
+        (Kind::Table, Role::Mounted, _)
+            | (Kind::Object, _, ArmPhase::Carry)
+            | (Kind::Object, Role::HandBody | Role::HandDistal, ArmPhase::Grasp)
+            | (Kind::Object, Role::HandDistal, ArmPhase::Approach)
+    )
 }
 
 fn cuboid(half: &Vector3<f64>) -> Result<SharedShape, RobotError> {

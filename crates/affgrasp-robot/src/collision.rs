@@ -86,6 +86,11 @@ impl std::fmt::Debug for CollisionModel {
 pub const SDH_ALLOWED_PAIRS: [(&str, &str); 3] =
     [("sdh_palm", "sdh_finger_1_proximal"), ("sdh_palm", "sdh_finger_2_proximal"), ("sdh_palm", "sdh_thumb_proximal")];
 
+/// [`SDH_ALLOWED_PAIRS`] and the KR5's wrist housings A4 and A6: on the real arm A5's ±120°
+/// limit keeps them apart, while our boxes around them overlap by up to 2.5 mm beyond |A5| ≈ 115°.
+pub const KR5_SDH_ALLOWED_PAIRS: [(&str, &str); 4] =
+    [SDH_ALLOWED_PAIRS[0], SDH_ALLOWED_PAIRS[1], SDH_ALLOWED_PAIRS[2], ("kr5_link_4", "kr5_link_6")];
+
 impl CollisionModel {
     /// Collision shapes of `model`. Self-collision skips links that are rigidly joined (through
     /// fixed joints), links joined by one movable joint, and the named `allowed` pairs (names
@@ -241,7 +246,12 @@ impl CollisionModel {
 
 /// Signed distance between two placed shapes: parry's distance when apart, minus the contact
 /// depth when they overlap.
-pub(crate) fn signed_distance(p1: &parry3d::math::Pose, s1: &dyn Shape, p2: &parry3d::math::Pose, s2: &dyn Shape) -> Result<f64, RobotError> {
+pub(crate) fn signed_distance(
+    p1: &parry3d::math::Pose,
+    s1: &dyn Shape,
+    p2: &parry3d::math::Pose,
+    s2: &dyn Shape,
+) -> Result<f64, RobotError> {
     let unsupported = || RobotError::InvalidInput { name: "shapes", reason: "parry has no distance query for this shape pair".into() };
     let d = query::distance(p1, s1, p2, s2).map_err(|_| unsupported())?.distance;
     if d > 0.0 {

@@ -15,14 +15,14 @@ pub mod sdh;
 
 pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
 pub use sdh::{Finger, FingertipContact, HandJoints, Sdh};
+mod arm_scene;
 pub mod collision;
 pub mod kr5;
 mod kr5_closed_form;
 pub mod workcell;
-mod arm_scene;
 
+pub use arm_scene::{joint_distance, nearest_turns, ArmConfiguration, ArmContact, ArmPhase, ArmScene, BoxObstacle};
 pub use collision::{CollisionModel, ObjectCollider, Proximity};
 pub use kr5::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, Kr5Arm};
-pub use arm_scene::{joint_distance, ArmConfiguration, ArmContact, ArmPhase, ArmScene, BoxObstacle};
 pub use kr5_closed_form::IkBranch;
 pub use workcell::{ObjectPlacement, Table, Workcell, BUNDLED_WORKCELL_JSON};

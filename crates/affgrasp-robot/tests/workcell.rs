@@ -54,7 +54,10 @@ fn a_box_obstacle_around_the_hand_is_a_contact_and_the_table_mounted_base_is_not
     let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
     let home = cell.home_joints_rad;
     let palm = arm.palm_pose(&home).unwrap();
-    let obstacle = BoxObstacle { pose: Isometry3::translation(palm.translation.x, palm.translation.y, palm.translation.z), half_extents: Vector3::repeat(0.05) };
+    let obstacle = BoxObstacle {
+        pose: Isometry3::translation(palm.translation.x, palm.translation.y, palm.translation.z),
+        half_extents: Vector3::repeat(0.05),
+    };
     let scene = ArmScene::new(&arm, &cell, &object, pose, &[obstacle]).unwrap();
     let contact = scene.contact(&home, &HandJoints::default(), ArmPhase::Transit, 0.0).unwrap().expect("the box encloses the palm");
     assert_eq!(contact.with, "obstacle 0");
@@ -66,7 +69,7 @@ fn a_box_obstacle_around_the_hand_is_a_contact_and_the_table_mounted_base_is_not
 fn a_malformed_workcell_file_names_the_problem() {
     let err = Workcell::from_json_str("{\"table\": 3}", "cell.json").unwrap_err().to_string();
     assert!(err.contains("cell.json") && err.contains("workcell"), "{err}");
-    let mut text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"size_xy_m\": [1.2, 1.2]", "\"size_xy_m\": [-1.2, 1.2]");
+    let mut text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"size_xy_m\": [1.6, 1.6]", "\"size_xy_m\": [-1.6, 1.6]");
     assert!(Workcell::from_json_str(&text, "cell.json").unwrap_err().to_string().contains("positive"));
     text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"top_z_m\": 0.0,", "");
     assert!(Workcell::from_json_str(&text, "cell.json").unwrap_err().to_string().contains("top_z_m"));

@@ -64,7 +64,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
     if !a.json {
         say!(
             "{}",
-            row(["object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "reach", "lift", "held", "time s"].map(String::from))
+            row(["object", "task", "class found", "bin", "grasp", "ε", "in O_t", "appr °", "reach", "lift", "held", "time s"]
+                .map(String::from))
         );
     }
     let mut results = Vec::new();

@@ -43,10 +43,8 @@ pub struct Args {
 
 /// `x,y,yaw` → a placement (range checks come later, from the workcell).
 fn parse_object_pose(text: &str) -> Result<ObjectPlacement, String> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|v| v.trim().parse::<f64>().map_err(|_| format!("`{v}` is not a number")))
-        .collect::<Result<_, _>>()?;
+    let values: Vec<f64> =
+        text.split(',').map(|v| v.trim().parse::<f64>().map_err(|_| format!("`{v}` is not a number"))).collect::<Result<_, _>>()?;
     match values[..] {
         [x, y, yaw] => Ok(ObjectPlacement::new(x, y, yaw)),
         _ => Err(format!("expected three numbers x,y,yaw (metres, metres, degrees), got {}", values.len())),
@@ -61,8 +59,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
     };
     let load_s = started.elapsed().as_secs_f64();
     let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::full(a.seed) };
-    let request =
-        GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref(), placement: a.object_pose };
+    let request = GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref(), placement: a.object_pose };
     let (_, mut report) = pipeline.grasp_file(&request)?;
     report.timings_s.load = load_s;
     report.timings_s.total = started.elapsed().as_secs_f64();

@@ -10,6 +10,7 @@ use crate::errors::OrPyErr;
 use affgrasp_core::Task;
 use affgrasp_pipeline::{GraspReport, GraspRequest, TaskThresholds};
 use affgrasp_robot::HandJoints;
+use affgrasp_robot::ObjectPlacement;
 use detection::{Classification, Detection, ScoresOf};
 use input::{Object, ViewRequest};
 use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
@@ -149,7 +150,7 @@ impl Pipeline {
     /// not afford the task, or no grasp found, is a result with `found == False` and a `reason`.
     /// `log` writes the run as an MCAP file (creating its folder). The object and the other
     /// options as for `detect`.
-    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None))]
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -161,13 +162,15 @@ impl Pipeline {
         partial: bool,
         view_seed: u64,
         log: Option<PathBuf>,
+        object_pose: Option<(f64, f64, f64)>,
     ) -> PyResult<GraspResult> {
-        self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::No)
+        let options = RunOptions { view: ViewRequest { seed, partial, view_seed }, log, placement: placement(object_pose) };
+        self.run(py, mesh_or_points, task, normals, options, Physics::No)
     }
 
     /// `plan`, then the rapier settling check of the grasp when one was found (`settle`); the
     /// same arguments.
-    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None))]
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None))]
     #[allow(clippy::too_many_arguments)]
     fn grasp(
         &self,
@@ -179,8 +182,10 @@ impl Pipeline {
         partial: bool,
         view_seed: u64,
         log: Option<PathBuf>,
+        object_pose: Option<(f64, f64, f64)>,
     ) -> PyResult<GraspResult> {
-        self.run(py, mesh_or_points, task, normals, ViewRequest { seed, partial, view_seed }, log, Physics::Settle)
+        let options = RunOptions { view: ViewRequest { seed, partial, view_seed }, log, placement: placement(object_pose) };
+        self.run(py, mesh_or_points, task, normals, options, Physics::Settle)
     }
 
     fn __repr__(&self) -> String {
@@ -189,23 +194,35 @@ impl Pipeline {
     }
 }
 
+/// How `plan` and `grasp` see the object, where it rests, and where the log goes.
+struct RunOptions {
+    view: ViewRequest,
+    log: Option<PathBuf>,
+    placement: Option<ObjectPlacement>,
+}
+
+/// `object_pose=(x, y, yaw_deg)` as a placement on the table.
+fn placement(object_pose: Option<(f64, f64, f64)>) -> Option<ObjectPlacement> {
+    object_pose.map(|(x, y, yaw)| ObjectPlacement::new(x, y, yaw))
+}
+
 impl Pipeline {
-    #[allow(clippy::too_many_arguments)]
     fn run(
         &self,
         py: Python<'_>,
         mesh_or_points: &Bound<'_, PyAny>,
         task: &str,
         normals: Option<&Bound<'_, PyAny>>,
-        view: ViewRequest,
-        log: Option<PathBuf>,
+        options: RunOptions,
         physics: Physics,
     ) -> PyResult<GraspResult> {
         let task = task_of(task)?;
         let object = Object::from_py(mesh_or_points, normals)?;
+        let RunOptions { view, log, placement } = options;
         py.detach(|| {
             let started = Instant::now();
-            let observation = object.observe(view, self.inner.config().shell_voxel)?;
+            let mut observation = object.observe(view, self.inner.config().shell_voxel)?;
+            observation.placement = placement;
             let observe_s = started.elapsed().as_secs_f64();
             let run = match physics {
                 Physics::No => self.inner.plan(&observation, task, view.seed),
@@ -217,7 +234,7 @@ impl Pipeline {
                 self.inner.write_log(path, &observation, &run).py_err()?;
             }
             let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
-            let request = GraspRequest { input: object.path(), task, view: view.view(), seed: view.seed, log: log.as_deref() };
+            let request = GraspRequest { input: object.path(), task, view: view.view(), seed: view.seed, log: log.as_deref(), placement };
             let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
             Ok(GraspResult::new(run, report, observation.cloud.points().to_vec(), observation.collision_source))
         })

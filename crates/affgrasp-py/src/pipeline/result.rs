@@ -159,17 +159,77 @@ impl GraspResult {
         self.report.contacts_in_allowed_region
     }
 
-    /// Whether the KR5 arm reaches the palm pose above the table, None without a grasp.
+    /// Whether the KR5 reaches the grasp along a planned collision-free motion, None without a
+    /// grasp.
     #[getter]
     fn arm_reachable(&self) -> Option<bool> {
         self.report.arm_reachable
     }
 
-    /// (6,) float64 KR5 joints A1…A6 in radians (of the closest configuration when unreachable),
-    /// None without a grasp.
+    /// (6,) float64 KR5 joints A1…A6 at the grasp in radians, None without a reached grasp.
     #[getter]
     fn arm_joints<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.grasp().map(|g| g.arm.joints.to_vec().into_pyarray(py))
+        self.report.arm.joints.map(|q| q.to_vec().into_pyarray(py))
+    }
+
+    /// The closed-form IK branch at the grasp (e.g. `front/elbow-up/wrist-positive`), None
+    /// without a reached grasp.
+    #[getter]
+    fn ik_branch(&self) -> Option<String> {
+        self.report.arm.ik_branch.clone()
+    }
+
+    /// Why the arm does not reach the grasp found, None otherwise.
+    #[getter]
+    fn arm_reason(&self) -> Option<String> {
+        self.report.arm.reason.clone()
+    }
+
+    /// (N, 7) float64 the arm's timed path home → pre-grasp → grasp → lifted: each row
+    /// `t` (s) then A1…A6 (rad); (0, 7) without a motion.
+    #[getter]
+    fn arm_path<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let path = &self.report.arm.path;
+        let flat: Vec<f64> = path.iter().flat_map(|p| std::iter::once(p.t).chain(p.joints)).collect();
+        Array2::from_shape_vec((path.len(), 7), flat).expect("seven values per waypoint").into_pyarray(py)
+    }
+
+    /// The part of the motion each row of `arm_path` ends: `transit`, `approach` or `lift`.
+    #[getter]
+    fn arm_path_phases(&self) -> Vec<String> {
+        self.report.arm.path.iter().map(|p| p.phase.name().to_string()).collect()
+    }
+
+    /// Duration of the arm's timed path (s), None without a motion.
+    #[getter]
+    fn arm_duration_s(&self) -> Option<f64> {
+        self.report.arm.duration_s
+    }
+
+    /// Joint-space length of the arm's path (rad), None without a motion.
+    #[getter]
+    fn arm_path_length_rad(&self) -> Option<f64> {
+        self.report.arm.path_length_rad
+    }
+
+    /// Seconds spent planning the arm's motion (wall clock), None without a motion.
+    #[getter]
+    fn arm_planning_s(&self) -> Option<f64> {
+        self.report.arm.planning_s
+    }
+
+    /// Where the object rests on the table: (x m, y m, yaw degrees).
+    #[getter]
+    fn object_pose(&self) -> (f64, f64, f64) {
+        let p = &self.report.arm.object_pose;
+        (p.x_m, p.y_m, p.yaw_deg)
+    }
+
+    /// How far D was tilted down from the nominal approach because the arm could not execute
+    /// it with the object on the table (degrees; 0: not tilted).
+    #[getter]
+    fn approach_tilt_deg(&self) -> f64 {
+        self.report.approach_tilt_deg
     }
 
     /// The fingertip IK residual R in metres, None without a grasp.
@@ -280,10 +340,23 @@ pub struct SettleResult {
 
 #[pymethods]
 impl SettleResult {
-    /// Closing put at least two fingers on the object and every later phase held it.
+    /// The whole protocol held: the lift, and every phase before and after it.
     #[getter]
     fn success(&self) -> bool {
         self.summary.success
+    }
+
+    /// The lift off the table held: the object rose ≥ 8 cm and stayed within 2 cm / 15° of its
+    /// place in the hand; None for a check without the table.
+    #[getter]
+    fn lifted(&self) -> Option<bool> {
+        self.summary.lift.map(|l| l.success)
+    }
+
+    /// How far the object's centre of mass rose in the lift (m), None without the table.
+    #[getter]
+    fn raised_m(&self) -> Option<f64> {
+        self.summary.lift.map(|l| l.raised_m)
     }
 
     /// The largest drift of the object's centre of mass in the palm frame after closing (m).
@@ -316,7 +389,8 @@ impl SettleResult {
         self.summary.object_mass_kg
     }
 
-    /// One dict per phase (`close`, the six gravity directions, `shake`): name, drift_m,
+    /// One dict per phase (`table settle`, `approach`, `close`, `lift`, the six gravity
+    /// directions, `shake`): name, drift_m,
     /// rotation_deg, max_drift_m, max_rotation_deg, held.
     #[getter]
     fn phases<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
