@@ -170,7 +170,9 @@ fn grasp_document_without_timings(args: &[&str], threads: &str) -> String {
 
 #[test]
 fn the_same_seed_gives_the_same_grasp_document_at_one_and_two_threads_and_under_load() {
-    let args = ["grasp", "../../assets/examples/hammer.ply", "--task", "pound", "--seed", "3", "--json"];
+    // The bundled mug at seed 2: the KR5 reaches it (the hammer, this test's object before the
+    // arm joined the search, has no grasp the arm executes at the default spot at seed 3).
+    let args = ["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "2", "--json"];
     let one = grasp_document_without_timings(&args, "1");
     let two = grasp_document_without_timings(&args, "2");
     assert_eq!(one, two, "1 vs 2 threads");
@@ -216,8 +218,8 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     let dir = tempfile::tempdir().unwrap();
     let log = dir.path().join("logs/mug.mcap");
     let out =
-        affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "1", "--log", log.to_str().unwrap(), "--json"]);
-    // Deterministic in the seed: the bundled mug at seed 1 is grasped.
+        affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "0", "--log", log.to_str().unwrap(), "--json"]);
+    // Deterministic in the seed: the bundled mug at seed 0 is grasped and reached.
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in GRASP_KEYS {

@@ -632,11 +632,15 @@ def bench_grasp(
     *,
     weights: _Path | None = None,
     meshes: _Path | None = None,
+    seeds: int = 4,
     instances: int = 5,
     seed: int = 0,
+    arm_ablation: bool = True,
     out: _Path | None = None,
 ) -> dict[str, Any]:
-    """The whole pipeline with the physics check (``affgrasp bench-grasp``) on the real meshes of
-    ``meshes`` (default ``../shared/meshes``) and on ``instances`` held-out generated objects per class, with and without the
-    task constraints; bundled weights unless ``weights``. ``out`` writes report.json and
-    report.md there. Returns report.json as a dict."""
+    """The whole pipeline, the arm's motion and the physics check with the table included
+    (``affgrasp bench-grasp``), on the real meshes of ``meshes`` (default ``../shared/meshes``;
+    every afforded task, seeds ``0..seeds``, a random turn about z each) and on ``instances``
+    held-out generated objects per class, with and without the task constraints; with
+    ``arm_ablation`` every run again with the arm checked only at the end. Bundled weights unless
+    ``weights``. ``out`` writes report.json and report.md there. Returns report.json as a dict."""

@@ -33,13 +33,24 @@ pub fn nominal_approach(class: ObjectClass, task: Task) -> Result<Unit<Vector3<f
     Ok(Unit::new_unchecked(v))
 }
 
-/// The set D of valid approach directions: a cone of half-angle θ about a.
+/// The set D of valid approach directions: a cone of half-angle θ about a; for a class that is
+/// rotationally symmetric about z, the band of directions whose elevation is within θ of a's.
+///
+/// **Symmetric classes.** A bottle, a can or a wine glass looks the same after any turn about z,
+/// so the CO-CNN's orientation bin of one says nothing and every turn of a about z is the same
+/// approach: D is then the union of the cones about all those turns, the directions within θ of
+/// a's elevation, and a·e of Eq. 5 is its largest value over the turns, cos ∠elev(a, e). This is
+/// not a wider θ: it is the cone of the object's own symmetry (the benchmarks' ground-truth
+/// verdict has always judged these classes by elevation), and it lets the arm choose the side
+/// it comes from (`docs/constraints.md`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ApproachConstraint {
     /// The preferred approach direction a (unit, object frame as observed).
     pub direction: Unit<Vector3<f64>>,
     /// The cone half-angle θ in degrees.
     pub tolerance_deg: f64,
+    /// D is the band of elevations (the class is rotationally symmetric about z).
+    pub about_z: bool,
 }
 
 impl ApproachConstraint {
@@ -50,7 +61,8 @@ impl ApproachConstraint {
     pub fn new(class: ObjectClass, task: Task, orientation: OrientationBin, tolerance_deg: f64) -> Result<Self, ConstraintError> {
         let nominal = nominal_approach(class, task)?;
         let rotation = Rotation3::from_axis_angle(&Vector3::z_axis(), orientation.angle_rad());
-        Self::from_direction(rotation * nominal.into_inner(), tolerance_deg)
+        let cone = Self::from_direction(rotation * nominal.into_inner(), tolerance_deg)?;
+        Ok(ApproachConstraint { about_z: class.is_rotationally_symmetric(), ..cone })
     }
 
     /// The cone about an arbitrary direction (normalised here).
@@ -58,7 +70,7 @@ impl ApproachConstraint {
         if !(tolerance_deg.is_finite() && tolerance_deg > 0.0 && tolerance_deg <= 180.0) {
             return Err(ConstraintError::InvalidTolerance(tolerance_deg));
         }
-        Ok(Self { direction: unit(&direction)?, tolerance_deg })
+        Ok(Self { direction: unit(&direction)?, tolerance_deg, about_z: false })
     }
 
     /// The cone tilted down toward −z by `tilt_deg` (its half-angle unchanged): a horizontal a
@@ -74,21 +86,42 @@ impl ApproachConstraint {
         }
         let axis = Unit::new_normalize(Vector3::z().cross(&horizontal));
         // Turning about z × horizontal by +tilt moves a horizontal direction toward −z.
-        Self::from_direction(Rotation3::from_axis_angle(&axis, tilt_deg.to_radians()) * a, self.tolerance_deg)
+        let tilted = Self::from_direction(Rotation3::from_axis_angle(&axis, tilt_deg.to_radians()) * a, self.tolerance_deg)?;
+        Ok(ApproachConstraint { about_z: self.about_z, ..tilted })
     }
 
-    /// ∠(a, d) in degrees, in [0, 180].
+    /// ∠(a, d) in degrees, in [0, 180]; for a band ([`Self::about_z`]) the difference of the
+    /// elevations, in [0, 180].
     pub fn angle_error_deg(&self, d: &Vector3<f64>) -> Result<f64, ConstraintError> {
         let d = unit(d)?;
-        // atan2 of |a × d| and a·d is accurate at every angle, unlike acos near 0 and 180°.
         let a = self.direction.into_inner();
+        if self.about_z {
+            return Ok((elevation(&a) - elevation(&d)).abs().to_degrees());
+        }
+        // atan2 of |a × d| and a·d is accurate at every angle, unlike acos near 0 and 180°.
         Ok(a.cross(&d).norm().atan2(a.dot(&d)).to_degrees())
+    }
+
+    /// a·e of Eq. 5 for a unit approach `e`: the cosine of [`Self::angle_error_deg`] (for a band,
+    /// the largest a·e over the turns of a about z).
+    pub fn alignment(&self, e: &Vector3<f64>) -> f64 {
+        let a = self.direction.into_inner();
+        if self.about_z {
+            (elevation(&a) - elevation(e)).cos()
+        } else {
+            a.dot(e)
+        }
     }
 
     /// Whether d ∈ D, i.e. ∠(a, d) ≤ θ.
     pub fn contains(&self, d: &Vector3<f64>) -> Result<bool, ConstraintError> {
         Ok(self.angle_error_deg(d)? <= self.tolerance_deg)
     }
+}
+
+/// The elevation of a unit vector above the xy-plane (radians).
+fn elevation(v: &Vector3<f64>) -> f64 {
+    v.z.clamp(-1.0, 1.0).asin()
 }
 
 fn unit(v: &Vector3<f64>) -> Result<Unit<Vector3<f64>>, ConstraintError> {
@@ -112,5 +145,18 @@ mod tests {
         assert!(t.contains(&-Vector3::y()).unwrap(), "the nominal direction stays on the rim");
         let down = ApproachConstraint::from_direction(-Vector3::z(), 30.0).unwrap();
         assert!(down.tilted_down(30.0).is_err());
+    }
+
+    #[test]
+    fn a_symmetric_class_admits_every_turn_of_a_about_z() {
+        let bottle = ApproachConstraint::new(ObjectClass::Bottle, Task::Pour, OrientationBin::new(0).unwrap(), 30.0).unwrap();
+        assert!(bottle.about_z);
+        let turned = Vector3::new(0.0, -1.0, 0.0);
+        assert!(bottle.contains(&turned).unwrap() && (bottle.alignment(&turned) - 1.0).abs() < 1e-12);
+        let steep = Vector3::new(0.0, 0.5, -0.75f64.sqrt());
+        assert!((bottle.angle_error_deg(&steep).unwrap() - 60.0).abs() < 1e-9, "judged by elevation");
+        let mug = ApproachConstraint::new(ObjectClass::Mug, Task::Pour, OrientationBin::new(0).unwrap(), 30.0).unwrap();
+        assert!(!mug.about_z && !mug.contains(&turned).unwrap(), "a mug has a handle: a turn is another approach");
+        assert!(bottle.tilted_down(30.0).unwrap().about_z);
     }
 }

@@ -1,51 +1,144 @@
-//! The grasping benchmark: the whole pipeline with the physics check, (1) on every real mesh of
-//! a manifest folder for the first task its true class affords, and (2) on held-out generated
-//! objects of every class, with the task constraints and without them (the same planner with
-//! every point allowed and no approach cone). "Task respected" is judged by [`TaskVerdict`].
+//! The grasping benchmark (issue #16's protocol): the whole pipeline — detection, the planner
+//! with the arm in the search, the arm's motion, the physics check with the table and the lift —
+//! (1) on every real mesh of a manifest folder, for every task its true class affords, with
+//! seeds `0..seeds` and a random turn about z of its resting pose each, and (2) on held-out
+//! generated objects of every class (the first task the class affords, a random turn each), with
+//! the task constraints and without them. In the same run, the ablation: the same runs with the
+//! arm checked only at the end (the design before #16). "Task respected" is judged from ground
+//! truth ([`TaskVerdict`]: the meshes' per-vertex labels and manifest bins, the generator's part
+//! labels), never from the pipeline's detections.
 
-use crate::real_meshes::read_manifest;
+use crate::real_meshes::{read_manifest, ManifestEntry};
 use crate::report::{create_dir, write_file};
 use crate::scenes::{labelled_samples, LabelledSamples};
-use crate::stats::{fixed, quantile, rate, upper_median};
+use crate::stats::{quantile, rate, upper_median};
+use crate::task_respected::as_planned;
 use crate::{EvalError, Progress, Report, TaskVerdict};
 use affgrasp_constraints::{afforded_tasks, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_dataset::{dataset_specs, DatasetPlan, Split};
+use affgrasp_geometry::io::read_ply;
 use affgrasp_geometry::DENSE_SURFACE_POINTS;
-use affgrasp_pipeline::sorted_json;
-use affgrasp_pipeline::{CollisionSource, GraspReport, GraspRequest, Observation, Pipeline, View};
+use affgrasp_pipeline::{sorted_json, CollisionSource, GraspReport, GraspRequest, GraspRun, Observation, Pipeline, View};
+use affgrasp_planner::ArmCheck;
+use affgrasp_robot::ObjectPlacement;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspBenchSummary`] (bumped on any change of its keys or their meaning).
-pub const GRASP_BENCH_REPORT_VERSION: u32 = 1;
+pub const GRASP_BENCH_REPORT_VERSION: u32 = 2;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GraspBenchConfig {
     /// Real meshes with a `manifest.json` (skipped when it has none).
     pub meshes: PathBuf,
+    /// Seeds per real mesh and task: `0..seeds` (each with its own random turn about z).
+    pub seeds: u64,
     /// Held-out generated instances per class (0: none).
     pub instances: usize,
-    /// Seed of the sampling and the planner.
+    /// Seed of the generated objects' runs and of every random turn.
     pub seed: u64,
+    /// Also run everything with the arm checked only at the end (the ablation).
+    pub arm_ablation: bool,
 }
 
-/// One real mesh: the grasp report and how it compares with the mesh's truth.
+impl Default for GraspBenchConfig {
+    fn default() -> Self {
+        GraspBenchConfig { meshes: PathBuf::from("../shared/meshes"), seeds: 4, instances: 5, seed: 0, arm_ablation: true }
+    }
+}
+
+/// One run, judged against ground truth.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RealMeshGrasp {
-    /// `affgrasp grasp --json` of the mesh.
+pub struct BenchGrasp {
+    /// `affgrasp grasp --json` of the run.
     #[serde(flatten)]
     pub report: GraspReport,
-    /// The manifest's class.
+    /// The true class.
     pub true_class: ObjectClass,
     /// Whether the CO-CNN found it.
     pub class_correct: bool,
+    /// Where the planner checked the arm (`at_end`: the ablation).
+    pub arm_check: ArmCheck,
+    /// With a grasp: its contacts and approach respect the task by the true labels and cone
+    /// (the cone tilted as the run tilted it, [`as_planned`]).
+    pub task_respected: Option<bool>,
+}
+
+impl BenchGrasp {
+    /// A grasp the arm reaches along a collision-free motion.
+    fn reached(&self) -> bool {
+        self.report.found && self.report.arm.reachable
+    }
+
+    /// Reached, lifted off the table and the task respected: issue #16's headline.
+    pub fn lifted_with_task(&self) -> bool {
+        self.reached() && self.report.lifted() && self.task_respected == Some(true)
+    }
+
+    /// Reached and held through the whole protocol with the task respected.
+    pub fn held_with_task(&self) -> bool {
+        self.reached() && self.report.held() && self.task_respected == Some(true)
+    }
+}
+
+/// One real-mesh run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RealMeshGrasp {
+    /// The run.
+    #[serde(flatten)]
+    pub run: BenchGrasp,
     /// The manifest's orientation bin (`None` for rotationally symmetric classes).
     pub true_orientation_bin: Option<u32>,
     /// The found bin's error (degrees).
     pub orientation_error_deg: Option<f64>,
+}
+
+/// Rates over a set of runs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ArmRates {
+    /// Runs.
+    pub runs: usize,
+    /// Fraction with a grasp found.
+    pub found: Option<f64>,
+    /// Fraction of the grasps found that the arm reaches along a collision-free motion.
+    pub reached_of_found: Option<f64>,
+    /// Fraction of the runs reached, lifted and with the task respected.
+    pub lifted_with_task: Option<f64>,
+    /// Fraction of the runs reached and held through the whole protocol with the task respected.
+    pub held_with_task: Option<f64>,
+    /// Fraction of the runs whose D was tilted (the nominal approach not executable).
+    pub tilted: Option<f64>,
+    /// Median seconds of `grasp`, end to end (the networks loaded once before).
+    pub median_total_s: Option<f64>,
+    /// Longest.
+    pub max_total_s: Option<f64>,
+    /// Median seconds planning the arm's motion (of the runs with a motion).
+    pub median_motion_s: Option<f64>,
+}
+
+impl ArmRates {
+    pub(crate) fn of<'a>(runs: impl IntoIterator<Item = &'a BenchGrasp>) -> Self {
+        let runs: Vec<&BenchGrasp> = runs.into_iter().collect();
+        let count = |f: &dyn Fn(&BenchGrasp) -> bool| runs.iter().filter(|r| f(r)).count();
+        let found = count(&|r| r.report.found);
+        let totals: Vec<f64> = runs.iter().map(|r| r.report.timings_s.total).collect();
+        let motion: Vec<f64> = runs.iter().filter_map(|r| r.report.arm.planning_s).collect();
+        ArmRates {
+            runs: runs.len(),
+            found: rate(found, runs.len()),
+            reached_of_found: rate(count(&|r| r.reached()), found),
+            lifted_with_task: rate(count(&|r| r.lifted_with_task()), runs.len()),
+            held_with_task: rate(count(&|r| r.held_with_task()), runs.len()),
+            tilted: rate(count(&|r| r.report.approach_tilt_deg > 0.0), runs.len()),
+            median_total_s: upper_median(&totals),
+            max_total_s: quantile(&totals, 1.0),
+            median_motion_s: upper_median(&motion),
+        }
+    }
 }
 
 /// The real meshes in numbers.
@@ -53,62 +146,29 @@ pub struct RealMeshGrasp {
 pub struct RealMeshSummary {
     /// Meshes run.
     pub meshes: usize,
-    /// Classified right.
+    /// Runs with the arm in the search (meshes × afforded tasks × seeds).
+    pub runs: usize,
+    /// Of those runs, the CO-CNN found the true class.
     pub class_correct: usize,
-    /// With a grasp.
-    pub grasped: usize,
-    /// With a grasp the physics check held.
-    pub grasped_and_held: usize,
-    /// `grasped_and_held / meshes`.
+    /// Fraction of the runs reached and held through the whole protocol (`None` without runs).
     pub grasped_and_held_rate: Option<f64>,
-    /// Median seconds per `grasp`.
-    pub median_total_s: Option<f64>,
-    /// Longest seconds per `grasp`.
-    pub max_total_s: Option<f64>,
+    /// The pipeline as shipped: the arm in the search.
+    pub arm_in_search: ArmRates,
+    /// The ablation: the arm checked only at the end (`None` when not run).
+    pub arm_at_end: Option<ArmRates>,
 }
 
-/// Grasp found / held / held with the task respected, as rates over some objects.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct GraspRates {
-    /// A grasp found.
-    pub grasped: Option<f64>,
-    /// Held in the physics check.
-    pub held: Option<f64>,
-    /// Held, with the task respected by the true labels and cone.
-    pub held_and_task_respected: Option<f64>,
-}
-
-/// One class of generated objects.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct GeneratedClassRow {
-    /// The task run (the first the class affords).
-    pub task: Task,
-    /// Objects run.
-    pub objects: usize,
-    /// With the task constraints.
-    pub constrained: GraspRates,
-    /// Without them.
-    pub unconstrained: GraspRates,
-}
-
-/// All generated objects together.
+/// The generated objects in numbers.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GeneratedSummary {
     /// Objects run.
     pub objects: usize,
-    /// With the task constraints.
-    pub constrained: GraspRates,
-    /// Without them.
-    pub unconstrained: GraspRates,
-}
-
-/// The generated objects.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct GeneratedSection {
-    /// Over all classes.
-    pub summary: GeneratedSummary,
-    /// Per class name.
-    pub per_class: BTreeMap<String, GeneratedClassRow>,
+    /// With the task constraints and the arm in the search (the pipeline as shipped).
+    pub constrained: ArmRates,
+    /// Without the task constraints.
+    pub unconstrained: ArmRates,
+    /// With the task constraints and the arm checked only at the end (`None` when not run).
+    pub arm_at_end: Option<ArmRates>,
 }
 
 /// The headline numbers (`bench-grasp --json`).
@@ -125,10 +185,14 @@ pub struct GraspBenchSummary {
 /// How the benchmark was run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GraspBenchSettings {
+    /// [`GraspBenchConfig::seeds`].
+    pub seeds: u64,
     /// [`GraspBenchConfig::instances`].
     pub instances: usize,
     /// [`GraspBenchConfig::seed`].
     pub seed: u64,
+    /// The reproducing command.
+    pub command: String,
 }
 
 /// Everything the benchmark measured (`report.json`).
@@ -136,163 +200,227 @@ pub struct GraspBenchSettings {
 pub struct GraspBenchReport {
     /// The headline numbers.
     pub summary: GraspBenchSummary,
-    /// Every real mesh.
+    /// Every real-mesh run.
     pub real_meshes: Vec<RealMeshGrasp>,
-    /// The generated objects.
-    pub generated: GeneratedSection,
+    /// Every generated-object run (`constrained` first, then `unconstrained`, then the ablation).
+    pub generated: Vec<GeneratedGrasp>,
     /// How it was run.
     pub settings: GraspBenchSettings,
 }
 
-/// Runs the benchmark with `constrained` (the pipeline as shipped) and its copy without task
-/// constraints.
+/// One generated-object run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GeneratedGrasp {
+    /// The run.
+    #[serde(flatten)]
+    pub run: BenchGrasp,
+    /// With the task constraints.
+    pub constrained: bool,
+    /// The generator's seed.
+    pub instance: u64,
+}
+
+/// The pipeline as given, its copy with the arm checked only at the end, and its copy without
+/// task constraints.
+struct Designs {
+    shipped: Pipeline,
+    at_end: Option<Pipeline>,
+    unconstrained: Pipeline,
+}
+
+impl Designs {
+    fn new(pipeline: &Pipeline, ablation: bool) -> Result<Self, EvalError> {
+        let mut at_end = pipeline.config().clone();
+        at_end.planner.arm_check = ArmCheck::AtEnd;
+        let mut unconstrained = pipeline.config().clone();
+        unconstrained.constrained = false;
+        Ok(Designs {
+            shipped: pipeline.clone(),
+            at_end: ablation.then(|| pipeline.with_config(at_end)).transpose()?,
+            unconstrained: pipeline.with_config(unconstrained)?,
+        })
+    }
+
+    /// The designs every object is run with: the shipped one, the ablation, and (generated objects) the unconstrained one.
+    fn runs(&self, unconstrained: bool) -> Vec<(&Pipeline, ArmCheck, bool)> {
+        let mut out = vec![(&self.shipped, ArmCheck::InSearch, true)];
+        out.extend(self.at_end.as_ref().map(|p| (p, ArmCheck::AtEnd, true)));
+        if unconstrained {
+            out.push((&self.unconstrained, ArmCheck::InSearch, false));
+        }
+        out
+    }
+}
+
+/// A random turn about z (degrees, `[0, 360)`) for run `k` of `stream`.
+fn random_yaw(seed: u64, stream: u64) -> f64 {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream);
+    rng.random_range(0.0..360.0)
+}
+
+/// Runs the benchmark (see the module documentation).
 pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<GraspBenchReport, EvalError> {
-    let mut unconstrained_config = pipeline.config().clone();
-    unconstrained_config.constrained = false;
-    let unconstrained = pipeline.with_config(unconstrained_config)?;
-    let real = real_meshes(pipeline, config, progress)?;
-    let generated = generated(pipeline, &unconstrained, config, progress)?;
+    let designs = Designs::new(pipeline, config.arm_ablation)?;
+    let real = real_meshes(&designs, config, progress)?;
+    let generated = generated(&designs, config, progress)?;
+    let shipped = |r: &&RealMeshGrasp| r.run.arm_check == ArmCheck::InSearch;
+    let in_search: Vec<&BenchGrasp> = real.iter().filter(shipped).map(|r| &r.run).collect();
+    let held = in_search.iter().filter(|r| r.report.held() && r.reached()).count();
+    let mesh_count = real.iter().filter_map(|r| r.run.report.input.as_ref()).collect::<std::collections::BTreeSet<_>>().len();
+    let real_summary = RealMeshSummary {
+        meshes: mesh_count,
+        runs: in_search.len(),
+        class_correct: in_search.iter().filter(|r| r.class_correct).count(),
+        grasped_and_held_rate: rate(held, in_search.len()),
+        arm_in_search: ArmRates::of(in_search.iter().copied()),
+        arm_at_end: config.arm_ablation.then(|| ArmRates::of(real.iter().filter(|r| !shipped(r)).map(|r| &r.run))),
+    };
+    let select =
+        |constrained: bool, check: ArmCheck| generated.iter().filter(move |g| g.constrained == constrained && g.run.arm_check == check);
+    let gen_summary = GeneratedSummary {
+        objects: select(true, ArmCheck::InSearch).count(),
+        constrained: ArmRates::of(select(true, ArmCheck::InSearch).map(|g| &g.run)),
+        unconstrained: ArmRates::of(select(false, ArmCheck::InSearch).map(|g| &g.run)),
+        arm_at_end: config.arm_ablation.then(|| ArmRates::of(select(true, ArmCheck::AtEnd).map(|g| &g.run))),
+    };
     Ok(GraspBenchReport {
-        summary: GraspBenchSummary {
-            version: GRASP_BENCH_REPORT_VERSION,
-            real_meshes: summarise(&real),
-            generated: generated.summary.clone(),
-        },
+        summary: GraspBenchSummary { version: GRASP_BENCH_REPORT_VERSION, real_meshes: real_summary, generated: gen_summary },
         real_meshes: real,
         generated,
-        settings: GraspBenchSettings { instances: config.instances, seed: config.seed },
+        settings: GraspBenchSettings {
+            seeds: config.seeds,
+            instances: config.instances,
+            seed: config.seed,
+            command: format!(
+                "cargo run --release -- bench-grasp --seeds {} --instances {} --seed {}{}",
+                config.seeds,
+                config.instances,
+                config.seed,
+                if config.arm_ablation { "" } else { " --no-arm-ablation" }
+            ),
+        },
     })
 }
 
-fn real_meshes(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<Vec<RealMeshGrasp>, EvalError> {
+/// Every (mesh, afforded task, seed) of the manifest with the shipped design and the ablation.
+fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<Vec<RealMeshGrasp>, EvalError> {
     if !config.meshes.join("manifest.json").exists() {
         return Ok(Vec::new());
     }
     let manifest = read_manifest(&config.meshes)?;
-    progress.phase("real meshes", manifest.len());
+    let runs: usize = manifest.iter().map(|e| e.class.parse::<ObjectClass>().map_or(0, |c| afforded_tasks(c).len())).sum();
+    progress.phase("real meshes", runs * config.seeds as usize);
     let mut rows = Vec::new();
-    for entry in &manifest {
+    for (m, entry) in manifest.iter().enumerate() {
         let class: ObjectClass = entry.class.parse()?;
-        let task = afforded_tasks(class)[0];
+        let labelled = LabelledMesh::read(&config.meshes, entry)?;
         let file = config.meshes.join(&entry.file);
-        let request =
-            GraspRequest { input: Some(&file), task, view: View::full(config.seed), seed: config.seed, log: None, placement: None };
-        let (_, report) = pipeline.grasp_file(&request)?;
-        let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
-        let found = OrientationBin::new(report.orientation_bin as u32)?;
-        rows.push(RealMeshGrasp {
-            class_correct: report.class == class,
-            true_class: class,
-            true_orientation_bin: entry.orientation_bin,
-            orientation_error_deg: truth.and_then(|b| found.error_deg(b, class)),
-            report,
-        });
-        progress.advance(1);
+        for task in afforded_tasks(class) {
+            for seed in 0..config.seeds {
+                let stream = (m * Task::ALL.len() + task.index()) as u64 * 1000 + seed;
+                let placement = default_spot(designs, random_yaw(config.seed, stream));
+                for (pipeline, arm_check, _) in designs.runs(false) {
+                    let request =
+                        GraspRequest { input: Some(&file), task, view: View::full(seed), seed, log: None, placement: Some(placement) };
+                    let (run, report) = pipeline.grasp_file(&request)?;
+                    let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
+                    let cone_bin = truth.unwrap_or(OrientationBin::nearest(0.0));
+                    let on_part = |k: usize| run.grasp().is_some_and(|g| labelled.affords(&g.targets[k].position, task));
+                    let task_respected = judge(&run, (class, task), on_part, cone_bin, pipeline.config().approach_tolerance_deg)?;
+                    let found = OrientationBin::new(report.orientation_bin as u32)?;
+                    rows.push(RealMeshGrasp {
+                        run: BenchGrasp { class_correct: report.class == class, true_class: class, arm_check, task_respected, report },
+                        true_orientation_bin: entry.orientation_bin,
+                        orientation_error_deg: truth.and_then(|b| found.error_deg(b, class)),
+                    });
+                }
+                progress.advance(1);
+            }
+        }
     }
     Ok(rows)
 }
 
-fn summarise(rows: &[RealMeshGrasp]) -> RealMeshSummary {
-    let count = |f: &dyn Fn(&RealMeshGrasp) -> bool| rows.iter().filter(|r| f(r)).count();
-    let totals: Vec<f64> = rows.iter().map(|r| r.report.timings_s.total).collect();
-    let held = count(&|r| r.report.held());
-    RealMeshSummary {
-        meshes: rows.len(),
-        class_correct: count(&|r| r.class_correct),
-        grasped: count(&|r| r.report.found),
-        grasped_and_held: held,
-        grasped_and_held_rate: rate(held, rows.len()),
-        median_total_s: upper_median(&totals),
-        max_total_s: quantile(&totals, 1.0),
+/// The workcell's default spot for the object, turned by `yaw_deg`.
+fn default_spot(designs: &Designs, yaw_deg: f64) -> ObjectPlacement {
+    let spot = designs.shipped.robot().workcell.default_object;
+    ObjectPlacement::new(spot.x_m, spot.y_m, yaw_deg)
+}
+
+/// A real mesh's labelled PLY (the same surface as the mesh the pipeline reads): its vertices
+/// and their labels.
+struct LabelledMesh {
+    vertices: Vec<affgrasp_geometry::Point>,
+    labels: Vec<u8>,
+}
+
+impl LabelledMesh {
+    fn read(dir: &Path, entry: &ManifestEntry) -> Result<Self, EvalError> {
+        let path = dir.join(&entry.labels);
+        let ply = read_ply(&path)?;
+        let labels = ply.labels.ok_or_else(|| EvalError::Manifest { path: path.clone(), reason: "no per-vertex label".into() })?;
+        Ok(LabelledMesh { vertices: ply.points, labels })
+    }
+
+    /// Whether the surface at `p` (object frame) affords `task`: the label of the nearest vertex.
+    /// The pipeline reads the welded OBJ, whose samples carry no vertex labels, so a contact is
+    /// labelled by its nearest labelled vertex (the scans' vertices lie a few millimetres apart).
+    fn affords(&self, p: &affgrasp_geometry::Point, task: Task) -> bool {
+        let nearest = self.vertices.iter().enumerate().min_by(|a, b| (a.1 - p).norm_squared().total_cmp(&(b.1 - p).norm_squared()));
+        nearest.is_some_and(|(i, _)| self.labels[i] == task.affordance().id())
     }
 }
 
-/// Found / held / held with the task respected, counted.
-#[derive(Debug, Clone, Copy, Default)]
-struct Counts([usize; 3]);
-
-impl Counts {
-    fn add(&mut self, o: Outcome) {
-        for (slot, flag) in [o.found, o.held, o.held && o.task_respected].into_iter().enumerate() {
-            self.0[slot] += usize::from(flag);
-        }
-    }
-
-    fn rates(self, of: usize) -> GraspRates {
-        GraspRates { grasped: rate(self.0[0], of), held: rate(self.0[1], of), held_and_task_respected: rate(self.0[2], of) }
-    }
-}
-
-/// One generated object through the pipeline.
-#[derive(Debug, Clone, Copy)]
-struct Outcome {
-    found: bool,
-    held: bool,
-    task_respected: bool,
-}
-
-fn generated(
-    constrained: &Pipeline,
-    unconstrained: &Pipeline,
-    config: &GraspBenchConfig,
-    progress: &dyn Progress,
-) -> Result<GeneratedSection, EvalError> {
-    let test = dataset_specs(&DatasetPlan { objects_per_class: 1000, split: Split::Test, partial: false, epoch: 0 });
-    let per_class_specs: Vec<(ObjectClass, Vec<_>)> =
-        ObjectClass::ALL.iter().map(|&c| (c, test.iter().filter(|s| s.class == c).take(config.instances).collect())).collect();
-    progress.phase("generated", per_class_specs.iter().map(|(_, s)| s.len()).sum());
-    let mut per_class = BTreeMap::new();
-    let mut totals = [Counts::default(); 2];
-    let mut objects = 0;
-    for (class, specs) in per_class_specs {
-        let task = afforded_tasks(class)[0];
-        let mut counts = [Counts::default(); 2];
-        for spec in &specs {
-            for (k, pipeline) in [constrained, unconstrained].into_iter().enumerate() {
-                let o = generated_one(pipeline, class, task, spec.instance, spec.orientation, config.seed)?;
-                counts[k].add(o);
-                totals[k].add(o);
-            }
-            progress.advance(1);
-        }
-        objects += specs.len();
-        let n = specs.len();
-        per_class.insert(
-            class.name().to_string(),
-            GeneratedClassRow { task, objects: n, constrained: counts[0].rates(n), unconstrained: counts[1].rates(n) },
-        );
-    }
-    let summary = GeneratedSummary { objects, constrained: totals[0].rates(objects), unconstrained: totals[1].rates(objects) };
-    Ok(GeneratedSection { summary, per_class })
-}
-
-/// A held-out generated instance turned into its orientation bin, observed in full, grasped;
-/// the task is judged against the generator's true part labels and the true approach cone.
-fn generated_one(
-    pipeline: &Pipeline,
-    class: ObjectClass,
-    task: Task,
-    instance: u64,
+/// The task verdict of `run`'s grasp (`None` without one): `on_part(k)` says whether contact k
+/// lies on a part that truly affords the task; the true cone from the true bin, tilted as the
+/// run tilted it.
+fn judge(
+    run: &GraspRun,
+    (class, task): (ObjectClass, Task),
+    on_part: impl Fn(usize) -> bool,
     bin: OrientationBin,
-    seed: u64,
-) -> Result<Outcome, EvalError> {
-    let LabelledSamples { mesh, samples, affords: truth } =
-        labelled_samples(class, task, instance, bin, DENSE_SURFACE_POINTS, seed ^ instance)?;
-    let observation = Observation {
-        cloud: samples.cloud,
-        collision_mesh: mesh.clone(),
-        collision_source: CollisionSource::Mesh,
-        physical_mesh: mesh,
-        camera: None,
-        placement: None,
-        obstacles: Vec::new(),
-    };
-    let run = pipeline.grasp(&observation, task, seed)?;
-    let Some(g) = run.grasp() else { return Ok(Outcome { found: false, held: false, task_respected: false }) };
-    let true_cone = ApproachConstraint::new(class, task, bin, pipeline.config().approach_tolerance_deg)?;
-    let on_part = g.contacts.iter().map(|&i| truth[run.planner_points[i]]);
-    let verdict = TaskVerdict::judge(class, task, on_part, &g.approach.into_inner(), &true_cone)?;
-    Ok(Outcome { found: true, held: run.settle.as_ref().is_some_and(|s| s.success), task_respected: verdict.respected() })
+    tolerance: f64,
+) -> Result<Option<bool>, EvalError> {
+    let Some(g) = run.grasp() else { return Ok(None) };
+    let cone = as_planned(&ApproachConstraint::new(class, task, bin, tolerance)?, run.approach_tilt_deg)?;
+    Ok(Some(TaskVerdict::judge(class, task, (0..3).map(on_part), &g.approach.into_inner(), &cone)?.respected()))
+}
+
+/// `instances` held-out generated objects per class, each turned into its orientation bin and
+/// resting at a random turn, with every design.
+fn generated(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<Vec<GeneratedGrasp>, EvalError> {
+    let test = dataset_specs(&DatasetPlan { objects_per_class: 1000, split: Split::Test, partial: false, epoch: 0 });
+    let specs: Vec<_> = ObjectClass::ALL.iter().flat_map(|&c| test.iter().filter(move |s| s.class == c).take(config.instances)).collect();
+    progress.phase("generated", specs.len());
+    let mut rows = Vec::new();
+    for (k, spec) in specs.iter().enumerate() {
+        let (class, task) = (spec.class, afforded_tasks(spec.class)[0]);
+        let LabelledSamples { mesh, samples, affords } =
+            labelled_samples(class, task, spec.instance, spec.orientation, DENSE_SURFACE_POINTS, config.seed ^ spec.instance)?;
+        let placement = default_spot(designs, random_yaw(config.seed, 1_000_000 + k as u64));
+        let observation = Observation {
+            cloud: samples.cloud,
+            collision_mesh: mesh.clone(),
+            collision_source: CollisionSource::Mesh,
+            physical_mesh: mesh,
+            camera: None,
+            placement: Some(placement),
+            obstacles: Vec::new(),
+        };
+        for (pipeline, arm_check, constrained) in designs.runs(true) {
+            let run = pipeline.grasp(&observation, task, config.seed)?;
+            let request =
+                GraspRequest { input: None, task, view: View::full(config.seed), seed: config.seed, log: None, placement: Some(placement) };
+            let report = GraspReport::new(&request, &run, 0.0, 0.0, run.timings.total_s);
+            let on_part = |k: usize| run.grasp().is_some_and(|g| affords[run.planner_points[g.contacts[k]]]);
+            let task_respected = judge(&run, (class, task), on_part, spec.orientation, pipeline.config().approach_tolerance_deg)?;
+            let run = BenchGrasp { class_correct: report.class == class, true_class: class, arm_check, task_respected, report };
+            rows.push(GeneratedGrasp { run, constrained, instance: spec.instance });
+        }
+        progress.advance(1);
+    }
+    Ok(rows)
 }
 
 impl GraspBenchReport {
@@ -314,77 +442,7 @@ impl Report for GraspBenchReport {
         write_file(dir, "report.md", self.to_markdown())
     }
 
-    /// The per-mesh table, the real meshes' summary line and the generated objects' table.
     fn to_markdown(&self) -> String {
-        let b = |v: Option<bool>| v.map_or("–", |x| if x { "yes" } else { "no" });
-        let mut md = String::from("# affgrasp grasping benchmark\n\n## Real meshes (../shared/meshes)\n\n");
-        md += "| mesh | task | class found | bin found (true) | grasp | contacts in O_t | approach error ° | ε | arm | held | drift mm | detect s | plan s | settle s | total s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-        for row in &self.real_meshes {
-            let r = &row.report;
-            let file = r.input.as_deref().and_then(Path::file_name).map_or(String::new(), |n| n.to_string_lossy().into_owned());
-            let truth = row.true_orientation_bin.map_or("sym.".to_string(), |b| b.to_string());
-            let t = &r.timings_s;
-            md += &format!(
-                "| {file} | {} | {}{} | {} ({truth}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                r.task,
-                r.class,
-                if row.class_correct { "" } else { " ✗" },
-                r.orientation_bin,
-                b(Some(r.found)),
-                b(r.contacts_in_allowed_region),
-                fixed(r.approach_error_deg, 1),
-                fixed(r.epsilon, 4),
-                b(r.arm_reachable),
-                b(r.settle.as_ref().map(|s| s.success)),
-                fixed(r.settle.as_ref().map(|s| s.drift_m * 1e3), 1),
-                fixed(Some(t.detect), 2),
-                fixed(Some(t.plan), 2),
-                fixed(Some(t.settle), 2),
-                fixed(Some(t.total), 2),
-            );
-        }
-        let s = &self.summary.real_meshes;
-        md += &format!(
-            "\n{} of {} classified right, {} grasped, {} grasped and held ({} %); median {} s, max {} s per object.\n",
-            s.class_correct,
-            s.meshes,
-            s.grasped,
-            s.grasped_and_held,
-            fixed(s.grasped_and_held_rate.map(|x| 100.0 * x), 0),
-            fixed(s.median_total_s, 2),
-            fixed(s.max_total_s, 2)
-        );
-        let g = &self.generated;
-        if g.summary.objects == 0 {
-            md += "\n## Generated held-out objects\n\nNone were run (`--instances 0`).\n";
-            return md;
-        }
-        md += "\n## Generated held-out objects: with the task constraints vs without\n\nRates over the objects of each class: grasp found / held in settling / held with the task respected (true part labels, true approach cone).\n\n| class | task | objects | constrained | unconstrained |\n|---|---|---|---|---|\n";
-        let side = |v: &GraspRates| format!("{} / {} / {}", fixed(v.grasped, 2), fixed(v.held, 2), fixed(v.held_and_task_respected, 2));
-        for (class, row) in &g.per_class {
-            md += &format!("| {class} | {} | {} | {} | {} |\n", row.task, row.objects, side(&row.constrained), side(&row.unconstrained));
-        }
-        md += &format!("| **all** | | {} | {} | {} |\n", g.summary.objects, side(&g.summary.constrained), side(&g.summary.unconstrained));
-        md
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn regression_a_run_without_generated_objects_reports_no_rates_instead_of_zeros() {
-        let empty = GeneratedSummary { objects: 0, constrained: Counts::default().rates(0), unconstrained: Counts::default().rates(0) };
-        let report = GraspBenchReport {
-            summary: GraspBenchSummary { version: 1, real_meshes: summarise(&[]), generated: empty.clone() },
-            real_meshes: Vec::new(),
-            generated: GeneratedSection { summary: empty, per_class: BTreeMap::new() },
-            settings: GraspBenchSettings { instances: 0, seed: 0 },
-        };
-        assert_eq!(report.summary.real_meshes.grasped_and_held_rate, None);
-        let md = report.to_markdown();
-        assert!(md.contains("0 grasped and held (– %)"), "{md}");
-        assert!(md.contains("None were run (`--instances 0`)") && !md.contains("0.00 / 0.00"), "{md}");
+        crate::bench_grasp_markdown::markdown(self)
     }
 }

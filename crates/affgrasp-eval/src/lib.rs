@@ -13,6 +13,7 @@
 
 pub mod affordance;
 mod bench_grasp;
+mod bench_grasp_markdown;
 mod bench_planner;
 pub mod classification;
 mod error;
@@ -29,10 +30,12 @@ mod task_respected;
 pub mod windows;
 
 pub use bench_grasp::{
-    run_grasp_benchmark, GeneratedClassRow, GeneratedSection, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
-    GraspBenchSummary, GraspRates, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
+    run_grasp_benchmark, ArmRates, BenchGrasp, GeneratedGrasp, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
+    GraspBenchSummary, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
 };
-pub use bench_planner::{run_planner_benchmark, AblationSummary, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport};
+pub use bench_planner::{
+    run_planner_benchmark, AblationSummary, ArmAblation, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport,
+};
 pub use error::EvalError;
 pub use evaluation::{
     run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings, EvalSummary, WindowSection,

@@ -4,7 +4,7 @@
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
 use affgrasp_geometry::rotate_about_z;
-use affgrasp_planner::{plan, Grasp, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, ArmCheck, Grasp, PlannerParams, PlannerRobot};
 use affgrasp_robot::Sdh;
 use affgrasp_sim::{settle, SettleParams};
 use nalgebra::Translation3;
@@ -14,9 +14,9 @@ fn mug_grasp() -> (Sdh, affgrasp_geometry::TriMesh, Grasp) {
     let robot = PlannerRobot::new().unwrap();
     let bin = OrientationBin::new(3).unwrap();
     let s = scene(ObjectClass::Mug, Task::Pour, 0, bin, 1024, 30.0).unwrap();
-    // A budget that cannot run out on a loaded machine: the budget is the planner's one
-    // non-reproducible input.
-    let params = PlannerParams::default();
+    // The physics of the grasp in mid air (the protocol without the table), so the planner alone:
+    // the arm checked only at the end.
+    let params = PlannerParams { arm_check: ArmCheck::AtEnd, ..PlannerParams::default() };
     let report = plan(&s.problem, &params, &robot).unwrap();
     let grasp = report.outcome.grasp().cloned().unwrap_or_else(|| panic!("no grasp: {:?}", report.outcome));
     let mesh = rotate_about_z(&affgrasp_synth::generate(ObjectClass::Mug, 0).unwrap().mesh, bin.angle_rad());

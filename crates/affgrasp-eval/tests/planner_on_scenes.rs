@@ -2,7 +2,7 @@
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
-use affgrasp_planner::{plan, PlanOutcome, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, ArmCheck, PlanOutcome, PlannerParams, PlannerRobot};
 use nalgebra::Vector3;
 
 const POINTS: usize = 1024;
@@ -16,7 +16,10 @@ fn bin(b: u32) -> OrientationBin {
 fn knife_for_cut_puts_all_contacts_on_the_handle() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Knife, Task::Cut, 0, bin(18), POINTS, THETA_DEG).unwrap();
-    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
+    // The contact constraint alone, so the arm is checked only at the end: this 10 mm knife lying
+    // flat has no fingertip grasp the arm executes above the table (docs/constraints.md).
+    let params = PlannerParams { arm_check: ArmCheck::AtEnd, ..PlannerParams::default() };
+    let report = plan(&s.problem, &params, &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("no grasp: {:?}", report.outcome));
     // The blade affords cutting; every contact must be on a non-cutting (handle) face.
     assert!(s.affords.iter().any(|&a| a), "the knife has blade points");

@@ -139,7 +139,7 @@ impl<'a> Objective<'a> {
         stats.ik_s += start.elapsed().as_secs_f64();
         let (misalignment, within_cone) = match &self.problem.approach {
             Some(a) => {
-                let cos = a.direction.dot(&fit.approach());
+                let cos = a.alignment(&fit.approach());
                 (self.params.beta * (1.0 - cos), cos >= self.cos_tolerance)
             }
             None => (0.0, true),

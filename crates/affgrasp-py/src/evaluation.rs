@@ -52,21 +52,25 @@ fn bench_planner(py: Python<'_>, instances: usize, rotations: usize, seed: u64, 
     json_dict(py, &json)
 }
 
-/// The whole pipeline with the physics check on the real meshes of `meshes` (default
-/// `../shared/meshes`) and on `instances`
-/// held-out generated objects per class, with and without the task constraints (bundled
-/// weights, or those of `weights`). `out` writes report.json and report.md there.
+/// The whole pipeline — the arm's motion and the physics check with the table included — on the
+/// real meshes of `meshes` (default `../shared/meshes`; every afforded task, seeds `0..seeds`,
+/// random turns) and on `instances` held-out generated objects per class, with and without the
+/// task constraints, and with `arm_ablation` every run again with the arm checked only at the
+/// end (bundled weights, or those of `weights`). `out` writes report.json and report.md there.
 #[pyfunction]
-#[pyo3(signature = (*, weights=None, meshes=None, instances=5, seed=0, out=None))]
+#[pyo3(signature = (*, weights=None, meshes=None, seeds=4, instances=5, seed=0, arm_ablation=true, out=None))]
+#[allow(clippy::too_many_arguments)]
 fn bench_grasp(
     py: Python<'_>,
     weights: Option<PathBuf>,
     meshes: Option<PathBuf>,
+    seeds: u64,
     instances: usize,
     seed: u64,
+    arm_ablation: bool,
     out: Option<PathBuf>,
 ) -> PyResult<Bound<'_, PyAny>> {
-    let config = GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), instances, seed };
+    let config = GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), seeds, instances, seed, arm_ablation };
     let json = py
         .detach(|| {
             let pipeline = match &weights {

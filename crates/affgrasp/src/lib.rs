@@ -25,4 +25,5 @@ pub mod prelude {
     pub use affgrasp_geometry::io::{load_mesh, load_point_cloud};
     pub use affgrasp_geometry::{PointCloud, TriMesh, DENSE_SURFACE_POINTS};
     pub use affgrasp_pipeline::{GraspReport, GraspRequest, GraspRun, Observation, Pipeline, PipelineConfig, PipelineError, View};
+    pub use affgrasp_robot::{ObjectPlacement, Workcell};
 }

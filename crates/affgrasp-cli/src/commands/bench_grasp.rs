@@ -1,6 +1,8 @@
-//! `affgrasp bench-grasp`: the whole pipeline with the physics check on every real mesh and on
-//! held-out generated objects, with and without the task constraints
-//! ([`affgrasp::eval::run_grasp_benchmark`]). Writes `report.json` and `report.md`.
+//! `affgrasp bench-grasp`: the whole pipeline — the arm's motion and the physics check with the
+//! table included — on every real mesh (every afforded task, several seeds, random turns) and on
+//! held-out generated objects, with and without the task constraints, and the ablation with the
+//! arm checked only at the end ([`affgrasp::eval::run_grasp_benchmark`]). Writes `report.json`
+//! and `report.md`.
 
 use super::progress::Bar;
 use super::{finish_report, CliError};
@@ -13,10 +15,16 @@ pub struct Args {
     /// Real meshes with a manifest.json (skipped when absent).
     #[arg(long, default_value = "../shared/meshes")]
     meshes: PathBuf,
+    /// Seeds per real mesh and task (0..SEEDS), each with its own random turn about z.
+    #[arg(long, default_value_t = 4)]
+    seeds: u64,
+    /// Skip the ablation (every run again with the arm checked only at the end).
+    #[arg(long)]
+    no_arm_ablation: bool,
     /// Held-out generated instances per class (0: none).
     #[arg(long, default_value_t = 5)]
     instances: usize,
-    /// Seed of the sampling and the planner.
+    /// Seed of the generated objects' runs and of every random turn.
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json); default: the
@@ -36,7 +44,8 @@ pub fn run(a: Args) -> Result<(), CliError> {
         Some(dir) => Pipeline::load(dir)?,
         None => Pipeline::bundled()?,
     };
-    let config = GraspBenchConfig { meshes: a.meshes, instances: a.instances, seed: a.seed };
+    let config =
+        GraspBenchConfig { meshes: a.meshes, seeds: a.seeds, instances: a.instances, seed: a.seed, arm_ablation: !a.no_arm_ablation };
     let bar = Bar::new("bench-grasp", 0, a.json);
     let report = run_grasp_benchmark(&pipeline, &config, &bar)?;
     bar.finish();
