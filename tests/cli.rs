@@ -170,9 +170,10 @@ fn grasp_document_without_timings(args: &[&str], threads: &str) -> String {
 
 #[test]
 fn the_same_seed_gives_the_same_grasp_document_at_one_and_two_threads_and_under_load() {
-    // The bundled mug at seed 2: the KR5 reaches it (the hammer, this test's object before the
-    // arm joined the search, has no grasp the arm executes at the default spot at seed 3).
-    let args = ["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "2", "--json"];
+    // The bundled mug at seed 3: the KR5 reaches it after the nominal D was tilted (the hammer,
+    // this test's object before the arm joined the search, has no grasp the arm executes at the
+    // default spot at seed 3).
+    let args = ["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "3", "--json"];
     let one = grasp_document_without_timings(&args, "1");
     let two = grasp_document_without_timings(&args, "2");
     assert_eq!(one, two, "1 vs 2 threads");

@@ -90,9 +90,13 @@ BASE_Z = 0.0745                            # finger bases above the palm origin
 PROXIMAL_OFFSET = 0.0165                   # knuckle -> proximal axis
 DISTAL_OFFSET = 0.0865                     # proximal axis -> distal axis
 # Contact point on the pad: the inner face (+x of the distal link, the side that closes toward the
-# palm centre) at the centre of the tip square, i.e. one half thickness below the tip end.
+# palm centre), PAD_FROM_TIP below the tip end. 5 mm, near the tip (the SDH's distal tactile pad
+# reaches close to its rounded tip): with the object resting on a table, a contact point further
+# up the finger (it was the centre of the tip square, 14.5 mm from the end) puts the fingertip into
+# the table top for every pinch of a flat tool (docs/robots.md, issue #16).
+PAD_FROM_TIP = 0.005
 PAD_X = DISTAL_SIZE[0] / 2.0
-PAD_Z = DISTAL_Z[1] - DISTAL_SIZE[0] / 2.0
+PAD_Z = DISTAL_Z[1] - PAD_FROM_TIP
 # Pad frame: z = outward pad normal (distal +x), x = toward the tip (distal +z), y = z cross x.
 PAD_RPY = (PI, -PI / 2.0, 0.0)
 SWIVEL_LIMITS = (0.0, PI / 2.0)

@@ -93,7 +93,7 @@
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_1_pad_joint" type="fixed">
-    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
+    <origin xyz="0.014500000000000001 0 0.063500000000000001" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_1_distal"/>
     <child link="sdh_finger_1_pad"/>
   </joint>
@@ -171,7 +171,7 @@
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_finger_2_pad_joint" type="fixed">
-    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
+    <origin xyz="0.014500000000000001 0 0.063500000000000001" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_finger_2_distal"/>
     <child link="sdh_finger_2_pad"/>
   </joint>
@@ -246,7 +246,7 @@
   </link>
   <!-- fingertip contact frame: origin on the pad, z = outward pad normal -->
   <joint name="sdh_thumb_pad_joint" type="fixed">
-    <origin xyz="0.014500000000000001 0 0.054000000000000006" rpy="3.1415926535897931 -1.5707963267948966 0"/>
+    <origin xyz="0.014500000000000001 0 0.063500000000000001" rpy="3.1415926535897931 -1.5707963267948966 0"/>
     <parent link="sdh_thumb_distal"/>
     <child link="sdh_thumb_pad"/>
   </joint>

@@ -5,9 +5,13 @@
 //! pair: grasps found, how many of them the KR5 reaches without contact, and for the rest what
 //! the deepest contact is (link, what it meets, depth).
 //!
+//! Then, for the rotationally symmetric classes, grasps found with the arm in the search when D is
+//! the band of elevations (the default) and when it is a cone about the orientation bin's
+//! azimuth: generated instances 1–2, bins 0, 9, 18, 27.
+//!
 //! `cargo run --release -p affgrasp-eval --example nominal_approach_on_table`
 
-use affgrasp_constraints::{afforded_tasks, nominal_approach};
+use affgrasp_constraints::{afforded_tasks, nominal_approach, ApproachConstraint};
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_eval::scenes::scene;
 use affgrasp_planner::{plan, ArmCheck, PlannerParams, PlannerRobot};
@@ -71,6 +75,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 println!("| {class} / {task} | {d} | {found}/{OBJECTS} | {reached}/{found} | {} |", summary.join("; "));
             }
         }
+    }
+    symmetric_band(&robot)
+}
+
+/// The band of elevations against a cone about the bin's azimuth, with the arm in the search.
+fn symmetric_band(robot: &PlannerRobot) -> Result<(), Box<dyn std::error::Error>> {
+    println!("\n| class | D a band of elevations | D a cone about the bin's azimuth |\n|---|---|---|");
+    for class in ObjectClass::ALL.into_iter().filter(|c| c.is_rotationally_symmetric()) {
+        let task = afforded_tasks(class)[0];
+        let mut found = [0; 2];
+        for instance in 1..3 {
+            for bin in [0, 9, 18, 27] {
+                let s = scene(class, task, instance, OrientationBin::new(bin)?, 512, 30.0)?;
+                let band = *s.problem.approach().expect("benchmark scenes carry D");
+                let cone = ApproachConstraint::from_direction(band.direction.into_inner(), band.tolerance_deg)?;
+                for (k, d) in [band, cone].into_iter().enumerate() {
+                    let problem = s.problem.with_constraints(s.problem.allowed().to_vec(), Some(d))?;
+                    found[k] += usize::from(plan(&problem, &PlannerParams::default(), robot)?.outcome.grasp().is_some());
+                }
+            }
+        }
+        println!("| {class} | {}/8 | {}/8 |", found[0], found[1]);
     }
     Ok(())
 }

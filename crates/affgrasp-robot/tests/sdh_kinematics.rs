@@ -13,7 +13,7 @@ const DISTAL_OFFSET: f64 = 0.0865;
 /// Our pad contact point in the distal frame: on the inner face (half the 0.029 m thickness), one
 /// half thickness below the tip end at 0.0685.
 const PAD_X: f64 = 0.0145;
-const PAD_Z: f64 = 0.0685 - 0.0145;
+const PAD_Z: f64 = 0.0685 - 0.005;
 
 fn close(a: &Point3<f64>, b: &Point3<f64>) -> bool {
     (a - b).norm() < 1e-9
@@ -31,7 +31,7 @@ fn fingertip_height_at_zero_is_sum_of_offsets_plus_pad() {
     let sdh = Sdh::new().unwrap();
     let frames = sdh.contact_frames(&HandJoints::default()).unwrap();
     let height = BASE_Z + PROXIMAL_OFFSET + DISTAL_OFFSET + PAD_Z;
-    assert!((height - 0.2315).abs() < 1e-12);
+    assert!((height - 0.241).abs() < 1e-12);
     let thumb = frames[Finger::Thumb.index()];
     assert!(close(&Point3::from(thumb.translation.vector), &Point3::new(-0.03811 + PAD_X, 0.0, height)));
     assert!((thumb.rotation * Vector3::z() - Vector3::x()).norm() < 1e-9, "thumb pad faces +x");
