@@ -517,8 +517,9 @@ class GraspResult:
     @property
     def timings(self) -> dict[str, float]:
         """Seconds per stage: ``observe``, ``voxelize``, ``detect``, ``classify``,
-        ``constraints``, ``plan``, ``settle`` (0 without physics), ``log`` (0 without a log) and
-        ``total``: the report's ``timings_s`` less ``load``."""
+        ``constraints``, ``plan`` (the arm's motion planning included), ``motion`` (that part of
+        ``plan``), ``settle`` (0 without physics), ``log`` (0 without a log) and ``total``: the
+        report's ``timings_s`` less ``load``."""
     @property
     def settle(self) -> SettleResult | None:
         """The physics check (``Pipeline.grasp`` with a grasp found), else None."""

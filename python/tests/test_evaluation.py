@@ -16,8 +16,12 @@ def test_bench_planner_returns_the_report_the_cli_prints(tmp_path):
     report = affgrasp.bench_planner(instances=1, rotations=1, ablations=False)
     assert report["runs"] == 13, "one run per defined (class, task) pair"
     assert report["wall_clock_capped"] == 0
-    assert 0.8 <= report["success_rate"] <= 1.0
+    # The planner alone with the arm checked only at the end (the design the 0.8 was set for) ...
+    assert 0.8 <= report["arm_at_end"]["success_rate"] <= 1.0
+    # ... and with the arm in the search, every grasp found is one the arm reaches.
+    assert report["arm_reachable_rate"] == 1.0
     assert {r["constraints"] for r in report["details"]} == {"both"}
+    assert {r["arm_check"] for r in report["details"]} == {"in_search", "at_end"}
     again = affgrasp.bench_planner(instances=1, rotations=1, ablations=False)
     strip = lambda r: [{k: v for k, v in run.items() if k not in ("time_s", "stats")} for run in r["details"]]
     assert strip(again) == strip(report), "deterministic in the seed"

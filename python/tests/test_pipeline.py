@@ -26,7 +26,7 @@ TASK_OF = {
     "bottle": "pour", "can": "pour", "mug": "pour", "wine_glass": "pour", "hammer": "pound",
     "knife": "cut", "pan": "support", "pen": "poke", "screwdriver": "poke", "spoon": "support",
 }
-STAGES = {"observe", "voxelize", "detect", "classify", "constraints", "plan", "settle", "log", "total"}
+STAGES = {"observe", "voxelize", "detect", "classify", "constraints", "plan", "motion", "settle", "log", "total"}
 _M64 = (1 << 64) - 1
 
 
@@ -426,9 +426,9 @@ def test_heavy_calls_release_the_gil(pipeline, mug):
 
 
 def test_object_pose_places_the_object_on_the_table(pipeline, mug):
-    far = pipeline.plan(mug, "pour", object_pose=(1.3, 0.0, 0.0))
+    far = pipeline.plan(mug, "pour", object_pose=(1.25, 0.0, 0.0))
     assert not far.found and "arm reaches none" in far.reason, far.reason
-    assert far.object_pose == (1.3, 0.0, 0.0)
+    assert far.object_pose == (1.25, 0.0, 0.0)
     turned = pipeline.plan(mug, "pour", object_pose=(0.5, 0.1, 40.0))
     assert turned.object_pose == (0.5, 0.1, 40.0)
     if turned.found:

@@ -288,6 +288,7 @@ impl GraspResult {
             ("classify", t.classify),
             ("constraints", t.constraints),
             ("plan", t.plan),
+            ("motion", t.motion),
             ("settle", t.settle),
             ("log", t.log),
             ("total", t.total),
