@@ -492,7 +492,7 @@ class GraspResult:
     @property
     def approach_tilt_deg(self) -> float:
         """How far D was tilted down from the nominal approach because the arm could not
-        execute it with the object on the table (degrees; 0: not tilted)."""
+        execute it with the object on the table (degrees; 0: not tilted, else θ or 2θ)."""
     @property
     def ik_residual_m(self) -> float | None:
         """The fingertip IK residual R in metres; None without a grasp."""

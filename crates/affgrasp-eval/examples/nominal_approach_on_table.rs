@@ -23,7 +23,7 @@ const OBJECTS: u64 = 6;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let robot = PlannerRobot::new()?;
-    let params = PlannerParams { arm_check: ArmCheck::AtEnd, tilt_unreachable_approach: false, ..PlannerParams::default() };
+    let params = PlannerParams { arm_check: ArmCheck::AtEnd, approach_tilt_steps: 0, ..PlannerParams::default() };
     println!("| class / task | D | grasps found | reached by the arm | deepest contact of the unreached (median depth) |");
     println!("|---|---|---|---|---|");
     for class in ObjectClass::ALL {

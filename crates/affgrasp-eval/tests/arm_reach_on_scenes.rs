@@ -48,3 +48,23 @@ fn with_the_arm_checked_only_at_the_end_some_grasps_are_out_of_the_arms_reach() 
     }
     assert!(unreachable > 0, "the search without the arm found only grasps the arm reaches");
 }
+
+/// A screwdriver lying on the table (instance 1, bin 28) for poke: no grasp the arm executes
+/// inside the nominal horizontal D nor inside D tilted by θ; D tilted by 2θ gives one, and it
+/// approaches inside that cone (the half-angle is never widened).
+#[test]
+fn an_unexecutable_horizontal_approach_is_tilted_down_in_steps_of_theta() {
+    let robot = PlannerRobot::new().unwrap();
+    let s = scene(ObjectClass::Screwdriver, Task::Poke, 1, OrientationBin::new(28).unwrap(), 1024, 30.0).unwrap();
+    let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
+    let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("{:?}", report.outcome));
+    assert_eq!(report.approach_tilt_deg, 60.0);
+    let nominal = *s.problem.approach().unwrap();
+    let used = report.approach.unwrap();
+    assert_eq!(used, nominal.tilted_down(60.0).unwrap());
+    assert_eq!(used.tolerance_deg, nominal.tolerance_deg);
+    assert!(used.angle_error_deg(&grasp.approach.into_inner()).unwrap() <= used.tolerance_deg + 1e-9);
+    assert!(grasp.arm.reachable());
+    let untilted = PlannerParams { approach_tilt_steps: 0, ..PlannerParams::default() };
+    assert!(plan(&s.problem, &untilted, &robot).unwrap().outcome.grasp().is_none(), "the nominal D alone gives none");
+}

@@ -90,8 +90,8 @@ pub struct GraspRun {
     /// D (`None` when the class does not afford the task, or without constraints); tilted
     /// when [`Self::approach_tilt_deg`] is not 0.
     pub approach: Option<ApproachConstraint>,
-    /// How far D was tilted down from the nominal a (degrees, 0 or θ; see
-    /// [`affgrasp_planner::PlannerParams::tilt_unreachable_approach`]).
+    /// How far D was tilted down from the nominal a (degrees, 0 or a multiple of θ; see
+    /// [`affgrasp_planner::PlannerParams::approach_tilt_steps`]).
     pub approach_tilt_deg: f64,
     /// Where the object rests on the table.
     pub placement: ObjectPlacement,

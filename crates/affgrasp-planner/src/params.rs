@@ -67,13 +67,14 @@ pub struct PlannerParams {
     /// How far back from the grasp along −e the pre-grasp lies (metres): the arm must reach it
     /// too, and the motion comes in from there in a straight line. 0.10 (issue #16 asks ≥ 0.08).
     pub pregrasp_retreat_m: f64,
-    /// For an object resting on the table, a horizontal approach direction a the arm cannot
-    /// execute (no grasp inside D that the arm reaches, or that the hand reaches, or the arm
-    /// turned down at least half of the triples the hand could take) is tried once
-    /// more with D tilted down by θ: the nearest cone of the same half-angle that still holds a
-    /// on its rim, a from above and to the side (`docs/constraints.md` has the measurements).
-    /// `false` keeps D as it is.
-    pub tilt_unreachable_approach: bool,
+    /// For an object resting on the table, an approach direction a the arm cannot execute (no
+    /// grasp inside D that the arm reaches, or that the hand reaches, or the arm turned down at
+    /// least half of the triples the hand could take) is tried again with D tilted down by θ,
+    /// then 2θ, … up to this many times (the axis never past vertical; 0: never): each time the
+    /// nearest cone of the same half-angle beyond the last, from above and to the side
+    /// (`docs/constraints.md` has the measurements). 2: a horizontal a ends at most 60° down,
+    /// the top-down pinch of a tool lying flat.
+    pub approach_tilt_steps: usize,
     /// Validated grasps the caller's acceptance check (the pipeline's motion planner) may turn
     /// down before the run gives up: each costs a motion-planning attempt.
     pub max_acceptance_attempts: usize,
@@ -103,7 +104,7 @@ impl Default for PlannerParams {
             arm_check: ArmCheck::InSearch,
             arm_penalty: 0.02,
             pregrasp_retreat_m: 0.10,
-            tilt_unreachable_approach: true,
+            approach_tilt_steps: 2,
             max_acceptance_attempts: 4,
             seed: 0,
         }

@@ -155,8 +155,9 @@ pub struct PlanReport {
     pub stats: PlanStats,
     /// The search's progress (one entry per iteration; validation does not add entries).
     pub progress: Vec<PlanProgress>,
-    /// How far D was tilted down from the problem's a (degrees): 0, or θ when the arm could not
-    /// execute any grasp inside the problem's D ([`PlannerParams::tilt_unreachable_approach`]).
+    /// How far D was tilted down from the problem's a (degrees): 0, or kθ when the arm could not
+    /// execute any grasp inside the problem's D and the k − 1 tilts before
+    /// ([`PlannerParams::approach_tilt_steps`]).
     pub approach_tilt_deg: f64,
     /// The D the grasp was planned in (the problem's, or its tilted copy).
     pub approach: Option<ApproachConstraint>,
@@ -176,39 +177,55 @@ pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
 /// after [`PlannerParams::max_acceptance_attempts`] refusals the run ends as
 /// [`PlanOutcome::AllCandidatesRejected`]. When the arm executes no grasp inside D (outcome
 /// [`PlanOutcome::ArmUnreachable`] or [`PlanOutcome::NoReachableClosure`], or all candidates
-/// rejected after the arm turned down at least half of the triples the hand could take) and
-/// [`PlannerParams::tilt_unreachable_approach`] is set, the search runs once more with D tilted
-/// down by θ ([`ApproachConstraint::tilted_down`]); its grasp, if any, is returned with
-/// [`PlanReport::approach_tilt_deg`] = θ.
+/// rejected after the arm turned down at least half of the triples the hand could take), the
+/// search runs again with D tilted down by θ, then 2θ, … ([`ApproachConstraint::tilted_down`],
+/// at most [`PlannerParams::approach_tilt_steps`] times, the axis never past vertical); the
+/// first grasp found is returned with [`PlanReport::approach_tilt_deg`] = the tilt.
 pub fn plan_with<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
     mut accept: impl FnMut(&Grasp) -> Result<bool, E>,
 ) -> Result<PlanReport, E> {
-    let report = plan_in_cone(problem, params, robot, &mut accept)?;
+    let mut first = plan_in_cone(problem, params, robot, &mut accept)?;
+    let Some(nominal) = problem.approach else { return Ok(first) };
+    let mut previous_unexecutable = unexecutable(&first);
+    let mut spent = (first.stats.total_s, first.stats.arm_s);
+    // Every tilted run has half the budget, so that two of them cost what the nominal run did.
+    let tilted_params = PlannerParams { max_batches: params.max_batches.div_ceil(2), ..params.clone() };
+    for step in 1..=params.approach_tilt_steps {
+        let tilt = nominal.tolerance_deg * step as f64;
+        if !previous_unexecutable || tilt > 90.0 {
+            break;
+        }
+        let Ok(tilted) = nominal.tilted_down(tilt) else { break };
+        let tilted_problem = problem.with_constraints(problem.allowed.clone(), Some(tilted))?;
+        let mut report = plan_in_cone(&tilted_problem, &tilted_params, robot, &mut accept)?;
+        if report.outcome.grasp().is_some() {
+            report.approach_tilt_deg = tilt;
+            report.stats.total_s += spent.0;
+            report.stats.arm_s += spent.1;
+            return Ok(report);
+        }
+        spent = (spent.0 + report.stats.total_s, spent.1 + report.stats.arm_s);
+        previous_unexecutable = unexecutable(&report);
+    }
+    // No tilt gave a grasp: the nominal run's outcome says why, with the time of every run.
+    (first.stats.total_s, first.stats.arm_s) = spent;
+    Ok(first)
+}
+
+/// Whether the arm executes no grasp inside the run's D: the planner's outcome is
+/// `ArmUnreachable` or `NoReachableClosure`, or all candidates were rejected after the arm turned
+/// down at least half of the triples the hand could take.
+fn unexecutable(report: &PlanReport) -> bool {
     let search = &report.stats.search;
-    // The arm turned down most of the triples the hand could take: the cone is not executable.
     let arm_bound = search.arm_calls > 0 && 2 * search.arm_unreachable >= search.arm_calls;
-    let unexecutable = match report.outcome {
+    match report.outcome {
         PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure => true,
         PlanOutcome::AllCandidatesRejected { .. } => arm_bound,
         _ => false,
-    };
-    let Some(tilted) =
-        problem.approach.filter(|_| params.tilt_unreachable_approach && unexecutable).and_then(|a| a.tilted_down(a.tolerance_deg).ok())
-    else {
-        return Ok(report);
-    };
-    let tilted_problem = problem.with_constraints(problem.allowed.clone(), Some(tilted))?;
-    let mut second = plan_in_cone(&tilted_problem, params, robot, &mut accept)?;
-    if second.outcome.grasp().is_none() {
-        return Ok(report);
     }
-    second.approach_tilt_deg = tilted.tolerance_deg;
-    second.stats.total_s += report.stats.total_s;
-    second.stats.arm_s += report.stats.arm_s;
-    Ok(second)
 }
 
 /// One planning run inside the problem's own D.
