@@ -487,6 +487,17 @@ class GraspResult:
     def arm_planning_s(self) -> float | None:
         """Seconds spent planning the motion (wall clock); None without a motion."""
     @property
+    def mass_kg(self) -> float | None:
+        """The object's mass (kg) the grasp was checked against and the physics check simulates;
+        None when the class does not afford the task."""
+    @property
+    def center_of_mass(self) -> tuple[float, float, float] | None:
+        """The object's centre of mass (metres, object frame); None as for ``mass_kg``."""
+    @property
+    def drive_load(self) -> float | None:
+        """The largest fraction of the SDH's finger torque limits that holding the object's
+        weight takes over the six gravity directions (≤ 1 / 1.5); None without a grasp."""
+    @property
     def object_pose(self) -> tuple[float, float, float]:
         """Where the object rests on the table: (x m, y m, yaw degrees) in the robot's base frame."""
     @property
@@ -579,6 +590,8 @@ class Pipeline:
         view_seed: int = 0,
         log: _Path | None = None,
         object_pose: tuple[float, float, float] | None = None,
+        mass: float | None = None,
+        density: float | None = None,
     ) -> GraspResult:
         """Algorithm 1 without physics: detection, classification, O_t and D, and the fingertip
         planner seeded by ``seed`` (also the surface sampling's seed). A class that does not
@@ -588,7 +601,10 @@ class Pipeline:
         its folder when it is missing. ``object_pose=(x, y, yaw_deg)`` places the object on the
         workcell's table (metres in the robot's base frame; default the workcell's spot,
         (0.55, 0, 0)); off the table, inside the robot's base or not finite is a
-        ``PipelineError``. The object and the other options as for ``detect``."""
+        ``PipelineError``. ``mass`` (kg) or ``density`` (kg/m³, default 1000 over the convex
+        decomposition's volume) sets the weight the grasp must hold with the SDH's finger
+        torques (``drive_load``) and the physics check simulates; both at once is a
+        ``ValueError``. The object and the other options as for ``detect``."""
     def grasp(
         self,
         mesh_or_points: _Object,
@@ -600,6 +616,8 @@ class Pipeline:
         view_seed: int = 0,
         log: _Path | None = None,
         object_pose: tuple[float, float, float] | None = None,
+        mass: float | None = None,
+        density: float | None = None,
     ) -> GraspResult:
         """``plan``, then the rapier check of the grasp when one was found
         (``GraspResult.settle``): the object rests on the table, the hand comes in from the

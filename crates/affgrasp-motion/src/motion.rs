@@ -218,7 +218,8 @@ pub fn plan_motion(request: &MotionRequest<'_>, params: &MotionParams) -> Result
         phases.extend(std::iter::repeat_n(PathPhase::Approach, approach.len() - 1));
         waypoints.extend(lift.iter().skip(1));
         phases.extend(std::iter::repeat_n(PathPhase::Lift, lift.len() - 1));
-        let trajectory = Trajectory::new(&waypoints, &params.velocity_limits(), &params.acceleration_limits());
+        let speeds = scene.arm().speed_limits();
+        let trajectory = Trajectory::new(&waypoints, &params.velocity_limits(speeds), &params.acceleration_limits(speeds));
         return Ok(MotionOutcome::Planned(Box::new(ArmMotion {
             trajectory,
             phases,

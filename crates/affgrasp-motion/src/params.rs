@@ -2,10 +2,6 @@
 
 use crate::MotionError;
 
-/// KUKA's specified axis speeds of the KR 5 sixx R850, A1 … A6 (°/s): 375, 300, 375, 410, 410,
-/// 660 (KR 5 sixx specification; the same figures are in the ARTE toolbox's KR5 sixx parameters).
-pub const KR5_SPEC_SPEED_DEG_S: [f64; 6] = [375.0, 300.0, 375.0, 410.0, 410.0, 660.0];
-
 /// Everything that tunes [`crate::plan_motion`]. Distances in metres, angles in radians.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionParams {
@@ -31,7 +27,9 @@ pub struct MotionParams {
     pub rrt_max_samples: usize,
     /// Shortcut attempts on the transit path.
     pub shortcut_attempts: usize,
-    /// Fraction of [`KR5_SPEC_SPEED_DEG_S`] used (a safety factor for a first execution).
+    /// Fraction of the arm's axis speeds used ([`affgrasp_robot::Kr5Arm::speed_limits`], the
+    /// URDF's velocities: KUKA's specification in the bundled model), a safety factor for a first
+    /// execution.
     pub speed_fraction: f64,
     /// Time to reach the (reduced) axis speed from rest: sets each axis's acceleration limit.
     /// KUKA does not publish acceleration limits; ARTE assumes 0.1 s at full speed.
@@ -92,13 +90,13 @@ impl MotionParams {
         Ok(())
     }
 
-    /// Velocity limit of each axis (rad/s).
-    pub fn velocity_limits(&self) -> [f64; 6] {
-        KR5_SPEC_SPEED_DEG_S.map(|v| v.to_radians() * self.speed_fraction)
+    /// Velocity limit of each axis (rad/s) for an arm whose axes turn at most at `speeds`.
+    pub fn velocity_limits(&self, speeds: [f64; 6]) -> [f64; 6] {
+        speeds.map(|v| v * self.speed_fraction)
     }
 
-    /// Acceleration limit of each axis (rad/s²).
-    pub fn acceleration_limits(&self) -> [f64; 6] {
-        self.velocity_limits().map(|v| v / self.accel_time_s)
+    /// Acceleration limit of each axis (rad/s²) for the same arm.
+    pub fn acceleration_limits(&self, speeds: [f64; 6]) -> [f64; 6] {
+        self.velocity_limits(speeds).map(|v| v / self.accel_time_s)
     }
 }

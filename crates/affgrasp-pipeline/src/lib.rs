@@ -22,8 +22,8 @@ pub use normals::estimate_normals;
 pub use observation::{CollisionSource, Observation, View};
 pub use pipeline::{Detection, GraspRun, Pipeline, StageTimings};
 pub use report::{
-    sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, PathPointReport, PlacementReport, ReportTimings,
-    SettleSummary, GRASP_REPORT_VERSION,
+    sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, PathPointReport, PlacementReport,
+    ReportTimings, SettleSummary, GRASP_REPORT_VERSION,
 };
 pub use shell::voxel_shell;
 pub use thresholds::TaskThresholds;

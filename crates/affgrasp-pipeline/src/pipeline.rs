@@ -9,9 +9,9 @@ use affgrasp_core::Task;
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
 use affgrasp_motion::MotionOutcome;
-use affgrasp_planner::{plan_with, ArmCheck, Grasp, GraspProblem, PlanOutcome, PlanReport, PlannerRobot};
+use affgrasp_planner::{plan_with, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerRobot};
 use affgrasp_robot::ObjectPlacement;
-use affgrasp_sim::{settle_on_table, SettleReport};
+use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleReport};
 use affgrasp_voxel::{voxelize, Voxelization};
 use nalgebra::Isometry3;
 use serde::Serialize;
@@ -100,6 +100,10 @@ pub struct GraspRun {
     /// The arm's motion to the grasp (`None` without a grasp, or when the arm was checked only at
     /// the end and cannot reach it).
     pub motion: Option<MotionOutcome>,
+    /// The object's mass properties the planner checked the grasp's hold against, estimated from
+    /// the observed surface ([`Observation::collision_mesh`]) as the physics check computes
+    /// them (`None` when the class does not afford the task).
+    pub load: Option<ObjectMass>,
     /// The planner's report (`None` when the class does not afford the task).
     pub plan: Option<PlanReport>,
     /// The physics check of the grasp ([`Pipeline::grasp`] with a grasp found; else `None`).
@@ -285,6 +289,7 @@ impl Pipeline {
             placement,
             object_pose,
             motion: None,
+            load: None,
             plan: None,
             settle: None,
             timings,
@@ -309,9 +314,12 @@ impl Pipeline {
         })?;
         let points: Vec<Point> = run.planner_points.iter().map(|&i| cloud.points()[i]).collect();
         let point_normals = run.planner_points.iter().map(|&i| normals[i]).collect();
+        let load = object_mass(&observation.collision_mesh, &self.config.settle)?;
+        run.load = Some(load);
         let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?
             .with_placement(placement)
-            .with_obstacles(observation.obstacles.clone());
+            .with_obstacles(observation.obstacles.clone())
+            .with_load(ObjectLoad::new(load.mass_kg, load.center_of_mass)?);
         run.timings.constraints_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();

@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 2;
+pub const GRASP_REPORT_VERSION: u32 = 3;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -88,6 +88,9 @@ pub struct GraspReport {
     pub arm_reachable: Option<bool>,
     /// The arm: where the object rests, and with a grasp its configuration and timed motion.
     pub arm: ArmReport,
+    /// The object's mass properties the grasp was checked against (`None` when the class does
+    /// not afford the task).
+    pub load: Option<LoadReport>,
     /// The grasp itself.
     pub grasp: Option<GraspPose>,
     /// The physics check.
@@ -117,6 +120,24 @@ pub struct GraspPose {
     pub ik_residual_m: f64,
     /// O(γ*) of Eq. 5.
     pub objective: f64,
+    /// The largest fraction of the finger drives' torque limits that holding the object's weight
+    /// takes over the six gravity directions (at most 1 / the planner's `hold_margin`).
+    pub drive_load: Option<f64>,
+}
+
+/// The object's mass properties as the planner and the physics check use them (object frame).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadReport {
+    /// Mass (kg): the density over the convex decomposition's volume, or the user's mass.
+    pub mass_kg: f64,
+    /// Centre of mass (metres).
+    pub center_of_mass_m: [f64; 3],
+    /// Inertia about the centre of mass (kg·m², row-major).
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// The density used (kg/m³).
+    pub density_kg_m3: f64,
+    /// Volume of the convex parts (m³).
+    pub volume_m3: f64,
 }
 
 /// The KR5's part of a query.
@@ -254,6 +275,13 @@ impl GraspReport {
             approach_tilt_deg: run.approach_tilt_deg,
             arm_reachable: g.map(|_| run.arm_motion().is_some()),
             arm: ArmReport::of(run),
+            load: run.load.as_ref().map(|m| LoadReport {
+                mass_kg: m.mass_kg,
+                center_of_mass_m: xyz(&m.center_of_mass.coords),
+                inertia_kg_m2: m.inertia_kg_m2,
+                density_kg_m3: m.density_kg_m3,
+                volume_m3: m.volume_m3,
+            }),
             grasp: GraspPose::of(run),
             settle: run.settle.as_ref().map(SettleSummary::of),
             log: request.log.map(Path::to_path_buf),
@@ -330,6 +358,7 @@ impl GraspPose {
                 .collect(),
             ik_residual_m: g.residual,
             objective: g.objective,
+            drive_load: g.drive_load,
         })
     }
 }

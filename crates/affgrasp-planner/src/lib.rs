@@ -3,6 +3,7 @@
 mod arm;
 mod error;
 mod hierarchy;
+mod hold;
 mod objective;
 mod params;
 mod plan;
@@ -13,6 +14,7 @@ mod validate;
 
 pub use arm::{ArmCheck, ArmReach};
 pub use error::PlannerError;
+pub use hold::ObjectLoad;
 pub use objective::SearchStats;
 pub use params::PlannerParams;
 pub use plan::{plan, plan_with, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};

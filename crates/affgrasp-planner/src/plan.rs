@@ -41,6 +41,9 @@ pub struct Grasp {
     pub pad_clearance: f64,
     /// Hand links vs the table plane (reported; the arm check requires it).
     pub table_clearance: f64,
+    /// With the object's weight given: the largest fraction of the finger drives' torque limits
+    /// that holding it takes over the six gravity directions (at most 1 / `hold_margin`).
+    pub drive_load: Option<f64>,
     /// The KR5 check.
     pub arm: ArmReach,
 }
@@ -313,6 +316,7 @@ fn plan_in_cone<E: From<PlannerError>>(
                 object_clearance: clearances.object,
                 pad_clearance: clearances.pads,
                 table_clearance: clearances.table,
+                drive_load: clearances.drive_load,
                 arm: reach,
             };
             let accepted = accept(&grasp)?;

@@ -1,7 +1,7 @@
 //! What the planner is asked: the object's dense cloud with normals, which points O_t allows,
 //! the approach constraint, and the mesh for collision checks.
 
-use crate::PlannerError;
+use crate::{ObjectLoad, PlannerError};
 use affgrasp_constraints::{allowed_points, ApproachConstraint};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_geometry::TriMesh;
@@ -25,6 +25,8 @@ pub struct GraspProblem {
     pub(crate) placement: Option<ObjectPlacement>,
     /// Boxes on the table the arm must avoid (world frame).
     pub(crate) obstacles: Vec<BoxObstacle>,
+    /// The object's mass and centre of mass (`None`: the grasp is not checked against its weight).
+    pub(crate) load: Option<ObjectLoad>,
 }
 
 impl GraspProblem {
@@ -79,6 +81,7 @@ impl GraspProblem {
             table_z,
             placement: None,
             obstacles: Vec::new(),
+            load: None,
         })
     }
 
@@ -127,6 +130,17 @@ impl GraspProblem {
     /// The same problem with box obstacles on the table (world frame) that the arm must avoid.
     pub fn with_obstacles(self, obstacles: Vec<BoxObstacle>) -> Self {
         GraspProblem { obstacles, ..self }
+    }
+
+    /// The object's weight the grasp must hold with the SDH's finger drives
+    /// ([`crate::PlannerParams::hold_margin`], `docs/planner.md`).
+    pub fn with_load(self, load: ObjectLoad) -> Self {
+        GraspProblem { load: Some(load), ..self }
+    }
+
+    /// The object's mass and centre of mass, if given.
+    pub fn load(&self) -> Option<&ObjectLoad> {
+        self.load.as_ref()
     }
 
     /// Where the object rests (`None`: the workcell's default placement).

@@ -1,5 +1,6 @@
 //! Post-optimisation checks of a candidate hand pose: fit residual, approach cone, joint
-//! limits, and collisions with the object and the table.
+//! limits, collisions with the object and the table, and (with the object's weight given) whether
+//! the finger drives hold it ([`crate::ObjectLoad`]).
 //!
 //! **Pad contact.** The fingertips must touch the object, and the pads span the distal links'
 //! whole inner faces, so the distal links are excluded from the object check (the option the
@@ -16,9 +17,10 @@
 //! proximal links touching the table, an obstacle or (arm links) the object as unreachable; only
 //! the fingertip (distal) links may touch the table.
 
+use crate::hold::drive_load;
 use crate::search::Candidate;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_robot::ObjectCollider;
+use affgrasp_robot::{ContactTarget, ObjectCollider};
 use serde::Serialize;
 
 /// Why a candidate was rejected.
@@ -36,6 +38,9 @@ pub enum Rejection {
     PadPenetration,
     /// ε below [`PlannerParams::min_epsilon`].
     LowQuality,
+    /// The finger drives cannot hold [`PlannerParams::hold_margin`] times the object's weight in
+    /// one of the six gravity directions.
+    WeakHold,
     /// No arm configuration reaches the grasp without contact (with the arm in the search).
     ArmUnreachable,
     /// The caller's acceptance check turned it down (the pipeline: no collision-free motion).
@@ -57,6 +62,8 @@ pub struct RejectionCounts {
     pub pad_penetration: usize,
     /// ε below [`crate::PlannerParams::min_epsilon`].
     pub low_quality: usize,
+    /// The finger drives cannot hold the object's weight with the margin.
+    pub weak_hold: usize,
     /// No arm configuration reaches the grasp without contact.
     pub arm_unreachable: usize,
     /// Turned down by the caller's acceptance check (no collision-free motion).
@@ -72,6 +79,7 @@ impl RejectionCounts {
             Rejection::HandObjectCollision => self.hand_object_collision += 1,
             Rejection::PadPenetration => self.pad_penetration += 1,
             Rejection::LowQuality => self.low_quality += 1,
+            Rejection::WeakHold => self.weak_hold += 1,
             Rejection::ArmUnreachable => self.arm_unreachable += 1,
             Rejection::NotAccepted => self.not_accepted += 1,
         }
@@ -85,6 +93,7 @@ impl RejectionCounts {
             + self.hand_object_collision
             + self.pad_penetration
             + self.low_quality
+            + self.weak_hold
             + self.arm_unreachable
             + self.not_accepted
     }
@@ -100,6 +109,8 @@ pub(crate) struct Clearances {
     pub pads: f64,
     /// All hand links vs the table plane (reported).
     pub table: f64,
+    /// The fraction of the drives' limits holding the weight takes (`None`: no load given).
+    pub drive_load: Option<f64>,
 }
 
 /// Joint-limit slack: the fit clamps into the limits, so only rounding can exceed them.
@@ -154,5 +165,10 @@ pub(crate) fn validate(
         return Ok(Err(Rejection::PadPenetration));
     }
     let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
-    Ok(Ok(Clearances { approach_angle_deg, object, pads, table }))
+    let targets = candidate.triple.map(|i| ContactTarget { position: problem.points[i], normal: problem.normals[i] });
+    let drive_load = drive_load(problem, robot, fit, &targets)?;
+    if drive_load.is_some_and(|s| s * params.hold_margin > 1.0) {
+        return Ok(Err(Rejection::WeakHold));
+    }
+    Ok(Ok(Clearances { approach_angle_deg, object, pads, table, drive_load }))
 }

@@ -64,6 +64,15 @@ pub enum QualityError {
     /// The object mass is not a positive finite number.
     #[error("object mass must be positive and finite, got {0}")]
     InvalidMass(f64),
+    /// A drive names a contact that does not exist, or has a non-finite lever or a torque limit
+    /// that is not positive and finite.
+    #[error("drive {index}: it must load one of the {contacts} contacts with a finite lever and a torque limit > 0")]
+    InvalidDrive {
+        /// Index of the drive.
+        index: usize,
+        /// How many contacts there are.
+        contacts: usize,
+    },
     /// The gravity vector has a non-finite coordinate.
     #[error("the gravity vector has a non-finite coordinate")]
     NonFiniteGravity,

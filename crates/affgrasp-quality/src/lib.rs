@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 mod conic;
+mod drive_load;
 mod epsilon;
 mod error;
 mod grip_force;
@@ -12,6 +13,7 @@ mod wolfe;
 mod wrench;
 mod wrench_programs;
 
+pub use drive_load::{min_drive_load, DriveLoad};
 pub use epsilon::{
     epsilon_from_wrenches, epsilon_if_force_closure, ferrari_canny, is_force_closure, wrench_hull, HullFacet, WrenchHull,
     BOUNDARY_TOLERANCE, HULL_TOLERANCE,

@@ -114,6 +114,7 @@ pub struct Kr5Arm {
     arm_q: [usize; 6],
     hand_q: [usize; 7],
     limits: [(f64, f64); 6],
+    speeds: [f64; 6],
     palm_chain: Vec<ChainStep>,
     /// `None` when the model is not of the KR5's structure.
     closed_form: Option<ClosedFormKr5>,
@@ -136,11 +137,14 @@ impl Kr5Arm {
         };
         let mut arm_q = [0; 6];
         let mut limits = [(0.0, 0.0); 6];
+        let mut speeds = [0.0; 6];
         for (i, name) in ARM_JOINTS.iter().enumerate() {
             arm_q[i] = dof_of(name)?;
             let j = &model.joints()[model.joint_index(name)?];
             let l = j.limits.ok_or_else(|| structure(format!("{name} must be revolute with limits")))?;
             limits[i] = (l.lower, l.upper);
+            speeds[i] =
+                l.max_velocity.ok_or_else(|| structure(format!("{name} needs a velocity limit > 0 (the motion's timing uses it)")))?;
         }
         let mut hand_q = [0; 7];
         for (i, name) in HAND_JOINTS.iter().enumerate() {
@@ -164,7 +168,7 @@ impl Kr5Arm {
             palm_chain.push(ChainStep { origin: joint.origin, axis: joint.axis.into_inner(), arm_index });
         }
         let closed_form = ClosedFormKr5::from_chain(&palm_chain);
-        Ok(Kr5Arm { model, arm_q, hand_q, limits, palm_chain, closed_form, flange, palm })
+        Ok(Kr5Arm { model, arm_q, hand_q, limits, speeds, palm_chain, closed_form, flange, palm })
     }
 
     /// The underlying URDF model.
@@ -175,6 +179,12 @@ impl Kr5Arm {
     /// Limits (radians) of A1 … A6.
     pub fn arm_limits(&self) -> [(f64, f64); 6] {
         self.limits
+    }
+
+    /// Largest speed (rad/s) of A1 … A6, the URDF's `velocity` (the KR 5 sixx's specification in
+    /// the bundled model).
+    pub fn speed_limits(&self) -> [f64; 6] {
+        self.speeds
     }
 
     /// The model's independent joint vector for arm joints and hand joints.

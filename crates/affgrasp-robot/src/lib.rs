@@ -14,7 +14,7 @@ pub mod fingertip_ik;
 pub mod sdh;
 
 pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
-pub use sdh::{Finger, FingertipContact, HandJoints, Sdh};
+pub use sdh::{Finger, FingertipContact, FlexionLoad, HandJoints, Sdh};
 mod arm_scene;
 pub mod collision;
 pub mod kr5;

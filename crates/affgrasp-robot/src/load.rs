@@ -187,8 +187,8 @@ fn build_joint(robot: &str, j: &urdf_rs::Joint, parent: usize, child: usize) -> 
             if !(lower.is_finite() && upper.is_finite() && lower <= upper) {
                 return Err(RobotError::BadLimits { robot: robot.to_string(), joint: j.name.clone(), lower, upper });
             }
-            let v = j.limit.velocity;
-            Some(JointLimits { lower, upper, max_velocity: (v.is_finite() && v > 0.0).then_some(v) })
+            let positive = |v: f64| (v.is_finite() && v > 0.0).then_some(v);
+            Some(JointLimits { lower, upper, max_velocity: positive(j.limit.velocity), max_effort: positive(j.limit.effort) })
         }
         JointKind::Fixed | JointKind::Continuous => None,
     };

@@ -18,15 +18,18 @@ pub enum JointKind {
     Prismatic,
 }
 
-/// Position limits of a joint (radians or metres) and its velocity limit if the URDF gives one.
+/// Position limits of a joint (radians or metres) and its velocity and effort limits if the URDF
+/// gives them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointLimits {
     /// The least position (rad for revolute, m for prismatic joints).
     pub lower: f64,
     /// The greatest position, same unit; never below `lower`.
     pub upper: f64,
-    /// `None` where the URDF says 0 (our URDFs use 0 for "not specified by the reference").
+    /// Largest speed (rad/s or m/s); `None` where the URDF says 0 or nothing usable.
     pub max_velocity: Option<f64>,
+    /// Largest torque or force the drive gives (N·m or N); `None` where the URDF says 0.
+    pub max_effort: Option<f64>,
 }
 
 impl JointLimits {

@@ -73,6 +73,16 @@ pub struct FingertipContact {
     pub normal: Unit<Vector3<f64>>,
 }
 
+/// The load of one flexion drive: a force `f` (newtons, palm frame) at the finger's contact point
+/// needs the torque `lever · f` about the joint (N·m), which the drive gives up to `max_torque`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlexionLoad {
+    /// `axis × (contact − joint)`, palm frame (metres).
+    pub lever: Vector3<f64>,
+    /// The drive's largest torque (N·m, the URDF's `effort`); `None` where the URDF gives none.
+    pub max_torque: Option<f64>,
+}
+
 /// One finger's geometry, read from the URDF and checked to be planar: the knuckle turns about the
 /// palm z axis, both flexion joints turn about the knuckle's y axis, and the pad point lies in the
 /// knuckle's xz plane.
@@ -347,6 +357,22 @@ impl Sdh {
         std::array::from_fn(|i| {
             let s = self.fingers[i].state(joints.swivel, joints.flexion[i][0], joints.flexion[i][1]);
             FingertipContact { position: s.contact, normal: Unit::new_unchecked(s.normal) }
+        })
+    }
+
+    /// What each flexion drive must give to hold a force at its finger's contact point, in the
+    /// palm frame, per finger `[proximal, distal]` (closed-form kinematics, no limit checks).
+    /// The swivel is not among them: it turns about the palm axis and is loaded only by the
+    /// forces' components across the flexion planes, which the SDH's swivel gear holds.
+    pub fn flexion_loads(&self, joints: &HandJoints) -> [[FlexionLoad; 2]; 3] {
+        std::array::from_fn(|i| {
+            let finger = &self.fingers[i];
+            let s = finger.state(joints.swivel, joints.flexion[i][0], joints.flexion[i][1]);
+            let load = |origin: Point3<f64>, limits: &JointLimits| FlexionLoad {
+                lever: s.flexion_axis.cross(&(s.contact - origin)),
+                max_torque: limits.max_effort,
+            };
+            [load(s.proximal, &finger.limits[0]), load(s.distal, &finger.limits[1])]
         })
     }
 

@@ -81,3 +81,14 @@ fn ik_is_deterministic() {
     let b = arm.solve_ik(&target, &ArmIkOptions::default()).unwrap();
     assert_eq!(a, b);
 }
+
+/// The bundled URDF carries KUKA's specified axis speeds (375, 300, 375, 410, 410, 660 °/s),
+/// which the motion's timing reads.
+#[test]
+fn speed_limits_are_the_kr5_specification() {
+    let arm = Kr5Arm::new().unwrap();
+    let spec = [375.0_f64, 300.0, 375.0, 410.0, 410.0, 660.0];
+    for (got, deg) in arm.speed_limits().iter().zip(spec) {
+        assert!((got - deg.to_radians()).abs() < 1e-5, "{got} vs {deg}°/s");
+    }
+}

@@ -133,3 +133,38 @@ fn finger_two_not_mirroring_finger_one_is_a_structure_error() {
     let err = Sdh::from_model(model).unwrap_err();
     assert!(matches!(err, RobotError::Structure { ref reason, .. } if reason.contains("mirror")), "{err}");
 }
+
+/// The flexion loads are the Jacobian transpose: by virtual work the torque a force f at the
+/// contact needs about a joint is f · ∂p/∂q, compared here with finite differences of the
+/// contact point over random configurations; the limits are the URDF's efforts (SDH data).
+#[test]
+fn flexion_loads_are_the_contact_jacobian_transpose_with_the_sdh_torques() {
+    let sdh = Sdh::new().unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let h = 1e-6;
+    for _ in 0..50 {
+        let mut q = [0.0; 7];
+        q[0] = rng.random_range(0.0..FRAC_PI_2);
+        for v in q.iter_mut().skip(1) {
+            *v = rng.random_range(-1.2..1.2);
+        }
+        let joints = HandJoints::from_array(q);
+        let loads = sdh.flexion_loads(&joints);
+        let force = Vector3::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0));
+        for finger in Finger::ALL {
+            let i = finger.index();
+            for k in 0..2 {
+                let (mut plus, mut minus) = (q, q);
+                plus[1 + 2 * i + k] += h;
+                minus[1 + 2 * i + k] -= h;
+                let dp = (sdh.contacts(&HandJoints::from_array(plus))[i].position
+                    - sdh.contacts(&HandJoints::from_array(minus))[i].position)
+                    / (2.0 * h);
+                let torque = loads[i][k].lever.dot(&force);
+                assert!((torque - dp.dot(&force)).abs() < 1e-6, "{finger:?} joint {k}: {torque} vs {}", dp.dot(&force));
+                let expected = if k == 0 { 2.1 } else { 1.4 };
+                assert_eq!(loads[i][k].max_torque, Some(expected));
+            }
+        }
+    }
+}

@@ -106,6 +106,10 @@ pub(crate) fn build_hand(
                 placed[link] = Some((parent_body, parent_in_body * joint.transform(planned[joint_index])))
             }
             (JointKind::Revolute | JointKind::Continuous, Some(open_value)) => {
+                // The drive's torque limit is the URDF's effort (the SDH's data in the bundled model).
+                let max_torque = joint.limits.and_then(|l| l.max_effort).ok_or_else(|| SimError::UnsupportedModel {
+                    reason: format!("flexion joint `{}` has no effort limit (the motors need the drive's largest torque)", joint.name),
+                })?;
                 let pose = palm_pose * open_poses[link];
                 let align = align_x(&joint.axis);
                 // The drive's reflected rotor inertia: a rotational inertia about the joint axis
@@ -128,7 +132,7 @@ pub(crate) fn build_hand(
                     .contacts_enabled(false)
                     .motor_model(JointAxis::AngX, MotorModel::ForceBased)
                     .motor_position(JointAxis::AngX, open_value as f32, params.finger_stiffness as f32, params.finger_damping as f32)
-                    .motor_max_force(JointAxis::AngX, params.finger_max_torque as f32);
+                    .motor_max_force(JointAxis::AngX, max_torque as f32);
                 if let (JointKind::Revolute, Some(l)) = (joint.kind, joint.limits) {
                     builder = builder.limits(JointAxis::AngX, [l.lower as f32, l.upper as f32]);
                 }

@@ -1,7 +1,8 @@
 //! Physics check of a planned grasp (issue #7): does the grasp hold the object?
 //!
 //! [`settle`] builds a rapier world with the object as a dynamic body (a coarse VHACD convex
-//! decomposition of its mesh, mass from [`SettleParams::density`]) and the Schunk SDH as a
+//! decomposition of its mesh, mass from [`SettleParams::density`] or [`SettleParams::mass_kg`],
+//! the same as [`object_mass`] reports) and the Schunk SDH as a
 //! kinematic palm at the planned pose T with motorised revolute finger joints along the URDF
 //! axes. The fingers start open, close along the planned configuration with gravity off and
 //! squeeze with bounded torque; then gravity acts along ±x, ±y, ±z in turn and the palm shakes.
@@ -27,6 +28,7 @@ mod settle;
 mod table;
 
 pub use error::SimError;
+pub use object::{object_mass, ObjectMass};
 pub use params::SettleParams;
 pub use report::{LiftResult, LinkPose, PhaseResult, SettleReport, SimFrame};
 pub use settle::settle;

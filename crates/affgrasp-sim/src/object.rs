@@ -3,6 +3,7 @@
 use crate::{SettleParams, SimError};
 use affgrasp_geometry::parry_bridge::point_to_parry;
 use affgrasp_geometry::TriMesh;
+use nalgebra::Point3;
 use parry3d::shape::SharedShape;
 use parry3d::transformation::vhacd::VHACDParameters;
 use parry3d::transformation::voxelization::FillMode;
@@ -16,6 +17,53 @@ pub(crate) struct ObjectShape {
     pub parts: usize,
     /// Summed volume of the parts (m³); overlapping parts count twice, as in rapier's mass.
     pub volume: f64,
+}
+
+impl ObjectShape {
+    /// The uniform density that gives the object its mass: [`SettleParams::mass_kg`] over the
+    /// parts' volume where it is set, else [`SettleParams::density`].
+    pub fn density(&self, params: &SettleParams) -> f64 {
+        params.mass_kg.map_or(params.density, |m| m / self.volume)
+    }
+
+    /// Mass, centre of mass and inertia of the parts at [`Self::density`].
+    pub fn mass(&self, params: &SettleParams) -> ObjectMass {
+        let density = self.density(params);
+        let properties = self.shape.mass_properties(density as f32);
+        let com = properties.local_com;
+        let inertia = properties.reconstruct_inertia_matrix();
+        ObjectMass {
+            mass_kg: f64::from(properties.mass()),
+            center_of_mass: Point3::new(f64::from(com.x), f64::from(com.y), f64::from(com.z)),
+            inertia_kg_m2: std::array::from_fn(|r| std::array::from_fn(|c| f64::from(inertia.col(c)[r]))),
+            volume_m3: self.volume,
+            density_kg_m3: density,
+        }
+    }
+}
+
+/// The object's mass properties as the physics check simulates them: uniform density over the
+/// convex decomposition of its mesh (object frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObjectMass {
+    /// Mass (kg).
+    pub mass_kg: f64,
+    /// Centre of mass (object frame, metres).
+    pub center_of_mass: Point3<f64>,
+    /// Inertia tensor about the centre of mass, object-frame axes (kg·m², row-major).
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// Volume of the convex parts (m³).
+    pub volume_m3: f64,
+    /// The density used (kg/m³): [`SettleParams::density`], or the mass override over the volume.
+    pub density_kg_m3: f64,
+}
+
+/// The object's mass, centre of mass and inertia as [`crate::settle`] and
+/// [`crate::settle_on_table`] simulate them (the same decomposition and density), so that a
+/// planner can check a grasp against the load the physics check will put on it.
+pub fn object_mass(mesh: &TriMesh, params: &SettleParams) -> Result<ObjectMass, SimError> {
+    params.validate()?;
+    Ok(decompose(mesh, params)?.mass(params))
 }
 
 /// Decomposes `mesh` with VHACD at `params.decomposition_resolution` voxels along its longest

@@ -10,11 +10,15 @@ use serde::Serialize;
 /// takes well under 0.5 s in release.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SettleParams {
-    /// Object density over the volume of its convex decomposition (kg/m³). 500: the hulls fill
-    /// the cavities of mugs, pans and glasses, so a solid material's density (plastic ≈ 1000,
-    /// ceramic ≈ 2300) would make those objects several times too heavy; with 500 the generated
-    /// mug weighs about 0.15 kg.
+    /// Object density over the volume of its convex decomposition (kg/m³). 1000, water's: the
+    /// hulls fill the cavities, so a container's hull volume is that of the container full, and
+    /// the containers here are grasped to pour (full); solid tools of plastic and wood handles
+    /// are near it too. `docs/sim.md` compares the masses it gives with the published masses of
+    /// the YCB objects and measures the hold rate at half and twice this density.
     pub density: f64,
+    /// The object's mass (kg), overriding `density` (which becomes the mass over the parts'
+    /// volume); `None`: from `density`.
+    pub mass_kg: Option<f64>,
     /// Coulomb friction coefficient of every hand–object contact; 0.5, the μ the quality crate
     /// uses for ε, so the simulation checks the grasp the planner scored.
     pub friction: f64,
@@ -27,7 +31,8 @@ pub struct SettleParams {
     /// so every finger reaches its planned values at the same instant and at zero speed.
     pub close_s: f64,
     /// Squeeze (s): the flexion targets then move `squeeze_rad` past the planned values, so the
-    /// pads press with the torque the motors can give (bounded by `finger_max_torque`).
+    /// pads press with the torque the motors can give (bounded by each joint's effort in the
+    /// hand's URDF: the SDH's 2.1 N·m proximal and 1.4 N·m distal in the bundled model).
     pub squeeze_s: f64,
     /// How far past the planned flexion the motors aim (rad).
     pub squeeze_rad: f64,
@@ -51,8 +56,6 @@ pub struct SettleParams {
     pub finger_stiffness: f64,
     /// Flexion motor damping (N·m·s/rad), force-based.
     pub finger_damping: f64,
-    /// Largest torque a flexion motor gives (N·m); this bounds the squeeze.
-    pub finger_max_torque: f64,
     /// Reflected rotor inertia of each flexion drive (kg·m²), added to the link's inertia about
     /// its joint axis. Geared finger drives have one of the order of 10⁻³ kg·m² (a rotor of
     /// ~10⁻⁷ kg·m² times a gear ratio of ~100 squared), several times the links' own inertia; it
@@ -97,7 +100,8 @@ pub struct SettleParams {
 impl Default for SettleParams {
     fn default() -> Self {
         SettleParams {
-            density: 500.0,
+            density: 1000.0,
+            mass_kg: None,
             friction: 0.5,
             timestep_s: 1.0 / 400.0,
             solver_iterations: 8,
@@ -113,7 +117,6 @@ impl Default for SettleParams {
             shake_s: 0.5,
             finger_stiffness: 20.0,
             finger_damping: 0.5,
-            finger_max_torque: 2.0,
             joint_armature: 3.0e-3,
             max_drift_m: 0.02,
             max_rotation_deg: 15.0,
@@ -150,7 +153,6 @@ impl SettleParams {
             ("shake_s", self.shake_s),
             ("finger_stiffness", self.finger_stiffness),
             ("finger_damping", self.finger_damping),
-            ("finger_max_torque", self.finger_max_torque),
             ("joint_armature", self.joint_armature),
             ("max_drift_m", self.max_drift_m),
             ("max_rotation_deg", self.max_rotation_deg),
@@ -167,6 +169,11 @@ impl SettleParams {
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
                 return Err(invalid(name, format!("must be finite and > 0, got {value}")));
+            }
+        }
+        if let Some(m) = self.mass_kg {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(invalid("mass_kg", format!("must be finite and > 0, got {m}")));
             }
         }
         if !(self.squeeze_rad.is_finite() && self.squeeze_rad >= 0.0) {

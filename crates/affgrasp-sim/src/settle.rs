@@ -61,7 +61,7 @@ pub(crate) fn simulate(
     let object_filter = if table.is_some() { HAND_GROUP | TABLE_GROUP } else { HAND_GROUP };
     let object_collider = world.insert_collider(
         ColliderBuilder::new(object_shape.shape.clone())
-            .density(params.density as f32)
+            .density(object_shape.density(params) as f32)
             .friction(params.friction as f32)
             .restitution(0.0)
             .collision_groups(InteractionGroups::new(OBJECT_GROUP, object_filter, InteractionTestMode::And)),
@@ -73,7 +73,7 @@ pub(crate) fn simulate(
     // With a table the hand waits at the pre-grasp pose; the approach brings it to T.
     let start_pose = table.map_or(*palm_pose, |t| t.pregrasp_palm_pose);
     let hand = build_hand(&mut world, sdh, &start_pose, joints, params)?;
-    let object_mass_kg = object_shape.volume * params.density;
+    let object_mass_kg = object_shape.volume * object_shape.density(params);
 
     let frame_every = ((params.frame_interval_s / dt).round() as usize).max(1);
     let mut frames = vec![frame(&world, &hand, object, 0.0)];

@@ -36,6 +36,14 @@ pub struct Args {
     /// turn about z in degrees, e.g. `0.55,0.1,30`; default: the workcell's spot (0.55, 0, 0°).
     #[arg(long, value_name = "X,Y,YAW", value_parser = parse_object_pose, allow_hyphen_values = true)]
     object_pose: Option<ObjectPlacement>,
+    /// The object's mass in kg (default: its density over its volume); the grasp must hold it
+    /// with the SDH's finger torques, and the physics check simulates it.
+    #[arg(long, value_name = "KG", conflicts_with = "density")]
+    mass: Option<f64>,
+    /// The object's density in kg/m³ over the volume of its convex decomposition (default 1000,
+    /// see docs/sim.md).
+    #[arg(long, value_name = "KG_PER_M3")]
+    density: Option<f64>,
     /// Print one JSON document (see docs/grasp-json.md).
     #[arg(long)]
     json: bool,
@@ -53,10 +61,16 @@ fn parse_object_pose(text: &str) -> Result<ObjectPlacement, String> {
 
 pub fn run(a: Args) -> Result<(), CliError> {
     let started = Instant::now();
-    let pipeline = match &a.weights {
+    let mut pipeline = match &a.weights {
         Some(dir) => Pipeline::load(dir)?,
         None => Pipeline::bundled()?,
     };
+    if a.mass.is_some() || a.density.is_some() {
+        let mut config = pipeline.config().clone();
+        config.settle.mass_kg = a.mass;
+        config.settle.density = a.density.unwrap_or(config.settle.density);
+        pipeline.set_config(config)?;
+    }
     let load_s = started.elapsed().as_secs_f64();
     let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::full(a.seed) };
     let request = GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref(), placement: a.object_pose };
@@ -80,14 +94,18 @@ fn print_summary(r: &GraspReport) -> Result<(), CliError> {
     let f = |v: Option<f64>, digits: usize| v.map_or("–".to_string(), |x| format!("{x:.digits$}"));
     say!("class {} (p = {:.2}), orientation bin {} ({:.1}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
     say!("O_t: {} of {} planner points allowed ({} afford {})", r.allowed_points, r.planner_points, r.afforded_points, r.task);
+    if let Some(load) = &r.load {
+        say!("object: {:.3} kg ({:.0} kg/m³ over {:.0} cm³)", load.mass_kg, load.density_kg_m3, load.volume_m3 * 1e6);
+    }
     match &r.settle {
         Some(s) if r.found => {
             let yes_no = |b: Option<bool>| b.map_or("–", |x| if x { "true" } else { "false" });
             say!(
-                "grasp: ε = {}, approach error {}°, contacts in O_t: {}",
+                "grasp: ε = {}, approach error {}°, contacts in O_t: {}, finger torque to hold the weight: {} % of the limits",
                 f(r.epsilon, 4),
                 f(r.approach_error_deg, 1),
-                yes_no(r.contacts_in_allowed_region)
+                yes_no(r.contacts_in_allowed_region),
+                f(r.grasp.as_ref().and_then(|g| g.drive_load).map(|s| s * 100.0), 0)
             );
             let arm = &r.arm;
             match (&arm.ik_branch, arm.duration_s) {

@@ -13,7 +13,7 @@ use affgrasp_robot::HandJoints;
 use affgrasp_robot::ObjectPlacement;
 use detection::{Classification, Detection, ScoresOf};
 use input::{Object, ViewRequest};
-use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
+use pyo3::exceptions::{PyFileNotFoundError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use result::{GraspResult, SettleResult};
 use std::collections::BTreeMap;
@@ -150,7 +150,7 @@ impl Pipeline {
     /// not afford the task, or no grasp found, is a result with `found == False` and a `reason`.
     /// `log` writes the run as an MCAP file (creating its folder). The object and the other
     /// options as for `detect`.
-    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None))]
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None, mass=None, density=None))]
     #[allow(clippy::too_many_arguments)]
     fn plan(
         &self,
@@ -163,14 +163,21 @@ impl Pipeline {
         view_seed: u64,
         log: Option<PathBuf>,
         object_pose: Option<(f64, f64, f64)>,
+        mass: Option<f64>,
+        density: Option<f64>,
     ) -> PyResult<GraspResult> {
-        let options = RunOptions { view: ViewRequest { seed, partial, view_seed }, log, placement: placement(object_pose) };
+        let options = RunOptions {
+            view: ViewRequest { seed, partial, view_seed },
+            log,
+            placement: placement(object_pose),
+            load: LoadOverride { mass, density },
+        };
         self.run(py, mesh_or_points, task, normals, options, Physics::No)
     }
 
     /// `plan`, then the rapier settling check of the grasp when one was found (`settle`); the
     /// same arguments.
-    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None))]
+    #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None, mass=None, density=None))]
     #[allow(clippy::too_many_arguments)]
     fn grasp(
         &self,
@@ -183,8 +190,15 @@ impl Pipeline {
         view_seed: u64,
         log: Option<PathBuf>,
         object_pose: Option<(f64, f64, f64)>,
+        mass: Option<f64>,
+        density: Option<f64>,
     ) -> PyResult<GraspResult> {
-        let options = RunOptions { view: ViewRequest { seed, partial, view_seed }, log, placement: placement(object_pose) };
+        let options = RunOptions {
+            view: ViewRequest { seed, partial, view_seed },
+            log,
+            placement: placement(object_pose),
+            load: LoadOverride { mass, density },
+        };
         self.run(py, mesh_or_points, task, normals, options, Physics::Settle)
     }
 
@@ -194,11 +208,18 @@ impl Pipeline {
     }
 }
 
-/// How `plan` and `grasp` see the object, where it rests, and where the log goes.
+/// How `plan` and `grasp` see the object, where it rests, its mass, and where the log goes.
 struct RunOptions {
     view: ViewRequest,
     log: Option<PathBuf>,
     placement: Option<ObjectPlacement>,
+    load: LoadOverride,
+}
+
+/// `mass=` (kg) or `density=` (kg/m³) instead of the pipeline's default density.
+struct LoadOverride {
+    mass: Option<f64>,
+    density: Option<f64>,
 }
 
 /// `object_pose=(x, y, yaw_deg)` as a placement on the table.
@@ -218,20 +239,33 @@ impl Pipeline {
     ) -> PyResult<GraspResult> {
         let task = task_of(task)?;
         let object = Object::from_py(mesh_or_points, normals)?;
-        let RunOptions { view, log, placement } = options;
+        let RunOptions { view, log, placement, load } = options;
+        let pipeline = match load {
+            LoadOverride { mass: None, density: None } => None,
+            LoadOverride { mass: Some(_), density: Some(_) } => {
+                return Err(PyValueError::new_err("give the object's mass or its density, not both"))
+            }
+            LoadOverride { mass, density } => {
+                let mut config = self.inner.config().clone();
+                config.settle.mass_kg = mass;
+                config.settle.density = density.unwrap_or(config.settle.density);
+                Some(self.inner.with_config(config).py_err()?)
+            }
+        };
+        let inner = pipeline.as_ref().unwrap_or(&self.inner);
         py.detach(|| {
             let started = Instant::now();
-            let mut observation = object.observe(view, self.inner.config().shell_voxel)?;
+            let mut observation = object.observe(view, inner.config().shell_voxel)?;
             observation.placement = placement;
             let observe_s = started.elapsed().as_secs_f64();
             let run = match physics {
-                Physics::No => self.inner.plan(&observation, task, view.seed),
-                Physics::Settle => self.inner.grasp(&observation, task, view.seed),
+                Physics::No => inner.plan(&observation, task, view.seed),
+                Physics::Settle => inner.grasp(&observation, task, view.seed),
             }
             .py_err()?;
             let clock = Instant::now();
             if let Some(path) = &log {
-                self.inner.write_log(path, &observation, &run).py_err()?;
+                inner.write_log(path, &observation, &run).py_err()?;
             }
             let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
             let request = GraspRequest { input: object.path(), task, view: view.view(), seed: view.seed, log: log.as_deref(), placement };

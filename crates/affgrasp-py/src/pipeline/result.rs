@@ -90,6 +90,28 @@ impl GraspResult {
         self.report.affordance_threshold
     }
 
+    /// The object's mass in kg as the grasp was checked against it and the physics check
+    /// simulates it (density over the convex decomposition's volume, or the `mass` given); None
+    /// when the class does not afford the task.
+    #[getter]
+    fn mass_kg(&self) -> Option<f64> {
+        self.report.load.as_ref().map(|l| l.mass_kg)
+    }
+
+    /// The object's centre of mass (x, y, z metres, object frame), None as for `mass_kg`.
+    #[getter]
+    fn center_of_mass(&self) -> Option<(f64, f64, f64)> {
+        self.report.load.as_ref().map(|l| (l.center_of_mass_m[0], l.center_of_mass_m[1], l.center_of_mass_m[2]))
+    }
+
+    /// The largest fraction of the SDH's finger torque limits that holding the object's weight
+    /// takes over the six gravity directions (at most 1 / the planner's margin 1.5); None without
+    /// a grasp.
+    #[getter]
+    fn drive_load(&self) -> Option<f64> {
+        self.report.grasp.as_ref().and_then(|g| g.drive_load)
+    }
+
     /// The grasp's Ferrari–Canny ε (> 0: force closure), None without a grasp.
     #[getter]
     fn epsilon(&self) -> Option<f64> {
