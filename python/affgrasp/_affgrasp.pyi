@@ -496,7 +496,8 @@ class GraspResult:
     @property
     def drive_load(self) -> float | None:
         """The largest fraction of the SDH's finger torque limits that holding the object's
-        weight takes over the six gravity directions (≤ 1 / 1.5); None without a grasp."""
+        weight takes while the arm lifts and carries it (≤ 1: the planner's hold check); None
+        without a grasp."""
     @property
     def object_pose(self) -> tuple[float, float, float]:
         """Where the object rests on the table: (x m, y m, yaw degrees) in the robot's base frame."""

@@ -37,6 +37,22 @@ def test_bench_grasp_without_objects_reports_no_rates_and_writes_its_files(tmp_p
     assert "None were run" in (tmp_path / "out" / "report.md").read_text()
 
 
+STAGES = {"detection", "constraint", "search", "reach", "closing", "lift", "shake", "task", "held"}
+
+
+def test_bench_grasp_failure_taxonomy_places_every_run_at_one_stage(tmp_path):
+    report = affgrasp.bench_grasp(meshes=tmp_path / "no_meshes", instances=1, arm_ablation=False, out=tmp_path / "out")
+    generated = report["summary"]["generated"]
+    table = generated["failures"]
+    assert len(table) == 10, "one row per class"
+    for row in table.values():
+        assert set(row) == STAGES
+        assert sum(row.values()) == 1, "one constrained run per class, counted once"
+    held = sum(row["held"] for row in table.values())
+    assert held == round(generated["constrained"]["held_with_task"] * generated["constrained"]["runs"])
+    assert "Where the constrained runs stopped" in (tmp_path / "out" / "report.md").read_text()
+
+
 def test_evaluate_needs_all_four_networks_and_names_the_missing_one(tmp_path):
     with pytest.raises(FileNotFoundError, match="aff_cnn.json"):
         affgrasp.evaluate(tmp_path)

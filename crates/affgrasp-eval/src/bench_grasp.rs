@@ -8,6 +8,7 @@
 //! truth ([`TaskVerdict`]: the meshes' per-vertex labels and manifest bins, the generator's part
 //! labels), never from the pipeline's detections.
 
+use crate::failure_stage::{failure_table, FailureTable};
 use crate::real_meshes::{read_manifest, ManifestEntry};
 use crate::report::{create_dir, write_file};
 use crate::scenes::{labelled_samples, LabelledSamples};
@@ -28,7 +29,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspBenchSummary`] (bumped on any change of its keys or their meaning).
-pub const GRASP_BENCH_REPORT_VERSION: u32 = 2;
+pub const GRASP_BENCH_REPORT_VERSION: u32 = 3;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,11 +44,25 @@ pub struct GraspBenchConfig {
     pub seed: u64,
     /// Also run everything with the arm checked only at the end (the ablation).
     pub arm_ablation: bool,
+    /// The physics check's friction coefficient (`None`: the pipeline's, 0.5); the planner keeps
+    /// scoring with its own μ (a sensitivity run: the world's friction differs from the model's).
+    pub friction: Option<f64>,
+    /// Scales the object density of the planner's hold check and of the physics check (1: the
+    /// pipeline's).
+    pub density_scale: f64,
 }
 
 impl Default for GraspBenchConfig {
     fn default() -> Self {
-        GraspBenchConfig { meshes: PathBuf::from("../shared/meshes"), seeds: 4, instances: 5, seed: 0, arm_ablation: true }
+        GraspBenchConfig {
+            meshes: PathBuf::from("../shared/meshes"),
+            seeds: 4,
+            instances: 5,
+            seed: 0,
+            arm_ablation: true,
+            friction: None,
+            density_scale: 1.0,
+        }
     }
 }
 
@@ -156,6 +171,8 @@ pub struct RealMeshSummary {
     pub arm_in_search: ArmRates,
     /// The ablation: the arm checked only at the end (`None` when not run).
     pub arm_at_end: Option<ArmRates>,
+    /// Where the runs with the arm in the search stopped, per true class.
+    pub failures: FailureTable,
 }
 
 /// The generated objects in numbers.
@@ -169,6 +186,8 @@ pub struct GeneratedSummary {
     pub unconstrained: ArmRates,
     /// With the task constraints and the arm checked only at the end (`None` when not run).
     pub arm_at_end: Option<ArmRates>,
+    /// Where the constrained runs with the arm in the search stopped, per class.
+    pub failures: FailureTable,
 }
 
 /// The headline numbers (`bench-grasp --json`).
@@ -229,7 +248,12 @@ struct Designs {
 }
 
 impl Designs {
-    fn new(pipeline: &Pipeline, ablation: bool) -> Result<Self, EvalError> {
+    fn new(pipeline: &Pipeline, config: &GraspBenchConfig) -> Result<Self, EvalError> {
+        let mut shipped = pipeline.config().clone();
+        shipped.settle.friction = config.friction.unwrap_or(shipped.settle.friction);
+        shipped.settle.density *= config.density_scale;
+        let pipeline = &pipeline.with_config(shipped)?;
+        let ablation = config.arm_ablation;
         let mut at_end = pipeline.config().clone();
         at_end.planner.arm_check = ArmCheck::AtEnd;
         let mut unconstrained = pipeline.config().clone();
@@ -261,7 +285,7 @@ fn random_yaw(seed: u64, stream: u64) -> f64 {
 
 /// Runs the benchmark (see the module documentation).
 pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<GraspBenchReport, EvalError> {
-    let designs = Designs::new(pipeline, config.arm_ablation)?;
+    let designs = Designs::new(pipeline, config)?;
     let real = real_meshes(&designs, config, progress)?;
     let generated = generated(&designs, config, progress)?;
     let shipped = |r: &&RealMeshGrasp| r.run.arm_check == ArmCheck::InSearch;
@@ -275,6 +299,7 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
         grasped_and_held_rate: rate(held, in_search.len()),
         arm_in_search: ArmRates::of(in_search.iter().copied()),
         arm_at_end: config.arm_ablation.then(|| ArmRates::of(real.iter().filter(|r| !shipped(r)).map(|r| &r.run))),
+        failures: failure_table(in_search.iter().copied()),
     };
     let select =
         |constrained: bool, check: ArmCheck| generated.iter().filter(move |g| g.constrained == constrained && g.run.arm_check == check);
@@ -283,6 +308,7 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
         constrained: ArmRates::of(select(true, ArmCheck::InSearch).map(|g| &g.run)),
         unconstrained: ArmRates::of(select(false, ArmCheck::InSearch).map(|g| &g.run)),
         arm_at_end: config.arm_ablation.then(|| ArmRates::of(select(true, ArmCheck::AtEnd).map(|g| &g.run))),
+        failures: failure_table(select(true, ArmCheck::InSearch).map(|g| &g.run)),
     };
     Ok(GraspBenchReport {
         summary: GraspBenchSummary { version: GRASP_BENCH_REPORT_VERSION, real_meshes: real_summary, generated: gen_summary },
@@ -293,11 +319,13 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
             instances: config.instances,
             seed: config.seed,
             command: format!(
-                "cargo run --release -- bench-grasp --seeds {} --instances {} --seed {}{}",
+                "cargo run --release -- bench-grasp --seeds {} --instances {} --seed {}{}{}{}",
                 config.seeds,
                 config.instances,
                 config.seed,
-                if config.arm_ablation { "" } else { " --no-arm-ablation" }
+                if config.arm_ablation { "" } else { " --no-arm-ablation" },
+                config.friction.map_or(String::new(), |m| format!(" --friction {m}")),
+                if config.density_scale == 1.0 { String::new() } else { format!(" --density-scale {}", config.density_scale) }
             ),
         },
     })

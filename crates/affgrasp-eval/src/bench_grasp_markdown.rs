@@ -2,6 +2,7 @@
 //! and the generated objects' rates per class.
 
 use crate::bench_grasp::{ArmRates, BenchGrasp, GraspBenchReport};
+use crate::failure_stage::{FailureStage, FailureTable};
 use crate::stats::fixed;
 use affgrasp_planner::ArmCheck;
 use std::collections::BTreeMap;
@@ -34,6 +35,25 @@ fn yes(v: bool) -> &'static str {
     } else {
         "no"
     }
+}
+
+/// The failure taxonomy: per class, how many runs stopped at each stage.
+fn failure_rows(table: &FailureTable) -> String {
+    let mut md = String::from("| class |");
+    for stage in FailureStage::ALL {
+        md += &format!(" {} |", stage.name());
+    }
+    md += "\n|---|";
+    md += &"---|".repeat(FailureStage::ALL.len());
+    md += "\n";
+    for (class, row) in table {
+        md += &format!("| {} |", class.name());
+        for stage in FailureStage::ALL {
+            md += &format!(" {} |", row.get(&stage).copied().unwrap_or(0));
+        }
+        md += "\n";
+    }
+    md
 }
 
 /// One real-mesh run as a table row.
@@ -72,6 +92,8 @@ pub(crate) fn markdown(report: &GraspBenchReport) -> String {
         if let Some(e) = &r.arm_at_end {
             md += &rates_row("arm checked at the end (before #16)", e);
         }
+        md += "\nWhere the runs stopped (arm in the search; the first stage that failed, `held`: held through the whole protocol with the task respected):\n\n";
+        md += &failure_rows(&r.failures);
         md += "\n| mesh | task | seed | yaw ° | class found | grasp | IK branch | tilt ° | lifted | held | task respected | total s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for row in report.real_meshes.iter().filter(|m| m.run.arm_check == ArmCheck::InSearch) {
             md += &run_row(&row.run, row.run.report.arm.object_pose.yaw_deg);
@@ -89,6 +111,8 @@ pub(crate) fn markdown(report: &GraspBenchReport) -> String {
         md += &rates_row("constrained, arm checked at the end", e);
     }
     md += &rates_row("unconstrained, arm in the search", &g.unconstrained);
+    md += "\nWhere the constrained runs stopped (arm in the search):\n\n";
+    md += &failure_rows(&g.failures);
     md += "\nPer class (constrained, arm in the search): found / lifted with the task respected.\n\n| class | objects | found | lifted, task respected |\n|---|---|---|---|\n";
     let mut per_class: BTreeMap<&str, Vec<&BenchGrasp>> = BTreeMap::new();
     for row in report.generated.iter().filter(|r| r.constrained && r.run.arm_check == ArmCheck::InSearch) {

@@ -7,6 +7,7 @@
 //!   with the true constraints, and the Fig. 19 ablations.
 //! * [`run_grasp_benchmark`] → [`GraspBenchReport`]: the whole pipeline with the physics check on
 //!   real meshes and on generated objects, with and without the task constraints.
+//! * [`FailureStage`]: where a grasping-benchmark run fell short (the failure taxonomy).
 //! * [`TaskVerdict`]: the one rule by which every benchmark judges "task respected".
 //! * The parts: [`affordance`], [`classification`], [`real_meshes`], [`windows`], [`metrics`],
 //!   [`plots`], [`scenes`].
@@ -19,6 +20,7 @@ pub mod classification;
 mod error;
 mod evaluation;
 mod evaluation_markdown;
+mod failure_stage;
 pub mod metrics;
 pub mod plots;
 mod progress;
@@ -41,6 +43,7 @@ pub use evaluation::{
     run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings, EvalSummary, WindowSection,
     WindowsSection, EVAL_REPORT_VERSION,
 };
+pub use failure_stage::{failure_table, FailureStage, FailureTable};
 pub use progress::{NoProgress, Progress};
 pub use report::Report;
 pub use task_respected::TaskVerdict;

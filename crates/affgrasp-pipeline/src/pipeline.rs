@@ -123,6 +123,12 @@ impl GraspRun {
         match &self.plan {
             None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
             Some(p) => match (&p.outcome, &self.motion) {
+                (PlanOutcome::AllCandidatesRejected { rejections }, _) if rejections.weak_hold > 0 => format!(
+                    "all candidates rejected; {} of {} because the SDH's fingers cannot hold the object's {:.2} kg while it is lifted and carried",
+                    rejections.weak_hold,
+                    rejections.total(),
+                    self.load.map_or(f64::NAN, |l| l.mass_kg)
+                ),
                 (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
                     format!("all candidates rejected; the last: {f}")
                 }

@@ -121,7 +121,7 @@ pub struct GraspPose {
     /// O(γ*) of Eq. 5.
     pub objective: f64,
     /// The largest fraction of the finger drives' torque limits that holding the object's weight
-    /// takes over the six gravity directions (at most 1 / the planner's `hold_margin`).
+    /// takes while the arm lifts and carries it (at most 1: the planner's hold check).
     pub drive_load: Option<f64>,
 }
 

@@ -1,16 +1,15 @@
 //! The mass-aware check (issue #17): can the SDH's finger drives hold the object's weight at
-//! its true centre of mass, in every direction the physics check and a carrying arm turn
-//! gravity to relative to the hand, with a margin?
+//! its true centre of mass while the arm lifts and carries it?
 //!
 //! Ferrari–Canny ε is unit-free: it neither knows the object's mass nor where its centre of mass
-//! lies, nor how strong the fingers are. For each of the six directions ±x, ±y, ±z of the object
-//! frame (the world's axes up to the placement's turn about z, the directions of the physics
-//! check's holds), [`affgrasp_quality::min_drive_load`] finds the least fraction of the flexion
-//! drives' torque limits (the URDF's efforts: the SDH's 2.1 N·m proximal, 1.4 N·m distal) with
-//! which contact forces in the friction cones balance the weight. The grasp's drive load is the
-//! largest of the six; the search accepts a grasp when the load times
-//! [`crate::PlannerParams::hold_margin`] stays within the limits (the program is homogeneous:
-//! k times the weight needs k times the torques).
+//! lies, nor how strong the fingers are. The hand must hold m·(g − a) for every acceleration a of
+//! the lift and the carry, |a| up to [`crate::PlannerParams::hold_acceleration_g`] along any of
+//! the world's axes (the object frame's, up to the placement's turn about z): six loads, gravity
+//! along −z plus or minus a along x, y and z. For each, [`affgrasp_quality::min_drive_load`]
+//! finds the least fraction of the flexion drives' torque limits (the URDF's efforts: the SDH's
+//! 2.1 N·m proximal, 1.4 N·m distal) with which contact forces in the friction cones balance it.
+//! The grasp's drive load is the largest of the six; the search accepts a grasp whose load is at
+//! most 1.
 
 use crate::{GraspProblem, PlannerError, PlannerRobot};
 use affgrasp_quality::{min_drive_load, Contact, DriveLoad, GripForceParams};
@@ -42,14 +41,15 @@ impl ObjectLoad {
     }
 }
 
-/// The largest fraction of the drives' limits the grasp needs to hold the object's weight over
-/// the six gravity directions (`f64::INFINITY` where the contacts cannot balance one of them);
-/// `None` when the problem has no load.
+/// The largest fraction of the drives' limits the grasp needs over the six loads of lifting and
+/// carrying with accelerations up to `acceleration_g` (in g) (`f64::INFINITY` where the contacts
+/// cannot balance one of them); `None` when the problem has no load.
 pub(crate) fn drive_load(
     problem: &GraspProblem,
     robot: &PlannerRobot,
     fit: &HandFit,
     targets: &[ContactTarget; 3],
+    acceleration_g: f64,
 ) -> Result<Option<f64>, PlannerError> {
     let Some(load) = problem.load else { return Ok(None) };
     let contacts: Vec<Contact> = targets.iter().map(|t| Contact { position: t.position, outward_normal: t.normal.into_inner() }).collect();
@@ -67,8 +67,8 @@ pub(crate) fn drive_load(
     let mut worst: f64 = 0.0;
     for axis in 0..3 {
         for sign in [-1.0, 1.0] {
-            let mut gravity = Vector3::zeros();
-            gravity[axis] = sign * GRAVITY;
+            let mut gravity = Vector3::new(0.0, 0.0, -GRAVITY);
+            gravity[axis] -= sign * acceleration_g * GRAVITY;
             let params = GripForceParams { friction: problem.quality.friction, mass: load.mass_kg, gravity, center: load.center_of_mass };
             match min_drive_load(&contacts, &drives, &params)? {
                 Some(s) => worst = worst.max(s),

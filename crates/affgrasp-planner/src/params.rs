@@ -76,11 +76,12 @@ pub struct PlannerParams {
     /// the top-down pinch of a tool lying flat.
     pub approach_tilt_steps: usize,
     /// With the object's weight given ([`crate::GraspProblem::with_load`]): a grasp is accepted
-    /// only when its finger drives hold this many times the weight in each of the six gravity
-    /// directions within their torque limits (`docs/planner.md`, issue #17). 1.5: the weight
-    /// plus half of it again for the accelerations of lifting and carrying, and for the physics
-    /// check's squeeze, which does not share the load among the fingers as the optimum does.
-    pub hold_margin: f64,
+    /// only when its finger drives, within their torque limits, hold the object against gravity
+    /// plus or minus an acceleration of this many g along each axis (lifting and carrying;
+    /// `docs/planner.md`, issue #17). 0.5: the vertical load then reaches 1.5 times the weight,
+    /// a margin also for the physics check's squeeze, which does not share the load among the
+    /// fingers as the optimum does.
+    pub hold_acceleration_g: f64,
     /// Validated grasps the caller's acceptance check (the pipeline's motion planner) may turn
     /// down before the run gives up: each costs a motion-planning attempt.
     pub max_acceptance_attempts: usize,
@@ -112,7 +113,7 @@ impl Default for PlannerParams {
             pregrasp_retreat_m: 0.10,
             approach_tilt_steps: 2,
             max_acceptance_attempts: 4,
-            hold_margin: 1.5,
+            hold_acceleration_g: 0.5,
             seed: 0,
         }
     }
@@ -132,7 +133,7 @@ impl PlannerParams {
             ("min_epsilon", self.min_epsilon),
             ("arm_penalty", self.arm_penalty),
             ("pregrasp_retreat_m", self.pregrasp_retreat_m),
-            ("hold_margin", self.hold_margin),
+            ("hold_acceleration_g", self.hold_acceleration_g),
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {

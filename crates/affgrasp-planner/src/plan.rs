@@ -42,7 +42,8 @@ pub struct Grasp {
     /// Hand links vs the table plane (reported; the arm check requires it).
     pub table_clearance: f64,
     /// With the object's weight given: the largest fraction of the finger drives' torque limits
-    /// that holding it takes over the six gravity directions (at most 1 / `hold_margin`).
+    /// that holding it takes while it is lifted and carried (at most 1; see
+    /// [`crate::PlannerParams::hold_acceleration_g`]).
     pub drive_load: Option<f64>,
     /// The KR5 check.
     pub arm: ArmReach,

@@ -133,7 +133,8 @@ impl GraspProblem {
     }
 
     /// The object's weight the grasp must hold with the SDH's finger drives
-    /// ([`crate::PlannerParams::hold_margin`], `docs/planner.md`).
+    /// while the arm lifts and carries it ([`crate::PlannerParams::hold_acceleration_g`],
+    /// `docs/planner.md`).
     pub fn with_load(self, load: ObjectLoad) -> Self {
         GraspProblem { load: Some(load), ..self }
     }

@@ -38,8 +38,8 @@ pub enum Rejection {
     PadPenetration,
     /// ε below [`PlannerParams::min_epsilon`].
     LowQuality,
-    /// The finger drives cannot hold [`PlannerParams::hold_margin`] times the object's weight in
-    /// one of the six gravity directions.
+    /// The finger drives cannot hold the object while the arm lifts and carries it
+    /// ([`PlannerParams::hold_acceleration_g`]).
     WeakHold,
     /// No arm configuration reaches the grasp without contact (with the arm in the search).
     ArmUnreachable,
@@ -62,7 +62,7 @@ pub struct RejectionCounts {
     pub pad_penetration: usize,
     /// ε below [`crate::PlannerParams::min_epsilon`].
     pub low_quality: usize,
-    /// The finger drives cannot hold the object's weight with the margin.
+    /// The finger drives cannot hold the object while it is lifted and carried.
     pub weak_hold: usize,
     /// No arm configuration reaches the grasp without contact.
     pub arm_unreachable: usize,
@@ -166,8 +166,8 @@ pub(crate) fn validate(
     }
     let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
     let targets = candidate.triple.map(|i| ContactTarget { position: problem.points[i], normal: problem.normals[i] });
-    let drive_load = drive_load(problem, robot, fit, &targets)?;
-    if drive_load.is_some_and(|s| s * params.hold_margin > 1.0) {
+    let drive_load = drive_load(problem, robot, fit, &targets, params.hold_acceleration_g)?;
+    if drive_load.is_some_and(|s| s > 1.0) {
         return Ok(Err(Rejection::WeakHold));
     }
     Ok(Ok(Clearances { approach_angle_deg, object, pads, table, drive_load }))

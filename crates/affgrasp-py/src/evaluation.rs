@@ -70,7 +70,8 @@ fn bench_grasp(
     arm_ablation: bool,
     out: Option<PathBuf>,
 ) -> PyResult<Bound<'_, PyAny>> {
-    let config = GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), seeds, instances, seed, arm_ablation };
+    let config =
+        GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), seeds, instances, seed, arm_ablation, ..Default::default() };
     let json = py
         .detach(|| {
             let pipeline = match &weights {

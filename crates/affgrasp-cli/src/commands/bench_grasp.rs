@@ -27,6 +27,13 @@ pub struct Args {
     /// Seed of the generated objects' runs and of every random turn.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Friction coefficient of the physics check (default the pipeline's 0.5); the planner keeps
+    /// its own μ, as a robot whose model of the world is off would.
+    #[arg(long, value_name = "MU")]
+    friction: Option<f64>,
+    /// Scale the object density (planner's hold check and physics alike; default 1).
+    #[arg(long, default_value_t = 1.0, value_name = "K")]
+    density_scale: f64,
     /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json); default: the
     /// weights compiled into the tool.
     #[arg(long)]
@@ -44,8 +51,15 @@ pub fn run(a: Args) -> Result<(), CliError> {
         Some(dir) => Pipeline::load(dir)?,
         None => Pipeline::bundled()?,
     };
-    let config =
-        GraspBenchConfig { meshes: a.meshes, seeds: a.seeds, instances: a.instances, seed: a.seed, arm_ablation: !a.no_arm_ablation };
+    let config = GraspBenchConfig {
+        meshes: a.meshes,
+        seeds: a.seeds,
+        instances: a.instances,
+        seed: a.seed,
+        arm_ablation: !a.no_arm_ablation,
+        friction: a.friction,
+        density_scale: a.density_scale,
+    };
     let bar = Bar::new("bench-grasp", 0, a.json);
     let report = run_grasp_benchmark(&pipeline, &config, &bar)?;
     bar.finish();

@@ -105,7 +105,7 @@ impl GraspResult {
     }
 
     /// The largest fraction of the SDH's finger torque limits that holding the object's weight
-    /// takes over the six gravity directions (at most 1 / the planner's margin 1.5); None without
+    /// takes while the arm lifts and carries it (at most 1: the planner's hold check); None without
     /// a grasp.
     #[getter]
     fn drive_load(&self) -> Option<f64> {
