@@ -199,8 +199,9 @@ fn the_same_seed_gives_the_same_grasp_document_at_one_and_two_threads_and_under_
 }
 
 /// The keys the grasp JSON document promises (docs/grasp-json.md).
-const GRASP_KEYS: [&str; 12] = [
+const GRASP_KEYS: [&str; 13] = [
     "version",
+    "load",
     "found",
     "class",
     "orientation_bin",
@@ -226,8 +227,11 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
-    assert_eq!(d["version"], 2);
+    assert_eq!(d["version"], 3);
     assert_eq!(d["found"], true);
+    let drive_load = d["grasp"]["drive_load"].as_f64().unwrap();
+    assert!(drive_load > 0.0 && drive_load <= 1.0, "the hold check passed: {drive_load}");
+    assert!(d["load"]["mass_kg"].as_f64().is_some_and(|m| m > 0.0), "{}", d["load"]);
     assert_eq!(d["arm"]["reachable"], true);
     assert!(d["arm"]["ik_branch"].as_str().is_some_and(|b| b.contains("elbow")), "{}", d["arm"]);
     let path = d["arm"]["path"].as_array().unwrap();
@@ -286,6 +290,18 @@ fn bad_object_poses_are_clear_errors() {
     let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--object-pose", "0.5,0"]);
     assert_eq!(out.status.code(), Some(2), "a malformed pose is a usage error");
     assert!(stderr(&out).contains("three numbers"), "{}", stderr(&out));
+}
+
+#[test]
+fn bad_masses_are_clear_errors() {
+    for (flag, value, expected) in [("--mass", "-1", "mass_kg"), ("--mass", "nan", "mass_kg"), ("--density", "0", "density")] {
+        let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", flag, value]);
+        assert_eq!(out.status.code(), Some(1), "{flag} {value}");
+        assert!(stderr(&out).contains(expected), "{flag} {value}: {}", stderr(&out));
+        assert_eq!(stderr(&out).trim().lines().count(), 1, "{flag} {value}: one line");
+    }
+    let out = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--mass", "0.3", "--density", "900"]);
+    assert_eq!(out.status.code(), Some(2), "mass and density at once is a usage error");
 }
 
 #[test]
