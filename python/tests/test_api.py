@@ -16,7 +16,7 @@ import affgrasp._affgrasp as compiled
 
 STUB = pathlib.Path(affgrasp.__file__).with_name("_affgrasp.pyi")
 # The order of the options that several calls share.
-OPTION_ORDER = ["normals", "seed", "partial", "view_seed", "log", "object_pose"]
+OPTION_ORDER = ["normals", "seed", "partial", "view_seed", "log", "object_pose", "mass", "density"]
 # What each call takes positionally: the object it works on (and the task); the rest are options.
 POSITIONAL = {
     "Pipeline.__new__": ["weights"],
@@ -73,8 +73,8 @@ def test_the_pipeline_methods_share_one_signature():
     full = ["mesh_or_points", "task", *OPTION_ORDER]
     assert [x.name for x in parameters(p.plan)] == full
     assert [x.name for x in parameters(p.grasp)] == full
-    assert [x.name for x in parameters(p.detect)] == full[:-2], "detect writes no log and places nothing on the table"
-    assert [x.name for x in parameters(p.classify)] == ["mesh_or_points", *OPTION_ORDER[:-2]]
+    assert [x.name for x in parameters(p.detect)] == full[:-4], "detect writes no log, places nothing on the table, weighs nothing"
+    assert [x.name for x in parameters(p.classify)] == ["mesh_or_points", *OPTION_ORDER[:-4]]
 
 
 def literal_members(alias):

@@ -251,7 +251,7 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 2 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 3 and doc["task"] == r.task and doc["class"] == r.class_name
     assert doc["approach_tilt_deg"] == r.approach_tilt_deg
     arm = doc["arm"]
     assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose
@@ -273,8 +273,11 @@ def assert_result_is_its_report(r, physics):
         assert [c["position_m"] for c in g["contacts"]] == r.contacts.tolist()
         assert [c["point_index"] for c in g["contacts"]] == r.planner_indices[r.contact_indices].tolist()
         assert np.allclose(g["palm_position_m"], r.palm_pose[:3, 3])
+        assert g["drive_load"] == r.drive_load and 0.0 < r.drive_load <= 1.0
     else:
         assert doc["grasp"] is None
+    if doc["load"] is not None:
+        assert doc["load"]["mass_kg"] == r.mass_kg and tuple(doc["load"]["center_of_mass_m"]) == r.center_of_mass
     s = r.settle
     if physics and r.found:
         assert {k: doc["settle"][k] for k in ("success", "drift_m", "rotation_deg", "fingers_in_contact", "object_mass_kg")} == \
