@@ -38,11 +38,11 @@ pub struct Args {
     object_pose: Option<ObjectPlacement>,
     /// The object's mass in kg (default: its density over its volume); the grasp must hold it
     /// with the SDH's finger torques, and the physics check simulates it.
-    #[arg(long, value_name = "KG", conflicts_with = "density")]
+    #[arg(long, value_name = "KG", conflicts_with = "density", allow_negative_numbers = true)]
     mass: Option<f64>,
     /// The object's density in kg/m³ over the volume of its convex decomposition (default 1000,
     /// see docs/sim.md).
-    #[arg(long, value_name = "KG_PER_M3")]
+    #[arg(long, value_name = "KG_PER_M3", allow_negative_numbers = true)]
     density: Option<f64>,
     /// Print one JSON document (see docs/grasp-json.md).
     #[arg(long)]
