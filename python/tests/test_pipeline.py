@@ -314,6 +314,8 @@ def test_the_report_is_the_document_of_the_command_line_tool(pipeline, view):
     ours = pipeline.grasp(REPO / path, "pour", seed=1, partial=bool(view), view_seed=3 if view else 0).report()
     assert cli.pop("timings_s").keys() == ours.pop("timings_s").keys()
     assert ours.pop("input") == str(REPO / path) and cli.pop("input") == path
+    # The motion planner's wall-clock time is a timing too.
+    assert (cli["arm"].pop("planning_s") is None) == (ours["arm"].pop("planning_s") is None)
     assert cli == ours
 
 
