@@ -2,8 +2,7 @@
 //! limits with which contact forces in exact friction cones balance the load's wrench.
 
 use crate::conic::{solve, Triplets};
-use crate::params::{checked_unit_normal, validate_center, validate_friction};
-use crate::wrench::tangent_basis;
+use crate::grip_force::load_frames;
 use crate::{Contact, GripForceParams, QualityError};
 use clarabel::solver::SupportedConeT::{NonnegativeConeT, SecondOrderConeT, ZeroConeT};
 use nalgebra::Vector3;
@@ -28,17 +27,7 @@ pub struct DriveLoad {
 ///
 /// `Ok(None)` when no such forces exist at any `s`: the contacts cannot balance this load.
 pub fn min_drive_load(contacts: &[Contact], drives: &[DriveLoad], params: &GripForceParams) -> Result<Option<f64>, QualityError> {
-    validate_friction(params.friction)?;
-    validate_center(&params.center)?;
-    if !(params.mass.is_finite() && params.mass > 0.0) {
-        return Err(QualityError::InvalidMass(params.mass));
-    }
-    if !params.gravity.iter().all(|v| v.is_finite()) {
-        return Err(QualityError::NonFiniteGravity);
-    }
-    if contacts.is_empty() {
-        return Err(QualityError::NoContacts);
-    }
+    let (frames, arm_scale) = load_frames(contacts, params)?;
     for (index, drive) in drives.iter().enumerate() {
         let finite = drive.lever.iter().all(|v| v.is_finite());
         if drive.contact >= contacts.len() || !finite || !(drive.max_torque.is_finite() && drive.max_torque > 0.0) {
@@ -46,13 +35,6 @@ pub fn min_drive_load(contacts: &[Contact], drives: &[DriveLoad], params: &GripF
         }
     }
     let m = contacts.len();
-    let arm_scale = contacts.iter().map(|c| (c.position - params.center).norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let mut frames = Vec::with_capacity(m);
-    for (index, contact) in contacts.iter().enumerate() {
-        let n = -checked_unit_normal(index, contact)?;
-        let (t1, t2) = tangent_basis(&n);
-        frames.push([n, t1, t2]);
-    }
 
     // x = [s, (f_n, f_t1, f_t2) per contact]; minimise s.
     let cols = 1 + 3 * m;

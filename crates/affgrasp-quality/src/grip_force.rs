@@ -41,13 +41,13 @@ pub struct GripForce {
     pub contact_forces: Vec<Vector3<f64>>,
 }
 
-/// The minimum grip force: contact forces f_i, each in its exact friction cone
-/// ‖f_t,i‖ ≤ μ f_n,i around the inward normal, with Σ f_i + m·g = 0 and
-/// Σ (p_i − c) × f_i = 0, minimising the **largest** normal force max_i f_n,i (what every
-/// finger must be able to press with). A second-order-cone program solved with clarabel.
-///
-/// `Ok(None)` when no such forces exist: the grasp cannot hold the object against this load.
-pub fn min_grip_force(contacts: &[Contact], params: &GripForceParams) -> Result<Option<GripForce>, QualityError> {
+/// A contact's force frame: [inward normal, t1, t2].
+pub(crate) type ForceFrame = [Vector3<f64>; 3];
+
+/// Checks `params` and `contacts` for a load program and returns each contact's force frame
+/// [inward normal, t1, t2] and the largest lever arm from the centre of mass, by which torque rows
+/// are divided so that they are commensurate with forces.
+pub(crate) fn load_frames(contacts: &[Contact], params: &GripForceParams) -> Result<(Vec<ForceFrame>, f64), QualityError> {
     validate_friction(params.friction)?;
     validate_center(&params.center)?;
     if !(params.mass.is_finite() && params.mass > 0.0) {
@@ -59,15 +59,25 @@ pub fn min_grip_force(contacts: &[Contact], params: &GripForceParams) -> Result<
     if contacts.is_empty() {
         return Err(QualityError::NoContacts);
     }
-    let m = contacts.len();
-    // Torque rows are divided by the largest lever arm so they are commensurate with forces.
     let arm_scale = contacts.iter().map(|c| (c.position - params.center).norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let mut frames = Vec::with_capacity(m);
+    let mut frames = Vec::with_capacity(contacts.len());
     for (index, contact) in contacts.iter().enumerate() {
         let n = -checked_unit_normal(index, contact)?;
         let (t1, t2) = tangent_basis(&n);
         frames.push([n, t1, t2]);
     }
+    Ok((frames, arm_scale))
+}
+
+/// The minimum grip force: contact forces f_i, each in its exact friction cone
+/// ‖f_t,i‖ ≤ μ f_n,i around the inward normal, with Σ f_i + m·g = 0 and
+/// Σ (p_i − c) × f_i = 0, minimising the **largest** normal force max_i f_n,i (what every
+/// finger must be able to press with). A second-order-cone program solved with clarabel.
+///
+/// `Ok(None)` when no such forces exist: the grasp cannot hold the object against this load.
+pub fn min_grip_force(contacts: &[Contact], params: &GripForceParams) -> Result<Option<GripForce>, QualityError> {
+    let (frames, arm_scale) = load_frames(contacts, params)?;
+    let m = contacts.len();
 
     // x = [s, (f_n, f_t1, f_t2) per contact]; minimise s.
     let cols = 1 + 3 * m;
