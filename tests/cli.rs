@@ -227,8 +227,10 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
-    assert_eq!(d["version"], 3);
+    assert_eq!(d["version"], 4);
     assert_eq!(d["found"], true);
+    let trials = d["physics_trials"].as_array().unwrap();
+    assert_eq!(trials.last().unwrap()["held"], true, "simulation in the loop returns a grasp that held: {trials:?}");
     let drive_load = d["grasp"]["drive_load"].as_f64().unwrap();
     assert!(drive_load > 0.0 && drive_load <= 1.0, "the hold check passed: {drive_load}");
     assert!(d["load"]["mass_kg"].as_f64().is_some_and(|m| m > 0.0), "{}", d["load"]);

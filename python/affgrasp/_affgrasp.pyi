@@ -620,10 +620,11 @@ class Pipeline:
         mass: float | None = None,
         density: float | None = None,
     ) -> GraspResult:
-        """``plan``, then the rapier check of the grasp when one was found
-        (``GraspResult.settle``): the object rests on the table, the hand comes in from the
-        pre-grasp, closes, lifts it 10 cm and holds it under six gravity directions and a
-        shake; the same arguments."""
+        """``plan`` with the rapier check in the loop (``GraspResult.settle``): the object rests
+        on the table, the hand comes in from the pre-grasp, closes, lifts it 10 cm and holds it
+        under six gravity directions and a shake. The candidates the arm reaches are simulated in
+        the planner's order until one holds (at most 3); when none holds there is no grasp, and
+        ``report()["physics_trials"]`` says how each failed. The same arguments."""
 
 # --- evaluation and benchmarks --------------------------------------------------------------
 

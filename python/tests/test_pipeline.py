@@ -251,7 +251,7 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 3 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 4 and doc["task"] == r.task and doc["class"] == r.class_name
     assert doc["approach_tilt_deg"] == r.approach_tilt_deg
     arm = doc["arm"]
     assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose
@@ -278,6 +278,8 @@ def assert_result_is_its_report(r, physics):
         assert doc["grasp"] is None
     if doc["load"] is not None:
         assert doc["load"]["mass_kg"] == r.mass_kg and tuple(doc["load"]["center_of_mass_m"]) == r.center_of_mass
+    trials = doc["physics_trials"]
+    assert trials == [] if not physics else (not r.found or trials[-1]["held"]), trials
     s = r.settle
     if physics and r.found:
         assert {k: doc["settle"][k] for k in ("success", "drift_m", "rotation_deg", "fingers_in_contact", "object_mass_kg")} == \

@@ -50,6 +50,9 @@ pub struct GraspBenchConfig {
     /// Scales the object density of the planner's hold check and of the physics check (1: the
     /// pipeline's).
     pub density_scale: f64,
+    /// Candidates simulated per run until one holds (`None`: the pipeline's
+    /// [`affgrasp_pipeline::PipelineConfig::physics_candidates`]).
+    pub physics_candidates: Option<usize>,
 }
 
 impl Default for GraspBenchConfig {
@@ -62,6 +65,7 @@ impl Default for GraspBenchConfig {
             arm_ablation: true,
             friction: None,
             density_scale: 1.0,
+            physics_candidates: None,
         }
     }
 }
@@ -252,6 +256,7 @@ impl Designs {
         let mut shipped = pipeline.config().clone();
         shipped.settle.friction = config.friction.unwrap_or(shipped.settle.friction);
         shipped.settle.density *= config.density_scale;
+        shipped.physics_candidates = config.physics_candidates.unwrap_or(shipped.physics_candidates);
         let pipeline = &pipeline.with_config(shipped)?;
         let ablation = config.arm_ablation;
         let mut at_end = pipeline.config().clone();
@@ -319,13 +324,14 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
             instances: config.instances,
             seed: config.seed,
             command: format!(
-                "cargo run --release -- bench-grasp --seeds {} --instances {} --seed {}{}{}{}",
+                "cargo run --release -- bench-grasp --seeds {} --instances {} --seed {}{}{}{}{}",
                 config.seeds,
                 config.instances,
                 config.seed,
                 if config.arm_ablation { "" } else { " --no-arm-ablation" },
                 config.friction.map_or(String::new(), |m| format!(" --friction {m}")),
-                if config.density_scale == 1.0 { String::new() } else { format!(" --density-scale {}", config.density_scale) }
+                if config.density_scale == 1.0 { String::new() } else { format!(" --density-scale {}", config.density_scale) },
+                config.physics_candidates.map_or(String::new(), |k| format!(" --physics-candidates {k}"))
             ),
         },
     })

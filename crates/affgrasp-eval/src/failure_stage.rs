@@ -21,7 +21,8 @@ pub enum FailureStage {
     /// Grasps were found, but the arm reaches none of them along a collision-free motion.
     Reach,
     /// In physics: the object moved on the table as the hand came in, or fewer than two fingers
-    /// pressed on it after closing.
+    /// pressed on it after closing. With simulation in the loop a run whose every simulated
+    /// candidate failed counts at the stage where the last of them failed.
     Closing,
     /// In physics: the object did not come up 8 cm with the hand, or moved in it.
     Lift,
@@ -71,6 +72,14 @@ impl FailureStage {
             return FailureStage::Detection;
         }
         let report = &run.report;
+        if let (false, Some(last)) = (report.found, report.physics_trials.last()) {
+            // Every candidate simulated failed: where the last one did.
+            return match last.failed_phase {
+                Some("table settle" | "approach" | "close") => FailureStage::Closing,
+                Some("lift") => FailureStage::Lift,
+                _ => FailureStage::Shake,
+            };
+        }
         if !report.found {
             let reason = report.reason.as_str();
             return if reason.contains("does not afford") || reason == "no allowed contact region" {

@@ -50,6 +50,11 @@ pub struct PipelineConfig {
     pub shell_voxel: f64,
     /// The physics check of [`crate::Pipeline::grasp`].
     pub settle: SettleParams,
+    /// Simulation in the loop: [`crate::Pipeline::grasp`] simulates the candidates the arm
+    /// reaches, in the planner's order, until one holds, at most this many (at least 1), and
+    /// returns none when none holds. Each candidate turned down also counts against the
+    /// planner's [`PlannerParams::max_acceptance_attempts`].
+    pub physics_candidates: usize,
     /// For a part the fingers must avoid (ψ = −1): when A_t at ε covers so much of the object
     /// that less than this fraction of the planner's points is left to hold, the threshold for
     /// A_t is raised in steps of 0.1 until it is not (or reaches 0.95). ε_t is chosen for
@@ -80,6 +85,7 @@ impl Default for PipelineConfig {
             planner: PlannerParams::default(),
             shell_voxel: 0.004,
             settle: SettleParams::default(),
+            physics_candidates: 3,
             motion: MotionParams::default(),
             constrained: true,
             min_allowed_fraction: 0.1,
@@ -115,6 +121,9 @@ impl PipelineConfig {
                     self.min_allowed_fraction, self.min_avoided_fraction
                 ),
             );
+        }
+        if self.physics_candidates == 0 {
+            return bad("physics_candidates", "at least the grasp returned is checked in physics: must be ≥ 1, got 0".into());
         }
         self.planner.validate()?;
         self.settle.validate()?;

@@ -9,9 +9,9 @@ use affgrasp_core::Task;
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
 use affgrasp_motion::MotionOutcome;
-use affgrasp_planner::{plan_with, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerRobot};
+use affgrasp_planner::{plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerRobot};
 use affgrasp_robot::ObjectPlacement;
-use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleReport};
+use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleParams, SettleReport};
 use affgrasp_voxel::{voxelize, Voxelization};
 use nalgebra::Isometry3;
 use serde::Serialize;
@@ -108,8 +108,36 @@ pub struct GraspRun {
     pub plan: Option<PlanReport>,
     /// The physics check of the grasp ([`Pipeline::grasp`] with a grasp found; else `None`).
     pub settle: Option<SettleReport>,
+    /// Every candidate [`Pipeline::grasp`] checked in physics, in the planner's order, the one
+    /// returned last ([`PipelineConfig::physics_candidates`]; empty for [`Pipeline::plan`]).
+    pub physics_trials: Vec<PhysicsTrial>,
     /// Seconds per stage.
     pub timings: StageTimings,
+}
+
+/// One candidate grasp checked in physics (simulation in the loop).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PhysicsTrial {
+    /// Its Ferrari–Canny ε.
+    pub epsilon: f64,
+    /// Held through the whole protocol.
+    pub held: bool,
+    /// Lifted off the table and kept in the hand.
+    pub lifted: bool,
+    /// The first phase it did not hold through (`None` when held): `"close"`, `"lift"`,
+    /// `"gravity -z"`, `"shake"`, ….
+    pub failed_phase: Option<&'static str>,
+}
+
+impl PhysicsTrial {
+    fn of(grasp: &Grasp, report: &SettleReport) -> Self {
+        PhysicsTrial {
+            epsilon: grasp.epsilon,
+            held: report.success,
+            lifted: report.lift.is_some_and(|l| l.success),
+            failed_phase: report.phases.iter().find(|p| !p.held).map(|p| p.name).filter(|_| !report.success),
+        }
+    }
 }
 
 impl GraspRun {
@@ -123,6 +151,11 @@ impl GraspRun {
         match &self.plan {
             None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
             Some(p) => match (&p.outcome, &self.motion) {
+                (outcome, _) if outcome.grasp().is_none() && !self.physics_trials.is_empty() => format!(
+                    "no grasp held: none of the {} candidates the arm reaches held in the physics check (the last failed at {})",
+                    self.physics_trials.len(),
+                    self.physics_trials.last().and_then(|t| t.failed_phase).unwrap_or("no phase")
+                ),
                 (PlanOutcome::AllCandidatesRejected { rejections }, _) if rejections.weak_hold > 0 => format!(
                     "all candidates rejected; {} of {} because the SDH's fingers cannot hold the object's {:.2} kg while it is lifted and carried",
                     rejections.weak_hold,
@@ -229,27 +262,28 @@ impl Pipeline {
         Ok(classify(&self.co, &self.voxelize(cloud)?.grid)?)
     }
 
-    /// [`Self::plan`], then the physics check of the grasp (if one was found) on the
-    /// observation's physical mesh, resting on the table: the hand comes in from the pre-grasp,
-    /// closes, lifts the object 10 cm, then holds it under the six gravity directions and a shake.
+    /// [`Self::plan`] with the physics check in the loop: the hand comes in from the pre-grasp,
+    /// closes, lifts the object 10 cm off the table, then holds it under the six gravity
+    /// directions and a shake, simulated on the observation's physical mesh. Each candidate the
+    /// arm reaches along a planned motion is simulated in the planner's order until one holds,
+    /// at most [`PipelineConfig::physics_candidates`] of them, skipping candidates nearly the
+    /// pose of one that failed: the first that holds is returned; when none does, no grasp, and
+    /// [`GraspRun::physics_trials`] says how each failed (it lists every candidate simulated).
+    /// An object that does not rest on the table by itself ends the trials at once. With the
+    /// arm checked only at the end (the ablation), the returned grasp alone is simulated.
     pub fn grasp(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
-        let mut run = self.plan(observation, task, seed)?;
-        if let Some(g) = run.grasp() {
-            let clock = Instant::now();
-            let table = table_grasp(g, observation.physical_mesh.aabb().0.z);
-            let report =
-                settle_on_table(&self.robot.sdh, &observation.physical_mesh, &g.palm_pose, &g.joints, &table, &self.config.settle)?;
-            run.settle = Some(report);
-            run.timings.settle_s = clock.elapsed().as_secs_f64();
-            run.timings.total_s += run.timings.settle_s;
-        }
-        Ok(run)
+        self.run(observation, task, seed, Some(observation))
     }
 
     /// Algorithm 1 end to end on `observation` for `task`: detection, classification, O_t and
     /// D, and the planner (seeded by `seed`). A class that does not afford the task, or a
     /// planner that finds nothing, is a run without a grasp ([`GraspRun::reason`]), not an error.
     pub fn plan(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
+        self.run(observation, task, seed, None)
+    }
+
+    /// [`Self::plan`], and with `physics` the physics check as [`Self::grasp`] describes.
+    fn run(&self, observation: &Observation, task: Task, seed: u64, physics: Option<&Observation>) -> Result<GraspRun, PipelineError> {
         let started = Instant::now();
         let mut timings = StageTimings::default();
         let cloud = &observation.cloud;
@@ -298,6 +332,7 @@ impl Pipeline {
             load: None,
             plan: None,
             settle: None,
+            physics_trials: Vec::new(),
             timings,
         };
         if preference.is_none() && self.config.constrained {
@@ -330,37 +365,59 @@ impl Pipeline {
 
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
-        let (report, motion) = self.plan_with_motion(&problem, &params, &scene)?;
+        let mut physics = physics.map(|o| PhysicsInLoop::new(o, &self.config.settle, self.config.physics_candidates));
+        let (report, motion) = self.plan_with_motion(&problem, &params, &scene, physics.as_mut())?;
         run.approach = report.approach;
         run.approach_tilt_deg = report.approach_tilt_deg;
         run.plan = Some(report);
         run.motion = motion;
         run.timings.motion_s = motion_s(&run.plan);
-        run.timings.plan_s = clock.elapsed().as_secs_f64();
+        if let Some(mut physics) = physics {
+            // The planner's arm time includes the simulations inside its acceptance check.
+            run.timings.motion_s -= physics.seconds;
+            // The ablation (arm checked at the end) simulates only the grasp it returns.
+            if let (Some(g), None) = (run.grasp(), &physics.last) {
+                physics.check(&self.robot, g)?;
+            }
+            run.timings.settle_s = physics.seconds;
+            // Without a grasp (every candidate refused) the trials say why; no report stands alone.
+            run.settle = physics.last.filter(|_| run.plan.as_ref().is_some_and(|p| p.outcome.grasp().is_some()));
+            run.physics_trials = physics.trials;
+        }
+        run.timings.plan_s = clock.elapsed().as_secs_f64() - run.timings.settle_s;
         run.timings.total_s = started.elapsed().as_secs_f64();
         Ok(run)
     }
 }
 
 impl Pipeline {
-    /// The planner with the arm's motion as its last check (with the arm in the search), or
-    /// followed by it (the arm checked at the end): the plan and the last motion planned.
+    /// The planner with the arm's motion as its last check (with the arm in the search), and with
+    /// `physics` the physics check after it; or followed by the motion (the arm checked at the
+    /// end): the plan and the motion of the grasp returned.
     fn plan_with_motion(
         &self,
         problem: &GraspProblem,
         params: &affgrasp_planner::PlannerParams,
         scene: &affgrasp_robot::ArmScene,
+        mut physics: Option<&mut PhysicsInLoop<'_>>,
     ) -> Result<(PlanReport, Option<MotionOutcome>), PipelineError> {
         let motion_params = (&self.config.motion, self.config.settle.open_rad, params.seed);
         let mut last = None;
         let report = plan_with(problem, params, &self.robot, |grasp| {
             if params.arm_check == ArmCheck::AtEnd {
-                return Ok::<bool, PipelineError>(true);
+                return Ok::<Acceptance, PipelineError>(Acceptance::Take);
+            }
+            if physics.as_deref().is_some_and(|p| p.is_like_a_failure(grasp)) {
+                return Ok(Acceptance::Refuse);
             }
             let outcome = motion_to(&self.robot, scene, grasp, motion_params)?;
             let planned = matches!(outcome, MotionOutcome::Planned(_));
             last = Some(outcome);
-            Ok(planned)
+            match (planned, physics.as_deref_mut()) {
+                (true, Some(physics)) => physics.check(&self.robot, grasp),
+                (true, None) => Ok(Acceptance::Take),
+                (false, _) => Ok(Acceptance::Refuse),
+            }
         })?;
         if let (ArmCheck::AtEnd, Some(g)) = (params.arm_check, report.outcome.grasp()) {
             if g.arm.reachable() {
@@ -382,4 +439,67 @@ fn even_subsample(len: usize, count: usize) -> Vec<usize> {
         return (0..len).collect();
     }
     (0..count).map(|k| k * len / count).collect()
+}
+
+/// The physics check inside the planner's acceptance of candidates ([`Pipeline::grasp`]).
+struct PhysicsInLoop<'a> {
+    observation: &'a Observation,
+    settle: &'a SettleParams,
+    /// At most this many candidates are simulated.
+    budget: usize,
+    trials: Vec<PhysicsTrial>,
+    /// Palm poses (object frame) of the candidates that did not hold.
+    failed: Vec<Isometry3<f64>>,
+    /// The last candidate's report.
+    last: Option<SettleReport>,
+    seconds: f64,
+}
+
+/// A candidate whose palm lies within this distance (metres) …
+const SIMILAR_PALM_M: f64 = 0.02;
+/// … and turn (degrees) of one that did not hold is not simulated: the planner's next
+/// candidates are often the same grasp a contact point away, and would fail the same way.
+const SIMILAR_PALM_DEG: f64 = 20.0;
+
+/// The first phase of the physics check: the object alone, settling on the table.
+const TABLE_SETTLE: &str = "table settle";
+
+impl<'a> PhysicsInLoop<'a> {
+    fn new(observation: &'a Observation, settle: &'a SettleParams, budget: usize) -> Self {
+        PhysicsInLoop { observation, settle, budget, trials: Vec::new(), failed: Vec::new(), last: None, seconds: 0.0 }
+    }
+
+    /// Whether `grasp` is nearly the pose of a candidate that did not hold (it is turned down
+    /// unsimulated).
+    fn is_like_a_failure(&self, grasp: &Grasp) -> bool {
+        self.failed.iter().any(|f| {
+            let apart = (f.translation.vector - grasp.palm_pose.translation.vector).norm();
+            let turn = f.rotation.angle_to(&grasp.palm_pose.rotation).to_degrees();
+            apart < SIMILAR_PALM_M && turn < SIMILAR_PALM_DEG
+        })
+    }
+
+    /// Simulates `grasp`: take it when it held; stop the planner when the budget is spent or the
+    /// object does not rest on the table by itself (no grasp changes that); else the next.
+    fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Acceptance, PipelineError> {
+        let clock = Instant::now();
+        let mesh = &self.observation.physical_mesh;
+        let table = table_grasp(grasp, mesh.aabb().0.z);
+        let report = settle_on_table(&robot.sdh, mesh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
+        self.seconds += clock.elapsed().as_secs_f64();
+        let trial = PhysicsTrial::of(grasp, &report);
+        let verdict = if trial.held {
+            Acceptance::Take
+        } else if trial.failed_phase == Some(TABLE_SETTLE) || self.trials.len() + 1 >= self.budget {
+            Acceptance::Stop
+        } else {
+            Acceptance::Refuse
+        };
+        if !trial.held {
+            self.failed.push(grasp.palm_pose);
+        }
+        self.trials.push(trial);
+        self.last = Some(report);
+        Ok(verdict)
+    }
 }

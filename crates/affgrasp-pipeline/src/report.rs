@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 3;
+pub const GRASP_REPORT_VERSION: u32 = 4;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -95,6 +95,8 @@ pub struct GraspReport {
     pub grasp: Option<GraspPose>,
     /// The physics check.
     pub settle: Option<SettleSummary>,
+    /// The candidates simulated (simulation in the loop), in order, the returned grasp last.
+    pub physics_trials: Vec<crate::PhysicsTrial>,
     /// The MCAP log written.
     pub log: Option<PathBuf>,
     /// Seconds per stage.
@@ -284,6 +286,7 @@ impl GraspReport {
             }),
             grasp: GraspPose::of(run),
             settle: run.settle.as_ref().map(SettleSummary::of),
+            physics_trials: run.physics_trials.clone(),
             log: request.log.map(Path::to_path_buf),
             timings_s: ReportTimings {
                 load: 0.0,

@@ -42,6 +42,38 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
 }
 
 #[test]
+fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candidate_it_simulated() {
+    let p = pipeline();
+    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
+    let run = p.grasp(&obs, Task::Pour, 1).unwrap();
+    let trials = &run.physics_trials;
+    assert!(!trials.is_empty() && trials.len() <= p.config().physics_candidates, "{trials:?}");
+    let (last, before) = trials.split_last().unwrap();
+    assert!(last.held && last.failed_phase.is_none(), "the grasp returned is the one that held: {trials:?}");
+    assert!(before.iter().all(|t| !t.held && t.failed_phase.is_some()), "every earlier one failed, and says where: {trials:?}");
+    assert_eq!(run.settle.as_ref().map(|s| s.success), Some(true));
+    assert!(p.plan(&obs, Task::Pour, 1).unwrap().physics_trials.is_empty(), "planning alone simulates nothing");
+
+    // Pads without friction hold nothing: every candidate simulated fails, and the run says so
+    // rather than returning a grasp the check dropped.
+    let mut config = p.config().clone();
+    config.settle.friction = 0.01;
+    config.physics_candidates = 2;
+    let slippery = p.with_config(config).unwrap();
+    let run = slippery.grasp(&obs, Task::Pour, 1).unwrap();
+    assert!(run.grasp().is_none() && run.settle.is_none(), "no grasp that failed is returned");
+    assert_eq!(run.physics_trials.len(), 2, "{:?}", run.physics_trials);
+    assert!(run.physics_trials.iter().all(|t| !t.held));
+    let reason = run.reason();
+    assert!(reason.contains("none of the 2 candidates") && reason.contains("physics"), "{reason}");
+
+    let mut config = p.config().clone();
+    config.physics_candidates = 0;
+    let e = p.with_config(config).unwrap_err().to_string();
+    assert!(e.contains("physics_candidates"), "{e}");
+}
+
+#[test]
 fn the_bundled_thresholds_are_those_of_the_shipped_file() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights").join(THRESHOLD_FILE);
     let shipped = ThresholdFile::read(&path).unwrap();

@@ -17,7 +17,7 @@ pub use error::PlannerError;
 pub use hold::ObjectLoad;
 pub use objective::SearchStats;
 pub use params::PlannerParams;
-pub use plan::{plan, plan_with, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};
+pub use plan::{plan, plan_with, Acceptance, Grasp, PlanOutcome, PlanProgress, PlanReport, PlanStats};
 pub use problem::GraspProblem;
 pub use robot::PlannerRobot;
 pub use validate::{Rejection, RejectionCounts};

@@ -82,8 +82,10 @@ pub struct PlannerParams {
     /// a margin also for the physics check's squeeze, which does not share the load among the
     /// fingers as the optimum does.
     pub hold_acceleration_g: f64,
-    /// Validated grasps the caller's acceptance check (the pipeline's motion planner) may turn
-    /// down before the run gives up: each costs a motion-planning attempt.
+    /// Validated grasps the caller's acceptance check (the pipeline's motion planner, and its
+    /// physics check in the loop) may turn down before the run gives up: each costs a
+    /// motion-planning attempt or a simulation, or nothing when the pipeline skips a candidate
+    /// like one that did not hold. 8.
     pub max_acceptance_attempts: usize,
     /// The seed; the same seed gives the same grasp at any thread count.
     pub seed: u64,
@@ -112,7 +114,7 @@ impl Default for PlannerParams {
             arm_penalty: 0.02,
             pregrasp_retreat_m: 0.10,
             approach_tilt_steps: 2,
-            max_acceptance_attempts: 4,
+            max_acceptance_attempts: 8,
             hold_acceleration_g: 0.5,
             seed: 0,
         }

@@ -49,6 +49,20 @@ pub struct Grasp {
     pub arm: ArmReach,
 }
 
+/// The caller's verdict on a validated grasp in [`plan_with`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Acceptance {
+    /// Take it: the run ends with this grasp.
+    Take,
+    /// Turn it down and validate the next candidate (counted as
+    /// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted)).
+    Refuse,
+    /// Turn it down and end the run without trying more candidates or tilting D: the caller will
+    /// take none (the pipeline's physics check has spent its budget). The run ends as
+    /// [`PlanOutcome::AllCandidatesRejected`].
+    Stop,
+}
+
 /// What a planning run produced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PlanOutcome {
@@ -172,14 +186,15 @@ pub struct PlanReport {
 /// [`PlannerParams::max_batches`]), unless the wall-clock safety cap stops it (checked only
 /// between batches, reported as [`PlanOutcome::WallClockCap`]).
 pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<PlanReport, PlannerError> {
-    plan_with(problem, params, robot, |_| Ok::<bool, PlannerError>(true))
+    plan_with(problem, params, robot, |_| Ok::<Acceptance, PlannerError>(Acceptance::Take))
 }
 
-/// [`plan`] with a last check of each validated grasp by the caller: `accept` returns whether
-/// the grasp is taken (the pipeline plans the arm's motion there). A grasp turned down counts as
+/// [`plan`] with a last check of each validated grasp by the caller: `accept` says whether the
+/// grasp is taken ([`Acceptance`]; the pipeline plans the arm's motion there and simulates the
+/// grasp). A grasp turned down counts as
 /// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted) and the next candidate is validated;
-/// after [`PlannerParams::max_acceptance_attempts`] refusals the run ends as
-/// [`PlanOutcome::AllCandidatesRejected`]. When the arm executes no grasp inside D (outcome
+/// after [`PlannerParams::max_acceptance_attempts`] refusals, or at [`Acceptance::Stop`], the run
+/// ends as [`PlanOutcome::AllCandidatesRejected`]. When the arm executes no grasp inside D (outcome
 /// [`PlanOutcome::ArmUnreachable`] or [`PlanOutcome::NoReachableClosure`], or all candidates
 /// rejected after the arm turned down at least half of the triples the hand could take), the
 /// search runs again with D tilted down by θ, then 2θ, … ([`ApproachConstraint::tilted_down`],
@@ -189,10 +204,10 @@ pub fn plan_with<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
-    mut accept: impl FnMut(&Grasp) -> Result<bool, E>,
+    mut accept: impl FnMut(&Grasp) -> Result<Acceptance, E>,
 ) -> Result<PlanReport, E> {
-    let mut first = plan_in_cone(problem, params, robot, &mut accept)?;
-    let Some(nominal) = problem.approach else { return Ok(first) };
+    let (mut first, stopped) = plan_in_cone(problem, params, robot, &mut accept)?;
+    let Some(nominal) = problem.approach.filter(|_| !stopped) else { return Ok(first) };
     let mut previous_unexecutable = unexecutable(&first);
     let mut spent = (first.stats.total_s, first.stats.arm_s);
     // Every tilted run has half the budget, so that two of them cost what the nominal run did.
@@ -204,7 +219,7 @@ pub fn plan_with<E: From<PlannerError>>(
         }
         let Ok(tilted) = nominal.tilted_down(tilt) else { break };
         let tilted_problem = problem.with_constraints(problem.allowed.clone(), Some(tilted))?;
-        let mut report = plan_in_cone(&tilted_problem, &tilted_params, robot, &mut accept)?;
+        let (mut report, stopped) = plan_in_cone(&tilted_problem, &tilted_params, robot, &mut accept)?;
         if report.outcome.grasp().is_some() {
             report.approach_tilt_deg = tilt;
             report.stats.total_s += spent.0;
@@ -212,7 +227,7 @@ pub fn plan_with<E: From<PlannerError>>(
             return Ok(report);
         }
         spent = (spent.0 + report.stats.total_s, spent.1 + report.stats.arm_s);
-        previous_unexecutable = unexecutable(&report);
+        previous_unexecutable = unexecutable(&report) && !stopped;
     }
     // No tilt gave a grasp: the nominal run's outcome says why, with the time of every run.
     (first.stats.total_s, first.stats.arm_s) = spent;
@@ -232,13 +247,13 @@ fn unexecutable(report: &PlanReport) -> bool {
     }
 }
 
-/// One planning run inside the problem's own D.
+/// One planning run inside the problem's own D, and whether the caller stopped it.
 fn plan_in_cone<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
-    accept: &mut impl FnMut(&Grasp) -> Result<bool, E>,
-) -> Result<PlanReport, E> {
+    accept: &mut impl FnMut(&Grasp) -> Result<Acceptance, E>,
+) -> Result<(PlanReport, bool), E> {
     params.validate()?;
     let started = Instant::now();
     let mut stats = PlanStats::default();
@@ -246,7 +261,7 @@ fn plan_in_cone<E: From<PlannerError>>(
     let mut progress: Vec<PlanProgress> = Vec::new();
     let finish = |outcome, mut stats: PlanStats, progress: Vec<PlanProgress>| {
         stats.total_s = started.elapsed().as_secs_f64();
-        Ok(PlanReport { outcome, stats, progress, approach_tilt_deg: 0.0, approach: problem.approach })
+        Ok((PlanReport { outcome, stats, progress, approach_tilt_deg: 0.0, approach: problem.approach }, false))
     };
     let arm = arm_term(problem, params, robot)?;
     if allowed.len() < 3 {
@@ -320,12 +335,16 @@ fn plan_in_cone<E: From<PlannerError>>(
                 drive_load: clearances.drive_load,
                 arm: reach,
             };
-            let accepted = accept(&grasp)?;
+            let verdict = accept(&grasp)?;
             stats.arm_s += arm_start.elapsed().as_secs_f64();
-            if accepted {
+            if verdict == Acceptance::Take {
                 return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
             }
             stats.rejections.count(Rejection::NotAccepted);
+            if verdict == Acceptance::Stop {
+                let (report, _) = finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress)?;
+                return Ok((report, true));
+            }
             if stats.rejections.not_accepted >= params.max_acceptance_attempts {
                 return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
             }

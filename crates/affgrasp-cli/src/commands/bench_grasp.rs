@@ -34,6 +34,10 @@ pub struct Args {
     /// Scale the object density (planner's hold check and physics alike; default 1).
     #[arg(long, default_value_t = 1.0, value_name = "K")]
     density_scale: f64,
+    /// Candidates simulated per run until one holds (default the pipeline's, 3; 1: only the grasp
+    /// the planner returns).
+    #[arg(long, value_name = "K")]
+    physics_candidates: Option<usize>,
     /// Weights folder (aff_cnn.json, co_cnn.json, affordance_threshold.json); default: the
     /// weights compiled into the tool.
     #[arg(long)]
@@ -59,6 +63,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         arm_ablation: !a.no_arm_ablation,
         friction: a.friction,
         density_scale: a.density_scale,
+        physics_candidates: a.physics_candidates,
     };
     let bar = Bar::new("bench-grasp", 0, a.json);
     let report = run_grasp_benchmark(&pipeline, &config, &bar)?;

@@ -175,8 +175,8 @@ impl Pipeline {
         self.run(py, mesh_or_points, task, normals, options, Physics::No)
     }
 
-    /// `plan`, then the rapier settling check of the grasp when one was found (`settle`); the
-    /// same arguments.
+    /// `plan` with the rapier check in the loop (`settle`): the candidates the arm reaches are
+    /// simulated until one holds (`Pipeline::grasp`); the same arguments.
     #[pyo3(signature = (mesh_or_points, task, *, normals=None, seed=0, partial=false, view_seed=0, log=None, object_pose=None, mass=None, density=None))]
     #[allow(clippy::too_many_arguments)]
     fn grasp(
