@@ -74,6 +74,29 @@ fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candida
 }
 
 #[test]
+fn a_three_times_heavier_copy_gets_another_grasp_or_none_never_one_the_check_drops() {
+    let p = pipeline();
+    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
+    let light = p.grasp(&obs, Task::Pour, 1).unwrap();
+    let mut config = p.config().clone();
+    config.settle.density *= 3.0;
+    let heavy = p.with_config(config).unwrap().grasp(&obs, Task::Pour, 1).unwrap();
+    let light_load = light.load.unwrap().mass_kg;
+    let heavy_load = heavy.load.unwrap().mass_kg;
+    assert!((heavy_load / light_load - 3.0).abs() < 1e-5, "{light_load} kg vs {heavy_load} kg");
+    match heavy.grasp() {
+        Some(g) => {
+            assert_eq!(heavy.settle.as_ref().map(|s| s.success), Some(true), "a grasp returned for the heavy copy held it");
+            assert!(heavy.physics_trials.last().is_some_and(|t| t.held));
+            if light.grasp() == Some(g) {
+                assert!(light.settle.as_ref().is_some_and(|s| s.success), "the same grasp holds both");
+            }
+        }
+        None => assert!(!heavy.reason().is_empty() && heavy.reason() != "found", "{}", heavy.reason()),
+    }
+}
+
+#[test]
 fn the_bundled_thresholds_are_those_of_the_shipped_file() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights").join(THRESHOLD_FILE);
     let shipped = ThresholdFile::read(&path).unwrap();
