@@ -272,18 +272,18 @@ impl Pipeline {
     /// An object that does not rest on the table by itself ends the trials at once. With the
     /// arm checked only at the end (the ablation), the returned grasp alone is simulated.
     pub fn grasp(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
-        self.run(observation, task, seed, Some(observation))
+        self.run(observation, task, seed, true)
     }
 
     /// Algorithm 1 end to end on `observation` for `task`: detection, classification, O_t and
     /// D, and the planner (seeded by `seed`). A class that does not afford the task, or a
     /// planner that finds nothing, is a run without a grasp ([`GraspRun::reason`]), not an error.
     pub fn plan(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
-        self.run(observation, task, seed, None)
+        self.run(observation, task, seed, false)
     }
 
     /// [`Self::plan`], and with `physics` the physics check as [`Self::grasp`] describes.
-    fn run(&self, observation: &Observation, task: Task, seed: u64, physics: Option<&Observation>) -> Result<GraspRun, PipelineError> {
+    fn run(&self, observation: &Observation, task: Task, seed: u64, physics: bool) -> Result<GraspRun, PipelineError> {
         let started = Instant::now();
         let mut timings = StageTimings::default();
         let cloud = &observation.cloud;
@@ -365,7 +365,7 @@ impl Pipeline {
 
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
-        let mut physics = physics.map(|o| PhysicsInLoop::new(o, &self.config.settle, self.config.physics_candidates));
+        let mut physics = physics.then(|| PhysicsInLoop::new(observation, &self.config.settle, self.config.physics_candidates));
         let (report, motion) = self.plan_with_motion(&problem, &params, &scene, physics.as_mut())?;
         run.approach = report.approach;
         run.approach_tilt_deg = report.approach_tilt_deg;
@@ -381,7 +381,8 @@ impl Pipeline {
             }
             run.timings.settle_s = physics.seconds;
             // Without a grasp (every candidate refused) the trials say why; no report stands alone.
-            run.settle = physics.last.filter(|_| run.plan.as_ref().is_some_and(|p| p.outcome.grasp().is_some()));
+            let found = run.grasp().is_some();
+            run.settle = physics.last.filter(|_| found);
             run.physics_trials = physics.trials;
         }
         run.timings.plan_s = clock.elapsed().as_secs_f64() - run.timings.settle_s;
