@@ -227,7 +227,7 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
-    assert_eq!(d["version"], 4);
+    assert_eq!(d["version"], 5);
     assert_eq!(d["found"], true);
     let trials = d["physics_trials"].as_array().unwrap();
     assert_eq!(trials.last().unwrap()["held"], true, "simulation in the loop returns a grasp that held: {trials:?}");
@@ -324,4 +324,43 @@ fn regression_a_closed_stdout_ends_the_tool_quietly_instead_of_a_panic() {
     child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
     assert!(!err.contains("panicked"), "{err}");
     assert!(status.success(), "{status:?}: {err}");
+}
+
+#[test]
+fn a_rendered_depth_scene_is_segmented_and_its_object_planned_with_the_table_found() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("scene");
+    let render = affgrasp(&["render-scene", "../../assets/examples/mug.ply", "--out", out_dir.to_str().unwrap(), "--seed", "1"]);
+    assert_eq!(render.status.code(), Some(0), "{}", stderr(&render));
+    for file in ["depth.png", "intrinsics.json", "camera_pose.json", "scene.ply"] {
+        assert!(out_dir.join(file).exists(), "{file} written");
+    }
+    let file = |f: &str| out_dir.join(f).to_str().unwrap().to_string();
+    let (png, info, pose) = (file("depth.png"), file("intrinsics.json"), file("camera_pose.json"));
+    let out = affgrasp(&["grasp", &png, "--intrinsics", &info, "--camera-pose", &pose, "--task", "pour", "--json"]);
+    assert!(matches!(out.status.code(), Some(0 | 3)), "{}", stderr(&out));
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(d["class"], "mug");
+    assert_eq!(d["scene"]["objects"], 1, "{}", d["scene"]);
+    assert!(d["scene"]["table_z_m"].as_f64().unwrap().abs() < 0.002, "the workcell's table top is at z = 0: {}", d["scene"]);
+    assert_eq!(d["cleaning"]["smoothed"], true, "a depth camera's noise is smoothed: {}", d["cleaning"]);
+    // The same scene as a cloud (float32, not rounded to the PNG's millimetres): the same object.
+    let cloud = affgrasp(&["grasp", &file("scene.ply"), "--scene", "--camera-pose", &pose, "--task", "pour", "--json"]);
+    let c: serde_json::Value = serde_json::from_slice(&cloud.stdout).unwrap();
+    assert_eq!((&c["class"], &c["scene"]["objects"]), (&d["class"], &d["scene"]["objects"]));
+    let (from_cloud, from_png) = (c["scene"]["object_points"].as_f64().unwrap(), d["scene"]["object_points"].as_f64().unwrap());
+    assert!((from_cloud - from_png).abs() <= 0.005 * from_png, "{from_cloud} vs {from_png} object points");
+}
+
+#[test]
+fn scene_options_that_do_not_belong_together_are_usage_errors() {
+    let no_pose = affgrasp(&["grasp", "x.png", "--intrinsics", "i.json", "--task", "pour"]);
+    assert_eq!(no_pose.status.code(), Some(2), "{}", stderr(&no_pose));
+    let pose_alone = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--camera-pose", "p.json", "--task", "pour"]);
+    assert_eq!(pose_alone.status.code(), Some(2), "{}", stderr(&pose_alone));
+    let bad_pick = affgrasp(&["grasp", "s.ply", "--scene", "--pick", "1,2", "--task", "pour"]);
+    assert_eq!(bad_pick.status.code(), Some(2), "{}", stderr(&bad_pick));
+    let missing = affgrasp(&["grasp", "missing.png", "--intrinsics", "missing.json", "--camera-pose", "p.json", "--task", "pour"]);
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(stderr(&missing).contains("missing.json"), "{}", stderr(&missing));
 }

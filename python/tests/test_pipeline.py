@@ -251,7 +251,7 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 4 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 5 and doc["task"] == r.task and doc["class"] == r.class_name
     assert doc["approach_tilt_deg"] == r.approach_tilt_deg
     arm = doc["arm"]
     assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose

@@ -282,7 +282,7 @@ impl Designs {
 }
 
 /// A random turn about z (degrees, `[0, 360)`) for run `k` of `stream`.
-fn random_yaw(seed: u64, stream: u64) -> f64 {
+pub(crate) fn random_yaw(seed: u64, stream: u64) -> f64 {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(stream);
     rng.random_range(0.0..360.0)
@@ -353,7 +353,7 @@ fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Prog
         for task in afforded_tasks(class) {
             for seed in 0..config.seeds {
                 let stream = (m * Task::ALL.len() + task.index()) as u64 * 1000 + seed;
-                let placement = default_spot(designs, random_yaw(config.seed, stream));
+                let placement = default_spot(&designs.shipped, random_yaw(config.seed, stream));
                 for (pipeline, arm_check, _) in designs.runs(false) {
                     let request =
                         GraspRequest { input: Some(&file), task, view: View::full(seed), seed, log: None, placement: Some(placement) };
@@ -377,16 +377,16 @@ fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Prog
 }
 
 /// The workcell's default spot for the object, turned by `yaw_deg`.
-fn default_spot(designs: &Designs, yaw_deg: f64) -> ObjectPlacement {
-    let spot = designs.shipped.robot().workcell.default_object;
+pub(crate) fn default_spot(pipeline: &Pipeline, yaw_deg: f64) -> ObjectPlacement {
+    let spot = pipeline.robot().workcell.default_object;
     ObjectPlacement::new(spot.x_m, spot.y_m, yaw_deg)
 }
 
 /// A real mesh's labelled PLY (the same surface as the mesh the pipeline reads): its vertices
 /// and their labels.
-struct LabelledMesh {
-    vertices: Vec<affgrasp_geometry::Point>,
-    labels: Vec<u8>,
+pub(crate) struct LabelledMesh {
+    pub(crate) vertices: Vec<affgrasp_geometry::Point>,
+    pub(crate) labels: Vec<u8>,
 }
 
 impl LabelledMesh {
@@ -400,7 +400,7 @@ impl LabelledMesh {
     /// Whether the surface at `p` (object frame) affords `task`: the label of the nearest vertex.
     /// The pipeline reads the welded OBJ, whose samples carry no vertex labels, so a contact is
     /// labelled by its nearest labelled vertex (the scans' vertices lie a few millimetres apart).
-    fn affords(&self, p: &affgrasp_geometry::Point, task: Task) -> bool {
+    pub(crate) fn affords(&self, p: &affgrasp_geometry::Point, task: Task) -> bool {
         let nearest = self.vertices.iter().enumerate().min_by(|a, b| (a.1 - p).norm_squared().total_cmp(&(b.1 - p).norm_squared()));
         nearest.is_some_and(|(i, _)| self.labels[i] == task.affordance().id())
     }
@@ -409,7 +409,7 @@ impl LabelledMesh {
 /// The task verdict of `run`'s grasp (`None` without one): `on_part(k)` says whether contact k
 /// lies on a part that truly affords the task; the true cone from the true bin, tilted as the
 /// run tilted it.
-fn judge(
+pub(crate) fn judge(
     run: &GraspRun,
     (class, task): (ObjectClass, Task),
     on_part: impl Fn(usize) -> bool,
@@ -432,7 +432,7 @@ fn generated(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progre
         let (class, task) = (spec.class, afforded_tasks(spec.class)[0]);
         let LabelledSamples { mesh, samples, affords } =
             labelled_samples(class, task, spec.instance, spec.orientation, DENSE_SURFACE_POINTS, config.seed ^ spec.instance)?;
-        let placement = default_spot(designs, random_yaw(config.seed, 1_000_000 + k as u64));
+        let placement = default_spot(&designs.shipped, random_yaw(config.seed, 1_000_000 + k as u64));
         let observation = Observation {
             cloud: samples.cloud,
             collision_mesh: mesh.clone(),
@@ -441,6 +441,10 @@ fn generated(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progre
             camera: None,
             placement: Some(placement),
             obstacles: Vec::new(),
+            cleaning: None,
+            source_indices: None,
+            table_top_z_m: None,
+            scene: None,
         };
         for (pipeline, arm_check, constrained) in designs.runs(true) {
             let run = pipeline.grasp(&observation, task, config.seed)?;

@@ -7,6 +7,9 @@
 //!   with the true constraints, and the Fig. 19 ablations.
 //! * [`run_grasp_benchmark`] → [`GraspBenchReport`]: the whole pipeline with the physics check on
 //!   real meshes and on generated objects, with and without the task constraints.
+//! * [`run_noise_benchmark`] → [`NoiseBenchReport`]: sensor noise and outliers against class,
+//!   orientation, affordance F1, grasps found and held, on clouds of real meshes and generated
+//!   objects (issue #19's curves).
 //! * [`FailureStage`]: where a grasping-benchmark run fell short (the failure taxonomy).
 //! * [`TaskVerdict`]: the one rule by which every benchmark judges "task respected".
 //! * The parts: [`affordance`], [`classification`], [`real_meshes`], [`windows`], [`metrics`],
@@ -15,6 +18,8 @@
 pub mod affordance;
 mod bench_grasp;
 mod bench_grasp_markdown;
+mod bench_noise;
+mod bench_noise_markdown;
 mod bench_planner;
 pub mod classification;
 mod error;
@@ -34,6 +39,10 @@ pub mod windows;
 pub use bench_grasp::{
     run_grasp_benchmark, ArmRates, BenchGrasp, GeneratedGrasp, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
     GraspBenchSummary, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
+};
+pub use bench_noise::{
+    run_noise_benchmark, NoiseBenchConfig, NoiseBenchReport, NoiseBenchSummary, NoiseLevel, NoiseRates, NoiseRun, NoiseSource,
+    NOISE_BENCH_REPORT_VERSION, NOISE_CLOUD_POINTS,
 };
 pub use bench_planner::{
     run_planner_benchmark, AblationSummary, ArmAblation, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport,

@@ -5,10 +5,13 @@
 //! * [`io::load_mesh`] / [`io::load_point_cloud`]: OBJ, STL and PLY meshes; PLY, XYZ and `.npy` clouds.
 //! * [`sample_surface`]: area-weighted dense sampling with normals.
 //! * [`partial_view`]: what a virtual depth camera sees from a viewpoint on a sphere.
+//! * [`render_depth`]: a table-top scene through a pinhole depth camera with a structured-light
+//!   sensor's noise, quantisation, missing returns and flying pixels.
 //! * [`rotate_about_z`]: the rotation by an orientation bin.
 //!
 //! All math is nalgebra; [`parry_bridge`] is the one place that converts to parry's types.
 
+mod depth_camera;
 mod error;
 pub mod io;
 mod mesh;
@@ -18,6 +21,7 @@ mod point_cloud;
 mod sampling;
 mod transform;
 
+pub use depth_camera::{look_at, render_depth, DepthImage, DepthRender, Intrinsics, SensorNoise};
 pub use error::GeometryError;
 pub use mesh::TriMesh;
 pub use partial_view::{partial_view, viewpoint_on_sphere, CameraParams, PartialView};

@@ -76,6 +76,9 @@ pub enum PipelineError {
     /// The hand or arm model failed.
     #[error(transparent)]
     Robot(#[from] affgrasp_robot::RobotError),
+    /// A scene could not be read or split into its table and an object.
+    #[error(transparent)]
+    Scene(#[from] affgrasp_scene::SceneError),
     /// The MCAP log could not be written.
     #[error(transparent)]
     Log(#[from] affgrasp_log::LogError),

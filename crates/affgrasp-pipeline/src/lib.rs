@@ -1,20 +1,27 @@
 #![doc = include_str!("../README.md")]
 
 mod bundled;
+mod cloud_cleaning;
 mod config;
 mod error;
 mod log;
 mod log_arm;
 mod motion;
+mod neighbours;
 mod normals;
 mod observation;
 mod pipeline;
 mod query;
 mod report;
+mod scene_observation;
 mod shell;
 mod threshold;
 mod thresholds;
 
+pub use cloud_cleaning::{
+    CloudCleaning, NOISE_NEIGHBOURS, NOISE_STRIDE, OUTLIER_FACTOR, OUTLIER_NEIGHBOURS, SMOOTH_ABOVE, SMOOTH_MAX_NEIGHBOURS,
+    SMOOTH_RADIUS_SIGMAS,
+};
 pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
 pub use error::PipelineError;
 pub use log::{log_run, settle_start_ns};
@@ -25,5 +32,6 @@ pub use report::{
     sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, PathPointReport, PlacementReport,
     ReportTimings, SettleSummary, GRASP_REPORT_VERSION,
 };
+pub use scene_observation::{SceneFile, SceneReport};
 pub use shell::voxel_shell;
 pub use thresholds::TaskThresholds;

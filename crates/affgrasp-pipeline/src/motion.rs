@@ -30,14 +30,16 @@ pub(crate) fn motion_to(
 }
 
 /// The workcell scene with the object (its collision surface, object frame) resting at
-/// `placement` among `obstacles`, and the object's world pose.
+/// `placement` among `obstacles`, and the object's world pose: the plane z = `table_z` of its
+/// frame on the table top ([`crate::Observation::table_z`]).
 pub(crate) fn arm_scene(
     robot: &PlannerRobot,
     mesh: &affgrasp_geometry::TriMesh,
     placement: &ObjectPlacement,
     obstacles: &[BoxObstacle],
+    table_z: f64,
 ) -> Result<(ArmScene, Isometry3<f64>), PipelineError> {
-    let pose = robot.workcell.object_pose(placement, mesh.vertices())?;
+    let pose = robot.workcell.object_pose_on(placement, mesh.vertices(), table_z)?;
     Ok((ArmScene::new(&robot.arm, &robot.workcell, mesh, pose, obstacles)?, pose))
 }
 

@@ -1,7 +1,9 @@
 //! What the pipeline sees of an object: the observed cloud O (with normals), and the surfaces
 //! the planner and the physics check use.
 
-use crate::{estimate_normals, voxel_shell, PipelineError};
+use crate::cloud_cleaning::clean_cloud;
+use crate::normals::normals_within;
+use crate::{estimate_normals, voxel_shell, CloudCleaning, PipelineError, SceneReport};
 use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_geometry::{
     partial_view, sample_surface, viewpoint_on_sphere, CameraParams, Point, PointCloud, TriMesh, DENSE_SURFACE_POINTS,
@@ -78,9 +80,31 @@ pub struct Observation {
     pub placement: Option<ObjectPlacement>,
     /// Boxes on the table the arm must go around (world frame).
     pub obstacles: Vec<BoxObstacle>,
+    /// What cleaning did to a bare cloud ([`Self::of_cloud`]; `None` for a mesh or a cloud that
+    /// came with normals).
+    pub cleaning: Option<CloudCleaning>,
+    /// For each point of [`Self::cloud`], its index in the cloud given (`None`: the same
+    /// points, in order).
+    pub source_indices: Option<Vec<usize>>,
+    /// The world height of the table top found in the object's scene ([`Self::of_scene`]): it
+    /// replaces the workcell's, and the object frame's z = 0 is that table top (`None`: the
+    /// workcell's table, the object resting on its lowest point).
+    pub table_top_z_m: Option<f64>,
+    /// The scene the object was cut from ([`Self::of_scene`]).
+    pub scene: Option<SceneReport>,
 }
 
 impl Observation {
+    /// Height of the table plane in the object frame: z = 0 for a scene's object (its table
+    /// found), else the collision surface's lowest point (the object rests on it).
+    pub fn table_z(&self) -> f64 {
+        let lowest = self.collision_mesh.aabb().0.z;
+        match self.table_top_z_m {
+            Some(_) => lowest.min(0.0),
+            None => lowest,
+        }
+    }
+
     /// The same observation resting at `placement` on the table (checked when planning).
     pub fn resting_at(self, placement: ObjectPlacement) -> Self {
         Observation { placement: Some(placement), ..self }
@@ -133,6 +157,10 @@ impl Observation {
                     camera: None,
                     placement: None,
                     obstacles: Vec::new(),
+                    cleaning: None,
+                    source_indices: None,
+                    table_top_z_m: None,
+                    scene: None,
                 })
             }
             View::Partial { view_seed } => {
@@ -146,16 +174,34 @@ impl Observation {
                     camera: Some(seen.camera),
                     placement: None,
                     obstacles: Vec::new(),
+                    cleaning: None,
+                    source_indices: None,
+                    table_top_z_m: None,
+                    scene: None,
                 })
             }
         }
     }
 
-    /// Observes a bare cloud (normals estimated when it has none); the planner and the physics
-    /// check both use its voxel shell.
+    /// Observes a cloud; the planner and the physics check both use its voxel shell. A bare
+    /// cloud (no normals: a depth camera's) is cleaned first — outliers removed, the sensor's
+    /// noise smoothed when there is noise ([`CloudCleaning`]) — and its normals estimated; a
+    /// cloud that came with normals is used as it is.
     pub fn of_cloud(cloud: PointCloud, shell_voxel: f64) -> Result<Self, PipelineError> {
+        Self::of_bare_cloud(cloud, None, shell_voxel)
+    }
+
+    /// [`Self::of_cloud`], the estimated normals turned towards `viewpoint` when it is known.
+    pub(crate) fn of_bare_cloud(cloud: PointCloud, viewpoint: Option<&Point>, shell_voxel: f64) -> Result<Self, PipelineError> {
         cloud.validate_object()?;
-        let cloud = with_normals(cloud, None)?;
+        let (cloud, cleaning, source_indices) = if cloud.normals().is_none() {
+            let cleaned = clean_cloud(cloud.points());
+            PointCloud::new(cleaned.points.clone())?.validate_object()?;
+            let normals = normals_within(&cleaned.points, viewpoint, cleaned.normal_radius.unwrap_or(0.0))?;
+            (PointCloud::with_normals(cleaned.points, normals)?, Some(cleaned.report), Some(cleaned.kept))
+        } else {
+            (cloud, None, None)
+        };
         let shell = voxel_shell(cloud.points(), shell_voxel)?;
         Ok(Observation {
             cloud,
@@ -165,6 +211,10 @@ impl Observation {
             camera: None,
             placement: None,
             obstacles: Vec::new(),
+            cleaning,
+            source_indices,
+            table_top_z_m: None,
+            scene: None,
         })
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::motion::{arm_scene, motion_to, table_grasp};
 use crate::threshold::{avoid_threshold, AvoidFractions};
-use crate::{Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
+use crate::{CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::Task;
@@ -111,6 +111,10 @@ pub struct GraspRun {
     /// Every candidate [`Pipeline::grasp`] checked in physics, in the planner's order, the one
     /// returned last ([`PipelineConfig::physics_candidates`]; empty for [`Pipeline::plan`]).
     pub physics_trials: Vec<PhysicsTrial>,
+    /// What cleaning did to the input cloud ([`Observation::cleaning`]).
+    pub cleaning: Option<CloudCleaning>,
+    /// The scene the object was cut from ([`Observation::scene`]).
+    pub scene: Option<crate::SceneReport>,
     /// Seconds per stage.
     pub timings: StageTimings,
 }
@@ -288,7 +292,11 @@ impl Pipeline {
         let mut timings = StageTimings::default();
         let cloud = &observation.cloud;
         let placement = observation.placement.unwrap_or(self.robot.workcell.default_object);
-        let (scene, object_pose) = arm_scene(&self.robot, &observation.collision_mesh, &placement, &observation.obstacles)?;
+        // A scene's table replaces the workcell's (its top at the height found).
+        let scene_robot = observation.table_top_z_m.map(|z| self.robot.with_table_top(z)).transpose()?;
+        let robot = scene_robot.as_ref().unwrap_or(&self.robot);
+        let (scene, object_pose) =
+            arm_scene(robot, &observation.collision_mesh, &placement, &observation.obstacles, observation.table_z())?;
         let clock = Instant::now();
         let voxels = self.voxelize(cloud)?;
         timings.voxelize_s = clock.elapsed().as_secs_f64();
@@ -333,6 +341,8 @@ impl Pipeline {
             plan: None,
             settle: None,
             physics_trials: Vec::new(),
+            cleaning: observation.cleaning.clone(),
+            scene: observation.scene.clone(),
             timings,
         };
         if preference.is_none() && self.config.constrained {
@@ -359,6 +369,7 @@ impl Pipeline {
         run.load = Some(load);
         let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?
             .with_placement(placement)
+            .with_rest_plane(observation.table_z())
             .with_obstacles(observation.obstacles.clone())
             .with_load(ObjectLoad::new(load.mass_kg, load.center_of_mass)?);
         run.timings.constraints_s = clock.elapsed().as_secs_f64();
@@ -366,7 +377,7 @@ impl Pipeline {
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
         let mut physics = physics.then(|| PhysicsInLoop::new(observation, &self.config.settle, self.config.physics_candidates));
-        let (report, motion) = self.plan_with_motion(&problem, &params, &scene, physics.as_mut())?;
+        let (report, motion) = self.plan_with_motion(&problem, &params, (robot, &scene), physics.as_mut())?;
         run.approach = report.approach;
         run.approach_tilt_deg = report.approach_tilt_deg;
         run.plan = Some(report);
@@ -377,7 +388,7 @@ impl Pipeline {
             run.timings.motion_s -= physics.seconds;
             // The ablation (arm checked at the end) simulates only the grasp it returns.
             if let (Some(g), None) = (run.grasp(), &physics.last) {
-                physics.check(&self.robot, g)?;
+                physics.check(robot, g)?;
             }
             run.timings.settle_s = physics.seconds;
             // Without a grasp (every candidate refused) the trials say why; no report stands alone.
@@ -399,30 +410,30 @@ impl Pipeline {
         &self,
         problem: &GraspProblem,
         params: &affgrasp_planner::PlannerParams,
-        scene: &affgrasp_robot::ArmScene,
+        (robot, scene): (&PlannerRobot, &affgrasp_robot::ArmScene),
         mut physics: Option<&mut PhysicsInLoop<'_>>,
     ) -> Result<(PlanReport, Option<MotionOutcome>), PipelineError> {
         let motion_params = (&self.config.motion, self.config.settle.open_rad, params.seed);
         let mut last = None;
-        let report = plan_with(problem, params, &self.robot, |grasp| {
+        let report = plan_with(problem, params, robot, |grasp| {
             if params.arm_check == ArmCheck::AtEnd {
                 return Ok::<Acceptance, PipelineError>(Acceptance::Take);
             }
             if physics.as_deref().is_some_and(|p| p.is_like_a_failure(grasp)) {
                 return Ok(Acceptance::Refuse);
             }
-            let outcome = motion_to(&self.robot, scene, grasp, motion_params)?;
+            let outcome = motion_to(robot, scene, grasp, motion_params)?;
             let planned = matches!(outcome, MotionOutcome::Planned(_));
             last = Some(outcome);
             match (planned, physics.as_deref_mut()) {
-                (true, Some(physics)) => physics.check(&self.robot, grasp),
+                (true, Some(physics)) => physics.check(robot, grasp),
                 (true, None) => Ok(Acceptance::Take),
                 (false, _) => Ok(Acceptance::Refuse),
             }
         })?;
         if let (ArmCheck::AtEnd, Some(g)) = (params.arm_check, report.outcome.grasp()) {
             if g.arm.reachable() {
-                last = Some(motion_to(&self.robot, scene, g, motion_params)?);
+                last = Some(motion_to(robot, scene, g, motion_params)?);
             }
         }
         Ok((report, last))
@@ -485,7 +496,9 @@ impl<'a> PhysicsInLoop<'a> {
     fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Acceptance, PipelineError> {
         let clock = Instant::now();
         let mesh = &self.observation.physical_mesh;
-        let table = table_grasp(grasp, mesh.aabb().0.z);
+        // The physical mesh rests on its lowest point, or on a scene's table (z = 0) below it.
+        let lowest = mesh.aabb().0.z;
+        let table = table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)));
         let report = settle_on_table(&robot.sdh, mesh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
         self.seconds += clock.elapsed().as_secs_f64();
         let trial = PhysicsTrial::of(grasp, &report);

@@ -1,8 +1,9 @@
 //! A grasp query on a file as the command-line tool and the benchmarks run it: observe, plan,
 //! settle, log, report.
 
-use crate::{log_run, GraspReport, GraspRequest, GraspRun, Observation, Pipeline, PipelineError};
+use crate::{log_run, GraspReport, GraspRequest, GraspRun, Observation, Pipeline, PipelineError, SceneFile};
 use affgrasp_log::{LogError, McapLogger};
+use affgrasp_scene::Pick;
 use std::path::Path;
 use std::time::Instant;
 
@@ -31,6 +32,31 @@ impl Pipeline {
 }
 
 impl Pipeline {
+    /// [`Self::grasp_file`] on a scene: the table found, the object `pick` names cut out of it
+    /// ([`Observation::of_scene`], the table's RANSAC seeded by `request.seed`) and grasped on the
+    /// table found. `request.input` is reported as the input; `request.view` and
+    /// `request.placement` do not apply (the camera saw where the object is).
+    pub fn grasp_scene_file(
+        &self,
+        request: &GraspRequest<'_>,
+        scene: &SceneFile<'_>,
+        pick: Pick,
+    ) -> Result<(GraspRun, GraspReport), PipelineError> {
+        let started = Instant::now();
+        let (points, camera) = scene.read()?;
+        let (observation, _) = Observation::of_scene(&points, camera.as_ref(), pick, self.config().shell_voxel, request.seed)?;
+        let observe_s = started.elapsed().as_secs_f64();
+        let run = self.grasp(&observation, request.task, request.seed)?;
+        let clock = Instant::now();
+        if let Some(path) = request.log {
+            self.write_log(path, &observation, &run)?;
+        }
+        let log_s = clock.elapsed().as_secs_f64();
+        let request = GraspRequest { placement: Some(run.placement), ..*request };
+        let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
+        Ok((run, report))
+    }
+
     /// Writes everything `run` holds about `observation` as an MCAP log at `path` ([`log_run`]),
     /// creating the log's folder when it is missing.
     pub fn write_log(&self, path: &Path, observation: &Observation, run: &GraspRun) -> Result<(), PipelineError> {

@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 4;
+pub const GRASP_REPORT_VERSION: u32 = 5;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -97,6 +97,10 @@ pub struct GraspReport {
     pub settle: Option<SettleSummary>,
     /// The candidates simulated (simulation in the loop), in order, the returned grasp last.
     pub physics_trials: Vec<crate::PhysicsTrial>,
+    /// What cleaning did to a bare input cloud (`None` for a mesh, or a cloud with normals).
+    pub cleaning: Option<crate::CloudCleaning>,
+    /// The table and the object picked, when the input was a scene.
+    pub scene: Option<crate::SceneReport>,
     /// The MCAP log written.
     pub log: Option<PathBuf>,
     /// Seconds per stage.
@@ -287,6 +291,8 @@ impl GraspReport {
             grasp: GraspPose::of(run),
             settle: run.settle.as_ref().map(SettleSummary::of),
             physics_trials: run.physics_trials.clone(),
+            cleaning: run.cleaning.clone(),
+            scene: run.scene.clone(),
             log: request.log.map(Path::to_path_buf),
             timings_s: ReportTimings {
                 load: 0.0,

@@ -367,7 +367,7 @@ fn plan_in_cone<E: From<PlannerError>>(
 fn arm_term(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<ArmTerm, PlannerError> {
     let cell = &robot.workcell;
     let placement = problem.placement.unwrap_or(cell.default_object);
-    let object_pose = cell.object_pose(&placement, problem.mesh.vertices())?;
+    let object_pose = cell.object_pose_on(&placement, problem.mesh.vertices(), problem.table_z())?;
     let scene = ArmScene::new(&robot.arm, cell, &problem.mesh, object_pose, &problem.obstacles)?;
     Ok(ArmTerm { scene, home: cell.home_joints_rad, margin: -params.collision_tolerance, retreat_m: params.pregrasp_retreat_m })
 }

@@ -116,9 +116,17 @@ impl GraspProblem {
         &self.quality
     }
 
-    /// Height of the table plane in the object frame: the lowest mesh vertex.
+    /// Height of the table plane in the object frame: the lowest mesh vertex, or the rest plane
+    /// given ([`Self::with_rest_plane`]).
     pub fn table_z(&self) -> f64 {
         self.table_z
+    }
+
+    /// The same problem with the object resting on the plane z = `z` of its frame when that lies
+    /// below its lowest vertex (a scene's object, whose lowest millimetres the camera could not
+    /// tell from the table).
+    pub fn with_rest_plane(self, z: f64) -> Self {
+        GraspProblem { table_z: self.table_z.min(z), ..self }
     }
 
     /// The same problem with the object resting at `placement` on the workcell's table (checked

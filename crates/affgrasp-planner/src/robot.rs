@@ -24,6 +24,23 @@ impl PlannerRobot {
         Self::with_workcell(Workcell::bundled()?)
     }
 
+    /// The same robot with the table top at world height `top_z_m` (the floor where it was): a
+    /// scene's table, found by the camera.
+    pub fn with_table_top(&self, top_z_m: f64) -> Result<Self, PlannerError> {
+        let mut workcell = self.workcell.clone();
+        let table = &mut workcell.table;
+        let floor = table.top_z_m - table.height_above_floor_m;
+        if !(top_z_m.is_finite() && top_z_m > floor) {
+            return Err(PlannerError::InvalidInput {
+                name: "table top",
+                reason: format!("{top_z_m} m is not above the floor at {floor} m"),
+            });
+        }
+        table.height_above_floor_m = top_z_m - floor;
+        table.top_z_m = top_z_m;
+        Ok(PlannerRobot { workcell, ..self.clone() })
+    }
+
     /// The bundled robot in `workcell`.
     pub fn with_workcell(workcell: Workcell) -> Result<Self, PlannerError> {
         let sdh = Sdh::new()?;

@@ -123,15 +123,27 @@ impl Workcell {
     /// object would hang beyond the table's edge (it would fall below the table top), or when part
     /// of it would stand inside the robot base's keep-out zone.
     pub fn object_pose(&self, placement: &ObjectPlacement, vertices: &[Point3<f64>]) -> Result<Isometry3<f64>, RobotError> {
+        let lowest = vertices.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
+        self.object_pose_on(placement, vertices, lowest)
+    }
+
+    /// [`Self::object_pose`] with the plane z = `rest_z` of the object frame on the table top
+    /// (at or below the lowest vertex: a scene's object, whose lowest millimetres the camera could
+    /// not tell from the table).
+    pub fn object_pose_on(&self, placement: &ObjectPlacement, vertices: &[Point3<f64>], rest_z: f64) -> Result<Isometry3<f64>, RobotError> {
         let bad = |reason: String| RobotError::InvalidInput { name: "object pose", reason };
         let ObjectPlacement { x_m: x, y_m: y, yaw_deg } = *placement;
         if !(x.is_finite() && y.is_finite() && yaw_deg.is_finite()) {
             return Err(bad(format!("x, y and yaw must be finite numbers, got ({x}, {y}, {yaw_deg}°)")));
         }
         let lowest = vertices.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
-        if !lowest.is_finite() {
+        if !lowest.is_finite() || !rest_z.is_finite() {
             return Err(bad("the object has no finite vertex to rest on the table".into()));
         }
+        if rest_z > lowest + 1e-9 {
+            return Err(bad(format!("the object would rest on z = {rest_z} m of its frame, above its lowest vertex at {lowest} m")));
+        }
+        let lowest = rest_z;
         let pose = Isometry3::from_parts(
             Translation3::new(x, y, self.table.top_z_m - lowest),
             UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw_deg.to_radians()),

@@ -13,6 +13,7 @@ pub use affgrasp_pipeline as pipeline;
 pub use affgrasp_planner as planner;
 pub use affgrasp_quality as quality;
 pub use affgrasp_robot as robot;
+pub use affgrasp_scene as scene;
 pub use affgrasp_sim as sim;
 pub use affgrasp_synth as synth;
 pub use affgrasp_voxel as voxel;

@@ -31,6 +31,14 @@ pub enum CliError {
     /// Stdout could not be written (closed by a pipe into `head`, a full disk).
     #[error("cannot write to stdout: {0}")]
     Stdout(std::io::Error),
+    /// An output file or folder could not be written.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file or folder.
+        path: std::path::PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// The arguments make no sense together (exit code 2).
     #[error("{0}")]
     Usage(String),

@@ -4,15 +4,31 @@
 
 use super::CliError;
 use affgrasp::core::Task;
-use affgrasp::pipeline::{GraspReport, GraspRequest, Pipeline, View};
+use affgrasp::pipeline::{GraspReport, GraspRequest, Pipeline, SceneFile, View};
 use affgrasp::robot::ObjectPlacement;
+use affgrasp::scene::Pick;
 use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up, resting on the table.
+    /// Mesh (.obj .stl .ply) or point cloud (.ply .xyz .npy), metres, z up, resting on the table;
+    /// with --scene a scene cloud (world frame, the table in it); with --intrinsics a 16-bit depth
+    /// PNG.
     input: PathBuf,
+    /// The input is a scene: the table is found and the object --pick names cut out of it and
+    /// grasped where it stands (see docs/sensor.md).
+    #[arg(long, conflicts_with_all = ["partial", "object_pose"])]
+    scene: bool,
+    /// The input is a 16-bit depth PNG with these intrinsics (JSON; needs --camera-pose).
+    #[arg(long, value_name = "JSON", requires = "camera_pose", conflicts_with_all = ["scene", "partial", "object_pose"])]
+    intrinsics: Option<PathBuf>,
+    /// The camera's pose in the world (robot base) frame (JSON), for a depth image or a scene cloud.
+    #[arg(long, value_name = "JSON")]
+    camera_pose: Option<PathBuf>,
+    /// Which object of a scene to grasp: nearest (to the robot), largest, or x,y,z (world, metres).
+    #[arg(long, default_value = "nearest", value_parser = parse_pick, allow_hyphen_values = true)]
+    pick: Pick,
     /// The task: cut, poke, pound, pour or support.
     #[arg(long)]
     task: Task,
@@ -49,8 +65,12 @@ pub struct Args {
     json: bool,
 }
 
+fn parse_pick(text: &str) -> Result<Pick, String> {
+    text.parse::<Pick>().map_err(|e| e.to_string())
+}
+
 /// `x,y,yaw` → a placement (range checks come later, from the workcell).
-fn parse_object_pose(text: &str) -> Result<ObjectPlacement, String> {
+pub(crate) fn parse_object_pose(text: &str) -> Result<ObjectPlacement, String> {
     let values: Vec<f64> =
         text.split(',').map(|v| v.trim().parse::<f64>().map_err(|_| format!("`{v}` is not a number"))).collect::<Result<_, _>>()?;
     match values[..] {
@@ -74,7 +94,21 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let load_s = started.elapsed().as_secs_f64();
     let view = if a.partial { View::Partial { view_seed: a.view_seed } } else { View::full(a.seed) };
     let request = GraspRequest { input: Some(&a.input), task: a.task, view, seed: a.seed, log: a.log.as_deref(), placement: a.object_pose };
-    let (_, mut report) = pipeline.grasp_file(&request)?;
+    let scene = match (&a.intrinsics, a.scene) {
+        (Some(intrinsics), _) => {
+            let camera = a.camera_pose.as_deref().expect("clap requires --camera-pose with --intrinsics");
+            Some(SceneFile::Depth { image: &a.input, intrinsics, camera })
+        }
+        (None, true) => Some(SceneFile::Cloud { path: &a.input, camera: a.camera_pose.as_deref() }),
+        (None, false) if a.camera_pose.is_some() => {
+            return Err(CliError::Usage("--camera-pose belongs to a scene: give --scene or --intrinsics too".into()))
+        }
+        (None, false) => None,
+    };
+    let (_, mut report) = match scene {
+        Some(scene) => pipeline.grasp_scene_file(&request, &scene, a.pick)?,
+        None => pipeline.grasp_file(&request)?,
+    };
     report.timings_s.load = load_s;
     report.timings_s.total = started.elapsed().as_secs_f64();
     if a.json {

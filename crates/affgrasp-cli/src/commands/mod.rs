@@ -15,6 +15,7 @@ macro_rules! say_raw {
 }
 
 mod bench_grasp;
+mod bench_noise;
 mod bench_planner;
 mod classify;
 mod dataset;
@@ -26,6 +27,7 @@ mod grasp;
 mod input;
 mod models;
 mod progress;
+mod render_scene;
 mod synth;
 mod voxelize;
 
@@ -57,8 +59,12 @@ enum Command {
     BenchPlanner(bench_planner::Args),
     /// The pipeline with the physics check on the real meshes and on generated objects, with and without the task constraints.
     BenchGrasp(bench_grasp::Args),
+    /// The pipeline on noisy clouds (Gaussian noise and outliers) of the real meshes and generated objects: rates against the noise.
+    BenchNoise(bench_noise::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
+    /// A mesh on the workcell's table seen by the virtual depth camera: depth PNG, intrinsics, camera pose, scene cloud.
+    RenderScene(render_scene::Args),
     /// The whole pipeline on a mesh or cloud: class, orientation, grasp, physics check, timings.
     Grasp(grasp::Args),
     /// The main job on bundled defaults: grasp every bundled example object for a task it affords, with logs.
@@ -75,9 +81,11 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Eval(a) => eval::run(a),
         Command::BenchPlanner(a) => bench_planner::run(a),
         Command::BenchGrasp(a) => bench_grasp::run(a),
+        Command::BenchNoise(a) => bench_noise::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Grasp(a) => grasp::run(a),
+        Command::RenderScene(a) => render_scene::run(a),
     }
 }
 

@@ -1,0 +1,52 @@
+//! A grasp from a depth camera's scene: the bundled mug on the workcell's table, rendered with a
+//! structured-light sensor's noise, segmented from the table and grasped.
+
+use affgrasp_core::Task;
+use affgrasp_geometry::io::load_mesh;
+use affgrasp_geometry::{Intrinsics, SensorNoise, TriMesh};
+use affgrasp_pipeline::{Observation, Pipeline};
+use affgrasp_robot::ObjectPlacement;
+use affgrasp_scene::{render_table_scene, segmentation_iou, CameraView, Pick, RenderedScene, TableTop};
+
+const MUG: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/examples/mug.ply");
+
+/// The mug resting at `placement` on the workcell's table, seen from `view`.
+fn scene(pipeline: &Pipeline, placement: &ObjectPlacement, view: &CameraView, noise: &SensorNoise) -> (RenderedScene, TableTop) {
+    let mesh = load_mesh(std::path::Path::new(MUG)).unwrap();
+    let cell = &pipeline.robot().workcell;
+    let pose = cell.object_pose(placement, mesh.vertices()).unwrap();
+    let world = TriMesh::new(mesh.vertices().iter().map(|v| pose * v).collect(), mesh.faces().to_vec()).unwrap();
+    let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
+    (render_table_scene(&world, &table, view, &Intrinsics::structured_light_vga(), noise, 7).unwrap(), table)
+}
+
+#[test]
+fn a_mug_seen_by_a_noisy_depth_camera_is_segmented_from_the_table_classified_and_planned_the_same_twice() {
+    let pipeline = Pipeline::bundled().unwrap();
+    let placement = ObjectPlacement::new(0.55, 0.05, 30.0);
+    let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 200.0 };
+    let (rendered, table) = scene(&pipeline, &placement, &view, &SensorNoise::structured_light());
+    let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
+    let (observation, segmented) =
+        Observation::of_scene(&rendered.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, 0).unwrap();
+    let iou = segmentation_iou(&segmented.object().indices, &rendered.on_object);
+    assert!(iou >= 0.9, "segmentation IoU {iou}");
+    assert!((segmented.table_z_m() - table.top_z_m).abs() < 2e-3, "table at {} m", segmented.table_z_m());
+    let run = pipeline.grasp(&observation, Task::Pour, 0).unwrap();
+    assert_eq!(run.classification.class.to_string(), "mug");
+    let cleaning = observation.cleaning.as_ref().unwrap();
+    assert!(cleaning.noise_estimate_mm > 0.5, "{cleaning:?}");
+    assert!(cleaning.smoothed && cleaning.outliers_removed < cleaning.points_in / 20, "{cleaning:?}");
+    assert_eq!(run.placement, placement_of(&segmented), "the object rests where the camera saw it");
+    let again = pipeline.grasp(&observation, Task::Pour, 0).unwrap();
+    assert_eq!(
+        (run.reason(), run.grasp().map(|g| g.palm_pose)),
+        (again.reason(), again.grasp().map(|g| g.palm_pose)),
+        "same seed, same run"
+    );
+}
+
+fn placement_of(scene: &affgrasp_scene::SegmentedScene) -> ObjectPlacement {
+    let c = scene.object().centroid;
+    ObjectPlacement::new(c.x, c.y, 0.0)
+}

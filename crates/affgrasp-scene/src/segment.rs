@@ -1,0 +1,197 @@
+//! The objects standing on the table: the points above it, split into Euclidean clusters
+//! (points closer than a radius belong together), and the one the user picks.
+
+use crate::{SceneError, TablePlane};
+use affgrasp_geometry::{Point, Vector};
+use std::collections::HashMap;
+
+/// How objects are cut out of the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentParams {
+    /// Points at least this high above the table belong to objects (metres); raised to
+    /// [`Self::above_noise_sigmas`] × the table's RMS when its noise is larger.
+    pub above_m: f64,
+    /// The same in units of the table points' RMS distance from their plane.
+    pub above_noise_sigmas: f64,
+    /// Points closer than this belong to the same object (metres).
+    pub cluster_radius_m: f64,
+    /// Clusters with fewer points are noise, not objects.
+    pub min_points: usize,
+}
+
+impl Default for SegmentParams {
+    fn default() -> Self {
+        SegmentParams { above_m: 0.005, above_noise_sigmas: 3.5, cluster_radius_m: 0.01, min_points: 200 }
+    }
+}
+
+/// Which object of the scene to grasp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Pick {
+    /// The object whose centroid is nearest the robot's base (the world origin, the A1 axis).
+    Nearest,
+    /// The object with the most points.
+    Largest,
+    /// The object whose centroid is nearest this world point.
+    Near(Point),
+}
+
+impl std::str::FromStr for Pick {
+    type Err = SceneError;
+
+    /// `nearest`, `largest`, or `x,y,z` (metres, world frame).
+    fn from_str(s: &str) -> Result<Self, SceneError> {
+        match s {
+            "nearest" => Ok(Pick::Nearest),
+            "largest" => Ok(Pick::Largest),
+            _ => {
+                let bad = || SceneError::Invalid { name: "pick", reason: format!("{s:?} is not nearest, largest or x,y,z") };
+                let v: Vec<f64> = s.split(',').map(|t| t.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+                match v[..] {
+                    [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Pick::Near(Point::new(x, y, z))),
+                    _ => Err(bad()),
+                }
+            }
+        }
+    }
+}
+
+/// One object on the table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cluster {
+    /// Indices of its scene points, ascending.
+    pub indices: Vec<usize>,
+    /// Its centroid (world frame).
+    pub centroid: Point,
+}
+
+/// The objects on `plane`: clusters of the points above it, largest first (ties: the one with
+/// the lowest first index).
+pub fn objects_on_table(points: &[Point], plane: &TablePlane, params: &SegmentParams) -> Result<Vec<Cluster>, SceneError> {
+    check(params)?;
+    let above = params.above_m.max(params.above_noise_sigmas * plane.rms_m);
+    let ids: Vec<usize> = (0..points.len()).filter(|&i| plane.height(&points[i]) >= above).collect();
+    let mut parent: Vec<usize> = (0..ids.len()).collect();
+    let r = params.cluster_radius_m;
+    let key = |p: &Point| [(p.x / r).floor() as i64, (p.y / r).floor() as i64, (p.z / r).floor() as i64];
+    let mut cells: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
+    for (k, &i) in ids.iter().enumerate() {
+        cells.entry(key(&points[i])).or_default().push(k);
+    }
+    for (k, &i) in ids.iter().enumerate() {
+        let c = key(&points[i]);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let Some(near) = cells.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else { continue };
+                    for &m in near.iter().filter(|&&m| m > k) {
+                        if (points[ids[m]] - points[i]).norm_squared() <= r * r {
+                            union(&mut parent, k, m);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let mut groups: HashMap<usize, Vec<usize>> = HashMap::new();
+    for (k, &i) in ids.iter().enumerate() {
+        let root = find(&mut parent, k);
+        groups.entry(root).or_default().push(i);
+    }
+    let mut clusters: Vec<Cluster> = groups
+        .into_values()
+        .filter(|g| g.len() >= params.min_points)
+        .map(|indices| {
+            let centroid = Point::from(indices.iter().map(|&i| points[i].coords).sum::<Vector>() / indices.len() as f64);
+            Cluster { indices, centroid }
+        })
+        .collect();
+    if clusters.is_empty() {
+        return Err(SceneError::NoObject { above: ids.len(), min_points: params.min_points });
+    }
+    clusters.sort_by(|a, b| b.indices.len().cmp(&a.indices.len()).then(a.indices[0].cmp(&b.indices[0])));
+    Ok(clusters)
+}
+
+/// The cluster `pick` names (`clusters` as [`objects_on_table`] returns them, not empty).
+pub fn pick_object(clusters: &[Cluster], pick: Pick) -> &Cluster {
+    let nearest_to = |target: Point| {
+        clusters.iter().fold(&clusters[0], |best, c| if (c.centroid - target).norm() < (best.centroid - target).norm() { c } else { best })
+    };
+    match pick {
+        Pick::Largest => &clusters[0],
+        Pick::Nearest => {
+            let horizontal = |c: &Cluster| c.centroid.x.hypot(c.centroid.y);
+            clusters.iter().fold(&clusters[0], |best, c| if horizontal(c) < horizontal(best) { c } else { best })
+        }
+        Pick::Near(p) => nearest_to(p),
+    }
+}
+
+fn find(parent: &mut [usize], mut k: usize) -> usize {
+    while parent[k] != k {
+        parent[k] = parent[parent[k]];
+        k = parent[k];
+    }
+    k
+}
+
+/// Joins the sets of `a` and `b`, the smaller root becoming the parent (deterministic).
+fn union(parent: &mut [usize], a: usize, b: usize) {
+    let (ra, rb) = (find(parent, a), find(parent, b));
+    if ra != rb {
+        let (lo, hi) = (ra.min(rb), ra.max(rb));
+        parent[hi] = lo;
+    }
+}
+
+fn check(params: &SegmentParams) -> Result<(), SceneError> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    if !(positive(params.above_m)
+        && params.above_noise_sigmas.is_finite()
+        && params.above_noise_sigmas >= 0.0
+        && positive(params.cluster_radius_m))
+    {
+        return Err(SceneError::Invalid { name: "segmentation parameters", reason: "heights and radius must be positive".into() });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn level_table() -> TablePlane {
+        TablePlane { normal: Vector::z(), offset: 0.0, inliers: Vec::new(), rms_m: 0.001 }
+    }
+
+    /// `n` points in a box of side `s` standing on the table at (x, y).
+    fn block(rng: &mut ChaCha8Rng, x: f64, y: f64, s: f64, n: usize) -> Vec<Point> {
+        (0..n).map(|_| Point::new(x + rng.random_range(0.0..s), y + rng.random_range(0.0..s), rng.random_range(0.0..s))).collect()
+    }
+
+    #[test]
+    fn two_objects_on_the_table_are_two_clusters_and_each_pick_names_the_right_one() {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mut points = block(&mut rng, 0.6, 0.0, 0.05, 3000);
+        points.extend(block(&mut rng, 0.3, 0.2, 0.08, 6000));
+        points.extend((0..50).map(|_| Point::new(rng.random_range(0.0..1.0), rng.random_range(0.0..1.0), rng.random_range(0.05..0.3))));
+        let clusters = objects_on_table(&points, &level_table(), &SegmentParams::default()).unwrap();
+        assert_eq!(clusters.len(), 2, "stray points are not objects");
+        assert!(pick_object(&clusters, Pick::Largest).indices.iter().all(|&i| (3000..9000).contains(&i)));
+        assert!(pick_object(&clusters, Pick::Nearest).indices.iter().all(|&i| (3000..9000).contains(&i)));
+        let near_first = pick_object(&clusters, Pick::Near(Point::new(0.62, 0.02, 0.0)));
+        assert!(near_first.indices.iter().all(|&i| i < 3000) && near_first.indices.len() > 2500);
+    }
+
+    #[test]
+    fn picks_parse_and_an_empty_table_says_so() {
+        assert_eq!("nearest".parse::<Pick>().unwrap(), Pick::Nearest);
+        assert_eq!("0.5,0,0.8".parse::<Pick>().unwrap(), Pick::Near(Point::new(0.5, 0.0, 0.8)));
+        assert!("0.5,x".parse::<Pick>().is_err() && "1,2".parse::<Pick>().is_err() && "nan,0,0".parse::<Pick>().is_err());
+        let flat: Vec<Point> = (0..100).map(|i| Point::new(i as f64 * 0.01, 0.0, 0.001)).collect();
+        assert!(matches!(objects_on_table(&flat, &level_table(), &SegmentParams::default()), Err(SceneError::NoObject { .. })));
+    }
+}
