@@ -390,7 +390,7 @@ pub(crate) struct LabelledMesh {
 }
 
 impl LabelledMesh {
-    fn read(dir: &Path, entry: &ManifestEntry) -> Result<Self, EvalError> {
+    pub(crate) fn read(dir: &Path, entry: &ManifestEntry) -> Result<Self, EvalError> {
         let path = dir.join(&entry.labels);
         let ply = read_ply(&path)?;
         let labels = ply.labels.ok_or_else(|| EvalError::Manifest { path: path.clone(), reason: "no per-vertex label".into() })?;

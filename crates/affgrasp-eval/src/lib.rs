@@ -10,6 +10,8 @@
 //! * [`run_noise_benchmark`] → [`NoiseBenchReport`]: sensor noise and outliers against class,
 //!   orientation, affordance F1, grasps found and held, on clouds of real meshes and generated
 //!   objects (issue #19's curves).
+//! * [`run_scene_benchmark`] → [`SceneBenchReport`]: the real meshes on the table seen by the
+//!   virtual depth camera, segmented and grasped.
 //! * [`FailureStage`]: where a grasping-benchmark run fell short (the failure taxonomy).
 //! * [`TaskVerdict`]: the one rule by which every benchmark judges "task respected".
 //! * The parts: [`affordance`], [`classification`], [`real_meshes`], [`windows`], [`metrics`],
@@ -21,6 +23,7 @@ mod bench_grasp_markdown;
 mod bench_noise;
 mod bench_noise_markdown;
 mod bench_planner;
+mod bench_scene;
 pub mod classification;
 mod error;
 mod evaluation;
@@ -47,6 +50,7 @@ pub use bench_noise::{
 pub use bench_planner::{
     run_planner_benchmark, AblationSummary, ArmAblation, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport,
 };
+pub use bench_scene::{run_scene_benchmark, SceneBenchReport, SceneBenchSummary, SceneRun, SCENE_VIEWS};
 pub use error::EvalError;
 pub use evaluation::{
     run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings, EvalSummary, WindowSection,

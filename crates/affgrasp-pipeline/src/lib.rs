@@ -2,6 +2,7 @@
 
 mod bundled;
 mod cloud_cleaning;
+mod completion;
 mod config;
 mod error;
 mod log;
@@ -22,6 +23,7 @@ pub use cloud_cleaning::{
     CloudCleaning, NOISE_NEIGHBOURS, NOISE_STRIDE, OUTLIER_FACTOR, OUTLIER_NEIGHBOURS, SMOOTH_ABOVE, SMOOTH_MAX_NEIGHBOURS,
     SMOOTH_RADIUS_SIGMAS,
 };
+pub use completion::{Completion, REVOLVED_COPIES};
 pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
 pub use error::PipelineError;
 pub use log::{log_run, settle_start_ns};

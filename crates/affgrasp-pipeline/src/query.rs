@@ -33,8 +33,8 @@ impl Pipeline {
 
 impl Pipeline {
     /// [`Self::grasp_file`] on a scene: the table found, the object `pick` names cut out of it
-    /// ([`Observation::of_scene`], the table's RANSAC seeded by `request.seed`) and grasped on the
-    /// table found. `request.input` is reported as the input; `request.view` and
+    /// ([`Observation::of_scene`], the table's RANSAC seeded by `request.seed`), its hidden side
+    /// completed ([`Self::completed`]), and grasped on the table found. `request.input` is reported as the input; `request.view` and
     /// `request.placement` do not apply (the camera saw where the object is).
     pub fn grasp_scene_file(
         &self,
@@ -44,7 +44,8 @@ impl Pipeline {
     ) -> Result<(GraspRun, GraspReport), PipelineError> {
         let started = Instant::now();
         let (points, camera) = scene.read()?;
-        let (observation, _) = Observation::of_scene(&points, camera.as_ref(), pick, self.config().shell_voxel, request.seed)?;
+        let (seen, _) = Observation::of_scene(&points, camera.as_ref(), pick, self.config().shell_voxel, request.seed)?;
+        let observation = self.completed(&seen)?;
         let observe_s = started.elapsed().as_secs_f64();
         let run = self.grasp(&observation, request.task, request.seed)?;
         let clock = Instant::now();
@@ -55,6 +56,13 @@ impl Pipeline {
         let request = GraspRequest { placement: Some(run.placement), ..*request };
         let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
         Ok((run, report))
+    }
+
+    /// `observation` (one camera's view of an object on the table) with its hidden side completed
+    /// by the symmetry of the class the CO-CNN reads in it ([`Observation::completed`]).
+    pub fn completed(&self, observation: &Observation) -> Result<Observation, PipelineError> {
+        let class = self.classify(&observation.cloud)?.class;
+        observation.completed(class, self.config().shell_voxel)
     }
 
     /// Writes everything `run` holds about `observation` as an MCAP log at `path` ([`log_run`]),

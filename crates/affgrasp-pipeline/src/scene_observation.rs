@@ -1,8 +1,10 @@
 //! An object seen in a table-top scene: the scene split into its table and the objects on it
 //! (`affgrasp-scene`), the picked object brought into its own frame on the table it stands on.
 
+use crate::completion::{complete, Completion};
 use crate::observation::Observation;
-use crate::PipelineError;
+use crate::{voxel_shell, PipelineError};
+use affgrasp_core::ObjectClass;
 use affgrasp_geometry::io::load_point_cloud;
 use affgrasp_geometry::{Point, PointCloud, Vector};
 use affgrasp_robot::ObjectPlacement;
@@ -72,6 +74,8 @@ pub struct SceneReport {
     pub object_points: usize,
     /// Its centroid (metres, world frame).
     pub object_centroid_m: [f64; 3],
+    /// How its hidden side was completed ([`Observation::completed`]; `None`: not completed).
+    pub completion: Option<Completion>,
 }
 
 impl SceneReport {
@@ -85,11 +89,29 @@ impl SceneReport {
             objects: scene.clusters.len(),
             object_points: scene.object().indices.len(),
             object_centroid_m: scene.object().centroid.coords.into(),
+            completion: None,
         }
     }
 }
 
 impl Observation {
+    /// The observation with its hidden side completed by the symmetry of `class`
+    /// ([`crate::completion`]): the cloud, its collision surface and — where that was the
+    /// collision surface too — the physical one. Unchanged when no symmetry can be found.
+    pub fn completed(&self, class: ObjectClass, shell_voxel: f64) -> Result<Self, PipelineError> {
+        let normals = self
+            .cloud
+            .normals()
+            .ok_or(PipelineError::InvalidInput { name: "observation", reason: "the cloud has no normals to complete".into() })?;
+        let Some(c) = complete(self.cloud.points(), normals, class) else { return Ok(self.clone()) };
+        let cloud = PointCloud::with_normals(c.points, c.normals)?;
+        let shell = voxel_shell(cloud.points(), shell_voxel)?;
+        let source_indices = c.source.iter().map(|&i| self.source_indices.as_ref().map_or(i, |s| s[i])).collect();
+        let physical_mesh = if self.physical_mesh == self.collision_mesh { shell.clone() } else { self.physical_mesh.clone() };
+        let scene = self.scene.clone().map(|s| SceneReport { completion: Some(c.completion), ..s });
+        Ok(Observation { cloud, collision_mesh: shell, physical_mesh, source_indices: Some(source_indices), scene, ..self.clone() })
+    }
+
     /// The object `pick` names in a scene cloud (world frame, z up; `camera`: where the sensor
     /// was, to turn the normals towards it), seen as a bare cloud ([`Self::of_cloud`]: outliers
     /// removed, noise smoothed). Its frame has the table top at z = 0 under its centroid, which

@@ -4,7 +4,7 @@
 use affgrasp_core::Task;
 use affgrasp_geometry::io::load_mesh;
 use affgrasp_geometry::{Intrinsics, SensorNoise, TriMesh};
-use affgrasp_pipeline::{Observation, Pipeline};
+use affgrasp_pipeline::{Completion, Observation, Pipeline, REVOLVED_COPIES};
 use affgrasp_robot::ObjectPlacement;
 use affgrasp_scene::{render_table_scene, segmentation_iou, CameraView, Pick, RenderedScene, TableTop};
 
@@ -49,4 +49,37 @@ fn a_mug_seen_by_a_noisy_depth_camera_is_segmented_from_the_table_classified_and
 fn placement_of(scene: &affgrasp_scene::SegmentedScene) -> ObjectPlacement {
     let c = scene.object().centroid;
     ObjectPlacement::new(c.x, c.y, 0.0)
+}
+
+const CAN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/examples/can.ply");
+
+#[test]
+fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it_stands() {
+    let pipeline = Pipeline::bundled().unwrap();
+    let mesh = load_mesh(std::path::Path::new(CAN)).unwrap();
+    let cell = &pipeline.robot().workcell;
+    let placement = ObjectPlacement::new(0.55, 0.05, 30.0);
+    let pose = cell.object_pose(&placement, mesh.vertices()).unwrap();
+    let world = TriMesh::new(mesh.vertices().iter().map(|v| pose * v).collect(), mesh.faces().to_vec()).unwrap();
+    let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
+    let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 200.0 };
+    let rendered =
+        render_table_scene(&world, &table, &view, &Intrinsics::structured_light_vga(), &SensorNoise::structured_light(), 3).unwrap();
+    let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
+    let (seen, segmented) =
+        Observation::of_scene(&rendered.points, Some(&camera), Pick::Largest, pipeline.config().shell_voxel, 0).unwrap();
+    let completed = pipeline.completed(&seen).unwrap();
+    let Some(Completion::Revolved { axis_xy_m }) = completed.scene.as_ref().unwrap().completion else { panic!("{:?}", completed.scene) };
+    // The can's true axis (the centre of its bounding box in the world) in the scene's object frame.
+    let (lo, hi) = world.aabb();
+    let c = segmented.object().centroid;
+    let truth = [(lo.x + hi.x) / 2.0 - c.x, (lo.y + hi.y) / 2.0 - c.y];
+    let off = (axis_xy_m[0] - truth[0]).hypot(axis_xy_m[1] - truth[1]);
+    assert!(off < 0.005, "axis {axis_xy_m:?} vs {truth:?}: {off} m off");
+    assert_eq!(completed.cloud.len(), REVOLVED_COPIES * seen.cloud.len());
+    let run = pipeline.grasp(&completed, Task::Pour, 0).unwrap();
+    assert!(run.grasp().is_some(), "{}", run.reason());
+    assert!(run.settle.as_ref().is_some_and(|s| s.success), "held in the physics check");
+    let again = pipeline.grasp(&pipeline.completed(&seen).unwrap(), Task::Pour, 0).unwrap();
+    assert_eq!(run.grasp().map(|g| g.palm_pose), again.grasp().map(|g| g.palm_pose), "same seed, same grasp");
 }

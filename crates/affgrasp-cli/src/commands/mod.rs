@@ -17,6 +17,7 @@ macro_rules! say_raw {
 mod bench_grasp;
 mod bench_noise;
 mod bench_planner;
+mod bench_scene;
 mod classify;
 mod dataset;
 mod demo;
@@ -61,6 +62,8 @@ enum Command {
     BenchGrasp(bench_grasp::Args),
     /// The pipeline on noisy clouds (Gaussian noise and outliers) of the real meshes and generated objects: rates against the noise.
     BenchNoise(bench_noise::Args),
+    /// The real meshes on the table seen by the virtual depth camera from three poses: segmentation IoU, class, grasps.
+    BenchScene(bench_scene::Args),
     /// The paper's evaluation with the bundled weights (test split and real meshes).
     Eval(eval::Args),
     /// A mesh on the workcell's table seen by the virtual depth camera: depth PNG, intrinsics, camera pose, scene cloud.
@@ -82,6 +85,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::BenchPlanner(a) => bench_planner::run(a),
         Command::BenchGrasp(a) => bench_grasp::run(a),
         Command::BenchNoise(a) => bench_noise::run(a),
+        Command::BenchScene(a) => bench_scene::run(a),
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Grasp(a) => grasp::run(a),

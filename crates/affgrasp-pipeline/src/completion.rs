@@ -1,0 +1,166 @@
+//! The hidden side of an object seen by one camera, completed by its symmetry (after Bohg et
+//! al., *Mind the gap — robotic grasping under incomplete observation*, ICRA 2011): a camera sees
+//! the front of an object on a table, and a three-finger grasp needs contacts on the back too.
+//!
+//! A rotationally symmetric class (bottle, can, wine glass) stands on the table about a vertical
+//! axis: its axis is the median centre of circles fitted to horizontal slices of its side points,
+//! and the seen points are revolved about it in [`REVOLVED_COPIES`] steps. Other classes are not
+//! completed: mirroring the tools about the vertical plane along their footprint's long axis was
+//! measured (docs/sensor.md) and made the class read on the completed cloud worse (93 → 77 % of
+//! the scenes) without one more grasp found.
+//!
+//! Completed points carry the index of the seen point they were made from, so detection's
+//! scores and the ground truth follow them.
+
+use affgrasp_core::ObjectClass;
+use affgrasp_geometry::{Point, Vector};
+use nalgebra::{Matrix2, Rotation3, Vector2};
+use serde::Serialize;
+
+/// Copies of the seen points around a symmetric object's axis (the seen ones included).
+pub const REVOLVED_COPIES: usize = 8;
+/// Height of the slices whose circles locate the axis (metres).
+const SLICE_M: f64 = 0.01;
+/// A slice needs this many side points for its circle.
+const SLICE_MIN_POINTS: usize = 30;
+/// Side points: their normal at most this far (as |n_z|) from horizontal.
+const SIDE_MAX_NZ: f64 = 0.7;
+
+/// How the hidden side was completed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "by")]
+pub enum Completion {
+    /// Revolved about the vertical axis through (x, y) of the object frame.
+    Revolved {
+        /// The axis (metres).
+        axis_xy_m: [f64; 2],
+    },
+}
+
+/// The completed cloud: every point (the seen ones first), its normal, and the seen point each
+/// came from.
+pub(crate) struct Completed {
+    pub(crate) points: Vec<Point>,
+    pub(crate) normals: Vec<Vector>,
+    pub(crate) source: Vec<usize>,
+    pub(crate) completion: Completion,
+}
+
+/// Completes the seen `points` (with outward `normals`) of a `class` object standing on the
+/// table; `None` for a class that is not rotationally symmetric, or when no axis is found.
+pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass) -> Option<Completed> {
+    if points.len() < SLICE_MIN_POINTS {
+        return None;
+    }
+    if !class.is_rotationally_symmetric() {
+        return None;
+    }
+    let axis = vertical_axis(points, normals)?;
+    let centre = Vector::new(axis.x, axis.y, 0.0);
+    let mut out = Completed {
+        points: Vec::new(),
+        normals: Vec::new(),
+        source: Vec::new(),
+        completion: Completion::Revolved { axis_xy_m: [axis.x, axis.y] },
+    };
+    for k in 0..REVOLVED_COPIES {
+        let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / REVOLVED_COPIES as f64);
+        for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+            out.points.push(Point::from(turn * (p.coords - centre) + centre));
+            out.normals.push(turn * n);
+            out.source.push(i);
+        }
+    }
+    Some(out)
+}
+
+/// The median centre of the circles fitted to the side points of each horizontal slice.
+fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
+    let mut slices: std::collections::BTreeMap<i64, Vec<Vector2<f64>>> = std::collections::BTreeMap::new();
+    for (p, n) in points.iter().zip(normals) {
+        if n.z.abs() <= SIDE_MAX_NZ {
+            slices.entry((p.z / SLICE_M).floor() as i64).or_default().push(Vector2::new(p.x, p.y));
+        }
+    }
+    let mut xs = Vec::new();
+    let mut ys = Vec::new();
+    for slice in slices.values().filter(|s| s.len() >= SLICE_MIN_POINTS) {
+        if let Some(c) = circle_centre(slice) {
+            xs.push(c.x);
+            ys.push(c.y);
+        }
+    }
+    if xs.is_empty() {
+        return None;
+    }
+    Some(Vector2::new(median(&mut xs), median(&mut ys)))
+}
+
+/// The centre of the least-squares circle through `q` (Kåsa's algebraic fit), when defined.
+fn circle_centre(q: &[Vector2<f64>]) -> Option<Vector2<f64>> {
+    // x² + y² + D x + E y + F = 0, solved in the least-squares sense.
+    let mean = q.iter().sum::<Vector2<f64>>() / q.len() as f64;
+    let (mut suu, mut suv, mut svv, mut suuu, mut svvv, mut suvv, mut svuu) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for p in q {
+        let (u, v) = (p.x - mean.x, p.y - mean.y);
+        suu += u * u;
+        suv += u * v;
+        svv += v * v;
+        suuu += u * u * u;
+        svvv += v * v * v;
+        suvv += u * v * v;
+        svuu += v * u * u;
+    }
+    let a = Matrix2::new(suu, suv, suv, svv);
+    let b = Vector2::new(suuu + suvv, svvv + svuu) / 2.0;
+    let c = a.try_inverse()? * b;
+    c.iter().all(|v| v.is_finite()).then(|| mean + c)
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The front half (y < 0.02, facing a camera on −y) of a cylinder of radius 3 cm about
+    /// (0.01, 0.02), 10 cm tall, with its outward normals.
+    fn half_cylinder() -> (Vec<Point>, Vec<Vector>) {
+        let mut points = Vec::new();
+        let mut normals = Vec::new();
+        for k in 0..60 {
+            for h in 0..40 {
+                let a = std::f64::consts::PI * (1.0 + k as f64 / 60.0);
+                let n = Vector::new(a.cos(), a.sin(), 0.0);
+                points.push(Point::new(0.01 + 0.03 * n.x, 0.02 + 0.03 * n.y, h as f64 * 0.0025));
+                normals.push(n);
+            }
+        }
+        (points, normals)
+    }
+
+    #[test]
+    fn a_seen_half_cylinder_is_revolved_about_its_true_axis_into_a_whole_one() {
+        let (points, normals) = half_cylinder();
+        let c = complete(&points, &normals, ObjectClass::Can).unwrap();
+        let Completion::Revolved { axis_xy_m } = c.completion else { panic!("{:?}", c.completion) };
+        assert!((axis_xy_m[0] - 0.01).abs() < 1e-6 && (axis_xy_m[1] - 0.02).abs() < 1e-6, "{axis_xy_m:?}");
+        assert_eq!(c.points.len(), REVOLVED_COPIES * points.len());
+        assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back is there");
+        assert!(c
+            .points
+            .iter()
+            .zip(&c.normals)
+            .all(|(p, n)| ((p.x - 0.01).hypot(p.y - 0.02) - 0.03).abs() < 1e-9 && n.dot(&Vector::new(p.x - 0.01, p.y - 0.02, 0.0)) > 0.0));
+        assert!(c.source.iter().all(|&s| s < points.len()));
+    }
+
+    #[test]
+    fn a_class_without_rotational_symmetry_is_not_completed() {
+        let (points, normals) = half_cylinder();
+        assert!(complete(&points, &normals, ObjectClass::Mug).is_none());
+    }
+}
