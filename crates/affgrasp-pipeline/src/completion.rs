@@ -26,15 +26,13 @@ const SLICE_MIN_POINTS: usize = 30;
 /// Side points: their normal at most this far (as |n_z|) from horizontal.
 const SIDE_MAX_NZ: f64 = 0.7;
 
-/// How the hidden side was completed.
+/// How the hidden side was completed: revolved about a vertical axis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case", tag = "by")]
-pub enum Completion {
-    /// Revolved about the vertical axis through (x, y) of the object frame.
-    Revolved {
-        /// The axis (metres).
-        axis_xy_m: [f64; 2],
-    },
+pub struct Completion {
+    /// The axis through (x, y) of the object frame (metres).
+    pub axis_xy_m: [f64; 2],
+    /// Copies of the seen points around it, the seen ones included.
+    pub copies: usize,
 }
 
 /// The completed cloud: every point (the seen ones first), its normal, and the seen point each
@@ -61,7 +59,7 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
         points: Vec::new(),
         normals: Vec::new(),
         source: Vec::new(),
-        completion: Completion::Revolved { axis_xy_m: [axis.x, axis.y] },
+        completion: Completion { axis_xy_m: [axis.x, axis.y], copies: REVOLVED_COPIES },
     };
     for k in 0..REVOLVED_COPIES {
         let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / REVOLVED_COPIES as f64);
@@ -146,7 +144,7 @@ mod tests {
     fn a_seen_half_cylinder_is_revolved_about_its_true_axis_into_a_whole_one() {
         let (points, normals) = half_cylinder();
         let c = complete(&points, &normals, ObjectClass::Can).unwrap();
-        let Completion::Revolved { axis_xy_m } = c.completion else { panic!("{:?}", c.completion) };
+        let axis_xy_m = c.completion.axis_xy_m;
         assert!((axis_xy_m[0] - 0.01).abs() < 1e-6 && (axis_xy_m[1] - 0.02).abs() < 1e-6, "{axis_xy_m:?}");
         assert_eq!(c.points.len(), REVOLVED_COPIES * points.len());
         assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back is there");

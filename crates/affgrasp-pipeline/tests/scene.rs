@@ -69,7 +69,7 @@ fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it
     let (seen, segmented) =
         Observation::of_scene(&rendered.points, Some(&camera), Pick::Largest, pipeline.config().shell_voxel, 0).unwrap();
     let completed = pipeline.completed(&seen).unwrap();
-    let Some(Completion::Revolved { axis_xy_m }) = completed.scene.as_ref().unwrap().completion else { panic!("{:?}", completed.scene) };
+    let Some(Completion { axis_xy_m, .. }) = completed.scene.as_ref().unwrap().completion else { panic!("{:?}", completed.scene) };
     // The can's true axis (the centre of its bounding box in the world) in the scene's object frame.
     let (lo, hi) = world.aabb();
     let c = segmented.object().centroid;
