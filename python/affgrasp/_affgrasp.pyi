@@ -626,6 +626,28 @@ class Pipeline:
         the planner's order until one holds (at most 3); when none holds there is no grasp, and
         ``report()["physics_trials"]`` says how each failed. The same arguments."""
 
+    def grasp_scene(
+        self,
+        scene: _F64,
+        task: Task,
+        *,
+        camera_pose: tuple[tuple[float, float, float], tuple[float, float, float, float]] | None = None,
+        intrinsics: tuple[float, float, float, float] | None = None,
+        pick: Literal["nearest", "largest"] | tuple[float, float, float] | None = None,
+        seed: int = 0,
+        log: _Path | None = None,
+    ) -> GraspResult:
+        """``grasp`` on a table-top scene (``affgrasp grasp --scene`` / ``--intrinsics``): the
+        table is found (RANSAC, seeded by ``seed``), the object ``pick`` names is cut out of it
+        (``"nearest"`` the robot, the default; ``"largest"``; or the one nearest an (x, y, z)
+        world point), cleaned, its hidden side completed when its class is rotationally
+        symmetric, and grasped where it stands on the table found. ``scene`` is an (N, 3) cloud in
+        the world (robot base) frame, or with ``intrinsics=(fx, fy, cx, cy)`` an (H, W) depth image
+        in metres (0 or NaN: no return). ``camera_pose=((x, y, z), (qx, qy, qz, qw))`` is the
+        camera's optical frame (x right, y down, z forward) in the world; a depth image needs it,
+        a cloud uses it to turn the normals. ``report()["scene"]`` and ``["cleaning"]`` say what
+        was found and done (docs/sensor.md)."""
+
 # --- evaluation and benchmarks --------------------------------------------------------------
 
 def evaluate(

@@ -5,10 +5,11 @@
 mod detection;
 mod input;
 mod result;
+mod scene;
 
 use crate::errors::OrPyErr;
 use affgrasp_core::Task;
-use affgrasp_pipeline::{GraspReport, GraspRequest, TaskThresholds};
+use affgrasp_pipeline::{GraspReport, GraspRequest, Observation, TaskThresholds};
 use affgrasp_robot::HandJoints;
 use affgrasp_robot::ObjectPlacement;
 use detection::{Classification, Detection, ScoresOf};
@@ -200,6 +201,51 @@ impl Pipeline {
             load: LoadOverride { mass, density },
         };
         self.run(py, mesh_or_points, task, normals, options, Physics::Settle)
+    }
+
+    /// `grasp` on a table-top scene: the table found, the object `pick` names cut out of it, its
+    /// hidden side completed, and grasped where it stands on the table found
+    /// (`Pipeline::grasp_scene_file`'s steps on arrays).
+    #[pyo3(signature = (scene, task, *, camera_pose=None, intrinsics=None, pick=None, seed=0, log=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn grasp_scene(
+        &self,
+        py: Python<'_>,
+        scene: &Bound<'_, PyAny>,
+        task: &str,
+        camera_pose: Option<scene::PosePair>,
+        intrinsics: Option<(f64, f64, f64, f64)>,
+        pick: Option<&Bound<'_, PyAny>>,
+        seed: u64,
+        log: Option<PathBuf>,
+    ) -> PyResult<GraspResult> {
+        let task = task_of(task)?;
+        let pose = camera_pose.map(scene::camera_pose).transpose()?;
+        let pick = pick.map(scene::pick_of).transpose()?.unwrap_or(affgrasp_scene::Pick::Nearest);
+        let (points, camera) = scene::scene_points(scene, intrinsics, pose)?;
+        let inner = &self.inner;
+        py.detach(|| {
+            let started = Instant::now();
+            let (seen, _) = Observation::of_scene(&points, camera.as_ref(), pick, inner.config().shell_voxel, seed).py_err()?;
+            let observation = inner.completed(&seen).py_err()?;
+            let observe_s = started.elapsed().as_secs_f64();
+            let run = inner.grasp(&observation, task, seed).py_err()?;
+            let clock = Instant::now();
+            if let Some(path) = &log {
+                inner.write_log(path, &observation, &run).py_err()?;
+            }
+            let log_s = if log.is_some() { clock.elapsed().as_secs_f64() } else { 0.0 };
+            let request = GraspRequest {
+                input: None,
+                task,
+                view: affgrasp_pipeline::View::full(seed),
+                seed,
+                log: log.as_deref(),
+                placement: Some(run.placement),
+            };
+            let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
+            Ok(GraspResult::new(run, report, observation.cloud.points().to_vec(), observation.collision_source))
+        })
     }
 
     fn __repr__(&self) -> String {

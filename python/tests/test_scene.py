@@ -1,0 +1,68 @@
+"""`Pipeline.grasp_scene`: a can standing on a table, seen from one side, segmented from the
+table, completed and grasped; a depth image with nothing on the table; bad scene arguments."""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import affgrasp
+
+ASSETS = pathlib.Path(__file__).resolve().parents[2] / "assets"
+
+
+@pytest.fixture(scope="module")
+def pipeline():
+    return affgrasp.Pipeline()
+
+
+def can_on_table():
+    """The bundled can resting at (0.55, 0.05) on the table z = 0, the half of its surface that
+    faces a camera at (0.2, 0.05, 0.45), and the table around it (5 mm grid, none under the can)."""
+    vertices, faces = affgrasp.load_mesh(ASSETS / "examples" / "can.ply")
+    points, normals, _ = affgrasp.sample_surface(vertices, faces, 20000, seed=0)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    points = points - [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, lo[2]] + [0.55, 0.05, 0.0]
+    camera = np.array([0.2, 0.05, 0.45])
+    seen = points[((camera - points) * normals).sum(axis=1) > 0]
+    radius = (hi[0] - lo[0]) / 2
+    xs, ys = np.meshgrid(np.arange(0.2, 0.9, 0.005), np.arange(-0.3, 0.4, 0.005))
+    table = np.column_stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)])
+    table = table[np.hypot(table[:, 0] - 0.55, table[:, 1] - 0.05) > radius]
+    # The object is what stands at least 5 mm above the table (docs/sensor.md).
+    return np.vstack([table, seen]), camera, int((seen[:, 2] >= 0.005).sum())
+
+
+def test_a_can_seen_from_one_side_is_cut_out_of_the_table_completed_and_grasped(pipeline):
+    scene, camera, seen = can_on_table()
+    r = pipeline.grasp_scene(scene, "pour", camera_pose=(tuple(camera), (0.0, 0.0, 0.0, 1.0)))
+    doc = r.report()
+    assert doc["scene"]["objects"] == 1 and abs(doc["scene"]["object_points"] - seen) <= seen // 100, (doc["scene"], seen)
+    assert abs(doc["scene"]["table_z_m"]) < 1e-3, "the table found within a millimetre"
+    axis = doc["scene"]["completion"]["axis_xy_m"]
+    centroid = doc["scene"]["object_centroid_m"]
+    # The axis in the object frame: the can's true axis (0.55, 0.05) minus the centroid's x, y.
+    assert np.hypot(axis[0] - (0.55 - centroid[0]), axis[1] - (0.05 - centroid[1])) < 0.003, (axis, centroid)
+    assert r.class_name == "can"
+    assert r.found, r.reason
+    again = pipeline.grasp_scene(scene, "pour", camera_pose=(tuple(camera), (0.0, 0.0, 0.0, 1.0)))
+    assert again.report()["grasp"] == doc["grasp"], "same seed, same grasp"
+
+
+def test_a_depth_image_of_an_empty_table_says_nothing_stands_on_it(pipeline):
+    depth = np.full((60, 80), 0.7)
+    # Looking straight down from 0.7 m above (0.55, 0, 0): the optical z along the world's −z.
+    down = ((0.55, 0.0, 0.7), (1.0, 0.0, 0.0, 0.0))
+    with pytest.raises(affgrasp.PipelineError, match="no object stands on the table"):
+        pipeline.grasp_scene(depth, "pour", intrinsics=(70.0, 70.0, 39.5, 29.5), camera_pose=down)
+
+
+def test_bad_scene_arguments_are_value_errors(pipeline):
+    scene, camera, _ = can_on_table()
+    pose = (tuple(camera), (0.0, 0.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="pick"):
+        pipeline.grasp_scene(scene, "pour", camera_pose=pose, pick="smallest")
+    with pytest.raises(ValueError, match="camera_pose"):
+        pipeline.grasp_scene(np.full((4, 4), 0.7), "pour", intrinsics=(1.0, 1.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match="quaternion"):
+        pipeline.grasp_scene(scene, "pour", camera_pose=(tuple(camera), (0.0, 0.0, 0.0, 0.0)))
