@@ -364,3 +364,19 @@ fn scene_options_that_do_not_belong_together_are_usage_errors() {
     assert_eq!(missing.status.code(), Some(1));
     assert!(stderr(&missing).contains("missing.json"), "{}", stderr(&missing));
 }
+
+#[test]
+fn a_depth_scene_of_the_can_gives_the_same_grasp_document_at_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("can");
+    let render = affgrasp(&["render-scene", "../../assets/examples/can.ply", "--out", out_dir.to_str().unwrap()]);
+    assert_eq!(render.status.code(), Some(0), "{}", stderr(&render));
+    let file = |f: &str| out_dir.join(f).to_str().unwrap().to_string();
+    let (png, info, pose) = (file("depth.png"), file("intrinsics.json"), file("camera_pose.json"));
+    // The can seen from the robot's side is cleaned, revolved and grasped (exit 0).
+    let args = ["grasp", &png, "--intrinsics", &info, "--camera-pose", &pose, "--task", "pour", "--json"];
+    let one = grasp_document_without_timings(&args, "1");
+    assert_eq!(one, grasp_document_without_timings(&args, "2"), "1 vs 2 threads");
+    let d: serde_json::Value = serde_json::from_str(&one).unwrap();
+    assert!(d["scene"]["completion"]["axis_xy_m"].is_array(), "{}", d["scene"]);
+}
