@@ -7,6 +7,7 @@ mod config;
 mod error;
 mod log;
 mod log_arm;
+mod log_scene;
 mod motion;
 mod neighbours;
 mod normals;
@@ -34,6 +35,6 @@ pub use report::{
     sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, PathPointReport, PlacementReport,
     ReportTimings, SettleSummary, GRASP_REPORT_VERSION,
 };
-pub use scene_observation::{SceneFile, SceneReport};
+pub use scene_observation::{SceneCloud, SceneFile, SceneReport};
 pub use shell::voxel_shell;
 pub use thresholds::TaskThresholds;

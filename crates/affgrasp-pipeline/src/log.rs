@@ -6,6 +6,8 @@
 //! |---|---|---|
 //! | `/tf` | `foxglove.FrameTransforms` | at 0: `world` → `object` (the object's pose on the table) and `world` → `arm/<link>` for every KR5 + SDH link at home; with the planned hand `object` → every SDH link of the grasp; during the arm's motion `world` → `arm/<link>` every 1/30 s; during settling `object` → `sim/object` and `sim/<link>` |
 //! | `/workcell/table` | `foxglove.SceneUpdate` | at 0: the table as a box in `world`; the KR5 + SDH links' collision primitives as boxes, each frame-locked to `arm/<link>` |
+//! | `/scene/points` | `foxglove.PointCloud` | a scene's input (`grasp --scene`, a depth image) in `world`, field `role`: 0 other, 1 table, 2 the object picked |
+//! | `/scene/table_plane` | `foxglove.SceneUpdate` | the table plane found, over its points' extent |
 //! | `/object/points` | `foxglove.PointCloud` | O with fields `score_<task>` and `afforded` (A_t of the asked task) |
 //! | `/object/voxels` | `foxglove.VoxelGrid` | VOXELIZE(O), field `occupancy` |
 //! | `/detect/classification` | `affgrasp.Classification` | CO-CNN class scores and orientation bin |
@@ -28,6 +30,7 @@
 //! stamp-0 `/tf` and `/workcell/table` are written of the arm.
 
 use crate::log_arm::{log_arm_motion, log_workcell, motion_of, to_ns, LogRobot};
+use crate::log_scene::log_scene_cloud;
 use crate::{GraspRun, Observation, PipelineError};
 use affgrasp_core::Task;
 use affgrasp_log::{
@@ -62,6 +65,9 @@ pub fn log_run<W: Write + Seek>(
     let robot = &robot;
     let sdh = robot.sdh;
     log_workcell(log, run, robot)?;
+    if let Some(scene) = &observation.scene_cloud {
+        log_scene_cloud(log, scene)?;
+    }
     let points = observation.cloud.points();
     let afforded: Vec<f64> = run.detection.point_scores.iter().map(|s| f64::from(u8::from(s[run.task.index()] > run.epsilon))).collect();
     let scores: Vec<(String, Vec<f64>)> = Task::ALL

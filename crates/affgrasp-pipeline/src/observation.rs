@@ -3,7 +3,7 @@
 
 use crate::cloud_cleaning::clean_cloud;
 use crate::normals::normals_within;
-use crate::{estimate_normals, voxel_shell, CloudCleaning, PipelineError, SceneReport};
+use crate::{estimate_normals, voxel_shell, CloudCleaning, PipelineError, SceneCloud, SceneReport};
 use affgrasp_geometry::io::{is_mesh_file, load_mesh, load_point_cloud};
 use affgrasp_geometry::{
     partial_view, sample_surface, viewpoint_on_sphere, CameraParams, Point, PointCloud, TriMesh, DENSE_SURFACE_POINTS,
@@ -92,6 +92,8 @@ pub struct Observation {
     pub table_top_z_m: Option<f64>,
     /// The scene the object was cut from ([`Self::of_scene`]).
     pub scene: Option<SceneReport>,
+    /// That scene's points and their roles, for the log.
+    pub scene_cloud: Option<SceneCloud>,
 }
 
 impl Observation {
@@ -161,6 +163,7 @@ impl Observation {
                     source_indices: None,
                     table_top_z_m: None,
                     scene: None,
+                    scene_cloud: None,
                 })
             }
             View::Partial { view_seed } => {
@@ -178,6 +181,7 @@ impl Observation {
                     source_indices: None,
                     table_top_z_m: None,
                     scene: None,
+                    scene_cloud: None,
                 })
             }
         }
@@ -215,6 +219,7 @@ impl Observation {
             source_indices,
             table_top_z_m: None,
             scene: None,
+            scene_cloud: None,
         })
     }
 }

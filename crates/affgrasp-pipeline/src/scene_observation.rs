@@ -78,6 +78,39 @@ pub struct SceneReport {
     pub completion: Option<Completion>,
 }
 
+/// The scene a camera saw, kept for the log: every point (world frame) and its role.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneCloud {
+    /// The scene's points (world frame).
+    pub points: Vec<Point>,
+    /// Per point: [`Self::OTHER`], [`Self::TABLE`] or [`Self::OBJECT`].
+    pub roles: Vec<u8>,
+    /// The table plane found: n·p = offset, n up.
+    pub plane_normal: Vector,
+    /// Its offset (metres).
+    pub plane_offset: f64,
+}
+
+impl SceneCloud {
+    /// Neither table nor the object picked (another object, or a stray point).
+    pub const OTHER: u8 = 0;
+    /// On the table plane.
+    pub const TABLE: u8 = 1;
+    /// The object picked.
+    pub const OBJECT: u8 = 2;
+
+    fn new(points: &[Point], scene: &SegmentedScene) -> Self {
+        let mut roles = vec![Self::OTHER; points.len()];
+        for &i in &scene.plane.inliers {
+            roles[i] = Self::TABLE;
+        }
+        for &i in &scene.object().indices {
+            roles[i] = Self::OBJECT;
+        }
+        SceneCloud { points: points.to_vec(), roles, plane_normal: scene.plane.normal, plane_offset: scene.plane.offset }
+    }
+}
+
 impl SceneReport {
     fn new(scene: &SegmentedScene, points: usize) -> Self {
         SceneReport {
@@ -134,6 +167,7 @@ impl Observation {
         let observation = Observation {
             table_top_z_m: Some(table_z),
             scene: Some(SceneReport::new(&scene, points.len())),
+            scene_cloud: Some(SceneCloud::new(points, &scene)),
             camera: viewpoint,
             ..observation
         }

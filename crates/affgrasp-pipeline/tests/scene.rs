@@ -83,3 +83,41 @@ fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it
     let again = pipeline.grasp(&pipeline.completed(&seen).unwrap(), Task::Pour, 0).unwrap();
     assert_eq!(run.grasp().map(|g| g.palm_pose), again.grasp().map(|g| g.palm_pose), "same seed, same grasp");
 }
+
+#[test]
+fn a_scene_runs_log_shows_the_scene_in_the_world_with_each_points_role_and_the_table_plane() {
+    let pipeline = Pipeline::bundled().unwrap();
+    let placement = ObjectPlacement::new(0.55, 0.0, 0.0);
+    let view = CameraView { distance_m: 0.6, elevation_deg: 50.0, azimuth_deg: 180.0 };
+    let (rendered, _) = scene(&pipeline, &placement, &view, &SensorNoise::exact());
+    let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
+    let (seen, segmented) =
+        Observation::of_scene(&rendered.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, 0).unwrap();
+    let run = pipeline.plan(&seen, Task::Pour, 0).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("scene.mcap");
+    pipeline.write_log(&path, &seen, &run).unwrap();
+    let bytes = std::fs::read(&path).unwrap();
+    let mut cloud = None;
+    let mut plane = None;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        let data: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+        match m.channel.topic.as_str() {
+            "/scene/points" => cloud = Some(data),
+            "/scene/table_plane" => plane = Some(data),
+            _ => {}
+        }
+    }
+    let cloud = cloud.expect("/scene/points is logged");
+    assert_eq!(cloud["frame_id"], "world");
+    let fields: Vec<&str> = cloud["fields"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
+    assert_eq!(fields, ["x", "y", "z", "role"]);
+    // Every point of the scene: the base64 data's bytes over the stride.
+    let data = cloud["data"].as_str().unwrap();
+    let bytes = data.len() / 4 * 3 - data.chars().rev().take_while(|&c| c == '=').count();
+    assert_eq!(bytes / cloud["point_stride"].as_u64().unwrap() as usize, rendered.points.len());
+    let plane = plane.expect("/scene/table_plane is logged");
+    let z = plane["entities"][0]["cubes"][0]["pose"]["position"]["z"].as_f64().unwrap();
+    assert!((z - segmented.table_z_m()).abs() < 0.005, "the plane drawn at the table found: {z}");
+}
