@@ -3,8 +3,12 @@
 //! the front of an object on a table, and a three-finger grasp needs contacts on the back too.
 //!
 //! A rotationally symmetric class (bottle, can, wine glass) stands on the table about a vertical
-//! axis: its axis is the median centre of circles fitted to horizontal slices of its side points,
-//! and the seen points are revolved about it in [`REVOLVED_COPIES`] steps. Other classes are not
+//! axis: its axis is the median centre of circles fitted to horizontal slices of its side points
+//! (each fitted twice, the second time without the points off the first circle), and the seen
+//! points are revolved about it in [`REVOLVED_COPIES`] steps. A mug's body is such a surface too:
+//! it is revolved the same way, and what stands out of it (the handle: points further from the
+//! axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it was seen.
+//! Other classes are not
 //! completed: mirroring the tools about the vertical plane along their footprint's long axis was
 //! measured (docs/sensor.md) and made the class read on the completed cloud worse (93 → 77 % of
 //! the scenes) without one more grasp found.
@@ -45,16 +49,17 @@ pub(crate) struct Completed {
 }
 
 /// Completes the seen `points` (with outward `normals`) of a `class` object standing on the
-/// table; `None` for a class that is not rotationally symmetric, or when no axis is found.
+/// table; `None` for a class without a body of revolution, or when no axis is found.
 pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass) -> Option<Completed> {
     if points.len() < SLICE_MIN_POINTS {
         return None;
     }
-    if !class.is_rotationally_symmetric() {
+    if !(class.is_rotationally_symmetric() || class == ObjectClass::Mug) {
         return None;
     }
     let axis = vertical_axis(points, normals)?;
     let centre = Vector::new(axis.x, axis.y, 0.0);
+    let on_body = on_the_body(points, normals, &axis);
     let mut out = Completed {
         points: Vec::new(),
         normals: Vec::new(),
@@ -64,6 +69,10 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
     for k in 0..REVOLVED_COPIES {
         let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / REVOLVED_COPIES as f64);
         for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+            // What stands out of the body (a mug's handle) is kept where it was seen, once.
+            if k > 0 && !on_body[i] {
+                continue;
+            }
             out.points.push(Point::from(turn * (p.coords - centre) + centre));
             out.normals.push(turn * n);
             out.source.push(i);
@@ -83,7 +92,12 @@ fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
     let mut xs = Vec::new();
     let mut ys = Vec::new();
     for slice in slices.values().filter(|s| s.len() >= SLICE_MIN_POINTS) {
-        if let Some(c) = circle_centre(slice) {
+        // Fit, drop what lies off the circle (a handle), fit again.
+        let Some(first) = circle_centre(slice) else { continue };
+        let radius = median(&mut slice.iter().map(|q| (q - first).norm()).collect::<Vec<_>>());
+        let near: Vec<Vector2<f64>> =
+            slice.iter().copied().filter(|q| ((q - first).norm() - radius).abs() <= body_tolerance(radius)).collect();
+        if let Some(c) = (near.len() >= SLICE_MIN_POINTS).then(|| circle_centre(&near)).flatten() {
             xs.push(c.x);
             ys.push(c.y);
         }
@@ -92,6 +106,27 @@ fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
         return None;
     }
     Some(Vector2::new(median(&mut xs), median(&mut ys)))
+}
+
+/// How far beyond its slice's radius a point may lie and still be on the body (metres).
+fn body_tolerance(radius: f64) -> f64 {
+    (0.15 * radius).max(0.004)
+}
+
+/// Per point: whether it lies on the body of revolution about `axis` — not further from it than
+/// its slice's side points' median distance by [`body_tolerance`] (a slice without side points
+/// has no radius to compare with: all its points are on the body).
+fn on_the_body(points: &[Point], normals: &[Vector], axis: &Vector2<f64>) -> Vec<bool> {
+    let slice = |p: &Point| (p.z / SLICE_M).floor() as i64;
+    let distance = |p: &Point| (Vector2::new(p.x, p.y) - axis).norm();
+    let mut radii: std::collections::BTreeMap<i64, Vec<f64>> = std::collections::BTreeMap::new();
+    for (p, n) in points.iter().zip(normals) {
+        if n.z.abs() <= SIDE_MAX_NZ {
+            radii.entry(slice(p)).or_default().push(distance(p));
+        }
+    }
+    let radius: std::collections::BTreeMap<i64, f64> = radii.into_iter().map(|(k, mut r)| (k, median(&mut r))).collect();
+    points.iter().map(|p| radius.get(&slice(p)).is_none_or(|&r| distance(p) <= r + body_tolerance(r))).collect()
 }
 
 /// The centre of the least-squares circle through `q` (Kåsa's algebraic fit), when defined.
@@ -157,8 +192,29 @@ mod tests {
     }
 
     #[test]
-    fn a_class_without_rotational_symmetry_is_not_completed() {
+    fn a_mugs_body_is_revolved_and_its_handle_kept_once_where_it_was_seen() {
+        let (mut points, mut normals) = half_cylinder();
+        let body = points.len();
+        // A handle: a bar 2.5 cm out from the body on the seen side (−y), 4 to 8 cm up.
+        for h in 0..20 {
+            for w in 0..5 {
+                points.push(Point::new(0.01 + (w as f64 - 2.0) * 0.002, 0.02 - 0.055, 0.04 + h as f64 * 0.002));
+                normals.push(-Vector::y());
+            }
+        }
+        let c = complete(&points, &normals, ObjectClass::Mug).unwrap();
+        assert!((c.completion.axis_xy_m[0] - 0.01).abs() < 1e-3 && (c.completion.axis_xy_m[1] - 0.02).abs() < 1e-3, "{:?}", c.completion);
+        assert_eq!(c.points.len(), REVOLVED_COPIES * body + 100, "the handle once, the body in every copy");
+        assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back of the body is there");
+        assert!(
+            c.points.iter().filter(|p| (p.x - 0.01).hypot(p.y - 0.02) > 0.04).all(|p| (p.y + 0.035).abs() < 1e-9),
+            "no copy of the handle elsewhere"
+        );
+    }
+
+    #[test]
+    fn a_tool_is_not_completed() {
         let (points, normals) = half_cylinder();
-        assert!(complete(&points, &normals, ObjectClass::Mug).is_none());
+        assert!(complete(&points, &normals, ObjectClass::Hammer).is_none());
     }
 }
