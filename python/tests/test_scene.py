@@ -29,8 +29,9 @@ def can_on_table():
     xs, ys = np.meshgrid(np.arange(0.2, 0.9, 0.005), np.arange(-0.3, 0.4, 0.005))
     table = np.column_stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)])
     table = table[np.hypot(table[:, 0] - 0.55, table[:, 1] - 0.05) > radius]
-    # The object is what stands at least 5 mm above the table (docs/sensor.md).
-    return np.vstack([table, seen]), camera, int((seen[:, 2] >= 0.005).sum())
+    # The object is what stands at least 5 mm above the table, and below that down to 2 mm what
+    # lies inside its footprint (docs/sensor.md): here every seen point 2 mm up or more.
+    return np.vstack([table, seen]), camera, int((seen[:, 2] >= 0.002).sum())
 
 
 def test_a_can_seen_from_one_side_is_cut_out_of_the_table_completed_and_grasped(pipeline):

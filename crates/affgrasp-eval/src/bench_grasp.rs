@@ -446,6 +446,7 @@ fn generated(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progre
             table_top_z_m: None,
             scene: None,
             scene_cloud: None,
+            seen_cloud: None,
         };
         for (pipeline, arm_check, constrained) in designs.runs(true) {
             let run = pipeline.grasp(&observation, task, config.seed)?;

@@ -94,6 +94,10 @@ pub struct Observation {
     pub scene: Option<SceneReport>,
     /// That scene's points and their roles, for the log.
     pub scene_cloud: Option<SceneCloud>,
+    /// The cloud as the camera saw it, when [`Self::cloud`] was completed
+    /// ([`Self::completed`]): the CO-CNN reads the class and orientation there, as it was trained
+    /// on single views; detection and the planner use the completed cloud.
+    pub seen_cloud: Option<PointCloud>,
 }
 
 impl Observation {
@@ -164,6 +168,7 @@ impl Observation {
                     table_top_z_m: None,
                     scene: None,
                     scene_cloud: None,
+                    seen_cloud: None,
                 })
             }
             View::Partial { view_seed } => {
@@ -182,6 +187,7 @@ impl Observation {
                     table_top_z_m: None,
                     scene: None,
                     scene_cloud: None,
+                    seen_cloud: None,
                 })
             }
         }
@@ -220,6 +226,7 @@ impl Observation {
             table_top_z_m: None,
             scene: None,
             scene_cloud: None,
+            seen_cloud: None,
         })
     }
 }

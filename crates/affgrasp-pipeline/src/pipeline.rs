@@ -306,7 +306,11 @@ impl Pipeline {
         timings.detect_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
-        let classification = classify(&self.co, &detection.voxels.grid)?;
+        // A completed view is read where the camera saw it: the CO-CNN was trained on single views.
+        let classification = match &observation.seen_cloud {
+            Some(seen) => self.classify(seen)?,
+            None => classify(&self.co, &detection.voxels.grid)?,
+        };
         timings.classify_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();

@@ -130,7 +130,8 @@ impl SceneReport {
 impl Observation {
     /// The observation with its hidden side completed by the symmetry of `class`
     /// ([`crate::completion`]): the cloud, its collision surface and — where that was the
-    /// collision surface too — the physical one. Unchanged when no symmetry can be found.
+    /// collision surface too — the physical one; the cloud as seen is kept for the CO-CNN
+    /// ([`Self::seen_cloud`]). Unchanged when no symmetry can be found.
     pub fn completed(&self, class: ObjectClass, shell_voxel: f64) -> Result<Self, PipelineError> {
         let normals = self
             .cloud
@@ -142,7 +143,15 @@ impl Observation {
         let source_indices = c.source.iter().map(|&i| self.source_indices.as_ref().map_or(i, |s| s[i])).collect();
         let physical_mesh = if self.physical_mesh == self.collision_mesh { shell.clone() } else { self.physical_mesh.clone() };
         let scene = self.scene.clone().map(|s| SceneReport { completion: Some(c.completion), ..s });
-        Ok(Observation { cloud, collision_mesh: shell, physical_mesh, source_indices: Some(source_indices), scene, ..self.clone() })
+        Ok(Observation {
+            cloud,
+            collision_mesh: shell,
+            physical_mesh,
+            source_indices: Some(source_indices),
+            scene,
+            seen_cloud: Some(self.cloud.clone()),
+            ..self.clone()
+        })
     }
 
     /// The object `pick` names in a scene cloud (world frame, z up; `camera`: where the sensor

@@ -2,6 +2,7 @@
 
 mod depth_io;
 mod error;
+mod footprint;
 mod plane;
 mod render;
 mod segment;

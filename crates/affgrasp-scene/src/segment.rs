@@ -1,6 +1,7 @@
 //! The objects standing on the table: the points above it, split into Euclidean clusters
 //! (points closer than a radius belong together), and the one the user picks.
 
+use crate::footprint::{convex_hull_xy, inside};
 use crate::{SceneError, TablePlane};
 use affgrasp_geometry::{Point, Vector};
 use std::collections::HashMap;
@@ -17,11 +18,24 @@ pub struct SegmentParams {
     pub cluster_radius_m: f64,
     /// Clusters with fewer points are noise, not objects.
     pub min_points: usize,
+    /// Below the objects' cut, points inside an object's footprint (the convex hull of its points
+    /// seen from above, where the table itself is hidden) down to this height still belong to it
+    /// — an object's lowest millimetres, a pan's base, a glass's foot (metres) …
+    pub base_m: f64,
+    /// … raised to this multiple of the table points' RMS when its noise is larger.
+    pub base_noise_sigmas: f64,
 }
 
 impl Default for SegmentParams {
     fn default() -> Self {
-        SegmentParams { above_m: 0.005, above_noise_sigmas: 3.5, cluster_radius_m: 0.01, min_points: 200 }
+        SegmentParams {
+            above_m: 0.005,
+            above_noise_sigmas: 3.5,
+            cluster_radius_m: 0.01,
+            min_points: 200,
+            base_m: 0.002,
+            base_noise_sigmas: 2.5,
+        }
     }
 }
 
@@ -110,7 +124,33 @@ pub fn objects_on_table(points: &[Point], plane: &TablePlane, params: &SegmentPa
         return Err(SceneError::NoObject { above: ids.len(), min_points: params.min_points });
     }
     clusters.sort_by(|a, b| b.indices.len().cmp(&a.indices.len()).then(a.indices[0].cmp(&b.indices[0])));
+    add_bases(points, plane, params, above, &mut clusters);
     Ok(clusters)
+}
+
+/// How far outside the convex hull of an object's points its footprint reaches (metres).
+const FOOTPRINT_MARGIN_M: f64 = 0.003;
+
+/// Gives each cluster the points below the cut inside its footprint (within 3 mm of the hull),
+/// largest cluster first.
+fn add_bases(points: &[Point], plane: &TablePlane, params: &SegmentParams, above: f64, clusters: &mut [Cluster]) {
+    let low = params.base_m.max(params.base_noise_sigmas * plane.rms_m);
+    if low >= above {
+        return;
+    }
+    let mut candidates: Vec<usize> = (0..points.len()).filter(|&i| (low..above).contains(&plane.height(&points[i]))).collect();
+    for cluster in clusters.iter_mut() {
+        let hull = convex_hull_xy(&cluster.indices.iter().map(|&i| &points[i]).collect::<Vec<_>>());
+        let (base, rest): (Vec<usize>, Vec<usize>) =
+            candidates.into_iter().partition(|&i| inside(&hull, points[i].x, points[i].y, FOOTPRINT_MARGIN_M));
+        candidates = rest;
+        if !base.is_empty() {
+            cluster.indices.extend(base);
+            cluster.indices.sort_unstable();
+            cluster.centroid =
+                Point::from(cluster.indices.iter().map(|&i| points[i].coords).sum::<Vector>() / cluster.indices.len() as f64);
+        }
+    }
 }
 
 /// The cluster `pick` names (`clusters` as [`objects_on_table`] returns them, not empty).
@@ -147,10 +187,12 @@ fn union(parent: &mut [usize], a: usize, b: usize) {
 
 fn check(params: &SegmentParams) -> Result<(), SceneError> {
     let positive = |v: f64| v.is_finite() && v > 0.0;
+    let factor = |v: f64| v.is_finite() && v >= 0.0;
     if !(positive(params.above_m)
-        && params.above_noise_sigmas.is_finite()
-        && params.above_noise_sigmas >= 0.0
-        && positive(params.cluster_radius_m))
+        && factor(params.above_noise_sigmas)
+        && positive(params.cluster_radius_m)
+        && positive(params.base_m)
+        && factor(params.base_noise_sigmas))
     {
         return Err(SceneError::Invalid { name: "segmentation parameters", reason: "heights and radius must be positive".into() });
     }
