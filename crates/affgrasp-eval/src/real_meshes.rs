@@ -61,7 +61,13 @@ pub struct ManifestEntry {
 pub fn read_manifest(dir: &Path) -> Result<Vec<ManifestEntry>, EvalError> {
     let path = dir.join("manifest.json");
     let text = std::fs::read_to_string(&path).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
-    let manifest: Manifest = serde_json::from_str(&text).map_err(|e| EvalError::Manifest { path: path.clone(), reason: e.to_string() })?;
+    parse_manifest(&text, &path)
+}
+
+/// The entries of a manifest's text; `path` names the file in error messages.
+pub fn parse_manifest(text: &str, path: &Path) -> Result<Vec<ManifestEntry>, EvalError> {
+    let manifest: Manifest =
+        serde_json::from_str(text).map_err(|e| EvalError::Manifest { path: path.to_path_buf(), reason: e.to_string() })?;
     Ok(manifest.meshes)
 }
 

@@ -115,3 +115,15 @@ fn xyz_with_ragged_rows_is_an_error() {
     let err = load_point_cloud(write(&dir, "ragged.xyz", b"0 0 0\n1 2\n")).unwrap_err();
     assert!(err.to_string().contains("line 2"), "{err}");
 }
+
+/// Regression: the PLY header error printed the grammar's debug dump (`ExpectedSet { … }`).
+#[test]
+fn ply_header_error_is_one_sentence_without_the_parsers_debug_dump() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty flot y\nend_header\n";
+    let err = load_point_cloud(write(&dir, "typo.ply", text)).unwrap_err().to_string();
+    assert!(!err.contains('\n') && !err.contains("ExpectedSet") && !err.contains('{'), "{err}");
+    assert!(err.contains("typo.ply") && err.contains("line 5") && err.contains("property flot y") && err.contains("float"), "{err}");
+    let err = load_point_cloud(write(&dir, "magic.ply", b"plx\n")).unwrap_err().to_string();
+    assert!(!err.contains('\n') && !err.contains("ExpectedSet") && err.contains("magic number"), "{err}");
+}

@@ -26,9 +26,13 @@ pub struct ThresholdFile {
 impl ThresholdFile {
     /// Reads and checks `path`.
     pub fn read(path: &Path) -> Result<Self, PipelineError> {
-        let bad = |reason: String| PipelineError::File { path: path.to_path_buf(), reason };
-        let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-        serde_json::from_str(&text).map_err(|e| bad(e.to_string()))
+        let text = std::fs::read_to_string(path).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })?;
+        Self::from_json(&text, path)
+    }
+
+    /// Parses and checks the file's text; `path` names it in error messages.
+    pub fn from_json(text: &str, path: &Path) -> Result<Self, PipelineError> {
+        serde_json::from_str(text).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })
     }
 }
 

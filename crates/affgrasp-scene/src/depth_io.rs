@@ -52,7 +52,12 @@ impl CameraInfo {
 
     /// Reads and checks an intrinsics file.
     pub fn load(path: &Path) -> Result<Self, SceneError> {
-        let info: CameraInfo = read_json(path)?;
+        Self::from_json(&read_text(path)?, path)
+    }
+
+    /// Parses and checks an intrinsics file's text; `path` names it in error messages.
+    pub fn from_json(text: &str, path: &Path) -> Result<Self, SceneError> {
+        let info: CameraInfo = parse_json(text, path)?;
         info.intrinsics().check()?;
         if !(info.depth_scale_m.is_finite() && info.depth_scale_m > 0.0) {
             return Err(SceneError::Read {
@@ -92,7 +97,12 @@ impl CameraPose {
 
     /// Reads and checks a pose file (finite, a quaternion of non-zero length).
     pub fn load(path: &Path) -> Result<Self, SceneError> {
-        let pose: CameraPose = read_json(path)?;
+        Self::from_json(&read_text(path)?, path)
+    }
+
+    /// Parses and checks a pose file's text; `path` names it in error messages.
+    pub fn from_json(text: &str, path: &Path) -> Result<Self, SceneError> {
+        let pose: CameraPose = parse_json(text, path)?;
         let norm = pose.quaternion_xyzw.iter().map(|v| v * v).sum::<f64>().sqrt();
         if !(pose.position_m.iter().chain(&pose.quaternion_xyzw).all(|v| v.is_finite()) && norm > 1e-9) {
             return Err(SceneError::Read {
@@ -104,16 +114,24 @@ impl CameraPose {
     }
 }
 
-fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T, SceneError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Read { path: path.to_path_buf(), reason: e.to_string() })?;
-    serde_json::from_str(&text).map_err(|e| SceneError::Read { path: path.to_path_buf(), reason: e.to_string() })
+fn read_text(path: &Path) -> Result<String, SceneError> {
+    std::fs::read_to_string(path).map_err(|e| SceneError::Read { path: path.to_path_buf(), reason: e.to_string() })
+}
+
+fn parse_json<T: for<'de> Deserialize<'de>>(text: &str, path: &Path) -> Result<T, SceneError> {
+    serde_json::from_str(text).map_err(|e| SceneError::Read { path: path.to_path_buf(), reason: e.to_string() })
 }
 
 /// Reads a 16-bit grayscale depth PNG whose size matches `info`.
 pub fn read_depth_png(path: &Path, info: &CameraInfo) -> Result<DepthImage, SceneError> {
+    let bytes = std::fs::read(path).map_err(|e| SceneError::Read { path: path.to_path_buf(), reason: e.to_string() })?;
+    parse_depth_png(&bytes, info, path)
+}
+
+/// Decodes a depth PNG's bytes (see [`read_depth_png`]); `path` names the file in error messages.
+pub fn parse_depth_png(bytes: &[u8], info: &CameraInfo, path: &Path) -> Result<DepthImage, SceneError> {
     let bad = |reason: String| SceneError::Read { path: path.to_path_buf(), reason };
-    let file = std::fs::File::open(path).map_err(|e| bad(e.to_string()))?;
-    let mut decoder = png::Decoder::new(std::io::BufReader::new(file));
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::IDENTITY);
     let mut reader = decoder.read_info().map_err(|e| bad(format!("not a PNG image ({e})")))?;
     let header = reader.info();

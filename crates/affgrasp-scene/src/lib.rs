@@ -7,7 +7,7 @@ mod plane;
 mod render;
 mod segment;
 
-pub use depth_io::{read_depth_png, write_depth_png, CameraInfo, CameraPose};
+pub use depth_io::{parse_depth_png, read_depth_png, write_depth_png, CameraInfo, CameraPose};
 pub use error::SceneError;
 pub use plane::{find_table, PlaneParams, TablePlane};
 pub use render::{render_table_scene, segmentation_iou, CameraView, RenderedScene, TableTop};

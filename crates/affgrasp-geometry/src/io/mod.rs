@@ -14,9 +14,9 @@ mod obj_stl;
 mod ply;
 mod xyz;
 
-pub use npy::{read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
+pub use npy::{parse_npy, read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
 pub use obj::write_obj;
-pub use ply::{read_ply, write_ply, PlyData};
+pub use ply::{parse_ply, read_ply, write_ply, PlyData};
 
 use crate::{GeometryError, PointCloud, TriMesh};
 use std::path::{Path, PathBuf};
@@ -24,70 +24,119 @@ use std::path::{Path, PathBuf};
 /// Distance below which loaders merge duplicate vertices (metres).
 pub const WELD_TOLERANCE: f64 = 1e-9;
 
+/// A file format affgrasp reads, named by the file's extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileFormat {
+    /// Wavefront OBJ (`.obj`).
+    Obj,
+    /// STL, ASCII or binary (`.stl`).
+    Stl,
+    /// PLY, ASCII or binary of either byte order (`.ply`).
+    Ply,
+    /// Text, a point per line (`.xyz`).
+    Xyz,
+    /// A NumPy array (`.npy`).
+    Npy,
+}
+
+impl FileFormat {
+    /// The format `path`'s extension names (case-insensitive); the file need not exist.
+    pub fn of_path(path: &Path) -> Result<Self, GeometryError> {
+        let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        Ok(match extension.as_str() {
+            "obj" => FileFormat::Obj,
+            "stl" => FileFormat::Stl,
+            "ply" => FileFormat::Ply,
+            "xyz" => FileFormat::Xyz,
+            "npy" => FileFormat::Npy,
+            _ => return Err(GeometryError::UnsupportedExtension { path: path.to_path_buf(), extension }),
+        })
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            FileFormat::Obj => "obj",
+            FileFormat::Stl => "stl",
+            FileFormat::Ply => "ply",
+            FileFormat::Xyz => "xyz",
+            FileFormat::Npy => "npy",
+        }
+    }
+}
+
 /// Loads a triangle mesh from an OBJ, STL or PLY file, welding duplicate vertices.
 pub fn load_mesh(path: impl AsRef<Path>) -> Result<TriMesh, GeometryError> {
     let path = path.as_ref();
-    let mesh = match extension(path)?.as_str() {
-        "obj" => obj_stl::load(path, obj_stl::Format::Obj)?,
-        "stl" => obj_stl::load(path, obj_stl::Format::Stl)?,
-        "ply" => {
-            let data = read_ply(path)?;
+    let format = existing_format(path)?;
+    parse_mesh(&read_file(path)?, format, path)
+}
+
+/// Parses a mesh file's bytes (see [`load_mesh`]); `origin` names the file in error messages.
+pub fn parse_mesh(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<TriMesh, GeometryError> {
+    let mesh = match format {
+        FileFormat::Obj => obj_stl::parse(bytes, origin, obj_stl::Format::Obj)?,
+        FileFormat::Stl => obj_stl::parse(bytes, origin, obj_stl::Format::Stl)?,
+        FileFormat::Ply => {
+            let data = parse_ply(bytes, origin)?;
             match data.faces {
                 Some(faces) if !faces.is_empty() => TriMesh::new(data.points, faces)?,
-                _ => {
-                    return Err(GeometryError::Malformed {
-                        path: path.to_path_buf(),
-                        format: "PLY",
-                        reason: "the file has no faces; load it as a point cloud instead".into(),
-                    })
-                }
+                _ => return Err(malformed(origin, "PLY", "the file has no faces; load it as a point cloud instead")),
             }
         }
-        other => return Err(unsupported(path, other)),
+        FileFormat::Xyz | FileFormat::Npy => {
+            return Err(GeometryError::UnsupportedExtension { path: origin.to_path_buf(), extension: format.extension().into() })
+        }
     };
-    mesh.welded(WELD_TOLERANCE).map_err(|_| malformed(path, "mesh", "every triangle is degenerate (zero area)"))
+    mesh.welded(WELD_TOLERANCE).map_err(|_| malformed(origin, "mesh", "every triangle is degenerate (zero area)"))
 }
 
 /// Loads a point cloud from PLY, XYZ or `.npy`, or the vertices of an OBJ/STL mesh.
 pub fn load_point_cloud(path: impl AsRef<Path>) -> Result<PointCloud, GeometryError> {
     let path = path.as_ref();
-    match extension(path)?.as_str() {
-        "ply" => {
-            let data = read_ply(path)?;
+    let format = existing_format(path)?;
+    parse_point_cloud(&read_file(path)?, format, path)
+}
+
+/// Parses a point-cloud file's bytes (see [`load_point_cloud`]); `origin` names the file in
+/// error messages.
+pub fn parse_point_cloud(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<PointCloud, GeometryError> {
+    match format {
+        FileFormat::Ply => {
+            let data = parse_ply(bytes, origin)?;
             match data.normals {
                 Some(n) => PointCloud::with_normals(data.points, n),
                 None => PointCloud::new(data.points),
             }
         }
-        "xyz" => xyz::load(path),
-        "npy" => PointCloud::new(read_npy_points(path)?),
-        "obj" | "stl" => PointCloud::new(load_mesh(path)?.vertices().to_vec()),
-        other => Err(unsupported(path, other)),
+        FileFormat::Xyz => xyz::parse(bytes, origin),
+        FileFormat::Npy => PointCloud::new(npy::points(parse_npy(bytes, origin)?, origin)?),
+        FileFormat::Obj | FileFormat::Stl => PointCloud::new(parse_mesh(bytes, format, origin)?.vertices().to_vec()),
     }
 }
 
 /// True when the file's extension names a mesh format with faces (OBJ, STL, or PLY with faces).
 pub fn is_mesh_file(path: impl AsRef<Path>) -> Result<bool, GeometryError> {
     let path = path.as_ref();
-    Ok(match extension(path)?.as_str() {
-        "obj" | "stl" => true,
-        "ply" => read_ply(path)?.faces.is_some_and(|f| !f.is_empty()),
+    if !path.exists() {
+        return Err(not_found(path));
+    }
+    Ok(match FileFormat::of_path(path) {
+        Ok(FileFormat::Obj | FileFormat::Stl) => true,
+        Ok(FileFormat::Ply) => read_ply(path)?.faces.is_some_and(|f| !f.is_empty()),
         _ => false,
     })
 }
 
-fn extension(path: &Path) -> Result<String, GeometryError> {
+/// The format of a file that must exist (a missing file is reported before its extension).
+fn existing_format(path: &Path) -> Result<FileFormat, GeometryError> {
     if !path.exists() {
-        return Err(GeometryError::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
-        });
+        return Err(not_found(path));
     }
-    Ok(path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase())
+    FileFormat::of_path(path)
 }
 
-fn unsupported(path: &Path, ext: &str) -> GeometryError {
-    GeometryError::UnsupportedExtension { path: path.to_path_buf(), extension: ext.to_string() }
+fn not_found(path: &Path) -> GeometryError {
+    GeometryError::Io { path: path.to_path_buf(), source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file") }
 }
 
 pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, GeometryError> {

@@ -104,7 +104,11 @@ pub fn write_npy(path: impl AsRef<Path>, array: &NpyArray) -> Result<(), Geometr
 /// Reads an `.npy` file.
 pub fn read_npy(path: impl AsRef<Path>) -> Result<NpyArray, GeometryError> {
     let path = path.as_ref();
-    let bytes = read_file(path)?;
+    parse_npy(&read_file(path)?, path)
+}
+
+/// Parses an `.npy` file's bytes; `path` names the file in error messages.
+pub fn parse_npy(bytes: &[u8], path: &Path) -> Result<NpyArray, GeometryError> {
     let bad = |reason: &str| malformed(path, "NPY", reason);
     if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {
         return Err(bad("missing the \\x93NUMPY magic"));
@@ -134,10 +138,17 @@ pub fn read_npy(path: impl AsRef<Path>) -> Result<NpyArray, GeometryError> {
         .map(|s| s.parse::<usize>())
         .collect::<Result<_, _>>()
         .map_err(|_| bad(&format!("bad shape {shape_text}")))?;
-    let count: usize = shape.iter().product();
     let data = &bytes[start + header_len..];
-    if data.len() != count * dtype.size() {
-        return Err(bad(&format!("truncated data: shape {shape:?} needs {} bytes, file has {}", count * dtype.size(), data.len())));
+    let needed = shape.iter().try_fold(dtype.size(), |bytes, &axis| bytes.checked_mul(axis));
+    match needed {
+        Some(n) if n == data.len() => {}
+        Some(n) if n < data.len() => {
+            return Err(bad(&format!("{} bytes after the data of shape {shape:?} ({n} bytes)", data.len() - n)));
+        }
+        needs => {
+            let needs = needs.map_or("more than 2^64".to_string(), |n| n.to_string());
+            return Err(bad(&format!("truncated data: shape {shape:?} needs {needs} bytes, the file has {}", data.len())));
+        }
     }
     Ok(NpyArray { dtype, shape, data: data.to_vec() })
 }
@@ -145,7 +156,11 @@ pub fn read_npy(path: impl AsRef<Path>) -> Result<NpyArray, GeometryError> {
 /// Reads an N×3 float32/float64 `.npy` file as points.
 pub fn read_npy_points(path: impl AsRef<Path>) -> Result<Vec<Point>, GeometryError> {
     let path = path.as_ref();
-    let array = read_npy(path)?;
+    points(read_npy(path)?, path)
+}
+
+/// The rows of an N×3 float array as points; `path` names its file in error messages.
+pub(super) fn points(array: NpyArray, path: &Path) -> Result<Vec<Point>, GeometryError> {
     if array.shape.len() != 2 || array.shape[1] != 3 {
         return Err(GeometryError::Shape { shape: array.shape });
     }

@@ -1,7 +1,7 @@
 //! OBJ and STL through mesh-loader, which returns one vertex per triangle corner for many files;
 //! [`super::load_mesh`] welds them.
 
-use super::{malformed, read_file};
+use super::malformed;
 use crate::{GeometryError, Point, TriMesh};
 use std::path::Path;
 
@@ -10,16 +10,15 @@ pub(super) enum Format {
     Stl,
 }
 
-pub(super) fn load(path: &Path, format: Format) -> Result<TriMesh, GeometryError> {
-    let bytes = read_file(path)?;
+pub(super) fn parse(bytes: &[u8], path: &Path, format: Format) -> Result<TriMesh, GeometryError> {
     if matches!(format, Format::Stl) {
-        check_binary_stl_length(path, &bytes)?;
+        check_binary_stl_length(path, bytes)?;
     }
     let loader = mesh_loader::Loader::default().merge_meshes(true);
     let (name, scene) = match format {
         // Material libraries are irrelevant to geometry: answer every side-file request empty.
-        Format::Obj => ("OBJ", loader.load_obj_from_slice_with_reader(&bytes, path, |_| Ok(Vec::new()))),
-        Format::Stl => ("STL", loader.load_stl_from_slice(&bytes, path)),
+        Format::Obj => ("OBJ", loader.load_obj_from_slice_with_reader(bytes, path, |_| Ok(Vec::new()))),
+        Format::Stl => ("STL", loader.load_stl_from_slice(bytes, path)),
     };
     let scene = scene.map_err(|e| malformed(path, name, e.to_string()))?;
     let mut vertices = Vec::new();

@@ -25,8 +25,14 @@ pub struct PlyData {
 /// Reads a PLY file.
 pub fn read_ply(path: impl AsRef<Path>) -> Result<PlyData, GeometryError> {
     let path = path.as_ref();
-    let bytes = read_file(path)?;
-    let ply = Parser::<DefaultElement>::new().read_ply(&mut bytes.as_slice()).map_err(|e| malformed(path, "PLY", e.to_string()))?;
+    parse_ply(&read_file(path)?, path)
+}
+
+/// Parses a PLY file's bytes; `path` names the file in error messages.
+pub fn parse_ply(bytes: &[u8], path: &Path) -> Result<PlyData, GeometryError> {
+    let ply = Parser::<DefaultElement>::new()
+        .read_ply(&mut &bytes[..])
+        .map_err(|e| malformed(path, "PLY", parser_error_sentence(&e.to_string())))?;
     let vertices = ply.payload.get("vertex").ok_or_else(|| malformed(path, "PLY", "no `vertex` element"))?;
     let mut out = PlyData::default();
     let scalar = |v: &DefaultElement, key: &str, i: usize| -> Result<Option<f64>, GeometryError> {
@@ -77,6 +83,41 @@ pub fn read_ply(path: impl AsRef<Path>) -> Result<PlyData, GeometryError> {
         out.faces = Some(tris);
     }
     Ok(out)
+}
+
+/// ply-rs-bw's error as one line: its `Line N: what.` summary, the offending line, and what the
+/// parser expected instead of its grammar's debug dump (`ParseError { … ExpectedSet { … } }`).
+fn parser_error_sentence(message: &str) -> String {
+    let mut lines = message.lines().map(str::trim);
+    let mut sentence = lines.next().unwrap_or("unreadable").trim_end_matches('.').to_string();
+    for line in lines {
+        if let Some(text) = line.strip_prefix("String: '") {
+            let text = text.trim_end_matches('\'').trim();
+            if !text.is_empty() {
+                sentence.push_str(&format!(" (`{}`)", text.chars().take(80).collect::<String>()));
+            }
+        } else if let Some(detail) = line.strip_prefix("Error: ") {
+            sentence.push_str(": ");
+            sentence.push_str(&expected_set(detail).unwrap_or_else(|| detail.trim_end_matches('.').to_string()));
+        }
+    }
+    if let Some(rest) = sentence.strip_prefix("Line ") {
+        sentence = format!("line {rest}");
+    }
+    sentence
+}
+
+/// `expected one of a, b, c at column N` from the grammar's `ParseError { location: LineCol {
+/// column: N, .. }, expected: ExpectedSet { expected: {"\"a\"", ..} } }`.
+fn expected_set(detail: &str) -> Option<String> {
+    let column = detail.split("column: ").nth(1)?.split(|c: char| !c.is_ascii_digit()).next()?;
+    let set = detail.split("expected: {").nth(1)?.split('}').next()?;
+    let items: Vec<String> = set
+        .split(", ")
+        .map(|item| item.trim_matches('"').trim_matches('\\').trim_matches('"').to_string())
+        .filter(|i| !i.is_empty() && !i.starts_with('['))
+        .collect();
+    Some(format!("at column {column} expected one of {}", items.join(", ")))
 }
 
 fn as_f64(p: &Property) -> f64 {

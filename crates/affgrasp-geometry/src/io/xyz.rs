@@ -1,11 +1,10 @@
-use super::{malformed, read_file};
+use super::malformed;
 use crate::{GeometryError, Point, PointCloud, Vector};
 use std::path::Path;
 
 /// `x y z` (or `x y z nx ny nz`) per line, whitespace- or comma-separated; `#` starts a comment.
-pub(super) fn load(path: &Path) -> Result<PointCloud, GeometryError> {
-    let bytes = read_file(path)?;
-    let text = std::str::from_utf8(&bytes).map_err(|_| malformed(path, "XYZ", "not UTF-8 text"))?;
+pub(super) fn parse(bytes: &[u8], path: &Path) -> Result<PointCloud, GeometryError> {
+    let text = std::str::from_utf8(bytes).map_err(|_| malformed(path, "XYZ", "not UTF-8 text"))?;
     let mut points = Vec::new();
     let mut normals = Vec::new();
     let mut columns = None;

@@ -1,0 +1,5 @@
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    affgrasp_fuzz::run("threshold_file", data).expect("a known target");
+});
