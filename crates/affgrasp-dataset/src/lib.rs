@@ -2,6 +2,7 @@
 
 mod crops;
 mod error;
+mod resume;
 mod sample;
 mod shards;
 mod split;

@@ -1,8 +1,10 @@
+use crate::resume::{finished_shard, record_finished_shard};
 use crate::{dataset_specs, make_sample, part_crops, DatasetError, DatasetPlan, SampleParams, SampleSpec, Split, View};
+use affgrasp_geometry::io::{write_atomically, PARTIAL_MARKER};
 use affgrasp_geometry::io::{write_npy, NpyArray};
 use affgrasp_voxel::{CropAugmentation, GRID};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// What to write.
@@ -33,10 +35,15 @@ pub struct ShardIndex {
     pub tasks: Vec<&'static str>,
     /// Every shard written, train before test, full before partial.
     pub shards: Vec<ShardEntry>,
+    /// How many of the shards an earlier, interrupted run with the same options had finished and
+    /// this run kept (not in `index.json`, which is the same however the run got there).
+    #[serde(skip)]
+    pub kept_shards: usize,
 }
 
 /// One shard's files.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct ShardEntry {
     /// The split its samples belong to.
     pub split: Split,
@@ -53,11 +60,17 @@ pub struct ShardEntry {
 /// Writes the train and test splits, full and partial, as shards under `dir`, calling
 /// `progress(samples_done, samples_total)` as it goes. Samples are made in parallel; the files
 /// are identical at any thread count.
+///
+/// Resumes an interrupted run: a shard that a run with the same options finished, whose files
+/// are intact, is kept rather than made again (each finished shard has a `<prefix>.done.json` listing
+/// its files' SHA-256); `index.json` is written
+/// last, so its presence says the whole dataset is there.
 pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<ShardIndex, DatasetError> {
     if options.shard_size == 0 {
         return Err(DatasetError::Parameter { name: "shard_size", reason: "must be at least 1".into() });
     }
     std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io { path: dir.to_path_buf(), source })?;
+    remove_partial_files(dir)?;
     let mut groups = Vec::new();
     for split in [Split::Train, Split::Test] {
         for partial in [false, true] {
@@ -74,6 +87,7 @@ pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize
         classes: affgrasp_core::ObjectClass::ALL.iter().map(|c| c.name()).collect(),
         tasks: affgrasp_core::Task::ALL.iter().map(|t| t.name()).collect(),
         shards: Vec::new(),
+        kept_shards: 0,
     };
     for (split, partial, specs) in groups {
         for (k, chunk) in specs.chunks(options.shard_size).enumerate() {
@@ -86,19 +100,44 @@ pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize
                 if partial { "partial" } else { "full" },
                 k
             );
-            let entry = write_shard(dir, &prefix, chunk, options)?;
-            index.shards.push(ShardEntry { split, partial, ..entry });
+            let entry = match finished_shard(dir, &prefix, options) {
+                Some(entry) => {
+                    index.kept_shards += 1;
+                    entry
+                }
+                None => {
+                    let (entry, files) = write_shard(dir, &prefix, chunk, options)?;
+                    let entry = ShardEntry { split, partial, ..entry };
+                    record_finished_shard(dir, &entry, &files, options)?;
+                    entry
+                }
+            };
+            index.shards.push(entry);
             done += chunk.len();
             progress(done, total);
         }
     }
     let path = dir.join("index.json");
     let json = serde_json::to_string_pretty(&index).expect("index serialises");
-    std::fs::write(&path, json).map_err(|source| DatasetError::Io { path, source })?;
+    write_atomically(&path, json.as_bytes()).map_err(|source| DatasetError::Io { path, source })?;
     Ok(index)
 }
 
-fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOptions) -> Result<ShardEntry, DatasetError> {
+/// Removes the temporary files that a killed run left (a folder is written by one run at a time).
+fn remove_partial_files(dir: &Path) -> Result<(), DatasetError> {
+    let io = |source| DatasetError::Io { path: dir.to_path_buf(), source };
+    for entry in std::fs::read_dir(dir).map_err(io)? {
+        let path = entry.map_err(io)?.path();
+        let stray = path.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.starts_with('.') && n.contains(PARTIAL_MARKER));
+        if stray {
+            std::fs::remove_file(&path).map_err(|source| DatasetError::Io { path, source })?;
+        }
+    }
+    Ok(())
+}
+
+/// Makes and writes one shard; returns its entry and the names of its files.
+fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOptions) -> Result<(ShardEntry, Vec<String>), DatasetError> {
     let made: Vec<_> = specs
         .par_iter()
         .map(|spec| {
@@ -137,9 +176,12 @@ fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOp
             crop_meta.extend_from_slice(&[c.task.index() as i64, sample.spec.class.index() as i64, sample.spec.instance as i64]);
         }
     }
-    let write = |name: String, array: NpyArray| -> Result<(), DatasetError> {
-        let path: PathBuf = dir.join(name);
-        write_npy(&path, &array).map_err(DatasetError::from)
+    let mut files = Vec::new();
+    let mut write = |name: String, array: NpyArray| -> Result<(), DatasetError> {
+        let path: PathBuf = dir.join(&name);
+        write_npy(&path, &array).map_err(DatasetError::from)?;
+        files.push(name);
+        Ok(())
     };
     write(format!("{prefix}.grids.npy"), NpyArray::from_u8(vec![n, GRID, GRID, GRID], &grids))?;
     write(format!("{prefix}.labels.npy"), NpyArray::from_u8(vec![n, GRID, GRID, GRID], &labels))?;
@@ -149,5 +191,5 @@ fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOp
         write(format!("{prefix}.crops.npy"), NpyArray::from_u8(vec![m, GRID, GRID, GRID], &crop_grids))?;
         write(format!("{prefix}.crops_meta.npy"), NpyArray::from_i64(vec![m, 3], &crop_meta))?;
     }
-    Ok(ShardEntry { split: Split::Train, partial: false, samples: n, crops: m, prefix: prefix.to_string() })
+    Ok((ShardEntry { split: Split::Train, partial: false, samples: n, crops: m, prefix: prefix.to_string() }, files))
 }

@@ -60,3 +60,47 @@ fn shards_round_trip_through_npy() {
     assert_eq!(meta.shape, vec![first.samples, 5]);
     assert!(dir.join("index.json").exists());
 }
+
+/// Every file of `dir` but the shard records, by name, with its bytes.
+fn files_of(dir: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read(&p).unwrap()))
+        .collect()
+}
+
+#[test]
+fn a_rerun_keeps_intact_shards_remakes_damaged_or_missing_ones_and_writes_the_same_bytes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let options = ShardOptions {
+        objects_per_class: 2,
+        shard_size: 4,
+        augmented_crops: 0,
+        params: SampleParams { surface_points: 3000, ..Default::default() },
+    };
+    let whole = tmp.path().join("whole");
+    let index = write_shards(&whole, &options, &|_, _| {}).unwrap();
+    assert_eq!(index.kept_shards, 0);
+    let shards = index.shards.len();
+    assert!(shards >= 4, "{shards} shards");
+
+    // An interrupted run: the index not yet written, one shard's grids damaged, one shard missing.
+    let resumed = tmp.path().join("resumed");
+    write_shards(&resumed, &options, &|_, _| {}).unwrap();
+    std::fs::remove_file(resumed.join("index.json")).unwrap();
+    let damaged = resumed.join(format!("{}.grids.npy", index.shards[1].prefix));
+    let mut bytes = std::fs::read(&damaged).unwrap();
+    *bytes.last_mut().unwrap() ^= 1;
+    std::fs::write(&damaged, bytes).unwrap();
+    for suffix in ["grids.npy", "labels.npy", "meta.npy", "done.json"] {
+        std::fs::remove_file(resumed.join(format!("{}.{suffix}", index.shards[2].prefix))).unwrap();
+    }
+    let again = write_shards(&resumed, &options, &|_, _| {}).unwrap();
+    assert_eq!(again.kept_shards, shards - 2, "all but the damaged and the missing shard are kept");
+    assert_eq!(files_of(&resumed), files_of(&whole), "the resumed folder is the uninterrupted one, byte for byte");
+
+    // Other options keep nothing: the shards would hold other bytes.
+    let other = ShardOptions { params: SampleParams { surface_points: 2000, ..options.params }, ..options };
+    assert_eq!(write_shards(&resumed, &other, &|_, _| {}).unwrap().kept_shards, 0);
+}

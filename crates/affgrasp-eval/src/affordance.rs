@@ -12,6 +12,7 @@
 //! ([`AffordanceCounts::youden_threshold`]) is reported beside it.
 
 use crate::metrics::{BinaryCounts, Confusion};
+use crate::progress::checkpoint;
 use crate::windows::{add_windows, true_votes, window_labels};
 use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
@@ -277,6 +278,7 @@ pub fn count_affordances(
     specs
         .par_iter()
         .map(|spec| {
+            checkpoint(progress)?;
             let sample = make_sample(spec, params)?;
             let votes = window_probabilities(model, &sample.grid)?;
             let truth = true_votes(&votes, &sample.grid, &sample.labels)?;

@@ -9,6 +9,7 @@
 //! labels), never from the pipeline's detections.
 
 use crate::failure_stage::{failure_table, FailureTable};
+use crate::progress::checkpoint;
 use crate::real_meshes::{read_manifest, ManifestEntry};
 use crate::report::{create_dir, write_file};
 use crate::scenes::{labelled_samples, LabelledSamples};
@@ -355,6 +356,7 @@ fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Prog
                 let stream = (m * Task::ALL.len() + task.index()) as u64 * 1000 + seed;
                 let placement = default_spot(&designs.shipped, random_yaw(config.seed, stream));
                 for (pipeline, arm_check, _) in designs.runs(false) {
+                    checkpoint(progress)?;
                     let request =
                         GraspRequest { input: Some(&file), task, view: View::full(seed), seed, log: None, placement: Some(placement) };
                     let (run, report) = pipeline.grasp_file(&request)?;
@@ -449,6 +451,7 @@ fn generated(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progre
             seen_cloud: None,
         };
         for (pipeline, arm_check, constrained) in designs.runs(true) {
+            checkpoint(progress)?;
             let run = pipeline.grasp(&observation, task, config.seed)?;
             let request =
                 GraspRequest { input: None, task, view: View::full(config.seed), seed: config.seed, log: None, placement: Some(placement) };

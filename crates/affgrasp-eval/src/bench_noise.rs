@@ -16,6 +16,7 @@ use crate::bench_grasp::{default_spot, judge, random_yaw, BenchGrasp, LabelledMe
 use crate::failure_stage::{failure_table, FailureTable};
 use crate::metrics::BinaryCounts;
 use crate::plots::{curves_png, Curve, Curves};
+use crate::progress::checkpoint;
 use crate::real_meshes::read_manifest;
 use crate::report::{create_dir, write_file};
 use crate::scenes::labelled_samples;
@@ -249,6 +250,7 @@ pub fn run_noise_benchmark(pipeline: &Pipeline, config: &NoiseBenchConfig, progr
     let runs = jobs
         .par_iter()
         .map(|&(subject, level, stream)| {
+            checkpoint(progress)?;
             let run = run_one(pipeline, subject, level, config.seed ^ stream.wrapping_mul(0x9E37_79B9_7F4A_7C15));
             progress.advance(1);
             run

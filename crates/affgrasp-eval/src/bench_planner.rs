@@ -4,6 +4,7 @@
 //! Also the paper's Fig. 19 as numbers: the same scenes without any constraint, without the
 //! approach constraint, without the contact constraint, and with both.
 
+use crate::progress::checkpoint;
 use crate::report::{create_dir, write_file};
 use crate::scenes::{scene, Scene};
 use crate::stats::{fixed, quantile, rate};
@@ -298,6 +299,7 @@ pub fn run_planner_benchmark(
                     let bin = OrientationBin::nearest(10.0 * rng.random_range(0..OrientationBin::COUNT) as f64);
                     let scene = scene(class, task, instance_seed, bin, config.points, config.tolerance_deg)?;
                     for &constraints in settings {
+                        checkpoint(progress)?;
                         details.push(run(&scene, (constraints, ArmCheck::InSearch), config, robot)?);
                     }
                     details.push(run(&scene, (Constraints::Both, ArmCheck::AtEnd), config, robot)?);

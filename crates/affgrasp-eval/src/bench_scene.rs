@@ -6,6 +6,7 @@
 //! surface returned, the class, a grasp found, and held with the task respected.
 
 use crate::bench_grasp::{default_spot, judge, random_yaw, BenchGrasp, LabelledMesh};
+use crate::progress::checkpoint;
 use crate::real_meshes::read_manifest;
 use crate::report::{create_dir, write_file};
 use crate::stats::{fixed, rate};
@@ -98,6 +99,7 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
             )
             .map_err(affgrasp_pipeline::PipelineError::from)?;
             let camera = Point::from(scene.pose.translation.vector);
+            checkpoint(progress)?;
             let (seen, segmented) =
                 Observation::of_scene(&scene.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, seed)?;
             let iou = segmentation_iou(&segmented.object().indices, &scene.on_object);

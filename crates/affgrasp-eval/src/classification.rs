@@ -11,6 +11,7 @@
 //! inference stays comparable.
 
 use crate::metrics::{ClassScores, Confusion};
+use crate::progress::checkpoint;
 use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::{ObjectClass, OrientationBin};
@@ -73,6 +74,7 @@ pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams, pr
     let pairs: Vec<(Prediction, Prediction)> = specs
         .par_iter()
         .map(|spec| {
+            checkpoint(progress)?;
             let sample = make_sample(spec, params)?;
             let r = classify_readings(model, &sample.grid)?;
             let prediction = |c: &affgrasp_detect::Classification| Prediction {

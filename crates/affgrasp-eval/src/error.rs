@@ -6,6 +6,9 @@ use thiserror::Error;
 /// Why an evaluation could not run.
 #[derive(Debug, Error)]
 pub enum EvalError {
+    /// The caller stopped the run ([`crate::Progress::cancelled`]; Ctrl-C in Python).
+    #[error("the run was cancelled")]
+    Cancelled,
     /// A generated sample could not be made (object, view, voxels or labels), or the dataset
     /// plan is unusable.
     #[error(transparent)]

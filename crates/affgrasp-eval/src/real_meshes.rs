@@ -85,6 +85,7 @@ pub fn evaluate_real_meshes(
     manifest
         .iter()
         .map(|entry| {
+            crate::progress::checkpoint(progress)?;
             let result = evaluate_one(dir, entry, aff, co, thresholds);
             progress.advance(1);
             result

@@ -1,6 +1,7 @@
 //! [`Report`]: what every long evaluation or benchmark hands to whoever ran it.
 
 use crate::EvalError;
+use affgrasp_geometry::io::write_atomically;
 use std::path::Path;
 
 /// A finished evaluation or benchmark: a one-line JSON summary, the whole as Markdown, and its
@@ -18,7 +19,7 @@ pub trait Report {
 /// Writes `name` with `text` into `dir`.
 pub(crate) fn write_file(dir: &Path, name: &str, text: String) -> Result<(), EvalError> {
     let path = dir.join(name);
-    std::fs::write(&path, text).map_err(|source| EvalError::Write { path, source })
+    write_atomically(&path, text.as_bytes()).map_err(|source| EvalError::Write { path, source })
 }
 
 /// Creates `dir` and its parents.

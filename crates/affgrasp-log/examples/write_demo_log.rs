@@ -118,6 +118,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         log.log_scene("/sim/settling", t, &[body])?;
     }
-    log.finish()?;
+    log.save()?;
     Ok(())
 }

@@ -5,13 +5,13 @@ use crate::schemas::{self, JsonSchema};
 use crate::transforms::FrameTransformsMsg;
 use crate::voxel_grid::VoxelGridMsg;
 use crate::{Classification, FrameTransform, LogError, PlannerProgress, SceneEntity, VoxelGridLayout};
+use affgrasp_geometry::io::AtomicFile;
 use mcap::records::MessageHeader;
 use mcap::{WriteOptions, Writer};
 use nalgebra::Point3;
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::fs::File;
-use std::io::{BufWriter, Seek, Write};
+use std::io::{Seek, Write};
 use std::path::Path;
 
 /// One topic's channel.
@@ -28,18 +28,26 @@ struct Channel {
 /// time and the message's own `timestamp`; nothing reads the clock, so the same calls give the
 /// same bytes. A topic's schema is fixed by its first message, and its times may not go back.
 /// Chunks are uncompressed (no compression library, byte-identical output everywhere).
-pub struct McapLogger<W: Write + Seek = BufWriter<File>> {
+pub struct McapLogger<W: Write + Seek = AtomicFile> {
     writer: Option<Writer<W>>,
     schema_ids: BTreeMap<String, u16>,
     channels: BTreeMap<String, Channel>,
 }
 
-impl McapLogger<BufWriter<File>> {
-    /// Creates (or truncates) the log file at `path`.
+impl McapLogger<AtomicFile> {
+    /// Starts the log file at `path`. It appears there, whole, at [`McapLogger::save`]; a logger
+    /// dropped before (an error, an interrupted run) leaves any earlier file at `path` as it was.
     pub fn create(path: impl AsRef<Path>) -> Result<Self, LogError> {
         let path = path.as_ref();
-        let file = File::create(path).map_err(|source| LogError::Io { path: path.display().to_string(), source })?;
-        Self::from_writer(BufWriter::new(file))
+        let file = AtomicFile::create(path).map_err(|source| LogError::Io { path: path.display().to_string(), source })?;
+        Self::from_writer(file)
+    }
+
+    /// Ends the log (summary and footer) and gives the file its name.
+    pub fn save(self) -> Result<(), LogError> {
+        let file = self.finish()?;
+        let path = file.target().display().to_string();
+        file.commit().map_err(|source| LogError::Io { path, source })
     }
 }
 

@@ -5,11 +5,13 @@ use crate::threshold::{avoid_threshold, AvoidFractions};
 use crate::{CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
-use affgrasp_core::Task;
+use affgrasp_core::{Cancel, Task};
 use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
 use affgrasp_motion::MotionOutcome;
-use affgrasp_planner::{plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerRobot};
+use affgrasp_planner::{
+    plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerError, PlannerRobot,
+};
 use affgrasp_robot::ObjectPlacement;
 use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleParams, SettleReport};
 use affgrasp_voxel::{voxelize, Voxelization};
@@ -420,6 +422,10 @@ impl Pipeline {
         let motion_params = (&self.config.motion, self.config.settle.open_rad, params.seed);
         let mut last = None;
         let report = plan_with(problem, params, robot, |grasp| {
+            // A candidate's motion and physics take a while: a raised stop flag ends the run here too.
+            if params.cancel.as_ref().is_some_and(Cancel::is_cancelled) {
+                return Err(PipelineError::Planner(PlannerError::Cancelled));
+            }
             if params.arm_check == ArmCheck::AtEnd {
                 return Ok::<Acceptance, PipelineError>(Acceptance::Take);
             }

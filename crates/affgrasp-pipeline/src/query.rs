@@ -74,7 +74,7 @@ impl Pipeline {
         }
         let mut log = McapLogger::create(path)?;
         log_run(&mut log, observation, run, self.robot(), self.config().settle.open_rad)?;
-        log.finish()?;
+        log.save()?;
         Ok(())
     }
 }

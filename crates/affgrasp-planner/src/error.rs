@@ -8,6 +8,9 @@ use thiserror::Error;
 /// not an error: it is a [`crate::PlanOutcome`] saying why.
 #[derive(Debug, Error)]
 pub enum PlannerError {
+    /// The caller raised [`crate::PlannerParams::cancel`].
+    #[error("the planner was cancelled")]
+    Cancelled,
     /// An input is malformed (lengths differ, a value is not finite, a parameter is out of range).
     #[error("invalid planner input `{name}`: {reason}")]
     InvalidInput {

@@ -1,6 +1,7 @@
 //! The planner's documented parameters.
 
 use crate::{ArmCheck, PlannerError};
+use affgrasp_core::Cancel;
 use std::time::Duration;
 
 /// Everything that tunes [`crate::plan`]. The defaults are the values the benchmark reports.
@@ -89,6 +90,9 @@ pub struct PlannerParams {
     pub max_acceptance_attempts: usize,
     /// The seed; the same seed gives the same grasp at any thread count.
     pub seed: u64,
+    /// A caller's stop flag: once raised, no new batch starts and the run ends with
+    /// [`PlannerError::Cancelled`] (Ctrl-C in Python). `None`: the run is never stopped.
+    pub cancel: Option<Cancel>,
 }
 
 impl Default for PlannerParams {
@@ -117,6 +121,7 @@ impl Default for PlannerParams {
             max_acceptance_attempts: 8,
             hold_acceleration_g: 0.5,
             seed: 0,
+            cancel: None,
         }
     }
 }

@@ -8,6 +8,7 @@ use crate::search::{run_restart, sort_candidates, Candidate};
 use crate::validate::{validate, Rejection, RejectionCounts};
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_constraints::ApproachConstraint;
+use affgrasp_core::Cancel;
 use affgrasp_robot::{ArmScene, ContactTarget, HandJoints, ObjectCollider};
 use nalgebra::{Isometry3, Unit, Vector3};
 use rayon::prelude::*;
@@ -278,6 +279,9 @@ fn plan_in_cone<E: From<PlannerError>>(
     let in_search = (params.arm_check == ArmCheck::InSearch).then_some(&arm);
     let objective = Objective::new(problem, &robot.sdh, params, in_search);
     for batch in 0..params.max_batches {
+        if params.cancel.as_ref().is_some_and(Cancel::is_cancelled) {
+            return Err(PlannerError::Cancelled.into());
+        }
         if batch > 0 && params.wall_clock_cap.is_some_and(|cap| started.elapsed() > cap) {
             let elapsed_s = started.elapsed().as_secs_f64();
             return finish(PlanOutcome::WallClockCap { elapsed_s, rejections: stats.rejections }, stats, progress);

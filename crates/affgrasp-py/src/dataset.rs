@@ -1,7 +1,9 @@
 //! `Dataset` and `PartCrops`: batches of training or test data generated on demand in parallel,
-//! by the same voxelizer that inference uses.
+//! by the same voxelizer that inference uses. Ctrl-C stops a batch being made.
 
 use crate::errors::DatasetGenerationError;
+use crate::interrupt::interruptible;
+use affgrasp_core::Cancel;
 use affgrasp_dataset::{dataset_specs, make_sample, part_crops, DatasetPlan, SampleParams, SampleSpec, Split};
 use affgrasp_geometry::DENSE_SURFACE_POINTS;
 use affgrasp_voxel::{CropAugmentation, GRID};
@@ -18,6 +20,20 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Dataset>()?;
     m.add_class::<PartCrops>()?;
     Ok(())
+}
+
+fn generation_error(e: affgrasp_dataset::DatasetError) -> PyErr {
+    DatasetGenerationError::new_err(e.to_string())
+}
+
+/// Ends a batch's remaining samples once Ctrl-C raised `cancel` ([`interruptible`] raises the
+/// `KeyboardInterrupt` itself).
+fn stop_if(cancel: &Cancel) -> PyResult<()> {
+    if cancel.is_cancelled() {
+        Err(DatasetGenerationError::new_err("cancelled"))
+    } else {
+        Ok(())
+    }
 }
 
 fn parse_split(split: &str) -> PyResult<Split> {
@@ -100,9 +116,15 @@ impl Dataset {
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let params = self.params;
         let chunk = self.cursor.next_chunk()?;
-        let samples = py
-            .detach(|| chunk.par_iter().map(|s| make_sample(s, &params)).collect::<Result<Vec<_>, _>>())
-            .map_err(|e| DatasetGenerationError::new_err(e.to_string()))?;
+        let samples = interruptible(py, |cancel| {
+            chunk
+                .par_iter()
+                .map(|s| {
+                    stop_if(cancel)?;
+                    make_sample(s, &params).map_err(generation_error)
+                })
+                .collect::<PyResult<Vec<_>>>()
+        })?;
         let n = samples.len();
         let mut grids = Vec::with_capacity(n * GRID * GRID * GRID);
         let mut labels = Vec::with_capacity(n * GRID * GRID * GRID);
@@ -164,18 +186,17 @@ impl PartCrops {
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let (params, augmented, epoch) = (self.params, self.augmented, self.epoch);
         let chunk = self.cursor.next_chunk()?;
-        let made = py
-            .detach(|| {
-                chunk
-                    .par_iter()
-                    .map(|s| {
-                        let sample = make_sample(s, &params)?;
-                        let crops = part_crops(&sample, augmented, &CropAugmentation::default(), epoch)?;
-                        Ok::<_, affgrasp_dataset::DatasetError>((s.class.index() as i64, crops))
-                    })
-                    .collect::<Result<Vec<_>, _>>()
-            })
-            .map_err(|e| DatasetGenerationError::new_err(e.to_string()))?;
+        let made = interruptible(py, |cancel| {
+            chunk
+                .par_iter()
+                .map(|s| {
+                    stop_if(cancel)?;
+                    let sample = make_sample(s, &params).map_err(generation_error)?;
+                    let crops = part_crops(&sample, augmented, &CropAugmentation::default(), epoch).map_err(generation_error)?;
+                    Ok((s.class.index() as i64, crops))
+                })
+                .collect::<PyResult<Vec<_>>>()
+        })?;
         let mut grids = Vec::new();
         let mut tasks = Vec::new();
         let mut classes = Vec::new();

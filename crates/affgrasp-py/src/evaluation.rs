@@ -1,10 +1,13 @@
 //! The evaluation and the benchmarks, as `affgrasp eval`, `bench-planner` and `bench-grasp` run
 //! them: each returns its whole report as a dict (the `report.json` of the command) and can write
-//! the same files. The GIL is released while they run.
+//! the same files. The GIL is released while they run, and Ctrl-C stops them
+//! ([`crate::interrupt`]).
 
 use crate::errors::OrPyErr;
+use crate::interrupt::interruptible;
+use affgrasp_core::Cancel;
 use affgrasp_eval::{
-    run_evaluation, run_grasp_benchmark, run_planner_benchmark, EvalConfig, EvalModels, GraspBenchConfig, NoProgress, PlannerBenchConfig,
+    run_evaluation, run_grasp_benchmark, run_planner_benchmark, EvalConfig, EvalModels, GraspBenchConfig, PlannerBenchConfig, Progress,
     Report,
 };
 use affgrasp_pipeline::Pipeline;
@@ -27,13 +30,11 @@ fn evaluate<'py>(
     out: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let config = EvalConfig { objects_per_class, affordance_objects_per_class, meshes: meshes.unwrap_or_else(default_meshes) };
-    let json = py
-        .detach(|| {
-            let report = run_evaluation(&EvalModels::load(&weights)?, &config, &NoProgress)?;
-            out.as_deref().map(|dir| report.write(dir)).transpose()?;
-            Ok::<_, affgrasp_eval::EvalError>(report.to_json())
-        })
-        .py_err()?;
+    let json = interruptible(py, |cancel| {
+        let report = run_evaluation(&EvalModels::load(&weights).py_err()?, &config, &StopOn(cancel)).py_err()?;
+        out.as_deref().map(|dir| report.write(dir)).transpose().py_err()?;
+        Ok(report.to_json())
+    })?;
     json_dict(py, &json)
 }
 
@@ -43,12 +44,10 @@ fn evaluate<'py>(
 #[pyo3(signature = (*, instances=2, rotations=2, seed=0, ablations=true))]
 fn bench_planner(py: Python<'_>, instances: usize, rotations: usize, seed: u64, ablations: bool) -> PyResult<Bound<'_, PyAny>> {
     let config = PlannerBenchConfig { instances, rotations, seed, ablations, ..Default::default() };
-    let json = py
-        .detach(|| {
-            let robot = PlannerRobot::new()?;
-            Ok::<_, affgrasp_eval::EvalError>(run_planner_benchmark(&config, &robot, &NoProgress)?.to_json())
-        })
-        .py_err()?;
+    let json = interruptible(py, |cancel| {
+        let robot = PlannerRobot::new().map_err(affgrasp_eval::EvalError::from).py_err()?;
+        Ok(run_planner_benchmark(&config, &robot, &StopOn(cancel)).py_err()?.to_json())
+    })?;
     json_dict(py, &json)
 }
 
@@ -72,18 +71,31 @@ fn bench_grasp(
 ) -> PyResult<Bound<'_, PyAny>> {
     let config =
         GraspBenchConfig { meshes: meshes.unwrap_or_else(default_meshes), seeds, instances, seed, arm_ablation, ..Default::default() };
-    let json = py
-        .detach(|| {
-            let pipeline = match &weights {
-                Some(dir) => Pipeline::load(dir),
-                None => Pipeline::bundled(),
-            }?;
-            let report = run_grasp_benchmark(&pipeline, &config, &NoProgress)?;
-            out.as_deref().map(|dir| report.write(dir)).transpose()?;
-            Ok::<_, affgrasp_eval::EvalError>(report.to_json())
-        })
+    let json = interruptible(py, |cancel| {
+        let pipeline = match &weights {
+            Some(dir) => Pipeline::load(dir),
+            None => Pipeline::bundled(),
+        }
         .py_err()?;
+        let mut stoppable = pipeline.config().clone();
+        stoppable.planner.cancel = Some(cancel.clone());
+        let pipeline = pipeline.with_config(stoppable).py_err()?;
+        let report = run_grasp_benchmark(&pipeline, &config, &StopOn(cancel)).py_err()?;
+        out.as_deref().map(|dir| report.write(dir)).transpose().py_err()?;
+        Ok(report.to_json())
+    })?;
     json_dict(py, &json)
+}
+
+/// Progress that nobody sees, and that stops the run when `cancel` goes up.
+struct StopOn<'a>(&'a Cancel);
+
+impl Progress for StopOn<'_> {
+    fn phase(&self, _name: &str, _total: usize) {}
+    fn advance(&self, _items: usize) {}
+    fn cancelled(&self) -> bool {
+        self.0.is_cancelled()
+    }
 }
 
 /// `../shared/meshes`, where the project keeps its real test meshes (relative to the working

@@ -16,6 +16,7 @@ mod dataset;
 mod errors;
 mod evaluation;
 mod geometry;
+mod interrupt;
 mod pipeline;
 mod quality;
 mod synth;

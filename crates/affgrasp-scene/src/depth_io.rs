@@ -7,10 +7,10 @@
 //! frame (x right, y down, z forward) in the world (robot base) frame.
 
 use crate::SceneError;
+use affgrasp_geometry::io::write_atomically;
 use affgrasp_geometry::{DepthImage, Intrinsics};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use std::io::BufWriter;
 use std::path::Path;
 
 /// A depth camera's intrinsics and depth unit, as saved next to its images.
@@ -162,13 +162,14 @@ pub fn write_depth_png(path: &Path, image: &DepthImage, depth_scale_m: f64) -> R
         }
         data.extend_from_slice(&(units as u16).to_be_bytes());
     }
-    let file = std::fs::File::create(path).map_err(|e| bad(e.to_string()))?;
-    let mut encoder = png::Encoder::new(BufWriter::new(file), image.width as u32, image.height as u32);
+    let mut png_bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut png_bytes, image.width as u32, image.height as u32);
     encoder.set_color(png::ColorType::Grayscale);
     encoder.set_depth(png::BitDepth::Sixteen);
     let mut writer = encoder.write_header().map_err(|e| bad(e.to_string()))?;
     writer.write_image_data(&data).map_err(|e| bad(e.to_string()))?;
-    writer.finish().map_err(|e| bad(e.to_string()))
+    writer.finish().map_err(|e| bad(e.to_string()))?;
+    write_atomically(path, &png_bytes).map_err(|e| bad(e.to_string()))
 }
 
 #[cfg(test)]

@@ -46,9 +46,16 @@ pub fn run(a: Args) -> Result<(), CliError> {
     let crops: usize = index.shards.iter().map(|s| s.crops).sum();
     let secs = start.elapsed().as_secs_f64();
     if a.json {
-        print_json(&serde_json::json!({"out": a.out, "samples": samples, "crops": crops, "shards": index.shards.len(), "seconds": secs}))?;
+        print_json(&serde_json::json!({
+            "out": a.out, "samples": samples, "crops": crops, "shards": index.shards.len(),
+            "kept_shards": index.kept_shards, "seconds": secs,
+        }))?;
     } else {
-        say!("{samples} samples and {crops} part crops in {} shards → {} ({secs:.1} s)", index.shards.len(), a.out.display());
+        let kept = match index.kept_shards {
+            0 => String::new(),
+            k => format!(", {k} of them kept from an interrupted run"),
+        };
+        say!("{samples} samples and {crops} part crops in {} shards{kept} → {} ({secs:.1} s)", index.shards.len(), a.out.display());
     }
     Ok(())
 }

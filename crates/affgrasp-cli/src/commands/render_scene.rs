@@ -75,5 +75,5 @@ pub fn run(a: Args) -> Result<(), CliError> {
 /// Writes `value` as pretty JSON.
 fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value).expect("camera files serialise") + "\n";
-    std::fs::write(path, text).map_err(|source| CliError::Write { path: path.to_path_buf(), source })
+    affgrasp::geometry::io::write_atomically(path, text.as_bytes()).map_err(|source| CliError::Write { path: path.to_path_buf(), source })
 }

@@ -143,7 +143,7 @@ impl Canvas {
     /// Encodes the image and writes it to `path`.
     pub fn write_png(&self, path: &Path) -> Result<(), EvalError> {
         let bytes = self.encode_png(&path.display().to_string())?;
-        std::fs::write(path, bytes).map_err(|source| EvalError::PlotWrite { path: path.to_path_buf(), source })
+        affgrasp_geometry::io::write_atomically(path, &bytes).map_err(|source| EvalError::PlotWrite { path: path.to_path_buf(), source })
     }
 }
 

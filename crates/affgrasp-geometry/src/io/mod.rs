@@ -1,4 +1,5 @@
-//! Reading and writing meshes and point clouds. Units are metres throughout.
+//! Reading and writing meshes and point clouds. Units are metres throughout. Files are written
+//! whole or not at all ([`AtomicFile`]).
 //!
 //! | extension | as a mesh | as a point cloud |
 //! |---|---|---|
@@ -8,12 +9,14 @@
 //! | `.xyz` | – | `x y z` per line (extra columns are normals `nx ny nz` when there are six) |
 //! | `.npy` | – | an N×3 float32 or float64 array |
 
+mod atomic;
 mod npy;
 mod obj;
 mod obj_stl;
 mod ply;
 mod xyz;
 
+pub use atomic::{write_atomically, AtomicFile, PARTIAL_MARKER};
 pub use npy::{parse_npy, read_npy, read_npy_points, write_npy, NpyArray, NpyDtype};
 pub use obj::write_obj;
 pub use ply::{parse_ply, read_ply, write_ply, PlyData};

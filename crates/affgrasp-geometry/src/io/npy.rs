@@ -93,12 +93,12 @@ pub fn write_npy(path: impl AsRef<Path>, array: &NpyArray) -> Result<(), Geometr
     header.push_str(&" ".repeat((64 - unpadded % 64) % 64));
     header.push('\n');
     let io = |source| GeometryError::Io { path: path.to_path_buf(), source };
-    let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
+    let mut file = super::AtomicFile::create(path).map_err(io)?;
     file.write_all(b"\x93NUMPY\x01\x00").map_err(io)?;
     file.write_all(&(header.len() as u16).to_le_bytes()).map_err(io)?;
     file.write_all(header.as_bytes()).map_err(io)?;
     file.write_all(&array.data).map_err(io)?;
-    file.flush().map_err(io)
+    file.commit().map_err(io)
 }
 
 /// Reads an `.npy` file.

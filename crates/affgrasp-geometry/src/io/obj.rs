@@ -1,7 +1,6 @@
 //! Writing Wavefront OBJ (positions and triangles only).
 
 use crate::{GeometryError, TriMesh};
-use std::io::Write;
 use std::path::Path;
 
 /// Writes `mesh` as an OBJ file (metres, 1-based indices, no normals or materials).
@@ -16,5 +15,5 @@ pub fn write_obj(path: impl AsRef<Path>, mesh: &TriMesh) -> Result<(), GeometryE
         text.push_str(&format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1));
     }
     let io = |source| GeometryError::Io { path: path.to_path_buf(), source };
-    std::fs::File::create(path).map_err(io)?.write_all(text.as_bytes()).map_err(io)
+    super::write_atomically(path, text.as_bytes()).map_err(io)
 }

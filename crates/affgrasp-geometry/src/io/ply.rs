@@ -4,7 +4,6 @@ use super::{malformed, read_file};
 use crate::{GeometryError, Point, Vector};
 use ply_rs_bw::parser::Parser;
 use ply_rs_bw::ply::{DefaultElement, Property};
-use std::io::Write;
 use std::path::Path;
 
 /// What a PLY file holds: vertices, and where present normals, per-vertex labels and faces.
@@ -191,5 +190,5 @@ pub fn write_ply(path: impl AsRef<Path>, data: &PlyData) -> Result<(), GeometryE
         }
     }
     let io = |source| GeometryError::Io { path: path.to_path_buf(), source };
-    std::fs::File::create(path).map_err(io)?.write_all(&buf).map_err(io)
+    super::write_atomically(path, &buf).map_err(io)
 }

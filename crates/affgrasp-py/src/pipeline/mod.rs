@@ -8,7 +8,8 @@ mod result;
 mod scene;
 
 use crate::errors::OrPyErr;
-use affgrasp_core::Task;
+use crate::interrupt::interruptible;
+use affgrasp_core::{Cancel, Task};
 use affgrasp_pipeline::{GraspReport, GraspRequest, Observation, TaskThresholds};
 use affgrasp_robot::HandJoints;
 use affgrasp_robot::ObjectPlacement;
@@ -223,8 +224,8 @@ impl Pipeline {
         let pose = camera_pose.map(scene::camera_pose).transpose()?;
         let pick = pick.map(scene::pick_of).transpose()?.unwrap_or(affgrasp_scene::Pick::Nearest);
         let (points, camera) = scene::scene_points(scene, intrinsics, pose)?;
-        let inner = &self.inner;
-        py.detach(|| {
+        interruptible(py, |cancel| {
+            let inner = &self.stoppable(self.inner.config().clone(), cancel)?;
             let started = Instant::now();
             let (seen, _) = Observation::of_scene(&points, camera.as_ref(), pick, inner.config().shell_voxel, seed).py_err()?;
             let observation = inner.completed(&seen).py_err()?;
@@ -274,6 +275,12 @@ fn placement(object_pose: Option<(f64, f64, f64)>) -> Option<ObjectPlacement> {
 }
 
 impl Pipeline {
+    /// The pipeline with `config`, its planner stopped by `cancel` (see [`interruptible`]).
+    fn stoppable(&self, mut config: affgrasp_pipeline::PipelineConfig, cancel: &Cancel) -> PyResult<affgrasp_pipeline::Pipeline> {
+        config.planner.cancel = Some(cancel.clone());
+        self.inner.with_config(config).py_err()
+    }
+
     fn run(
         &self,
         py: Python<'_>,
@@ -286,20 +293,18 @@ impl Pipeline {
         let task = task_of(task)?;
         let object = Object::from_py(mesh_or_points, normals)?;
         let RunOptions { view, log, placement, load } = options;
-        let pipeline = match load {
-            LoadOverride { mass: None, density: None } => None,
+        let mut config = self.inner.config().clone();
+        match load {
             LoadOverride { mass: Some(_), density: Some(_) } => {
                 return Err(PyValueError::new_err("give the object's mass or its density, not both"))
             }
             LoadOverride { mass, density } => {
-                let mut config = self.inner.config().clone();
                 config.settle.mass_kg = mass;
                 config.settle.density = density.unwrap_or(config.settle.density);
-                Some(self.inner.with_config(config).py_err()?)
             }
-        };
-        let inner = pipeline.as_ref().unwrap_or(&self.inner);
-        py.detach(|| {
+        }
+        interruptible(py, |cancel| {
+            let inner = &self.stoppable(config, cancel)?;
             let started = Instant::now();
             let mut observation = object.observe(view, inner.config().shell_voxel)?;
             observation.placement = placement;

@@ -1,0 +1,158 @@
+"""Threads and interruptions: `Pipeline` calls from four threads at once give the serial results,
+every heavy call lets other Python threads run, and Ctrl-C stops a long call promptly with
+`KeyboardInterrupt`."""
+
+import _thread
+import pathlib
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+import affgrasp
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = REPO / "assets" / "examples"
+WEIGHTS = REPO / "assets" / "weights"
+# (bundled example, a task its class affords)
+JOBS = [("mug.ply", "pour"), ("knife.ply", "cut"), ("bottle.ply", "pour"), ("hammer.ply", "pound")]
+# Ctrl-C must end a call within this long (the work stops at its next planner batch, candidate,
+# evaluation item or sample).
+PROMPT_S = 2.0
+
+
+@pytest.fixture(scope="module")
+def pipeline():
+    return affgrasp.Pipeline()
+
+
+def document(result):
+    """The grasp document without what depends on the clock."""
+    d = result.report()
+    d.pop("timings_s")
+    if d.get("arm"):
+        d["arm"].pop("planning_s", None)
+    return d
+
+
+def test_four_threads_at_once_give_the_serial_results(pipeline):
+    def run(job):
+        name, task = job
+        return document(pipeline.grasp(str(EXAMPLES / name), task, seed=1))
+
+    serial = [run(job) for job in JOBS]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        parallel = list(pool.map(run, JOBS))
+    assert parallel == serial
+    assert any(d["found"] for d in serial), "at least one bundled object is grasped"
+
+
+def ticks_during(call):
+    """How many loop iterations another Python thread ran while `call` ran on this one."""
+    ticks = [0]
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks[0] += 1
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    time.sleep(0.05)
+    before = ticks[0]
+    started = time.perf_counter()
+    call()
+    elapsed = time.perf_counter() - started
+    during = ticks[0] - before
+    stop.set()
+    counter.join()
+    return during, elapsed
+
+
+def heavy_calls(pipeline):
+    mesh = affgrasp.load_mesh(EXAMPLES / "mug.ply")
+    points, _, _ = affgrasp.sample_surface(*mesh, 20000, seed=1)
+    grid, _, _ = affgrasp.voxelize(points)
+    model = affgrasp.CnnModel.load(WEIGHTS / "aff_cnn.json")
+    depth = np.full((120, 160), 0.8)
+    return {
+        "load_mesh": lambda: affgrasp.load_mesh(EXAMPLES / "mug.ply"),
+        "sample_surface": lambda: affgrasp.sample_surface(*mesh, 200_000, seed=2),
+        "voxelize": lambda: affgrasp.voxelize(np.tile(points, (20, 1))),
+        "extract_windows": lambda: affgrasp.extract_windows(grid),
+        "synth": lambda: affgrasp.synth("mug", 3),
+        "cnn_forward": lambda: model.forward(np.zeros((8, 50, 50, 50), dtype=np.uint8)),
+        "detect": lambda: pipeline.detect(mesh, "pour"),
+        "classify": lambda: pipeline.classify(mesh),
+        "plan": lambda: pipeline.plan(mesh, "pour", seed=1),
+        "grasp": lambda: pipeline.grasp(mesh, "pour", seed=1),
+        "grasp_scene": lambda: pipeline.grasp_scene(
+            depth, "pour", intrinsics=(150.0, 150.0, 79.5, 59.5), camera_pose=((0.5, 0.0, 1.3), (1.0, 0.0, 0.0, 0.0))
+        ),
+        "dataset": lambda: next(iter(affgrasp.Dataset("train", 2, batch_size=8))),
+        "part_crops": lambda: next(iter(affgrasp.PartCrops("train", 2, batch_objects=4))),
+        "bench_planner": lambda: affgrasp.bench_planner(instances=1, rotations=1, ablations=False),
+    }
+
+
+@pytest.mark.parametrize("name", [
+    "load_mesh", "sample_surface", "voxelize", "extract_windows", "synth", "cnn_forward", "detect", "classify", "plan",
+    "grasp", "grasp_scene", "dataset", "part_crops", "bench_planner",
+])
+def test_every_heavy_call_lets_another_python_thread_run(pipeline, name):
+    call = heavy_calls(pipeline)[name]
+
+    def quietly():
+        try:
+            call()
+        except affgrasp.AffgraspError:
+            pass  # a scene without an object says so; the GIL is what is measured
+
+    during, elapsed = ticks_during(quietly)
+    # A thread holding the GIL for the whole call would let the counter run only at the call's
+    # edges; released, the counter runs its tens of thousands of iterations per millisecond.
+    assert during > 50_000 * elapsed, f"{name}: {during} iterations in {elapsed:.3f} s"
+
+
+def interrupted_after(delay_s, call):
+    """Runs `call` with a Ctrl-C arriving after `delay_s`; returns the seconds from the Ctrl-C to
+    the KeyboardInterrupt, failing if the call ended first."""
+    sent = []
+
+    def ctrl_c():
+        sent.append(time.perf_counter())
+        _thread.interrupt_main()
+
+    timer = threading.Timer(delay_s, ctrl_c)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+            # A call that ends before the Ctrl-C must not pass: wait for it to land here instead.
+            time.sleep(delay_s + 5)
+            pytest.fail("the call ended before the Ctrl-C")
+    finally:
+        timer.cancel()
+    assert sent, "the Ctrl-C was sent"
+    return time.perf_counter() - sent[0]
+
+
+@pytest.mark.parametrize("name", ["evaluate", "bench_grasp", "dataset", "grasp"])
+def test_ctrl_c_stops_a_long_call_promptly_with_keyboard_interrupt(pipeline, name):
+    mesh = affgrasp.load_mesh(EXAMPLES / "mug.ply")
+    calls = {
+        # Minutes at these sizes; stopped at the next evaluation item or benchmark run.
+        "evaluate": (1.0, lambda: affgrasp.evaluate(WEIGHTS, objects_per_class=200, affordance_objects_per_class=40)),
+        "bench_grasp": (1.0, lambda: affgrasp.bench_grasp(instances=3, seeds=2, arm_ablation=False)),
+        # One batch of 400 objects: stopped at the next sample.
+        "dataset": (0.5, lambda: next(iter(affgrasp.Dataset("train", 200, batch_size=400)))),
+        # About a second: stopped at the next planner batch or candidate.
+        "grasp": (0.15, lambda: pipeline.grasp(mesh, "pour", seed=3)),
+    }
+    delay, call = calls[name]
+    latency = interrupted_after(delay, call)
+    assert latency < PROMPT_S, f"{name}: KeyboardInterrupt came {latency:.2f} s after Ctrl-C"
+    # The pipeline still works after an interrupted call.
+    assert pipeline.classify(mesh).class_name == "mug"

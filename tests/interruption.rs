@@ -1,0 +1,95 @@
+//! A run killed mid-way (SIGKILL: no clean-up runs) leaves whole files or none, and `dataset`
+//! resumes where it stopped.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn affgrasp() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_affgrasp"))
+}
+
+/// The folder's files by name (stray temporary files of a killed run left out).
+fn finished_files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| !p.file_name().unwrap().to_string_lossy().contains(".partial-"))
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), std::fs::read(&p).unwrap()))
+        .collect()
+}
+
+fn dataset_args(out: &Path) -> Vec<String> {
+    ["dataset", "--objects-per-class", "4", "--shard-size", "4", "--augmented-crops", "0", "--surface-points", "3000", "--json", "--out"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([out.display().to_string()])
+        .collect()
+}
+
+#[test]
+fn a_dataset_run_killed_after_its_first_shard_leaves_whole_files_and_the_rerun_resumes_to_the_same_bytes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let whole = tmp.path().join("whole");
+    let done = affgrasp().args(dataset_args(&whole)).output().unwrap();
+    assert!(done.status.success(), "{}", String::from_utf8_lossy(&done.stderr));
+
+    let killed = tmp.path().join("killed");
+    let mut child = affgrasp().args(dataset_args(&killed)).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let start = Instant::now();
+    let first_record = killed.join("train-full-00000.done.json");
+    while !first_record.exists() {
+        assert!(start.elapsed() < Duration::from_secs(120), "no shard finished in 2 minutes");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let left = finished_files(&killed);
+    assert!(!left.contains_key("index.json"), "killed before the end (the index comes last)");
+    let expected = finished_files(&whole);
+    for (name, bytes) in &left {
+        assert_eq!(Some(bytes), expected.get(name), "{name} is whole: the same bytes as in the uninterrupted run");
+    }
+
+    let rerun = affgrasp().args(dataset_args(&killed)).output().unwrap();
+    assert!(rerun.status.success(), "{}", String::from_utf8_lossy(&rerun.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&rerun.stdout).unwrap();
+    assert!(summary["kept_shards"].as_u64().unwrap() >= 1, "{summary}");
+    assert_eq!(finished_files(&killed), expected, "the resumed folder is the uninterrupted one");
+    assert_eq!(std::fs::read_dir(&killed).unwrap().count(), expected.len(), "no temporary file is left");
+}
+
+#[test]
+fn a_grasp_killed_at_any_moment_leaves_its_earlier_log_or_a_whole_new_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    let log = tmp.path().join("mug.mcap");
+    let args = ["grasp", "../../assets/examples/mug.ply", "--task", "pour", "--seed", "0", "--json", "--log", log.to_str().unwrap()];
+    let first = affgrasp().args(args).output().unwrap();
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let earlier = std::fs::read(&log).unwrap();
+    let start = Instant::now();
+    let full_run = {
+        let o = affgrasp().args(args).output().unwrap();
+        assert!(o.status.success());
+        start.elapsed()
+    };
+    // Kill reruns at moments spread over a whole run, the last near its end where the log is
+    // written.
+    for k in 1..=3u32 {
+        let mut child = affgrasp().args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        std::thread::sleep(full_run * (3 * k - 1) / 9);
+        child.kill().unwrap();
+        child.wait().unwrap();
+        let now = std::fs::read(&log).unwrap();
+        assert_eq!(now, earlier, "kill at {}/9 of a run: the log is the earlier one (the same seed writes the same bytes)", 3 * k - 1);
+        let strays = std::fs::read_dir(tmp.path()).unwrap().filter(|e| e.as_ref().unwrap().file_name() != "mug.mcap").count();
+        assert!(strays <= 1, "at most the killed run's own temporary file");
+        for e in std::fs::read_dir(tmp.path()).unwrap() {
+            let name = e.unwrap().file_name();
+            if name != "mug.mcap" {
+                std::fs::remove_file(tmp.path().join(name)).unwrap();
+            }
+        }
+    }
+}
