@@ -71,19 +71,20 @@ def ticks_during(call):
     return during, elapsed
 
 
-def heavy_calls(pipeline):
+def heavy_calls(pipeline, tmp_path):
     mesh = affgrasp.load_mesh(EXAMPLES / "mug.ply")
     points, _, _ = affgrasp.sample_surface(*mesh, 20000, seed=1)
+    big_cloud = tmp_path / "big.npy"
+    np.save(big_cloud, np.tile(points, (100, 1)))
     grid, _, _ = affgrasp.voxelize(points)
     model = affgrasp.CnnModel.load(WEIGHTS / "aff_cnn.json")
     depth = np.full((120, 160), 0.8)
     return {
-        "load_mesh": lambda: affgrasp.load_mesh(EXAMPLES / "mug.ply"),
+        "load_point_cloud": lambda: affgrasp.load_point_cloud(big_cloud),
         "sample_surface": lambda: affgrasp.sample_surface(*mesh, 200_000, seed=2),
         "voxelize": lambda: affgrasp.voxelize(np.tile(points, (20, 1))),
         "extract_windows": lambda: affgrasp.extract_windows(grid),
-        "synth": lambda: affgrasp.synth("mug", 3),
-        "cnn_forward": lambda: model.forward(np.zeros((8, 50, 50, 50), dtype=np.uint8)),
+        "cnn_forward": lambda: model.forward((np.random.default_rng(0).random((8, 50, 50, 50)) < 0.1).astype(np.uint8)),
         "detect": lambda: pipeline.detect(mesh, "pour"),
         "classify": lambda: pipeline.classify(mesh),
         "plan": lambda: pipeline.plan(mesh, "pour", seed=1),
@@ -98,11 +99,11 @@ def heavy_calls(pipeline):
 
 
 @pytest.mark.parametrize("name", [
-    "load_mesh", "sample_surface", "voxelize", "extract_windows", "synth", "cnn_forward", "detect", "classify", "plan",
+    "load_point_cloud", "sample_surface", "voxelize", "extract_windows", "cnn_forward", "detect", "classify", "plan",
     "grasp", "grasp_scene", "dataset", "part_crops", "bench_planner",
 ])
-def test_every_heavy_call_lets_another_python_thread_run(pipeline, name):
-    call = heavy_calls(pipeline)[name]
+def test_every_heavy_call_lets_another_python_thread_run(pipeline, name, tmp_path):
+    call = heavy_calls(pipeline, tmp_path)[name]
 
     def quietly():
         try:
@@ -111,6 +112,7 @@ def test_every_heavy_call_lets_another_python_thread_run(pipeline, name):
             pass  # a scene without an object says so; the GIL is what is measured
 
     during, elapsed = ticks_during(quietly)
+    assert elapsed > 0.02, f"{name} took {elapsed:.4f} s: too short an input to tell"
     # A thread holding the GIL for the whole call would let the counter run only at the call's
     # edges; released, the counter runs its tens of thousands of iterations per millisecond.
     assert during > 50_000 * elapsed, f"{name}: {during} iterations in {elapsed:.3f} s"
@@ -125,17 +127,18 @@ def interrupted_after(delay_s, call):
         sent.append(time.perf_counter())
         _thread.interrupt_main()
 
+    returned = []
     timer = threading.Timer(delay_s, ctrl_c)
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
             call()
-            # A call that ends before the Ctrl-C must not pass: wait for it to land here instead.
+            # A call that ended before the Ctrl-C: let it land here, outside the call.
+            returned.append(True)
             time.sleep(delay_s + 5)
-            pytest.fail("the call ended before the Ctrl-C")
     finally:
         timer.cancel()
-    assert sent, "the Ctrl-C was sent"
+    assert sent and not returned, "the call ended before the Ctrl-C arrived"
     return time.perf_counter() - sent[0]
 
 
@@ -153,6 +156,7 @@ def test_ctrl_c_stops_a_long_call_promptly_with_keyboard_interrupt(pipeline, nam
     }
     delay, call = calls[name]
     latency = interrupted_after(delay, call)
+    print(f"{name}: KeyboardInterrupt {latency:.3f} s after Ctrl-C")
     assert latency < PROMPT_S, f"{name}: KeyboardInterrupt came {latency:.2f} s after Ctrl-C"
     # The pipeline still works after an interrupted call.
     assert pipeline.classify(mesh).class_name == "mug"

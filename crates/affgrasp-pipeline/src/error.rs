@@ -44,6 +44,17 @@ pub enum PipelineError {
         /// The cloud file.
         path: PathBuf,
     },
+    /// The object is far outside the sizes the SDH on the KR5 can grasp (see
+    /// [`crate::OBJECT_SIZE_RANGE_M`]); most often a file in millimetres read as metres.
+    #[error("the object is {extent_m:.4} m across (its bounding box's longest side), outside the {min_m} … {max_m} m the SDH can grasp; affgrasp reads metres — is the file in other units?")]
+    ObjectSize {
+        /// The longest side of the object's axis-aligned bounding box (metres).
+        extent_m: f64,
+        /// The smallest accepted longest side.
+        min_m: f64,
+        /// The largest accepted longest side.
+        max_m: f64,
+    },
     /// The task was asked of a class that, by ψ (paper Fig. 3), does not afford it.
     #[error("a {class} does not afford {task} (ψ is undefined for this pair)")]
     TaskNotAfforded {

@@ -30,7 +30,7 @@ pub use error::PipelineError;
 pub use log::{log_run, settle_start_ns};
 pub use normals::estimate_normals;
 pub use observation::{CollisionSource, Observation, View};
-pub use pipeline::{Detection, GraspRun, PhysicsTrial, Pipeline, StageTimings};
+pub use pipeline::{Detection, GraspRun, PhysicsTrial, Pipeline, StageTimings, OBJECT_SIZE_RANGE_M};
 pub use report::{
     sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, PathPointReport, PlacementReport,
     ReportTimings, SettleSummary, GRASP_REPORT_VERSION,

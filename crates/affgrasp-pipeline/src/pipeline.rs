@@ -293,6 +293,7 @@ impl Pipeline {
         let started = Instant::now();
         let mut timings = StageTimings::default();
         let cloud = &observation.cloud;
+        check_object_size(cloud)?;
         let placement = observation.placement.unwrap_or(self.robot.workcell.default_object);
         // A scene's table replaces the workcell's (its top at the height found).
         let scene_robot = observation.table_top_z_m.map(|z| self.robot.with_table_top(z)).transpose()?;
@@ -447,6 +448,23 @@ impl Pipeline {
             }
         }
         Ok((report, last))
+    }
+}
+
+/// The longest side of an object's bounding box that `plan` and `grasp` accept (metres): from a
+/// 2 cm object, about the width of two of the SDH's fingertip pads side by side, to 1 m, twice
+/// the longest object of the ten classes (a pan with its handle) and beyond the table-top work
+/// the KR5 sixx R850 (5 kg payload) does here.
+pub const OBJECT_SIZE_RANGE_M: std::ops::RangeInclusive<f64> = 0.02..=1.0;
+
+/// [`PipelineError::ObjectSize`] unless `cloud`'s longest side lies in [`OBJECT_SIZE_RANGE_M`].
+fn check_object_size(cloud: &PointCloud) -> Result<(), PipelineError> {
+    let Some((lo, hi)) = cloud.aabb() else { return Ok(()) };
+    let extent_m = (hi - lo).max();
+    if OBJECT_SIZE_RANGE_M.contains(&extent_m) {
+        Ok(())
+    } else {
+        Err(PipelineError::ObjectSize { extent_m, min_m: *OBJECT_SIZE_RANGE_M.start(), max_m: *OBJECT_SIZE_RANGE_M.end() })
     }
 }
 

@@ -291,3 +291,21 @@ fn every_avoided_part_is_larger_than_min_avoided_fraction() {
         }
     }
 }
+
+#[test]
+fn objects_far_outside_a_hands_scale_are_refused_naming_their_size() {
+    let p = pipeline();
+    let mug = mug();
+    for (scale, size) in [(100.0, "m across"), (0.01, "m across")] {
+        let scaled =
+            affgrasp_geometry::TriMesh::new(mug.vertices().iter().map(|v| Point::from(v.coords * scale)).collect(), mug.faces().to_vec())
+                .unwrap();
+        let obs = Observation::of_mesh(&scaled, View::full(1), p.config().shell_voxel * scale).unwrap();
+        for err in [p.plan(&obs, Task::Pour, 1).unwrap_err(), p.grasp(&obs, Task::Pour, 1).unwrap_err()] {
+            let PipelineError::ObjectSize { extent_m, .. } = err else { panic!("×{scale}: {err}") };
+            let text = err.to_string();
+            assert!(text.contains(size) && text.contains(&format!("{extent_m:.4}")) && text.contains("units"), "{text}");
+            assert!(!OBJECT_SIZE_RANGE_M.contains(&extent_m));
+        }
+    }
+}
