@@ -73,6 +73,15 @@ pub enum GeometryError {
         /// The shape that was found.
         shape: Vec<usize>,
     },
+    /// A problem a file's contents have beyond its syntax (a non-finite coordinate, a face index
+    /// out of range, an array of the wrong shape): the file, then the problem.
+    #[error("{}: {source}", path.display())]
+    InFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with what it holds.
+        source: Box<GeometryError>,
+    },
     /// A parameter is out of its valid range.
     #[error("invalid parameter {name}: {reason}")]
     Parameter {
@@ -81,4 +90,24 @@ pub enum GeometryError {
         /// Why its value was rejected.
         reason: String,
     },
+}
+
+impl GeometryError {
+    /// The problem itself: for [`GeometryError::InFile`] the error it wraps, else `self`.
+    pub fn cause(&self) -> &GeometryError {
+        match self {
+            GeometryError::InFile { source, .. } => source.cause(),
+            other => other,
+        }
+    }
+
+    /// `self`, naming `path` unless it already names a file.
+    pub(crate) fn in_file(self, path: &std::path::Path) -> GeometryError {
+        match self {
+            GeometryError::Io { .. } | GeometryError::Malformed { .. } | GeometryError::UnsupportedExtension { .. } | GeometryError::InFile { .. } => {
+                self
+            }
+            other => GeometryError::InFile { path: path.to_path_buf(), source: Box::new(other) },
+        }
+    }
 }

@@ -64,16 +64,18 @@ fn ply_face_index_out_of_range_is_an_error() {
     let dir = tempfile::tempdir().unwrap();
     let text = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
     let err = load_mesh(write(&dir, "range.ply", text)).unwrap_err();
-    assert!(matches!(err, GeometryError::FaceIndex { vertex: 7, .. }), "{err}");
+    assert!(matches!(err.cause(), GeometryError::FaceIndex { vertex: 7, .. }), "{err}");
+    assert!(err.to_string().starts_with(&format!("{}: face 0", dir.path().join("range.ply").display())), "names the file: {err}");
 }
 
 #[test]
 fn nan_and_infinite_coordinates_are_rejected() {
     let dir = tempfile::tempdir().unwrap();
     let err = load_point_cloud(write(&dir, "nan.xyz", b"0 0 0\nnan 1 2\n")).unwrap_err();
-    assert!(matches!(err, GeometryError::NonFinite { index: 1, .. }), "{err}");
+    assert!(matches!(err.cause(), GeometryError::NonFinite { index: 1, .. }), "{err}");
+    assert!(err.to_string().contains("nan.xyz: non-finite"), "names the file: {err}");
     let err = load_point_cloud(write(&dir, "inf.xyz", b"0 0 0\n1 inf 2\n")).unwrap_err();
-    assert!(matches!(err, GeometryError::NonFinite { .. }), "{err}");
+    assert!(matches!(err.cause(), GeometryError::NonFinite { .. }), "{err}");
     let err = TriMesh::new(vec![Point::new(f64::NAN, 0., 0.); 3], vec![[0, 1, 2]]).unwrap_err();
     assert!(matches!(err, GeometryError::NonFinite { .. }));
 }
@@ -98,7 +100,7 @@ fn npy_with_wrong_shape_or_truncation_is_an_error() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("wrong.npy");
     affgrasp_geometry::io::write_npy(&path, &affgrasp_geometry::io::NpyArray::from_f32(vec![2, 2], &[0.; 4])).unwrap();
-    assert!(matches!(load_point_cloud(&path).unwrap_err(), GeometryError::Shape { .. }));
+    assert!(matches!(load_point_cloud(&path).unwrap_err().cause(), GeometryError::Shape { .. }));
     let good = dir.path().join("good.npy");
     affgrasp_geometry::io::write_npy(&good, &affgrasp_geometry::io::NpyArray::from_f32(vec![2, 3], &[0.; 6])).unwrap();
     let mut bytes = std::fs::read(&good).unwrap();

@@ -76,6 +76,10 @@ pub fn load_mesh(path: impl AsRef<Path>) -> Result<TriMesh, GeometryError> {
 
 /// Parses a mesh file's bytes (see [`load_mesh`]); `origin` names the file in error messages.
 pub fn parse_mesh(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<TriMesh, GeometryError> {
+    mesh_of(bytes, format, origin).map_err(|e| e.in_file(origin))
+}
+
+fn mesh_of(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<TriMesh, GeometryError> {
     let mesh = match format {
         FileFormat::Obj => obj_stl::parse(bytes, origin, obj_stl::Format::Obj)?,
         FileFormat::Stl => obj_stl::parse(bytes, origin, obj_stl::Format::Stl)?,
@@ -103,6 +107,10 @@ pub fn load_point_cloud(path: impl AsRef<Path>) -> Result<PointCloud, GeometryEr
 /// Parses a point-cloud file's bytes (see [`load_point_cloud`]); `origin` names the file in
 /// error messages.
 pub fn parse_point_cloud(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<PointCloud, GeometryError> {
+    cloud_of(bytes, format, origin).map_err(|e| e.in_file(origin))
+}
+
+fn cloud_of(bytes: &[u8], format: FileFormat, origin: &Path) -> Result<PointCloud, GeometryError> {
     match format {
         FileFormat::Ply => {
             let data = parse_ply(bytes, origin)?;
