@@ -104,9 +104,10 @@ impl GeometryError {
     /// `self`, naming `path` unless it already names a file.
     pub(crate) fn in_file(self, path: &std::path::Path) -> GeometryError {
         match self {
-            GeometryError::Io { .. } | GeometryError::Malformed { .. } | GeometryError::UnsupportedExtension { .. } | GeometryError::InFile { .. } => {
-                self
-            }
+            GeometryError::Io { .. }
+            | GeometryError::Malformed { .. }
+            | GeometryError::UnsupportedExtension { .. }
+            | GeometryError::InFile { .. } => self,
             other => GeometryError::InFile { path: path.to_path_buf(), source: Box::new(other) },
         }
     }
