@@ -200,3 +200,12 @@ fn conv1_kernels_beyond_the_engines_tap_table_are_refused() {
     let err = CnnModel::new(arch, weights).unwrap_err();
     assert!(matches!(&err, CnnError::InvalidArchitecture(m) if m.contains("conv1 kernel 7")), "{err}");
 }
+
+/// Regression (fuzz target `onnx`, fuzz/regressions/onnx/node_without_output.onnx): a node with
+/// no outputs was indexed at its first output.
+#[test]
+fn regression_an_onnx_node_without_outputs_is_an_unsupported_graph_not_a_panic() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/regressions/onnx/node_without_output.onnx");
+    let err = CnnModel::from_onnx(&std::fs::read(path).unwrap()).unwrap_err();
+    assert!(matches!(&err, CnnError::UnsupportedGraph(m) if m.contains("has no output")), "{err}");
+}

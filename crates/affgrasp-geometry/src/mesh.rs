@@ -158,7 +158,8 @@ fn weld_points(points: &[Point], tolerance: Real) -> (Vec<Point>, Vec<u32>) {
         'search: for dx in -1..=1 {
             for dy in -1..=1 {
                 for dz in -1..=1 {
-                    if let Some(ids) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
+                    // Saturating: a coordinate far beyond the tolerance's grid saturates its key.
+                    if let Some(ids) = grid.get(&[k[0].saturating_add(dx), k[1].saturating_add(dy), k[2].saturating_add(dz)]) {
                         for &id in ids {
                             if (out[id as usize] - p).norm() <= tolerance {
                                 found = Some(id);

@@ -129,3 +129,17 @@ fn ply_header_error_is_one_sentence_without_the_parsers_debug_dump() {
     let err = load_point_cloud(write(&dir, "magic.ply", b"plx\n")).unwrap_err().to_string();
     assert!(!err.contains('\n') && !err.contains("ExpectedSet") && err.contains("magic number"), "{err}");
 }
+
+/// Regression (fuzz target `obj` and `ply`, fuzz/regressions/*/weld_key_overflow.*): a finite
+/// vertex far beyond the weld tolerance's grid (1e300 m) overflowed the neighbour-cell key.
+#[test]
+fn regression_welding_a_vertex_far_beyond_the_weld_grid_does_not_overflow() {
+    let far = Point::new(1e300, -1e300, 0.0);
+    let mesh = TriMesh::new(vec![Point::new(0., 0., 0.), Point::new(1., 0., 0.), far], vec![[0, 1, 2]]).unwrap();
+    let welded = mesh.welded(affgrasp_geometry::io::WELD_TOLERANCE).unwrap();
+    assert_eq!(welded.vertices().len(), 3);
+    for file in ["obj/weld_key_overflow.obj", "ply/weld_key_overflow.ply"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/regressions").join(file);
+        let _ = load_mesh(&path);
+    }
+}

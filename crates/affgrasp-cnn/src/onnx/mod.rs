@@ -87,6 +87,9 @@ impl<'a> Graph<'a> {
                 constants.insert(name.clone(), TensorProto { name, ..value });
                 continue;
             }
+            if node.outputs.is_empty() {
+                return Err(unsupported(format!("{} has no output", describe(node))));
+            }
             for input in &node.inputs {
                 consumers.entry(input.as_str()).or_default().push(i);
             }
