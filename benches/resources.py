@@ -7,7 +7,8 @@ time; the grasp document's stage timings say where the time goes.
     cargo build --release
     python benches/resources.py --affgrasp target/release/affgrasp --out docs/reliability/resources.json
 
-Needs numpy; prints a Markdown table (docs/reliability.md)."""
+Needs numpy; prints a Markdown table (docs/reliability.md). `--table-from FILE` prints the table of
+an earlier run's JSON without measuring again."""
 
 import argparse
 import json
@@ -87,11 +88,31 @@ def measure(affgrasp, path):
     }
 
 
+def print_table(rows):
+    """The Markdown table: each size against the one before it, and the three slowest stages."""
+    print("| input | size | exit | class | time (s) | × previous | peak memory (MiB) | × previous | slowest stages (s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    previous = None
+    for r in rows:
+        same = previous is not None and previous["input"] == r["input"]
+        t_ratio = f"{r['seconds'] / previous['seconds']:.2f}" if same else "–"
+        m_ratio = f"{r['peak_mib'] / previous['peak_mib']:.2f}" if same else "–"
+        stages = sorted(((k, v) for k, v in (r["timings_s"] or {}).items() if k != "total"), key=lambda kv: -kv[1])
+        slow = ", ".join(f"{k} {v:.2f}" for k, v in stages[:3]) if stages else (r["error"] or "")
+        print(f"| {r['input']} | {r['size']:,} {r['unit']} | {r['exit_code']} | {r['class']} | {r['seconds']:.2f} | {t_ratio} "
+              f"| {r['peak_mib']:.0f} | {m_ratio} | {slow} |")
+        previous = r
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--affgrasp", default="target/release/affgrasp")
     ap.add_argument("--out", type=pathlib.Path)
+    ap.add_argument("--table-from", type=pathlib.Path, help="print the table of this earlier JSON and stop")
     args = ap.parse_args()
+    if args.table_from:
+        print_table(json.loads(args.table_from.read_text()))
+        return
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in MESH_TRIANGLES:
@@ -105,18 +126,7 @@ def main():
             np.save(path, surface_points(n))
             rows.append({"input": "cloud", "size": n, "unit": "points", **measure(args.affgrasp, path)})
             path.unlink()
-    print("| input | size | exit | class | time (s) | × previous | peak memory (MiB) | × previous | slowest stages (s) |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    previous = None
-    for r in rows:
-        same = previous is not None and previous["input"] == r["input"]
-        t_ratio = f"{r['seconds'] / previous['seconds']:.2f}" if same else "–"
-        m_ratio = f"{r['peak_mib'] / previous['peak_mib']:.2f}" if same else "–"
-        stages = sorted((r["timings_s"] or {}).items(), key=lambda kv: -kv[1])
-        slow = ", ".join(f"{k} {v:.2f}" for k, v in stages if k != "total")[:60] if stages else (r["error"] or "")
-        print(f"| {r['input']} | {r['size']:,} {r['unit']} | {r['exit_code']} | {r['class']} | {r['seconds']:.2f} | {t_ratio} "
-              f"| {r['peak_mib']:.0f} | {m_ratio} | {slow} |")
-        previous = r
+    print_table(rows)
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(rows, indent=2) + "\n")

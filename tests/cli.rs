@@ -150,7 +150,6 @@ fn bench_planner_reports_success_rate_and_times() {
     // ... and with the arm in the search, every grasp found is one the arm reaches.
     assert!(r["success_rate"].as_f64().is_some());
     assert_eq!(r["arm_reachable_rate"].as_f64(), Some(1.0), "{}", r["arm_reachable_rate"]);
-    assert_eq!(r["wall_clock_capped"], 0, "no run needs the safety cap");
 
     let out = affgrasp(&["bench-planner", "--instances", "0"]);
     assert_eq!(out.status.code(), Some(1));

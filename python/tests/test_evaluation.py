@@ -15,7 +15,6 @@ FIXTURES = ROOT / "crates" / "affgrasp-cnn" / "tests" / "fixtures"
 def test_bench_planner_returns_the_report_the_cli_prints(tmp_path):
     report = affgrasp.bench_planner(instances=1, rotations=1, ablations=False)
     assert report["runs"] == 13, "one run per defined (class, task) pair"
-    assert report["wall_clock_capped"] == 0
     # The planner alone with the arm checked only at the end (the design the 0.8 was set for) ...
     assert 0.8 <= report["arm_at_end"]["success_rate"] <= 1.0
     # ... and with the arm in the search, every grasp found is one the arm reaches.

@@ -209,3 +209,13 @@ fn regression_an_onnx_node_without_outputs_is_an_unsupported_graph_not_a_panic()
     let err = CnnModel::from_onnx(&std::fs::read(path).unwrap()).unwrap_err();
     assert!(matches!(&err, CnnError::UnsupportedGraph(m) if m.contains("has no output")), "{err}");
 }
+
+/// Regression (fuzz target `onnx`, fuzz/regressions/onnx/weight_shape_disagrees_with_data.onnx):
+/// a dense layer's weight whose dims promise more values than its data holds was transposed out
+/// of bounds.
+#[test]
+fn regression_an_onnx_weight_whose_shape_disagrees_with_its_data_is_a_wire_error_not_a_panic() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/regressions/onnx/weight_shape_disagrees_with_data.onnx");
+    let err = CnnModel::from_onnx(&std::fs::read(path).unwrap()).unwrap_err();
+    assert!(matches!(&err, CnnError::OnnxWire(m) if m.contains("has shape") && m.contains("but holds")), "{err}");
+}

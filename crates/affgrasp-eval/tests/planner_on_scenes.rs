@@ -45,6 +45,20 @@ fn pan_for_support_approaches_from_above_the_table() {
     }
 }
 
+/// The cap is a caller's choice (none by default: the budget is work); when set it ends the run
+/// between batches and says so.
+#[test]
+fn a_wall_clock_cap_ends_the_search_after_its_first_batch_and_says_so() {
+    assert_eq!(PlannerParams::default().wall_clock_cap, None, "no wall-clock cap by default");
+    let robot = PlannerRobot::new().unwrap();
+    // The 10 mm knife lying flat: no grasp the arm executes in the first batch (see above).
+    let s = scene(ObjectClass::Knife, Task::Cut, 0, bin(18), POINTS, THETA_DEG).unwrap();
+    let params = PlannerParams { wall_clock_cap: Some(std::time::Duration::ZERO), ..PlannerParams::default() };
+    let report = plan(&s.problem, &params, &robot).unwrap();
+    assert!(matches!(report.outcome, PlanOutcome::WallClockCap { .. }), "{:?}", report.outcome);
+    assert_eq!(report.outcome.reason(), "wall-clock safety cap reached");
+}
+
 #[test]
 fn empty_contact_set_returns_no_allowed_contact_region() {
     let robot = PlannerRobot::new().unwrap();

@@ -16,6 +16,12 @@
 //!    least-squares projection, which thins a noisy shell back to a surface so that the voxel
 //!    grid and the normals see what a clean scan would. The normals of a smoothed cloud are
 //!    fitted over the same neighbourhoods. A clean cloud is left as it is.
+//!
+//! A cloud of more than [`MAX_CLEANED_POINTS`] is first thinned evenly to that many (every
+//! n/[`MAX_CLEANED_POINTS`]-th point in file order), so that cleaning costs the same for a 5 M-point
+//! scan as for a 250 000-point one: the stages after it need far fewer (a 50³ grid, 1024 planner
+//! points), and 250 000 points on the largest object of the ten classes are still several per
+//! square millimetre.
 
 use crate::neighbours::{local_plane, NeighbourGrid};
 use affgrasp_geometry::Point;
@@ -42,12 +48,17 @@ pub const SMOOTH_RADIUS_SIGMAS: f64 = 3.0;
 pub const SMOOTH_MAX_NEIGHBOURS: usize = 128;
 /// Smoothing passes.
 const SMOOTH_PASSES: usize = 2;
+/// Larger clouds are thinned evenly to this many points before cleaning.
+pub const MAX_CLEANED_POINTS: usize = 250_000;
 
 /// What cleaning did to a cloud (reported in the grasp document).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CloudCleaning {
     /// Points given.
     pub points_in: usize,
+    /// The number the cloud was thinned to before cleaning, when it had more than
+    /// [`MAX_CLEANED_POINTS`] (`None`: every point was cleaned).
+    pub thinned_to: Option<usize>,
     /// Points dropped as outliers.
     pub outliers_removed: usize,
     /// σ̂, the noise estimated on what was kept (millimetres).
@@ -68,8 +79,16 @@ pub(crate) struct Cleaned {
 
 /// Cleans `points` (finite, at least one) as the module documentation says.
 pub(crate) fn clean_cloud(points: &[Point]) -> Cleaned {
-    let kept = without_outliers(points);
-    let mut cleaned: Vec<Point> = kept.iter().map(|&i| points[i]).collect();
+    clean_at_most(points, MAX_CLEANED_POINTS)
+}
+
+/// [`clean_cloud`], thinning to `max_points` first.
+fn clean_at_most(points: &[Point], max_points: usize) -> Cleaned {
+    let chosen = evenly_thinned(points.len(), max_points);
+    let thinned: Vec<Point> = chosen.iter().map(|&i| points[i]).collect();
+    let kept_of_thinned = without_outliers(&thinned);
+    let mut cleaned: Vec<Point> = kept_of_thinned.iter().map(|&i| thinned[i]).collect();
+    let kept: Vec<usize> = kept_of_thinned.iter().map(|&i| chosen[i]).collect();
     let sigma = noise_estimate(&cleaned);
     let smoothed = sigma > SMOOTH_ABOVE;
     if smoothed {
@@ -77,9 +96,22 @@ pub(crate) fn clean_cloud(points: &[Point]) -> Cleaned {
             cleaned = smooth(&cleaned, SMOOTH_RADIUS_SIGMAS * sigma);
         }
     }
-    let report =
-        CloudCleaning { points_in: points.len(), outliers_removed: points.len() - kept.len(), noise_estimate_mm: sigma * 1e3, smoothed };
+    let report = CloudCleaning {
+        points_in: points.len(),
+        thinned_to: (thinned.len() < points.len()).then_some(thinned.len()),
+        outliers_removed: thinned.len() - kept.len(),
+        noise_estimate_mm: sigma * 1e3,
+        smoothed,
+    };
     Cleaned { points: cleaned, normal_radius: smoothed.then_some(SMOOTH_RADIUS_SIGMAS * sigma), kept, report }
+}
+
+/// Indices of `max_points` of `n` points spread evenly over them in order (all when `n` is no more).
+fn evenly_thinned(n: usize, max_points: usize) -> Vec<usize> {
+    if n <= max_points {
+        return (0..n).collect();
+    }
+    (0..max_points).map(|i| i * n / max_points).collect()
 }
 
 /// Indices of the points that are not outliers, in order.
@@ -170,12 +202,29 @@ mod tests {
     }
 
     #[test]
+    fn a_cloud_above_the_limit_is_thinned_evenly_then_cleaned_with_indices_into_the_input() {
+        assert_eq!(evenly_thinned(10, 4), vec![0, 2, 5, 7]);
+        assert_eq!(evenly_thinned(3, 4), vec![0, 1, 2]);
+        let (clean, _) = sphere(20_000, 0.04, 6);
+        let seen = noisy(&clean, 2e-3, 7);
+        let c = clean_at_most(&seen, 5_000);
+        assert_eq!(c.report.thinned_to, Some(5_000));
+        assert_eq!(c.report.points_in, 20_000);
+        assert_eq!(c.points.len(), c.kept.len());
+        assert_eq!(c.kept.len() + c.report.outliers_removed, 5_000);
+        assert!(c.kept.windows(2).all(|w| w[0] < w[1]) && c.kept.iter().all(|&i| i < 20_000));
+        assert!(c.report.smoothed && (c.report.noise_estimate_mm - 2.0).abs() < 0.6, "{:?}", c.report);
+        assert!(rms_off_sphere(&c.points, 0.04) < rms_off_sphere(&seen, 0.04) / 2.0);
+    }
+
+    #[test]
     fn a_clean_cloud_is_left_as_it_is() {
         let (points, _) = sphere(20_000, 0.04, 1);
         let c = clean_cloud(&points);
         assert!(!c.report.smoothed, "{:?}", c.report);
         assert!(c.report.noise_estimate_mm < 0.2, "{:?}", c.report);
         assert!(c.report.outliers_removed <= 20, "{:?}", c.report);
+        assert_eq!(c.report.thinned_to, None);
         assert!(c.kept.iter().all(|&i| c.points.contains(&points[i])));
     }
 

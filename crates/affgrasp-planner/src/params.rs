@@ -35,8 +35,9 @@ pub struct PlannerParams {
     pub max_batches: usize,
     /// A safety net, not a budget: when set, no new batch starts after this much wall-clock time,
     /// and the run ends as [`crate::PlanOutcome::WallClockCap`] — the one outcome that depends on
-    /// the machine, and says so. 30 s by default, far beyond what `max_batches` takes here
-    /// (docs/planner.md).
+    /// the machine, and says so. None by default: `max_batches` bounds the work, a long call is
+    /// stopped with [`PlannerParams::cancel`], and a 30 s cap was reached by a debug build on a
+    /// loaded 2-core machine, giving another result than an idle one (docs/planner.md).
     pub wall_clock_cap: Option<Duration>,
     /// Contacts closer than this (metres) are one contact, not two.
     pub min_contact_separation: f64,
@@ -108,7 +109,7 @@ impl Default for PlannerParams {
             restarts_per_batch: 8,
             candidates_per_restart: 3,
             max_batches: 8,
-            wall_clock_cap: Some(Duration::from_secs(30)),
+            wall_clock_cap: None,
             min_contact_separation: 0.01,
             max_residual: 0.005,
             collision_tolerance: 0.001,

@@ -133,7 +133,12 @@ impl<'a> Graph<'a> {
 
     fn extract(&self, node: &NodeProto, input: usize) -> Result<Extracted, CnnError> {
         let t = self.constant(node, input)?;
-        Ok(Extracted { onnx_name: t.name.clone(), shape: t.shape()?, values: t.floats()? })
+        let (shape, values) = (t.shape()?, t.floats()?);
+        let expected = shape.iter().try_fold(1usize, |n, &d| n.checked_mul(d));
+        if expected != Some(values.len()) {
+            return Err(CnnError::OnnxWire(format!("tensor `{}` has shape {shape:?} but holds {} values", t.name, values.len())));
+        }
+        Ok(Extracted { onnx_name: t.name.clone(), shape, values })
     }
 
     /// A Conv node reading `input`: its spec, weight, bias and output name.
