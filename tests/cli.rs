@@ -357,6 +357,9 @@ fn scene_options_that_do_not_belong_together_are_usage_errors() {
     assert_eq!(no_pose.status.code(), Some(2), "{}", stderr(&no_pose));
     let pose_alone = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--camera-pose", "p.json", "--task", "pour"]);
     assert_eq!(pose_alone.status.code(), Some(2), "{}", stderr(&pose_alone));
+    let pick_alone = affgrasp(&["grasp", "../../assets/examples/mug.ply", "--pick", "largest", "--task", "pour"]);
+    assert_eq!(pick_alone.status.code(), Some(2), "a --pick without a scene is not silently ignored: {}", stderr(&pick_alone));
+    assert!(stderr(&pick_alone).contains("--pick"), "{}", stderr(&pick_alone));
     let bad_pick = affgrasp(&["grasp", "s.ply", "--scene", "--pick", "1,2", "--task", "pour"]);
     assert_eq!(bad_pick.status.code(), Some(2), "{}", stderr(&bad_pick));
     let missing = affgrasp(&["grasp", "missing.png", "--intrinsics", "missing.json", "--camera-pose", "p.json", "--task", "pour"]);

@@ -60,6 +60,15 @@ fn a_dataset_run_killed_after_its_first_shard_leaves_whole_files_and_the_rerun_r
     assert_eq!(std::fs::read_dir(&killed).unwrap().count(), expected.len(), "no temporary file is left");
 }
 
+/// The name of the first temporary file of a write in progress in `dir`, if any.
+fn partial_file(dir: &Path) -> Option<String> {
+    std::fs::read_dir(dir)
+        .ok()?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .find(|n| n.contains(".partial-"))
+}
+
 #[test]
 fn a_grasp_killed_at_any_moment_leaves_its_earlier_log_or_a_whole_new_one() {
     let tmp = tempfile::tempdir().unwrap();
@@ -68,28 +77,46 @@ fn a_grasp_killed_at_any_moment_leaves_its_earlier_log_or_a_whole_new_one() {
     let first = affgrasp().args(args).output().unwrap();
     assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     let earlier = std::fs::read(&log).unwrap();
+    let remove_strays = || {
+        while let Some(name) = partial_file(tmp.path()) {
+            std::fs::remove_file(tmp.path().join(name)).unwrap();
+        }
+    };
     let start = Instant::now();
     let full_run = {
         let o = affgrasp().args(args).output().unwrap();
         assert!(o.status.success());
         start.elapsed()
     };
-    // Kill reruns at moments spread over a whole run, the last near its end where the log is
-    // written.
-    for k in 1..=3u32 {
+    // Killed half-way, before the log is started: the earlier log is untouched.
+    let mut child = affgrasp().args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    std::thread::sleep(full_run / 2);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert_eq!(std::fs::read(&log).unwrap(), earlier, "killed half-way: the log is the earlier one");
+    remove_strays();
+
+    // Killed while the log is being written (its temporary file is there): the earlier log, or
+    // — when the kill came after the rename — the new one, which has the same bytes (same seed).
+    // A run is caught mid-write when its temporary file outlives it.
+    let mut caught = 0;
+    for _ in 0..8 {
         let mut child = affgrasp().args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
-        std::thread::sleep(full_run * (3 * k - 1) / 9);
-        child.kill().unwrap();
+        let start = Instant::now();
+        while partial_file(tmp.path()).is_none() && start.elapsed() < 3 * full_run {
+            std::thread::sleep(Duration::from_micros(200));
+        }
+        let _ = child.kill(); // it may have ended by itself
         child.wait().unwrap();
-        let now = std::fs::read(&log).unwrap();
-        assert_eq!(now, earlier, "kill at {}/9 of a run: the log is the earlier one (the same seed writes the same bytes)", 3 * k - 1);
-        let strays = std::fs::read_dir(tmp.path()).unwrap().filter(|e| e.as_ref().unwrap().file_name() != "mug.mcap").count();
-        assert!(strays <= 1, "at most the killed run's own temporary file");
-        for e in std::fs::read_dir(tmp.path()).unwrap() {
-            let name = e.unwrap().file_name();
-            if name != "mug.mcap" {
-                std::fs::remove_file(tmp.path().join(name)).unwrap();
-            }
+        assert_eq!(std::fs::read(&log).unwrap(), earlier, "killed while writing the log: the log is whole, the earlier one");
+        if partial_file(tmp.path()).is_some() {
+            caught += 1;
+            remove_strays();
+        }
+        if caught == 2 {
+            break;
         }
     }
+    assert!(caught >= 1, "no run was killed while it wrote the log (8 tries)");
+    assert!(partial_file(tmp.path()).is_none() && std::fs::read_dir(tmp.path()).unwrap().count() == 1, "only mug.mcap is left");
 }

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import affgrasp
+from scenes import can_on_table
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "assets" / "examples"
@@ -78,20 +79,18 @@ def heavy_calls(pipeline, tmp_path):
     np.save(big_cloud, np.tile(points, (100, 1)))
     grid, _, _ = affgrasp.voxelize(points)
     model = affgrasp.CnnModel.load(WEIGHTS / "aff_cnn.json")
-    depth = np.full((120, 160), 0.8)
+    scene, camera, _ = can_on_table()
     return {
         "load_point_cloud": lambda: affgrasp.load_point_cloud(big_cloud),
         "sample_surface": lambda: affgrasp.sample_surface(*mesh, 200_000, seed=2),
-        "voxelize": lambda: affgrasp.voxelize(np.tile(points, (20, 1))),
+        "voxelize": lambda: affgrasp.voxelize(np.tile(points, (80, 1))),
         "extract_windows": lambda: affgrasp.extract_windows(grid),
         "cnn_forward": lambda: model.forward((np.random.default_rng(0).random((8, 50, 50, 50)) < 0.1).astype(np.uint8)),
         "detect": lambda: pipeline.detect(mesh, "pour"),
         "classify": lambda: pipeline.classify(mesh),
         "plan": lambda: pipeline.plan(mesh, "pour", seed=1),
         "grasp": lambda: pipeline.grasp(mesh, "pour", seed=1),
-        "grasp_scene": lambda: pipeline.grasp_scene(
-            depth, "pour", intrinsics=(150.0, 150.0, 79.5, 59.5), camera_pose=((0.5, 0.0, 1.3), (1.0, 0.0, 0.0, 0.0))
-        ),
+        "grasp_scene": lambda: pipeline.grasp_scene(scene, "pour", camera_pose=(tuple(camera), (0.0, 0.0, 0.0, 1.0))),
         "dataset": lambda: next(iter(affgrasp.Dataset("train", 2, batch_size=8))),
         "part_crops": lambda: next(iter(affgrasp.PartCrops("train", 2, batch_objects=4))),
         "bench_planner": lambda: affgrasp.bench_planner(instances=1, rotations=1, ablations=False),
@@ -105,13 +104,7 @@ def heavy_calls(pipeline, tmp_path):
 def test_every_heavy_call_lets_another_python_thread_run(pipeline, name, tmp_path):
     call = heavy_calls(pipeline, tmp_path)[name]
 
-    def quietly():
-        try:
-            call()
-        except affgrasp.AffgraspError:
-            pass  # a scene without an object says so; the GIL is what is measured
-
-    during, elapsed = ticks_during(quietly)
+    during, elapsed = ticks_during(call)
     assert elapsed > 0.02, f"{name} took {elapsed:.4f} s: too short an input to tell"
     # A thread holding the GIL for the whole call would let the counter run only at the call's
     # edges; released, the counter runs its tens of thousands of iterations per millisecond.
@@ -160,3 +153,12 @@ def test_ctrl_c_stops_a_long_call_promptly_with_keyboard_interrupt(pipeline, nam
     assert latency < PROMPT_S, f"{name}: KeyboardInterrupt came {latency:.2f} s after Ctrl-C"
     # The pipeline still works after an interrupted call.
     assert pipeline.classify(mesh).class_name == "mug"
+
+
+def test_regression_a_dataset_batch_stopped_by_ctrl_c_is_made_again_not_skipped():
+    stopped = iter(affgrasp.Dataset("train", 20, batch_size=40, shuffle=False))
+    interrupted_after(0.05, lambda: next(stopped))
+    first = next(iter(affgrasp.Dataset("train", 20, batch_size=40, shuffle=False)))
+    again = next(stopped)
+    for key in ("classes", "orientations", "instances", "grids"):
+        assert np.array_equal(again[key], first[key]), f"{key}: the stopped batch is made again, not skipped"

@@ -23,9 +23,10 @@ struct ShardRecord {
     files: Vec<(String, String)>,
 }
 
-/// The options that fix a shard's bytes, as text (the dataset format and every option).
+/// What fixes a shard's bytes, as text: the dataset format, the version of the code that made it
+/// (a newer generator makes other samples from the same options) and every option.
 fn options_key(options: &ShardOptions) -> String {
-    format!("affgrasp-dataset-1 {options:?}")
+    format!("affgrasp-dataset-1 affgrasp-dataset {} {options:?}", env!("CARGO_PKG_VERSION"))
 }
 
 fn record_path(dir: &Path, prefix: &str) -> std::path::PathBuf {

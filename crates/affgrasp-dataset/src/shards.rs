@@ -71,6 +71,13 @@ pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize
     }
     std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io { path: dir.to_path_buf(), source })?;
     remove_partial_files(dir)?;
+    // The index says the whole dataset is there: it goes until this run has written it again, so
+    // that a rerun with other options, interrupted, does not leave an index of the old run.
+    let index_path = dir.join("index.json");
+    match std::fs::remove_file(&index_path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(DatasetError::Io { path: index_path, source: e }),
+        _ => {}
+    }
     let mut groups = Vec::new();
     for split in [Split::Train, Split::Test] {
         for partial in [false, true] {
@@ -117,9 +124,8 @@ pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize
             progress(done, total);
         }
     }
-    let path = dir.join("index.json");
     let json = serde_json::to_string_pretty(&index).expect("index serialises");
-    write_atomically(&path, json.as_bytes()).map_err(|source| DatasetError::Io { path, source })?;
+    write_atomically(&index_path, json.as_bytes()).map_err(|source| DatasetError::Io { path: index_path, source })?;
     Ok(index)
 }
 

@@ -104,3 +104,22 @@ fn a_rerun_keeps_intact_shards_remakes_damaged_or_missing_ones_and_writes_the_sa
     let other = ShardOptions { params: SampleParams { surface_points: 2000, ..options.params }, ..options };
     assert_eq!(write_shards(&resumed, &other, &|_, _| {}).unwrap().kept_shards, 0);
 }
+
+#[test]
+fn regression_a_rerun_with_other_options_interrupted_leaves_no_index_of_the_old_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let options = ShardOptions {
+        objects_per_class: 1,
+        shard_size: 4,
+        augmented_crops: 0,
+        params: SampleParams { surface_points: 2000, ..Default::default() },
+    };
+    write_shards(tmp.path(), &options, &|_, _| {}).unwrap();
+    assert!(tmp.path().join("index.json").exists());
+    // A rerun with other options stopped after its first shard (a panic in the progress callback
+    // stands in for the kill).
+    let other = ShardOptions { params: SampleParams { surface_points: 1500, ..options.params }, ..options };
+    let stopped = std::panic::catch_unwind(|| write_shards(tmp.path(), &other, &|_, _| panic!("killed")));
+    assert!(stopped.is_err(), "the run was stopped");
+    assert!(!tmp.path().join("index.json").exists(), "the folder is mixed: no index may say it is whole");
+}

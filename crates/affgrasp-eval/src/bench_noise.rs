@@ -270,7 +270,8 @@ pub fn run_noise_benchmark(pipeline: &Pipeline, config: &NoiseBenchConfig, progr
         summary: NoiseBenchSummary { version: NOISE_BENCH_REPORT_VERSION, rates },
         runs,
         command: format!(
-            "cargo run --release -- bench-noise --seeds {} --instances {} --seed {} --sigma-mm {} --outlier-percent {} --points {}",
+            "cargo run --release -- bench-noise --meshes {} --seeds {} --instances {} --seed {} --sigma-mm {} --outlier-percent {} --points {}",
+            config.meshes.display(),
             config.seeds,
             config.instances,
             config.seed,

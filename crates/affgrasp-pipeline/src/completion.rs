@@ -57,7 +57,7 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
     if !(class.is_rotationally_symmetric() || class == ObjectClass::Mug) {
         return None;
     }
-    let axis = vertical_axis(points, normals)?;
+    let axis = vertical_axis(points, normals).filter(|axis| plausible_axis(points, axis))?;
     let centre = Vector::new(axis.x, axis.y, 0.0);
     let on_body = on_the_body(points, normals, &axis);
     let mut out = Completed {
@@ -106,6 +106,16 @@ fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
         return None;
     }
     Some(Vector2::new(median(&mut xs), median(&mut ys)))
+}
+
+/// Whether `axis` is one the seen points can have come from: inside their xy bounding box grown
+/// by its longest side on every side (the hidden half of a body lies behind what is seen, no
+/// further than the body is wide). A nearly straight slice — a flat face of an object the CO-CNN
+/// took for a container — fits a circle whose centre lies metres away.
+fn plausible_axis(points: &[Point], axis: &Vector2<f64>) -> bool {
+    let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+    let margin = (hi.x - lo.x).max(hi.y - lo.y);
+    (lo.x - margin..=hi.x + margin).contains(&axis.x) && (lo.y - margin..=hi.y + margin).contains(&axis.y)
 }
 
 /// How far beyond its slice's radius a point may lie and still be on the body (metres).
@@ -210,6 +220,22 @@ mod tests {
             c.points.iter().filter(|p| (p.x - 0.01).hypot(p.y - 0.02) > 0.04).all(|p| (p.y + 0.035).abs() < 1e-9),
             "no copy of the handle elsewhere"
         );
+    }
+
+    #[test]
+    fn regression_a_nearly_flat_face_is_not_revolved_about_a_far_away_axis() {
+        // A 6 cm wide face bowed like a 5 m circle: its slices fit a centre 5 m behind it.
+        let (mut points, mut normals) = (Vec::new(), Vec::new());
+        for k in 0..60 {
+            for h in 0..40 {
+                let a = -std::f64::consts::FRAC_PI_2 + (k as f64 - 30.0) * 0.0002;
+                let n = Vector::new(a.cos(), a.sin(), 0.0);
+                points.push(Point::new(5.0 * n.x, 5.0 + 5.0 * n.y, h as f64 * 0.0025));
+                normals.push(n);
+            }
+        }
+        assert!(vertical_axis(&points, &normals).is_some_and(|a| a.y > 4.0), "the slices fit the far centre");
+        assert!(complete(&points, &normals, ObjectClass::Can).is_none(), "but it is no axis of what was seen");
     }
 
     #[test]

@@ -8,6 +8,9 @@ use std::collections::HashMap;
 /// Points per grid cell the grid is sized for (on a surface).
 const POINTS_PER_CELL: f64 = 16.0;
 
+/// The finest cell the grid refines to (a crowded cloud of points closer than this is scanned).
+const MIN_CELL_M: f64 = 1e-5;
+
 /// A uniform hash grid over the points for neighbour queries.
 pub(crate) struct NeighbourGrid<'a> {
     points: &'a [Point],
@@ -22,16 +25,49 @@ impl<'a> NeighbourGrid<'a> {
         let extent = (hi - lo).max().max(1e-9);
         // About POINTS_PER_CELL points per cell for a surface: cells ~ points / POINTS_PER_CELL
         // over the bounding box's largest face.
-        let cell = extent / ((points.len() as f64 / POINTS_PER_CELL).sqrt().max(1.0));
+        let mut cell = extent / ((points.len() as f64 / POINTS_PER_CELL).sqrt().max(1.0));
+        loop {
+            let cells = Self::bin(points, cell);
+            // Points that crowd into a few cells (a small object beside a far stray cluster, which
+            // sizes the bounding box) would make every query read most of the cloud: finer cells
+            // until the occupied ones hold a few times POINTS_PER_CELL on average. A query's
+            // answer does not depend on the cell size, only its cost.
+            let crowded = points.len() as f64 > 4.0 * POINTS_PER_CELL * cells.len() as f64;
+            if !crowded || cell < MIN_CELL_M {
+                return NeighbourGrid { points, cell, cells };
+            }
+            cell /= 2.0;
+        }
+    }
+
+    fn bin(points: &[Point], cell: f64) -> HashMap<[i64; 3], Vec<usize>> {
         let mut cells: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
         for (i, p) in points.iter().enumerate() {
             cells.entry(Self::key(cell, p)).or_default().push(i);
         }
-        NeighbourGrid { points, cell, cells }
+        cells
     }
 
     fn key(cell: f64, p: &Point) -> [i64; 3] {
         [(p.x / cell).floor() as i64, (p.y / cell).floor() as i64, (p.z / cell).floor() as i64]
+    }
+
+    /// The points of the cell `d` cells from `c` (keys saturate: a point far beyond the grid's
+    /// range has an extreme key, and its neighbour cells must not overflow).
+    fn cell_at(&self, c: [i64; 3], d: [i64; 3]) -> Option<&Vec<usize>> {
+        self.cells.get(&[c[0].saturating_add(d[0]), c[1].saturating_add(d[1]), c[2].saturating_add(d[2])])
+    }
+
+    /// Whether reading the cells of a cube `rings` cells from a centre would cost more than
+    /// reading every point (a lone point far from the rest): then a query scans the points.
+    fn scan_is_cheaper(&self, rings: i64) -> bool {
+        let side = 2.0 * rings as f64 + 1.0;
+        side * side * side > self.points.len() as f64
+    }
+
+    /// Every point with its squared distance to `p`.
+    fn all(&self, p: &Point) -> Vec<(f64, usize)> {
+        self.points.iter().enumerate().map(|(i, q)| ((q - p).norm_squared(), i)).collect()
     }
 
     /// Every point in the cells of ring `ring` (the shell of cells at Chebyshev distance `ring`)
@@ -44,7 +80,7 @@ impl<'a> NeighbourGrid<'a> {
                     if dx.abs().max(dy.abs()).max(dz.abs()) != ring {
                         continue;
                     }
-                    if let Some(ids) = self.cells.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
+                    if let Some(ids) = self.cell_at(c, [dx, dy, dz]) {
                         found.extend(ids.iter().map(|&i| ((self.points[i] - p).norm_squared(), i)));
                     }
                 }
@@ -60,8 +96,12 @@ impl<'a> NeighbourGrid<'a> {
         let mut found: Vec<(f64, usize)> = Vec::new();
         let mut ring = 0i64;
         loop {
-            self.ring(p, ring, &mut found);
-            found.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            if self.scan_is_cheaper(ring) {
+                found = self.all(p);
+            } else {
+                self.ring(p, ring, &mut found);
+            }
+            found.sort_by(nearer);
             let covered = ring as f64 * self.cell;
             if found.len() >= k && found[k - 1].0.sqrt() <= covered || found.len() == self.points.len() {
                 return found.iter().take(k).map(|&(_, i)| i).collect();
@@ -73,30 +113,40 @@ impl<'a> NeighbourGrid<'a> {
     /// The points within `radius` of `p`, nearest first (ties by index), at least the `min`
     /// nearest and at most the `max` nearest.
     pub(crate) fn within(&self, p: &Point, radius: f64, min: usize, max: usize) -> Vec<usize> {
-        let rings = (radius / self.cell).ceil() as i64;
         let r2 = radius * radius;
-        let c = Self::key(self.cell, p);
-        let mut found: Vec<(f64, usize)> = Vec::new();
-        for dx in -rings..=rings {
-            for dy in -rings..=rings {
-                for dz in -rings..=rings {
-                    if let Some(ids) = self.cells.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
-                        found.extend(ids.iter().map(|&i| ((self.points[i] - p).norm_squared(), i)).filter(|&(d2, _)| d2 <= r2));
+        let rings = (radius / self.cell).ceil().min(i64::MAX as f64) as i64;
+        let mut found: Vec<(f64, usize)> = if self.scan_is_cheaper(rings) {
+            self.all(p)
+        } else {
+            let c = Self::key(self.cell, p);
+            let mut found = Vec::new();
+            for dx in -rings..=rings {
+                for dy in -rings..=rings {
+                    for dz in -rings..=rings {
+                        if let Some(ids) = self.cell_at(c, [dx, dy, dz]) {
+                            found.extend(ids.iter().map(|&i| ((self.points[i] - p).norm_squared(), i)));
+                        }
                     }
                 }
             }
-        }
+            found
+        };
+        found.retain(|&(d2, _)| d2 <= r2);
         if found.len() < min {
             return self.nearest(p, min);
         }
-        let order = |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
         if found.len() > max {
-            found.select_nth_unstable_by(max - 1, order);
+            found.select_nth_unstable_by(max - 1, nearer);
             found.truncate(max);
         }
-        found.sort_by(order);
+        found.sort_by(nearer);
         found.into_iter().map(|(_, i)| i).collect()
     }
+}
+
+/// Nearer first, ties by index.
+fn nearer(a: &(f64, usize), b: &(f64, usize)) -> std::cmp::Ordering {
+    a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
 }
 
 /// The least-squares plane through a neighbourhood: its centroid, unit normal (direction
@@ -122,4 +172,57 @@ pub(crate) fn local_plane(points: &[Point], ids: &[usize]) -> LocalPlane {
     let normal: Vector = eig.eigenvectors.column(k).into_owned();
     let normal = normal.try_normalize(1e-12).unwrap_or_else(Vector::z);
     LocalPlane { centroid: Point::from(mean), normal, spread: eig.eigenvalues[k].max(0.0).sqrt() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    fn brute_nearest(points: &[Point], p: &Point, k: usize) -> Vec<usize> {
+        let mut all: Vec<(f64, usize)> = points.iter().enumerate().map(|(i, q)| ((q - p).norm_squared(), i)).collect();
+        all.sort_by(nearer);
+        all.into_iter().take(k).map(|(_, i)| i).collect()
+    }
+
+    fn cloud(seed: u64, n: usize, scale: f64) -> Vec<Point> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        (0..n).map(|_| Point::new(rng.random::<f64>() * scale, rng.random::<f64>() * scale, rng.random::<f64>() * 0.01 * scale)).collect()
+    }
+
+    #[test]
+    fn nearest_and_within_answer_what_a_scan_of_every_point_answers() {
+        let mut points = cloud(1, 3000, 0.1);
+        points.push(Point::new(5.0, 5.0, 5.0)); // a lone point far from the rest
+        let grid = NeighbourGrid::new(&points);
+        for p in points.iter().step_by(97).chain([&Point::new(5.0, 5.0, 5.0), &Point::new(-1.0, 2.0, 0.5)]) {
+            assert_eq!(grid.nearest(p, 9), brute_nearest(&points, p, 9));
+            let r = 0.006;
+            let inside: Vec<usize> =
+                brute_nearest(&points, p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(40).collect();
+            let expected = if inside.len() < 5 { brute_nearest(&points, p, 5) } else { inside };
+            assert_eq!(grid.within(p, r, 5, 40), expected);
+        }
+    }
+
+    #[test]
+    fn regression_a_small_object_beside_a_far_stray_cluster_is_not_read_as_one_cell() {
+        // 40 000 points on a 10 cm patch and 20 strays 65 m away: the bounding box alone would size
+        // a cell of half a metre, holding the whole object, and each query would sort every point.
+        let mut points = cloud(2, 40_000, 0.1);
+        points.extend(cloud(3, 20, 0.01).into_iter().map(|p| p + Vector::new(65.0, 0.0, 0.0)));
+        let grid = NeighbourGrid::new(&points);
+        assert!(grid.cells.len() > 1000, "{} cells", grid.cells.len());
+        for p in points.iter().step_by(1999) {
+            assert_eq!(grid.nearest(p, 9), brute_nearest(&points, p, 9));
+        }
+    }
+
+    #[test]
+    fn regression_a_cloud_far_from_the_origin_has_neighbour_cells_without_overflow() {
+        let points: Vec<Point> = (0..50).map(|i| Point::new(1e20, f64::from(i) * 0.02, 0.0)).collect();
+        let grid = NeighbourGrid::new(&points);
+        assert_eq!(grid.nearest(&points[0], 3).len(), 3);
+        assert!(!grid.within(&points[0], 0.05, 2, 10).is_empty());
+    }
 }

@@ -141,11 +141,21 @@ impl Observation {
                 View::Full { points, seed } => Ok(sample_surface(&mesh, points, seed)?.cloud),
                 View::Partial { view_seed } => Ok(seen_by_camera(&mesh, view_seed)?.cloud),
             },
-            ObjectFile::Cloud(cloud) => {
-                cloud.validate_object()?;
-                Ok(cloud)
-            }
+            ObjectFile::Cloud(cloud) => Self::cloud_as_observed(cloud),
         }
+    }
+
+    /// The observed cloud O of a given cloud, as [`Self::of_cloud`] sees it, without the normals
+    /// and the voxel shell: a bare cloud cleaned ([`CloudCleaning`]), a cloud with normals as it
+    /// is. What detection and classification read, so that they see what a grasp sees.
+    pub fn cloud_as_observed(cloud: PointCloud) -> Result<PointCloud, PipelineError> {
+        cloud.validate_object()?;
+        if cloud.normals().is_some() {
+            return Ok(cloud);
+        }
+        let cleaned = PointCloud::new(clean_cloud(cloud.points()).points)?;
+        cleaned.validate_object()?;
+        Ok(cleaned)
     }
 
     /// Observes `mesh` as `view` says. A full view plans against the mesh; a partial view plans

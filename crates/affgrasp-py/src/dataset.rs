@@ -68,14 +68,16 @@ impl SpecCursor {
         Ok(Self { specs, next: 0, batch })
     }
 
-    /// The next batch of specs, or Python's `StopIteration` at the end of the pass.
-    fn next_chunk(&mut self) -> PyResult<&[SampleSpec]> {
+    /// The next batch of specs and where the batch after it starts, or Python's `StopIteration`
+    /// at the end of the pass. The cursor moves on only when the caller sets `next` to that start,
+    /// once the batch is made: a batch that a Ctrl-C or an error stopped is made again by the next
+    /// call, not skipped.
+    fn next_chunk(&self) -> PyResult<(&[SampleSpec], usize)> {
         if self.next >= self.specs.len() {
             return Err(PyStopIteration::new_err(()));
         }
-        let start = self.next;
-        self.next = (start + self.batch).min(self.specs.len());
-        Ok(&self.specs[start..self.next])
+        let end = (self.next + self.batch).min(self.specs.len());
+        Ok((&self.specs[self.next..end], end))
     }
 }
 
@@ -115,7 +117,7 @@ impl Dataset {
 
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let params = self.params;
-        let chunk = self.cursor.next_chunk()?;
+        let (chunk, end) = self.cursor.next_chunk()?;
         let samples = interruptible(py, |cancel| {
             chunk
                 .par_iter()
@@ -125,6 +127,7 @@ impl Dataset {
                 })
                 .collect::<PyResult<Vec<_>>>()
         })?;
+        self.cursor.next = end;
         let n = samples.len();
         let mut grids = Vec::with_capacity(n * GRID * GRID * GRID);
         let mut labels = Vec::with_capacity(n * GRID * GRID * GRID);
@@ -185,7 +188,7 @@ impl PartCrops {
 
     fn __next__<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let (params, augmented, epoch) = (self.params, self.augmented, self.epoch);
-        let chunk = self.cursor.next_chunk()?;
+        let (chunk, end) = self.cursor.next_chunk()?;
         let made = interruptible(py, |cancel| {
             chunk
                 .par_iter()
@@ -197,6 +200,7 @@ impl PartCrops {
                 })
                 .collect::<PyResult<Vec<_>>>()
         })?;
+        self.cursor.next = end;
         let mut grids = Vec::new();
         let mut tasks = Vec::new();
         let mut classes = Vec::new();

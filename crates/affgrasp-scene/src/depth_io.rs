@@ -153,7 +153,7 @@ pub fn parse_depth_png(bytes: &[u8], info: &CameraInfo, path: &Path) -> Result<D
 /// Writes `image` as a 16-bit grayscale PNG in `depth_scale_m` units (depths beyond 65535 units
 /// are refused; no return stays 0).
 pub fn write_depth_png(path: &Path, image: &DepthImage, depth_scale_m: f64) -> Result<(), SceneError> {
-    let bad = |reason: String| SceneError::Read { path: path.to_path_buf(), reason };
+    let bad = |reason: String| SceneError::Write { path: path.to_path_buf(), reason };
     let mut data = Vec::with_capacity(image.depth_m.len() * 2);
     for &z in &image.depth_m {
         let units = (z / depth_scale_m).round();

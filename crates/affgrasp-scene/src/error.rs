@@ -43,6 +43,14 @@ pub enum SceneError {
         /// Why.
         reason: String,
     },
+    /// A file could not be written.
+    #[error("cannot write {path}: {reason}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
     /// A parameter or file content is out of range.
     #[error("invalid {name}: {reason}")]
     Invalid {

@@ -97,7 +97,9 @@ pub fn objects_on_table(points: &[Point], plane: &TablePlane, params: &SegmentPa
         for dx in -1..=1 {
             for dy in -1..=1 {
                 for dz in -1..=1 {
-                    let Some(near) = cells.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) else { continue };
+                    let Some(near) = cells.get(&[c[0].saturating_add(dx), c[1].saturating_add(dy), c[2].saturating_add(dz)]) else {
+                        continue;
+                    };
                     for &m in near.iter().filter(|&&m| m > k) {
                         if (points[ids[m]] - points[i]).norm_squared() <= r * r {
                             union(&mut parent, k, m);
@@ -235,5 +237,12 @@ mod tests {
         assert!("0.5,x".parse::<Pick>().is_err() && "1,2".parse::<Pick>().is_err() && "nan,0,0".parse::<Pick>().is_err());
         let flat: Vec<Point> = (0..100).map(|i| Point::new(i as f64 * 0.01, 0.0, 0.001)).collect();
         assert!(matches!(objects_on_table(&flat, &level_table(), &SegmentParams::default()), Err(SceneError::NoObject { .. })));
+    }
+
+    #[test]
+    fn regression_points_far_beyond_the_cluster_grid_have_neighbour_cells_without_overflow() {
+        let far: Vec<Point> = (0..300).map(|i| Point::new(1e30, i as f64 * 0.002, 0.05)).collect();
+        let clusters = objects_on_table(&far, &level_table(), &SegmentParams::default()).unwrap();
+        assert_eq!(clusters.iter().map(|c| c.indices.len()).sum::<usize>(), 300);
     }
 }

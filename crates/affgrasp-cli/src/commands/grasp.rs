@@ -26,9 +26,10 @@ pub struct Args {
     /// The camera's pose in the world (robot base) frame (JSON), for a depth image or a scene cloud.
     #[arg(long, value_name = "JSON")]
     camera_pose: Option<PathBuf>,
-    /// Which object of a scene to grasp: nearest (to the robot), largest, or x,y,z (world, metres).
-    #[arg(long, default_value = "nearest", value_parser = parse_pick, allow_hyphen_values = true)]
-    pick: Pick,
+    /// Which object of a scene to grasp: nearest (to the robot; the default), largest, or x,y,z
+    /// (world, metres).
+    #[arg(long, value_parser = parse_pick, allow_hyphen_values = true)]
+    pick: Option<Pick>,
     /// The task: cut, poke, pound, pour or support.
     #[arg(long)]
     task: Task,
@@ -100,13 +101,14 @@ pub fn run(a: Args) -> Result<(), CliError> {
             Some(SceneFile::Depth { image: &a.input, intrinsics, camera })
         }
         (None, true) => Some(SceneFile::Cloud { path: &a.input, camera: a.camera_pose.as_deref() }),
-        (None, false) if a.camera_pose.is_some() => {
-            return Err(CliError::Usage("--camera-pose belongs to a scene: give --scene or --intrinsics too".into()))
+        (None, false) if a.camera_pose.is_some() || a.pick.is_some() => {
+            let flag = if a.camera_pose.is_some() { "--camera-pose" } else { "--pick" };
+            return Err(CliError::Usage(format!("{flag} belongs to a scene: give --scene or --intrinsics too")));
         }
         (None, false) => None,
     };
     let (_, mut report) = match scene {
-        Some(scene) => pipeline.grasp_scene_file(&request, &scene, a.pick)?,
+        Some(scene) => pipeline.grasp_scene_file(&request, &scene, a.pick.unwrap_or(Pick::Nearest))?,
         None => pipeline.grasp_file(&request)?,
     };
     report.timings_s.load = load_s;

@@ -10,6 +10,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 /// A file being written under a temporary name; [`AtomicFile::commit`] gives it its real name.
 /// Dropped without a commit, the temporary file is removed.
+#[must_use = "an AtomicFile dropped without `commit` removes what was written"]
 pub struct AtomicFile {
     target: PathBuf,
     temp: PathBuf,
@@ -33,12 +34,18 @@ impl AtomicFile {
     }
 
     /// Flushes the bytes to disk and renames the file to its target, replacing any file there.
+    /// When that fails, the temporary file is removed and the target left as it was.
     pub fn commit(mut self) -> std::io::Result<()> {
         let file = self.file.take().expect("a file not yet committed");
-        let file = file.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&self.temp, &self.target)
+        let result = file
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(|file| file.sync_all())
+            .and_then(|()| std::fs::rename(&self.temp, &self.target));
+        if result.is_err() {
+            let _ = std::fs::remove_file(&self.temp);
+        }
+        result
     }
 
     /// The path the file gets when committed.

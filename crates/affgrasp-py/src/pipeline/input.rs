@@ -95,12 +95,12 @@ impl Object {
         }
     }
 
-    /// Only the observed cloud O (what detection and classification read): a cloud as given,
-    /// anything else as [`Self::observe`] would see it.
+    /// Only the observed cloud O (what detection and classification read), as [`Self::observe`]
+    /// would see it (a bare cloud cleaned: [`Observation::cloud_as_observed`]).
     pub(crate) fn observed_cloud(self, view: ViewRequest, shell_voxel: f64) -> PyResult<PointCloud> {
         match self {
             Object::Cloud(_) if view.partial => Err(partial_needs_mesh()),
-            Object::Cloud(cloud) => Ok(cloud),
+            Object::Cloud(cloud) => Observation::cloud_as_observed(cloud).py_err(),
             other => Ok(other.observe(view, shell_voxel)?.cloud),
         }
     }
