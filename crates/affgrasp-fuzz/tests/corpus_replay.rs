@@ -27,56 +27,26 @@ fn replay(target: &str, files: &[PathBuf]) -> Vec<String> {
         .collect()
 }
 
-/// Checks that `target` has a committed corpus and that its corpus and regression inputs replay
-/// without a panic.
-fn replay_target(target: &str) {
+/// The problems of `target`'s committed inputs: a missing or empty corpus, or the files whose
+/// replay panicked.
+fn replay_target(target: &str) -> Vec<String> {
     let corpus = files_in(&fuzz_dir().join("corpus").join(target));
-    assert!(!corpus.is_empty(), "fuzz/corpus/{target}/ is empty or missing");
+    if corpus.is_empty() {
+        return vec![format!("fuzz/corpus/{target}/ is empty or missing")];
+    }
     let mut failures = replay(target, &corpus);
     failures.extend(replay(target, &files_in(&fuzz_dir().join("regressions").join(target))));
-    assert!(failures.is_empty(), "inputs of `{target}` that panic: {failures:#?}");
+    failures
 }
-
-/// One test per target, so that the slow ones (`detect` runs the CNN on every input) replay in
-/// parallel with the rest.
-macro_rules! replay_tests {
-    ($($target:ident),* $(,)?) => {
-        $(
-            #[test]
-            fn $target() {
-                replay_target(stringify!($target));
-            }
-        )*
-        const REPLAYED: &[&str] = &[$(stringify!($target)),*];
-    };
-}
-
-replay_tests!(
-    obj,
-    stl,
-    ply,
-    xyz,
-    npy,
-    model_card,
-    safetensors,
-    onnx,
-    urdf,
-    workcell,
-    threshold_file,
-    manifest,
-    depth_png,
-    camera_info,
-    camera_pose,
-    detect,
-);
 
 #[test]
-fn every_target_is_replayed() {
-    let mut replayed = REPLAYED.to_vec();
-    let mut targets = TARGETS.to_vec();
-    replayed.sort_unstable();
-    targets.sort_unstable();
-    assert_eq!(replayed, targets, "replay_tests! must list every target of affgrasp_fuzz::TARGETS");
+fn every_target_has_a_committed_corpus_and_every_input_replays_without_a_panic() {
+    // A thread per target, so that `detect` (the CNN on every input) replays alongside the rest.
+    let failures: Vec<String> = std::thread::scope(|scope| {
+        let replays: Vec<_> = TARGETS.iter().map(|&target| scope.spawn(move || replay_target(target))).collect();
+        replays.into_iter().flat_map(|replay| replay.join().expect("a replay catches its inputs' panics")).collect()
+    });
+    assert!(failures.is_empty(), "inputs that panic: {failures:#?}");
 }
 
 #[test]
