@@ -3,6 +3,7 @@
 
 use crate::bench_grasp::BenchGrasp;
 use affgrasp_core::ObjectClass;
+use affgrasp_pipeline::GraspReport;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -71,7 +72,15 @@ impl FailureStage {
         if !run.class_correct {
             return FailureStage::Detection;
         }
-        let report = &run.report;
+        match Self::of_report(&run.report) {
+            FailureStage::Held => FailureStage::Task,
+            stage => stage,
+        }
+    }
+
+    /// Where a run stopped, judged from its report alone (no ground truth: neither the class
+    /// nor the task is checked, and a grasp held through the whole protocol is `Held`).
+    pub fn of_report(report: &GraspReport) -> Self {
         if let (false, Some(last)) = (report.found, report.physics_trials.last()) {
             // Every candidate simulated failed: where the last one did.
             return match last.failed_phase {
@@ -104,7 +113,7 @@ impl FailureStage {
         if !report.held() {
             return FailureStage::Shake;
         }
-        FailureStage::Task
+        FailureStage::Held
     }
 }
 

@@ -244,6 +244,11 @@ impl Pipeline {
         &self.robot
     }
 
+    /// The AFF-CNN and the CO-CNN (e.g. to fingerprint the weights a result came from).
+    pub fn networks(&self) -> (&CnnModel, &CnnModel) {
+        (&self.aff, &self.co)
+    }
+
     /// VOXELIZE(O) (Algorithm 1, line 1), with the cloud checked first.
     pub fn voxelize(&self, cloud: &PointCloud) -> Result<Voxelization, PipelineError> {
         cloud.validate_object()?;

@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 
+pub use affgrasp_batch as batch;
 pub use affgrasp_cnn as cnn;
 pub use affgrasp_constraints as constraints;
 pub use affgrasp_core as core;

@@ -22,6 +22,8 @@ pub enum CliError {
     Planner(#[from] affgrasp::planner::PlannerError),
     #[error(transparent)]
     Pipeline(#[from] affgrasp::pipeline::PipelineError),
+    #[error(transparent)]
+    Batch(#[from] affgrasp::batch::BatchError),
     /// The pipeline ran but found no grasp (exit code 3); the reason.
     #[error("no grasp: {0}")]
     NoGrasp(String),

@@ -14,6 +14,7 @@ macro_rules! say_raw {
     };
 }
 
+mod batch;
 mod bench_grasp;
 mod bench_noise;
 mod bench_planner;
@@ -70,6 +71,8 @@ enum Command {
     RenderScene(render_scene::Args),
     /// The whole pipeline on a mesh or cloud: class, orientation, grasp, physics check, timings.
     Grasp(grasp::Args),
+    /// Grasp a whole object library: objects × tasks × seeds in parallel, rows in JSON Lines and Parquet, resumable.
+    Batch(batch::Args),
     /// The main job on bundled defaults: grasp every bundled example object for a task it affords, with logs.
     Demo(demo::Args),
 }
@@ -89,6 +92,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Detect(a) => detect::run(a),
         Command::Classify(a) => classify::run(a),
         Command::Grasp(a) => grasp::run(a),
+        Command::Batch(a) => batch::run(a),
         Command::RenderScene(a) => render_scene::run(a),
     }
 }

@@ -1,0 +1,21 @@
+#![doc = include_str!("../README.md")]
+
+mod error;
+mod fingerprint;
+mod inputs;
+mod jobs;
+mod parquet_file;
+mod row;
+mod run;
+mod store;
+mod summary;
+
+pub use error::BatchError;
+pub use fingerprint::fingerprint;
+pub use inputs::{resolve_inputs, BatchInput, OBJECT_EXTENSIONS};
+pub use jobs::{parse_seeds, TaskSelection};
+pub use parquet_file::ROWS_PARQUET;
+pub use row::{BatchRow, RowKey, BATCH_ROW_VERSION};
+pub use run::{run_batch, BatchConfig, BatchFiles, BatchReport, BATCH_REPORT_VERSION};
+pub use store::ROWS_JSONL;
+pub use summary::{BatchSummary, SummaryGroup};
