@@ -1,5 +1,5 @@
 //! A run killed mid-way (SIGKILL: no clean-up runs) leaves whole files or none, and `dataset`
-//! resumes where it stopped.
+//! and `batch` resume where they stopped.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -119,4 +119,55 @@ fn a_grasp_killed_at_any_moment_leaves_its_earlier_log_or_a_whole_new_one() {
     }
     assert!(caught >= 1, "no run was killed while it wrote the log (8 tries)");
     assert!(partial_file(tmp.path()).is_none() && std::fs::read_dir(tmp.path()).unwrap().count() == 1, "only mug.mcap is left");
+}
+
+fn batch_args(out: &Path) -> Vec<String> {
+    let objects = ["../../assets/examples/knife.ply", "../../assets/examples/can.ply"];
+    ["batch"]
+        .into_iter()
+        .chain(objects)
+        .chain(["--tasks", "cut,pour", "--seeds", "0-1", "--json", "--out"])
+        .map(String::from)
+        .chain([out.display().to_string()])
+        .collect()
+}
+
+/// `rows.jsonl`'s rows without their wall-clock timings and digests (which cover the timings).
+fn untimed_rows(out: &Path) -> Vec<serde_json::Value> {
+    let text = std::fs::read_to_string(out.join("rows.jsonl")).unwrap();
+    text.lines()
+        .map(|line| {
+            let mut row: serde_json::Map<String, serde_json::Value> = serde_json::from_str(line).unwrap();
+            row.retain(|k, _| k != "digest" && (!k.ends_with("_s") || k == "motion_duration_s"));
+            serde_json::Value::Object(row)
+        })
+        .collect()
+}
+
+#[test]
+fn a_batch_killed_after_its_first_row_resumes_to_the_rows_of_the_uninterrupted_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let whole = tmp.path().join("whole");
+    let done = affgrasp().args(batch_args(&whole)).output().unwrap();
+    assert!(done.status.success(), "{}", String::from_utf8_lossy(&done.stderr));
+
+    let killed = tmp.path().join("killed");
+    let mut child = affgrasp().args(batch_args(&killed)).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    let start = Instant::now();
+    let journal = killed.join("rows.jsonl");
+    while std::fs::read(&journal).map_or(0, |b| b.iter().filter(|&&c| c == b'\n').count()) < 1 {
+        assert!(start.elapsed() < Duration::from_secs(120), "no row finished in 2 minutes");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!killed.join("rows.parquet").exists(), "killed before the end (the Parquet file comes last)");
+
+    let rerun = affgrasp().args(batch_args(&killed)).output().unwrap();
+    assert!(rerun.status.success(), "{}", String::from_utf8_lossy(&rerun.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&rerun.stdout).unwrap();
+    let resumed = report["resumed"].as_u64().unwrap();
+    assert!(resumed >= 1 && report["rows"] == 8 && report["computed"].as_u64() == Some(8 - resumed), "{report}");
+    assert_eq!(untimed_rows(&killed), untimed_rows(&whole), "every row once, as in the uninterrupted run");
+    assert!(killed.join("rows.parquet").exists() && partial_file(&killed).is_none());
 }

@@ -1,8 +1,12 @@
 //! The job: which tasks and seeds each object is grasped for, read from the command line's
 //! `--tasks` and `--seeds`.
 
-use crate::BatchError;
+use crate::{BatchError, BatchInput, RowKey};
 use affgrasp_core::{ObjectClass, Task};
+use affgrasp_eval::Progress;
+use affgrasp_pipeline::{Observation, Pipeline, View};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 /// Which tasks every object is grasped for.
@@ -72,6 +76,68 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>, BatchError> {
         }
     }
     Ok(seeds)
+}
+
+/// One row to compute: its key, the object's file and its true class.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BatchJob {
+    /// The row's key.
+    pub key: RowKey,
+    /// The object file.
+    pub path: PathBuf,
+    /// The true class, where a manifest names it.
+    pub true_class: Option<ObjectClass>,
+}
+
+/// Every (object, task, seed) of the job, objects in their order, then tasks, then seeds. With
+/// [`TaskSelection::Afforded`], an object without a true class is classified first (the CO-CNN
+/// on its full view at seed 0, in parallel over the objects, a `classify` phase of `progress`).
+pub fn plan_jobs(
+    pipeline: &Pipeline,
+    objects: &[BatchInput],
+    tasks: &TaskSelection,
+    seeds: &[u64],
+    progress: &dyn Progress,
+) -> Result<Vec<BatchJob>, BatchError> {
+    let unknown = objects.iter().filter(|o| o.true_class.is_none()).count();
+    let read_classes = *tasks == TaskSelection::Afforded && unknown > 0;
+    if read_classes {
+        progress.phase("classify", unknown);
+    }
+    let tasks_per_object: Vec<Vec<Task>> = objects
+        .par_iter()
+        .map(|object| {
+            let class = match object.true_class {
+                None if read_classes => {
+                    if progress.cancelled() {
+                        return Err(BatchError::Cancelled);
+                    }
+                    let class = read_class(pipeline, &object.path);
+                    progress.advance(1);
+                    class
+                }
+                class => class,
+            };
+            Ok(tasks.tasks_for(class))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut jobs = Vec::new();
+    for (object, tasks) in objects.iter().zip(tasks_per_object) {
+        for task in tasks {
+            for &seed in seeds {
+                let key = RowKey { input: object.path.display().to_string(), task, seed };
+                jobs.push(BatchJob { key, path: object.path.clone(), true_class: object.true_class });
+            }
+        }
+    }
+    Ok(jobs)
+}
+
+/// The CO-CNN's class of the object in `path` (its full view at seed 0); `None` when the file
+/// cannot be observed — its rows then cover every task and each carries the error.
+fn read_class(pipeline: &Pipeline, path: &Path) -> Option<ObjectClass> {
+    let observation = Observation::from_file(path, View::full(0), pipeline.config().shell_voxel).ok()?;
+    pipeline.classify(&observation.cloud).ok().map(|c| c.class)
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 
 mod error;
 mod fingerprint;
+mod grasp_row;
 mod inputs;
 mod jobs;
 mod parquet_file;
@@ -12,8 +13,9 @@ mod summary;
 
 pub use error::BatchError;
 pub use fingerprint::fingerprint;
+pub use grasp_row::{grasp_row, log_name};
 pub use inputs::{resolve_inputs, BatchInput, OBJECT_EXTENSIONS};
-pub use jobs::{parse_seeds, TaskSelection};
+pub use jobs::{parse_seeds, plan_jobs, BatchJob, TaskSelection};
 pub use parquet_file::ROWS_PARQUET;
 pub use row::{BatchRow, RowKey, BATCH_ROW_VERSION};
 pub use run::{run_batch, BatchConfig, BatchFiles, BatchReport, BATCH_REPORT_VERSION};

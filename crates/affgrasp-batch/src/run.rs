@@ -1,21 +1,19 @@
 //! [`run_batch`]: the job's rows computed on a pool of worker threads, journalled as they finish,
 //! and written out as JSON Lines, Parquet and a summary at the end.
 
-use crate::inputs::{resolve_inputs, BatchInput};
+use crate::inputs::resolve_inputs;
 use crate::jobs::TaskSelection;
 use crate::parquet_file::write_parquet;
 use crate::store::RowStore;
-use crate::{fingerprint, BatchError, BatchRow, BatchSummary, RowKey};
-use affgrasp_core::{ObjectClass, Task};
+use crate::{fingerprint, grasp_row, log_name, plan_jobs, BatchError, BatchJob, BatchRow, BatchSummary, RowKey};
 use affgrasp_eval::Progress;
 use affgrasp_geometry::io::write_atomically;
-use affgrasp_pipeline::{sorted_json, GraspRequest, Observation, Pipeline, PipelineError, View};
-use affgrasp_planner::PlannerError;
+use affgrasp_pipeline::{sorted_json, Pipeline};
 use affgrasp_robot::ObjectPlacement;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// Version of [`BatchReport`]'s JSON (bumped on any change of its keys or their meaning).
@@ -89,13 +87,6 @@ impl BatchReport {
     }
 }
 
-/// One row to compute.
-struct Job {
-    key: RowKey,
-    path: PathBuf,
-    true_class: Option<ObjectClass>,
-}
-
 /// Runs `config`'s job with `pipeline`: the objects resolved, each (object, task, seed) not
 /// already in `out/rows.jsonl` computed on `config.threads` workers (a pipeline error on one
 /// object becomes its rows' error, not the batch's), each row journalled as it finishes, then
@@ -122,10 +113,10 @@ pub fn run_batch(pipeline: &Pipeline, config: &BatchConfig, progress: &dyn Progr
         std::fs::create_dir_all(&log_dir).map_err(BatchError::io(&log_dir))?;
     }
     pool.install(|| {
-        let jobs = jobs(pipeline, &objects, config, progress)?;
+        let jobs = plan_jobs(pipeline, &objects, &config.tasks, &config.seeds, progress)?;
         let keys: BTreeSet<RowKey> = jobs.iter().map(|j| j.key.clone()).collect();
         let (store, resumed) = RowStore::open(&config.out, &keys, &fingerprint)?;
-        let pending: Vec<&Job> = jobs.iter().filter(|j| !resumed.rows.contains_key(&j.key)).collect();
+        let pending: Vec<&BatchJob> = jobs.iter().filter(|j| !resumed.rows.contains_key(&j.key)).collect();
         progress.phase("grasp", pending.len());
         let computed: Vec<BatchRow> = pending
             .par_iter()
@@ -133,7 +124,8 @@ pub fn run_batch(pipeline: &Pipeline, config: &BatchConfig, progress: &dyn Progr
                 if progress.cancelled() {
                     return Err(BatchError::Cancelled);
                 }
-                let row = grasp_row(pipeline, job, config, &log_dir, &fingerprint)?;
+                let log = config.logs.then(|| log_dir.join(log_name(&job.key)));
+                let row = grasp_row(pipeline, job, config.placement, log.as_deref(), &fingerprint)?;
                 store.append(&row)?;
                 progress.advance(1);
                 Ok(row)
@@ -172,77 +164,4 @@ pub fn run_batch(pipeline: &Pipeline, config: &BatchConfig, progress: &dyn Progr
             .map_err(BatchError::io(&report.files.summary_md))?;
         Ok(report)
     })
-}
-
-/// Every (object, task, seed) of the job, in order.
-fn jobs(pipeline: &Pipeline, objects: &[BatchInput], config: &BatchConfig, progress: &dyn Progress) -> Result<Vec<Job>, BatchError> {
-    let unknown = objects.iter().filter(|o| o.true_class.is_none()).count();
-    let read_classes = config.tasks == TaskSelection::Afforded && unknown > 0;
-    if read_classes {
-        progress.phase("classify", unknown);
-    }
-    let tasks_per_object: Vec<Vec<Task>> = objects
-        .par_iter()
-        .map(|object| {
-            let class = match object.true_class {
-                None if read_classes => {
-                    if progress.cancelled() {
-                        return Err(BatchError::Cancelled);
-                    }
-                    let class = read_class(pipeline, &object.path);
-                    progress.advance(1);
-                    class
-                }
-                class => class,
-            };
-            Ok(config.tasks.tasks_for(class))
-        })
-        .collect::<Result<_, _>>()?;
-    let mut jobs = Vec::new();
-    for (object, tasks) in objects.iter().zip(tasks_per_object) {
-        for task in tasks {
-            for &seed in &config.seeds {
-                let key = RowKey { input: object.path.display().to_string(), task, seed };
-                jobs.push(Job { key, path: object.path.clone(), true_class: object.true_class });
-            }
-        }
-    }
-    Ok(jobs)
-}
-
-/// The CO-CNN's class of the object in `path` (its full view at seed 0); `None` when the file
-/// cannot be observed — its rows then cover every task and each carries the error.
-fn read_class(pipeline: &Pipeline, path: &Path) -> Option<ObjectClass> {
-    let observation = Observation::from_file(path, View::full(0), pipeline.config().shell_voxel).ok()?;
-    pipeline.classify(&observation.cloud).ok().map(|c| c.class)
-}
-
-/// One row: `affgrasp grasp` on the job's object, or the error it stopped with.
-fn grasp_row(pipeline: &Pipeline, job: &Job, config: &BatchConfig, log_dir: &Path, fingerprint: &str) -> Result<BatchRow, BatchError> {
-    let started = Instant::now();
-    let key = &job.key;
-    let log = config.logs.then(|| log_dir.join(log_name(key)));
-    let request = GraspRequest {
-        input: Some(&job.path),
-        task: key.task,
-        view: View::full(key.seed),
-        seed: key.seed,
-        log: log.as_deref(),
-        placement: config.placement,
-    };
-    match pipeline.grasp_file(&request) {
-        Ok((_, report)) => Ok(BatchRow::from_report(key, job.true_class, &report, fingerprint)),
-        Err(PipelineError::Planner(PlannerError::Cancelled)) => Err(BatchError::Cancelled),
-        Err(error) => Ok(BatchRow::from_error(key, job.true_class, &error.to_string(), started.elapsed().as_secs_f64(), fingerprint)),
-    }
-}
-
-/// `<file stem>-<8 hex digits of the path's hash>-<task>-<seed>.mcap`: readable, and distinct for
-/// objects of the same name in different folders.
-fn log_name(key: &RowKey) -> String {
-    use sha2::{Digest, Sha256};
-    let stem = Path::new(&key.input).file_stem().and_then(|s| s.to_str()).unwrap_or("object");
-    let stem: String = stem.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '-' }).collect();
-    let hash = Sha256::digest(key.input.as_bytes());
-    format!("{stem}-{:02x}{:02x}{:02x}{:02x}-{}-{}.mcap", hash[0], hash[1], hash[2], hash[3], key.task, key.seed)
 }

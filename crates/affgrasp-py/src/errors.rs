@@ -35,6 +35,13 @@ create_exception!(
     "An evaluation or benchmark that cannot run: bad settings, a malformed mesh manifest, a plot that cannot be drawn."
 );
 
+create_exception!(
+    affgrasp,
+    BatchJobError,
+    AffgraspError,
+    "A batch that cannot run: an input that names no object, a task or seed list that cannot be read, an unwritable Parquet file."
+);
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("AffgraspError", py.get_type::<AffgraspError>())?;
@@ -47,6 +54,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DatasetGenerationError", py.get_type::<DatasetGenerationError>())?;
     m.add("PipelineError", py.get_type::<PipelineError>())?;
     m.add("EvaluationError", py.get_type::<EvaluationError>())?;
+    m.add("BatchJobError", py.get_type::<BatchJobError>())?;
     Ok(())
 }
 
@@ -135,6 +143,19 @@ impl IntoPyErr for affgrasp_eval::EvalError {
             E::Synth(_) => SynthesisError::new_err(self.to_string()),
             E::Dataset(_) => DatasetGenerationError::new_err(self.to_string()),
             other => EvaluationError::new_err(other.to_string()),
+        }
+    }
+}
+
+/// A manifest's errors keep the evaluation's exceptions, an unreadable or unwritable file is an
+/// `OSError` (`FileNotFoundError`); the rest is a `BatchJobError`.
+impl IntoPyErr for affgrasp_batch::BatchError {
+    fn into_py_err(self) -> PyErr {
+        use affgrasp_batch::BatchError as E;
+        match self {
+            E::Manifest(e) => e.into_py_err(),
+            E::Io { ref source, .. } => io_error(source, self.to_string()),
+            other => BatchJobError::new_err(other.to_string()),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! Every heavy step (reading, observing, the networks, the planner, physics, the log) runs with
 //! the GIL released.
 
+mod batch;
 mod detection;
 mod input;
 mod result;
@@ -247,6 +248,72 @@ impl Pipeline {
             let report = GraspReport::new(&request, &run, observe_s, log_s, started.elapsed().as_secs_f64());
             Ok(GraspResult::new(run, report, observation.cloud.points().to_vec(), observation.collision_source))
         })
+    }
+
+    /// `affgrasp batch` on this pipeline: every (object, task, seed) of `inputs` (a path or a
+    /// list: folders, manifests, globs, files) × `tasks` (`"afforded"`, the default, `"all"`,
+    /// `"cut,poke"` or a list) × `seeds` (`"0-3"`, an int or a list; default 0) on `threads` workers (default: one per
+    /// core), rows in `out/rows.jsonl` and `out/rows.parquet`, resumable; `object_pose=(x, y,
+    /// yaw_deg)` for every object; `logs` writes an MCAP log per row. Returns summary.json as a
+    /// dict. Ctrl-C stops it; the rows finished are kept.
+    #[pyo3(signature = (inputs, *, out, tasks=None, seeds=None, threads=None, object_pose=None, logs=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn batch<'py>(
+        &self,
+        py: Python<'py>,
+        inputs: &Bound<'py, PyAny>,
+        out: PathBuf,
+        tasks: Option<&Bound<'py, PyAny>>,
+        seeds: Option<&Bound<'py, PyAny>>,
+        threads: Option<usize>,
+        object_pose: Option<(f64, f64, f64)>,
+        logs: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let config = affgrasp_batch::BatchConfig {
+            inputs: batch::inputs_of(inputs)?,
+            tasks: batch::tasks_of(tasks)?,
+            seeds: batch::seeds_of(seeds)?,
+            out,
+            threads,
+            placement: placement(object_pose),
+            logs,
+        };
+        let json = self.run_batch_json(py, config)?;
+        py.import("json")?.call_method1("loads", (json,))
+    }
+
+    /// The rows a batch of `inputs` × `tasks` × `seeds` computes, in order, each as a dict
+    /// `{"input", "task", "seed", "true_class"}` for `batch_row` (objects without a manifest
+    /// class are classified here when `tasks` is `"afforded"`).
+    #[pyo3(signature = (inputs, *, tasks=None, seeds=None))]
+    fn batch_jobs<'py>(
+        &self,
+        py: Python<'py>,
+        inputs: &Bound<'py, PyAny>,
+        tasks: Option<&Bound<'py, PyAny>>,
+        seeds: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let json = self.batch_jobs_json(py, batch::inputs_of(inputs)?, batch::tasks_of(tasks)?, batch::seeds_of(seeds)?)?;
+        py.import("json")?.call_method1("loads", (json,))
+    }
+
+    /// One row of a batch (a dict with the columns of rows.parquet): the grasp of the object in
+    /// the file `input` for `task` with `seed`, `true_class` as a manifest gives it, resting at
+    /// `object_pose`. Equal to the row `batch` writes for the same key, timings aside.
+    #[pyo3(signature = (input, task, *, seed=0, true_class=None, object_pose=None))]
+    fn batch_row<'py>(
+        &self,
+        py: Python<'py>,
+        input: PathBuf,
+        task: &str,
+        seed: u64,
+        true_class: Option<&str>,
+        object_pose: Option<(f64, f64, f64)>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let key = affgrasp_batch::RowKey { input: input.display().to_string(), task: task_of(task)?, seed };
+        let true_class = true_class.map(|c| c.parse::<affgrasp_core::ObjectClass>()).transpose().py_err()?;
+        let json = self.batch_row_json(py, key, true_class, placement(object_pose))?;
+        py.import("json")?.call_method1("loads", (json,))
     }
 
     fn __repr__(&self) -> String {
