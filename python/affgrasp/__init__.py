@@ -6,6 +6,7 @@ re-exports it. Units are metres; voxel grids are ``(50, 50, 50)`` uint8 arrays i
 """
 
 from ._affgrasp import (  # noqa: F401
+    BATCH_ROW_COLUMNS,
     CLASSES,
     DENSE_SURFACE_POINTS,
     GRID,
@@ -14,6 +15,7 @@ from ._affgrasp import (  # noqa: F401
     SYMMETRIC_CLASSES,
     TASKS,
     AffgraspError,
+    BatchJobError,
     Classification,
     CnnModel,
     CnnModelError,

@@ -19,6 +19,8 @@ import numpy.typing as npt
 
 __all__ = [
     "AffgraspError",
+    "BATCH_ROW_COLUMNS",
+    "BatchJobError",
     "CLASSES",
     "Classification",
     "CnnModel",
@@ -96,6 +98,10 @@ DENSE_SURFACE_POINTS: int
 JOINT_NAMES: list[str]
 """The seven SDH joints in the order of ``GraspResult.joints``."""
 
+BATCH_ROW_COLUMNS: list[tuple[str, Literal["string", "int64", "double", "bool"], bool]]
+"""The columns of a batch row (``rows.parquet``, ``Pipeline.batch_row``) in order: name, Arrow
+type and whether it may be null (docs/scale.md describes each)."""
+
 # --- errors -------------------------------------------------------------------------------
 
 class AffgraspError(ValueError):
@@ -134,6 +140,10 @@ class PipelineError(AffgraspError):
 class EvaluationError(AffgraspError):
     """An evaluation or benchmark that cannot run: bad settings, a malformed mesh manifest, a
     plot that cannot be drawn."""
+
+class BatchJobError(AffgraspError):
+    """A batch that cannot run: an input that names no object (a missing path, a glob that
+    matches nothing), a task or seed list that cannot be read, an unwritable Parquet file."""
 
 # --- geometry -----------------------------------------------------------------------------
 
@@ -647,6 +657,52 @@ class Pipeline:
         camera's optical frame (x right, y down, z forward) in the world; a depth image needs it,
         a cloud uses it to turn the normals. ``report()["scene"]`` and ``["cleaning"]`` say what
         was found and done (docs/sensor.md)."""
+
+    def batch(
+        self,
+        inputs: _Path | list[_Path],
+        *,
+        out: _Path,
+        tasks: str | list[str] | None = None,
+        seeds: str | int | list[int] | None = None,
+        threads: int | None = None,
+        object_pose: tuple[float, float, float] | None = None,
+        logs: bool = False,
+    ) -> dict[str, Any]:
+        """``affgrasp batch`` on this pipeline: every (object, task, seed) of ``inputs`` (folders
+        — with a ``manifest.json``, the meshes it lists and their true classes — manifests, globs
+        or files) × ``tasks`` (``"afforded"``, the default: those the true class affords, or the
+        class the CO-CNN reads; ``"all"``; ``"cut,poke"`` or a list) × ``seeds`` (``"0-3"``, an
+        int or a list; default 0), on ``threads`` workers (default one per core). Rows go to
+        ``out/rows.jsonl`` as they finish and, sorted, to ``out/rows.parquet``; a rerun into
+        ``out`` computes only the rows that are missing. ``object_pose=(x, y, yaw_deg)`` for every
+        object; ``logs`` writes an MCAP log per row to ``out/logs``. A file the pipeline cannot
+        use gives rows with its error, not an exception. Returns ``out/summary.json`` as a dict;
+        Ctrl-C stops it and keeps the rows finished."""
+
+    def batch_jobs(
+        self,
+        inputs: _Path | list[_Path],
+        *,
+        tasks: str | list[str] | None = None,
+        seeds: str | int | list[int] | None = None,
+    ) -> list[dict[str, Any]]:
+        """The rows ``batch`` computes for these arguments, in order, each as ``{"input", "task",
+        "seed", "true_class"}`` for ``batch_row``; with ``"afforded"`` tasks an object without a
+        manifest class is classified here."""
+
+    def batch_row(
+        self,
+        input: _Path,
+        task: Task,
+        *,
+        seed: int = 0,
+        true_class: str | None = None,
+        object_pose: tuple[float, float, float] | None = None,
+    ) -> dict[str, Any]:
+        """One row of a batch (the columns of ``BATCH_ROW_COLUMNS``): the grasp of the object in
+        ``input`` for ``task`` with ``seed``, resting at ``object_pose``; equal to the row
+        ``batch`` writes for the same key, timings and digest aside."""
 
 # --- evaluation and benchmarks --------------------------------------------------------------
 

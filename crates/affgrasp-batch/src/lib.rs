@@ -16,7 +16,7 @@ pub use fingerprint::fingerprint;
 pub use grasp_row::{grasp_row, log_name};
 pub use inputs::{resolve_inputs, BatchInput, OBJECT_EXTENSIONS};
 pub use jobs::{parse_seeds, plan_jobs, BatchJob, TaskSelection};
-pub use parquet_file::ROWS_PARQUET;
+pub use parquet_file::{row_columns, ROWS_PARQUET};
 pub use row::{BatchRow, RowKey, BATCH_ROW_VERSION};
 pub use run::{run_batch, BatchConfig, BatchFiles, BatchReport, BATCH_REPORT_VERSION};
 pub use store::ROWS_JSONL;

@@ -90,6 +90,24 @@ const COLUMNS: &[(&str, Kind, bool)] = &[
     ("digest", Kind::Text, false),
 ];
 
+/// Every column of `rows.parquet` in order: its name, its Arrow type name (`string`, `int64`,
+/// `double` or `bool`) and whether it may be null — for building the same table elsewhere (the
+/// Python package's Ray rows).
+pub fn row_columns() -> Vec<(&'static str, &'static str, bool)> {
+    COLUMNS
+        .iter()
+        .map(|&(name, kind, nullable)| {
+            let arrow = match kind {
+                Kind::Text => "string",
+                Kind::Int => "int64",
+                Kind::Float => "double",
+                Kind::Bool => "bool",
+            };
+            (name, arrow, nullable)
+        })
+        .collect()
+}
+
 /// The schema in Parquet's message syntax.
 fn message_type() -> String {
     let fields: String = COLUMNS

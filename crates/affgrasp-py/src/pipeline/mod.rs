@@ -31,6 +31,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<GraspResult>()?;
     m.add_class::<SettleResult>()?;
     m.add("JOINT_NAMES", HandJoints::NAMES.to_vec())?;
+    m.add("BATCH_ROW_COLUMNS", affgrasp_batch::row_columns())?;
     Ok(())
 }
 

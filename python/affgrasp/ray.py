@@ -1,0 +1,93 @@
+"""affgrasp on a Ray cluster (``pip install affgrasp[ray]``): the batch of ``affgrasp batch`` as a
+Ray Data job.
+
+``grasp_dataset`` plans the rows on the driver (``Pipeline.batch_jobs``: the same objects, tasks
+and seeds as the command line) and computes them with ``map_batches`` on a pool of actors, each of
+which loads one ``Pipeline`` (the weights once per worker) and calls ``Pipeline.batch_row``. The
+rows are those that ``affgrasp batch`` writes to ``rows.parquet`` — the same columns and types
+(``row_schema``), the same values apart from the timings — in no particular order (sort by
+``input, task, seed``). Ray does the scheduling, retries and back-pressure: a worker that dies is
+restarted and its rows are computed again, so every row comes out once. docs/scale.md has the
+recipe for a multi-node cluster.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Sequence, Union
+
+import pyarrow as pa
+import ray
+import ray.data
+
+from . import BATCH_ROW_COLUMNS, Pipeline
+
+_ARROW_TYPES = {"string": pa.string(), "int64": pa.int64(), "double": pa.float64(), "bool": pa.bool_()}
+
+Paths = Union[str, "os.PathLike[str]", Sequence[Union[str, "os.PathLike[str]"]]]
+
+
+def row_schema() -> pa.Schema:
+    """The Arrow schema of a batch row: the columns of ``rows.parquet``, in order."""
+    return pa.schema([pa.field(name, _ARROW_TYPES[kind], nullable=nullable) for name, kind, nullable in BATCH_ROW_COLUMNS])
+
+
+class _GraspWorker:
+    """One Ray actor: a pipeline loaded once, then rows for the jobs it is given."""
+
+    def __init__(self, weights: str | None, object_pose: tuple[float, float, float] | None) -> None:
+        self._pipeline = Pipeline(weights)
+        self._object_pose = object_pose
+        self._schema = row_schema()
+
+    def __call__(self, jobs: pa.Table) -> pa.Table:
+        rows = [
+            self._pipeline.batch_row(
+                job["input"], job["task"], seed=job["seed"], true_class=job["true_class"], object_pose=self._object_pose
+            )
+            for job in jobs.to_pylist()
+        ]
+        return pa.Table.from_pylist(rows, schema=self._schema)
+
+
+def grasp_dataset(
+    paths: Paths,
+    tasks: str | Sequence[str] = "afforded",
+    seeds: str | int | Sequence[int] = 0,
+    *,
+    weights: str | os.PathLike[str] | None = None,
+    object_pose: tuple[float, float, float] | None = None,
+    workers: int | None = None,
+    rows_per_task: int = 1,
+) -> ray.data.Dataset:
+    """The rows of ``affgrasp batch`` for ``paths`` (folders, manifests, globs, files) × ``tasks``
+    (``"afforded"``, ``"all"``, ``"cut,poke"`` or a list) × ``seeds`` (``"0-3"``, an int or a list)
+    as a lazy Ray dataset: call ``.write_parquet(path)`` (any filesystem Ray supports),
+    ``.to_pandas()`` or ``.take_all()`` on it. ``workers``: actors in the pool (default: one per
+    CPU of the cluster); each uses one CPU and one thread, and loads the bundled weights or those
+    of ``weights``. ``rows_per_task``: rows an actor computes per Ray task (more: less overhead,
+    coarser retries). Ray must be initialised (``ray.init``) or it starts a local instance."""
+    weights_dir = None if weights is None else os.fspath(weights)
+    jobs = Pipeline(weights_dir).batch_jobs(paths, tasks=tasks, seeds=seeds)
+    if not jobs:
+        raise ValueError("the batch has no rows")
+    size = workers if workers is not None else max(1, int(ray.cluster_resources().get("CPU", 1)))
+    items = ray.data.from_items(jobs, override_num_blocks=max(1, len(jobs) // rows_per_task))
+    return items.map_batches(
+        _GraspWorker,
+        fn_constructor_kwargs={"weights": weights_dir, "object_pose": object_pose},
+        batch_size=rows_per_task,
+        batch_format="pyarrow",
+        compute=ray.data.ActorPoolStrategy(size=size),
+        num_cpus=1,
+        # One thread per actor: the actor is the unit of parallelism, as a thread is in `batch`.
+        # Ray Data restarts an actor that dies and retries its tasks (max_restarts and
+        # max_task_retries default to -1 for actor pools): every row comes out once.
+        runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}},
+    )
+
+
+def _untimed(row: dict[str, Any]) -> dict[str, Any]:
+    """A row without its wall-clock timings and digest (which covers them): what two runs of the
+    same job agree on."""
+    return {k: v for k, v in row.items() if k != "digest" and not (k.endswith("_s") and k != "motion_duration_s")}
