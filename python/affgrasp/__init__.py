@@ -38,6 +38,7 @@ from ._affgrasp import (  # noqa: F401
     __version__,
     bench_grasp,
     bench_planner,
+    dataset_shards,
     evaluate,
     extract_windows,
     ferrari_canny,
@@ -51,4 +52,7 @@ from ._affgrasp import (  # noqa: F401
     voxel_of,
     voxelize,
     window_labels,
+    write_dataset,
+    write_dataset_index,
+    write_dataset_shard,
 )

@@ -50,6 +50,7 @@ __all__ = [
     "__version__",
     "bench_grasp",
     "bench_planner",
+    "dataset_shards",
     "evaluate",
     "extract_windows",
     "ferrari_canny",
@@ -63,6 +64,9 @@ __all__ = [
     "voxel_of",
     "voxelize",
     "window_labels",
+    "write_dataset",
+    "write_dataset_index",
+    "write_dataset_shard",
 ]
 
 __version__: str
@@ -269,6 +273,50 @@ class PartCrops:
         """Objects in one pass."""
     def __iter__(self) -> PartCrops: ...
     def __next__(self) -> dict[str, npt.NDArray[np.generic]]: ...
+
+def write_dataset(
+    out: _Path,
+    *,
+    objects_per_class: int,
+    shard_size: int = 500,
+    augmented_crops: int = 2,
+    surface_points: int = ...,
+) -> dict[str, Any]:
+    """``affgrasp dataset``: the train and test splits (70/30), full and partial views, and
+    ``augmented_crops`` augmented part crops per part besides the plain one, as NumPy shards in
+    ``out`` (docs/training.md describes the files); shards an interrupted run finished are kept.
+    Returns ``index.json`` as a dict, with ``kept_shards``."""
+
+def dataset_shards(out: _Path, *, objects_per_class: int, shard_size: int = 500) -> list[str]:
+    """The first of ``write_dataset``'s three steps, for running the shards elsewhere
+    (``affgrasp.ray.generate_dataset``): readies ``out`` (creates it, removes a killed run's
+    temporary files and the old index) and returns the shards' prefixes in index order."""
+
+def write_dataset_shard(
+    out: _Path,
+    prefix: str,
+    *,
+    objects_per_class: int,
+    shard_size: int = 500,
+    augmented_crops: int = 2,
+    surface_points: int = ...,
+) -> dict[str, Any]:
+    """Makes shard ``prefix`` in ``out`` (or keeps it when a run with the same options finished
+    it): ``{"entry": {...}, "kept": bool}``. The files are those ``write_dataset`` makes."""
+
+def write_dataset_index(
+    out: _Path,
+    entries: list[dict[str, Any]],
+    *,
+    objects_per_class: int,
+    shard_size: int = 500,
+    augmented_crops: int = 2,
+    surface_points: int = ...,
+    kept_shards: int = 0,
+) -> dict[str, Any]:
+    """Writes ``out/index.json`` from every shard's entry, in the order ``dataset_shards`` gave
+    (anything else is a ``DatasetGenerationError``), as the last file of the dataset. Returns it
+    as a dict, with ``kept_shards``."""
 
 # --- grasp quality ------------------------------------------------------------------------
 

@@ -1,5 +1,5 @@
 """affgrasp on a Ray cluster (``pip install affgrasp[ray]``): the batch of ``affgrasp batch`` as a
-Ray Data job.
+Ray Data job, and the training shards of ``affgrasp dataset`` as Ray tasks.
 
 ``grasp_dataset`` plans the rows on the driver (``Pipeline.batch_jobs``: the same objects, tasks
 and seeds as the command line) and computes them with ``map_batches`` on a pool of actors, each of
@@ -9,6 +9,11 @@ rows are those that ``affgrasp batch`` writes to ``rows.parquet`` — the same c
 ``input, task, seed``). Ray does the scheduling, retries and back-pressure: a worker that dies is
 restarted and its rows are computed again, so every row comes out once. docs/scale.md has the
 recipe for a multi-node cluster.
+
+``generate_dataset`` makes each shard of ``affgrasp dataset`` in a Ray task (``write_dataset_shard``)
+and writes the index on the driver when all are done: the folder is byte for byte the one
+``affgrasp dataset`` writes with the same options. The folder must be one that every worker can
+write (a shared filesystem on a cluster).
 """
 
 from __future__ import annotations
@@ -20,7 +25,7 @@ import pyarrow as pa
 import ray
 import ray.data
 
-from . import BATCH_ROW_COLUMNS, Pipeline
+from . import BATCH_ROW_COLUMNS, DENSE_SURFACE_POINTS, Pipeline, dataset_shards, write_dataset_index, write_dataset_shard
 
 _ARROW_TYPES = {"string": pa.string(), "int64": pa.int64(), "double": pa.float64(), "bool": pa.bool_()}
 
@@ -85,6 +90,33 @@ def grasp_dataset(
         # max_task_retries default to -1 for actor pools): every row comes out once.
         runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}},
     )
+
+
+@ray.remote(num_cpus=1, runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}})
+def _make_shard(out: str, prefix: str, options: dict[str, int]) -> dict[str, Any]:
+    return write_dataset_shard(out, prefix, **options)
+
+
+def generate_dataset(
+    out: str | os.PathLike[str],
+    *,
+    objects_per_class: int,
+    shard_size: int = 500,
+    augmented_crops: int = 2,
+    surface_points: int = DENSE_SURFACE_POINTS,
+) -> dict[str, Any]:
+    """``affgrasp dataset`` with one Ray task per shard: the train and test splits, full and
+    partial views (and ``augmented_crops`` part crops per part) as NumPy shards in ``out``, then
+    ``index.json``. The files are those of ``affgrasp dataset --objects-per-class … --out out`` with
+    the same options, byte for byte; shards an interrupted run finished are kept. Returns the index
+    as a dict, with ``kept_shards``. Ray retries a task whose worker dies."""
+    out = os.fspath(out)
+    options = {"objects_per_class": objects_per_class, "shard_size": shard_size,
+               "augmented_crops": augmented_crops, "surface_points": surface_points}
+    prefixes = dataset_shards(out, objects_per_class=objects_per_class, shard_size=shard_size)
+    made = ray.get([_make_shard.remote(out, prefix, options) for prefix in prefixes])
+    kept = sum(1 for m in made if m["kept"])
+    return write_dataset_index(out, [m["entry"] for m in made], kept_shards=kept, **options)
 
 
 def _untimed(row: dict[str, Any]) -> dict[str, Any]:

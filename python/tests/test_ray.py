@@ -1,7 +1,7 @@
 """`affgrasp.ray` on a real local Ray (two CPUs): the rows of `grasp_dataset` are those of
 `Pipeline.batch` for the same inputs and seeds (a broken file's error rows included), they write to
 Parquet with the same schema as rows.parquet, and a worker killed mid-job still yields every row
-once."""
+once; `generate_dataset` writes the folder `affgrasp dataset` writes, byte for byte."""
 
 import json
 import os
@@ -15,7 +15,7 @@ import pytest
 import ray
 
 import affgrasp
-from affgrasp.ray import grasp_dataset, row_schema
+from affgrasp.ray import generate_dataset, grasp_dataset, row_schema
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "assets" / "examples"
 KEY = ("input", "task", "seed")
@@ -100,3 +100,15 @@ def test_a_worker_killed_mid_job_still_yields_every_row_once(local_ray, inputs, 
     assert len(keys) == len(set(keys)) == 16, "every row once"
     seeds_0_1 = {k: v for k, v in by_key(expected).items() if k[0] in inputs[:2]}
     assert {k: v for k, v in by_key(rows).items() if k[2] in (0, 1)} == seeds_0_1, "the same rows as the batch"
+
+
+def test_ray_shards_are_byte_for_byte_those_of_affgrasp_dataset(local_ray, tmp_path):
+    options = {"objects_per_class": 4, "shard_size": 4, "augmented_crops": 1, "surface_points": 3000}
+    local = affgrasp.write_dataset(tmp_path / "local", **options)  # the function behind `affgrasp dataset`
+    distributed = generate_dataset(tmp_path / "ray", **options)
+    assert distributed == local and distributed["kept_shards"] == 0
+    files = {p.name: p.read_bytes() for p in (tmp_path / "local").iterdir()}
+    assert len(files) == 1 + 6 * len(local["shards"]), "index, and per shard five arrays and a record"
+    assert {p.name: p.read_bytes() for p in (tmp_path / "ray").iterdir()} == files
+    again = generate_dataset(tmp_path / "ray", **options)
+    assert again["kept_shards"] == len(local["shards"]), "a rerun keeps the finished shards"

@@ -43,3 +43,22 @@ def test_part_crops_batches():
     assert crops["tasks"].max() < 5
     with pytest.raises(affgrasp.DatasetGenerationError, match="split"):
         affgrasp.Dataset("validation", objects_per_class=1)
+
+
+def test_dataset_shards_made_one_by_one_are_the_dataset_and_bad_steps_are_refused(tmp_path):
+    options = {"objects_per_class": 2, "shard_size": 8, "augmented_crops": 0, "surface_points": 2000}
+    whole = affgrasp.write_dataset(tmp_path / "whole", **options)
+    prefixes = affgrasp.dataset_shards(tmp_path / "steps", objects_per_class=2, shard_size=8)
+    assert prefixes == [s["prefix"] for s in whole["shards"]]
+    made = [affgrasp.write_dataset_shard(tmp_path / "steps", p, **options) for p in reversed(prefixes)]
+    entries = [m["entry"] for m in reversed(made)]
+    with pytest.raises(affgrasp.DatasetGenerationError, match="in this order"):
+        affgrasp.write_dataset_index(tmp_path / "steps", entries[::-1], **options)
+    index = affgrasp.write_dataset_index(tmp_path / "steps", entries, **options)
+    assert index == whole
+    files = lambda d: {p.name: p.read_bytes() for p in d.iterdir()}  # noqa: E731
+    assert files(tmp_path / "steps") == files(tmp_path / "whole"), "shards made in any order: the same bytes"
+    with pytest.raises(affgrasp.DatasetGenerationError, match="no shard"):
+        affgrasp.write_dataset_shard(tmp_path / "steps", "train-full-99999", **options)
+    with pytest.raises(affgrasp.DatasetGenerationError, match="objects_per_class"):
+        affgrasp.write_dataset(tmp_path / "zero", objects_per_class=0)

@@ -23,9 +23,9 @@ pub enum BatchError {
     /// A `--tasks` or `--seeds` list that cannot be read, or an empty job.
     #[error("invalid batch job: {0}")]
     Job(String),
-    /// A manifest could not be read.
+    /// A manifest could not be read, or the summary plot drawn.
     #[error(transparent)]
-    Manifest(#[from] affgrasp_eval::EvalError),
+    Eval(#[from] affgrasp_eval::EvalError),
     /// A file of the output folder could not be read or written.
     #[error("{path}: {source}")]
     Io {

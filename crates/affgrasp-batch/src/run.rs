@@ -28,7 +28,7 @@ pub struct BatchConfig {
     pub tasks: TaskSelection,
     /// The seeds per object and task.
     pub seeds: Vec<u64>,
-    /// The output folder (`rows.jsonl`, `rows.parquet`, `summary.json`, `summary.md`, `logs/`).
+    /// The output folder (`rows.jsonl`, `rows.parquet`, `summary.json`, `summary.md`, `summary.png`, `logs/`).
     pub out: PathBuf,
     /// Worker threads (`None`: one per core).
     pub threads: Option<usize>,
@@ -49,6 +49,8 @@ pub struct BatchFiles {
     pub summary_json: PathBuf,
     /// The summary table in Markdown.
     pub summary_md: PathBuf,
+    /// Found, lifted and held per class and task, as bars.
+    pub summary_png: PathBuf,
 }
 
 /// What a batch did (`summary.json`, `affgrasp batch --json`).
@@ -91,9 +93,9 @@ impl BatchReport {
 /// already in `out/rows.jsonl` computed on `config.threads` workers (a pipeline error on one
 /// object becomes its rows' error, not the batch's), each row journalled as it finishes, then
 /// every row written sorted to `rows.jsonl` and `rows.parquet`, and the summary to
-/// `summary.json` and `summary.md`. Every row is the same at any thread count. `progress` gets
-/// a `classify` phase (objects whose afforded tasks need the CO-CNN's class) and a `grasp`
-/// phase (the rows to compute), and is asked before each item whether to stop.
+/// `summary.json`, `summary.md` and `summary.png`. Every row is the same at any thread count.
+/// `progress` gets a `classify` phase (objects whose afforded tasks need the CO-CNN's class) and
+/// a `grasp` phase (the rows to compute), and is asked before each item whether to stop.
 pub fn run_batch(pipeline: &Pipeline, config: &BatchConfig, progress: &dyn Progress) -> Result<BatchReport, BatchError> {
     let started = Instant::now();
     if config.seeds.is_empty() {
@@ -156,12 +158,14 @@ pub fn run_batch(pipeline: &Pipeline, config: &BatchConfig, progress: &dyn Progr
                 rows_parquet,
                 summary_json: config.out.join("summary.json"),
                 summary_md: config.out.join("summary.md"),
+                summary_png: config.out.join("summary.png"),
             },
         };
         write_atomically(&report.files.summary_json, report.to_json(true).as_bytes())
             .map_err(BatchError::io(&report.files.summary_json))?;
         write_atomically(&report.files.summary_md, report.summary.to_markdown().as_bytes())
             .map_err(BatchError::io(&report.files.summary_md))?;
+        report.summary.write_plot(&report.files.summary_png)?;
         Ok(report)
     })
 }

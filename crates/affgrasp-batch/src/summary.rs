@@ -3,9 +3,11 @@
 
 use crate::BatchRow;
 use affgrasp_core::Task;
+use affgrasp_eval::plots::{bars_png, Bars, MAX_CATEGORIES};
 use affgrasp_eval::FailureStage;
 use serde::Serialize;
 use std::collections::BTreeMap;
+use std::path::Path;
 
 /// One class and task (or every row, in [`BatchSummary::total`]).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -83,6 +85,25 @@ impl BatchSummary {
             groups: groups.into_iter().map(|((class, task), rows)| SummaryGroup::of(class, Some(task), rows)).collect(),
             total: SummaryGroup::of("all".into(), None, rows),
         }
+    }
+
+    /// `summary.png`: per class and task (the first [`MAX_CATEGORIES`] groups), the fractions of
+    /// rows with a grasp found, lifted and held.
+    pub fn write_plot(&self, path: &Path) -> Result<(), crate::BatchError> {
+        let groups: Vec<&SummaryGroup> = self.groups.iter().take(MAX_CATEGORIES).collect();
+        let categories: Vec<String> = groups.iter().map(|g| format!("{}/{}", g.class, g.task.map_or("all", |t| t.name()))).collect();
+        let rate = |count: fn(&SummaryGroup) -> usize| -> Vec<Option<f64>> {
+            groups.iter().map(|g| (g.rows > 0).then(|| count(g) as f64 / g.rows as f64)).collect()
+        };
+        let (found, lifted, held) = (rate(|g| g.found), rate(|g| g.lifted), rate(|g| g.held));
+        let series = [("found", found.as_slice()), ("lifted", lifted.as_slice()), ("held", held.as_slice())];
+        let bars = Bars {
+            title: "affgrasp batch: grasps per class and task",
+            y_label: "fraction of rows",
+            categories: &categories,
+            series: &series,
+        };
+        Ok(bars_png(path, &bars)?)
     }
 
     /// A Markdown table: one line per class and task, then the total.

@@ -10,5 +10,7 @@ mod split;
 pub use crops::{part_crops, PartCrop};
 pub use error::DatasetError;
 pub use sample::{make_sample, Sample, SampleParams, SampleSpec, View};
-pub use shards::{write_shards, ShardIndex, ShardOptions};
+pub use shards::{
+    make_shard, plan_shards, prepare_dataset_dir, write_index, write_shards, ShardEntry, ShardIndex, ShardOptions, ShardPlan,
+};
 pub use split::{dataset_specs, instances, split_of, DatasetPlan, Split};

@@ -57,76 +57,111 @@ pub struct ShardEntry {
     pub prefix: String,
 }
 
+/// One shard to make: where its files go (their shared prefix), which split and view its
+/// samples are, and the samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShardPlan {
+    /// The shared start of its file names, e.g. `train-full-00000`.
+    pub prefix: String,
+    /// The split of its samples.
+    pub split: Split,
+    /// Whether its samples are partial views.
+    pub partial: bool,
+    /// Its samples, in order.
+    pub specs: Vec<SampleSpec>,
+}
+
+/// Every shard of the dataset that `options` describe, in the order of `index.json`: train
+/// before test, full before partial, [`ShardOptions::shard_size`] samples each.
+pub fn plan_shards(options: &ShardOptions) -> Result<Vec<ShardPlan>, DatasetError> {
+    if options.shard_size == 0 {
+        return Err(DatasetError::Parameter { name: "shard_size", reason: "must be at least 1".into() });
+    }
+    let mut shards = Vec::new();
+    for split in [Split::Train, Split::Test] {
+        for partial in [false, true] {
+            let plan = DatasetPlan { objects_per_class: options.objects_per_class, split, partial, epoch: 0 };
+            for (k, chunk) in dataset_specs(&plan).chunks(options.shard_size).enumerate() {
+                let split_name = match split {
+                    Split::Train => "train",
+                    Split::Test => "test",
+                };
+                let prefix = format!("{split_name}-{}-{k:05}", if partial { "partial" } else { "full" });
+                shards.push(ShardPlan { prefix, split, partial, specs: chunk.to_vec() });
+            }
+        }
+    }
+    Ok(shards)
+}
+
+/// Readies `dir` for a run that writes shards into it: creates it, removes the temporary files a
+/// killed run left, and removes `index.json` — it says the whole dataset is there, so it goes
+/// until this run writes it again (a rerun with other options, interrupted, must not leave the
+/// index of the old run).
+pub fn prepare_dataset_dir(dir: &Path) -> Result<(), DatasetError> {
+    std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io { path: dir.to_path_buf(), source })?;
+    remove_partial_files(dir)?;
+    let index_path = dir.join("index.json");
+    match std::fs::remove_file(&index_path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(DatasetError::Io { path: index_path, source: e }),
+        _ => Ok(()),
+    }
+}
+
+/// Makes shard `plan` in `dir` (its samples in parallel) and records it finished — unless an
+/// earlier run with the same `options` finished it and its files are intact, when it is kept.
+/// Returns its entry and whether it was kept. The files are the same at any thread count.
+pub fn make_shard(dir: &Path, plan: &ShardPlan, options: &ShardOptions) -> Result<(ShardEntry, bool), DatasetError> {
+    if let Some(entry) = finished_shard(dir, &plan.prefix, options) {
+        return Ok((entry, true));
+    }
+    let (entry, files) = write_shard(dir, &plan.prefix, &plan.specs, options)?;
+    let entry = ShardEntry { split: plan.split, partial: plan.partial, ..entry };
+    record_finished_shard(dir, &entry, &files, options)?;
+    Ok((entry, false))
+}
+
+/// Writes `dir/index.json` for the shards `entries` (in [`plan_shards`] order), the last file of
+/// a dataset; `kept_shards` is reported, not written.
+pub fn write_index(dir: &Path, options: &ShardOptions, shards: Vec<ShardEntry>, kept_shards: usize) -> Result<ShardIndex, DatasetError> {
+    let index = ShardIndex {
+        format: "affgrasp-dataset-1",
+        objects_per_class: options.objects_per_class,
+        grid: GRID,
+        classes: affgrasp_core::ObjectClass::ALL.iter().map(|c| c.name()).collect(),
+        tasks: affgrasp_core::Task::ALL.iter().map(|t| t.name()).collect(),
+        shards,
+        kept_shards,
+    };
+    let index_path = dir.join("index.json");
+    let json = serde_json::to_string_pretty(&index).expect("index serialises");
+    write_atomically(&index_path, json.as_bytes()).map_err(|source| DatasetError::Io { path: index_path, source })?;
+    Ok(index)
+}
+
 /// Writes the train and test splits, full and partial, as shards under `dir`, calling
-/// `progress(samples_done, samples_total)` as it goes. Samples are made in parallel; the files
-/// are identical at any thread count.
+/// `progress(samples_done, samples_total)` as it goes: [`prepare_dataset_dir`], then
+/// [`make_shard`] for each of [`plan_shards`], then [`write_index`]. Samples are made in
+/// parallel; the files are identical at any thread count, and identical to those of the same
+/// steps run shard by shard elsewhere (the Python package's Ray tasks).
 ///
 /// Resumes an interrupted run: a shard that a run with the same options finished, whose files
 /// are intact, is kept rather than made again (each finished shard has a `<prefix>.done.json` listing
 /// its files' SHA-256); `index.json` is written
 /// last, so its presence says the whole dataset is there.
 pub fn write_shards(dir: &Path, options: &ShardOptions, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<ShardIndex, DatasetError> {
-    if options.shard_size == 0 {
-        return Err(DatasetError::Parameter { name: "shard_size", reason: "must be at least 1".into() });
+    let plans = plan_shards(options)?;
+    prepare_dataset_dir(dir)?;
+    let total: usize = plans.iter().map(|p| p.specs.len()).sum();
+    let (mut done, mut kept_shards, mut entries) = (0, 0, Vec::with_capacity(plans.len()));
+    for plan in &plans {
+        let (entry, kept) = make_shard(dir, plan, options)?;
+        kept_shards += usize::from(kept);
+        entries.push(entry);
+        done += plan.specs.len();
+        progress(done, total);
     }
-    std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io { path: dir.to_path_buf(), source })?;
-    remove_partial_files(dir)?;
-    // The index says the whole dataset is there: it goes until this run has written it again, so
-    // that a rerun with other options, interrupted, does not leave an index of the old run.
-    let index_path = dir.join("index.json");
-    match std::fs::remove_file(&index_path) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(DatasetError::Io { path: index_path, source: e }),
-        _ => {}
-    }
-    let mut groups = Vec::new();
-    for split in [Split::Train, Split::Test] {
-        for partial in [false, true] {
-            let plan = DatasetPlan { objects_per_class: options.objects_per_class, split, partial, epoch: 0 };
-            groups.push((split, partial, dataset_specs(&plan)));
-        }
-    }
-    let total: usize = groups.iter().map(|g| g.2.len()).sum();
-    let mut done = 0;
-    let mut index = ShardIndex {
-        format: "affgrasp-dataset-1",
-        objects_per_class: options.objects_per_class,
-        grid: GRID,
-        classes: affgrasp_core::ObjectClass::ALL.iter().map(|c| c.name()).collect(),
-        tasks: affgrasp_core::Task::ALL.iter().map(|t| t.name()).collect(),
-        shards: Vec::new(),
-        kept_shards: 0,
-    };
-    for (split, partial, specs) in groups {
-        for (k, chunk) in specs.chunks(options.shard_size).enumerate() {
-            let prefix = format!(
-                "{}-{}-{:05}",
-                match split {
-                    Split::Train => "train",
-                    Split::Test => "test",
-                },
-                if partial { "partial" } else { "full" },
-                k
-            );
-            let entry = match finished_shard(dir, &prefix, options) {
-                Some(entry) => {
-                    index.kept_shards += 1;
-                    entry
-                }
-                None => {
-                    let (entry, files) = write_shard(dir, &prefix, chunk, options)?;
-                    let entry = ShardEntry { split, partial, ..entry };
-                    record_finished_shard(dir, &entry, &files, options)?;
-                    entry
-                }
-            };
-            index.shards.push(entry);
-            done += chunk.len();
-            progress(done, total);
-        }
-    }
-    let json = serde_json::to_string_pretty(&index).expect("index serialises");
-    write_atomically(&index_path, json.as_bytes()).map_err(|source| DatasetError::Io { path: index_path, source })?;
-    Ok(index)
+    write_index(dir, options, entries, kept_shards)
 }
 
 /// Removes the temporary files that a killed run left (a folder is written by one run at a time).

@@ -153,9 +153,19 @@ impl IntoPyErr for affgrasp_batch::BatchError {
     fn into_py_err(self) -> PyErr {
         use affgrasp_batch::BatchError as E;
         match self {
-            E::Manifest(e) => e.into_py_err(),
+            E::Eval(e) => e.into_py_err(),
             E::Io { ref source, .. } => io_error(source, self.to_string()),
             other => BatchJobError::new_err(other.to_string()),
+        }
+    }
+}
+
+/// An unwritable folder or file is an `OSError`; the rest a `DatasetGenerationError`.
+impl IntoPyErr for affgrasp_dataset::DatasetError {
+    fn into_py_err(self) -> PyErr {
+        match &self {
+            affgrasp_dataset::DatasetError::Io { source, .. } => io_error(source, self.to_string()),
+            _ => DatasetGenerationError::new_err(self.to_string()),
         }
     }
 }

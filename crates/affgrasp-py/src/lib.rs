@@ -13,6 +13,7 @@
 mod cnn;
 mod convert;
 mod dataset;
+mod dataset_shards;
 mod errors;
 mod evaluation;
 mod geometry;
@@ -34,6 +35,7 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     voxel::register(m)?;
     synth::register(m)?;
     dataset::register(m)?;
+    dataset_shards::register(m)?;
     quality::register(m)?;
     cnn::register(m)?;
     pipeline::register(m)?;
