@@ -48,10 +48,13 @@ __all__ = [
     "VocabularyInputError",
     "VoxelGridError",
     "__version__",
+    "assemble_evaluation",
     "bench_grasp",
     "bench_planner",
     "dataset_shards",
     "evaluate",
+    "evaluate_part",
+    "evaluation_parts",
     "extract_windows",
     "ferrari_canny",
     "load_mesh",
@@ -769,6 +772,34 @@ def evaluate(
     report.json, report.md, the plots and affordance_threshold.json there. Returns report.json as
     a dict (its ``summary`` is ``affgrasp eval --json``). Releases the GIL; minutes at the default
     sizes."""
+
+def evaluation_parts(
+    *, objects_per_class: int = 1000, affordance_objects_per_class: int = 100, part_size: int = 50
+) -> list[dict[str, Any]]:
+    """``evaluate``'s per-object work as parts of at most ``part_size`` objects, each
+    ``{"phase", "first", "end"}`` (phases: ``thresholds``, ``affordance_full``,
+    ``affordance_partial``, ``class_full_on_full``, ``class_full_on_partial``,
+    ``class_partial_on_partial``), for running elsewhere (``affgrasp.ray.evaluate``)."""
+
+def evaluate_part(
+    weights: _Path, part: dict[str, Any], *, objects_per_class: int = 1000, affordance_objects_per_class: int = 100
+) -> dict[str, Any]:
+    """Measures one part of ``evaluation_parts`` with the networks of ``weights``:
+    ``{"part": ..., "result": ...}`` (voxel and window counts, or class predictions) for
+    ``assemble_evaluation``. A part outside its phase's objects is an ``EvaluationError``."""
+
+def assemble_evaluation(
+    weights: _Path,
+    results: list[dict[str, Any]],
+    *,
+    objects_per_class: int = 1000,
+    affordance_objects_per_class: int = 100,
+    meshes: _Path | None = None,
+    out: _Path | None = None,
+) -> dict[str, Any]:
+    """``evaluate``'s report from every part's result, in any order (the real meshes of ``meshes``
+    are evaluated here; ``out`` writes the files): the same report ``evaluate`` returns. Parts
+    that miss or repeat objects are an ``EvaluationError`` naming the phase."""
 
 def bench_planner(*, instances: int = 2, rotations: int = 2, seed: int = 0, ablations: bool = True) -> dict[str, Any]:
     """The planner alone on generated scenes of every (class, task) pair with their true

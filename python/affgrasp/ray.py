@@ -14,6 +14,10 @@ recipe for a multi-node cluster.
 and writes the index on the driver when all are done: the folder is byte for byte the one
 ``affgrasp dataset`` writes with the same options. The folder must be one that every worker can
 write (a shared filesystem on a cluster).
+
+``evaluate`` is ``affgrasp eval`` with its per-object work (the affordance counts on every
+generated object, the class and orientation of every test object) in Ray tasks of ``part_size``
+objects, assembled on the driver: the report equals ``affgrasp.evaluate``'s.
 """
 
 from __future__ import annotations
@@ -25,7 +29,17 @@ import pyarrow as pa
 import ray
 import ray.data
 
-from . import BATCH_ROW_COLUMNS, DENSE_SURFACE_POINTS, Pipeline, dataset_shards, write_dataset_index, write_dataset_shard
+from . import (
+    BATCH_ROW_COLUMNS,
+    DENSE_SURFACE_POINTS,
+    Pipeline,
+    assemble_evaluation,
+    dataset_shards,
+    evaluate_part,
+    evaluation_parts,
+    write_dataset_index,
+    write_dataset_shard,
+)
 
 _ARROW_TYPES = {"string": pa.string(), "int64": pa.int64(), "double": pa.float64(), "bool": pa.bool_()}
 
@@ -117,6 +131,30 @@ def generate_dataset(
     made = ray.get([_make_shard.remote(out, prefix, options) for prefix in prefixes])
     kept = sum(1 for m in made if m["kept"])
     return write_dataset_index(out, [m["entry"] for m in made], kept_shards=kept, **options)
+
+
+@ray.remote(num_cpus=1, runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}})
+def _evaluate_part(weights: str, part: dict[str, Any], options: dict[str, int]) -> dict[str, Any]:
+    return evaluate_part(weights, part, **options)
+
+
+def evaluate(
+    weights: str | os.PathLike[str],
+    *,
+    objects_per_class: int = 1000,
+    affordance_objects_per_class: int = 100,
+    meshes: str | os.PathLike[str] | None = None,
+    out: str | os.PathLike[str] | None = None,
+    part_size: int = 50,
+) -> dict[str, Any]:
+    """``affgrasp.evaluate`` (``affgrasp eval``) with the per-object work in Ray tasks of at most
+    ``part_size`` objects; the real meshes of ``meshes`` are evaluated on the driver. Returns the
+    same report as a dict (``out`` writes its files); every worker needs ``weights``."""
+    weights = os.fspath(weights)
+    options = {"objects_per_class": objects_per_class, "affordance_objects_per_class": affordance_objects_per_class}
+    parts = evaluation_parts(part_size=part_size, **options)
+    results = ray.get([_evaluate_part.remote(weights, part, options) for part in parts])
+    return assemble_evaluation(weights, results, meshes=meshes, out=out, **options)
 
 
 def _untimed(row: dict[str, Any]) -> dict[str, Any]:

@@ -1,7 +1,8 @@
 """`affgrasp.ray` on a real local Ray (two CPUs): the rows of `grasp_dataset` are those of
 `Pipeline.batch` for the same inputs and seeds (a broken file's error rows included), they write to
 Parquet with the same schema as rows.parquet, and a worker killed mid-job still yields every row
-once; `generate_dataset` writes the folder `affgrasp dataset` writes, byte for byte."""
+once; `generate_dataset` writes the folder `affgrasp dataset` writes, byte for byte, and
+`evaluate` gives `affgrasp.evaluate`'s report."""
 
 import json
 import os
@@ -15,7 +16,7 @@ import pytest
 import ray
 
 import affgrasp
-from affgrasp.ray import generate_dataset, grasp_dataset, row_schema
+from affgrasp.ray import evaluate, generate_dataset, grasp_dataset, row_schema
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "assets" / "examples"
 KEY = ("input", "task", "seed")
@@ -112,3 +113,12 @@ def test_ray_shards_are_byte_for_byte_those_of_affgrasp_dataset(local_ray, tmp_p
     assert {p.name: p.read_bytes() for p in (tmp_path / "ray").iterdir()} == files
     again = generate_dataset(tmp_path / "ray", **options)
     assert again["kept_shards"] == len(local["shards"]), "a rerun keeps the finished shards"
+
+
+def test_ray_evaluation_is_the_evaluation(local_ray, tmp_path):
+    weights = pathlib.Path(__file__).resolve().parents[2] / "assets" / "weights"
+    options = {"objects_per_class": 3, "affordance_objects_per_class": 2, "meshes": tmp_path / "no-meshes"}
+    whole = affgrasp.evaluate(weights, **options)
+    distributed = evaluate(weights, part_size=3, **options)
+    assert distributed == whole
+    assert len(affgrasp.evaluation_parts(objects_per_class=3, affordance_objects_per_class=2, part_size=3)) > 6

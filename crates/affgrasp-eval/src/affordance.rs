@@ -21,7 +21,7 @@ use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
 use affgrasp_detect::{accumulate_scores, window_probabilities, AffordanceScores};
 use affgrasp_voxel::VoxelGrid;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The thresholds of the paper's ROC: ε ∈ {0, 0.1, …, 1.0}.
@@ -38,7 +38,7 @@ fn threshold_indices(thresholds: &[f32; 5]) -> Result<[usize; 5], EvalError> {
 
 /// Voxel counts per task (in [`Task::ALL`] order) and per threshold of [`THRESHOLDS`], pooled
 /// over objects: everything the F1 values and ROC curves of Figs. 12 and 16 are computed from.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct AffordanceCounts {
     counts: [[BinaryCounts; THRESHOLDS.len()]; 5],
     /// How many objects were added ([`Self::add_object`]), including those whose labels afford
@@ -243,7 +243,7 @@ pub struct AffordanceReport {
 }
 
 /// Everything counted on one set of objects.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DetectionCounts {
     /// Voxel counts of the AFF-CNN's scores.
     pub affordances: AffordanceCounts,
@@ -254,11 +254,11 @@ pub struct DetectionCounts {
 }
 
 impl DetectionCounts {
-    fn empty() -> Self {
+    pub(crate) fn empty() -> Self {
         Self { affordances: AffordanceCounts::default(), ceiling: AffordanceCounts::default(), windows: Confusion::new(window_labels()) }
     }
 
-    fn merged(self, other: &Self) -> Self {
+    pub(crate) fn merged(self, other: &Self) -> Self {
         Self {
             affordances: self.affordances.merged(&other.affordances),
             ceiling: self.ceiling.merged(&other.ceiling),

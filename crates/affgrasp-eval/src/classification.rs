@@ -18,7 +18,7 @@ use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
 use affgrasp_detect::classify_readings;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Class and orientation results over a set of samples.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -47,7 +47,7 @@ pub struct ClassificationReport {
 }
 
 /// One sample's truth and prediction.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Prediction {
     /// The class the sample was generated as.
     pub class: ObjectClass,
@@ -61,7 +61,7 @@ pub struct Prediction {
 }
 
 /// The predictions of a set of samples, read both ways (same order).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Predictions {
     /// As the pipeline classifies ([`affgrasp_detect::classify`]: four quarter turns).
     pub quarter_turns: Vec<Prediction>,

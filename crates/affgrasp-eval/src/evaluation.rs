@@ -3,8 +3,9 @@
 //! meshes — typed as [`EvalReport`], written as JSON, Markdown, PNG plots and the pipeline's
 //! threshold file.
 
-use crate::affordance::{count_affordances, AffordanceReport, RocPoint, TaskPoint};
-use crate::classification::{predict, report, ClassificationReport};
+use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
+use crate::classification::{report, ClassificationReport};
+use crate::evaluation_parts::{merge_parts, run_evaluation_part, EvalPart, EvalPartResult, EvalPhase};
 use crate::metrics::{ClassScores, Confusion};
 use crate::plots::{write_report_plots, ReportPlots};
 use crate::real_meshes::{evaluate_real_meshes, RealMeshResult};
@@ -12,7 +13,7 @@ use crate::report::{create_dir, write_file};
 use crate::{EvalError, Progress, Report};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
-use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, Split};
+use affgrasp_dataset::SampleParams;
 use affgrasp_pipeline::sorted_json;
 use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
 use serde::Serialize;
@@ -218,21 +219,37 @@ const ROWS: [(&str, &str); 3] = [("full", "full"), ("full", "partial"), ("partia
 /// task's ε by its own F1 (what the pipeline ships); beside it, one ε for every task by the
 /// macro-averaged Youden's J, and each task's by its own Youden's J.
 pub fn run_evaluation(models: &EvalModels, config: &EvalConfig, progress: &dyn Progress) -> Result<EvalReport, EvalError> {
+    let mut parts = Vec::new();
+    for phase in EvalPhase::ALL {
+        let objects = phase.specs(config).len();
+        progress.phase(phase.name(), objects);
+        if objects > 0 {
+            let part = EvalPart { phase, first: 0, end: objects };
+            parts.push((part, run_evaluation_part(models, config, &part, progress)?));
+        }
+    }
+    assemble_evaluation(models, config, &parts, progress)
+}
+
+/// The report from every part's result ([`crate::evaluation_parts`] lists them; in any order): the
+/// thresholds chosen on the training counts, the test counts and predictions scored, and the real
+/// meshes evaluated here (a `real meshes` phase of `progress`).
+pub fn assemble_evaluation(
+    models: &EvalModels,
+    config: &EvalConfig,
+    parts: &[(EvalPart, EvalPartResult)],
+    progress: &dyn Progress,
+) -> Result<EvalReport, EvalError> {
     let params = SampleParams::default();
-    let specs = |n, split, partial| dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 });
     let n_aff = config.affordance_objects_per_class;
-    let counted = |name: &str, split, partial| {
-        let s = specs(n_aff, split, partial);
-        progress.phase(name, s.len());
-        count_affordances(&models.aff, &s, &params, progress)
-    };
-    let train = counted("thresholds", Split::Train, false)?.affordances;
+    let merged = merge_parts(config, parts)?;
+    let train = merged.thresholds.affordances;
     let single_epsilon = train.youden_threshold();
     let thresholds = train.f1_thresholds_per_task(single_epsilon);
     let youden_per_task = train.youden_thresholds_per_task(single_epsilon);
     let train_report = train.report(&thresholds)?;
-    let detect_full = counted("affordance full", Split::Test, false)?;
-    let detect_partial = counted("affordance part.", Split::Test, true)?;
+    let detect_full = merged.full;
+    let detect_partial = merged.partial;
     let aff_full = detect_full.affordances.report(&thresholds)?;
     let aff_partial = detect_partial.affordances.report(&thresholds)?;
     let window = |d: &crate::affordance::DetectionCounts| -> Result<WindowSection, EvalError> {
@@ -242,11 +259,7 @@ pub fn run_evaluation(models: &EvalModels, config: &EvalConfig, progress: &dyn P
 
     let mut rows = Vec::new();
     let mut single_pass = Vec::new();
-    for (train_view, test_view) in ROWS {
-        let model = if train_view == "full" { &models.co_full } else { &models.co_partial };
-        let s = specs(config.objects_per_class, Split::Test, test_view == "partial");
-        progress.phase(&format!("class {train_view}/{test_view}"), s.len());
-        let p = predict(model, &s, &params, progress)?;
+    for ((train_view, test_view), p) in ROWS.into_iter().zip(&merged.classes) {
         rows.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.quarter_turns) });
         single_pass.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.single_pass) });
     }

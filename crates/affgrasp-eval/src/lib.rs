@@ -3,6 +3,8 @@
 //! * [`run_evaluation`] → [`EvalReport`]: thresholds chosen on training objects, affordance F1
 //!   and ROC (Figs. 12, 16), class and orientation (Figs. 17, 18), the sliding windows, the real
 //!   meshes; written as `report.json`, `report.md`, PNG plots and the pipeline's threshold file.
+//!   [`evaluation_parts`], [`run_evaluation_part`] and [`assemble_evaluation`] are the same
+//!   evaluation cut into parts that can run elsewhere (the Python package's Ray tasks).
 //! * [`run_planner_benchmark`] → [`PlannerBenchReport`]: the planner alone on generated scenes
 //!   with the true constraints, and the Fig. 19 ablations.
 //! * [`run_grasp_benchmark`] → [`GraspBenchReport`]: the whole pipeline with the physics check on
@@ -28,6 +30,7 @@ pub mod classification;
 mod error;
 mod evaluation;
 mod evaluation_markdown;
+mod evaluation_parts;
 mod failure_stage;
 pub mod metrics;
 pub mod plots;
@@ -53,9 +56,10 @@ pub use bench_planner::{
 pub use bench_scene::{run_scene_benchmark, SceneBenchReport, SceneBenchSummary, SceneRun, SCENE_VIEWS};
 pub use error::EvalError;
 pub use evaluation::{
-    run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings, EvalSummary, WindowSection,
-    WindowsSection, EVAL_REPORT_VERSION,
+    assemble_evaluation, run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings,
+    EvalSummary, WindowSection, WindowsSection, EVAL_REPORT_VERSION,
 };
+pub use evaluation_parts::{evaluation_parts, run_evaluation_part, EvalPart, EvalPartResult, EvalPhase};
 pub use failure_stage::{failure_table, FailureStage, FailureTable};
 pub use progress::{NoProgress, Progress};
 pub use report::Report;

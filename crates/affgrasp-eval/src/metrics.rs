@@ -1,9 +1,9 @@
 //! Counting: binary counts with precision/recall/F1/ROC rates, and confusion matrices.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// True/false positives/negatives of one binary decision.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BinaryCounts {
     /// True positives: predicted positive, actually positive.
     pub tp: u64,
@@ -67,7 +67,7 @@ fn ratio(a: u64, b: u64) -> f64 {
 }
 
 /// A square confusion matrix, `counts[actual][predicted]`.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Confusion {
     /// The name of each row and column, in index order.
     pub labels: Vec<String>,

@@ -88,7 +88,7 @@ fn bench_grasp(
 }
 
 /// Progress that nobody sees, and that stops the run when `cancel` goes up.
-struct StopOn<'a>(&'a Cancel);
+pub(crate) struct StopOn<'a>(pub(crate) &'a Cancel);
 
 impl Progress for StopOn<'_> {
     fn phase(&self, _name: &str, _total: usize) {}
@@ -100,7 +100,7 @@ impl Progress for StopOn<'_> {
 
 /// `../shared/meshes`, where the project keeps its real test meshes (relative to the working
 /// directory, as the command-line tool's default).
-fn default_meshes() -> PathBuf {
+pub(crate) fn default_meshes() -> PathBuf {
     EvalConfig::default().meshes
 }
 

@@ -16,6 +16,7 @@ mod dataset;
 mod dataset_shards;
 mod errors;
 mod evaluation;
+mod evaluation_parts;
 mod geometry;
 mod interrupt;
 mod pipeline;
@@ -40,5 +41,6 @@ fn _affgrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     cnn::register(m)?;
     pipeline::register(m)?;
     evaluation::register(m)?;
+    evaluation_parts::register(m)?;
     Ok(())
 }
