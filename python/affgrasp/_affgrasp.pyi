@@ -279,8 +279,8 @@ class PartCrops:
 
 def write_dataset(
     out: _Path,
-    *,
     objects_per_class: int,
+    *,
     shard_size: int = 500,
     augmented_crops: int = 2,
     surface_points: int = ...,
@@ -290,7 +290,7 @@ def write_dataset(
     ``out`` (docs/training.md describes the files); shards an interrupted run finished are kept.
     Returns ``index.json`` as a dict, with ``kept_shards``."""
 
-def dataset_shards(out: _Path, *, objects_per_class: int, shard_size: int = 500) -> list[str]:
+def dataset_shards(out: _Path, objects_per_class: int, *, shard_size: int = 500) -> list[str]:
     """The first of ``write_dataset``'s three steps, for running the shards elsewhere
     (``affgrasp.ray.generate_dataset``): readies ``out`` (creates it, removes a killed run's
     temporary files and the old index) and returns the shards' prefixes in index order."""
@@ -298,8 +298,8 @@ def dataset_shards(out: _Path, *, objects_per_class: int, shard_size: int = 500)
 def write_dataset_shard(
     out: _Path,
     prefix: str,
-    *,
     objects_per_class: int,
+    *,
     shard_size: int = 500,
     augmented_crops: int = 2,
     surface_points: int = ...,
@@ -310,8 +310,8 @@ def write_dataset_shard(
 def write_dataset_index(
     out: _Path,
     entries: list[dict[str, Any]],
-    *,
     objects_per_class: int,
+    *,
     shard_size: int = 500,
     augmented_crops: int = 2,
     surface_points: int = ...,
@@ -712,8 +712,8 @@ class Pipeline:
     def batch(
         self,
         inputs: _Path | list[_Path],
-        *,
         out: _Path,
+        *,
         tasks: str | list[str] | None = None,
         seeds: str | int | list[int] | None = None,
         threads: int | None = None,

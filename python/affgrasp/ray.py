@@ -107,14 +107,14 @@ def grasp_dataset(
 
 
 @ray.remote(num_cpus=1, runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}})
-def _make_shard(out: str, prefix: str, options: dict[str, int]) -> dict[str, Any]:
-    return write_dataset_shard(out, prefix, **options)
+def _make_shard(out: str, prefix: str, objects_per_class: int, options: dict[str, int]) -> dict[str, Any]:
+    return write_dataset_shard(out, prefix, objects_per_class, **options)
 
 
 def generate_dataset(
     out: str | os.PathLike[str],
-    *,
     objects_per_class: int,
+    *,
     shard_size: int = 500,
     augmented_crops: int = 2,
     surface_points: int = DENSE_SURFACE_POINTS,
@@ -125,12 +125,11 @@ def generate_dataset(
     the same options, byte for byte; shards an interrupted run finished are kept. Returns the index
     as a dict, with ``kept_shards``. Ray retries a task whose worker dies."""
     out = os.fspath(out)
-    options = {"objects_per_class": objects_per_class, "shard_size": shard_size,
-               "augmented_crops": augmented_crops, "surface_points": surface_points}
-    prefixes = dataset_shards(out, objects_per_class=objects_per_class, shard_size=shard_size)
-    made = ray.get([_make_shard.remote(out, prefix, options) for prefix in prefixes])
+    options = {"shard_size": shard_size, "augmented_crops": augmented_crops, "surface_points": surface_points}
+    prefixes = dataset_shards(out, objects_per_class, shard_size=shard_size)
+    made = ray.get([_make_shard.remote(out, prefix, objects_per_class, options) for prefix in prefixes])
     kept = sum(1 for m in made if m["kept"])
-    return write_dataset_index(out, [m["entry"] for m in made], kept_shards=kept, **options)
+    return write_dataset_index(out, [m["entry"] for m in made], objects_per_class, kept_shards=kept, **options)
 
 
 @ray.remote(num_cpus=1, runtime_env={"env_vars": {"RAYON_NUM_THREADS": "1"}})
@@ -156,8 +155,3 @@ def evaluate(
     results = ray.get([_evaluate_part.remote(weights, part, options) for part in parts])
     return assemble_evaluation(weights, results, meshes=meshes, out=out, **options)
 
-
-def _untimed(row: dict[str, Any]) -> dict[str, Any]:
-    """A row without its wall-clock timings and digest (which covers them): what two runs of the
-    same job agree on."""
-    return {k: v for k, v in row.items() if k != "digest" and not (k.endswith("_s") and k != "motion_duration_s")}

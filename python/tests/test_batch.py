@@ -27,7 +27,7 @@ def pipeline():
 @pytest.fixture(scope="module")
 def batch_out(pipeline, tmp_path_factory):
     out = tmp_path_factory.mktemp("batch")
-    report = pipeline.batch(INPUTS, out=out, tasks="cut,pour", seeds="0-1", threads=2)
+    report = pipeline.batch(INPUTS, out, tasks="cut,pour", seeds="0-1", threads=2)
     return out, report
 
 
@@ -52,7 +52,7 @@ def test_rows_parquet_reads_back_with_every_column_and_row(batch_out):
 
 def test_a_rerun_into_the_same_folder_computes_nothing(pipeline, batch_out):
     out, _ = batch_out
-    again = pipeline.batch(INPUTS, out=out, tasks=["cut", "pour"], seeds=[0, 1], threads=1)
+    again = pipeline.batch(INPUTS, out, tasks=["cut", "pour"], seeds=[0, 1], threads=1)
     assert (again["computed"], again["resumed"], again["dropped"]) == (0, 8, 0)
 
 
@@ -75,11 +75,11 @@ def test_afforded_tasks_come_from_the_class_the_cnn_reads(pipeline):
 
 def test_a_bad_job_is_refused_naming_the_problem(pipeline, tmp_path):
     with pytest.raises(affgrasp.BatchJobError, match="missing.obj"):
-        pipeline.batch(str(tmp_path / "missing.obj"), out=tmp_path / "out")
+        pipeline.batch(str(tmp_path / "missing.obj"), tmp_path / "out")
     with pytest.raises(affgrasp.BatchJobError, match="3-1"):
-        pipeline.batch(INPUTS, out=tmp_path / "out", seeds="3-1")
+        pipeline.batch(INPUTS, tmp_path / "out", seeds="3-1")
     with pytest.raises(affgrasp.VocabularyInputError, match="slice"):
-        pipeline.batch(INPUTS, out=tmp_path / "out", tasks=["slice"])
+        pipeline.batch(INPUTS, tmp_path / "out", tasks=["slice"])
     with pytest.raises(TypeError, match="seeds"):
-        pipeline.batch(INPUTS, out=tmp_path / "out", seeds=1.5)
+        pipeline.batch(INPUTS, tmp_path / "out", seeds=1.5)
     assert not (tmp_path / "out").exists(), "nothing is written for a job that cannot run"

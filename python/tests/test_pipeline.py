@@ -236,7 +236,8 @@ def test_every_error_is_an_affgrasp_error_or_a_documented_builtin():
     subclasses = {name for name in dir(affgrasp) if isinstance(getattr(affgrasp, name), type)
                   and issubclass(getattr(affgrasp, name), BaseException)}
     assert subclasses == {"AffgraspError", "GeometryInputError", "VoxelGridError", "VocabularyInputError", "SynthesisError",
-                          "DatasetGenerationError", "GraspQualityError", "CnnModelError", "PipelineError", "EvaluationError"}
+                          "DatasetGenerationError", "GraspQualityError", "CnnModelError", "PipelineError", "EvaluationError",
+                          "BatchJobError"}
     assert all(issubclass(getattr(affgrasp, name), affgrasp.AffgraspError) for name in subclasses)
     assert issubclass(affgrasp.AffgraspError, ValueError)
     with pytest.raises(FileNotFoundError, match="missing.json"):

@@ -49,7 +49,7 @@ def inputs(tmp_path_factory):
 @pytest.fixture(scope="module")
 def batch_rows(inputs, tmp_path_factory):
     out = tmp_path_factory.mktemp("batch")
-    affgrasp.Pipeline().batch(inputs, out=out, tasks="cut,pour", seeds="0-1")
+    affgrasp.Pipeline().batch(inputs, out, tasks="cut,pour", seeds="0-1")
     return out, [json.loads(line) for line in (out / "rows.jsonl").read_text().splitlines()]
 
 
@@ -104,14 +104,14 @@ def test_a_worker_killed_mid_job_still_yields_every_row_once(local_ray, inputs, 
 
 
 def test_ray_shards_are_byte_for_byte_those_of_affgrasp_dataset(local_ray, tmp_path):
-    options = {"objects_per_class": 4, "shard_size": 4, "augmented_crops": 1, "surface_points": 3000}
-    local = affgrasp.write_dataset(tmp_path / "local", **options)  # the function behind `affgrasp dataset`
-    distributed = generate_dataset(tmp_path / "ray", **options)
+    options = {"shard_size": 4, "augmented_crops": 1, "surface_points": 3000}
+    local = affgrasp.write_dataset(tmp_path / "local", 4, **options)  # the function behind `affgrasp dataset`
+    distributed = generate_dataset(tmp_path / "ray", 4, **options)
     assert distributed == local and distributed["kept_shards"] == 0
     files = {p.name: p.read_bytes() for p in (tmp_path / "local").iterdir()}
     assert len(files) == 1 + 6 * len(local["shards"]), "index, and per shard five arrays and a record"
     assert {p.name: p.read_bytes() for p in (tmp_path / "ray").iterdir()} == files
-    again = generate_dataset(tmp_path / "ray", **options)
+    again = generate_dataset(tmp_path / "ray", 4, **options)
     assert again["kept_shards"] == len(local["shards"]), "a rerun keeps the finished shards"
 
 

@@ -46,19 +46,19 @@ def test_part_crops_batches():
 
 
 def test_dataset_shards_made_one_by_one_are_the_dataset_and_bad_steps_are_refused(tmp_path):
-    options = {"objects_per_class": 2, "shard_size": 8, "augmented_crops": 0, "surface_points": 2000}
-    whole = affgrasp.write_dataset(tmp_path / "whole", **options)
-    prefixes = affgrasp.dataset_shards(tmp_path / "steps", objects_per_class=2, shard_size=8)
+    options = {"shard_size": 8, "augmented_crops": 0, "surface_points": 2000}
+    whole = affgrasp.write_dataset(tmp_path / "whole", 2, **options)
+    prefixes = affgrasp.dataset_shards(tmp_path / "steps", 2, shard_size=8)
     assert prefixes == [s["prefix"] for s in whole["shards"]]
-    made = [affgrasp.write_dataset_shard(tmp_path / "steps", p, **options) for p in reversed(prefixes)]
+    made = [affgrasp.write_dataset_shard(tmp_path / "steps", p, 2, **options) for p in reversed(prefixes)]
     entries = [m["entry"] for m in reversed(made)]
     with pytest.raises(affgrasp.DatasetGenerationError, match="in this order"):
-        affgrasp.write_dataset_index(tmp_path / "steps", entries[::-1], **options)
-    index = affgrasp.write_dataset_index(tmp_path / "steps", entries, **options)
+        affgrasp.write_dataset_index(tmp_path / "steps", entries[::-1], 2, **options)
+    index = affgrasp.write_dataset_index(tmp_path / "steps", entries, 2, **options)
     assert index == whole
     files = lambda d: {p.name: p.read_bytes() for p in d.iterdir()}  # noqa: E731
     assert files(tmp_path / "steps") == files(tmp_path / "whole"), "shards made in any order: the same bytes"
     with pytest.raises(affgrasp.DatasetGenerationError, match="no shard"):
-        affgrasp.write_dataset_shard(tmp_path / "steps", "train-full-99999", **options)
+        affgrasp.write_dataset_shard(tmp_path / "steps", "train-full-99999", 2, **options)
     with pytest.raises(affgrasp.DatasetGenerationError, match="objects_per_class"):
-        affgrasp.write_dataset(tmp_path / "zero", objects_per_class=0)
+        affgrasp.write_dataset(tmp_path / "zero", 0)

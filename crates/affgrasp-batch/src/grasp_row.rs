@@ -24,7 +24,7 @@ pub fn grasp_row(
     let key = &job.key;
     let request = GraspRequest { input: Some(&job.path), task: key.task, view: View::full(key.seed), seed: key.seed, log, placement };
     match pipeline.grasp_file(&request) {
-        Ok((_, report)) => Ok(BatchRow::from_report(key, job.true_class, &report, fingerprint)),
+        Ok((run, report)) => Ok(BatchRow::from_report(key, job.true_class, &report, &run.classification.class_probabilities, fingerprint)),
         Err(PipelineError::Planner(PlannerError::Cancelled)) => Err(BatchError::Cancelled),
         Err(error) => Ok(BatchRow::from_error(key, job.true_class, &error.to_string(), started.elapsed().as_secs_f64(), fingerprint)),
     }

@@ -41,6 +41,26 @@ pub struct BatchRow {
     pub class: Option<ObjectClass>,
     /// Its probability.
     pub class_probability: Option<f64>,
+    /// The CO-CNN's probability of `bottle` (the ten sum to 1).
+    pub p_bottle: Option<f64>,
+    /// See `p_bottle`.
+    pub p_can: Option<f64>,
+    /// See `p_bottle`.
+    pub p_hammer: Option<f64>,
+    /// See `p_bottle`.
+    pub p_knife: Option<f64>,
+    /// See `p_bottle`.
+    pub p_mug: Option<f64>,
+    /// See `p_bottle`.
+    pub p_pan: Option<f64>,
+    /// See `p_bottle`.
+    pub p_pen: Option<f64>,
+    /// See `p_bottle`.
+    pub p_screwdriver: Option<f64>,
+    /// See `p_bottle`.
+    pub p_spoon: Option<f64>,
+    /// See `p_bottle`.
+    pub p_wine_glass: Option<f64>,
     /// The CO-CNN's orientation bin about z (0..36).
     pub orientation_bin: Option<u64>,
     /// The bin's angle (degrees).
@@ -157,8 +177,15 @@ pub struct BatchRow {
 }
 
 impl BatchRow {
-    /// The row of `report`, the query of `key`.
-    pub fn from_report(key: &RowKey, true_class: Option<ObjectClass>, report: &GraspReport, fingerprint: &str) -> Self {
+    /// The row of `report`, the query of `key`; `class_probabilities`: the CO-CNN's, in
+    /// [`ObjectClass::ALL`] order.
+    pub fn from_report(
+        key: &RowKey,
+        true_class: Option<ObjectClass>,
+        report: &GraspReport,
+        class_probabilities: &[f32],
+        fingerprint: &str,
+    ) -> Self {
         let class_correct = true_class.map(|t| t == report.class);
         let stage = match (class_correct, FailureStage::of_report(report)) {
             (Some(false), stage) if stage != FailureStage::Held => FailureStage::Detection,
@@ -171,10 +198,21 @@ impl BatchRow {
         let arm = |i: usize| report.arm.joints.map(|q| q[i]);
         let settle = report.settle.as_ref();
         let t = &report.timings_s;
+        let p = |class: ObjectClass| class_probabilities.get(class.index()).map(|&p| f64::from(p));
         let mut row = BatchRow {
             class_correct,
             class: Some(report.class),
             class_probability: Some(f64::from(report.class_probability)),
+            p_bottle: p(ObjectClass::Bottle),
+            p_can: p(ObjectClass::Can),
+            p_hammer: p(ObjectClass::Hammer),
+            p_knife: p(ObjectClass::Knife),
+            p_mug: p(ObjectClass::Mug),
+            p_pan: p(ObjectClass::Pan),
+            p_pen: p(ObjectClass::Pen),
+            p_screwdriver: p(ObjectClass::Screwdriver),
+            p_spoon: p(ObjectClass::Spoon),
+            p_wine_glass: p(ObjectClass::WineGlass),
             orientation_bin: Some(report.orientation_bin as u64),
             orientation_deg: Some(report.orientation_deg),
             found: report.found,
@@ -253,6 +291,16 @@ impl BatchRow {
             class_correct: None,
             class: None,
             class_probability: None,
+            p_bottle: None,
+            p_can: None,
+            p_hammer: None,
+            p_knife: None,
+            p_mug: None,
+            p_pan: None,
+            p_pen: None,
+            p_screwdriver: None,
+            p_spoon: None,
+            p_wine_glass: None,
             orientation_bin: None,
             orientation_deg: None,
             found: false,
@@ -353,6 +401,15 @@ mod tests {
         assert_eq!(back, row);
         assert!(back.checks());
         assert_eq!(back.key(), key());
+    }
+
+    #[test]
+    fn the_probability_columns_are_the_classes_in_order() {
+        let row = serde_json::to_value(BatchRow::from_error(&key(), None, "x", 0.0, "f")).unwrap();
+        let columns: Vec<String> = row.as_object().unwrap().keys().filter_map(|k| k.strip_prefix("p_").map(String::from)).collect();
+        let mut classes: Vec<String> = ObjectClass::ALL.iter().map(|c| c.name().to_string()).collect();
+        classes.sort();
+        assert_eq!(columns, classes);
     }
 
     #[test]

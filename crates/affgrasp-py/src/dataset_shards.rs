@@ -36,7 +36,7 @@ fn json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<
 /// `affgrasp dataset`: the train and test splits, full and partial views, as NumPy shards in
 /// `out` (resuming an interrupted run). Returns index.json as a dict, with `kept_shards`.
 #[pyfunction]
-#[pyo3(signature = (out, *, objects_per_class, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS))]
+#[pyo3(signature = (out, objects_per_class, *, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS))]
 fn write_dataset(
     py: Python<'_>,
     out: PathBuf,
@@ -55,7 +55,7 @@ fn write_dataset(
 /// Readies `out` for shards (creates it, removes a killed run's temporary files and the old
 /// index) and returns the shards' prefixes in index order.
 #[pyfunction]
-#[pyo3(signature = (out, *, objects_per_class, shard_size=500))]
+#[pyo3(signature = (out, objects_per_class, *, shard_size=500))]
 fn dataset_shards(out: PathBuf, objects_per_class: u64, shard_size: usize) -> PyResult<Vec<String>> {
     let plans = plan_shards(&options(objects_per_class, shard_size, 0, DENSE_SURFACE_POINTS)?).py_err()?;
     prepare_dataset_dir(&out).py_err()?;
@@ -73,7 +73,7 @@ fn plan_of(options: &ShardOptions, prefix: &str) -> PyResult<ShardPlan> {
 /// Makes shard `prefix` in `out` (or keeps it when an earlier run with the same options finished
 /// it). Returns `{"entry": …, "kept": bool}`; the entry goes to `write_dataset_index`.
 #[pyfunction]
-#[pyo3(signature = (out, prefix, *, objects_per_class, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS))]
+#[pyo3(signature = (out, prefix, objects_per_class, *, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS))]
 fn write_dataset_shard<'py>(
     py: Python<'py>,
     out: PathBuf,
@@ -92,7 +92,7 @@ fn write_dataset_shard<'py>(
 /// Writes `out/index.json` from every shard's entry (in the order `dataset_shards` gave), last.
 /// Returns it as a dict, with `kept_shards`.
 #[pyfunction]
-#[pyo3(signature = (out, entries, *, objects_per_class, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS, kept_shards=0))]
+#[pyo3(signature = (out, entries, objects_per_class, *, shard_size=500, augmented_crops=2, surface_points=DENSE_SURFACE_POINTS, kept_shards=0))]
 #[allow(clippy::too_many_arguments)]
 fn write_dataset_index<'py>(
     py: Python<'py>,

@@ -6,8 +6,9 @@
 use crate::errors::OrPyErr;
 use crate::interrupt::interruptible;
 use affgrasp_batch::{fingerprint, grasp_row, parse_seeds, plan_jobs, resolve_inputs, BatchConfig, BatchJob, RowKey, TaskSelection};
-use affgrasp_core::{Cancel, ObjectClass, Task};
-use affgrasp_eval::{NoProgress, Progress};
+use crate::evaluation::StopOn;
+use affgrasp_core::{ObjectClass, Task};
+use affgrasp_eval::NoProgress;
 use affgrasp_robot::ObjectPlacement;
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -43,17 +44,6 @@ pub(super) fn tasks_of(value: Option<&Bound<'_, PyAny>>) -> PyResult<TaskSelecti
     let names: Vec<String> =
         value.extract().map_err(|_| PyTypeError::new_err("tasks must be 'afforded', 'all', 'cut,poke' or a list of task names"))?;
     Ok(TaskSelection::Tasks(names.iter().map(|n| n.parse::<Task>()).collect::<Result<_, _>>().py_err()?))
-}
-
-/// Progress nobody sees that stops the job when `cancel` goes up (Ctrl-C).
-struct StopOn<'a>(&'a Cancel);
-
-impl Progress for StopOn<'_> {
-    fn phase(&self, _name: &str, _total: usize) {}
-    fn advance(&self, _items: usize) {}
-    fn cancelled(&self) -> bool {
-        self.0.is_cancelled()
-    }
 }
 
 impl super::Pipeline {

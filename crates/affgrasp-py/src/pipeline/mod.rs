@@ -251,13 +251,13 @@ impl Pipeline {
         })
     }
 
-    /// `affgrasp batch` on this pipeline: every (object, task, seed) of `inputs` (a path or a
+    /// `affgrasp batch` on this pipeline into the folder `out`: every (object, task, seed) of `inputs` (a path or a
     /// list: folders, manifests, globs, files) × `tasks` (`"afforded"`, the default, `"all"`,
     /// `"cut,poke"` or a list) × `seeds` (`"0-3"`, an int or a list; default 0) on `threads` workers (default: one per
     /// core), rows in `out/rows.jsonl` and `out/rows.parquet`, resumable; `object_pose=(x, y,
     /// yaw_deg)` for every object; `logs` writes an MCAP log per row. Returns summary.json as a
     /// dict. Ctrl-C stops it; the rows finished are kept.
-    #[pyo3(signature = (inputs, *, out, tasks=None, seeds=None, threads=None, object_pose=None, logs=false))]
+    #[pyo3(signature = (inputs, out, *, tasks=None, seeds=None, threads=None, object_pose=None, logs=false))]
     #[allow(clippy::too_many_arguments)]
     fn batch<'py>(
         &self,
