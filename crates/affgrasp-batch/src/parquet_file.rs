@@ -15,13 +15,35 @@ use std::sync::Arc;
 /// The Parquet file's name in the output folder.
 pub const ROWS_PARQUET: &str = "rows.parquet";
 
-/// A column's Parquet type.
+/// A column's type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Kind {
     Text,
     Int,
     Float,
     Bool,
+}
+
+impl Kind {
+    /// Parquet's physical type, and its logical annotation.
+    fn parquet(self) -> (&'static str, &'static str) {
+        match self {
+            Kind::Text => ("binary", " (UTF8)"),
+            Kind::Int => ("int64", ""),
+            Kind::Float => ("double", ""),
+            Kind::Bool => ("boolean", ""),
+        }
+    }
+
+    /// Arrow's name of the same type.
+    fn arrow(self) -> &'static str {
+        match self {
+            Kind::Text => "string",
+            Kind::Int => "int64",
+            Kind::Float => "double",
+            Kind::Bool => "bool",
+        }
+    }
 }
 
 /// Every column of [`BatchRow`] in field order: its name, type and whether it may be null.
@@ -104,18 +126,7 @@ const COLUMNS: &[(&str, Kind, bool)] = &[
 /// `double` or `bool`) and whether it may be null — for building the same table elsewhere (the
 /// Python package's Ray rows).
 pub fn row_columns() -> Vec<(&'static str, &'static str, bool)> {
-    COLUMNS
-        .iter()
-        .map(|&(name, kind, nullable)| {
-            let arrow = match kind {
-                Kind::Text => "string",
-                Kind::Int => "int64",
-                Kind::Float => "double",
-                Kind::Bool => "bool",
-            };
-            (name, arrow, nullable)
-        })
-        .collect()
+    COLUMNS.iter().map(|&(name, kind, nullable)| (name, kind.arrow(), nullable)).collect()
 }
 
 /// The schema in Parquet's message syntax.
@@ -123,13 +134,7 @@ fn message_type() -> String {
     let fields: String = COLUMNS
         .iter()
         .map(|&(name, kind, nullable)| {
-            let physical = match kind {
-                Kind::Text => "binary",
-                Kind::Int => "int64",
-                Kind::Float => "double",
-                Kind::Bool => "boolean",
-            };
-            let logical = if kind == Kind::Text { " (UTF8)" } else { "" };
+            let (physical, logical) = kind.parquet();
             format!("  {} {physical} {name}{logical};\n", if nullable { "optional" } else { "required" })
         })
         .collect();

@@ -359,6 +359,25 @@ impl BatchRow {
         }
     }
 
+    /// The row without its wall-clock timings (every `*_s` but `motion_duration_s` set to 0) and
+    /// its digest (which covers them): what two runs of the same job agree on.
+    pub fn without_timings(&self) -> Self {
+        BatchRow {
+            observe_s: 0.0,
+            voxelize_s: 0.0,
+            detect_s: 0.0,
+            classify_s: 0.0,
+            constraints_s: 0.0,
+            plan_s: 0.0,
+            motion_s: 0.0,
+            settle_s: 0.0,
+            log_s: 0.0,
+            total_s: 0.0,
+            digest: String::new(),
+            ..self.clone()
+        }
+    }
+
     /// The row's key.
     pub fn key(&self) -> RowKey {
         RowKey { input: self.input.clone(), task: self.task, seed: self.seed }

@@ -25,24 +25,8 @@ fn config(out: &Path, broken: &Path, threads: usize) -> BatchConfig {
     }
 }
 
-/// The rows without their timings (wall clock) and digests (which cover the timings).
 fn untimed(rows: &[BatchRow]) -> Vec<BatchRow> {
-    rows.iter()
-        .map(|r| BatchRow {
-            observe_s: 0.0,
-            voxelize_s: 0.0,
-            detect_s: 0.0,
-            classify_s: 0.0,
-            constraints_s: 0.0,
-            plan_s: 0.0,
-            motion_s: 0.0,
-            settle_s: 0.0,
-            log_s: 0.0,
-            total_s: 0.0,
-            digest: String::new(),
-            ..r.clone()
-        })
-        .collect()
+    rows.iter().map(BatchRow::without_timings).collect()
 }
 
 fn read_rows(out: &Path) -> Vec<BatchRow> {

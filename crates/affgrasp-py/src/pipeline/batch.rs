@@ -4,9 +4,9 @@
 //! apart from the timings.
 
 use crate::errors::OrPyErr;
+use crate::evaluation::StopOn;
 use crate::interrupt::interruptible;
 use affgrasp_batch::{fingerprint, grasp_row, parse_seeds, plan_jobs, resolve_inputs, BatchConfig, BatchJob, RowKey, TaskSelection};
-use crate::evaluation::StopOn;
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_eval::NoProgress;
 use affgrasp_robot::ObjectPlacement;
