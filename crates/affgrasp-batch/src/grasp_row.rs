@@ -5,7 +5,6 @@ use crate::{BatchError, BatchJob, BatchRow, RowKey};
 use affgrasp_pipeline::{GraspRequest, Pipeline, PipelineError, View};
 use affgrasp_planner::PlannerError;
 use affgrasp_robot::ObjectPlacement;
-use sha2::{Digest, Sha256};
 use std::path::Path;
 use std::time::Instant;
 
@@ -35,8 +34,8 @@ pub fn grasp_row(
 pub fn log_name(key: &RowKey) -> String {
     let stem = Path::new(&key.input).file_stem().and_then(|s| s.to_str()).unwrap_or("object");
     let stem: String = stem.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '-' }).collect();
-    let hash = Sha256::digest(key.input.as_bytes());
-    format!("{stem}-{:02x}{:02x}{:02x}{:02x}-{}-{}.mcap", hash[0], hash[1], hash[2], hash[3], key.task, key.seed)
+    let hash = crate::fingerprint::sha256_hex(key.input.as_bytes());
+    format!("{stem}-{}-{}-{}.mcap", &hash[..8], key.task, key.seed)
 }
 
 #[cfg(test)]

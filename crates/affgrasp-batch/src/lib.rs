@@ -12,7 +12,7 @@ mod store;
 mod summary;
 
 pub use error::BatchError;
-pub use fingerprint::fingerprint;
+pub use fingerprint::{fingerprint, settings_fingerprint, weights_digest};
 pub use grasp_row::{grasp_row, log_name};
 pub use inputs::{resolve_inputs, BatchInput, OBJECT_EXTENSIONS};
 pub use jobs::{parse_seeds, plan_jobs, BatchJob, TaskSelection};

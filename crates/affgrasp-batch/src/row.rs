@@ -5,7 +5,6 @@ use affgrasp_core::{ObjectClass, Task};
 use affgrasp_eval::FailureStage;
 use affgrasp_pipeline::GraspReport;
 use serde::{Deserialize, Serialize};
-use sha2::{Digest, Sha256};
 
 /// Version of [`BatchRow`]'s columns (bumped on any change of their names or meaning; a rerun
 /// does not reuse rows of another version).
@@ -399,8 +398,7 @@ impl BatchRow {
 
     fn compute_digest(&self) -> String {
         let unsealed = BatchRow { digest: String::new(), ..self.clone() };
-        let hash = Sha256::digest(unsealed.to_json_line().as_bytes());
-        hash.iter().map(|b| format!("{b:02x}")).collect()
+        crate::fingerprint::sha256_hex(unsealed.to_json_line().as_bytes())
     }
 }
 

@@ -6,6 +6,7 @@
 
 use crate::errors::{DatasetGenerationError, OrPyErr};
 use crate::interrupt::interruptible;
+use crate::json::{from_py, to_py};
 use affgrasp_dataset::{
     make_shard, plan_shards, prepare_dataset_dir, write_index, write_shards, SampleParams, ShardEntry, ShardOptions, ShardPlan,
 };
@@ -28,11 +29,6 @@ fn options(objects_per_class: u64, shard_size: usize, augmented_crops: usize, su
     Ok(ShardOptions { objects_per_class, shard_size, augmented_crops, params: SampleParams { surface_points, ..Default::default() } })
 }
 
-fn json<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text = serde_json::to_string(value).expect("dataset records are plain data");
-    py.import("json")?.call_method1("loads", (text,))
-}
-
 /// `affgrasp dataset`: the train and test splits, full and partial views, as NumPy shards in
 /// `out` (resuming an interrupted run). Returns index.json as a dict, with `kept_shards`.
 #[pyfunction]
@@ -47,7 +43,7 @@ fn write_dataset(
 ) -> PyResult<Bound<'_, PyAny>> {
     let options = options(objects_per_class, shard_size, augmented_crops, surface_points)?;
     let index = interruptible(py, |_| write_shards(&out, &options, &|_, _| ()).py_err())?;
-    let dict = json(py, &index)?;
+    let dict = to_py(py, &index)?;
     dict.set_item("kept_shards", index.kept_shards)?;
     Ok(dict)
 }
@@ -86,7 +82,7 @@ fn write_dataset_shard<'py>(
     let options = options(objects_per_class, shard_size, augmented_crops, surface_points)?;
     let plan = plan_of(&options, prefix)?;
     let (entry, kept) = interruptible(py, |_| make_shard(&out, &plan, &options).py_err())?;
-    json(py, &serde_json::json!({"entry": entry, "kept": kept}))
+    to_py(py, &serde_json::json!({"entry": entry, "kept": kept}))
 }
 
 /// Writes `out/index.json` from every shard's entry (in the order `dataset_shards` gave), last.
@@ -105,16 +101,14 @@ fn write_dataset_index<'py>(
     kept_shards: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let options = options(objects_per_class, shard_size, augmented_crops, surface_points)?;
-    let text: String = py.import("json")?.call_method1("dumps", (entries,))?.extract()?;
-    let entries: Vec<ShardEntry> =
-        serde_json::from_str(&text).map_err(|e| DatasetGenerationError::new_err(format!("entries: not shard entries: {e}")))?;
+    let entries: Vec<ShardEntry> = from_py(py, entries, "entries: not shard entries", DatasetGenerationError::new_err)?;
     let expected: Vec<String> = plan_shards(&options).py_err()?.into_iter().map(|p| p.prefix).collect();
     let given: Vec<&str> = entries.iter().map(|e| e.prefix.as_str()).collect();
     if given != expected {
         return Err(DatasetGenerationError::new_err(format!("entries: expected the shards {expected:?} in this order, got {given:?}")));
     }
     let index = write_index(&out, &options, entries, kept_shards).py_err()?;
-    let dict = json(py, &index)?;
+    let dict = to_py(py, &index)?;
     dict.set_item("kept_shards", index.kept_shards)?;
     Ok(dict)
 }

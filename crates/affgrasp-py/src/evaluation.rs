@@ -5,6 +5,7 @@
 
 use crate::errors::OrPyErr;
 use crate::interrupt::interruptible;
+use crate::json::json_to_py;
 use affgrasp_core::Cancel;
 use affgrasp_eval::{
     run_evaluation, run_grasp_benchmark, run_planner_benchmark, EvalConfig, EvalModels, GraspBenchConfig, PlannerBenchConfig, Progress,
@@ -35,7 +36,7 @@ fn evaluate<'py>(
         out.as_deref().map(|dir| report.write(dir)).transpose().py_err()?;
         Ok(report.to_json())
     })?;
-    json_dict(py, &json)
+    json_to_py(py, &json)
 }
 
 /// The planner alone on generated scenes with their true constraints, and (with `ablations`) the
@@ -48,7 +49,7 @@ fn bench_planner(py: Python<'_>, instances: usize, rotations: usize, seed: u64, 
         let robot = PlannerRobot::new().map_err(affgrasp_eval::EvalError::from).py_err()?;
         Ok(run_planner_benchmark(&config, &robot, &StopOn(cancel)).py_err()?.to_json())
     })?;
-    json_dict(py, &json)
+    json_to_py(py, &json)
 }
 
 /// The whole pipeline — the arm's motion and the physics check with the table included — on the
@@ -84,7 +85,7 @@ fn bench_grasp(
         out.as_deref().map(|dir| report.write(dir)).transpose().py_err()?;
         Ok(report.to_json())
     })?;
-    json_dict(py, &json)
+    json_to_py(py, &json)
 }
 
 /// Progress that nobody sees, and that stops the run when `cancel` goes up.
@@ -105,10 +106,6 @@ pub(crate) fn default_meshes() -> PathBuf {
 }
 
 /// A JSON document as Python objects.
-fn json_dict<'py>(py: Python<'py>, json: &str) -> PyResult<Bound<'py, PyAny>> {
-    py.import("json")?.call_method1("loads", (json,))
-}
-
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(bench_planner, m)?)?;

@@ -5,6 +5,7 @@
 
 use crate::errors::{EvaluationError, OrPyErr};
 use crate::interrupt::interruptible;
+use crate::json::{from_py, json_to_py, to_py};
 use affgrasp_eval::{
     assemble_evaluation as assemble, evaluation_parts as parts, run_evaluation_part, EvalConfig, EvalModels, EvalPart, EvalPartResult,
     NoProgress, Report,
@@ -31,16 +32,6 @@ fn config(objects_per_class: u64, affordance_objects_per_class: u64, meshes: Opt
     EvalConfig { objects_per_class, affordance_objects_per_class, meshes: meshes.unwrap_or_else(super::evaluation::default_meshes) }
 }
 
-fn to_py<'py, T: Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
-    let text = serde_json::to_string(value).expect("evaluation parts are plain data");
-    py.import("json")?.call_method1("loads", (text,))
-}
-
-fn from_py<T: for<'de> Deserialize<'de>>(py: Python<'_>, value: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
-    let text: String = py.import("json")?.call_method1("dumps", (value,))?.extract()?;
-    serde_json::from_str(&text).map_err(|e| EvaluationError::new_err(format!("{what}: {e}")))
-}
-
 /// The evaluation's per-object work as parts of at most `part_size` objects:
 /// `[{"phase", "first", "end"}, ...]`.
 #[pyfunction]
@@ -65,7 +56,7 @@ fn evaluate_part<'py>(
     objects_per_class: u64,
     affordance_objects_per_class: u64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let part: EvalPart = from_py(py, part, "part")?;
+    let part: EvalPart = from_py(py, part, "part", EvaluationError::new_err)?;
     let config = config(objects_per_class, affordance_objects_per_class, None);
     let result = interruptible(py, |cancel| {
         let models = EvalModels::load(&weights).py_err()?;
@@ -87,7 +78,7 @@ fn assemble_evaluation<'py>(
     meshes: Option<PathBuf>,
     out: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let results: Vec<PartResult> = from_py(py, results, "results")?;
+    let results: Vec<PartResult> = from_py(py, results, "results", EvaluationError::new_err)?;
     let results: Vec<(EvalPart, EvalPartResult)> = results.into_iter().map(|r| (r.part, r.result)).collect();
     let config = config(objects_per_class, affordance_objects_per_class, meshes);
     let json = interruptible(py, |_| {
@@ -95,5 +86,5 @@ fn assemble_evaluation<'py>(
         out.as_deref().map(|dir| report.write(dir)).transpose().py_err()?;
         Ok(report.to_json())
     })?;
-    py.import("json")?.call_method1("loads", (json,))
+    json_to_py(py, &json)
 }

@@ -19,6 +19,7 @@ mod evaluation;
 mod evaluation_parts;
 mod geometry;
 mod interrupt;
+mod json;
 mod pipeline;
 mod quality;
 mod synth;

@@ -6,7 +6,9 @@
 use crate::errors::OrPyErr;
 use crate::evaluation::StopOn;
 use crate::interrupt::interruptible;
-use affgrasp_batch::{fingerprint, grasp_row, parse_seeds, plan_jobs, resolve_inputs, BatchConfig, BatchJob, RowKey, TaskSelection};
+use affgrasp_batch::{
+    grasp_row, parse_seeds, plan_jobs, resolve_inputs, settings_fingerprint, weights_digest, BatchConfig, BatchJob, RowKey, TaskSelection,
+};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_eval::NoProgress;
 use affgrasp_robot::ObjectPlacement;
@@ -83,7 +85,8 @@ impl super::Pipeline {
         let job = BatchJob { path: PathBuf::from(&key.input), key, true_class };
         interruptible(py, |cancel| {
             let pipeline = self.stoppable(self.inner.config().clone(), cancel)?;
-            let fingerprint = fingerprint(&pipeline, placement, false);
+            let weights = self.weights_digest.get_or_init(|| weights_digest(&self.inner));
+            let fingerprint = settings_fingerprint(weights, pipeline.config(), placement, false);
             Ok(grasp_row(&pipeline, &job, placement, None, &fingerprint).py_err()?.to_json_line())
         })
     }

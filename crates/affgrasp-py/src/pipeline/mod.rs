@@ -40,6 +40,9 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 #[pyclass(module = "affgrasp", frozen)]
 pub struct Pipeline {
     inner: affgrasp_pipeline::Pipeline,
+    /// `affgrasp_batch::weights_digest` of `inner`, taken by the first `batch_row` (megabytes
+    /// of weights hashed once, not once per row).
+    weights_digest: std::sync::OnceLock<String>,
 }
 
 fn task_of(name: &str) -> PyResult<Task> {
@@ -89,7 +92,7 @@ impl Pipeline {
             let config = affgrasp_pipeline::PipelineConfig { affordance_thresholds, ..inner.config().clone() };
             inner.set_config(config).py_err()?;
         }
-        Ok(Pipeline { inner })
+        Ok(Pipeline { inner, weights_digest: std::sync::OnceLock::new() })
     }
 
     /// ε per task: a point affords a task when its score exceeds the task's ε.
@@ -280,7 +283,7 @@ impl Pipeline {
             logs,
         };
         let json = self.run_batch_json(py, config)?;
-        py.import("json")?.call_method1("loads", (json,))
+        crate::json::json_to_py(py, &json)
     }
 
     /// The rows a batch of `inputs` × `tasks` × `seeds` computes, in order, each as a dict
@@ -295,7 +298,7 @@ impl Pipeline {
         seeds: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let json = self.batch_jobs_json(py, batch::inputs_of(inputs)?, batch::tasks_of(tasks)?, batch::seeds_of(seeds)?)?;
-        py.import("json")?.call_method1("loads", (json,))
+        crate::json::json_to_py(py, &json)
     }
 
     /// One row of a batch (a dict with the columns of rows.parquet): the grasp of the object in
@@ -314,7 +317,7 @@ impl Pipeline {
         let key = affgrasp_batch::RowKey { input: input.display().to_string(), task: task_of(task)?, seed };
         let true_class = true_class.map(|c| c.parse::<affgrasp_core::ObjectClass>()).transpose().py_err()?;
         let json = self.batch_row_json(py, key, true_class, placement(object_pose))?;
-        py.import("json")?.call_method1("loads", (json,))
+        crate::json::json_to_py(py, &json)
     }
 
     fn __repr__(&self) -> String {

@@ -336,7 +336,7 @@ impl GraspResult {
 
     /// The grasp report (`to_json`) as a dict.
     fn report<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        py.import("json")?.call_method1("loads", (self.report.to_json(),))
+        crate::json::json_to_py(py, &self.report.to_json())
     }
 
     fn __repr__(&self) -> String {
