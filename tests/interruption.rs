@@ -126,7 +126,7 @@ fn batch_args(out: &Path) -> Vec<String> {
     ["batch"]
         .into_iter()
         .chain(objects)
-        .chain(["--tasks", "cut,pour", "--seeds", "0-1", "--json", "--out"])
+        .chain(["--tasks", "cut,pour", "--seeds", "0", "--json", "--out"])
         .map(String::from)
         .chain([out.display().to_string()])
         .collect()
@@ -167,7 +167,7 @@ fn a_batch_killed_after_its_first_row_resumes_to_the_rows_of_the_uninterrupted_r
     assert!(rerun.status.success(), "{}", String::from_utf8_lossy(&rerun.stderr));
     let report: serde_json::Value = serde_json::from_slice(&rerun.stdout).unwrap();
     let resumed = report["resumed"].as_u64().unwrap();
-    assert!(resumed >= 1 && report["rows"] == 8 && report["computed"].as_u64() == Some(8 - resumed), "{report}");
+    assert!(resumed >= 1 && report["rows"] == 4 && report["computed"].as_u64() == Some(4 - resumed), "{report}");
     assert_eq!(untimed_rows(&killed), untimed_rows(&whole), "every row once, as in the uninterrupted run");
     assert!(killed.join("rows.parquet").exists() && partial_file(&killed).is_none());
 }

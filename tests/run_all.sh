@@ -18,7 +18,10 @@ echo "== Lints (workspace lints, clippy; the rust-version is checked by clippy's
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 echo "== Rust tests (with CI=true, a test that needs ../shared/meshes fails when it is missing)"
-cargo test --workspace --quiet
+# affgrasp-py has no Rust tests: the Python tests below test it, built for release by maturin.
+cargo test --workspace --exclude affgrasp-py --quiet
+# The programs the Python tests compare against, as the Rust tests just built them (no second build).
+export AFFGRASP_CLI="$PWD/target/debug/affgrasp" AFFGRASP_DEMO_LOG="$PWD/target/debug/examples/write_demo_log"
 
 echo "== Python module (release build)"
 (cd python && maturin develop --release --quiet)

@@ -11,6 +11,7 @@ import pytest
 
 import jsonschema
 import mcap.reader as mcap_reader
+from rust_tools import write_demo_log
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
@@ -29,7 +30,7 @@ EXPECTED_TOPICS = {
 def demo_log(tmp_path_factory):
     out = tmp_path_factory.mktemp("mcap") / "demo.mcap"
     subprocess.run(
-        ["cargo", "run", "-q", "-p", "affgrasp-log", "--example", "write_demo_log", "--", str(out)],
+        [*write_demo_log(), str(out)],
         cwd=REPO,
         check=True,
     )

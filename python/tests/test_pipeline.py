@@ -18,10 +18,11 @@ import numpy as np
 import pytest
 
 import affgrasp
+from rust_tools import affgrasp_cli
 
-# A task each class affords (ψ, paper Fig. 3).
 REPO = pathlib.Path(__file__).resolve().parents[2]
 ASSETS = REPO / "assets"
+# A task each class affords (ψ, paper Fig. 3).
 TASK_OF = {
     "bottle": "pour", "can": "pour", "mug": "pour", "wine_glass": "pour", "hammer": "pound",
     "knife": "cut", "pan": "support", "pen": "poke", "screwdriver": "poke", "spoon": "support",
@@ -309,7 +310,7 @@ def test_the_report_is_the_document_of_the_command_line_tool(pipeline, view):
     """`GraspResult.to_json()` and `affgrasp grasp --json` are one document (timings aside)."""
     path = "assets/examples/mug.ply"
     out = subprocess.run(
-        ["cargo", "run", "--release", "-q", "-p", "affgrasp-cli", "--", "grasp", path, "--task", "pour", "--seed", "1", "--json", *view],
+        [*affgrasp_cli(), "grasp", path, "--task", "pour", "--seed", "1", "--json", *view],
         cwd=REPO, capture_output=True, text=True,
     )
     assert out.returncode in (0, 3), out.stderr  # 3: no grasp, the document is printed all the same

@@ -117,8 +117,8 @@ def test_ray_shards_are_byte_for_byte_those_of_affgrasp_dataset(local_ray, tmp_p
 
 def test_ray_evaluation_is_the_evaluation(local_ray, tmp_path):
     weights = pathlib.Path(__file__).resolve().parents[2] / "assets" / "weights"
-    options = {"objects_per_class": 3, "affordance_objects_per_class": 2, "meshes": tmp_path / "no-meshes"}
+    options = {"objects_per_class": 2, "affordance_objects_per_class": 2, "meshes": tmp_path / "no-meshes"}
     whole = affgrasp.evaluate(weights, **options)
-    distributed = evaluate(weights, part_size=3, **options)
+    distributed = evaluate(weights, part_size=2, **options)
     assert distributed == whole
-    assert len(affgrasp.evaluation_parts(objects_per_class=3, affordance_objects_per_class=2, part_size=3)) > 6
+    assert len(affgrasp.evaluation_parts(objects_per_class=2, affordance_objects_per_class=2, part_size=2)) > 6

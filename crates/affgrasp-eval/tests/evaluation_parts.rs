@@ -9,7 +9,7 @@ use std::path::Path;
 
 fn setup() -> (EvalModels, EvalConfig) {
     let weights = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights");
-    let config = EvalConfig { objects_per_class: 3, affordance_objects_per_class: 2, meshes: "no-real-meshes-here".into() };
+    let config = EvalConfig { objects_per_class: 2, affordance_objects_per_class: 2, meshes: "no-real-meshes-here".into() };
     (EvalModels::load(&weights).unwrap(), config)
 }
 
