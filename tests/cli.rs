@@ -105,6 +105,9 @@ fn fixture_weights(parent: &Path) -> PathBuf {
         std::fs::copy(fixtures.join(format!("{card}.json")), dir.join(format!("{name}.json"))).unwrap();
         std::fs::copy(fixtures.join(format!("{card}.safetensors")), dir.join(format!("{card}.safetensors"))).unwrap();
     }
+    // The reduced networks are not calibrated: T = 1.
+    std::fs::write(dir.join("class_calibration.json"), r#"{"temperature": 1.0, "chosen_by": "none (test fixture)", "command": "none"}"#)
+        .unwrap();
     dir
 }
 
@@ -129,6 +132,17 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     assert!(out.status.success(), "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(doc["class"].is_string() && doc["class_probability"].as_f64().unwrap() > 0.0);
+    let (p, runner_up) = (doc["class_probability"].as_f64().unwrap(), doc["runner_up_probability"].as_f64().unwrap());
+    assert!(runner_up <= p && doc["runner_up_class"] != doc["class"], "{doc}");
+    assert_eq!(doc["class_uncertain"], p < 0.8, "{doc}");
+    let candidates = doc["orientation_candidates"].as_array().unwrap();
+    assert_eq!(candidates.len(), 2, "a spoon has an orientation: {doc}");
+    assert_eq!(candidates[0]["bin"], doc["orientation_bin"]);
+
+    std::fs::remove_file(weights.join("class_calibration.json")).unwrap();
+    let out = affgrasp(&["classify", mesh.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("class_calibration.json"), "{}", stderr(&out));
 
     let out = affgrasp(&["classify", mesh.to_str().unwrap(), "--weights", "/nowhere"]);
     assert_eq!(out.status.code(), Some(1));
@@ -226,7 +240,9 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
-    assert_eq!(d["version"], 5);
+    assert_eq!(d["version"], 6);
+    assert!(d["class_uncertain"].is_boolean() && d["runner_up_class"] != d["class"], "{d}");
+    assert_eq!(d["orientation_candidates"].as_array().map(Vec::len), Some(2), "a mug has an orientation: {d}");
     assert_eq!(d["found"], true);
     let trials = d["physics_trials"].as_array().unwrap();
     assert_eq!(trials.last().unwrap()["held"], true, "simulation in the loop returns a grasp that held: {trials:?}");

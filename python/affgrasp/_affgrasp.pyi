@@ -397,7 +397,8 @@ class Classification:
         """The most probable class."""
     @property
     def class_probabilities(self) -> _F32:
-        """(10,) float32 class probabilities in ``CLASSES`` order."""
+        """(10,) float32 class probabilities in ``CLASSES`` order, calibrated (the weights'
+        ``class_calibration.json``)."""
     @property
     def orientation_bin(self) -> int:
         """The most probable orientation bin, 0..36; bin k covers k·10°."""
@@ -407,6 +408,14 @@ class Classification:
     @property
     def orientation_probabilities(self) -> _F32:
         """(36,) float32 orientation-bin probabilities."""
+    @property
+    def runner_up(self) -> tuple[ObjectClass, float]:
+        """The second most probable class and its probability."""
+    @property
+    def orientation_candidates(self) -> list[tuple[int, float]]:
+        """The orientation with its 180° ambiguity explicit: ``[(bin, p), (bin, p)]``, the bin read
+        and the best bin of the opposite half circle, each with its half's probability; ``[]``
+        for a rotationally symmetric class."""
 
 class _Phase(TypedDict):
     name: str
@@ -769,7 +778,7 @@ def evaluate(
     (aff_cnn.json, co_cnn_full.json, co_cnn_partial.json, co_cnn.json): thresholds chosen on
     training objects, affordance F1 and ROC, class and orientation accuracy on the held-out test
     split, and the real meshes of ``meshes`` (default ``../shared/meshes``; skipped without a manifest.json). ``out`` writes
-    report.json, report.md, the plots and affordance_threshold.json there. Returns report.json as
+    report.json, report.md, the plots, affordance_threshold.json and class_calibration.json there. Returns report.json as
     a dict (its ``summary`` is ``affgrasp eval --json``). Releases the GIL; minutes at the default
     sizes."""
 
@@ -779,7 +788,8 @@ def evaluation_parts(
     """``evaluate``'s per-object work as parts of at most ``part_size`` objects, each
     ``{"phase", "first", "end"}`` (phases: ``thresholds``, ``affordance_full``,
     ``affordance_partial``, ``class_full_on_full``, ``class_full_on_partial``,
-    ``class_partial_on_partial``), for running elsewhere (``affgrasp.ray.evaluate``)."""
+    ``class_partial_on_partial``, ``calibration``, ``shipped_on_full``, ``shipped_on_partial``),
+    for running elsewhere (``affgrasp.ray.evaluate``)."""
 
 def evaluate_part(
     weights: _Path, part: dict[str, Any], *, objects_per_class: int = 1000, affordance_objects_per_class: int = 100

@@ -159,6 +159,11 @@ def test_classify_on_array_mesh_and_file(pipeline, mug, tmp_path):
     assert c.orientation_probabilities.shape == (36,)
     assert int(np.argmax(c.orientation_probabilities)) == c.orientation_bin
     assert c.orientation_deg == 10.0 * c.orientation_bin
+    runner_up, runner_up_p = c.runner_up
+    assert runner_up != c.class_name and runner_up_p <= c.class_probabilities.max()
+    (read, p_read), (opposite, p_opposite) = c.orientation_candidates
+    assert read == c.orientation_bin and abs(p_read + p_opposite - 1) < 1e-4 and p_read >= 0.5
+    assert abs((opposite - read) % 36 - 18) <= 9, "the opposite half circle"
     points, _, _ = affgrasp.sample_surface(v, f, 30000, seed=0)
     on_array = pipeline.classify(points)
     assert on_array.class_name == c.class_name
@@ -253,7 +258,13 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 5 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 6 and doc["task"] == r.task and doc["class"] == r.class_name
+    runner_up, runner_up_p = r.classification.runner_up
+    assert doc["runner_up_class"] == runner_up and plain_floats(doc["runner_up_probability"]) == plain_floats(runner_up_p)
+    assert doc["class_uncertain"] == (doc["class_probability"] < 0.8)
+    assert [(c["bin"], plain_floats(c["probability"])) for c in doc["orientation_candidates"]] == [
+        (b, plain_floats(p)) for b, p in r.classification.orientation_candidates
+    ]
     assert doc["approach_tilt_deg"] == r.approach_tilt_deg
     arm = doc["arm"]
     assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose

@@ -55,6 +55,7 @@ const COLUMNS: &[(&str, Kind, bool)] = &[
     ("class_correct", Kind::Bool, true),
     ("class", Kind::Text, true),
     ("class_probability", Kind::Float, true),
+    ("class_uncertain", Kind::Bool, true),
     ("p_bottle", Kind::Float, true),
     ("p_can", Kind::Float, true),
     ("p_hammer", Kind::Float, true),

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// Version of [`BatchRow`]'s columns (bumped on any change of their names or meaning; a rerun
 /// does not reuse rows of another version).
-pub const BATCH_ROW_VERSION: u32 = 1;
+pub const BATCH_ROW_VERSION: u32 = 2;
 
 /// What identifies a row: the object file, the task, the seed.
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -38,9 +38,12 @@ pub struct BatchRow {
     pub class_correct: Option<bool>,
     /// The CO-CNN's class (`null` when the pipeline failed before reading it).
     pub class: Option<ObjectClass>,
-    /// Its probability.
+    /// Its calibrated probability.
     pub class_probability: Option<f64>,
-    /// The CO-CNN's probability of `bottle` (the ten sum to 1).
+    /// The probability is below the pipeline's uncertainty threshold
+    /// ([`affgrasp_pipeline::GraspReport::class_uncertain`]).
+    pub class_uncertain: Option<bool>,
+    /// The CO-CNN's calibrated probability of `bottle` (the ten sum to 1).
     pub p_bottle: Option<f64>,
     /// See `p_bottle`.
     pub p_can: Option<f64>,
@@ -202,6 +205,7 @@ impl BatchRow {
             class_correct,
             class: Some(report.class),
             class_probability: Some(f64::from(report.class_probability)),
+            class_uncertain: Some(report.class_uncertain),
             p_bottle: p(ObjectClass::Bottle),
             p_can: p(ObjectClass::Can),
             p_hammer: p(ObjectClass::Hammer),
@@ -290,6 +294,7 @@ impl BatchRow {
             class_correct: None,
             class: None,
             class_probability: None,
+            class_uncertain: None,
             p_bottle: None,
             p_can: None,
             p_hammer: None,

@@ -61,6 +61,28 @@ pub fn dataset_specs(plan: &DatasetPlan) -> Vec<SampleSpec> {
     out
 }
 
+/// The first instance seed of the calibration split. Training and test use instances
+/// `0..objects_per_class` (1000 for the shipped weights), so instances from a million on are
+/// neither.
+pub const CALIBRATION_FIRST_INSTANCE: u64 = 1_000_000;
+
+/// The calibration split: `objects_per_class` instances of every class from
+/// [`CALIBRATION_FIRST_INSTANCE`] on, never trained or tested on, each at a drawn orientation and
+/// seen fully or (`partial`) from a drawn viewpoint. `affgrasp eval` fits the class temperature
+/// on it.
+pub fn calibration_specs(objects_per_class: u64, partial: bool) -> Vec<SampleSpec> {
+    let mut out = Vec::new();
+    for class in ObjectClass::ALL {
+        for seed in CALIBRATION_FIRST_INSTANCE..CALIBRATION_FIRST_INSTANCE + objects_per_class {
+            let h = mix(seed ^ mix(class.index() as u64 + 211) ^ mix(u64::from(partial) + 13));
+            let ort = OrientationBin::new((h % OrientationBin::COUNT as u64) as u32).expect("in range");
+            let view = if partial { View::Partial { view_seed: mix(h) } } else { View::Full };
+            out.push(SampleSpec { class, instance: seed, orientation: ort, view });
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -74,6 +96,16 @@ mod tests {
             assert!((650..=750).contains(&train.len()), "{class}: {} train", train.len());
             assert!(train.iter().all(|s| !test.contains(s)));
         }
+    }
+
+    #[test]
+    fn the_calibration_split_shares_no_instance_with_training_or_test() {
+        let full = calibration_specs(5, false);
+        let partial = calibration_specs(5, true);
+        assert_eq!((full.len(), partial.len()), (50, 50));
+        assert!(full.iter().chain(&partial).all(|s| s.instance >= CALIBRATION_FIRST_INSTANCE));
+        assert!(full.iter().all(|s| s.view == View::Full) && partial.iter().all(|s| matches!(s.view, View::Partial { .. })));
+        assert!(full.iter().map(|s| s.orientation).collect::<std::collections::HashSet<_>>().len() > 5, "orientations are drawn");
     }
 
     #[test]

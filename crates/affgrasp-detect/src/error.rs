@@ -14,6 +14,9 @@ pub enum DetectError {
         /// What about the model does not fit.
         reason: String,
     },
+    /// A class calibration outside its range.
+    #[error("{0}")]
+    Calibration(String),
     /// The network returned a probability vector that is not finite.
     #[error("the {head} head returned a non-finite probability")]
     NonFinite {

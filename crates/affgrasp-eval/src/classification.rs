@@ -58,6 +58,9 @@ pub struct Prediction {
     pub predicted_class: ObjectClass,
     /// The CO-CNN's orientation bin.
     pub predicted_orientation: OrientationBin,
+    /// The CO-CNN's class probabilities as read, uncalibrated, in [`ObjectClass::ALL`] order
+    /// (what the class temperature is fitted and scored on: [`crate::calibration`]).
+    pub class_probabilities: [f32; 10],
 }
 
 /// The predictions of a set of samples, read both ways (same order).
@@ -82,6 +85,7 @@ pub fn predict(model: &CnnModel, specs: &[SampleSpec], params: &SampleParams, pr
                 orientation: spec.orientation,
                 predicted_class: c.class,
                 predicted_orientation: c.orientation,
+                class_probabilities: c.class_probabilities.as_slice().try_into().expect("a CO-CNN has ten classes (checked by classify)"),
             };
             progress.advance(1);
             Ok((prediction(&r.quarter_turns), prediction(&r.single_pass)))

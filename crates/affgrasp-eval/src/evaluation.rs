@@ -4,6 +4,7 @@
 //! threshold file.
 
 use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
+use crate::calibration::{compare, fit_temperature, CalibrationReport};
 use crate::classification::{report, ClassificationReport};
 use crate::evaluation_parts::{merge_parts, run_evaluation_part, EvalPart, EvalPartResult, EvalPhase};
 use crate::metrics::{ClassScores, Confusion};
@@ -14,14 +15,15 @@ use crate::{EvalError, Progress, Report};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::SampleParams;
+use affgrasp_dataset::CALIBRATION_FIRST_INSTANCE;
 use affgrasp_pipeline::sorted_json;
-use affgrasp_pipeline::{TaskThresholds, ThresholdFile, THRESHOLD_FILE};
+use affgrasp_pipeline::{ClassCalibrationFile, PipelineConfig, TaskThresholds, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Version of [`EvalSummary`] (bumped on any change of its keys or their meaning).
-pub const EVAL_REPORT_VERSION: u32 = 1;
+pub const EVAL_REPORT_VERSION: u32 = 2;
 
 /// What to evaluate.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,6 +34,14 @@ pub struct EvalConfig {
     pub affordance_objects_per_class: u64,
     /// Real meshes with a `manifest.json` (skipped when it has none).
     pub meshes: PathBuf,
+}
+
+impl EvalConfig {
+    /// Instances per class of the calibration split, each seen fully and partially: a fifth of
+    /// [`Self::objects_per_class`], at least 1 (200 for the published report: 4000 readings).
+    pub fn calibration_objects_per_class(&self) -> u64 {
+        (self.objects_per_class / 5).max(1)
+    }
 }
 
 impl Default for EvalConfig {
@@ -132,6 +142,17 @@ pub struct EvalSummary {
     pub orientation_accuracy_partial_single_pass: f64,
     /// [`Self::orientation_accuracy_full_on_partial`], one pass.
     pub orientation_accuracy_full_on_partial_single_pass: f64,
+    /// The shipped CO-CNN's class temperature T, fitted on the calibration split
+    /// ([`CLASS_CALIBRATION_FILE`]).
+    pub class_temperature: f64,
+    /// The shipped CO-CNN's expected calibration error on full views of the test split, as read.
+    pub class_ece_full_raw: f64,
+    /// The same after temperature scaling.
+    pub class_ece_full_calibrated: f64,
+    /// The shipped CO-CNN's expected calibration error on partial views of the test split, as read.
+    pub class_ece_partial_raw: f64,
+    /// The same after temperature scaling.
+    pub class_ece_partial_calibrated: f64,
 }
 
 /// Affordance detection in full (`report.json`'s `affordance`).
@@ -187,6 +208,8 @@ pub struct EvalSettings {
     pub affordance_objects_per_class: u64,
     /// Surface samples per object.
     pub surface_points: usize,
+    /// [`EvalConfig::calibration_objects_per_class`].
+    pub calibration_objects_per_class: u64,
 }
 
 /// Everything the evaluation measured (`report.json`).
@@ -202,6 +225,8 @@ pub struct EvalReport {
     pub classification: Vec<ClassificationRow>,
     /// The same with one forward pass.
     pub classification_single_pass: Vec<ClassificationRow>,
+    /// The shipped CO-CNN's class calibration.
+    pub class_calibration: CalibrationReport,
     /// How it was sized.
     pub settings: EvalSettings,
     /// The single ε, unrounded (for the plots).
@@ -268,6 +293,15 @@ pub fn assemble_evaluation(
     } else {
         Vec::new()
     };
+    let uncertain_below = f64::from(PipelineConfig::default().uncertain_class_below);
+    let temperature = fit_temperature(&merged.calibration.quarter_turns);
+    let class_calibration = CalibrationReport {
+        temperature: temperature.temperature(),
+        calibration_split: compare(&merged.calibration.quarter_turns, temperature, uncertain_below),
+        test_full: compare(&merged.shipped_full.quarter_turns, temperature, uncertain_below),
+        test_partial: compare(&merged.shipped_partial.quarter_turns, temperature, uncertain_below),
+        uncertain_below,
+    };
     let accuracy = |r: &[ClassificationRow], row: usize| (r[row].report.class.accuracy, r[row].report.orientation.accuracy);
     let summary = EvalSummary {
         version: EVAL_REPORT_VERSION,
@@ -299,6 +333,11 @@ pub fn assemble_evaluation(
         orientation_accuracy_full_single_pass: accuracy(&single_pass, 0).1,
         orientation_accuracy_partial_single_pass: accuracy(&single_pass, 2).1,
         orientation_accuracy_full_on_partial_single_pass: accuracy(&single_pass, 1).1,
+        class_temperature: class_calibration.temperature,
+        class_ece_full_raw: class_calibration.test_full.raw.ece,
+        class_ece_full_calibrated: class_calibration.test_full.calibrated.ece,
+        class_ece_partial_raw: class_calibration.test_partial.raw.ece,
+        class_ece_partial_calibrated: class_calibration.test_partial.calibrated.ece,
     };
     Ok(EvalReport {
         summary,
@@ -311,10 +350,12 @@ pub fn assemble_evaluation(
         windows,
         classification: rows,
         classification_single_pass: single_pass,
+        class_calibration,
         settings: EvalSettings {
             objects_per_class: config.objects_per_class,
             affordance_objects_per_class: n_aff,
             surface_points: params.surface_points,
+            calibration_objects_per_class: config.calibration_objects_per_class(),
         },
         single_epsilon,
         task_epsilons: thresholds,
@@ -339,6 +380,22 @@ impl EvalReport {
     }
 }
 
+impl EvalReport {
+    /// The class temperature to ship next to the weights ([`CLASS_CALIBRATION_FILE`]); `command`
+    /// is how the evaluation was run.
+    pub fn class_calibration_file(&self, command: String) -> ClassCalibrationFile {
+        ClassCalibrationFile {
+            temperature: self.class_calibration.temperature,
+            chosen_by: format!(
+                "the T minimising the shipped CO-CNN's negative log-likelihood on the calibration split ({} instances per class \
+                 from {CALIBRATION_FIRST_INSTANCE} on, never trained or tested on, each seen fully and partially; affgrasp eval)",
+                self.settings.calibration_objects_per_class
+            ),
+            command,
+        }
+    }
+}
+
 impl Report for EvalReport {
     fn summary_json(&self) -> String {
         sorted_json(&self.summary, false)
@@ -348,8 +405,8 @@ impl Report for EvalReport {
         crate::evaluation_markdown::markdown(self)
     }
 
-    /// `report.json`, `report.md` with its PNG plots, and [`THRESHOLD_FILE`] (copy it into the
-    /// weights folder to ship the thresholds; docs/training.md).
+    /// `report.json`, `report.md` with its PNG plots, [`THRESHOLD_FILE`] and
+    /// [`CLASS_CALIBRATION_FILE`] (copy them into the weights folder to ship them; docs/training.md).
     fn write(&self, dir: &Path) -> Result<(), EvalError> {
         create_dir(dir)?;
         let write = |name: &str, text: String| write_file(dir, name, text);
@@ -358,8 +415,10 @@ impl Report for EvalReport {
             "cargo run --release -- eval --objects-per-class {} --affordance-objects-per-class {}",
             self.settings.objects_per_class, self.settings.affordance_objects_per_class
         );
-        let threshold = serde_json::to_string_pretty(&self.threshold_file(command)?).expect("plain data serialises");
+        let threshold = serde_json::to_string_pretty(&self.threshold_file(command.clone())?).expect("plain data serialises");
         write(THRESHOLD_FILE, threshold + "\n")?;
+        let calibration = serde_json::to_string_pretty(&self.class_calibration_file(command)).expect("plain data serialises");
+        write(CLASS_CALIBRATION_FILE, calibration + "\n")?;
         let plots = write_report_plots(
             dir,
             &ReportPlots {

@@ -2,6 +2,7 @@
 //! [`EvalReport`].
 
 use crate::affordance::AffordanceReport;
+use crate::calibration::{CalibrationReport, ECE_BINS};
 use crate::evaluation::{EvalReport, WindowSection};
 use crate::plots::PlotFile;
 use affgrasp_core::Task;
@@ -114,6 +115,7 @@ pub(crate) fn markdown(report: &EvalReport) -> String {
             f3(Some(row.report.orientation_error_deg_mean)),
         );
     }
+    md += &calibration_markdown(&report.class_calibration);
     md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 |\n|---|---|---|---|---|\n";
     for m in &s.real_meshes {
         md += &format!(
@@ -123,6 +125,34 @@ pub(crate) fn markdown(report: &EvalReport) -> String {
             m.predicted_class,
             f3(m.orientation_error_deg),
             f3(Some(m.affordance_f1))
+        );
+    }
+    md
+}
+
+/// The shipped CO-CNN's class calibration: T, and each set's scores before and after it.
+fn calibration_markdown(c: &CalibrationReport) -> String {
+    let mut md = format!(
+        "\n## Class calibration (the shipped CO-CNN)\n\nTemperature T = {:.3}, fitted on the calibration split (instances never trained or tested on). \
+         ECE: expected calibration error over {ECE_BINS} confidence bins. A class read below p = {:.2} (calibrated) is reported as uncertain.\n\n\
+         | set | samples | accuracy | mean p, raw | mean p, calibrated | ECE raw | ECE calibrated | uncertain | accuracy when sure | accuracy when uncertain |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
+        c.temperature, c.uncertain_below
+    );
+    for (name, set) in
+        [("calibration split", &c.calibration_split), ("test, full views", &c.test_full), ("test, partial views", &c.test_partial)]
+    {
+        md += &format!(
+            "| {name} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            set.raw.samples,
+            f3(Some(set.raw.accuracy)),
+            f3(Some(set.raw.mean_confidence)),
+            f3(Some(set.calibrated.mean_confidence)),
+            f3(Some(set.raw.ece)),
+            f3(Some(set.calibrated.ece)),
+            f3(Some(set.calibrated.uncertain_share)),
+            f3(set.calibrated.accuracy_when_sure),
+            f3(set.calibrated.accuracy_when_uncertain),
         );
     }
     md

@@ -7,7 +7,7 @@
 use crate::affordance::{count_affordances, DetectionCounts};
 use crate::classification::{predict, Predictions};
 use crate::{EvalConfig, EvalError, EvalModels, Progress};
-use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, SampleSpec, Split};
+use affgrasp_dataset::{calibration_specs, dataset_specs, DatasetPlan, SampleParams, SampleSpec, Split};
 use serde::{Deserialize, Serialize};
 
 /// One phase of the evaluation: a set of generated objects and what is measured on them.
@@ -26,18 +26,33 @@ pub enum EvalPhase {
     ClassFullOnPartial,
     /// The partial-view CO-CNN on partial views.
     ClassPartialOnPartial,
+    /// The shipped CO-CNN (`co_cnn.json`) on the calibration split, full and partial views:
+    /// where the class temperature is fitted.
+    Calibration,
+    /// The shipped CO-CNN on full views of the test split (its calibration scored).
+    ShippedOnFull,
+    /// The shipped CO-CNN on partial views of the test split.
+    ShippedOnPartial,
 }
 
 impl EvalPhase {
     /// Every phase, in the order the evaluation runs them.
-    pub const ALL: [EvalPhase; 6] = [
+    pub const ALL: [EvalPhase; 9] = [
         EvalPhase::Thresholds,
         EvalPhase::AffordanceFull,
         EvalPhase::AffordancePartial,
         EvalPhase::ClassFullOnFull,
         EvalPhase::ClassFullOnPartial,
         EvalPhase::ClassPartialOnPartial,
+        EvalPhase::Calibration,
+        EvalPhase::ShippedOnFull,
+        EvalPhase::ShippedOnPartial,
     ];
+
+    /// Whether the phase measures class and orientation (its parts carry predictions).
+    fn classifies(self) -> bool {
+        !matches!(self, EvalPhase::Thresholds | EvalPhase::AffordanceFull | EvalPhase::AffordancePartial)
+    }
 
     /// The name progress is reported under.
     pub fn name(self) -> &'static str {
@@ -48,17 +63,27 @@ impl EvalPhase {
             EvalPhase::ClassFullOnFull => "class full/full",
             EvalPhase::ClassFullOnPartial => "class full/partial",
             EvalPhase::ClassPartialOnPartial => "class partial/partial",
+            EvalPhase::Calibration => "class calibration",
+            EvalPhase::ShippedOnFull => "shipped class full",
+            EvalPhase::ShippedOnPartial => "shipped class part.",
         }
     }
 
     /// The phase's objects, in order.
     pub(crate) fn specs(self, config: &EvalConfig) -> Vec<SampleSpec> {
+        if self == EvalPhase::Calibration {
+            let n = config.calibration_objects_per_class();
+            return [calibration_specs(n, false), calibration_specs(n, true)].concat();
+        }
         let (n, split, partial) = match self {
             EvalPhase::Thresholds => (config.affordance_objects_per_class, Split::Train, false),
             EvalPhase::AffordanceFull => (config.affordance_objects_per_class, Split::Test, false),
             EvalPhase::AffordancePartial => (config.affordance_objects_per_class, Split::Test, true),
-            EvalPhase::ClassFullOnFull => (config.objects_per_class, Split::Test, false),
-            EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial => (config.objects_per_class, Split::Test, true),
+            EvalPhase::ClassFullOnFull | EvalPhase::ShippedOnFull => (config.objects_per_class, Split::Test, false),
+            EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial | EvalPhase::ShippedOnPartial => {
+                (config.objects_per_class, Split::Test, true)
+            }
+            EvalPhase::Calibration => unreachable!("returned above"),
         };
         dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 })
     }
@@ -117,6 +142,9 @@ pub fn run_evaluation_part(
             EvalPartResult::Predictions(predict(&models.co_full, specs, &params, progress)?)
         }
         EvalPhase::ClassPartialOnPartial => EvalPartResult::Predictions(predict(&models.co_partial, specs, &params, progress)?),
+        EvalPhase::Calibration | EvalPhase::ShippedOnFull | EvalPhase::ShippedOnPartial => {
+            EvalPartResult::Predictions(predict(&models.co, specs, &params, progress)?)
+        }
     })
 }
 
@@ -126,17 +154,21 @@ pub fn run_evaluation_part(
 pub(crate) fn merge_parts(config: &EvalConfig, parts: &[(EvalPart, EvalPartResult)]) -> Result<MergedPhases, EvalError> {
     let mut sorted: Vec<&(EvalPart, EvalPartResult)> = parts.iter().collect();
     sorted.sort_by_key(|(part, _)| *part);
+    let none = || Predictions { quarter_turns: Vec::new(), single_pass: Vec::new() };
     let mut merged = MergedPhases {
         thresholds: DetectionCounts::empty(),
         full: DetectionCounts::empty(),
         partial: DetectionCounts::empty(),
         classes: Vec::new(),
+        calibration: none(),
+        shipped_full: none(),
+        shipped_partial: none(),
     };
     for phase in EvalPhase::ALL {
         let n = phase.specs(config).len();
         let mut next = 0;
         let mut counts: Option<DetectionCounts> = None;
-        let mut predictions = Predictions { quarter_turns: Vec::new(), single_pass: Vec::new() };
+        let mut predictions = none();
         for (part, result) in sorted.iter().filter(|(p, _)| p.phase == phase) {
             if part.first != next || part.end <= part.first {
                 return Err(EvalError::Settings(format!(
@@ -145,17 +177,14 @@ pub(crate) fn merge_parts(config: &EvalConfig, parts: &[(EvalPart, EvalPartResul
                 )));
             }
             next = part.end;
-            match (result, phase) {
-                (EvalPartResult::Counts(c), EvalPhase::Thresholds | EvalPhase::AffordanceFull | EvalPhase::AffordancePartial) => {
+            match result {
+                EvalPartResult::Counts(c) if !phase.classifies() => {
                     counts = Some(match counts {
                         Some(total) => total.merged(c),
                         None => (**c).clone(),
                     })
                 }
-                (
-                    EvalPartResult::Predictions(p),
-                    EvalPhase::ClassFullOnFull | EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial,
-                ) => {
+                EvalPartResult::Predictions(p) if phase.classifies() => {
                     predictions.quarter_turns.extend_from_slice(&p.quarter_turns);
                     predictions.single_pass.extend_from_slice(&p.single_pass);
                 }
@@ -170,7 +199,12 @@ pub(crate) fn merge_parts(config: &EvalConfig, parts: &[(EvalPart, EvalPartResul
             EvalPhase::Thresholds => merged.thresholds = counts,
             EvalPhase::AffordanceFull => merged.full = counts,
             EvalPhase::AffordancePartial => merged.partial = counts,
-            _ => merged.classes.push(predictions),
+            EvalPhase::ClassFullOnFull | EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial => {
+                merged.classes.push(predictions)
+            }
+            EvalPhase::Calibration => merged.calibration = predictions,
+            EvalPhase::ShippedOnFull => merged.shipped_full = predictions,
+            EvalPhase::ShippedOnPartial => merged.shipped_partial = predictions,
         }
     }
     Ok(merged)
@@ -182,6 +216,12 @@ pub(crate) struct MergedPhases {
     pub thresholds: DetectionCounts,
     pub full: DetectionCounts,
     pub partial: DetectionCounts,
-    /// The three class phases in [`EvalPhase::ALL`] order.
+    /// The three class phases of Figs. 17–18 in [`EvalPhase::ALL`] order.
     pub classes: Vec<Predictions>,
+    /// The shipped CO-CNN on the calibration split.
+    pub calibration: Predictions,
+    /// The shipped CO-CNN on full views of the test split.
+    pub shipped_full: Predictions,
+    /// The same on partial views.
+    pub shipped_partial: Predictions,
 }

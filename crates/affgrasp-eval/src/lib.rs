@@ -26,6 +26,7 @@ mod bench_noise;
 mod bench_noise_markdown;
 mod bench_planner;
 mod bench_scene;
+pub mod calibration;
 pub mod classification;
 mod error;
 mod evaluation;

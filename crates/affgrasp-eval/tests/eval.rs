@@ -143,9 +143,27 @@ fn true_votes_cast_the_majority_label_with_probability_one() {
 fn symmetric_classes_are_left_out_of_orientation() {
     let bin = |b| OrientationBin::new(b).unwrap();
     let preds = [
-        Prediction { class: ObjectClass::Can, orientation: bin(0), predicted_class: ObjectClass::Can, predicted_orientation: bin(18) },
-        Prediction { class: ObjectClass::Mug, orientation: bin(35), predicted_class: ObjectClass::Mug, predicted_orientation: bin(0) },
-        Prediction { class: ObjectClass::Mug, orientation: bin(4), predicted_class: ObjectClass::Pan, predicted_orientation: bin(4) },
+        Prediction {
+            class: ObjectClass::Can,
+            orientation: bin(0),
+            predicted_class: ObjectClass::Can,
+            predicted_orientation: bin(18),
+            class_probabilities: [0.1; 10],
+        },
+        Prediction {
+            class: ObjectClass::Mug,
+            orientation: bin(35),
+            predicted_class: ObjectClass::Mug,
+            predicted_orientation: bin(0),
+            class_probabilities: [0.1; 10],
+        },
+        Prediction {
+            class: ObjectClass::Mug,
+            orientation: bin(4),
+            predicted_class: ObjectClass::Pan,
+            predicted_orientation: bin(4),
+            class_probabilities: [0.1; 10],
+        },
     ];
     let r = report(&preds);
     assert!((r.class.accuracy - 2.0 / 3.0).abs() < 1e-12);

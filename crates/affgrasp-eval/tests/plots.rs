@@ -272,8 +272,20 @@ fn the_report_plots_are_all_written() {
     let empty = AffordanceCounts::default().report(&[0.5; 5]).unwrap();
     let bin = |b| OrientationBin::new(b).unwrap();
     let preds = [
-        Prediction { class: ObjectClass::Mug, orientation: bin(3), predicted_class: ObjectClass::Mug, predicted_orientation: bin(3) },
-        Prediction { class: ObjectClass::Knife, orientation: bin(20), predicted_class: ObjectClass::Pen, predicted_orientation: bin(21) },
+        Prediction {
+            class: ObjectClass::Mug,
+            orientation: bin(3),
+            predicted_class: ObjectClass::Mug,
+            predicted_orientation: bin(3),
+            class_probabilities: [0.1; 10],
+        },
+        Prediction {
+            class: ObjectClass::Knife,
+            orientation: bin(20),
+            predicted_class: ObjectClass::Pen,
+            predicted_orientation: bin(21),
+            class_probabilities: [0.1; 10],
+        },
     ];
     let row = |train, test, report| ClassificationRow { train, test, report };
     let rows = vec![row("full", "full", report(&preds)), row("full", "partial", report(&preds[..1]))];

@@ -1,7 +1,9 @@
-//! The pipeline's parameters, and the affordance thresholds that ship with the weights.
+//! The pipeline's parameters, and the affordance thresholds and class calibration that ship with
+//! the weights.
 
 use crate::{PipelineError, TaskThresholds};
 use affgrasp_constraints::ApproachConstraint;
+use affgrasp_detect::ClassCalibration;
 use affgrasp_motion::MotionParams;
 use affgrasp_planner::PlannerParams;
 use affgrasp_sim::SettleParams;
@@ -36,12 +38,57 @@ impl ThresholdFile {
     }
 }
 
+/// The file next to the weights that holds the CO-CNN's class temperature fitted by `affgrasp eval`.
+pub const CLASS_CALIBRATION_FILE: &str = "class_calibration.json";
+
+/// [`CLASS_CALIBRATION_FILE`]: the temperature T of the class probabilities
+/// ([`ClassCalibration`]), how it was fitted and what it measured.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClassCalibrationFile {
+    /// T: the class log-probabilities are divided by it.
+    pub temperature: f64,
+    /// How it was fitted, e.g. "the negative log-likelihood on the calibration split".
+    pub chosen_by: String,
+    /// The command that fitted it.
+    pub command: String,
+}
+
+impl ClassCalibrationFile {
+    /// Reads and checks `path`.
+    pub fn read(path: &Path) -> Result<Self, PipelineError> {
+        let text = std::fs::read_to_string(path).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })?;
+        Self::from_json(&text, path)
+    }
+
+    /// Parses and checks the file's text; `path` names it in error messages.
+    pub fn from_json(text: &str, path: &Path) -> Result<Self, PipelineError> {
+        let bad = |reason: String| PipelineError::File { path: path.to_path_buf(), reason };
+        let file: Self = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+        file.calibration().map_err(|e| bad(e.to_string()))?;
+        Ok(file)
+    }
+
+    /// The calibration it holds.
+    pub fn calibration(&self) -> Result<ClassCalibration, affgrasp_detect::DetectError> {
+        ClassCalibration::new(self.temperature)
+    }
+}
+
 /// Everything that tunes a [`crate::Pipeline`] run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PipelineConfig {
     /// ε per task (see [`ThresholdFile`]); [`crate::Pipeline::load`] reads them from the
     /// weights folder.
     pub affordance_thresholds: TaskThresholds,
+    /// Temperature scaling of the CO-CNN's class probabilities (see [`ClassCalibrationFile`]);
+    /// [`crate::Pipeline::load`] reads it from the weights folder. The class read never changes
+    /// with it, only its probability.
+    pub class_calibration: ClassCalibration,
+    /// A class read with a calibrated probability below this is reported as uncertain, with the
+    /// runner-up named ([`crate::GraspReport::class_uncertain`]). 0.8: below it the reading is
+    /// wrong more than one time in five, which a robot user should be told before the arm moves.
+    pub uncertain_class_below: f32,
     /// Points of the observation handed to the planner (an even subsample of the observed
     /// cloud): the planner's contact candidates. 1024, as in the planner benchmark.
     pub planner_points: usize,
@@ -84,6 +131,8 @@ impl Default for PipelineConfig {
     fn default() -> Self {
         PipelineConfig {
             affordance_thresholds: TaskThresholds::uniform(0.5).expect("0.5 lies in [0, 1)"),
+            class_calibration: ClassCalibration::IDENTITY,
+            uncertain_class_below: 0.8,
             planner_points: 1024,
             approach_tolerance_deg: ApproachConstraint::DEFAULT_TOLERANCE_DEG,
             planner: PlannerParams::default(),
@@ -104,6 +153,9 @@ impl PipelineConfig {
         let bad = |name, reason: String| Err(PipelineError::InvalidInput { name, reason });
         if self.planner_points < 3 {
             return bad("planner_points", format!("the three fingertips need at least 3, got {}", self.planner_points));
+        }
+        if !(0.0..=1.0).contains(&self.uncertain_class_below) {
+            return bad("uncertain_class_below", format!("a probability, must lie in [0, 1], got {}", self.uncertain_class_below));
         }
         if !(self.approach_tolerance_deg.is_finite() && self.approach_tolerance_deg > 0.0 && self.approach_tolerance_deg <= 180.0) {
             return bad("approach_tolerance_deg", format!("must lie in (0, 180], got {}", self.approach_tolerance_deg));

@@ -25,15 +25,15 @@ pub use cloud_cleaning::{
     SMOOTH_MAX_NEIGHBOURS, SMOOTH_RADIUS_SIGMAS,
 };
 pub use completion::{Completion, REVOLVED_COPIES};
-pub use config::{PipelineConfig, ThresholdFile, THRESHOLD_FILE};
+pub use config::{ClassCalibrationFile, PipelineConfig, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE};
 pub use error::PipelineError;
 pub use log::{log_run, settle_start_ns};
 pub use normals::estimate_normals;
 pub use observation::{CollisionSource, Observation, View};
 pub use pipeline::{Detection, GraspRun, PhysicsTrial, Pipeline, StageTimings, OBJECT_SIZE_RANGE_M};
 pub use report::{
-    sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, PathPointReport, PlacementReport,
-    ReportTimings, SettleSummary, GRASP_REPORT_VERSION,
+    sorted_json, ArmReport, ContactReport, GraspPose, GraspReport, GraspRequest, LoadReport, OrientationCandidateReport, PathPointReport,
+    PlacementReport, ReportTimings, SettleSummary, GRASP_REPORT_VERSION,
 };
 pub use scene_observation::{SceneCloud, SceneFile, SceneReport};
 pub use shell::voxel_shell;

@@ -2,7 +2,9 @@
 
 use crate::motion::{arm_scene, motion_to, table_grasp};
 use crate::threshold::{avoid_threshold, AvoidFractions};
-use crate::{CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, THRESHOLD_FILE};
+use crate::{
+    ClassCalibrationFile, CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE,
+};
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::{Cancel, Task};
@@ -80,8 +82,11 @@ pub struct GraspRun {
     pub epsilon: f32,
     /// Algorithm 1, lines 1–8.
     pub detection: Detection,
-    /// The CO-CNN's class and orientation.
+    /// The CO-CNN's class and orientation, the class probabilities calibrated.
     pub classification: Classification,
+    /// Whether the class's calibrated probability is below
+    /// [`PipelineConfig::uncertain_class_below`]: the run planned for a class it is not sure of.
+    pub class_uncertain: bool,
     /// Indices into the observed cloud of the points handed to the planner.
     pub planner_points: Vec<usize>,
     /// A_t per planner point.
@@ -197,7 +202,8 @@ impl GraspRun {
 }
 
 impl Pipeline {
-    /// Loads `aff_cnn.json`, `co_cnn.json` and [`THRESHOLD_FILE`] from `weights_dir`, and the
+    /// Loads `aff_cnn.json`, `co_cnn.json`, [`THRESHOLD_FILE`] and [`CLASS_CALIBRATION_FILE`] from
+    /// `weights_dir`, and the
     /// bundled robot.
     pub fn load(weights_dir: &Path) -> Result<Self, PipelineError> {
         let model = |name: &str| {
@@ -205,7 +211,12 @@ impl Pipeline {
             CnnModel::load(&path).map_err(|source| PipelineError::Model { path, source })
         };
         let threshold = ThresholdFile::read(&weights_dir.join(THRESHOLD_FILE))?;
-        let config = PipelineConfig { affordance_thresholds: threshold.epsilon, ..PipelineConfig::default() };
+        let calibration = ClassCalibrationFile::read(&weights_dir.join(CLASS_CALIBRATION_FILE))?;
+        let config = PipelineConfig {
+            affordance_thresholds: threshold.epsilon,
+            class_calibration: calibration.calibration()?,
+            ..PipelineConfig::default()
+        };
         Self::new(model("aff_cnn.json")?, model("co_cnn.json")?, config)
     }
 
@@ -268,9 +279,14 @@ impl Pipeline {
     }
 
     /// The CO-CNN's class and z-orientation of `cloud` (Algorithm 1, lines 12–13), read in four
-    /// quarter turns of the grid ([`affgrasp_detect::classify`]).
+    /// quarter turns of the grid ([`affgrasp_detect::classify`]), the class probabilities
+    /// calibrated ([`PipelineConfig::class_calibration`]).
     pub fn classify(&self, cloud: &PointCloud) -> Result<Classification, PipelineError> {
-        Ok(classify(&self.co, &self.voxelize(cloud)?.grid)?)
+        self.classify_grid(&self.voxelize(cloud)?.grid)
+    }
+
+    fn classify_grid(&self, grid: &affgrasp_voxel::VoxelGrid) -> Result<Classification, PipelineError> {
+        Ok(self.config.class_calibration.calibrate(classify(&self.co, grid)?))
     }
 
     /// [`Self::plan`] with the physics check in the loop: the hand comes in from the pre-grasp,
@@ -317,7 +333,7 @@ impl Pipeline {
         // A completed view is read where the camera saw it: the CO-CNN was trained on single views.
         let classification = match &observation.seen_cloud {
             Some(seen) => self.classify(seen)?,
-            None => classify(&self.co, &detection.voxels.grid)?,
+            None => self.classify_grid(&detection.voxels.grid)?,
         };
         timings.classify_s = clock.elapsed().as_secs_f64();
 
@@ -340,6 +356,7 @@ impl Pipeline {
             task,
             epsilon,
             detection,
+            class_uncertain: classification.class_probabilities[class.index()] < self.config.uncertain_class_below,
             classification,
             planner_points,
             affords,

@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 5;
+pub const GRASP_REPORT_VERSION: u32 = 6;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -61,12 +61,23 @@ pub struct GraspReport {
     pub reason: String,
     /// The CO-CNN's class.
     pub class: ObjectClass,
-    /// Its probability.
+    /// Its calibrated probability ([`crate::PipelineConfig::class_calibration`]).
     pub class_probability: f32,
+    /// The class's probability is below [`crate::PipelineConfig::uncertain_class_below`]: the
+    /// grasp was planned for a class the CO-CNN is not sure of (see [`Self::runner_up_class`]).
+    pub class_uncertain: bool,
+    /// The second most probable class.
+    pub runner_up_class: ObjectClass,
+    /// Its calibrated probability.
+    pub runner_up_probability: f32,
     /// The CO-CNN's orientation bin about z (0..36).
     pub orientation_bin: usize,
     /// The bin's angle (degrees).
     pub orientation_deg: f64,
+    /// The orientation with its 180° ambiguity made explicit: the bin read and the best bin of the
+    /// opposite half circle, each with its half's probability (empty for a rotationally symmetric
+    /// class).
+    pub orientation_candidates: Vec<OrientationCandidateReport>,
     /// The affordance threshold ε used for A_t ([`GraspRun::epsilon`]).
     pub affordance_threshold: f32,
     /// Planner points that afford the task (A_t).
@@ -105,6 +116,17 @@ pub struct GraspReport {
     pub log: Option<PathBuf>,
     /// Seconds per stage.
     pub timings_s: ReportTimings,
+}
+
+/// One reading of the z-orientation ([`affgrasp_detect::OrientationCandidate`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OrientationCandidateReport {
+    /// The bin (0..36).
+    pub bin: usize,
+    /// Its angle (degrees).
+    pub deg: f64,
+    /// The probability of the half circle it stands for.
+    pub probability: f32,
 }
 
 /// g = (φ, T) with its contacts, in the object frame.
@@ -269,8 +291,17 @@ impl GraspReport {
             reason: run.reason(),
             class: c.class,
             class_probability: c.class_probabilities[c.class.index()],
+            class_uncertain: run.class_uncertain,
+            runner_up_class: c.runner_up().0,
+            runner_up_probability: c.runner_up().1,
             orientation_bin: c.orientation.index(),
             orientation_deg: c.orientation.index() as f64 * 10.0,
+            orientation_candidates: c
+                .orientation_candidates()
+                .into_iter()
+                .flatten()
+                .map(|o| OrientationCandidateReport { bin: o.bin.index(), deg: o.bin.index() as f64 * 10.0, probability: o.probability })
+                .collect(),
             affordance_threshold: run.epsilon,
             afforded_points: run.affords.iter().filter(|&&x| x).count(),
             allowed_points: run.allowed.iter().filter(|&&x| x).count(),

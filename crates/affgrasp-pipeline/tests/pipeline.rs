@@ -309,3 +309,43 @@ fn objects_far_outside_a_hands_scale_are_refused_naming_their_size() {
         }
     }
 }
+
+#[test]
+fn the_class_probabilities_are_tempered_by_the_calibration_and_below_the_threshold_the_run_is_uncertain() {
+    let p = pipeline();
+    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
+    let raw =
+        p.with_config(PipelineConfig { class_calibration: affgrasp_detect::ClassCalibration::IDENTITY, ..p.config().clone() }).unwrap();
+    let soft = affgrasp_detect::ClassCalibration::new(3.0).unwrap();
+    let tempered = p.with_config(PipelineConfig { class_calibration: soft, ..p.config().clone() }).unwrap();
+    let (r, t) = (raw.classify(&obs.cloud).unwrap(), tempered.classify(&obs.cloud).unwrap());
+    assert_eq!((r.class, r.orientation), (t.class, t.orientation), "calibration never changes the reading");
+    assert_eq!(t.class_probabilities, soft.apply(&r.class_probabilities));
+    assert!(t.class_probabilities[t.class.index()] < r.class_probabilities[r.class.index()], "T > 1 softens");
+
+    // A mug does not afford cutting: the run ends before the planner, with the class read.
+    let with_threshold = |below: f32| {
+        let q = p.with_config(PipelineConfig { uncertain_class_below: below, ..p.config().clone() }).unwrap();
+        q.plan(&obs, Task::Cut, 0).unwrap()
+    };
+    let (sure, unsure) = (with_threshold(0.0), with_threshold(1.0));
+    assert!(!sure.class_uncertain && unsure.class_uncertain);
+    let request = GraspRequest { input: None, task: Task::Cut, view: View::full(1), seed: 0, log: None, placement: None };
+    let report = GraspReport::new(&request, &unsure, 0.0, 0.0, 0.0);
+    assert!(report.class_uncertain);
+    assert_ne!(report.runner_up_class, report.class);
+    assert!(report.runner_up_probability <= report.class_probability);
+    let [read, opposite] = report.orientation_candidates.as_slice() else { panic!("a mug has an orientation: {report:?}") };
+    assert_eq!(read.bin, report.orientation_bin);
+    assert!((read.probability + opposite.probability - 1.0).abs() < 1e-4 && read.probability >= 0.5, "{read:?} {opposite:?}");
+    assert!(PipelineConfig { uncertain_class_below: 1.5, ..PipelineConfig::default() }.validate().is_err());
+}
+
+#[test]
+fn the_shipped_class_calibration_loads_and_a_bad_one_is_refused_naming_the_file() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights");
+    let shipped = ClassCalibrationFile::read(&dir.join(CLASS_CALIBRATION_FILE)).unwrap();
+    assert_eq!(pipeline().config().class_calibration, shipped.calibration().unwrap());
+    let e = ClassCalibrationFile::from_json(r#"{"temperature": -1, "chosen_by": "", "command": ""}"#, "t.json".as_ref()).unwrap_err();
+    assert!(e.to_string().contains("t.json") && e.to_string().contains("temperature"), "{e}");
+}

@@ -129,6 +129,26 @@ pub fn run(a: Args) -> Result<(), CliError> {
 fn print_summary(r: &GraspReport) -> Result<(), CliError> {
     let f = |v: Option<f64>, digits: usize| v.map_or("–".to_string(), |x| format!("{x:.digits$}"));
     say!("class {} (p = {:.2}), orientation bin {} ({:.1}°)", r.class, r.class_probability, r.orientation_bin, r.orientation_deg);
+    if r.class_uncertain {
+        say!(
+            "warning: the class is uncertain (p = {:.2}); runner-up {} (p = {:.2}): the grasp was planned for {}",
+            r.class_probability,
+            r.runner_up_class,
+            r.runner_up_probability,
+            r.class
+        );
+    }
+    if let [read, opposite] = r.orientation_candidates.as_slice() {
+        if opposite.probability >= 0.2 {
+            say!(
+                "orientation: {:.0}° (p = {:.2}) or turned end for end, {:.0}° (p = {:.2})",
+                read.deg,
+                read.probability,
+                opposite.deg,
+                opposite.probability
+            );
+        }
+    }
     say!("O_t: {} of {} planner points allowed ({} afford {})", r.allowed_points, r.planner_points, r.afforded_points, r.task);
     if let Some(load) = &r.load {
         say!("object: {:.3} kg ({:.0} kg/m³ over {:.0} cm³)", load.mass_kg, load.density_kg_m3, load.volume_m3 * 1e6);

@@ -137,6 +137,21 @@ impl Classification {
         self.inner.orientation_probabilities.clone().into_pyarray(py)
     }
 
+    /// The second most probable class and its probability.
+    #[getter]
+    fn runner_up(&self) -> (&'static str, f32) {
+        let (class, p) = self.inner.runner_up();
+        (class.name(), p)
+    }
+
+    /// The orientation with its 180° ambiguity explicit: `[(bin, p), (bin, p)]`, the bin read and
+    /// the best bin of the opposite half circle, each with its half's probability; `[]` for a
+    /// rotationally symmetric class.
+    #[getter]
+    fn orientation_candidates(&self) -> Vec<(usize, f32)> {
+        self.inner.orientation_candidates().into_iter().flatten().map(|o| (o.bin.index(), o.probability)).collect()
+    }
+
     fn __repr__(&self) -> String {
         let p = self.inner.class_probabilities.get(self.inner.class.index()).copied().unwrap_or(f32::NAN);
         format!("Classification(class_name={:?}, p={p:.3}, orientation_bin={})", self.inner.class.name(), self.inner.orientation.index())
