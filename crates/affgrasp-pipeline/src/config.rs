@@ -25,11 +25,15 @@ pub struct ThresholdFile {
     pub command: String,
 }
 
+/// The text of a file that ships beside the weights; `path` names it in the error.
+fn read_weights_file(path: &Path) -> Result<String, PipelineError> {
+    std::fs::read_to_string(path).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })
+}
+
 impl ThresholdFile {
     /// Reads and checks `path`.
     pub fn read(path: &Path) -> Result<Self, PipelineError> {
-        let text = std::fs::read_to_string(path).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })?;
-        Self::from_json(&text, path)
+        Self::from_json(&read_weights_file(path)?, path)
     }
 
     /// Parses and checks the file's text; `path` names it in error messages.
@@ -57,8 +61,7 @@ pub struct ClassCalibrationFile {
 impl ClassCalibrationFile {
     /// Reads and checks `path`.
     pub fn read(path: &Path) -> Result<Self, PipelineError> {
-        let text = std::fs::read_to_string(path).map_err(|e| PipelineError::File { path: path.to_path_buf(), reason: e.to_string() })?;
-        Self::from_json(&text, path)
+        Self::from_json(&read_weights_file(path)?, path)
     }
 
     /// Parses and checks the file's text; `path` names it in error messages.
