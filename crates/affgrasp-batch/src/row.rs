@@ -310,7 +310,7 @@ impl BatchRow {
             found: false,
             reason: String::new(),
             error: None,
-            stage: "error".into(),
+            stage: FailureStage::Error.name().into(),
             afforded_points: None,
             allowed_points: None,
             epsilon: None,

@@ -108,8 +108,7 @@ impl BatchSummary {
 
     /// A Markdown table: one line per class and task, then the total.
     pub fn to_markdown(&self) -> String {
-        let stages: Vec<&str> =
-            FailureStage::ALL.iter().map(|s| s.name()).filter(|&s| s != "task" && s != "held").chain(["error"]).collect();
+        let stages: Vec<&str> = FailureStage::ALL.iter().map(|s| s.name()).filter(|&s| s != "task" && s != "held").collect();
         let mut out = format!(
             "| class | task | rows | found | reached | lifted | held | class wrong | {} | median s |\n|{}\n",
             stages.iter().map(|s| format!("stopped: {s}")).collect::<Vec<_>>().join(" | "),

@@ -30,7 +30,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspBenchSummary`] (bumped on any change of its keys or their meaning).
-pub const GRASP_BENCH_REPORT_VERSION: u32 = 3;
+pub const GRASP_BENCH_REPORT_VERSION: u32 = 4;
 
 /// What the benchmark runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,6 +105,25 @@ impl BenchGrasp {
     }
 }
 
+/// A real-mesh run the pipeline returned an error on (a file it cannot use, an object outside
+/// its size bounds, …): counted as a run without a grasp, at [`crate::FailureStage::Error`], and
+/// the benchmark goes on with the next one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BenchRunError {
+    /// The mesh file.
+    pub input: PathBuf,
+    /// The task.
+    pub task: Task,
+    /// The seed.
+    pub seed: u64,
+    /// The manifest's class.
+    pub true_class: ObjectClass,
+    /// The design run (`at_end`: the ablation).
+    pub arm_check: ArmCheck,
+    /// The pipeline's error, one line.
+    pub error: String,
+}
+
 /// One real-mesh run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RealMeshGrasp {
@@ -141,19 +160,22 @@ pub struct ArmRates {
 }
 
 impl ArmRates {
-    pub(crate) fn of<'a>(runs: impl IntoIterator<Item = &'a BenchGrasp>) -> Self {
+    /// The rates of `runs` and of `errors` more runs that ended in a pipeline error (runs without
+    /// a grasp; they have no timings).
+    pub(crate) fn of<'a>(runs: impl IntoIterator<Item = &'a BenchGrasp>, errors: usize) -> Self {
         let runs: Vec<&BenchGrasp> = runs.into_iter().collect();
+        let all = runs.len() + errors;
         let count = |f: &dyn Fn(&BenchGrasp) -> bool| runs.iter().filter(|r| f(r)).count();
         let found = count(&|r| r.report.found);
         let totals: Vec<f64> = runs.iter().map(|r| r.report.timings_s.total).collect();
         let motion: Vec<f64> = runs.iter().filter_map(|r| r.report.arm.planning_s).collect();
         ArmRates {
-            runs: runs.len(),
-            found: rate(found, runs.len()),
+            runs: all,
+            found: rate(found, all),
             reached_of_found: rate(count(&|r| r.reached()), found),
-            lifted_with_task: rate(count(&|r| r.lifted_with_task()), runs.len()),
-            held_with_task: rate(count(&|r| r.held_with_task()), runs.len()),
-            tilted: rate(count(&|r| r.report.approach_tilt_deg > 0.0), runs.len()),
+            lifted_with_task: rate(count(&|r| r.lifted_with_task()), all),
+            held_with_task: rate(count(&|r| r.held_with_task()), all),
+            tilted: rate(count(&|r| r.report.approach_tilt_deg > 0.0), all),
             median_total_s: upper_median(&totals),
             max_total_s: quantile(&totals, 1.0),
             median_motion_s: upper_median(&motion),
@@ -166,8 +188,11 @@ impl ArmRates {
 pub struct RealMeshSummary {
     /// Meshes run.
     pub meshes: usize,
-    /// Runs with the arm in the search (meshes × afforded tasks × seeds).
+    /// Runs with the arm in the search (meshes × afforded tasks × seeds), those that ended in a
+    /// pipeline error included.
     pub runs: usize,
+    /// Of those runs, how many ended in a pipeline error ([`GraspBenchReport::errors`]).
+    pub errors: usize,
     /// Of those runs, the CO-CNN found the true class.
     pub class_correct: usize,
     /// Fraction of the runs reached and held through the whole protocol (`None` without runs).
@@ -226,6 +251,8 @@ pub struct GraspBenchReport {
     pub summary: GraspBenchSummary,
     /// Every real-mesh run.
     pub real_meshes: Vec<RealMeshGrasp>,
+    /// Every real-mesh run the pipeline returned an error on.
+    pub errors: Vec<BenchRunError>,
     /// Every generated-object run (`constrained` first, then `unconstrained`, then the ablation).
     pub generated: Vec<GeneratedGrasp>,
     /// How it was run.
@@ -292,33 +319,39 @@ pub(crate) fn random_yaw(seed: u64, stream: u64) -> f64 {
 /// Runs the benchmark (see the module documentation).
 pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<GraspBenchReport, EvalError> {
     let designs = Designs::new(pipeline, config)?;
-    let real = real_meshes(&designs, config, progress)?;
+    let (real, errors) = real_meshes(&designs, config, progress)?;
     let generated = generated(&designs, config, progress)?;
     let shipped = |r: &&RealMeshGrasp| r.run.arm_check == ArmCheck::InSearch;
     let in_search: Vec<&BenchGrasp> = real.iter().filter(shipped).map(|r| &r.run).collect();
+    let errors_of = |check: ArmCheck| errors.iter().filter(move |e| e.arm_check == check);
+    let in_search_errors = errors_of(ArmCheck::InSearch).count();
     let held = in_search.iter().filter(|r| r.report.held() && r.reached()).count();
-    let mesh_count = real.iter().filter_map(|r| r.run.report.input.as_ref()).collect::<std::collections::BTreeSet<_>>().len();
+    let inputs = real.iter().filter_map(|r| r.run.report.input.as_ref()).chain(errors.iter().map(|e| &e.input));
     let real_summary = RealMeshSummary {
-        meshes: mesh_count,
-        runs: in_search.len(),
+        meshes: inputs.collect::<std::collections::BTreeSet<_>>().len(),
+        runs: in_search.len() + in_search_errors,
+        errors: in_search_errors,
         class_correct: in_search.iter().filter(|r| r.class_correct).count(),
-        grasped_and_held_rate: rate(held, in_search.len()),
-        arm_in_search: ArmRates::of(in_search.iter().copied()),
-        arm_at_end: config.arm_ablation.then(|| ArmRates::of(real.iter().filter(|r| !shipped(r)).map(|r| &r.run))),
-        failures: failure_table(in_search.iter().copied()),
+        grasped_and_held_rate: rate(held, in_search.len() + in_search_errors),
+        arm_in_search: ArmRates::of(in_search.iter().copied(), in_search_errors),
+        arm_at_end: config
+            .arm_ablation
+            .then(|| ArmRates::of(real.iter().filter(|r| !shipped(r)).map(|r| &r.run), errors_of(ArmCheck::AtEnd).count())),
+        failures: failure_table(in_search.iter().copied(), errors_of(ArmCheck::InSearch).map(|e| e.true_class)),
     };
     let select =
         |constrained: bool, check: ArmCheck| generated.iter().filter(move |g| g.constrained == constrained && g.run.arm_check == check);
     let gen_summary = GeneratedSummary {
         objects: select(true, ArmCheck::InSearch).count(),
-        constrained: ArmRates::of(select(true, ArmCheck::InSearch).map(|g| &g.run)),
-        unconstrained: ArmRates::of(select(false, ArmCheck::InSearch).map(|g| &g.run)),
-        arm_at_end: config.arm_ablation.then(|| ArmRates::of(select(true, ArmCheck::AtEnd).map(|g| &g.run))),
-        failures: failure_table(select(true, ArmCheck::InSearch).map(|g| &g.run)),
+        constrained: ArmRates::of(select(true, ArmCheck::InSearch).map(|g| &g.run), 0),
+        unconstrained: ArmRates::of(select(false, ArmCheck::InSearch).map(|g| &g.run), 0),
+        arm_at_end: config.arm_ablation.then(|| ArmRates::of(select(true, ArmCheck::AtEnd).map(|g| &g.run), 0)),
+        failures: failure_table(select(true, ArmCheck::InSearch).map(|g| &g.run), []),
     };
     Ok(GraspBenchReport {
         summary: GraspBenchSummary { version: GRASP_BENCH_REPORT_VERSION, real_meshes: real_summary, generated: gen_summary },
         real_meshes: real,
+        errors,
         generated,
         settings: GraspBenchSettings {
             seeds: config.seeds,
@@ -338,15 +371,20 @@ pub fn run_grasp_benchmark(pipeline: &Pipeline, config: &GraspBenchConfig, progr
     })
 }
 
-/// Every (mesh, afforded task, seed) of the manifest with the shipped design and the ablation.
-fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Progress) -> Result<Vec<RealMeshGrasp>, EvalError> {
+/// Every (mesh, afforded task, seed) of the manifest with the shipped design and the ablation,
+/// and the runs the pipeline returned an error on.
+fn real_meshes(
+    designs: &Designs,
+    config: &GraspBenchConfig,
+    progress: &dyn Progress,
+) -> Result<(Vec<RealMeshGrasp>, Vec<BenchRunError>), EvalError> {
     if !config.meshes.join("manifest.json").exists() {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), Vec::new()));
     }
     let manifest = read_manifest(&config.meshes)?;
     let runs: usize = manifest.iter().map(|e| e.class.parse::<ObjectClass>().map_or(0, |c| afforded_tasks(c).len())).sum();
     progress.phase("real meshes", runs * config.seeds as usize);
-    let mut rows = Vec::new();
+    let (mut rows, mut errors) = (Vec::new(), Vec::new());
     for (m, entry) in manifest.iter().enumerate() {
         let class: ObjectClass = entry.class.parse()?;
         let labelled = LabelledMesh::read(&config.meshes, entry)?;
@@ -359,7 +397,14 @@ fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Prog
                     checkpoint(progress)?;
                     let request =
                         GraspRequest { input: Some(&file), task, view: View::full(seed), seed, log: None, placement: Some(placement) };
-                    let (run, report) = pipeline.grasp_file(&request)?;
+                    let (run, report) = match pipeline.grasp_file(&request) {
+                        Ok(done) => done,
+                        Err(e) => {
+                            let error = e.to_string();
+                            errors.push(BenchRunError { input: file.clone(), task, seed, true_class: class, arm_check, error });
+                            continue;
+                        }
+                    };
                     let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
                     let cone_bin = truth.unwrap_or(OrientationBin::nearest(0.0));
                     let on_part = |k: usize| run.grasp().is_some_and(|g| labelled.affords(&g.targets[k].position, task));
@@ -375,7 +420,7 @@ fn real_meshes(designs: &Designs, config: &GraspBenchConfig, progress: &dyn Prog
             }
         }
     }
-    Ok(rows)
+    Ok((rows, errors))
 }
 
 /// The workcell's default spot for the object, turned by `yaw_deg`.

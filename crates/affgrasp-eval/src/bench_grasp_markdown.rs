@@ -98,6 +98,14 @@ pub(crate) fn markdown(report: &GraspBenchReport) -> String {
         for row in report.real_meshes.iter().filter(|m| m.run.arm_check == ArmCheck::InSearch) {
             md += &run_row(&row.run, row.run.report.arm.object_pose.yaw_deg);
         }
+        if !report.errors.is_empty() {
+            md += "\nRuns the pipeline returned an error on (counted as runs without a grasp, stage `error`):\n\n| mesh | task | seed | design | error |\n|---|---|---|---|---|\n";
+            for e in &report.errors {
+                let file = e.input.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+                let design = if e.arm_check == ArmCheck::InSearch { "arm in the search" } else { "arm at the end" };
+                md += &format!("| {file} | {} | {} | {design} | {} |\n", e.task, e.seed, e.error.replace('|', "\\|"));
+            }
+        }
     }
     let g = &s.generated;
     md += &format!("\n## Generated held-out objects ({} objects, the first task of their class)\n\n", g.objects);
@@ -119,7 +127,7 @@ pub(crate) fn markdown(report: &GraspBenchReport) -> String {
         per_class.entry(row.run.true_class.name()).or_default().push(&row.run);
     }
     for (class, runs) in per_class {
-        let rates = ArmRates::of(runs.iter().copied());
+        let rates = ArmRates::of(runs.iter().copied(), 0);
         md += &format!("| {class} | {} | {} | {} |\n", rates.runs, percent(rates.found), percent(rates.lifted_with_task));
     }
     md

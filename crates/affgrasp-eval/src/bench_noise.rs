@@ -37,7 +37,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`NoiseBenchSummary`] (bumped on any change of its keys or their meaning).
-pub const NOISE_BENCH_REPORT_VERSION: u32 = 1;
+pub const NOISE_BENCH_REPORT_VERSION: u32 = 2;
 
 /// Points per cloud: what a depth camera at arm's length sees of a hand-sized object.
 pub const NOISE_CLOUD_POINTS: usize = 30_000;
@@ -160,6 +160,27 @@ pub struct NoiseRun {
     pub affordance: BinaryCounts,
 }
 
+/// A run the pipeline returned an error on (a corrupted cloud it cannot use, …): a run without
+/// a class read or a grasp, counted as a failure in every rate of its level, at
+/// [`crate::FailureStage::Error`]; the benchmark goes on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NoiseRunError {
+    /// Where the object came from.
+    pub source: NoiseSource,
+    /// The real mesh's file, or `"<class> #<instance>"`.
+    pub object: String,
+    /// The true class.
+    pub true_class: ObjectClass,
+    /// The task.
+    pub task: Task,
+    /// The seed.
+    pub seed: u64,
+    /// The corruption.
+    pub level: NoiseLevel,
+    /// The pipeline's error, one line.
+    pub error: String,
+}
+
 /// The rates of one source at one level.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct NoiseRates {
@@ -167,8 +188,10 @@ pub struct NoiseRates {
     pub source: NoiseSource,
     /// The corruption.
     pub level: NoiseLevel,
-    /// Runs.
+    /// Runs, those that ended in a pipeline error included.
     pub runs: usize,
+    /// Of those, runs the pipeline returned an error on.
+    pub errors: usize,
     /// The CO-CNN's class right.
     pub class_correct: Option<f64>,
     /// Of the runs of a class with an orientation, the bin within 10° of the truth.
@@ -199,6 +222,8 @@ pub struct NoiseBenchReport {
     pub summary: NoiseBenchSummary,
     /// Every run.
     pub runs: Vec<NoiseRun>,
+    /// Every run the pipeline returned an error on.
+    pub errors: Vec<NoiseRunError>,
     /// The reproducing command.
     pub command: String,
     /// The σ values swept (for the curves).
@@ -256,12 +281,16 @@ pub fn run_noise_benchmark(pipeline: &Pipeline, config: &NoiseBenchConfig, progr
             run
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let (runs, errors): (Vec<_>, Vec<_>) = runs.into_iter().partition(Result::is_ok);
+    let runs: Vec<NoiseRun> = runs.into_iter().flatten().collect();
+    let errors: Vec<NoiseRunError> = errors.into_iter().filter_map(Result::err).collect();
     let mut rates = Vec::new();
     for source in [NoiseSource::Real, NoiseSource::Generated] {
         for level in &levels {
             let of: Vec<&NoiseRun> = runs.iter().filter(|r| r.source == source && r.level == *level).collect();
-            if !of.is_empty() {
-                rates.push(NoiseRates::of(source, *level, &of));
+            let failed: Vec<&NoiseRunError> = errors.iter().filter(|e| e.source == source && e.level == *level).collect();
+            if !of.is_empty() || !failed.is_empty() {
+                rates.push(NoiseRates::of(source, *level, &of, &failed));
             }
         }
     }
@@ -269,6 +298,7 @@ pub fn run_noise_benchmark(pipeline: &Pipeline, config: &NoiseBenchConfig, progr
     Ok(NoiseBenchReport {
         summary: NoiseBenchSummary { version: NOISE_BENCH_REPORT_VERSION, rates },
         runs,
+        errors,
         command: format!(
             "cargo run --release -- bench-noise --meshes {} --seeds {} --instances {} --seed {} --sigma-mm {} --outlier-percent {} --points {}",
             config.meshes.display(),
@@ -285,21 +315,26 @@ pub fn run_noise_benchmark(pipeline: &Pipeline, config: &NoiseBenchConfig, progr
 }
 
 impl NoiseRates {
-    fn of(source: NoiseSource, level: NoiseLevel, runs: &[&NoiseRun]) -> Self {
+    /// The rates of `runs` and of the `errors` runs, which count as failures everywhere (no class
+    /// read, no orientation, no grasp) but in the affordance F1 (no detection to score).
+    fn of(source: NoiseSource, level: NoiseLevel, runs: &[&NoiseRun], errors: &[&NoiseRunError]) -> Self {
         let count = |f: &dyn Fn(&NoiseRun) -> bool| runs.iter().filter(|r| f(r)).count();
-        let oriented = count(&|r| r.orientation_error_deg.is_some());
+        let all = runs.len() + errors.len();
+        let oriented =
+            count(&|r| r.orientation_error_deg.is_some()) + errors.iter().filter(|e| !e.true_class.is_rotationally_symmetric()).count();
         let pooled = runs.iter().fold(BinaryCounts::default(), |acc, r| acc.merged(r.affordance));
         let labelled_positive = pooled.tp + pooled.fn_ + pooled.fp > 0;
         NoiseRates {
             source,
             level,
-            runs: runs.len(),
-            class_correct: rate(count(&|r| r.run.class_correct), runs.len()),
+            runs: all,
+            errors: errors.len(),
+            class_correct: rate(count(&|r| r.run.class_correct), all),
             orientation_within_10_deg: rate(count(&|r| r.orientation_error_deg.is_some_and(|e| e <= 10.0)), oriented),
             affordance_f1: labelled_positive.then(|| pooled.f1()),
-            found: rate(count(&|r| r.run.report.found), runs.len()),
-            held_with_task: rate(count(&|r| r.run.held_with_task()), runs.len()),
-            failures: failure_table(runs.iter().map(|r| &r.run)),
+            found: rate(count(&|r| r.run.report.found), all),
+            held_with_task: rate(count(&|r| r.run.held_with_task()), all),
+            failures: failure_table(runs.iter().map(|r| &r.run), errors.iter().map(|e| e.true_class)),
         }
     }
 }
@@ -376,16 +411,39 @@ fn generated_subjects(config: &NoiseBenchConfig) -> Result<Vec<Subject>, EvalErr
         .collect()
 }
 
-/// `subject` corrupted at `level` (noise drawn with `noise_seed`), grasped and judged.
-fn run_one(pipeline: &Pipeline, subject: &Subject, level: NoiseLevel, noise_seed: u64) -> Result<NoiseRun, EvalError> {
+/// `subject` corrupted at `level` (noise drawn with `noise_seed`), grasped and judged; the
+/// pipeline's error on it as an error run.
+fn run_one(
+    pipeline: &Pipeline,
+    subject: &Subject,
+    level: NoiseLevel,
+    noise_seed: u64,
+) -> Result<Result<NoiseRun, NoiseRunError>, EvalError> {
     let seen = level.corrupt(&subject.clean, noise_seed)?;
     let placement = default_spot(pipeline, subject.yaw_deg);
-    let observation = Observation {
-        physical_mesh: subject.mesh.clone(),
-        ..Observation::of_cloud(PointCloud::new(seen)?, pipeline.config().shell_voxel)?
-    }
-    .resting_at(placement);
-    let run = pipeline.grasp(&observation, subject.task, subject.seed)?;
+    let attempt = || -> Result<_, affgrasp_pipeline::PipelineError> {
+        let observation = Observation {
+            physical_mesh: subject.mesh.clone(),
+            ..Observation::of_cloud(PointCloud::new(seen)?, pipeline.config().shell_voxel)?
+        }
+        .resting_at(placement);
+        let run = pipeline.grasp(&observation, subject.task, subject.seed)?;
+        Ok((observation, run))
+    };
+    let (observation, run) = match attempt() {
+        Ok(done) => done,
+        Err(e) => {
+            return Ok(Err(NoiseRunError {
+                source: subject.source,
+                object: subject.object.clone(),
+                true_class: subject.class,
+                task: subject.task,
+                seed: subject.seed,
+                level,
+                error: e.to_string(),
+            }))
+        }
+    };
     let request = GraspRequest {
         input: None,
         task: subject.task,
@@ -413,7 +471,7 @@ fn run_one(pipeline: &Pipeline, subject: &Subject, level: NoiseLevel, noise_seed
         }
     }
     let found_bin = OrientationBin::new(report.orientation_bin as u32)?;
-    Ok(NoiseRun {
+    Ok(Ok(NoiseRun {
         orientation_error_deg: subject.bin.and_then(|b| found_bin.error_deg(b, subject.class)),
         run: BenchGrasp {
             class_correct: report.class == subject.class,
@@ -426,7 +484,7 @@ fn run_one(pipeline: &Pipeline, subject: &Subject, level: NoiseLevel, noise_seed
         object: subject.object.clone(),
         level,
         affordance,
-    })
+    }))
 }
 
 impl NoiseBenchReport {
@@ -524,6 +582,28 @@ mod tests {
 
     fn line(n: usize) -> Vec<Point> {
         (0..n).map(|i| Point::new(i as f64 * 1e-3, 0.0, 0.0)).collect()
+    }
+
+    #[test]
+    fn a_run_that_ended_in_an_error_is_a_failure_in_every_rate_of_its_level() {
+        let level = NoiseLevel { sigma_mm: 4.0, outlier_percent: 5.0 };
+        let error = |class| NoiseRunError {
+            source: NoiseSource::Real,
+            object: "pen/marker.obj".into(),
+            true_class: class,
+            task: Task::Poke,
+            seed: 0,
+            level,
+            error: "the cloud is empty after outlier removal".into(),
+        };
+        let (pen, can) = (error(ObjectClass::Pen), error(ObjectClass::Can));
+        let r = NoiseRates::of(NoiseSource::Real, level, &[], &[&pen, &can]);
+        assert_eq!((r.runs, r.errors), (2, 2));
+        assert_eq!((r.class_correct, r.found, r.held_with_task), (Some(0.0), Some(0.0), Some(0.0)));
+        assert_eq!(r.orientation_within_10_deg, Some(0.0), "the pen's orientation was not read; the can has none");
+        assert_eq!(r.affordance_f1, None, "no detection to score");
+        assert_eq!(r.failures[&ObjectClass::Pen][&crate::FailureStage::Error], 1);
+        assert_eq!(r.failures[&ObjectClass::Can].values().sum::<usize>(), 1);
     }
 
     #[test]

@@ -62,6 +62,20 @@ pub(crate) fn markdown(report: &NoiseBenchReport, plots: &[String]) -> String {
     for r in &report.summary.rates {
         md += &stages(r);
     }
+    if !report.errors.is_empty() {
+        md += "\n## Runs the pipeline returned an error on\n\nCounted as failures in every rate of their level (stage `error`).\n\n| object | task | seed | σ mm | outliers % | error |\n|---|---|---|---|---|---|\n";
+        for e in &report.errors {
+            md += &format!(
+                "| {} | {} | {} | {} | {} | {} |\n",
+                e.object,
+                e.task,
+                e.seed,
+                e.level.sigma_mm,
+                e.level.outlier_percent,
+                e.error.replace('|', "\\|")
+            );
+        }
+    }
     if !plots.is_empty() {
         md += "\n## Curves\n\n";
         for p in plots {

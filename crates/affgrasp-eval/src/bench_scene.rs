@@ -43,11 +43,28 @@ pub struct SceneRun {
     pub iou: f64,
 }
 
+/// A scene the pipeline returned an error on (no object found on the table, a cloud it cannot
+/// use, …): a scene without a grasp, counted in every rate, and the benchmark goes on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SceneRunError {
+    /// The real mesh's file.
+    pub object: String,
+    /// The camera's distance (m), elevation and azimuth (°).
+    pub view: [f64; 3],
+    /// The segmentation's IoU when the error came after it (`None`: the segmentation failed,
+    /// counted as IoU 0).
+    pub iou: Option<f64>,
+    /// The pipeline's error, one line.
+    pub error: String,
+}
+
 /// The headline numbers (`bench-scene --json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SceneBenchSummary {
-    /// Scenes run.
+    /// Scenes run, those that ended in a pipeline error included.
     pub scenes: usize,
+    /// Of those, scenes the pipeline returned an error on ([`SceneBenchReport::errors`]).
+    pub errors: usize,
     /// Mean IoU.
     pub mean_iou: Option<f64>,
     /// Share of scenes segmented with IoU ≥ 0.9.
@@ -65,8 +82,10 @@ pub struct SceneBenchSummary {
 pub struct SceneBenchReport {
     /// The headline numbers.
     pub summary: SceneBenchSummary,
-    /// Every scene.
+    /// Every scene with a pipeline run.
     pub runs: Vec<SceneRun>,
+    /// Every scene the pipeline returned an error on.
+    pub errors: Vec<SceneRunError>,
     /// The reproducing command.
     pub command: String,
 }
@@ -77,7 +96,7 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
     progress.phase("scenes", manifest.len() * SCENE_VIEWS.len());
     let cell = &pipeline.robot().workcell;
     let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
-    let mut runs = Vec::new();
+    let (mut runs, mut errors) = (Vec::new(), Vec::new());
     for (m, entry) in manifest.iter().enumerate() {
         let class: ObjectClass = entry.class.parse()?;
         let task = afforded_tasks(class)[0];
@@ -100,15 +119,28 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
             .map_err(affgrasp_pipeline::PipelineError::from)?;
             let camera = Point::from(scene.pose.translation.vector);
             checkpoint(progress)?;
-            let (seen, segmented) =
-                Observation::of_scene(&scene.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, seed)?;
-            let iou = segmentation_iou(&segmented.object().indices, &scene.on_object);
-            // The physics check holds the true mesh, in the scene's object frame.
-            let c = segmented.object().centroid;
-            let to_object = nalgebra::Vector3::new(-c.x, -c.y, -segmented.table_z_m());
-            let true_mesh = TriMesh::new(world.vertices().iter().map(|p| p + to_object).collect(), world.faces().to_vec())?;
-            let observation = Observation { physical_mesh: true_mesh, ..pipeline.completed(&seen)? };
-            let grasp = pipeline.grasp(&observation, task, seed)?;
+            let view = [distance_m, elevation_deg, azimuth_deg];
+            let mut iou = None;
+            let attempt = (|| -> Result<affgrasp_pipeline::GraspRun, affgrasp_pipeline::PipelineError> {
+                let (seen, segmented) =
+                    Observation::of_scene(&scene.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, seed)?;
+                iou = Some(segmentation_iou(&segmented.object().indices, &scene.on_object));
+                // The physics check holds the true mesh, in the scene's object frame.
+                let c = segmented.object().centroid;
+                let to_object = nalgebra::Vector3::new(-c.x, -c.y, -segmented.table_z_m());
+                let true_mesh = TriMesh::new(world.vertices().iter().map(|p| p + to_object).collect(), world.faces().to_vec())?;
+                let observation = Observation { physical_mesh: true_mesh, ..pipeline.completed(&seen)? };
+                pipeline.grasp(&observation, task, seed)
+            })();
+            let grasp = match attempt {
+                Ok(grasp) => grasp,
+                Err(e) => {
+                    errors.push(SceneRunError { object: entry.file.clone(), view, iou, error: e.to_string() });
+                    progress.advance(1);
+                    continue;
+                }
+            };
+            let iou = iou.expect("set once the segmentation succeeded");
             let request = GraspRequest { input: None, task, view: View::full(seed), seed, log: None, placement: Some(grasp.placement) };
             let report = GraspReport::new(&request, &grasp, 0.0, 0.0, grasp.timings.total_s);
             // Contacts are judged on the true mesh: from the scene's object frame to the mesh's.
@@ -127,7 +159,7 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
                     report,
                 },
                 object: entry.file.clone(),
-                view: [distance_m, elevation_deg, azimuth_deg],
+                view,
                 scene_points: scene.points.len(),
                 object_points: scene.on_object.iter().filter(|&&o| o).count(),
                 iou,
@@ -135,12 +167,16 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
             progress.advance(1);
         }
     }
-    let n = runs.len();
+    // A scene that ended in an error is a scene without a grasp; its IoU is 0 when the
+    // segmentation itself failed.
+    let n = runs.len() + errors.len();
     let count = |f: &dyn Fn(&SceneRun) -> bool| runs.iter().filter(|r| f(r)).count();
+    let error_ious: Vec<f64> = errors.iter().map(|e| e.iou.unwrap_or(0.0)).collect();
     let summary = SceneBenchSummary {
         scenes: n,
-        mean_iou: (n > 0).then(|| runs.iter().map(|r| r.iou).sum::<f64>() / n as f64),
-        iou_at_least_0_9: rate(count(&|r| r.iou >= 0.9), n),
+        errors: errors.len(),
+        mean_iou: (n > 0).then(|| (runs.iter().map(|r| r.iou).sum::<f64>() + error_ious.iter().sum::<f64>()) / n as f64),
+        iou_at_least_0_9: rate(count(&|r| r.iou >= 0.9) + error_ious.iter().filter(|&&i| i >= 0.9).count(), n),
         class_correct: rate(count(&|r| r.run.class_correct), n),
         found: rate(count(&|r| r.run.report.found), n),
         held_with_task: rate(count(&|r| r.run.held_with_task()), n),
@@ -148,6 +184,7 @@ pub fn run_scene_benchmark(pipeline: &Pipeline, meshes: &Path, seed: u64, progre
     Ok(SceneBenchReport {
         summary,
         runs,
+        errors,
         command: format!("cargo run --release -- bench-scene --meshes {} --seed {seed}", meshes.display()),
     })
 }
@@ -186,6 +223,17 @@ impl Report for SceneBenchReport {
                 if r.run.report.scene.as_ref().is_some_and(|s| s.completion.is_some()) { "revolved" } else { "no" },
                 if r.run.report.found { "yes" } else { "no" },
                 r.run.report.reason
+            );
+        }
+        for e in &self.errors {
+            md += &format!(
+                "| {} | {}, {}, {} | – | – | {} | – | – | no | error: {} |\n",
+                e.object,
+                e.view[0],
+                e.view[1],
+                e.view[2],
+                e.iou.map_or("–".to_string(), |i| format!("{i:.3}")),
+                e.error.replace('|', "\\|")
             );
         }
         md

@@ -36,6 +36,19 @@ pub struct CalibrationScores {
     pub accuracy_when_sure: Option<f64>,
     /// Accuracy of the readings below it (`None` when there is none).
     pub accuracy_when_uncertain: Option<f64>,
+    /// The [`ECE_BINS`] confidence bins of (0, 1], lowest first: the reliability diagram.
+    pub reliability: Vec<ReliabilityBin>,
+}
+
+/// One confidence bin of a reliability diagram.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReliabilityBin {
+    /// Readings whose confidence falls in the bin.
+    pub samples: usize,
+    /// Share of them that are right (`None` for an empty bin).
+    pub accuracy: Option<f64>,
+    /// Their mean confidence (`None` for an empty bin).
+    pub mean_confidence: Option<f64>,
 }
 
 /// A set of predictions scored as read and after temperature scaling.
@@ -116,15 +129,17 @@ pub fn score(predictions: &[Prediction], calibration: ClassCalibration, uncertai
     let accuracy_of = |sel: &[&(f64, bool)]| (!sel.is_empty()).then(|| sel.iter().filter(|r| r.1).count() as f64 / sel.len() as f64);
     let sure: Vec<&(f64, bool)> = readings.iter().filter(|r| r.0 >= uncertain_below).collect();
     let unsure: Vec<&(f64, bool)> = readings.iter().filter(|r| r.0 < uncertain_below).collect();
+    let reliability = reliability(&readings);
     CalibrationScores {
         samples: n,
         accuracy: share(readings.iter().filter(|r| r.1).count()),
         mean_confidence: if n == 0 { 0.0 } else { readings.iter().map(|r| r.0).sum::<f64>() / n as f64 },
-        ece: expected_calibration_error(&readings),
+        ece: expected_calibration_error(&reliability, n),
         nll: if n == 0 { 0.0 } else { mean_nll(predictions, calibration) },
         uncertain_share: share(unsure.len()),
         accuracy_when_sure: accuracy_of(&sure),
         accuracy_when_uncertain: accuracy_of(&unsure),
+        reliability,
     }
 }
 
@@ -136,12 +151,9 @@ pub fn compare(predictions: &[Prediction], calibration: ClassCalibration, uncert
     }
 }
 
-/// ECE of (confidence, correct) readings over [`ECE_BINS`] equal-width bins of (0, 1] (a
-/// confidence of exactly 1 falls in the last); 0 for no reading.
-pub fn expected_calibration_error(readings: &[(f64, bool)]) -> f64 {
-    if readings.is_empty() {
-        return 0.0;
-    }
+/// (confidence, correct) readings in [`ECE_BINS`] equal-width bins of (0, 1] (a confidence of
+/// exactly 0 falls in the first).
+pub fn reliability(readings: &[(f64, bool)]) -> Vec<ReliabilityBin> {
     let mut bins = [(0usize, 0usize, 0.0f64); ECE_BINS]; // (count, correct, confidence sum)
     for &(confidence, correct) in readings {
         let b = ((confidence * ECE_BINS as f64).ceil() as usize).clamp(1, ECE_BINS) - 1;
@@ -149,8 +161,22 @@ pub fn expected_calibration_error(readings: &[(f64, bool)]) -> f64 {
         bins[b].1 += usize::from(correct);
         bins[b].2 += confidence;
     }
-    let n = readings.len() as f64;
-    bins.iter().filter(|b| b.0 > 0).map(|&(_, correct, sum)| (correct as f64 - sum).abs() / n).sum()
+    bins.iter()
+        .map(|&(samples, correct, sum)| ReliabilityBin {
+            samples,
+            accuracy: (samples > 0).then(|| correct as f64 / samples as f64),
+            mean_confidence: (samples > 0).then(|| sum / samples as f64),
+        })
+        .collect()
+}
+
+/// The expected calibration error of `samples` readings binned as `bins`: the sample-weighted
+/// mean of |accuracy − mean confidence| over the bins; 0 for no reading.
+pub fn expected_calibration_error(bins: &[ReliabilityBin], samples: usize) -> f64 {
+    if samples == 0 {
+        return 0.0;
+    }
+    bins.iter().filter_map(|b| Some(b.samples as f64 * (b.accuracy? - b.mean_confidence?).abs())).sum::<f64>() / samples as f64
 }
 
 #[cfg(test)]
@@ -174,10 +200,15 @@ mod tests {
     fn ece_is_the_weighted_gap_between_accuracy_and_confidence() {
         // Bin (0.8667, 0.9333]: two readings at 0.9, one right → |1 − 1.8| / 4; bin (0.4667, 0.5333]:
         // two at 0.5, both right → |2 − 1| / 4.
+        let ece = |readings: &[(f64, bool)]| expected_calibration_error(&reliability(readings), readings.len());
         let readings = [(0.9, true), (0.9, false), (0.5, true), (0.5, true)];
-        assert!((expected_calibration_error(&readings) - (0.8 + 1.0) / 4.0).abs() < 1e-12);
-        assert_eq!(expected_calibration_error(&[(1.0, true), (1.0, true)]), 0.0);
-        assert_eq!(expected_calibration_error(&[]), 0.0);
+        assert!((ece(&readings) - (0.8 + 1.0) / 4.0).abs() < 1e-12);
+        assert_eq!(ece(&[(1.0, true), (1.0, true)]), 0.0);
+        assert_eq!(ece(&[]), 0.0);
+        let bins = reliability(&readings);
+        assert_eq!(bins.len(), ECE_BINS);
+        assert_eq!((bins[13].samples, bins[13].accuracy, bins[7].accuracy), (2, Some(0.5), Some(1.0)));
+        assert_eq!(bins[0].accuracy, None, "an empty bin has no accuracy");
     }
 
     /// Readings that say 0.99 but are right 70 % of the time: T > 1 brings the confidence down to

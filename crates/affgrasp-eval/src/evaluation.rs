@@ -429,6 +429,8 @@ impl Report for EvalReport {
                 per_task_curves_train: &self.affordance.per_task_curves_train,
                 thresholds: &self.task_epsilons,
                 classification: &self.classification,
+                calibration: &self.class_calibration,
+                real_meshes: &self.summary.real_meshes,
             },
         )?;
         write("report.md", self.to_markdown() + &crate::evaluation_markdown::plots_markdown(&plots))

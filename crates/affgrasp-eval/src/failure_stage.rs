@@ -33,11 +33,15 @@ pub enum FailureStage {
     Task,
     /// Held through the whole protocol with the task respected.
     Held,
+    /// The pipeline returned an error on this subject (a file it cannot use, an object outside
+    /// its size bounds, …): a run without a grasp, with the error as its reason. Last, not in
+    /// pipeline order: it can happen at any stage.
+    Error,
 }
 
 impl FailureStage {
-    /// Every stage, in pipeline order.
-    pub const ALL: [FailureStage; 9] = [
+    /// Every stage, in pipeline order, then [`FailureStage::Error`].
+    pub const ALL: [FailureStage; 10] = [
         FailureStage::Detection,
         FailureStage::Constraint,
         FailureStage::Search,
@@ -47,6 +51,7 @@ impl FailureStage {
         FailureStage::Shake,
         FailureStage::Task,
         FailureStage::Held,
+        FailureStage::Error,
     ];
 
     /// The stage's name in reports.
@@ -61,6 +66,7 @@ impl FailureStage {
             FailureStage::Shake => "shake",
             FailureStage::Task => "task",
             FailureStage::Held => "held",
+            FailureStage::Error => "error",
         }
     }
 
@@ -120,12 +126,16 @@ impl FailureStage {
 /// Runs per class and stage (every stage listed, zeros included).
 pub type FailureTable = BTreeMap<ObjectClass, BTreeMap<FailureStage, usize>>;
 
-/// The taxonomy of `runs` by their true class.
-pub fn failure_table<'a>(runs: impl IntoIterator<Item = &'a BenchGrasp>) -> FailureTable {
+/// The taxonomy of `runs` by their true class, with each class of `errors` (one per run the
+/// pipeline returned an error on) counted at [`FailureStage::Error`].
+pub fn failure_table<'a>(runs: impl IntoIterator<Item = &'a BenchGrasp>, errors: impl IntoIterator<Item = ObjectClass>) -> FailureTable {
     let mut table = FailureTable::new();
+    let stages = || FailureStage::ALL.iter().map(|&s| (s, 0)).collect();
     for run in runs {
-        let row = table.entry(run.true_class).or_insert_with(|| FailureStage::ALL.iter().map(|&s| (s, 0)).collect());
-        *row.entry(FailureStage::of(run)).or_default() += 1;
+        *table.entry(run.true_class).or_insert_with(stages).entry(FailureStage::of(run)).or_default() += 1;
+    }
+    for class in errors {
+        *table.entry(class).or_insert_with(stages).entry(FailureStage::Error).or_default() += 1;
     }
     table
 }

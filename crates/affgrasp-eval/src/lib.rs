@@ -44,17 +44,17 @@ mod task_respected;
 pub mod windows;
 
 pub use bench_grasp::{
-    run_grasp_benchmark, ArmRates, BenchGrasp, GeneratedGrasp, GeneratedSummary, GraspBenchConfig, GraspBenchReport, GraspBenchSettings,
-    GraspBenchSummary, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
+    run_grasp_benchmark, ArmRates, BenchGrasp, BenchRunError, GeneratedGrasp, GeneratedSummary, GraspBenchConfig, GraspBenchReport,
+    GraspBenchSettings, GraspBenchSummary, RealMeshGrasp, RealMeshSummary, GRASP_BENCH_REPORT_VERSION,
 };
 pub use bench_noise::{
-    run_noise_benchmark, NoiseBenchConfig, NoiseBenchReport, NoiseBenchSummary, NoiseLevel, NoiseRates, NoiseRun, NoiseSource,
-    NOISE_BENCH_REPORT_VERSION, NOISE_CLOUD_POINTS,
+    run_noise_benchmark, NoiseBenchConfig, NoiseBenchReport, NoiseBenchSummary, NoiseLevel, NoiseRates, NoiseRun, NoiseRunError,
+    NoiseSource, NOISE_BENCH_REPORT_VERSION, NOISE_CLOUD_POINTS,
 };
 pub use bench_planner::{
     run_planner_benchmark, AblationSummary, ArmAblation, BenchRun, Constraints, PlannerBenchConfig, PlannerBenchReport,
 };
-pub use bench_scene::{run_scene_benchmark, SceneBenchReport, SceneBenchSummary, SceneRun, SCENE_VIEWS};
+pub use bench_scene::{run_scene_benchmark, SceneBenchReport, SceneBenchSummary, SceneRun, SceneRunError, SCENE_VIEWS};
 pub use error::EvalError;
 pub use evaluation::{
     assemble_evaluation, run_evaluation, AffordanceSection, ClassificationRow, EvalConfig, EvalModels, EvalReport, EvalSettings,

@@ -69,3 +69,36 @@ fn the_scene_benchmark_of_one_mesh_segments_and_judges_every_camera_pose_the_sam
     let json = |r: &affgrasp_eval::SceneBenchReport| without_timings(serde_json::to_value(r).unwrap());
     assert_eq!(json(&again), json(&report));
 }
+
+/// An object too small for the pipeline (an 8 mm cube: the pipeline refuses objects under 2 cm)
+/// does not end the benchmark: each of its scenes is a scene without a grasp, with the error.
+#[test]
+fn a_scene_the_pipeline_refuses_is_an_error_scene_counted_in_every_rate() {
+    let dir = tempfile::tempdir().unwrap();
+    let cube = affgrasp_geometry::TriMesh::cuboid([0.004; 3]).unwrap();
+    let cube = affgrasp_geometry::TriMesh::new(
+        cube.vertices().iter().map(|p| p + nalgebra::Vector3::new(0.0, 0.0, 0.004)).collect(),
+        cube.faces().to_vec(),
+    )
+    .unwrap();
+    affgrasp_geometry::io::write_obj(dir.path().join("cube.obj"), &cube).unwrap();
+    let labels = affgrasp_geometry::io::PlyData {
+        points: cube.vertices().to_vec(),
+        labels: Some(vec![4; cube.vertices().len()]),
+        faces: Some(cube.faces().to_vec()),
+        ..Default::default()
+    };
+    affgrasp_geometry::io::write_ply(dir.path().join("cube.ply"), &labels).unwrap();
+    let manifest = serde_json::json!({"meshes": [{"file": "cube.obj", "labels": "cube.ply", "class": "can", "orientation_bin": null}]});
+    std::fs::write(dir.path().join("manifest.json"), manifest.to_string()).unwrap();
+
+    let report = run_scene_benchmark(&Pipeline::bundled().unwrap(), dir.path(), 0, &NoProgress).unwrap();
+    let s = &report.summary;
+    assert_eq!(report.runs.len() + report.errors.len(), SCENE_VIEWS.len(), "every camera pose is a scene");
+    assert!(!report.errors.is_empty(), "{:?}", report.runs.iter().map(|r| &r.run.report.reason).collect::<Vec<_>>());
+    assert!(report.errors.iter().all(|e| e.object == "cube.obj" && !e.error.is_empty()), "{:?}", report.errors);
+    assert_eq!((s.scenes, s.errors), (SCENE_VIEWS.len(), report.errors.len()));
+    let found = report.runs.iter().filter(|r| r.run.report.found).count();
+    assert_eq!(s.found, Some(found as f64 / SCENE_VIEWS.len() as f64), "an error scene is a scene without a grasp");
+    assert!(affgrasp_eval::Report::to_markdown(&report).contains("error: "));
+}

@@ -3,11 +3,13 @@
 
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_eval::affordance::{AffordanceCounts, RocPoint};
+use affgrasp_eval::calibration::{compare, fit_temperature, CalibrationReport};
 use affgrasp_eval::classification::{report, Prediction};
 use affgrasp_eval::plots::{
     bars_png, confusion_png, heat_colour, render_bars, render_confusion, render_roc, roc_png, write_report_plots, Bars, Canvas,
     ConfusionStyle, ReportPlots, Roc, RocCurve, BARS_HEIGHT, MUTED, ROC_SIDE, SERIES,
 };
+use affgrasp_eval::real_meshes::RealMeshResult;
 use affgrasp_eval::ClassificationRow;
 use affgrasp_eval::EvalError;
 use std::path::{Path, PathBuf};
@@ -289,6 +291,26 @@ fn the_report_plots_are_all_written() {
     ];
     let row = |train, test, report| ClassificationRow { train, test, report };
     let rows = vec![row("full", "full", report(&preds)), row("full", "partial", report(&preds[..1]))];
+    let temperature = fit_temperature(&preds);
+    let scored = compare(&preds, temperature, 0.8);
+    let calibration = CalibrationReport {
+        temperature: temperature.temperature(),
+        calibration_split: scored.clone(),
+        test_full: scored.clone(),
+        test_partial: scored,
+        uncertain_below: 0.8,
+    };
+    let mesh = |class: &str, predicted: &str, f1| RealMeshResult {
+        file: format!("{class}/scan.ply"),
+        class: class.into(),
+        predicted_class: predicted.into(),
+        class_correct: class == predicted,
+        orientation_bin: Some(3),
+        predicted_orientation_bin: 3,
+        orientation_error_deg: Some(0.0),
+        affordance_f1: f1,
+    };
+    let real = vec![mesh("knife", "knife", 0.4), mesh("spoon", "pen", 0.33)];
     let data = ReportPlots {
         affordance_full: &empty,
         affordance_partial: &empty,
@@ -297,6 +319,8 @@ fn the_report_plots_are_all_written() {
         per_task_curves_train: &empty.per_task_curves,
         thresholds: &[0.5, 0.2, 0.5, 0.8, 0.8],
         classification: &rows,
+        calibration: &calibration,
+        real_meshes: &real,
     };
     let files = write_report_plots(&dir, &data).unwrap();
     let names: Vec<&str> = files.iter().map(|f| f.file.as_str()).collect();
@@ -309,9 +333,13 @@ fn the_report_plots_are_all_written() {
             "confusion_class_full_full.png",
             "confusion_orientation_full_full.png",
             "confusion_class_full_partial.png",
-            "confusion_orientation_full_partial.png"
+            "confusion_orientation_full_partial.png",
+            "class_reliability.png",
+            "real_meshes_f1.png"
         ]
     );
+    let without_meshes = ReportPlots { real_meshes: &[], ..data };
+    assert_eq!(write_report_plots(&dir, &without_meshes).unwrap().last().unwrap().file, "class_reliability.png", "no real mesh, no plot");
     for f in &files {
         let (w, h, _) = decode(&dir.join(&f.file));
         assert!(w > 100 && h > 100, "{}: {w}×{h}", f.file);

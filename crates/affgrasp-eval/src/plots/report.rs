@@ -3,10 +3,13 @@
 
 use super::bars::{bars_png, Bars};
 use super::confusion::{confusion_png, ConfusionStyle};
+use super::curves::{curves_png, Curve, Curves};
 use super::frame::bad;
 use super::roc::{roc_png, Roc, RocCurve};
 use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
+use crate::calibration::{CalibrationReport, CalibrationScores, ECE_BINS};
 use crate::evaluation::ClassificationRow;
+use crate::real_meshes::RealMeshResult;
 use crate::EvalError;
 use affgrasp_core::Task;
 use std::collections::BTreeMap;
@@ -32,6 +35,10 @@ pub struct ReportPlots<'a> {
     /// The classification rows; their view names (`train`, `test`) go into file names, so they
     /// may hold only ASCII letters, digits, `-` and `_`.
     pub classification: &'a [ClassificationRow],
+    /// The shipped CO-CNN's class calibration: its reliability diagram on the test split.
+    pub calibration: &'a CalibrationReport,
+    /// The real meshes evaluated (no plot when there is none).
+    pub real_meshes: &'a [RealMeshResult],
 }
 
 /// One written plot: its file name (inside the folder) and a caption for the report.
@@ -54,9 +61,10 @@ fn file_part(name: &str) -> Result<&str, EvalError> {
     }
 }
 
-/// Writes `roc.png`, `roc_per_task.png`, `affordance_f1.png`, and `confusion_class_<train>_<test>.png` and
-/// `confusion_orientation_<train>_<test>.png` for each classification row into `dir` (which
-/// must exist), and returns them in that order.
+/// Writes `roc.png`, `roc_per_task.png`, `affordance_f1.png`, `confusion_class_<train>_<test>.png` and
+/// `confusion_orientation_<train>_<test>.png` for each classification row, `class_reliability.png`
+/// and, with real meshes, `real_meshes_f1.png` into `dir` (which must exist), and returns them in
+/// that order.
 pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile>, EvalError> {
     let mut files = Vec::new();
 
@@ -127,5 +135,49 @@ pub fn write_report_plots(dir: &Path, data: &ReportPlots) -> Result<Vec<PlotFile
         )?;
         files.push(PlotFile { caption: format!("Orientation confusion, train {train} / test {test} (cf. paper Fig. 18)"), file });
     }
+
+    files.push(reliability_plot(dir, data.calibration)?);
+    if !data.real_meshes.is_empty() {
+        files.push(real_mesh_plot(dir, data.real_meshes)?);
+    }
     Ok(files)
+}
+
+/// `class_reliability.png`: accuracy per confidence bin of the shipped CO-CNN on partial test
+/// views, as read and calibrated, against the diagonal of perfect calibration.
+fn reliability_plot(dir: &Path, c: &CalibrationReport) -> Result<PlotFile, EvalError> {
+    let centres: Vec<f64> = (0..ECE_BINS).map(|b| (b as f64 + 0.5) / ECE_BINS as f64).collect();
+    let labels: Vec<String> = centres.iter().map(|x| format!("{x:.2}")).collect();
+    let accuracy = |s: &CalibrationScores| -> Vec<Option<f64>> { s.reliability.iter().map(|b| b.accuracy).collect() };
+    let (raw, calibrated) = (accuracy(&c.test_partial.raw), accuracy(&c.test_partial.calibrated));
+    let perfect: Vec<Option<f64>> = centres.iter().map(|&x| Some(x)).collect();
+    let calibrated_name = format!("calibrated (T = {:.3})", c.temperature);
+    let curves = [
+        Curve { name: "as read", values: &raw },
+        Curve { name: &calibrated_name, values: &calibrated },
+        Curve { name: "perfect calibration", values: &perfect },
+    ];
+    let title = "Class reliability, shipped CO-CNN, partial test views";
+    curves_png(
+        &dir.join("class_reliability.png"),
+        &Curves { title, x_title: "confidence bin (centre)", y_title: "accuracy", x_labels: &labels, curves: &curves },
+    )?;
+    Ok(PlotFile {
+        file: "class_reliability.png".into(),
+        caption: "Class reliability: accuracy per confidence bin of the shipped CO-CNN on partial test views, as read and after temperature scaling (a bin without readings is left out)".into(),
+    })
+}
+
+/// `real_meshes_f1.png`: each real mesh's affordance F1, labelled by its class (a `*` where the
+/// CO-CNN read another class).
+fn real_mesh_plot(dir: &Path, meshes: &[RealMeshResult]) -> Result<PlotFile, EvalError> {
+    let categories: Vec<String> = meshes.iter().map(|m| if m.class_correct { m.class.clone() } else { format!("{}*", m.class) }).collect();
+    let f1: Vec<Option<f64>> = meshes.iter().map(|m| Some(m.affordance_f1)).collect();
+    let series: [(&str, &[Option<f64>]); 1] = [("affordance F1", &f1)];
+    let title = "Real meshes: affordance F1 per mesh (* class read wrong)";
+    bars_png(&dir.join("real_meshes_f1.png"), &Bars { title, y_label: "F1", categories: &categories, series: &series })?;
+    Ok(PlotFile {
+        file: "real_meshes_f1.png".into(),
+        caption: "Affordance F1 of each real mesh at the shipped thresholds; a * marks a mesh whose class the CO-CNN read wrong".into(),
+    })
 }
