@@ -94,7 +94,7 @@ pub fn run(a: Args) -> Result<(), CliError> {
         return Ok(());
     }
     say!(
-        "{grasped}/{} grasped, {reached} reached by the arm, {lifted} lifted off the table, {held} held through the whole protocol; logs in {} (open them in Foxglove)",
+        "{grasped}/{} grasped, {reached} reached by the arm, {lifted} lifted off the table, {held} held through the whole protocol; logs in {} (open them in Foxglove; a ? after the class: read with p < 0.8)",
         results.len(),
         a.out.display()
     );
@@ -114,7 +114,8 @@ fn cells(class: ObjectClass, r: &GraspReport) -> [String; 12] {
     [
         class.name().to_string(),
         r.task.name().to_string(),
-        r.class.name().to_string(),
+        // `?`: the class is uncertain (below the calibrated threshold; the JSON names the runner-up).
+        format!("{}{}", r.class.name(), if r.class_uncertain { "?" } else { "" }),
         r.orientation_bin.to_string(),
         b(Some(r.found)),
         f(r.epsilon, 4),
