@@ -624,6 +624,13 @@ class Pipeline:
     @property
     def affordance_thresholds(self) -> dict[Task, float]:
         """ε per task: a point affords a task when its score exceeds the task's ε."""
+    @property
+    def class_temperature(self) -> float:
+        """T of the class calibration (the weights' ``class_calibration.json``): the class
+        log-probabilities are divided by it."""
+    @property
+    def uncertain_class_below(self) -> float:
+        """Below this calibrated class probability a grasp result says the class is uncertain."""
     def detect(
         self,
         mesh_or_points: _Object,

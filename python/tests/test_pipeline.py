@@ -341,6 +341,15 @@ def test_the_bundled_thresholds_are_those_eval_chose_per_task():
     assert sorted(shipped) == sorted(affgrasp.TASKS)
 
 
+def test_the_bundled_class_temperature_is_the_one_eval_fitted():
+    with open(ASSETS / "weights" / "class_calibration.json") as f:
+        shipped = json.load(f)["temperature"]
+    p = affgrasp.Pipeline()
+    assert p.class_temperature == pytest.approx(shipped, abs=1e-12)
+    assert affgrasp.Pipeline(weights=ASSETS / "weights").class_temperature == p.class_temperature
+    assert p.uncertain_class_below == pytest.approx(0.8)
+
+
 def test_affordance_threshold_override(mug):
     p = affgrasp.Pipeline(affordance_thresholds=0.25)
     assert p.affordance_thresholds == {t: 0.25 for t in affgrasp.TASKS}

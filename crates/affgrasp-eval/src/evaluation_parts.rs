@@ -71,21 +71,19 @@ impl EvalPhase {
 
     /// The phase's objects, in order.
     pub(crate) fn specs(self, config: &EvalConfig) -> Vec<SampleSpec> {
-        if self == EvalPhase::Calibration {
-            let n = config.calibration_objects_per_class();
-            return [calibration_specs(n, false), calibration_specs(n, true)].concat();
-        }
-        let (n, split, partial) = match self {
-            EvalPhase::Thresholds => (config.affordance_objects_per_class, Split::Train, false),
-            EvalPhase::AffordanceFull => (config.affordance_objects_per_class, Split::Test, false),
-            EvalPhase::AffordancePartial => (config.affordance_objects_per_class, Split::Test, true),
-            EvalPhase::ClassFullOnFull | EvalPhase::ShippedOnFull => (config.objects_per_class, Split::Test, false),
-            EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial | EvalPhase::ShippedOnPartial => {
-                (config.objects_per_class, Split::Test, true)
+        let plan = |objects_per_class, split, partial| dataset_specs(&DatasetPlan { objects_per_class, split, partial, epoch: 0 });
+        let (n_aff, n) = (config.affordance_objects_per_class, config.objects_per_class);
+        match self {
+            EvalPhase::Thresholds => plan(n_aff, Split::Train, false),
+            EvalPhase::AffordanceFull => plan(n_aff, Split::Test, false),
+            EvalPhase::AffordancePartial => plan(n_aff, Split::Test, true),
+            EvalPhase::ClassFullOnFull | EvalPhase::ShippedOnFull => plan(n, Split::Test, false),
+            EvalPhase::ClassFullOnPartial | EvalPhase::ClassPartialOnPartial | EvalPhase::ShippedOnPartial => plan(n, Split::Test, true),
+            EvalPhase::Calibration => {
+                let n = config.calibration_objects_per_class();
+                [calibration_specs(n, false), calibration_specs(n, true)].concat()
             }
-            EvalPhase::Calibration => unreachable!("returned above"),
-        };
-        dataset_specs(&DatasetPlan { objects_per_class: n, split, partial, epoch: 0 })
+        }
     }
 }
 

@@ -101,6 +101,19 @@ impl Pipeline {
         self.inner.config().affordance_thresholds.into()
     }
 
+    /// T of the class calibration (`class_calibration.json`): the class log-probabilities are
+    /// divided by it.
+    #[getter]
+    fn class_temperature(&self) -> f64 {
+        self.inner.config().class_calibration.temperature()
+    }
+
+    /// Below this calibrated class probability a grasp result says the class is uncertain.
+    #[getter]
+    fn uncertain_class_below(&self) -> f32 {
+        self.inner.config().uncertain_class_below
+    }
+
     /// Affordance scores of every observed point for `task`. `mesh_or_points`: an (N, 3)
     /// float64 array (with optional `normals`), a `(vertices, faces)` pair or a mesh/cloud file;
     /// a mesh is observed by `seed`-ed surface samples, or with `partial` from a virtual camera
