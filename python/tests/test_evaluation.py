@@ -36,7 +36,8 @@ def test_bench_grasp_without_objects_reports_no_rates_and_writes_its_files(tmp_p
     assert "None were run" in (tmp_path / "out" / "report.md").read_text()
 
 
-STAGES = {"detection", "constraint", "search", "reach", "closing", "lift", "shake", "task", "held"}
+# The failure stages of bench-grasp, in pipeline order, then `error` (a run the pipeline returned an error on).
+STAGES = {"detection", "constraint", "search", "reach", "closing", "lift", "shake", "task", "held", "error"}
 
 
 def test_bench_grasp_failure_taxonomy_places_every_run_at_one_stage(tmp_path):
