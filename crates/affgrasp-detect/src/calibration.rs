@@ -73,14 +73,11 @@ impl Classification {
     /// The second most probable class and its probability (the first of equals in
     /// [`ObjectClass::ALL`] order).
     pub fn runner_up(&self) -> (ObjectClass, f32) {
+        let p = &self.class_probabilities;
         let best = self.class.index();
-        let second = (0..self.class_probabilities.len())
-            .filter(|&i| i != best)
-            .fold(None, |acc: Option<usize>, i| match acc {
-                Some(j) if self.class_probabilities[j] >= self.class_probabilities[i] => Some(j),
-                _ => Some(i),
-            })
-            .expect("ten classes");
+        let others = (0..p.len()).filter(|&i| i != best);
+        // The first of equals: a later index replaces the one kept only when strictly larger.
+        let second = others.reduce(|kept, i| if p[i] > p[kept] { i } else { kept }).expect("ten classes");
         (ObjectClass::ALL[second], self.class_probabilities[second])
     }
 

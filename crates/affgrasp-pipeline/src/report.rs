@@ -278,6 +278,7 @@ impl GraspReport {
     /// caller's clock (the pipeline times the stages in between).
     pub fn new(request: &GraspRequest<'_>, run: &GraspRun, observe_s: f64, log_s: f64, total_s: f64) -> Self {
         let c = &run.classification;
+        let (runner_up_class, runner_up_probability) = c.runner_up();
         let g = run.grasp();
         let t = &run.timings;
         GraspReport {
@@ -292,8 +293,8 @@ impl GraspReport {
             class: c.class,
             class_probability: c.class_probabilities[c.class.index()],
             class_uncertain: run.class_uncertain,
-            runner_up_class: c.runner_up().0,
-            runner_up_probability: c.runner_up().1,
+            runner_up_class,
+            runner_up_probability,
             orientation_bin: c.orientation.index(),
             orientation_deg: c.orientation.index() as f64 * 10.0,
             orientation_candidates: c
