@@ -221,6 +221,7 @@ def window_labels(grid: _U8, labels: _U8) -> _I64:
 # --- generated objects and data sets ------------------------------------------------------
 
 _Split = Literal["train", "test"]
+_View = Literal["full", "partial", "table", "scan"]
 
 def synth(class_name: ObjectClass, seed: int) -> tuple[_F64, _I64, _U8, _I64, list[str]]:
     """Instance ``seed`` of ``class_name`` in its nominal frame: ``(vertices (V, 3) float64,
@@ -238,15 +239,18 @@ class Dataset:
         split: _Split,
         objects_per_class: int,
         *,
-        partial: bool = False,
+        view: _View = "full",
         epoch: int = 0,
         batch_size: int = 50,
         shuffle: bool = True,
         surface_points: int = ...,
     ) -> Dataset:
-        """The samples of ``split`` among ``objects_per_class`` instances per class: full views
-        (``surface_points`` samples, default ``DENSE_SURFACE_POINTS``) or partial ones, in
-        batches of ``batch_size``, shuffled per ``epoch``."""
+        """The samples of ``split`` among ``objects_per_class`` instances per class, in batches
+        of ``batch_size``, shuffled per ``epoch``, seen as ``view``: ``"full"`` (``surface_points``
+        samples, default ``DENSE_SURFACE_POINTS``), ``"partial"`` (a depth camera on the sphere,
+        the paper's), ``"table"`` (a structured-light camera looking down at the object on a
+        table, with the sensor's noise) or ``"scan"`` (the whole surface sparser, unevenly dense,
+        with holes and up to 2 mm of noise)."""
     def __len__(self) -> int:
         """Samples in one pass."""
     def __iter__(self) -> Dataset: ...
@@ -264,7 +268,7 @@ class PartCrops:
         split: _Split,
         objects_per_class: int,
         *,
-        partial: bool = False,
+        view: _View = "full",
         epoch: int = 0,
         batch_objects: int = 16,
         augmented: int = 2,

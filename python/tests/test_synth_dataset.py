@@ -33,8 +33,20 @@ def test_dataset_batches():
     assert b["orientations"].max() < 36 and b["classes"].max() < 10
     again = next(iter(affgrasp.Dataset("train", objects_per_class=3, batch_size=8, surface_points=5000)))
     assert np.array_equal(again["grids"], b["grids"]), "deterministic"
-    test = affgrasp.Dataset("test", objects_per_class=3, batch_size=8, partial=True)
+    test = affgrasp.Dataset("test", objects_per_class=3, batch_size=8, view="partial")
     assert len(test) + len(ds) == 30
+
+
+@pytest.mark.parametrize("view", ["table", "scan"])
+def test_scan_like_views_are_batches_of_the_same_objects(view):
+    plain = next(iter(affgrasp.Dataset("train", objects_per_class=3, batch_size=8, view="partial", shuffle=False)))
+    seen = next(iter(affgrasp.Dataset("train", objects_per_class=3, batch_size=8, view=view, shuffle=False)))
+    for key in ("classes", "orientations", "instances"):
+        assert np.array_equal(plain[key], seen[key]), f"{view}: the same samples, seen another way"
+    assert seen["grids"].shape == (8, 50, 50, 50) and (seen["grids"].reshape(8, -1).sum(1) > 0).all()
+    assert not np.array_equal(plain["grids"], seen["grids"])
+    with pytest.raises(affgrasp.DatasetGenerationError, match="view must be"):
+        affgrasp.Dataset("train", objects_per_class=1, view="sideways")
 
 
 def test_part_crops_batches():

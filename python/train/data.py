@@ -33,7 +33,7 @@ class Source:
     kind: str
     split: str
     objects_per_class: int
-    partial: bool = False
+    view: str = "full"  # affgrasp.Dataset's view: full, partial, table or scan
     surface_points: int = affgrasp.DENSE_SURFACE_POINTS
     crop_objects_per_batch: int = 16
     crop_augmented: int = 2
@@ -42,18 +42,18 @@ class Source:
     def epoch_batches(self, epoch: int, shuffle: bool = True) -> Iterable[dict]:
         if self.kind == "objects":
             return affgrasp.Dataset(
-                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                self.split, self.objects_per_class, view=self.view, epoch=epoch,
                 batch_size=50, shuffle=shuffle, surface_points=self.surface_points,
             )
         if self.kind == "crops":
             return affgrasp.PartCrops(
-                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                self.split, self.objects_per_class, view=self.view, epoch=epoch,
                 batch_objects=self.crop_objects_per_batch, augmented=self.crop_augmented,
                 shuffle=shuffle, surface_points=self.surface_points,
             )
         if self.kind == "windows":
             objects = affgrasp.Dataset(
-                self.split, self.objects_per_class, partial=self.partial, epoch=epoch,
+                self.split, self.objects_per_class, view=self.view, epoch=epoch,
                 batch_size=self.crop_objects_per_batch, shuffle=shuffle, surface_points=self.surface_points,
             )
             return (window_samples(raw, self.windows_per_object, epoch) for raw in objects)

@@ -25,7 +25,7 @@ BINS = ORIENTATION_BIN_COUNT
 def main() -> None:
     co = affgrasp.CnnModel.load(str(WEIGHTS))
     handle_voxels, errors = [], []
-    for batch in affgrasp.Dataset("test", 300, partial=True, batch_size=50, shuffle=False):
+    for batch in affgrasp.Dataset("test", 300, view="partial", batch_size=50, shuffle=False):
         mugs = batch["classes"] == MUG
         if not mugs.any():
             continue

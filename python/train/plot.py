@@ -30,20 +30,23 @@ def _curve(ax, steps: np.ndarray, values: np.ndarray, label: str, color: str) ->
     ax.plot(steps[len(steps) - len(smooth):], smooth, color=color, label=label, linewidth=1.6)
 
 
-def plot_co(full_log: Path, partial_log: Path | None, out: Path, fine_tune_mix: tuple[int, int]) -> None:
-    """``fine_tune_mix`` = (partial, full) batches per period of the fine-tune (its first steps of
-    each period are partial views), so its two kinds of batch are drawn as separate curves.
-    Either log may be missing (a run of the fine-tune alone has no ``co_full`` log)."""
+def plot_co(full_log: Path, partial_log: Path | None, out: Path, fine_tune_mix: list[tuple[str, int]]) -> None:
+    """``fine_tune_mix``: (view, batches per period) of the fine-tune's sources in the order the
+    stage interleaves them, so each kind of batch is drawn as its own curve. Either log may be
+    missing (a run of the fine-tune alone has no ``co_full`` log)."""
     fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     curves = []
     full_rows = read_log(full_log) if full_log.exists() else []
     curves.append(("full views", full_rows, 0, "tab:blue"))
     if partial_log is not None and partial_log.exists():
         rows = read_log(partial_log)
-        period = sum(fine_tune_mix)
+        period = sum(w for _, w in fine_tune_mix)
         offset = len(full_rows)
-        curves.append(("fine-tune: partial-view batches", [r for r in rows if r["step"] % period < fine_tune_mix[0]], offset, "tab:orange"))
-        curves.append(("fine-tune: full-view batches", [r for r in rows if r["step"] % period >= fine_tune_mix[0]], offset, "tab:purple"))
+        start = 0
+        for (view, w), color in zip(fine_tune_mix, ("tab:orange", "tab:purple", "tab:green", "tab:red")):
+            picked = [r for r in rows if start <= r["step"] % period < start + w]
+            curves.append((f"fine-tune: {view}-view batches", picked, offset, color))
+            start += w
     for label, rows, offset, color in curves:
         if not rows:
             continue

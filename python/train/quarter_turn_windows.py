@@ -31,7 +31,7 @@ def main() -> None:
     aff = affgrasp.CnnModel.load(str(WEIGHTS))
     for partial in (False, True):
         truth, single, four = [], [], []
-        for raw in affgrasp.Dataset("test", 300, partial=partial, batch_size=16, shuffle=True):
+        for raw in affgrasp.Dataset("test", 300, view="partial" if partial else "full", batch_size=16, shuffle=True):
             windows = window_samples(raw, 8, 0)
             poses = [aff.forward(np.ascontiguousarray(np.rot90(windows["grids"], k, axes=(1, 2))))["affordance"] for k in range(4)]
             truth.append(windows["tasks"])

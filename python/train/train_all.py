@@ -48,7 +48,10 @@ HERE = Path(__file__).resolve().parent
 
 SHARES = {"co_full": 0.45, "co_partial": 0.25, "aff": 0.30}
 LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a stage
-FINE_TUNE_MIX = (3, 1)
+# co_partial: batches per period of sphere partial views (the paper's), table-top camera views,
+# full views and scan-like full views (--co-partial-mix).
+FINE_TUNE_MIX = (3, 0, 1, 0)
+FINE_TUNE_VIEWS = ("partial", "table", "full", "scan")
 # aff: batches of part crops (the paper's data), then of full-view windows, then of partial-view
 # windows, per period: crops alone do not teach what a window over several parts looks like.
 AFF_MIX = (1, 1, 1)
@@ -82,6 +85,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--init-co-partial", type=Path, help="start co_partial from these CO-CNN weights (safetensors) instead of this run's co_full, e.g. to continue the shipped co_cnn_partial with --stages co_partial")
     p.add_argument("--init-aff", type=Path, help="continue aff from these AFF-CNN weights (safetensors, all layers) instead of from a CO-CNN trunk")
     p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops, full-view windows, partial-view windows (default 1,1,1)")
+    p.add_argument("--co-partial-mix", type=parse_fine_tune_mix, default=FINE_TUNE_MIX, help="co_partial batches per period from sphere partial views, table-top camera views, full views and scan-like full views (default 3,0,1,0)")
     p.add_argument("--aff-balance", type=non_negative, default=0.0, help="weight aff's cross entropy per label by its training frequency to this power, negated (0: unweighted, 1: fully balanced)")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
     p.add_argument("--threads", type=int, default=2)
@@ -98,11 +102,19 @@ def non_negative(text: str) -> float:
     return value
 
 
-def parse_mix(text: str) -> tuple[int, int, int]:
+def parse_weights(text: str, count: int, flag: str) -> tuple[int, ...]:
     weights = tuple(int(w) for w in text.split(","))
-    if len(weights) != 3 or min(weights) < 0 or sum(weights) == 0:
-        raise argparse.ArgumentTypeError(f"--aff-mix wants three non-negative weights, not all zero (got {text!r})")
+    if len(weights) != count or min(weights) < 0 or sum(weights) == 0:
+        raise argparse.ArgumentTypeError(f"{flag} wants {count} non-negative weights, not all zero (got {text!r})")
     return weights
+
+
+def parse_mix(text: str) -> tuple[int, ...]:
+    return parse_weights(text, 3, "--aff-mix")
+
+
+def parse_fine_tune_mix(text: str) -> tuple[int, ...]:
+    return parse_weights(text, 4, "--co-partial-mix")
 
 
 def stage_samples(a: argparse.Namespace, stage: str) -> int:
@@ -115,22 +127,22 @@ def lr_step(a: argparse.Namespace, stage: str) -> int:
 
 
 def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
-    objects = lambda partial: Source("objects", "train", a.objects_per_class, partial=partial)
+    objects = lambda view: Source("objects", "train", a.objects_per_class, view=view)
     crops = Source("crops", "train", a.objects_per_class)
-    windows = lambda partial: Source("windows", "train", a.objects_per_class, partial=partial)
+    windows = lambda view: Source("windows", "train", a.objects_per_class, view=view)
     co_init = str(a.init_co) if a.init_co else None
     common = dict(batch_size=a.batch_size, optimizer=a.optimizer, gamma=a.gamma, bf16=not a.fp32, first_epoch=a.first_epoch)
 
     full = StageConfig(
-        name="co_full", kind="co-cnn", sources=[(objects(False), 1)], samples=stage_samples(a, "co_full"),
+        name="co_full", kind="co-cnn", sources=[(objects("full"), 1)], samples=stage_samples(a, "co_full"),
         lr=a.lr, lr_step=lr_step(a, "co_full"), seed=a.seed, init_from=co_init, init_mode="all", **common,
     )
     partial = StageConfig(
-        name="co_partial", kind="co-cnn", sources=[(objects(True), FINE_TUNE_MIX[0]), (objects(False), FINE_TUNE_MIX[1])],
+        name="co_partial", kind="co-cnn", sources=[(objects(v), w) for v, w in zip(FINE_TUNE_VIEWS, a.co_partial_mix) if w > 0],
         samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
         seed=a.seed + 1, init_from=str(a.init_co_partial or a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
-    aff_sources = [(crops, a.aff_mix[0]), (windows(False), a.aff_mix[1]), (windows(True), a.aff_mix[2])]
+    aff_sources = [(crops, a.aff_mix[0]), (windows("full"), a.aff_mix[1]), (windows("partial"), a.aff_mix[2])]
     aff = StageConfig(
         name="aff", kind="aff-cnn", sources=[(s, w) for s, w in aff_sources if w > 0],
         samples=stage_samples(a, "aff"), lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
@@ -167,7 +179,7 @@ def co_candidate_weights(a: argparse.Namespace, name: str, trained_here: set[str
 
 def check_grids(a: argparse.Namespace, kind: str) -> np.ndarray:
     """A few held-out inputs on which the ONNX export is compared with PyTorch."""
-    source = Source("crops", "test", a.objects_per_class, crop_augmented=0) if kind == "aff-cnn" else Source("objects", "test", a.objects_per_class, partial=True)
+    source = Source("crops", "test", a.objects_per_class, crop_augmented=0) if kind == "aff-cnn" else Source("objects", "test", a.objects_per_class, view="partial")
     return next(test_samples(source, 8))["grids"]
 
 
@@ -184,8 +196,8 @@ def cached_eval(run_dir: Path, compute) -> dict:
 def evaluate_co_stage(a: argparse.Namespace, run_dir: Path) -> dict:
     def compute() -> dict:
         net = load("co-cnn", run_dir / "final.pt")
-        test = lambda partial: Source("objects", "test", a.objects_per_class, partial=partial)
-        result = {"full": evaluate_co(net, test(False), a.eval_samples), "partial": evaluate_co(net, test(True), a.eval_samples)}
+        test = lambda view: Source("objects", "test", a.objects_per_class, view=view)
+        result = {"full": evaluate_co(net, test("full"), a.eval_samples), "partial": evaluate_co(net, test("partial"), a.eval_samples)}
         result["mean_accuracy"] = float(np.mean([result[v][m] for v in ("full", "partial") for m in ("class_accuracy", "orientation_accuracy")]))
         return result
 
@@ -197,11 +209,11 @@ def evaluate_co_stage(a: argparse.Namespace, run_dir: Path) -> dict:
 def evaluate_aff_stage(a: argparse.Namespace, run_dir: Path) -> dict:
     def compute() -> dict:
         net = load("aff-cnn", run_dir / "final.pt")
-        test = lambda kind, partial: Source(kind, "test", a.objects_per_class, partial=partial, crop_augmented=0)
+        test = lambda kind, view: Source(kind, "test", a.objects_per_class, view=view, crop_augmented=0)
         return {
-            "crops": evaluate_aff(net, test("crops", False), a.eval_samples),
-            "windows_full": evaluate_aff(net, test("windows", False), a.eval_samples),
-            "windows_partial": evaluate_aff(net, test("windows", True), a.eval_samples),
+            "crops": evaluate_aff(net, test("crops", "full"), a.eval_samples),
+            "windows_full": evaluate_aff(net, test("windows", "full"), a.eval_samples),
+            "windows_partial": evaluate_aff(net, test("windows", "partial"), a.eval_samples),
         }
 
     result = cached_eval(run_dir, compute)
@@ -281,7 +293,7 @@ def main() -> None:
             if report.get("co_cnn_shipped") != chosen or chosen == cfg.name:
                 report["exported"]["co_cnn"] = export(load("co-cnn", co_candidate_weights(a, chosen, trained_co)), a.out, "co_cnn", check_grids(a, "co-cnn"))
                 report["co_cnn_shipped"] = chosen
-            plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png", FINE_TUNE_MIX)
+            plot_co(a.runs / "co_full" / "log.jsonl", a.runs / "co_partial" / "log.jsonl", a.out / "co_cnn_loss.png", [(v, w) for v, w in zip(FINE_TUNE_VIEWS, a.co_partial_mix) if w > 0])
         else:
             report["aff_cnn"] = evaluate_aff_stage(a, final.parent)
             report["exported"]["aff_cnn"] = export(load("aff-cnn", final), a.out, "aff_cnn", check_grids(a, "aff-cnn"))

@@ -13,4 +13,6 @@ pub use sample::{make_sample, Sample, SampleParams, SampleSpec, View};
 pub use shards::{
     make_shard, plan_shards, prepare_dataset_dir, write_index, write_shards, ShardEntry, ShardIndex, ShardOptions, ShardPlan,
 };
-pub use split::{calibration_specs, dataset_specs, instances, split_of, DatasetPlan, Split, CALIBRATION_FIRST_INSTANCE};
+pub use split::{
+    calibration_specs, dataset_specs, instances, scan_view_specs, split_of, DatasetPlan, ScanView, Split, CALIBRATION_FIRST_INSTANCE,
+};

@@ -1,6 +1,9 @@
 use crate::DatasetError;
 use affgrasp_core::{ObjectClass, OrientationBin};
-use affgrasp_geometry::{partial_view, rotate_about_z, sample_surface, viewpoint_on_sphere, CameraParams, Point, DENSE_SURFACE_POINTS};
+use affgrasp_geometry::{
+    partial_view, rotate_about_z, sample_surface, scan_like, table_top_view, viewpoint_on_sphere, CameraParams, Point, ScanLike,
+    TableTopCamera, DENSE_SURFACE_POINTS,
+};
 use affgrasp_voxel::{voxel_labels, voxelize, GridTransform, VoxelGrid};
 
 /// How an object is seen.
@@ -11,6 +14,19 @@ pub enum View {
     /// A virtual depth camera from the viewpoint drawn from `view_seed`.
     Partial {
         /// Seeds the viewpoint on the unit sphere and the camera's depth noise.
+        view_seed: u64,
+    },
+    /// A structured-light depth camera looking down at the object resting on a table, from the
+    /// pose drawn from `view_seed`, with the sensor's noise ([`affgrasp_geometry::table_top_view`]):
+    /// the scan-like input of a robot's camera.
+    TableTop {
+        /// Seeds the camera pose and the sensor's noise.
+        view_seed: u64,
+    },
+    /// The whole surface as a real scan sees it, sparser, unevenly dense, with holes and noise
+    /// ([`affgrasp_geometry::scan_like`]).
+    Scan {
+        /// Seeds the degradations and the surface sampling.
         view_seed: u64,
     },
 }
@@ -42,11 +58,20 @@ pub struct SampleParams {
     pub surface_points: usize,
     /// The partial-view camera.
     pub camera: CameraParams,
+    /// The table-top camera of [`View::TableTop`].
+    pub table_top: TableTopCamera,
+    /// The degradations of [`View::Scan`].
+    pub scan: ScanLike,
 }
 
 impl Default for SampleParams {
     fn default() -> Self {
-        Self { surface_points: DENSE_SURFACE_POINTS, camera: CameraParams::default() }
+        Self {
+            surface_points: DENSE_SURFACE_POINTS,
+            camera: CameraParams::default(),
+            table_top: TableTopCamera::default(),
+            scan: ScanLike::default(),
+        }
     }
 }
 
@@ -81,6 +106,14 @@ pub fn make_sample(spec: &SampleSpec, params: &SampleParams) -> Result<Sample, D
         View::Partial { view_seed } => {
             let v = partial_view(&mesh, &viewpoint_on_sphere(view_seed), &params.camera, view_seed)?;
             (v.cloud, v.faces)
+        }
+        View::TableTop { view_seed } => {
+            let v = table_top_view(&mesh, &params.table_top, view_seed)?;
+            (v.cloud, v.faces)
+        }
+        View::Scan { view_seed } => {
+            let s = scan_like(&mesh, &params.scan, view_seed)?;
+            (s.cloud, s.faces)
         }
     };
     let face_labels = object.face_affordances();

@@ -204,6 +204,8 @@ fn write_shard(dir: &Path, prefix: &str, specs: &[SampleSpec], options: &ShardOp
         let (partial, view_seed) = match sample.spec.view {
             View::Full => (0, 0),
             View::Partial { view_seed } => (1, view_seed as i64),
+            View::TableTop { view_seed } => (2, view_seed as i64),
+            View::Scan { view_seed } => (3, view_seed as i64),
         };
         meta.extend_from_slice(&[
             sample.spec.class.index() as i64,

@@ -61,6 +61,29 @@ pub fn dataset_specs(plan: &DatasetPlan) -> Vec<SampleSpec> {
     out
 }
 
+/// How the samples of a plan are seen besides the paper's full and sphere partial views: the
+/// scan-like inputs of training augmentation (issue #18, item 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScanView {
+    /// Partial views by the table-top depth camera ([`View::TableTop`]).
+    TableTop,
+    /// Whole surfaces degraded as a scan ([`View::Scan`]).
+    Scan,
+}
+
+/// The samples of `plan` seen as `view` instead: the same instances, orientations and view
+/// seeds as [`dataset_specs`] with `partial` set, so a run can mix the cameras over one pass.
+pub fn scan_view_specs(plan: &DatasetPlan, view: ScanView) -> Vec<SampleSpec> {
+    dataset_specs(&DatasetPlan { partial: true, ..*plan })
+        .into_iter()
+        .map(|s| match (s.view, view) {
+            (View::Partial { view_seed }, ScanView::TableTop) => SampleSpec { view: View::TableTop { view_seed }, ..s },
+            (View::Partial { view_seed }, ScanView::Scan) => SampleSpec { view: View::Scan { view_seed }, ..s },
+            _ => s,
+        })
+        .collect()
+}
+
 /// The first instance seed of the calibration split. Training and test use instances
 /// `0..objects_per_class` (1000 for the shipped weights), so instances from a million on are
 /// neither.

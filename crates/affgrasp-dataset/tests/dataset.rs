@@ -30,6 +30,46 @@ fn partial_views_see_less_than_the_whole() {
 }
 
 #[test]
+fn scan_like_views_are_reproducible_labelled_and_keep_the_plan() {
+    let plan = DatasetPlan { objects_per_class: 6, split: Split::Train, partial: false, epoch: 2 };
+    let sphere = dataset_specs(&DatasetPlan { partial: true, ..plan });
+    for view in [ScanView::TableTop, ScanView::Scan] {
+        let specs = scan_view_specs(&plan, view);
+        assert_eq!(specs.len(), sphere.len());
+        for (s, p) in specs.iter().zip(&sphere) {
+            assert_eq!((s.class, s.instance, s.orientation), (p.class, p.instance, p.orientation), "{view:?}: another plan");
+            let (View::Partial { view_seed: a }, View::TableTop { view_seed: b } | View::Scan { view_seed: b }) = (p.view, s.view) else {
+                panic!("{view:?}: {:?} from {:?}", s.view, p.view)
+            };
+            assert_eq!(a, b, "{view:?}: the view seed is kept");
+        }
+        for spec in specs.iter().step_by(7) {
+            let a = make_sample(spec, &SampleParams::default()).unwrap();
+            let b = make_sample(spec, &SampleParams::default()).unwrap();
+            assert_eq!(a.grid, b.grid, "{spec:?}: same spec, same grid");
+            assert!(a.grid.occupied_count() > 50, "{spec:?}: only {} voxels", a.grid.occupied_count());
+            assert!(a.labels.iter().zip(a.grid.cells()).all(|(&l, &c)| l == 0 || c == 1), "{spec:?}: a label on an empty voxel");
+            if view == ScanView::Scan {
+                assert!(a.point_labels.iter().any(|&l| l > 0), "{spec:?}: the whole surface, yet no point on a part that affords a task");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_table_top_camera_never_sees_a_mug_from_below() {
+    // A mug stands upright on the table: the camera looks down from 20-60° and sees its inside
+    // bottom and walls, never its base's underside.
+    let spec = SampleSpec::new(ObjectClass::Mug, 4, 0, View::TableTop { view_seed: 11 }).unwrap();
+    let s = make_sample(&spec, &SampleParams::default()).unwrap();
+    let lowest = s.points.iter().map(|p| p.z).fold(f64::INFINITY, f64::min);
+    let base = affgrasp_synth::generate(ObjectClass::Mug, 4).unwrap().mesh.aabb().0.z;
+    assert!(lowest > base - 0.01, "a point {lowest} below the base at {base}");
+    let underside = s.points.iter().filter(|p| p.z < base + 0.001).count();
+    assert!(underside < s.points.len() / 50, "{underside} of {} points on the base's plane", s.points.len());
+}
+
+#[test]
 fn crops_carry_the_part_tasks() {
     let s = make_sample(&SampleSpec::new(ObjectClass::Knife, 2, 0, View::Full).unwrap(), &SampleParams::default()).unwrap();
     let crops = part_crops(&s, 2, &CropAugmentation::default(), 0).unwrap();

@@ -214,6 +214,8 @@ pub struct DepthRender {
     pub image: DepthImage,
     /// The surface each pixel's ray hit.
     pub hit_surface: Vec<Option<usize>>,
+    /// The face of that surface the ray hit (an index into its faces).
+    pub hit_face: Vec<Option<u32>>,
 }
 
 /// Renders `surfaces` (world frame) with the camera at `pose` (camera → world). Deterministic in
@@ -233,35 +235,38 @@ pub fn render_depth(
     let (w, h) = (intrinsics.width, intrinsics.height);
     let mut depth = vec![0.0; w * h];
     let mut hit_surface = vec![None; w * h];
+    let mut hit_face = vec![None; w * h];
     let origin = Point::from(pose.translation.vector);
     let max_toi = if noise.range_m[1].is_finite() { noise.range_m[1] * 2.0 } else { 1e3 } as f32;
     for v in 0..h {
         for u in 0..w {
             let i = v * w + u;
-            let cast = |du: f64, dv: f64| -> Option<(f64, f64, usize)> {
+            let cast = |du: f64, dv: f64| -> Option<(f64, f64, usize, u32)> {
                 let dir_cam = intrinsics.back_project(u as f64 + du, v as f64 + dv, 1.0).coords;
                 let dir = pose.rotation * dir_cam;
                 let ray = Ray::new(point_to_parry(&origin), vector_to_parry(&dir.normalize()));
-                let mut best: Option<(f64, f64, usize)> = None;
+                let mut best: Option<(f64, f64, usize, u32)> = None;
                 for (s, shape) in shapes.iter().enumerate() {
                     if let Some(hit) = shape.cast_local_ray_and_get_normal(&ray, max_toi, false) {
                         let t = f64::from(hit.time_of_impact);
                         if best.is_none_or(|b| t < b.0) {
                             let n = Vector::new(f64::from(hit.normal.x), f64::from(hit.normal.y), f64::from(hit.normal.z));
                             let theta = n.normalize().dot(&-dir.normalize()).abs().clamp(0.0, 1.0).acos();
-                            best = Some((t, theta, s));
+                            // A back-face hit is numbered past the faces; it lies on the same face.
+                            let face = (hit.subshape as usize % surfaces[s].faces().len()) as u32;
+                            best = Some((t, theta, s, face));
                         }
                     }
                 }
                 // Depth along the optical axis from distance along the (unit) ray.
-                best.map(|(t, theta, s)| (t / dir_cam.norm(), theta, s))
+                best.map(|(t, theta, s, face)| (t / dir_cam.norm(), theta, s, face))
             };
-            let Some((_, theta, _)) = cast(0.0, 0.0) else { continue };
+            let Some((_, theta, _, _)) = cast(0.0, 0.0) else { continue };
             // The lateral error moves where the pixel's ray leaves the camera.
             let lateral = noise.noise_scale * SensorNoise::lateral_sigma_px(theta);
             let (du, dv) = (lateral * gauss(&mut rng), lateral * gauss(&mut rng));
             let axial_draw = gauss(&mut rng);
-            let Some((z, theta, surface)) = cast(du, dv) else { continue };
+            let Some((z, theta, surface, face)) = cast(du, dv) else { continue };
             if theta.to_degrees() > noise.max_incidence_deg {
                 continue;
             }
@@ -274,11 +279,12 @@ pub fn render_depth(
             if z >= noise.range_m[0] && z <= noise.range_m[1] {
                 depth[i] = z;
                 hit_surface[i] = Some(surface);
+                hit_face[i] = Some(face);
             }
         }
     }
     add_flying_pixels(&mut depth, w, h, noise, &mut rng);
-    Ok(DepthRender { image: DepthImage { width: w, height: h, depth_m: depth }, hit_surface })
+    Ok(DepthRender { image: DepthImage { width: w, height: h, depth_m: depth }, hit_surface, hit_face })
 }
 
 /// Mixed returns at depth edges: a pixel with a 4-neighbour more than `edge_jump_m` further

@@ -19,6 +19,8 @@ pub mod parry_bridge;
 mod partial_view;
 mod point_cloud;
 mod sampling;
+mod scan_like;
+mod table_top_view;
 mod transform;
 
 pub use depth_camera::{look_at, render_depth, DepthImage, DepthRender, Intrinsics, SensorNoise};
@@ -27,6 +29,8 @@ pub use mesh::TriMesh;
 pub use partial_view::{partial_view, viewpoint_on_sphere, CameraParams, PartialView};
 pub use point_cloud::PointCloud;
 pub use sampling::{sample_surface, SurfaceSamples, DENSE_SURFACE_POINTS};
+pub use scan_like::{scan_like, ScanLike};
+pub use table_top_view::{table_top_view, TableTopCamera, TableTopPose};
 pub use transform::{recentre, rotate_about_z};
 
 /// Scalar type of all geometry (metres).

@@ -4,7 +4,7 @@
 use crate::errors::DatasetGenerationError;
 use crate::interrupt::interruptible;
 use affgrasp_core::Cancel;
-use affgrasp_dataset::{dataset_specs, make_sample, part_crops, DatasetPlan, SampleParams, SampleSpec, Split};
+use affgrasp_dataset::{dataset_specs, make_sample, part_crops, scan_view_specs, DatasetPlan, SampleParams, SampleSpec, ScanView, Split};
 use affgrasp_geometry::DENSE_SURFACE_POINTS;
 use affgrasp_voxel::{CropAugmentation, GRID};
 use numpy::ndarray::{Array1, Array4};
@@ -44,9 +44,18 @@ fn parse_split(split: &str) -> PyResult<Split> {
     }
 }
 
-fn plan_specs(split: &str, objects_per_class: u64, partial: bool, epoch: u64, shuffle: bool) -> PyResult<Vec<SampleSpec>> {
-    let plan = DatasetPlan { objects_per_class, split: parse_split(split)?, partial, epoch };
-    let mut specs = dataset_specs(&plan);
+/// The specs of `view`: `full` and `partial` (the paper's full and sphere partial views),
+/// `table` (the table-top depth camera) and `scan` (whole surfaces degraded as a scan).
+fn plan_specs(split: &str, objects_per_class: u64, view: &str, epoch: u64, shuffle: bool) -> PyResult<Vec<SampleSpec>> {
+    let plan = |partial| DatasetPlan { objects_per_class, split: Split::Train, partial, epoch };
+    let split = parse_split(split)?;
+    let mut specs = match view {
+        "full" => dataset_specs(&DatasetPlan { split, ..plan(false) }),
+        "partial" => dataset_specs(&DatasetPlan { split, ..plan(true) }),
+        "table" => scan_view_specs(&DatasetPlan { split, ..plan(true) }, ScanView::TableTop),
+        "scan" => scan_view_specs(&DatasetPlan { split, ..plan(true) }, ScanView::Scan),
+        other => return Err(DatasetGenerationError::new_err(format!("view must be 'full', 'partial', 'table' or 'scan', not {other:?}"))),
+    };
     if shuffle {
         specs.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(epoch ^ 0x5EED));
     }
@@ -92,17 +101,17 @@ pub struct Dataset {
 #[pymethods]
 impl Dataset {
     #[new]
-    #[pyo3(signature = (split, objects_per_class, *, partial=false, epoch=0, batch_size=50, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
+    #[pyo3(signature = (split, objects_per_class, *, view="full", epoch=0, batch_size=50, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
     fn new(
         split: &str,
         objects_per_class: u64,
-        partial: bool,
+        view: &str,
         epoch: u64,
         batch_size: usize,
         shuffle: bool,
         surface_points: usize,
     ) -> PyResult<Self> {
-        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_size)?;
+        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, view, epoch, shuffle)?, batch_size)?;
         Ok(Self { cursor, params: SampleParams { surface_points, ..Default::default() } })
     }
 
@@ -161,19 +170,19 @@ pub struct PartCrops {
 #[pymethods]
 impl PartCrops {
     #[new]
-    #[pyo3(signature = (split, objects_per_class, *, partial=false, epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
+    #[pyo3(signature = (split, objects_per_class, *, view="full", epoch=0, batch_objects=16, augmented=2, shuffle=true, surface_points=DENSE_SURFACE_POINTS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         split: &str,
         objects_per_class: u64,
-        partial: bool,
+        view: &str,
         epoch: u64,
         batch_objects: usize,
         augmented: usize,
         shuffle: bool,
         surface_points: usize,
     ) -> PyResult<Self> {
-        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, partial, epoch, shuffle)?, batch_objects)?;
+        let cursor = SpecCursor::new(plan_specs(split, objects_per_class, view, epoch, shuffle)?, batch_objects)?;
         Ok(Self { cursor, augmented, epoch, params: SampleParams { surface_points, ..Default::default() } })
     }
 

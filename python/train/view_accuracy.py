@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""A CO-CNN's held-out class and orientation accuracy on every kind of view the generator makes.
+
+    cd python && python -m train.view_accuracy ../assets/weights/co_cnn.json [OTHER.json ...]
+
+For each weights file: one forward pass (the Rust engine, float32) over the first ``--samples``
+samples of the test split (instances never trained on; epoch 0, shuffled by class) seen as a full
+view, a sphere partial view (the paper's), a table-top depth-camera view with the sensor's noise,
+and a scan-like full view (sparser, uneven, holes, up to 2 mm of noise). Orientation is scored on
+the seven classes whose bin is defined. Needs the affgrasp module, not PyTorch.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+import affgrasp
+from train.labels import SYMMETRIC_IDS
+
+VIEWS = ("full", "partial", "table", "scan")
+
+
+def accuracy(model: affgrasp.CnnModel, view: str, samples: int, objects_per_class: int) -> dict:
+    truth_c, truth_o, guess_c, guess_o = [], [], [], []
+    seen = 0
+    for batch in affgrasp.Dataset("test", objects_per_class, view=view, batch_size=50, shuffle=True):
+        out = model.forward(batch["grids"])
+        truth_c.append(batch["classes"]); truth_o.append(batch["orientations"])
+        guess_c.append(out["class"].argmax(1)); guess_o.append(out["orientation"].argmax(1))
+        seen += len(batch["classes"])
+        if seen >= samples:
+            break
+    tc, to, gc, go = (np.concatenate(x)[:samples] for x in (truth_c, truth_o, guess_c, guess_o))
+    oriented = ~np.isin(tc, SYMMETRIC_IDS)
+    return {"samples": int(len(tc)), "class_accuracy": float((gc == tc).mean()), "orientation_accuracy": float((go[oriented] == to[oriented]).mean())}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("weights", nargs="+", type=Path, help="CO-CNN weights (the .json the engine loads)")
+    p.add_argument("--samples", type=int, default=500, help="held-out samples per view")
+    p.add_argument("--objects-per-class", type=int, default=1000, help="instances per class before the 70/30 split")
+    p.add_argument("--json", type=Path, help="also write the results here")
+    a = p.parse_args()
+    results = {}
+    for path in a.weights:
+        model = affgrasp.CnnModel.load(str(path))
+        results[str(path)] = {v: accuracy(model, v, a.samples, a.objects_per_class) for v in VIEWS}
+        row = "  ".join(f"{v} {r['class_accuracy']:.3f} / {r['orientation_accuracy']:.3f}" for v, r in results[str(path)].items())
+        print(f"{path}: class / orientation  {row}", flush=True)
+    if a.json:
+        a.json.write_text(json.dumps(results, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
