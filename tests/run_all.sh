@@ -11,6 +11,10 @@ echo "== Python environment (.venv)"
 . .venv/bin/activate
 python -m pip install --quiet --disable-pip-version-check -r python/requirements-test.txt
 
+# CI builds once from a clean tree: incremental caches would only double the disk that target/ takes
+# (1.5 of 5.5 GB), and CI machines have run out of disk with them.
+if [ "${CI:-}" = true ]; then export CARGO_INCREMENTAL=0; fi
+
 echo "== Format (rustfmt.toml)"
 cargo fmt --all -- --check
 

@@ -21,6 +21,8 @@ mod point_cloud;
 mod sampling;
 mod scan_like;
 mod table_top_view;
+#[cfg(test)]
+mod test_shapes;
 mod transform;
 
 pub use depth_camera::{look_at, render_depth, DepthImage, DepthRender, Intrinsics, SensorNoise};

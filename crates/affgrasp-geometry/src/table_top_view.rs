@@ -153,29 +153,7 @@ fn crop_around(full: &Intrinsics, pose: &nalgebra::Isometry3<f64>, lo: &Point, h
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A closed box, `size` metres a side, its bounding box centred at the origin.
-    fn cube(size: f64) -> TriMesh {
-        let h = size / 2.0;
-        let v = (0..8)
-            .map(|k| Point::new(if k & 1 == 0 { -h } else { h }, if k & 2 == 0 { -h } else { h }, if k & 4 == 0 { -h } else { h }))
-            .collect();
-        let f = vec![
-            [0, 2, 1],
-            [1, 2, 3],
-            [4, 5, 6],
-            [5, 7, 6],
-            [0, 1, 4],
-            [1, 5, 4],
-            [2, 6, 3],
-            [3, 6, 7],
-            [0, 4, 2],
-            [2, 4, 6],
-            [1, 3, 5],
-            [3, 7, 5],
-        ];
-        TriMesh::new(v, f).unwrap()
-    }
+    use crate::test_shapes::cube;
 
     #[test]
     fn sees_the_top_and_sides_of_an_object_on_the_table_never_its_underside() {

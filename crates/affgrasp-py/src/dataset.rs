@@ -47,13 +47,13 @@ fn parse_split(split: &str) -> PyResult<Split> {
 /// The specs of `view`: `full` and `partial` (the paper's full and sphere partial views),
 /// `table` (the table-top depth camera) and `scan` (whole surfaces degraded as a scan).
 fn plan_specs(split: &str, objects_per_class: u64, view: &str, epoch: u64, shuffle: bool) -> PyResult<Vec<SampleSpec>> {
-    let plan = |partial| DatasetPlan { objects_per_class, split: Split::Train, partial, epoch };
     let split = parse_split(split)?;
+    let plan = |partial| DatasetPlan { objects_per_class, split, partial, epoch };
     let mut specs = match view {
-        "full" => dataset_specs(&DatasetPlan { split, ..plan(false) }),
-        "partial" => dataset_specs(&DatasetPlan { split, ..plan(true) }),
-        "table" => scan_view_specs(&DatasetPlan { split, ..plan(true) }, ScanView::TableTop),
-        "scan" => scan_view_specs(&DatasetPlan { split, ..plan(true) }, ScanView::Scan),
+        "full" => dataset_specs(&plan(false)),
+        "partial" => dataset_specs(&plan(true)),
+        "table" => scan_view_specs(&plan(true), ScanView::TableTop),
+        "scan" => scan_view_specs(&plan(true), ScanView::Scan),
         other => return Err(DatasetGenerationError::new_err(format!("view must be 'full', 'partial', 'table' or 'scan', not {other:?}"))),
     };
     if shuffle {
