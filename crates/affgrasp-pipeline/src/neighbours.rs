@@ -4,6 +4,7 @@
 use affgrasp_geometry::{Point, Vector};
 use nalgebra::{Matrix3, SymmetricEigen};
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Points per grid cell the grid is sized for (on a surface).
 const POINTS_PER_CELL: f64 = 16.0;
@@ -15,7 +16,36 @@ const MIN_CELL_M: f64 = 1e-5;
 pub(crate) struct NeighbourGrid<'a> {
     points: &'a [Point],
     cell: f64,
-    cells: HashMap<[i64; 3], Vec<usize>>,
+    cells: HashMap<[i64; 3], Vec<usize>, CellHash>,
+}
+
+/// Cell keys are small integer triples that nobody outside chooses: a multiply–rotate hash is
+/// enough, and SipHash (std's default, made to resist chosen keys) cost a tenth of a query.
+type CellHash = BuildHasherDefault<CellHasher>;
+
+#[derive(Default)]
+struct CellHasher(u64);
+
+impl Hasher for CellHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(5) ^ word).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_i64(&mut self, word: i64) {
+        self.write_u64(word as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 impl<'a> NeighbourGrid<'a> {
@@ -40,8 +70,8 @@ impl<'a> NeighbourGrid<'a> {
         }
     }
 
-    fn bin(points: &[Point], cell: f64) -> HashMap<[i64; 3], Vec<usize>> {
-        let mut cells: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
+    fn bin(points: &[Point], cell: f64) -> HashMap<[i64; 3], Vec<usize>, CellHash> {
+        let mut cells: HashMap<[i64; 3], Vec<usize>, CellHash> = HashMap::default();
         for (i, p) in points.iter().enumerate() {
             cells.entry(Self::key(cell, p)).or_default().push(i);
         }
@@ -101,10 +131,16 @@ impl<'a> NeighbourGrid<'a> {
             } else {
                 self.ring(p, ring, &mut found);
             }
-            found.sort_by(nearer);
+            // Only the k nearest need ordering: select them (the order is total, distance then
+            // index, so the set is the one a full sort would give), sort just those at the end.
+            if found.len() > k {
+                found.select_nth_unstable_by(k - 1, nearer);
+            }
             let covered = ring as f64 * self.cell;
             if found.len() >= k && found[k - 1].0.sqrt() <= covered || found.len() == self.points.len() {
-                return found.iter().take(k).map(|&(_, i)| i).collect();
+                found.truncate(k);
+                found.sort_by(nearer);
+                return found.into_iter().map(|(_, i)| i).collect();
             }
             ring += 1;
         }
@@ -119,10 +155,26 @@ impl<'a> NeighbourGrid<'a> {
             self.all(p)
         } else {
             let c = Self::key(self.cell, p);
+            // Where p lies in its cell: a neighbour cell is read only when its box comes within
+            // `radius` of p (the corner cells of the cube mostly do not).
+            let offset = [p.x / self.cell - c[0] as f64, p.y / self.cell - c[1] as f64, p.z / self.cell - c[2] as f64];
+            let gap = |d: i64, o: f64| match d {
+                0 => 0.0,
+                d if d > 0 => (d as f64 - o) * self.cell,
+                d => (o - (d + 1) as f64) * self.cell,
+            };
             let mut found = Vec::new();
             for dx in -rings..=rings {
+                let gx = gap(dx, offset[0]).powi(2);
                 for dy in -rings..=rings {
+                    let gxy = gx + gap(dy, offset[1]).powi(2);
+                    if gxy > r2 {
+                        continue;
+                    }
                     for dz in -rings..=rings {
+                        if gxy + gap(dz, offset[2]).powi(2) > r2 {
+                            continue;
+                        }
                         if let Some(ids) = self.cell_at(c, [dx, dy, dz]) {
                             found.extend(ids.iter().map(|&i| ((self.points[i] - p).norm_squared(), i)));
                         }
@@ -202,6 +254,23 @@ mod tests {
                 brute_nearest(&points, p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(40).collect();
             let expected = if inside.len() < 5 { brute_nearest(&points, p, 5) } else { inside };
             assert_eq!(grid.within(p, r, 5, 40), expected);
+        }
+    }
+
+    /// `within` skips the cells of its cube that do not reach the ball: at every radius, from
+    /// inside a cell and across its faces, it still answers what a scan of every point answers.
+    #[test]
+    fn within_skips_only_cells_beyond_the_ball() {
+        let points = cloud(4, 4000, 0.08);
+        let grid = NeighbourGrid::new(&points);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..300 {
+            let p = Point::new(rng.random::<f64>() * 0.08, rng.random::<f64>() * 0.08, rng.random::<f64>() * 0.002);
+            let r = 0.0005 + rng.random::<f64>() * 0.02;
+            let inside: Vec<usize> =
+                brute_nearest(&points, &p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(200).collect();
+            let expected = if inside.len() < 3 { brute_nearest(&points, &p, 3) } else { inside };
+            assert_eq!(grid.within(&p, r, 3, 200), expected, "r = {r}");
         }
     }
 
