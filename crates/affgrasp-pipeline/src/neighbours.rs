@@ -133,7 +133,7 @@ impl<'a> NeighbourGrid<'a> {
             }
             // Only the k nearest need ordering: select them (the order is total, distance then
             // index, so the set is the one a full sort would give), sort just those at the end.
-            if found.len() > k {
+            if found.len() >= k {
                 found.select_nth_unstable_by(k - 1, nearer);
             }
             let covered = ring as f64 * self.cell;
@@ -254,6 +254,22 @@ mod tests {
                 brute_nearest(&points, p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(40).collect();
             let expected = if inside.len() < 5 { brute_nearest(&points, p, 5) } else { inside };
             assert_eq!(grid.within(p, r, 5, 40), expected);
+        }
+    }
+
+    /// Regression: with exactly k candidates gathered, `nearest` judged whether the search could
+    /// stop by whichever candidate came last instead of the farthest, and returned too early.
+    #[test]
+    fn regression_nearest_stops_only_when_the_farthest_of_k_lies_inside_the_searched_box() {
+        for seed in 0..20 {
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let points: Vec<Point> = (0..300).map(|_| Point::new(rng.random(), rng.random(), rng.random())).collect();
+            let grid = NeighbourGrid::new(&points);
+            for p in &points {
+                for k in 1..=12 {
+                    assert_eq!(grid.nearest(p, k), brute_nearest(&points, p, k), "seed {seed}, k {k}");
+                }
+            }
         }
     }
 
