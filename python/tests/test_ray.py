@@ -79,6 +79,21 @@ def _grasp_worker_pids():
     return pids
 
 
+def _kill_one(pids, deadline):
+    """SIGKILLs the first of `pids` still alive, looking again while none is (a worker seen a moment
+    ago may have been replaced by Ray since: regression, the kill once met a pid already gone)."""
+    while time.monotonic() < deadline:
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+                return True
+            except ProcessLookupError:
+                continue
+        time.sleep(0.2)
+        pids = _grasp_worker_pids()
+    return False
+
+
 def test_a_worker_killed_mid_job_still_yields_every_row_once(local_ray, inputs, batch_rows):
     _, expected = batch_rows
     result = {}
@@ -93,7 +108,7 @@ def test_a_worker_killed_mid_job_still_yields_every_row_once(local_ray, inputs, 
     assert victims, "no worker came up"
     time.sleep(1.0)  # let it start on a row
     assert runner.is_alive(), "the job ended before a worker could be killed"
-    os.kill(victims[0], signal.SIGKILL)
+    assert _kill_one(victims, deadline), "no live worker to kill"
     runner.join(timeout=300)
     assert not runner.is_alive(), "the job did not finish after a worker was killed"
     rows = result["rows"]
