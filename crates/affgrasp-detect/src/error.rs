@@ -17,6 +17,10 @@ pub enum DetectError {
     /// A class calibration outside its range.
     #[error("{0}")]
     Calibration(String),
+    /// A class distribution that cannot weigh the window votes (wrong length, negative or
+    /// non-finite entries, a sum other than 1).
+    #[error("invalid class prior: {0}")]
+    ClassPrior(String),
     /// The network returned a probability vector that is not finite.
     #[error("the {head} head returned a non-finite probability")]
     NonFinite {

@@ -10,10 +10,9 @@
 //!
 //! `cargo run --release -p affgrasp-eval --example unseen_test_objects [-- WEIGHTS_DIR]`
 
-use affgrasp_cnn::CnnModel;
 use affgrasp_dataset::{dataset_specs, DatasetPlan, SampleParams, SampleSpec, Split};
 use affgrasp_eval::affordance::{count_affordances, AffordanceCounts};
-use affgrasp_eval::NoProgress;
+use affgrasp_eval::{EvalModels, NoProgress};
 use std::path::PathBuf;
 
 /// `affgrasp eval`'s default `--affordance-objects-per-class`.
@@ -26,9 +25,10 @@ fn specs(split: Split, partial: bool, from: u64, to: u64) -> Vec<SampleSpec> {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = std::env::args().nth(1).map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/weights"), PathBuf::from);
-    let aff = CnnModel::load(dir.join("aff_cnn.json"))?;
+    let models = EvalModels::load(&dir)?;
+    let (aff, classes) = (&models.aff, models.class_reader());
     let params = SampleParams::default();
-    let train = count_affordances(&aff, &specs(Split::Train, false, 0, SCORED), &params, &NoProgress)?.affordances;
+    let train = count_affordances(aff, &classes, &specs(Split::Train, false, 0, SCORED), &params, &NoProgress)?.affordances;
     let single = train.youden_threshold();
     let choices = [
         ("each task's F1 (shipped)", train.f1_thresholds_per_task(single)),
@@ -38,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let views: Vec<(&str, AffordanceCounts)> = [("full", false), ("partial", true)]
         .into_iter()
         .map(|(name, partial)| {
-            Ok((name, count_affordances(&aff, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params, &NoProgress)?.affordances))
+            Ok((name, count_affordances(aff, &classes, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params, &NoProgress)?.affordances))
         })
         .collect::<Result<_, affgrasp_eval::EvalError>>()?;
     println!("test instances {SCORED}..{} of each class: {} full, {} partial objects", 2 * SCORED, views[0].1.objects, views[1].1.objects);

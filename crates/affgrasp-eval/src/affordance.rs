@@ -10,6 +10,10 @@
 //! over the tasks in the same spirit. Each task's ε is chosen on training objects by that task's
 //! F1 ([`AffordanceCounts::f1_thresholds_per_task`]); the single ε of the macro ROC's Youden's J
 //! ([`AffordanceCounts::youden_threshold`]) is reported beside it.
+//!
+//! The scores are the pipeline's: each object's window votes restricted by its class as the
+//! shipped CO-CNN reads it ([`ClassPrior`]); the paper's scores, every window voting as it
+//! reads, are counted beside them ([`DetectionCounts::affordances_without_class`]).
 
 use crate::metrics::{BinaryCounts, Confusion};
 use crate::progress::checkpoint;
@@ -18,7 +22,11 @@ use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
-use affgrasp_detect::{accumulate_scores, window_probabilities, AffordanceScores};
+use affgrasp_pipeline::class_prior;
+use affgrasp_detect::{
+    accumulate_scores, accumulate_scores_given_class, classify, window_probabilities, AffordanceScores, ClassCalibration, ClassPrior,
+    Classification,
+};
 use affgrasp_voxel::VoxelGrid;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -242,11 +250,34 @@ pub struct AffordanceReport {
     pub objects: usize,
 }
 
+/// The shipped CO-CNN and its class calibration: what reads an object's class to restrict its
+/// window votes ([`ClassPrior`]), as the pipeline does.
+#[derive(Debug, Clone, Copy)]
+pub struct ClassReader<'a> {
+    /// The CO-CNN (`co_cnn.json`).
+    pub co: &'a CnnModel,
+    /// Its class temperature (`class_calibration.json`).
+    pub calibration: ClassCalibration,
+}
+
+impl ClassReader<'_> {
+    /// The object in `grid` as the pipeline reads it: its class and orientation (four quarter
+    /// turns, class probabilities calibrated), and the prior they give, each class allowing the
+    /// tasks ψ defines for it.
+    pub fn read(&self, grid: &VoxelGrid) -> Result<(Classification, ClassPrior), EvalError> {
+        let reading = self.calibration.calibrate(classify(self.co, grid)?);
+        let prior = class_prior(&reading)?;
+        Ok((reading, prior))
+    }
+}
+
 /// Everything counted on one set of objects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DetectionCounts {
-    /// Voxel counts of the AFF-CNN's scores.
+    /// Voxel counts of the pipeline's scores: the AFF-CNN's votes restricted by the object's class.
     pub affordances: AffordanceCounts,
+    /// Voxel counts of the paper's scores: every window votes as the AFF-CNN reads it.
+    pub affordances_without_class: AffordanceCounts,
     /// Voxel counts of a perfect window classifier's scores ([`crate::windows`]).
     pub ceiling: AffordanceCounts,
     /// The AFF-CNN's winner against each window's true label.
@@ -255,12 +286,18 @@ pub struct DetectionCounts {
 
 impl DetectionCounts {
     pub(crate) fn empty() -> Self {
-        Self { affordances: AffordanceCounts::default(), ceiling: AffordanceCounts::default(), windows: Confusion::new(window_labels()) }
+        Self {
+            affordances: AffordanceCounts::default(),
+            affordances_without_class: AffordanceCounts::default(),
+            ceiling: AffordanceCounts::default(),
+            windows: Confusion::new(window_labels()),
+        }
     }
 
     pub(crate) fn merged(self, other: &Self) -> Self {
         Self {
             affordances: self.affordances.merged(&other.affordances),
+            affordances_without_class: self.affordances_without_class.merged(&other.affordances_without_class),
             ceiling: self.ceiling.merged(&other.ceiling),
             windows: self.windows.merged(&other.windows),
         }
@@ -271,6 +308,7 @@ impl DetectionCounts {
 /// `progress` of each sample done.
 pub fn count_affordances(
     model: &CnnModel,
+    classes: &ClassReader<'_>,
     specs: &[SampleSpec],
     params: &SampleParams,
     progress: &dyn Progress,
@@ -282,8 +320,10 @@ pub fn count_affordances(
             let sample = make_sample(spec, params)?;
             let votes = window_probabilities(model, &sample.grid)?;
             let truth = true_votes(&votes, &sample.grid, &sample.labels)?;
+            let (_, prior) = classes.read(&sample.grid)?;
             let mut c = DetectionCounts::empty();
-            c.affordances.add_object(&accumulate_scores(&votes), &sample.grid, &sample.labels);
+            c.affordances.add_object(&accumulate_scores_given_class(&votes, &prior), &sample.grid, &sample.labels);
+            c.affordances_without_class.add_object(&accumulate_scores(&votes), &sample.grid, &sample.labels);
             c.ceiling.add_object(&accumulate_scores(&truth), &sample.grid, &sample.labels);
             add_windows(&mut c.windows, &votes, &truth);
             progress.advance(1);

@@ -3,17 +3,18 @@
 //! meshes — typed as [`EvalReport`], written as JSON, Markdown, PNG plots and the pipeline's
 //! threshold file.
 
-use crate::affordance::{AffordanceReport, RocPoint, TaskPoint};
+use crate::affordance::{AffordanceReport, ClassReader, RocPoint, TaskPoint};
 use crate::calibration::{compare, fit_temperature, CalibrationReport};
 use crate::classification::{report, ClassificationReport};
 use crate::evaluation_parts::{merge_parts, run_evaluation_part, EvalPart, EvalPartResult, EvalPhase};
 use crate::metrics::{ClassScores, Confusion};
 use crate::plots::{write_report_plots, ReportPlots};
-use crate::real_meshes::{evaluate_real_meshes, RealMeshResult};
+use crate::real_meshes::{evaluate_real_meshes, RealMeshResult, RealMeshThresholds};
 use crate::report::{create_dir, write_file};
 use crate::{EvalError, Progress, Report};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
+use affgrasp_detect::ClassCalibration;
 use affgrasp_dataset::SampleParams;
 use affgrasp_dataset::CALIBRATION_FIRST_INSTANCE;
 use affgrasp_pipeline::sorted_json;
@@ -23,7 +24,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Version of [`EvalSummary`] (bumped on any change of its keys or their meaning).
-pub const EVAL_REPORT_VERSION: u32 = 2;
+pub const EVAL_REPORT_VERSION: u32 = 3;
 
 /// What to evaluate.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,7 +52,8 @@ impl Default for EvalConfig {
     }
 }
 
-/// The four networks of a weights folder that the evaluation reads.
+/// The four networks of a weights folder that the evaluation reads, and the class calibration
+/// shipped beside them.
 #[derive(Debug, Clone)]
 pub struct EvalModels {
     /// `aff_cnn.json`.
@@ -62,20 +64,39 @@ pub struct EvalModels {
     pub co_partial: CnnModel,
     /// `co_cnn.json`: the one shipped for the pipeline.
     pub co: CnnModel,
+    /// `class_calibration.json` (identity when the folder has none, as after training): the
+    /// temperature of `co`'s class probabilities that restrict the window votes, as the pipeline
+    /// reads them. The evaluation fits a new one and writes it to its report folder.
+    pub class_calibration: ClassCalibration,
 }
 
 impl EvalModels {
-    /// Loads the four model cards of `dir`, naming the file that fails.
+    /// The shipped CO-CNN and its calibration, which read each object's class for the affordance
+    /// scores.
+    pub fn class_reader(&self) -> ClassReader<'_> {
+        ClassReader { co: &self.co, calibration: self.class_calibration }
+    }
+}
+
+impl EvalModels {
+    /// Loads the four model cards of `dir` and its class calibration, naming the file that fails.
     pub fn load(dir: &Path) -> Result<Self, EvalError> {
         let load = |name: &str| {
             let path = dir.join(name);
             CnnModel::load(&path).map_err(|source| EvalError::Model { path, source })
+        };
+        let calibration_path = dir.join(CLASS_CALIBRATION_FILE);
+        let class_calibration = if calibration_path.exists() {
+            ClassCalibrationFile::read(&calibration_path)?.calibration()?
+        } else {
+            ClassCalibration::IDENTITY
         };
         Ok(EvalModels {
             aff: load("aff_cnn.json")?,
             co_full: load("co_cnn_full.json")?,
             co_partial: load("co_cnn_partial.json")?,
             co: load("co_cnn.json")?,
+            class_calibration,
         })
     }
 }
@@ -104,6 +125,13 @@ pub struct EvalSummary {
     pub affordance_f1_full_youden_thresholds: f64,
     /// The same on partial views.
     pub affordance_f1_partial_youden_thresholds: f64,
+    /// The paper's scores (every window votes as the AFF-CNN reads it, the object's class
+    /// unused): each task's ε chosen on training objects as for the shipped scores.
+    pub thresholds_without_class: BTreeMap<String, f64>,
+    /// Mean-over-tasks F1 of the paper's scores at [`Self::thresholds_without_class`], full views.
+    pub affordance_f1_full_without_class: f64,
+    /// The same on partial views.
+    pub affordance_f1_partial_without_class: f64,
     /// F1 pooled over all voxels, full views.
     pub affordance_f1_pooled_full: f64,
     /// The same on partial views.
@@ -273,6 +301,8 @@ pub fn assemble_evaluation(
     let thresholds = train.f1_thresholds_per_task(single_epsilon);
     let youden_per_task = train.youden_thresholds_per_task(single_epsilon);
     let train_report = train.report(&thresholds)?;
+    let train_without_class = merged.thresholds.affordances_without_class;
+    let thresholds_without_class = train_without_class.f1_thresholds_per_task(train_without_class.youden_threshold());
     let detect_full = merged.full;
     let detect_partial = merged.partial;
     let aff_full = detect_full.affordances.report(&thresholds)?;
@@ -289,7 +319,8 @@ pub fn assemble_evaluation(
         single_pass.push(ClassificationRow { train: train_view, test: test_view, report: report(&p.single_pass) });
     }
     let real = if config.meshes.join("manifest.json").exists() {
-        evaluate_real_meshes(&config.meshes, &models.aff, &models.co, &thresholds, progress)?
+        let thresholds = RealMeshThresholds { with_class: thresholds, without_class: thresholds_without_class };
+        evaluate_real_meshes(&config.meshes, &models.aff, &models.class_reader(), &thresholds, progress)?
     } else {
         Vec::new()
     };
@@ -314,6 +345,9 @@ pub fn assemble_evaluation(
         youden_thresholds: task_map(&youden_per_task),
         affordance_f1_full_youden_thresholds: detect_full.affordances.mean_task_f1_at(&youden_per_task)?,
         affordance_f1_partial_youden_thresholds: detect_partial.affordances.mean_task_f1_at(&youden_per_task)?,
+        thresholds_without_class: task_map(&thresholds_without_class),
+        affordance_f1_full_without_class: detect_full.affordances_without_class.mean_task_f1_at(&thresholds_without_class)?,
+        affordance_f1_partial_without_class: detect_partial.affordances_without_class.mean_task_f1_at(&thresholds_without_class)?,
         affordance_f1_pooled_full: aff_full.overall_f1,
         affordance_f1_pooled_partial: aff_partial.overall_f1,
         window_accuracy_full: windows.full.scores.accuracy,

@@ -71,6 +71,12 @@ pub(crate) fn markdown(report: &EvalReport) -> String {
             f3(Some(s.affordance_f1_full_youden_thresholds)),
             f3(Some(s.affordance_f1_partial_youden_thresholds)),
         );
+    md += &format!(
+            "The affordance scores are the pipeline's: every window's distribution restricted to the outputs of the classes the CO-CNN reads, mixed by their calibrated probabilities. The paper's scores, every window voting as the AFF-CNN reads it, with their own thresholds chosen the same way ({}), give a mean-over-tasks F1 of {} full and {} partial.\n\n",
+            epsilons(&s.thresholds_without_class),
+            f3(Some(s.affordance_f1_full_without_class)),
+            f3(Some(s.affordance_f1_partial_without_class)),
+        );
     md += "## Affordance F1 per task\n\n| task | ε | full | partial |\n|---|---|---|---|\n";
     for t in Task::ALL {
         md += &format!(
@@ -116,15 +122,16 @@ pub(crate) fn markdown(report: &EvalReport) -> String {
         );
     }
     md += &calibration_markdown(&report.class_calibration);
-    md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 |\n|---|---|---|---|---|\n";
+    md += "\n## Real meshes (never trained on)\n\n| mesh | class | predicted | orientation error ° | affordance F1 | without the class |\n|---|---|---|---|---|---|\n";
     for m in &s.real_meshes {
         md += &format!(
-            "| {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} |\n",
             m.file,
             m.class,
             m.predicted_class,
             f3(m.orientation_error_deg),
-            f3(Some(m.affordance_f1))
+            f3(Some(m.affordance_f1)),
+            f3(Some(m.affordance_f1_without_class))
         );
     }
     md

@@ -134,7 +134,7 @@ pub fn run_evaluation_part(
     let params = SampleParams::default();
     Ok(match part.phase {
         EvalPhase::Thresholds | EvalPhase::AffordanceFull | EvalPhase::AffordancePartial => {
-            EvalPartResult::Counts(Box::new(count_affordances(&models.aff, specs, &params, progress)?))
+            EvalPartResult::Counts(Box::new(count_affordances(&models.aff, &models.class_reader(), specs, &params, progress)?))
         }
         EvalPhase::ClassFullOnFull | EvalPhase::ClassFullOnPartial => {
             EvalPartResult::Predictions(predict(&models.co_full, specs, &params, progress)?)

@@ -2,13 +2,14 @@
 //!
 //! Each mesh's PLY carries a per-vertex affordance label; a surface sample takes the majority
 //! label of its face's three vertices, and voxels take the majority label of their samples, as
-//! for generated objects.
+//! for generated objects. The affordance scores are the pipeline's (the window votes restricted
+//! by the class the CO-CNN reads, [`affgrasp_detect::ClassPrior`]), with the paper's beside them.
 
-use crate::affordance::AffordanceCounts;
+use crate::affordance::{AffordanceCounts, ClassReader};
 use crate::EvalError;
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::{ObjectClass, OrientationBin};
-use affgrasp_detect::{affordance_scores, classify};
+use affgrasp_detect::{accumulate_scores, accumulate_scores_given_class, window_probabilities};
 use affgrasp_geometry::io::read_ply;
 use affgrasp_geometry::{sample_surface, TriMesh, DENSE_SURFACE_POINTS};
 use affgrasp_voxel::{voxel_labels, voxelize};
@@ -35,8 +36,20 @@ pub struct RealMeshResult {
     /// The smallest angle between true and predicted bin in degrees (0–180); `None` where the
     /// orientation is undefined.
     pub orientation_error_deg: Option<f64>,
-    /// Pooled F1 over the tasks its parts afford, each at its evaluation threshold.
+    /// Pooled F1 over the tasks its parts afford, each at its evaluation threshold (the
+    /// pipeline's scores).
     pub affordance_f1: f64,
+    /// The same for the paper's scores (the class unused), at their own thresholds.
+    pub affordance_f1_without_class: f64,
+}
+
+/// Each task's ε (in [`affgrasp_core::Task::ALL`] order) for the two kinds of score.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RealMeshThresholds {
+    /// For the pipeline's scores, the votes restricted by the class.
+    pub with_class: [f32; 5],
+    /// For the paper's scores.
+    pub without_class: [f32; 5],
 }
 
 #[derive(serde::Deserialize)]
@@ -71,13 +84,13 @@ pub fn parse_manifest(text: &str, path: &Path) -> Result<Vec<ManifestEntry>, Eva
     Ok(manifest.meshes)
 }
 
-/// Evaluates every mesh listed in `dir/manifest.json`, each task at its affordance threshold
-/// (in [`affgrasp_core::Task::ALL`] order).
+/// Evaluates every mesh listed in `dir/manifest.json`, each task at its affordance threshold;
+/// `classes` reads the class (and restricts the votes by it).
 pub fn evaluate_real_meshes(
     dir: &Path,
     aff: &CnnModel,
-    co: &CnnModel,
-    thresholds: &[f32; 5],
+    classes: &ClassReader<'_>,
+    thresholds: &RealMeshThresholds,
     progress: &dyn crate::Progress,
 ) -> Result<Vec<RealMeshResult>, EvalError> {
     let manifest = read_manifest(dir)?;
@@ -86,7 +99,7 @@ pub fn evaluate_real_meshes(
         .iter()
         .map(|entry| {
             crate::progress::checkpoint(progress)?;
-            let result = evaluate_one(dir, entry, aff, co, thresholds);
+            let result = evaluate_one(dir, entry, aff, classes, thresholds);
             progress.advance(1);
             result
         })
@@ -97,8 +110,8 @@ fn evaluate_one(
     dir: &Path,
     entry: &ManifestEntry,
     aff: &CnnModel,
-    co: &CnnModel,
-    thresholds: &[f32; 5],
+    classes: &ClassReader<'_>,
+    thresholds: &RealMeshThresholds,
 ) -> Result<RealMeshResult, EvalError> {
     let class: ObjectClass = entry.class.parse()?;
     let ply = read_ply(dir.join(&entry.labels))?;
@@ -120,10 +133,12 @@ fn evaluate_one(
         .collect();
     let v = voxelize(&samples.cloud)?;
     let labels = voxel_labels(samples.cloud.points(), &point_labels, &v.transform)?;
-    let scores = affordance_scores(aff, &v.grid)?;
+    let votes = window_probabilities(aff, &v.grid)?;
+    let (c, prior) = classes.read(&v.grid)?;
     let mut counts = AffordanceCounts::default();
-    counts.add_object(&scores, &v.grid, &labels);
-    let c = classify(co, &v.grid)?;
+    counts.add_object(&accumulate_scores_given_class(&votes, &prior), &v.grid, &labels);
+    let mut counts_without_class = AffordanceCounts::default();
+    counts_without_class.add_object(&accumulate_scores(&votes), &v.grid, &labels);
     let truth = entry.orientation_bin.map(OrientationBin::new).transpose()?;
     Ok(RealMeshResult {
         file: entry.labels.clone(),
@@ -133,6 +148,7 @@ fn evaluate_one(
         orientation_bin: truth.map(|b| b.index()),
         predicted_orientation_bin: c.orientation.index(),
         orientation_error_deg: truth.and_then(|b| b.error_deg(c.orientation, class)),
-        affordance_f1: counts.report(thresholds)?.overall_f1,
+        affordance_f1: counts.report(&thresholds.with_class)?.overall_f1,
+        affordance_f1_without_class: counts_without_class.report(&thresholds.without_class)?.overall_f1,
     })
 }

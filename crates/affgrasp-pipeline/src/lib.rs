@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 mod bundled;
+mod class_prior;
 mod cloud_cleaning;
 mod completion;
 mod config;
@@ -20,6 +21,7 @@ mod shell;
 mod threshold;
 mod thresholds;
 
+pub use class_prior::class_prior;
 pub use cloud_cleaning::{
     CloudCleaning, MAX_CLEANED_POINTS, NOISE_NEIGHBOURS, NOISE_STRIDE, OUTLIER_FACTOR, OUTLIER_NEIGHBOURS, SMOOTH_ABOVE,
     SMOOTH_MAX_NEIGHBOURS, SMOOTH_RADIUS_SIGMAS,

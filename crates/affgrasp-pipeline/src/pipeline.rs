@@ -3,12 +3,12 @@
 use crate::motion::{arm_scene, motion_to, table_grasp};
 use crate::threshold::{avoid_threshold, AvoidFractions};
 use crate::{
-    ClassCalibrationFile, CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE,
+    class_prior, ClassCalibrationFile, CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE,
 };
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
 use affgrasp_core::{Cancel, Task};
-use affgrasp_detect::{affordance_scores, classify, AffordanceScores, Classification};
+use affgrasp_detect::{accumulate_scores_given_class, classify, window_probabilities, AffordanceScores, Classification};
 use affgrasp_geometry::{Point, PointCloud};
 use affgrasp_motion::MotionOutcome;
 use affgrasp_planner::{
@@ -37,7 +37,8 @@ pub struct Pipeline {
 pub struct Detection {
     /// VOXELIZE(O): the grid and the transform GET-VOXEL uses.
     pub voxels: Voxelization,
-    /// `score(v, t)` per voxel.
+    /// `score(v, t)` per voxel: Eq. 3–4 with every window's distribution restricted by the
+    /// object's class ([`crate::class_prior`]).
     pub scores: AffordanceScores,
     /// `score(GET-VOXEL(p), ·)` per point of the cloud, in task order.
     pub point_scores: Vec<[f32; 5]>,
@@ -266,14 +267,17 @@ impl Pipeline {
         Ok(voxelize(cloud)?)
     }
 
-    /// Affordance scores of every point of `cloud` (Algorithm 1, lines 1–8).
+    /// Affordance scores of every point of `cloud` (Algorithm 1, lines 1–8), the window votes
+    /// restricted by the class [`Self::classify`] reads.
     pub fn detect(&self, cloud: &PointCloud) -> Result<Detection, PipelineError> {
         let voxels = self.voxelize(cloud)?;
-        self.detect_voxels(cloud.points(), voxels)
+        let classification = self.classify_grid(&voxels.grid)?;
+        self.detect_voxels(cloud.points(), voxels, &classification)
     }
 
-    fn detect_voxels(&self, points: &[Point], voxels: Voxelization) -> Result<Detection, PipelineError> {
-        let scores = affordance_scores(&self.aff, &voxels.grid)?;
+    fn detect_voxels(&self, points: &[Point], voxels: Voxelization, classification: &Classification) -> Result<Detection, PipelineError> {
+        let votes = window_probabilities(&self.aff, &voxels.grid)?;
+        let scores = accumulate_scores_given_class(&votes, &class_prior(classification)?);
         let point_scores = scores.point_scores(&voxels.transform, points);
         Ok(Detection { voxels, scores, point_scores })
     }
@@ -326,16 +330,16 @@ impl Pipeline {
         timings.voxelize_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
-        let detection = self.detect_voxels(cloud.points(), voxels)?;
-        timings.detect_s = clock.elapsed().as_secs_f64();
-
-        let clock = Instant::now();
         // A completed view is read where the camera saw it: the CO-CNN was trained on single views.
         let classification = match &observation.seen_cloud {
             Some(seen) => self.classify(seen)?,
-            None => self.classify_grid(&detection.voxels.grid)?,
+            None => self.classify_grid(&voxels.grid)?,
         };
         timings.classify_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let detection = self.detect_voxels(cloud.points(), voxels, &classification)?;
+        timings.detect_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
         let planner_points = even_subsample(cloud.len(), self.config.planner_points);
