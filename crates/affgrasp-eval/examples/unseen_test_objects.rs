@@ -38,7 +38,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let views: Vec<(&str, AffordanceCounts)> = [("full", false), ("partial", true)]
         .into_iter()
         .map(|(name, partial)| {
-            Ok((name, count_affordances(aff, &classes, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params, &NoProgress)?.affordances))
+            Ok((
+                name,
+                count_affordances(aff, &classes, &specs(Split::Test, partial, SCORED, 2 * SCORED), &params, &NoProgress)?.affordances,
+            ))
         })
         .collect::<Result<_, affgrasp_eval::EvalError>>()?;
     println!("test instances {SCORED}..{} of each class: {} full, {} partial objects", 2 * SCORED, views[0].1.objects, views[1].1.objects);

@@ -22,11 +22,11 @@ use crate::{EvalError, Progress};
 use affgrasp_cnn::CnnModel;
 use affgrasp_core::Task;
 use affgrasp_dataset::{make_sample, SampleParams, SampleSpec};
-use affgrasp_pipeline::class_prior;
 use affgrasp_detect::{
     accumulate_scores, accumulate_scores_given_class, classify, window_probabilities, AffordanceScores, ClassCalibration, ClassPrior,
     Classification,
 };
+use affgrasp_pipeline::class_prior;
 use affgrasp_voxel::VoxelGrid;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};

@@ -309,6 +309,7 @@ fn the_report_plots_are_all_written() {
         predicted_orientation_bin: 3,
         orientation_error_deg: Some(0.0),
         affordance_f1: f1,
+        affordance_f1_without_class: f1,
     };
     let real = vec![mesh("knife", "knife", 0.4), mesh("spoon", "pen", 0.33)];
     let data = ReportPlots {

@@ -3,7 +3,8 @@
 use crate::motion::{arm_scene, motion_to, table_grasp};
 use crate::threshold::{avoid_threshold, AvoidFractions};
 use crate::{
-    class_prior, ClassCalibrationFile, CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE,
+    class_prior, ClassCalibrationFile, CloudCleaning, Observation, PipelineConfig, PipelineError, ThresholdFile, CLASS_CALIBRATION_FILE,
+    THRESHOLD_FILE,
 };
 use affgrasp_cnn::CnnModel;
 use affgrasp_constraints::{psi, ApproachConstraint, Preference};
