@@ -6,6 +6,7 @@ mod resume;
 mod sample;
 mod shards;
 mod split;
+mod window_labels;
 
 pub use crops::{part_crops, PartCrop};
 pub use error::DatasetError;
@@ -16,3 +17,4 @@ pub use shards::{
 pub use split::{
     calibration_specs, dataset_specs, instances, scan_view_specs, split_of, DatasetPlan, ScanView, Split, CALIBRATION_FIRST_INSTANCE,
 };
+pub use window_labels::window_label_frequencies;

@@ -2,89 +2,114 @@
 //!
 //! A window sees a few centimetres of surface, and there a thin flat bar is a table knife's
 //! blade (cut) as much as a spoon's handle (poke) or a pen seen from above. The CO-CNN reads the
-//! whole object and is far surer of its class than a window is of its part. Given that the
-//! object is of class `c`, a window can only show a part that `c`'s objects have, or a part that
-//! affords nothing, so each window's distribution is restricted to those outputs and
-//! renormalised; with the class uncertain, the restricted distributions are mixed by the class
-//! probabilities:
+//! whole object and is far surer of its class than a window is of its part. The AFF-CNN's
+//! `p(o | Ṽ)` was trained on windows of every class, whose labels occur with the shares `π(o)`;
+//! among the windows of class `c` they occur with the shares `π_c(o)`. Given the class, Bayes' rule
+//! turns the network's output into `p(o | Ṽ, c) ∝ p(o | Ṽ) · π_c(o) / π(o)` (the prior-shift
+//! correction of Saerens, Latinne and Decaestecker, Neural Computation 14(1), 2002): an output the
+//! class never shows (a knife's poke) drops out, and of the rest those the class shows more often
+//! than the training mixture gain. With the class uncertain, the corrected distributions are mixed
+//! by the class probabilities:
 //!
-//! `q(o | Ṽ) = Σ_c p(c | V) · p(o | Ṽ) [o ∈ A(c) ∪ {none}] / Σ_{o' ∈ A(c) ∪ {none}} p(o' | Ṽ)`
+//! `q(o | Ṽ) = Σ_c p(c | V) · p(o | Ṽ, c)`
 //!
-//! Eq. 3–4 then vote with `q` instead of `p`. A class read with certainty removes the outputs it
-//! cannot have; a class split between a knife and a pen keeps both readings in proportion.
+//! Eq. 3–4 then vote with `q` instead of `p`. `π_c` is [`WINDOW_LABEL_FREQUENCIES`], measured on
+//! the generated training objects; `π` is its mean over the classes, which the training data
+//! balances.
 
 use crate::{accumulate_scores, AffordanceScores, DetectError, WindowVote};
-use affgrasp_core::{ObjectClass, Task};
+use affgrasp_core::ObjectClass;
 
-/// Output index of the AFF-CNN's "none" (after the five tasks).
-const NONE_OUTPUT: usize = 5;
-
-/// How far a class distribution's sum may be from 1 (they are float32 softmax outputs).
+/// How far a distribution's sum may be from 1 (float32 softmax outputs, rounded shares).
 const SUM_TOLERANCE: f32 = 1e-3;
 
-/// The class distribution of one object and, per class, which AFF-CNN outputs its parts carry.
+/// Training instances per class behind [`WINDOW_LABEL_FREQUENCIES`].
+pub const WINDOW_LABEL_INSTANCES: u64 = 20;
+
+/// Per class (in [`ObjectClass::ALL`] order), the share of its training windows labelled with
+/// each AFF-CNN output (cut, poke, pound, pour, support, none): every non-empty sliding window of
+/// instances `0..WINDOW_LABEL_INSTANCES` of the training split, seen fully and in one partial view,
+/// labelled by the majority affordance of its voxels. Measured by
+/// `cargo run --release -p affgrasp-dataset --example window_label_frequencies`; a test of
+/// `affgrasp-dataset` measures it again and fails when the generator has changed it.
+#[rustfmt::skip]
+pub const WINDOW_LABEL_FREQUENCIES: [[f32; 6]; 10] = [
+    // cut, poke, pound, pour, support, none
+    [0.0000, 0.0000, 0.0000, 1.0000, 0.0000, 0.0000], // bottle
+    [0.0000, 0.0000, 0.0000, 1.0000, 0.0000, 0.0000], // can
+    [0.0000, 0.0000, 0.4327, 0.0000, 0.0000, 0.5673], // hammer
+    [0.6427, 0.0000, 0.3573, 0.0000, 0.0000, 0.0000], // knife
+    [0.0000, 0.0000, 0.0000, 0.9141, 0.0000, 0.0859], // mug
+    [0.0000, 0.0000, 0.0000, 0.0000, 0.8024, 0.1976], // pan
+    [0.0000, 1.0000, 0.0000, 0.0000, 0.0000, 0.0000], // pen
+    [0.0000, 0.3254, 0.6746, 0.0000, 0.0000, 0.0000], // screwdriver
+    [0.0000, 0.5436, 0.0000, 0.0000, 0.4564, 0.0000], // spoon
+    [0.0000, 0.0000, 0.0000, 0.7357, 0.0000, 0.2643], // wine glass
+];
+
+/// The class distribution of one object and, per class, the factor `π_c(o) / π(o)` of each output.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ClassPrior {
-    /// `(p(c), outputs c may show)` for every class with `p(c) > 0`.
-    classes: Vec<(f32, [bool; 6])>,
+    /// `(p(c), π_c(·) / π(·))` for every class with `p(c) > 0`.
+    classes: Vec<(f32, [f32; 6])>,
 }
 
 impl ClassPrior {
     /// The prior of an object whose class distribution is `class_probabilities` (in
-    /// [`ObjectClass::ALL`] order, summing to 1), where class `c`'s parts afford `tasks_of(c)`.
-    /// "none" is allowed for every class.
-    pub fn new(class_probabilities: &[f32], tasks_of: impl Fn(ObjectClass) -> Vec<Task>) -> Result<Self, DetectError> {
-        if class_probabilities.len() != ObjectClass::ALL.len() {
-            return Err(DetectError::ClassPrior(format!(
-                "expected {} class probabilities, got {}",
-                ObjectClass::ALL.len(),
-                class_probabilities.len()
-            )));
+    /// [`ObjectClass::ALL`] order, summing to 1), with the windows of class `c` labelled with the
+    /// shares `label_frequencies[c]` (each row summing to 1; see [`WINDOW_LABEL_FREQUENCIES`]).
+    pub fn new(class_probabilities: &[f32], label_frequencies: &[[f32; 6]; 10]) -> Result<Self, DetectError> {
+        check_distribution("class probabilities", class_probabilities, ObjectClass::ALL.len())?;
+        for (class, row) in ObjectClass::ALL.iter().zip(label_frequencies) {
+            check_distribution(&format!("window label shares of {class}"), row, 6)?;
         }
-        if let Some(p) = class_probabilities.iter().find(|p| !p.is_finite() || **p < 0.0) {
-            return Err(DetectError::ClassPrior(format!("a class probability must be finite and non-negative, got {p}")));
-        }
-        let sum: f32 = class_probabilities.iter().sum();
-        if (sum - 1.0).abs() > SUM_TOLERANCE {
-            return Err(DetectError::ClassPrior(format!("the class probabilities must sum to 1, got {sum}")));
-        }
-        let classes = ObjectClass::ALL
-            .into_iter()
-            .zip(class_probabilities)
-            .filter(|(_, &p)| p > 0.0)
-            .map(|(class, &p)| {
-                let mut outputs = [false; 6];
-                outputs[NONE_OUTPUT] = true;
-                for task in tasks_of(class) {
-                    outputs[task.index()] = true;
-                }
-                (p, outputs)
-            })
+        let mean: [f32; 6] = std::array::from_fn(|o| label_frequencies.iter().map(|row| row[o]).sum::<f32>() / 10.0);
+        let classes = class_probabilities
+            .iter()
+            .zip(label_frequencies)
+            .filter(|(&p, _)| p > 0.0)
+            .map(|(&p, row)| (p, std::array::from_fn(|o| if mean[o] > 0.0 { row[o] / mean[o] } else { 0.0 })))
             .collect();
         Ok(ClassPrior { classes })
     }
 
-    /// `q(· | Ṽ)` of one window's `p(· | Ṽ)` (module docs). A class none of whose outputs got
-    /// any probability adds nothing.
-    pub fn restrict(&self, probabilities: &[f32; 6]) -> [f32; 6] {
+    /// `q(· | Ṽ)` of one window's `p(· | Ṽ)` (module docs). A class that gives every output the
+    /// window has probability for a factor 0 adds nothing.
+    pub fn correct(&self, probabilities: &[f32; 6]) -> [f32; 6] {
         let mut q = [0f32; 6];
-        for (weight, outputs) in &self.classes {
-            let kept: f32 = (0..6).filter(|&o| outputs[o]).map(|o| probabilities[o]).sum();
-            if kept <= 0.0 {
+        for (weight, factors) in &self.classes {
+            let shifted: [f32; 6] = std::array::from_fn(|o| probabilities[o] * factors[o]);
+            let total: f32 = shifted.iter().sum();
+            if total <= 0.0 {
                 continue;
             }
-            for o in (0..6).filter(|&o| outputs[o]) {
-                q[o] += weight * probabilities[o] / kept;
+            for (q, s) in q.iter_mut().zip(shifted) {
+                *q += weight * s / total;
             }
         }
         q
     }
 }
 
-/// Eq. 3–4 ([`accumulate_scores`]) with every window's distribution restricted by `prior`
-/// ([`ClassPrior::restrict`]).
+/// `values` has `len` finite, non-negative entries summing to 1.
+fn check_distribution(what: &str, values: &[f32], len: usize) -> Result<(), DetectError> {
+    if values.len() != len {
+        return Err(DetectError::ClassPrior(format!("expected {len} {what}, got {}", values.len())));
+    }
+    if let Some(p) = values.iter().find(|p| !p.is_finite() || **p < 0.0) {
+        return Err(DetectError::ClassPrior(format!("the {what} must be finite and non-negative, got {p}")));
+    }
+    let sum: f32 = values.iter().sum();
+    if (sum - 1.0).abs() > SUM_TOLERANCE {
+        return Err(DetectError::ClassPrior(format!("the {what} must sum to 1, got {sum}")));
+    }
+    Ok(())
+}
+
+/// Eq. 3–4 ([`accumulate_scores`]) with every window's distribution corrected by `prior`
+/// ([`ClassPrior::correct`]).
 pub fn accumulate_scores_given_class(votes: &[WindowVote], prior: &ClassPrior) -> AffordanceScores {
-    let restricted: Vec<WindowVote> =
-        votes.iter().map(|v| WindowVote { window: v.window, probabilities: prior.restrict(&v.probabilities) }).collect();
-    accumulate_scores(&restricted)
+    let corrected: Vec<WindowVote> =
+        votes.iter().map(|v| WindowVote { window: v.window, probabilities: prior.correct(&v.probabilities) }).collect();
+    accumulate_scores(&corrected)
 }
