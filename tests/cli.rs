@@ -123,6 +123,8 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     assert!(out.status.success(), "{}", stderr(&out));
     let array = affgrasp::geometry::io::read_npy(&scores).unwrap();
     assert_eq!(array.shape, vec![affgrasp::geometry::DENSE_SURFACE_POINTS, 5]);
+    let detected: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(detected["class"].is_string() && detected["class_probability"].as_f64().unwrap() > 0.0, "{detected}");
     let ply = dir.path().join("scores.ply");
     let out =
         affgrasp(&["detect", mesh.to_str().unwrap(), "--partial", "--out", ply.to_str().unwrap(), "--weights", weights.to_str().unwrap()]);
@@ -132,6 +134,7 @@ fn detect_writes_per_point_scores_and_classify_reports_a_class() {
     assert!(out.status.success(), "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(doc["class"].is_string() && doc["class_probability"].as_f64().unwrap() > 0.0);
+    assert_eq!(doc["class"], detected["class"], "detect scores with the class classify reads");
     let (p, runner_up) = (doc["class_probability"].as_f64().unwrap(), doc["runner_up_probability"].as_f64().unwrap());
     assert!(runner_up <= p && doc["runner_up_class"] != doc["class"], "{doc}");
     assert_eq!(doc["class_uncertain"], p < 0.8, "{doc}");
