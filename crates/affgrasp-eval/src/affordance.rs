@@ -11,7 +11,7 @@
 //! F1 ([`AffordanceCounts::f1_thresholds_per_task`]); the single ε of the macro ROC's Youden's J
 //! ([`AffordanceCounts::youden_threshold`]) is reported beside it.
 //!
-//! The scores are the pipeline's: each object's window votes restricted by its class as the
+//! The scores are the pipeline's: each object's window votes corrected by its class as the
 //! shipped CO-CNN reads it ([`ClassPrior`]); the paper's scores, every window voting as it
 //! reads, are counted beside them ([`DetectionCounts::affordances_without_class`]).
 
@@ -250,7 +250,7 @@ pub struct AffordanceReport {
     pub objects: usize,
 }
 
-/// The shipped CO-CNN and its class calibration: what reads an object's class to restrict its
+/// The shipped CO-CNN and its class calibration: what reads an object's class to correct its
 /// window votes ([`ClassPrior`]), as the pipeline does.
 #[derive(Debug, Clone, Copy)]
 pub struct ClassReader<'a> {
@@ -274,7 +274,7 @@ impl ClassReader<'_> {
 /// Everything counted on one set of objects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DetectionCounts {
-    /// Voxel counts of the pipeline's scores: the AFF-CNN's votes restricted by the object's class.
+    /// Voxel counts of the pipeline's scores: the AFF-CNN's votes corrected by the object's class.
     pub affordances: AffordanceCounts,
     /// Voxel counts of the paper's scores: every window votes as the AFF-CNN reads it.
     pub affordances_without_class: AffordanceCounts,

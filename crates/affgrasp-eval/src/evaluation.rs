@@ -65,7 +65,7 @@ pub struct EvalModels {
     /// `co_cnn.json`: the one shipped for the pipeline.
     pub co: CnnModel,
     /// `class_calibration.json` (identity when the folder has none, as after training): the
-    /// temperature of `co`'s class probabilities that restrict the window votes, as the pipeline
+    /// temperature of `co`'s class probabilities that correct the window votes, as the pipeline
     /// reads them. The evaluation fits a new one and writes it to its report folder.
     pub class_calibration: ClassCalibration,
 }

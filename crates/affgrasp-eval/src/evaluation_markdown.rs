@@ -72,7 +72,7 @@ pub(crate) fn markdown(report: &EvalReport) -> String {
             f3(Some(s.affordance_f1_partial_youden_thresholds)),
         );
     md += &format!(
-            "The affordance scores are the pipeline's: every window's distribution restricted to the outputs of the classes the CO-CNN reads, mixed by their calibrated probabilities. The paper's scores, every window voting as the AFF-CNN reads it, with their own thresholds chosen the same way ({}), give a mean-over-tasks F1 of {} full and {} partial.\n\n",
+            "The affordance scores are the pipeline's: every window's distribution corrected by the class the CO-CNN reads (Bayes' prior shift by each class's window label shares), mixed by the calibrated class probabilities. The paper's scores, every window voting as the AFF-CNN reads it, with their own thresholds chosen the same way ({}), give a mean-over-tasks F1 of {} full and {} partial.\n\n",
             epsilons(&s.thresholds_without_class),
             f3(Some(s.affordance_f1_full_without_class)),
             f3(Some(s.affordance_f1_partial_without_class)),

@@ -2,7 +2,7 @@
 //!
 //! Each mesh's PLY carries a per-vertex affordance label; a surface sample takes the majority
 //! label of its face's three vertices, and voxels take the majority label of their samples, as
-//! for generated objects. The affordance scores are the pipeline's (the window votes restricted
+//! for generated objects. The affordance scores are the pipeline's (the window votes corrected
 //! by the class the CO-CNN reads, [`affgrasp_detect::ClassPrior`]), with the paper's beside them.
 
 use crate::affordance::{AffordanceCounts, ClassReader};
@@ -46,7 +46,7 @@ pub struct RealMeshResult {
 /// Each task's ε (in [`affgrasp_core::Task::ALL`] order) for the two kinds of score.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RealMeshThresholds {
-    /// For the pipeline's scores, the votes restricted by the class.
+    /// For the pipeline's scores, the votes corrected by the class.
     pub with_class: [f32; 5],
     /// For the paper's scores.
     pub without_class: [f32; 5],
@@ -85,7 +85,7 @@ pub fn parse_manifest(text: &str, path: &Path) -> Result<Vec<ManifestEntry>, Eva
 }
 
 /// Evaluates every mesh listed in `dir/manifest.json`, each task at its affordance threshold;
-/// `classes` reads the class (and restricts the votes by it).
+/// `classes` reads the class (and corrects the votes by it).
 pub fn evaluate_real_meshes(
     dir: &Path,
     aff: &CnnModel,

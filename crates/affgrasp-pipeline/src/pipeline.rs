@@ -38,7 +38,7 @@ pub struct Pipeline {
 pub struct Detection {
     /// VOXELIZE(O): the grid and the transform GET-VOXEL uses.
     pub voxels: Voxelization,
-    /// `score(v, t)` per voxel: Eq. 3–4 with every window's distribution restricted by the
+    /// `score(v, t)` per voxel: Eq. 3–4 with every window's distribution corrected by the
     /// object's class ([`crate::class_prior`]).
     pub scores: AffordanceScores,
     /// `score(GET-VOXEL(p), ·)` per point of the cloud, in task order.
@@ -269,7 +269,7 @@ impl Pipeline {
     }
 
     /// Affordance scores of every point of `cloud` (Algorithm 1, lines 1–8), the window votes
-    /// restricted by the class [`Self::classify`] reads.
+    /// corrected by the class [`Self::classify`] reads.
     pub fn detect(&self, cloud: &PointCloud) -> Result<Detection, PipelineError> {
         let voxels = self.voxelize(cloud)?;
         let classification = self.classify_grid(&voxels.grid)?;

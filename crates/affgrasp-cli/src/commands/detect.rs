@@ -1,5 +1,5 @@
 //! `affgrasp detect`: per-point affordance scores of every task (the AFF-CNN over the sliding
-//! windows, each window's vote restricted by the class the CO-CNN reads, as the pipeline scores).
+//! windows, each window's vote corrected by the class the CO-CNN reads, as the pipeline scores).
 
 use super::input::ObjectArgs;
 use super::models::{default_weights_dir, load};
