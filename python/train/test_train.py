@@ -175,6 +175,20 @@ def test_aff_balance_must_be_a_non_negative_number(monkeypatch):
     assert aff.task_balance == 0.5
 
 
+def test_aff_mix_takes_windows_of_every_view_and_the_three_weights_of_earlier_runs(monkeypatch):
+    from train import train_all
+
+    assert train_all.parse_mix("1,3,3") == (1, 3, 3, 0, 0), "earlier runs' commands keep their meaning"
+    for bad in ("1,3,3,1", "0,0,0,0,0", "1,-1,1,1,1"):
+        with pytest.raises(Exception, match="--aff-mix"):
+            train_all.parse_mix(bad)
+    monkeypatch.setattr(sys, "argv", ["train_all.py", "--out", "x", "--aff-mix", "1,0,2,1,3"])
+    (aff,) = [c for c in train_all.stage_configs(train_all.parse_args()) if c.name == "aff"]
+    assert [(s.kind, s.view, w) for s, w in aff.sources] == [
+        ("crops", "full", 1), ("windows", "partial", 2), ("windows", "table", 1), ("windows", "scan", 3),
+    ]
+
+
 def test_label_counts_count_the_batches_training_starts_with():
     from train.data import BALANCE_BATCHES_PER_WEIGHT, BatchStream, Source, label_counts
 

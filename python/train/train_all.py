@@ -52,10 +52,14 @@ LR_DECAYS_PER_STAGE = 20  # step policy: gamma applied this many times over a st
 # full views and scan-like full views (--co-partial-mix).
 FINE_TUNE_MIX = (3, 0, 1, 0)
 FINE_TUNE_VIEWS = ("partial", "table", "full", "scan")
-# aff: batches of part crops (the paper's data), then of full-view windows, then of partial-view
-# windows, per period: crops alone do not teach what a window over several parts looks like.
-AFF_MIX = (1, 1, 1)
-AFF_SOURCE_LABELS = ("part crops", "windows, full views", "windows, partial views")  # in --aff-mix order
+# aff: batches of part crops (the paper's data), then of windows of full views, sphere partial
+# views, table-top camera views and scan-like full views, per period: crops alone do not teach
+# what a window over several parts looks like, nor clean views what a real sensor's surface does.
+AFF_MIX = (1, 1, 1, 0, 0)
+AFF_WINDOW_VIEWS = ("full", "partial", "table", "scan")
+AFF_SOURCE_LABELS = (
+    "part crops", "windows, full views", "windows, partial views", "windows, table-top views", "windows, scan-like views",
+)  # in --aff-mix order
 
 
 def parse_stages(text: str) -> list[str]:
@@ -84,7 +88,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--init-co", type=Path, help="start co_full from these CO-CNN weights (safetensors) instead of from scratch; aff then takes its trunk from them and runs first")
     p.add_argument("--init-co-partial", type=Path, help="start co_partial from these CO-CNN weights (safetensors) instead of this run's co_full, e.g. to continue the shipped co_cnn_partial with --stages co_partial")
     p.add_argument("--init-aff", type=Path, help="continue aff from these AFF-CNN weights (safetensors, all layers) instead of from a CO-CNN trunk")
-    p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops, full-view windows, partial-view windows (default 1,1,1)")
+    p.add_argument("--aff-mix", type=parse_mix, default=AFF_MIX, help="aff batches per period from part crops and windows of full, partial, table-top and scan-like views (default 1,1,1,0,0; three weights leave the last two 0)")
     p.add_argument("--co-partial-mix", type=parse_fine_tune_mix, default=FINE_TUNE_MIX, help="co_partial batches per period from sphere partial views, table-top camera views, full views and scan-like full views (default 3,0,1,0)")
     p.add_argument("--aff-balance", type=non_negative, default=0.0, help="weight aff's cross entropy per label by its training frequency to this power, negated (0: unweighted, 1: fully balanced)")
     p.add_argument("--eval-samples", type=int, default=500, help="test samples per evaluation set")
@@ -110,7 +114,10 @@ def parse_weights(text: str, count: int, flag: str) -> tuple[int, ...]:
 
 
 def parse_mix(text: str) -> tuple[int, ...]:
-    return parse_weights(text, 3, "--aff-mix")
+    """Five weights, or three (the runs before table-top and scan-like windows: those two 0)."""
+    if len(text.split(",")) == 3:
+        return parse_weights(text, 3, "--aff-mix") + (0, 0)
+    return parse_weights(text, 5, "--aff-mix")
 
 
 def parse_fine_tune_mix(text: str) -> tuple[int, ...]:
@@ -142,7 +149,7 @@ def stage_configs(a: argparse.Namespace) -> list[StageConfig]:
         samples=stage_samples(a, "co_partial"), lr=0.3 * a.lr, lr_step=lr_step(a, "co_partial"),
         seed=a.seed + 1, init_from=str(a.init_co_partial or a.runs / "co_full" / "final.pt"), init_mode="all", **common,
     )
-    aff_sources = [(crops, a.aff_mix[0]), (windows("full"), a.aff_mix[1]), (windows("partial"), a.aff_mix[2])]
+    aff_sources = [(crops, a.aff_mix[0])] + [(windows(v), w) for v, w in zip(AFF_WINDOW_VIEWS, a.aff_mix[1:])]
     aff = StageConfig(
         name="aff", kind="aff-cnn", sources=[(s, w) for s, w in aff_sources if w > 0],
         samples=stage_samples(a, "aff"), lr=a.lr, lr_step=lr_step(a, "aff"), seed=a.seed + 2,
