@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -39,10 +40,13 @@ def accuracy(model: affgrasp.CnnModel, view: str, samples: int, objects_per_clas
     return {"samples": int(len(tc)), "class_accuracy": float((gc == tc).mean()), "orientation_accuracy": float((go[oriented] == to[oriented]).mean())}
 
 
-def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("weights", nargs="+", type=Path, help="CO-CNN weights (the .json the engine loads)")
-    p.add_argument("--samples", type=int, default=500, help="held-out samples per view")
+def compare_on_views(description: str, network: str, default_samples: int, accuracy: Callable, heading: str, summary: Callable[[dict], str]) -> None:
+    """The command line of this tool and of ``window_accuracy``: ``accuracy(model, view, samples,
+    objects_per_class)`` of every weights file given on every view in ``VIEWS``, one line per file
+    (``heading``, then ``summary`` of each view's result), and the results as JSON where ``--json`` asks."""
+    p = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("weights", nargs="+", type=Path, help=f"{network} weights (the .json the engine loads)")
+    p.add_argument("--samples", type=int, default=default_samples, help="held-out samples per view")
     p.add_argument("--objects-per-class", type=int, default=1000, help="instances per class before the 70/30 split")
     p.add_argument("--json", type=Path, help="also write the results here")
     a = p.parse_args()
@@ -50,10 +54,14 @@ def main() -> None:
     for path in a.weights:
         model = affgrasp.CnnModel.load(str(path))
         results[str(path)] = {v: accuracy(model, v, a.samples, a.objects_per_class) for v in VIEWS}
-        row = "  ".join(f"{v} {r['class_accuracy']:.3f} / {r['orientation_accuracy']:.3f}" for v, r in results[str(path)].items())
-        print(f"{path}: class / orientation  {row}", flush=True)
+        row = "  ".join(f"{v} {summary(r)}" for v, r in results[str(path)].items())
+        print(f"{path}: {heading}  {row}", flush=True)
     if a.json:
         a.json.write_text(json.dumps(results, indent=2) + "\n")
+
+
+def main() -> None:
+    compare_on_views(__doc__, "CO-CNN", 500, accuracy, "class / orientation", lambda r: f"{r['class_accuracy']:.3f} / {r['orientation_accuracy']:.3f}")
 
 
 if __name__ == "__main__":

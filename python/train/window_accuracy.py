@@ -12,17 +12,12 @@ accuracy and the accuracy per label. Needs the affgrasp module, not PyTorch.
 
 from __future__ import annotations
 
-import argparse
-import json
-from pathlib import Path
-
 import numpy as np
 
 import affgrasp
 from train.data import Source, test_samples
 from train.labels import AFF_LABELS
-
-VIEWS = ("full", "partial", "table", "scan")
+from train.view_accuracy import compare_on_views
 
 
 def accuracy(model: affgrasp.CnnModel, view: str, samples: int, objects_per_class: int) -> dict:
@@ -37,20 +32,7 @@ def accuracy(model: affgrasp.CnnModel, view: str, samples: int, objects_per_clas
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("weights", nargs="+", type=Path, help="AFF-CNN weights (the .json the engine loads)")
-    p.add_argument("--samples", type=int, default=1000, help="held-out windows per view")
-    p.add_argument("--objects-per-class", type=int, default=1000, help="instances per class before the 70/30 split")
-    p.add_argument("--json", type=Path, help="also write the results here")
-    a = p.parse_args()
-    results = {}
-    for path in a.weights:
-        model = affgrasp.CnnModel.load(str(path))
-        results[str(path)] = {v: accuracy(model, v, a.samples, a.objects_per_class) for v in VIEWS}
-        row = "  ".join(f"{v} {r['accuracy']:.3f}" for v, r in results[str(path)].items())
-        print(f"{path}: window accuracy  {row}", flush=True)
-    if a.json:
-        a.json.write_text(json.dumps(results, indent=2) + "\n")
+    compare_on_views(__doc__, "AFF-CNN", 1000, accuracy, "window accuracy", lambda r: f"{r['accuracy']:.3f}")
 
 
 if __name__ == "__main__":
