@@ -25,6 +25,7 @@ mod recorder;
 mod report;
 mod schedule;
 mod settle;
+mod surface_motion;
 mod table;
 
 pub use error::SimError;

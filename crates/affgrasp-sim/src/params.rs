@@ -77,6 +77,13 @@ pub struct SettleParams {
     /// [`crate::settle_on_table`] only: how long the object settles on the table under gravity
     /// before the hand moves (s).
     pub table_settle_s: f64,
+    /// [`crate::settle_on_table`] only: damping of the object's linear and angular motion during
+    /// the table settle (1/s; 0 in every later phase). rapier has no rolling resistance, and a
+    /// convex decomposition of a round handle or a marker let go a degree off its balance rocks
+    /// about its rest for seconds; a real one placed on a table is still before the robot moves.
+    /// The damping lets a tip or a roll happen (only slower) and stills the rocking. 8/s: the
+    /// rocking's speed falls by e^−2.4 ≈ 1/11 over the 0.3 s settle.
+    pub rest_damping_per_s: f64,
     /// [`crate::settle_on_table`] only: the palm's straight approach from the pre-grasp pose to
     /// T, fingers open, along a smoothstep in time (s).
     pub approach_s: f64,
@@ -120,10 +127,11 @@ impl Default for SettleParams {
             joint_armature: 3.0e-3,
             max_drift_m: 0.02,
             max_rotation_deg: 15.0,
-            decomposition_resolution: 20,
+            decomposition_resolution: 32,
             max_convex_parts: 16,
             frame_interval_s: 1.0 / 30.0,
             table_settle_s: 0.3,
+            rest_damping_per_s: 8.0,
             approach_s: 0.5,
             lift_height_m: 0.10,
             lift_s: 1.0,
@@ -170,6 +178,9 @@ impl SettleParams {
             if !(value.is_finite() && value > 0.0) {
                 return Err(invalid(name, format!("must be finite and > 0, got {value}")));
             }
+        }
+        if !(self.rest_damping_per_s.is_finite() && self.rest_damping_per_s >= 0.0) {
+            return Err(invalid("rest_damping_per_s", format!("must be finite and ≥ 0, got {}", self.rest_damping_per_s)));
         }
         if let Some(m) = self.mass_kg {
             if !(m.is_finite() && m > 0.0) {

@@ -7,6 +7,7 @@ use crate::object::decompose;
 use crate::recorder::{body_pose, observe, Frame, Recorder};
 use crate::report::{LiftResult, LinkPose, SettleReport, SimFrame};
 use crate::schedule::{approach_pose, flexion_target, lift_offset, phases, shake_offset, table_phases, PhaseKind};
+use crate::surface_motion::SurfaceMotion;
 use crate::table::{insert_table, palm_below_table};
 use crate::{SettleParams, SimError, TableGrasp};
 use affgrasp_geometry::parry_bridge::{isometry_to_parry, vector_to_parry};
@@ -79,6 +80,7 @@ pub(crate) fn simulate(
     let mut frames = vec![frame(&world, &hand, object, 0.0)];
     let mut next_frame = frame_every;
     let mut recorder = Recorder::new(&world, &hand, object, Frame::Palm);
+    let mut surface = SurfaceMotion::new(sdh.contacts(joints).iter().map(|c| palm_pose * c.position).collect());
     let mut penetration = table.map(|t| palm_below_table(&world, &hand, t.table_z));
     let mut results = Vec::new();
     let mut step = 0usize;
@@ -99,6 +101,14 @@ pub(crate) fn simulate(
             PhaseKind::Lift | PhaseKind::Hold | PhaseKind::Shake => {}
         }
         recorder.start_phase();
+        let in_scene = matches!(phase.kind, PhaseKind::TableSettle | PhaseKind::Approach);
+        if phase.kind == PhaseKind::TableSettle {
+            set_damping(&mut world, object, params.rest_damping_per_s);
+        }
+
+        if in_scene {
+            surface.restart(&world, object);
+        }
         for k in 0..phase.steps {
             let t = (k + 1) as f64 * dt;
             match phase.kind {
@@ -113,6 +123,9 @@ pub(crate) fn simulate(
             world.step();
             step += 1;
             recorder.measure(&world, &hand, object);
+            if in_scene {
+                surface.measure(&world, object);
+            }
             if let (Some(depth), Some(t)) = (penetration.as_mut(), table) {
                 *depth = f64::max(*depth, palm_below_table(&world, &hand, t.table_z));
             }
@@ -125,12 +138,14 @@ pub(crate) fn simulate(
         let within = drift <= params.max_drift_m && rotation <= params.max_rotation_deg;
         match phase.kind {
             PhaseKind::TableSettle => {
+                set_damping(&mut world, object, 0.0);
                 rest_height = observe(&world, &hand, object, Frame::World).0.z;
-                results.push(recorder.phase_result(phase.name, within));
+                // Where the object came to rest counts, not how it got there.
+                results.push(recorder.phase_result(phase.name, surface.current() <= params.max_drift_m));
             }
             PhaseKind::Approach => {
                 base = *palm_pose;
-                results.push(recorder.phase_result(phase.name, within));
+                results.push(recorder.phase_result(phase.name, surface.max() <= params.max_drift_m));
             }
             PhaseKind::Close => {
                 finger_forces_n = finger_forces(&world, &hand, object_collider, dt);
@@ -234,4 +249,12 @@ fn frame(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle, t_s: 
         .map(|(&(body, link_in_body), name)| LinkPose { name: name.clone(), pose: body_pose(world, body) * link_in_body })
         .collect();
     SimFrame { t_s, object: body_pose(world, object), links }
+}
+
+/// Sets the damping of the object's linear and angular motion (1/s).
+fn set_damping(world: &mut PhysicsWorld, object: RigidBodyHandle, damping: f64) {
+    if let Some(body) = world.bodies.get_mut(object) {
+        body.set_linear_damping(damping as f32);
+        body.set_angular_damping(damping as f32);
+    }
 }

@@ -1,0 +1,30 @@
+//! An object resting on the table before the hand closes: it stays still while it should, and
+//! its place is judged by where it comes to rest and where the pads will meet it.
+
+#[path = "../../../tests/support/shared_meshes.rs"]
+mod shared_meshes;
+
+use affgrasp_geometry::io::load_mesh;
+use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_sim::{settle_on_table, SettleParams, TableGrasp};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+/// Regression: with the convex decomposition at 20 voxels along the longest side, the bottom of
+/// the standing mustard bottle came out rounded, and the bottle rocked 4–8° on the table with no
+/// hand near it, so that a grasp at mid-height saw its pads' targets swing by 2 cm.
+#[test]
+fn a_standing_bottle_does_not_rock_on_the_table() {
+    let Some(dir) = shared_meshes::shared_meshes() else { return };
+    let mesh = load_mesh(dir.join("bottle/ycb_006_mustard_bottle.obj")).unwrap();
+    let (lo, hi) = mesh.aabb();
+    // A top-down hand 40 cm to the side of the bottle, closing on air.
+    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
+    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
+    let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
+    let report = settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap();
+    for phase in &report.phases[..2] {
+        assert!(phase.held, "{phase:?}");
+        assert!(phase.max_rotation_deg < 2.0 && phase.max_drift_m < 0.003, "{phase:?}");
+    }
+}
