@@ -99,7 +99,10 @@ impl FailureStage {
             let reason = report.reason.as_str();
             return if reason.contains("does not afford") || reason == "no allowed contact region" {
                 FailureStage::Constraint
-            } else if reason.starts_with("the arm reaches none") || reason.starts_with("all candidates rejected; the last") {
+            } else if reason.starts_with("the arm reaches none")
+                || reason.starts_with("all candidates rejected; the last")
+                || reason.starts_with("no point of the allowed region that a fingertip reaches")
+            {
                 FailureStage::Reach
             } else {
                 FailureStage::Search

@@ -70,6 +70,23 @@ fn empty_contact_set_returns_no_allowed_contact_region() {
 }
 
 #[test]
+fn a_contact_set_against_the_table_top_returns_no_contact_above_the_table() {
+    let robot = PlannerRobot::new().unwrap();
+    let s = scene(ObjectClass::Knife, Task::Cut, 0, bin(0), 512, THETA_DEG).unwrap();
+    // Only the knife's lowest 2 mm, where no pad 5 mm from its fingertip reaches a point without
+    // the fingertip in the table.
+    let table_z = s.problem.table_z();
+    let low: Vec<bool> = s.problem.points().iter().map(|p| p.z < table_z + 0.002).collect();
+    let allowed_points = low.iter().filter(|&&a| a).count();
+    assert!(allowed_points >= 3, "{allowed_points} points in the lowest 2 mm");
+    let problem = s.problem.with_constraints(low, s.problem.approach().copied()).unwrap();
+    let report = plan(&problem, &PlannerParams::default(), &robot).unwrap();
+    assert_eq!(report.outcome, PlanOutcome::NoContactAboveTable { allowed_points });
+    assert_eq!(report.stats.below_table_points, allowed_points);
+    assert_eq!(report.outcome.reason(), "no point of the allowed region that a fingertip reaches above the table");
+}
+
+#[test]
 fn same_seed_gives_the_same_grasp_twice_and_at_one_or_two_threads() {
     let robot = PlannerRobot::new().unwrap();
     let s = scene(ObjectClass::Can, Task::Pour, 0, bin(5), 512, THETA_DEG).unwrap();

@@ -17,10 +17,11 @@ fn mug() -> affgrasp_geometry::TriMesh {
 #[test]
 fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let p = pipeline();
-    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
-    // Seed 1: the KR5 reaches this mug's grasp at the workcell's default spot (at seeds 2, 4 and
-    // 5 it reaches none; `bench-grasp` measures the rates).
-    let run = p.grasp(&obs, Task::Pour, 1).unwrap();
+    let obs = Observation::of_mesh(&mug(), View::full(0), p.config().shell_voxel).unwrap();
+    // Seed 0: a grasp of this mug at the workcell's default spot holds in physics (at seeds 0–7
+    // all but seed 1, whose one candidate the arm reaches fails closing; `bench-grasp` measures
+    // the rates).
+    let run = p.grasp(&obs, Task::Pour, 0).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Mug);
     let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
     assert!(g.epsilon > 0.0);
@@ -35,7 +36,7 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     assert!(run.arm_motion().is_some(), "a grasp is found only with the arm's motion to it");
     assert!(run.plan.as_ref().unwrap().progress.len() > 10, "the planner's progress is recorded");
 
-    let again = p.grasp(&obs, Task::Pour, 1).unwrap();
+    let again = p.grasp(&obs, Task::Pour, 0).unwrap();
     assert_eq!(again.grasp(), run.grasp());
     assert_eq!(again.arm_motion().map(|m| &m.trajectory), run.arm_motion().map(|m| &m.trajectory));
     assert_eq!(again.settle.as_ref().map(|s| (s.success, s.drift_m)), Some((settled.success, settled.drift_m)));
@@ -44,15 +45,15 @@ fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
 #[test]
 fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candidate_it_simulated() {
     let p = pipeline();
-    let obs = Observation::of_mesh(&mug(), View::full(1), p.config().shell_voxel).unwrap();
-    let run = p.grasp(&obs, Task::Pour, 1).unwrap();
+    let obs = Observation::of_mesh(&mug(), View::full(0), p.config().shell_voxel).unwrap();
+    let run = p.grasp(&obs, Task::Pour, 0).unwrap();
     let trials = &run.physics_trials;
     assert!(!trials.is_empty() && trials.len() <= p.config().physics_candidates, "{trials:?}");
     let (last, before) = trials.split_last().unwrap();
     assert!(last.held && last.failed_phase.is_none(), "the grasp returned is the one that held: {trials:?}");
     assert!(before.iter().all(|t| !t.held && t.failed_phase.is_some()), "every earlier one failed, and says where: {trials:?}");
     assert_eq!(run.settle.as_ref().map(|s| s.success), Some(true));
-    assert!(p.plan(&obs, Task::Pour, 1).unwrap().physics_trials.is_empty(), "planning alone simulates nothing");
+    assert!(p.plan(&obs, Task::Pour, 0).unwrap().physics_trials.is_empty(), "planning alone simulates nothing");
 
     // Pads without friction hold nothing: every candidate simulated fails, and the run says so
     // rather than returning a grasp the check dropped.
@@ -60,7 +61,7 @@ fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candida
     config.settle.friction = 0.01;
     config.physics_candidates = 2;
     let slippery = p.with_config(config).unwrap();
-    let run = slippery.grasp(&obs, Task::Pour, 1).unwrap();
+    let run = slippery.grasp(&obs, Task::Pour, 0).unwrap();
     assert!(run.grasp().is_none() && run.settle.is_none(), "no grasp that failed is returned");
     assert_eq!(run.physics_trials.len(), 2, "{:?}", run.physics_trials);
     assert!(run.physics_trials.iter().all(|t| !t.held));

@@ -75,6 +75,13 @@ pub enum PlanOutcome {
         /// Points of O_t.
         allowed_points: usize,
     },
+    /// O_t has three or more distinct points, but fewer than three that a fingertip pad reaches
+    /// with its distal link above the table ([`affgrasp_robot::PadFootprint::clears`]): the
+    /// allowed region lies against the table top, as the underside of a tool lying on it does.
+    NoContactAboveTable {
+        /// Points of O_t.
+        allowed_points: usize,
+    },
     /// No evaluated triple was force closure.
     NoForceClosure,
     /// Force-closure triples were found, but the hand fits none of them within
@@ -115,6 +122,7 @@ impl PlanOutcome {
         match self {
             PlanOutcome::Found(_) => "found",
             PlanOutcome::NoAllowedContactRegion { .. } => "no allowed contact region",
+            PlanOutcome::NoContactAboveTable { .. } => "no point of the allowed region that a fingertip reaches above the table",
             PlanOutcome::NoForceClosure => "no force closure",
             PlanOutcome::NoReachableClosure => "no force closure the hand reaches inside D",
             PlanOutcome::ArmUnreachable { .. } => "the arm reaches none of the grasps found without collision from where the object rests",
@@ -129,6 +137,9 @@ impl PlanOutcome {
 pub struct PlanStats {
     /// What the restarts evaluated, summed over them.
     pub search: SearchStats,
+    /// Points of O_t that no fingertip pad reaches with its distal link above the table
+    /// ([`affgrasp_robot::PadFootprint::clears`]); the search never proposes them.
+    pub below_table_points: usize,
     /// Nodes of the contact hierarchy.
     pub hierarchy_nodes: usize,
     /// Restarts run.
@@ -259,6 +270,13 @@ fn plan_in_cone<E: From<PlannerError>>(
     let started = Instant::now();
     let mut stats = PlanStats::default();
     let allowed: Vec<usize> = (0..problem.points.len()).filter(|&i| problem.allowed[i]).collect();
+    let floor_z = problem.table_z - params.collision_tolerance;
+    let above_table: Vec<usize> = allowed
+        .iter()
+        .copied()
+        .filter(|&i| robot.pads.clears(&ContactTarget { position: problem.points[i], normal: problem.normals[i] }, floor_z))
+        .collect();
+    stats.below_table_points = allowed.len() - above_table.len();
     let mut progress: Vec<PlanProgress> = Vec::new();
     let finish = |outcome, mut stats: PlanStats, progress: Vec<PlanProgress>| {
         stats.total_s = started.elapsed().as_secs_f64();
@@ -268,7 +286,10 @@ fn plan_in_cone<E: From<PlannerError>>(
     if allowed.len() < 3 {
         return finish(PlanOutcome::NoAllowedContactRegion { allowed_points: allowed.len() }, stats, progress);
     }
-    let hierarchy = ContactHierarchy::build(&features(problem, params), &allowed, params.branching, params.seed);
+    if above_table.len() < 3 {
+        return finish(PlanOutcome::NoContactAboveTable { allowed_points: allowed.len() }, stats, progress);
+    }
+    let hierarchy = ContactHierarchy::build(&features(problem, params), &above_table, params.branching, params.seed);
     stats.hierarchy_nodes = hierarchy.nodes.len();
     let Some(start_depth) = start_depth(&hierarchy, params.min_start_nodes) else {
         // Three or more allowed points, but fewer than three distinct ones.

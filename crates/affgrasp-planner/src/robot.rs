@@ -2,7 +2,7 @@
 
 use crate::PlannerError;
 use affgrasp_robot::collision::SDH_ALLOWED_PAIRS;
-use affgrasp_robot::{CollisionModel, Kr5Arm, Sdh, Workcell};
+use affgrasp_robot::{CollisionModel, Kr5Arm, PadFootprint, Sdh, Workcell};
 
 /// The SDH (fingertip IK, collision shapes), the KR5 carrying it, and the workcell.
 #[derive(Debug, Clone)]
@@ -14,6 +14,8 @@ pub struct PlannerRobot {
     /// Where the arm stands and the table it reaches over.
     pub workcell: Workcell,
     pub(crate) hand_collision: CollisionModel,
+    /// The distal links behind the pads, for the contacts a pad reaches above the table.
+    pub(crate) pads: PadFootprint,
     /// Hand links with collision shapes: (name, is a distal link).
     hand_links: Vec<(String, bool)>,
 }
@@ -48,7 +50,8 @@ impl PlannerRobot {
         let hand_collision = CollisionModel::new(sdh.model(), &SDH_ALLOWED_PAIRS);
         let hand_links =
             sdh.model().links().iter().filter(|l| !l.collision.is_empty()).map(|l| (l.name.clone(), l.name.ends_with("_distal"))).collect();
-        Ok(PlannerRobot { sdh, arm, workcell, hand_collision, hand_links })
+        let pads = PadFootprint::new(&sdh)?;
+        Ok(PlannerRobot { sdh, arm, workcell, hand_collision, pads, hand_links })
     }
 
     /// Palm, knuckles, proximal links: must not touch the object.

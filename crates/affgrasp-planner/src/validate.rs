@@ -11,11 +11,10 @@
 //! `docs/planner.md` records why the distal links are not checked with a penetration tolerance.
 //!
 //! **Table.** The hand's clearance from the table plane is measured and reported, not required
-//! here: a fingertip grasp of a thin object lying on the table (a knife handle 15 mm high, with
-//! the pad 14.5 mm from the fingertip) always puts the fingertip ends at the table. The arm
-//! check ([`crate::ArmReach`], in the workcell's scene) counts the arm and the palm, knuckle and
-//! proximal links touching the table, an obstacle or (arm links) the object as unreachable; only
-//! the fingertip (distal) links may touch the table.
+//! here: the arm check ([`crate::ArmReach`], in the workcell's scene) decides, and it counts any
+//! arm or hand link touching the table or an obstacle, and any arm link touching the object, as
+//! unreachable. Before the search the planner has already dropped the contacts where no
+//! fingertip pad keeps its distal link above the table ([`affgrasp_robot::PadFootprint`]).
 
 use crate::hold::drive_load;
 use crate::search::Candidate;

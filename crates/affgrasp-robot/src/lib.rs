@@ -11,9 +11,11 @@ pub use model::{Joint, JointKind, JointLimits, KinematicModel, Link, Mimic};
 pub use shapes::{LinkShape, Primitive};
 pub mod bundled;
 pub mod fingertip_ik;
+mod pad_footprint;
 pub mod sdh;
 
 pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
+pub use pad_footprint::PadFootprint;
 pub use sdh::{Finger, FingertipContact, FlexionLoad, HandJoints, Sdh};
 mod arm_scene;
 pub mod collision;
