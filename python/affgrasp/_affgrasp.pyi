@@ -542,7 +542,8 @@ class GraspResult:
         None without a reached grasp."""
     @property
     def arm_reason(self) -> str | None:
-        """Why the arm does not reach the grasp found; None otherwise."""
+        """Why the arm does not reach the grasp found, or, when it reaches none of the grasps
+        found, the deepest contact at the one it came nearest; None otherwise."""
     @property
     def arm_path(self) -> _F64:
         """(N, 7) float64 the arm's timed path home → pre-grasp → grasp → lifted: each row

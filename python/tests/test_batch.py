@@ -24,10 +24,16 @@ def pipeline():
     return affgrasp.Pipeline()
 
 
+# Seeds at which the planner's grasp of the generated can (1.1 kg, near what the SDH's drives
+# hold) holds in physics: 0 and 3 of 0–5 since the planner drops the contacts no fingertip reaches
+# above the table (0 and 1 before).
+SEEDS = [0, 3]
+
+
 @pytest.fixture(scope="module")
 def batch_out(pipeline, tmp_path_factory):
     out = tmp_path_factory.mktemp("batch")
-    report = pipeline.batch(INPUTS, out, tasks="cut,pour", seeds="0-1", threads=2)
+    report = pipeline.batch(INPUTS, out, tasks="cut,pour", seeds="0,3", threads=2)
     return out, report
 
 
@@ -52,15 +58,15 @@ def test_rows_parquet_reads_back_with_every_column_and_row(batch_out):
 
 def test_a_rerun_into_the_same_folder_computes_nothing(pipeline, batch_out):
     out, _ = batch_out
-    again = pipeline.batch(INPUTS, out, tasks=["cut", "pour"], seeds=[0, 1], threads=1)
+    again = pipeline.batch(INPUTS, out, tasks=["cut", "pour"], seeds=SEEDS, threads=1)
     assert (again["computed"], again["resumed"], again["dropped"]) == (0, 8, 0)
 
 
 def test_batch_row_is_the_row_batch_wrote(pipeline, batch_out):
     out, _ = batch_out
-    jobs = pipeline.batch_jobs(INPUTS, tasks="cut,pour", seeds="0-1")
+    jobs = pipeline.batch_jobs(INPUTS, tasks="cut,pour", seeds="0,3")
     assert [(j["input"], j["task"], j["seed"]) for j in jobs] == [
-        (i, t, s) for i in sorted(INPUTS) for t in ["cut", "pour"] for s in [0, 1]
+        (i, t, s) for i in sorted(INPUTS) for t in ["cut", "pour"] for s in SEEDS
     ]
     written = {(r["input"], r["task"], r["seed"]): r for r in map(json.loads, (out / "rows.jsonl").read_text().splitlines())}
     job = next(j for j in jobs if j["task"] == "cut" and j["input"].endswith("knife.ply"))

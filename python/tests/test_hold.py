@@ -54,5 +54,13 @@ def test_a_three_times_heavier_object_is_held_or_refused_with_the_reason(pipelin
     if heavy.found:
         assert heavy.drive_load <= 1.0
         assert heavy.settle.lifted, "a grasp the hold check passes must not be dropped by the lift"
-    else:
+        return
+    trials = heavy.report()["physics_trials"]
+    if not trials:
         assert "cannot hold the object's" in heavy.reason, heavy.reason
+        return
+    # Candidates the hold check passed were simulated and none held through the whole protocol:
+    # each must still have been lifted, what the hold check promises (lift and carry; the
+    # protocol's sideways gravity holds are the physics check's), and the run says why.
+    assert all(t["lifted"] for t in trials), f"a grasp the hold check passes must not be dropped by the lift: {trials}"
+    assert f"none of the {len(trials)} candidates" in heavy.reason and "physics" in heavy.reason, heavy.reason

@@ -2,7 +2,7 @@
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
-use affgrasp_planner::{plan, ArmCheck, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, ArmCheck, ArmMiss, PlanOutcome, PlannerParams, PlannerRobot};
 
 const SCENES: [(ObjectClass, Task, f64); 4] = [
     (ObjectClass::Mug, Task::Pour, 0.0),
@@ -69,4 +69,24 @@ fn an_unexecutable_horizontal_approach_is_tilted_down_in_steps_of_theta() {
     assert!(grasp.arm.reachable());
     let untilted = PlannerParams { approach_tilt_steps: 0, ..PlannerParams::default() };
     assert!(plan(&s.problem, &untilted, &robot).unwrap().outcome.grasp().is_none(), "the nominal D alone gives none");
+}
+
+/// When the arm reaches none of the grasps found, the outcome says why at the one it came
+/// nearest: that grasp's deepest contact (link, what it meets, how deep). The generated knife
+/// (instance 0, bin 18) lying flat has no fingertip grasp the arm executes above the table.
+#[test]
+fn an_unreachable_outcome_names_the_deepest_contact_of_the_nearest_grasp() {
+    let robot = PlannerRobot::new().unwrap();
+    let params = PlannerParams::default();
+    let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::new(18).unwrap(), 1024, 30.0).unwrap();
+    let report = plan(&s.problem, &params, &robot).unwrap();
+    let PlanOutcome::ArmUnreachable { nearest: Some(ArmMiss::Contact(contact)), .. } = &report.outcome else {
+        panic!("{:?}", report.outcome)
+    };
+    assert!(contact.distance < -params.collision_tolerance, "{contact:?}");
+    assert!(contact.link.starts_with("sdh_") || contact.link.starts_with("kr5_"), "{contact:?}");
+    let said = ArmMiss::Contact(contact.clone()).to_string();
+    assert!(said.starts_with(&format!("{} meets {}, ", contact.link, contact.with)) && said.ends_with(" mm deep"), "{said}");
+    // The same seed gives the same answer.
+    assert_eq!(plan(&s.problem, &params, &robot).unwrap().outcome, report.outcome);
 }

@@ -178,6 +178,7 @@ impl GraspRun {
                 (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
                     format!("all candidates rejected; the last: {f}")
                 }
+                (outcome @ PlanOutcome::ArmUnreachable { nearest: Some(miss), .. }, _) => format!("{}; the nearest: {miss}", outcome.reason()),
                 (outcome, _) => outcome.reason().to_string(),
             },
         }

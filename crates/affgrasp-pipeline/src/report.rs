@@ -5,6 +5,7 @@
 use crate::{GraspRun, View};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_motion::MotionOutcome;
+use affgrasp_planner::PlanOutcome;
 use affgrasp_robot::HandJoints;
 use affgrasp_sim::{PhaseResult, SettleReport};
 use nalgebra::Vector3;
@@ -176,7 +177,9 @@ pub struct ArmReport {
     /// The arm reaches the grasp collision-free and a collision-free motion home → pre-grasp →
     /// grasp → lift was planned (`false` without a grasp).
     pub reachable: bool,
-    /// Why the motion failed, when a grasp was found but no motion to it.
+    /// Why the motion failed, when a grasp was found but no motion to it; without a grasp
+    /// because the arm reaches none of those found, why it does not reach the one it came
+    /// nearest (its deepest contact: link, what it meets, depth).
     pub reason: Option<String>,
     /// The closed-form IK branch at the grasp, e.g. `front/elbow-up/wrist-positive`.
     pub ik_branch: Option<String>,
@@ -433,6 +436,9 @@ impl ArmReport {
             planning_s: None,
         };
         if run.grasp().is_none() {
+            if let Some(PlanOutcome::ArmUnreachable { nearest: Some(miss), .. }) = run.plan.as_ref().map(|p| &p.outcome) {
+                report.reason = Some(miss.to_string());
+            }
             return report;
         }
         match &run.motion {

@@ -10,9 +10,10 @@
 //! travel.
 
 use crate::PlannerError;
-use affgrasp_robot::{ArmConfiguration, ArmPhase, ArmScene, HandJoints};
+use affgrasp_robot::{ArmConfiguration, ArmContact, ArmPhase, ArmScene, HandJoints};
 use nalgebra::Isometry3;
 use serde::Serialize;
+use std::fmt;
 
 /// Where the planner checks the arm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -47,6 +48,27 @@ impl ArmReach {
     }
 }
 
+/// Why the arm does not reach a grasp, read at the closed-form configuration that comes nearest.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ArmMiss {
+    /// No configuration within the joint limits puts the palm there.
+    OutOfReach,
+    /// At the grasp, the nearest configuration's deepest contact (`distance` < 0: that deep).
+    Contact(ArmContact),
+    /// The grasp itself is clear; the pre-grasp retracted along −e, or the way in from it, is not.
+    PreGrasp,
+}
+
+impl fmt::Display for ArmMiss {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ArmMiss::OutOfReach => write!(f, "no arm configuration within the joint limits puts the palm there"),
+            ArmMiss::Contact(c) => write!(f, "{} meets {}, {:.1} mm deep", c.link, c.with, -1000.0 * c.distance),
+            ArmMiss::PreGrasp => write!(f, "the grasp is clear, but not the pre-grasp or the straight way in from it"),
+        }
+    }
+}
+
 /// The scene and seed the arm term uses during one planning run.
 pub(crate) struct ArmTerm {
     pub scene: ArmScene,
@@ -67,7 +89,17 @@ impl ArmTerm {
     /// best configuration, or [`OUT_OF_REACH_SHORTFALL`] when none reaches it.
     pub fn shortfall(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<f64, PlannerError> {
         let palm_pose = self.scene.object_pose() * palm_in_object;
-        Ok(self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)?.unwrap_or(OUT_OF_REACH_SHORTFALL))
+        Ok(self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)?.map_or(OUT_OF_REACH_SHORTFALL, |(depth, _)| depth))
+    }
+
+    /// Why the arm does not reach the palm at `palm_in_object` with the hand at `hand`.
+    pub fn miss(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmMiss, PlannerError> {
+        let palm_pose = self.scene.object_pose() * palm_in_object;
+        Ok(match self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)? {
+            None => ArmMiss::OutOfReach,
+            Some((depth, Some(contact))) if depth > -self.margin => ArmMiss::Contact(contact),
+            Some(_) => ArmMiss::PreGrasp,
+        })
     }
 
     /// The arm's answer for the palm at `palm_in_object` (object frame) with the hand at `hand`.

@@ -12,7 +12,7 @@ mod robot;
 mod search;
 mod validate;
 
-pub use arm::{ArmCheck, ArmReach};
+pub use arm::{ArmCheck, ArmMiss, ArmReach};
 pub use error::PlannerError;
 pub use hold::ObjectLoad;
 pub use objective::SearchStats;

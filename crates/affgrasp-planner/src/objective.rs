@@ -19,9 +19,10 @@ pub(crate) enum Verdict {
     OpenHalfSpace,
     /// ε says the grasp is not force closure.
     NoClosure,
-    /// Force closure: ε, the hand fit, O(γ), and whether the fit meets the residual and
-    /// approach-cone limits.
-    Scored { epsilon: f64, fit: HandFit, objective: f64, feasible: bool },
+    /// Force closure: ε, the hand fit, O(γ), whether the fit meets the residual and
+    /// approach-cone limits (and, with the arm in the search, the arm reaches it), and when the
+    /// arm was what turned it down, how far it fell short ([`ArmTerm::shortfall`]).
+    Scored { epsilon: f64, fit: HandFit, objective: f64, feasible: bool, arm_shortfall: Option<f64> },
 }
 
 /// Offset between score tiers; O(γ) ≤ ε/α stays far below it (ε < 1, α ≥ 1e-4 → O < 1e4 only
@@ -145,7 +146,7 @@ impl<'a> Objective<'a> {
             None => (0.0, true),
         };
         let mut feasible = within_cone && fit.residual <= self.params.max_residual;
-        let mut arm_penalty = 0.0;
+        let mut arm_shortfall = None;
         if let (true, Some(arm)) = (feasible, self.arm) {
             let start = Instant::now();
             let reachable = arm.reach(&fit.palm_pose, &fit.joints)?.reachable();
@@ -154,11 +155,12 @@ impl<'a> Objective<'a> {
             if !reachable {
                 stats.arm_unreachable += 1;
                 feasible = false;
-                arm_penalty = self.params.arm_penalty + arm.shortfall(&fit.palm_pose, &fit.joints)?;
+                arm_shortfall = Some(arm.shortfall(&fit.palm_pose, &fit.joints)?);
             }
         }
+        let arm_penalty = arm_shortfall.map_or(0.0, |s| self.params.arm_penalty + s);
         let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty);
-        Ok(Verdict::Scored { epsilon, fit, objective, feasible })
+        Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall })
     }
 
     /// Whether the three friction cones (half-angle atan μ about the inward normals) lie in one

@@ -1,10 +1,10 @@
 //! The planner: hierarchy → batches of parallel restarts → validation of the best candidates →
 //! arm reachability, with the reason when no grasp comes out.
 
-use crate::arm::{ArmCheck, ArmReach, ArmTerm};
+use crate::arm::{ArmCheck, ArmMiss, ArmReach, ArmTerm};
 use crate::hierarchy::ContactHierarchy;
 use crate::objective::{Objective, SearchStats};
-use crate::search::{run_restart, sort_candidates, Candidate};
+use crate::search::{nearer, run_restart, sort_candidates, ArmNearMiss, Candidate};
 use crate::validate::{validate, Rejection, RejectionCounts};
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_constraints::ApproachConstraint;
@@ -92,6 +92,8 @@ pub enum PlanOutcome {
     ArmUnreachable {
         /// Triples the arm was checked for.
         arm_checks: usize,
+        /// Why, at the triple the arm fell least short of.
+        nearest: Option<ArmMiss>,
     },
     /// Force-closure triples were found, but every one failed a post-optimisation check.
     AllCandidatesRejected {
@@ -299,6 +301,7 @@ fn plan_in_cone<E: From<PlannerError>>(
     stats.setup_s = started.elapsed().as_secs_f64();
     let in_search = (params.arm_check == ArmCheck::InSearch).then_some(&arm);
     let objective = Objective::new(problem, &robot.sdh, params, in_search);
+    let mut nearest_miss: Option<ArmNearMiss> = None;
     for batch in 0..params.max_batches {
         if params.cancel.as_ref().is_some_and(Cancel::is_cancelled) {
             return Err(PlannerError::Cancelled.into());
@@ -319,6 +322,7 @@ fn plan_in_cone<E: From<PlannerError>>(
         for result in results {
             stats.search.add(&result.stats);
             candidates.extend(result.candidates);
+            nearest_miss = nearer(nearest_miss, result.nearest_miss);
         }
         stats.search_s += search_start.elapsed().as_secs_f64();
         stats.restarts += params.restarts_per_batch;
@@ -378,7 +382,8 @@ fn plan_in_cone<E: From<PlannerError>>(
     let outcome = if stats.candidates_validated > 0 {
         PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }
     } else if stats.search.arm_calls > 0 && stats.search.arm_unreachable == stats.search.arm_calls {
-        PlanOutcome::ArmUnreachable { arm_checks: stats.search.arm_calls }
+        let nearest = nearest_miss.map(|(_, _, fit)| arm.miss(&fit.palm_pose, &fit.joints)).transpose()?;
+        PlanOutcome::ArmUnreachable { arm_checks: stats.search.arm_calls, nearest }
     } else if stats.search.ik_calls > 0 {
         PlanOutcome::NoReachableClosure
     } else {

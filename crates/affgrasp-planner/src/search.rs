@@ -31,9 +31,24 @@ pub(crate) fn sort_candidates(candidates: &mut Vec<Candidate>) {
     candidates.dedup_by(|a, b| a.triple == b.triple);
 }
 
+/// A triple the arm turned down: how far short it fell (metres), the triple, the hand fit.
+pub(crate) type ArmNearMiss = (f64, [usize; 3], HandFit);
+
+/// The nearer of two misses, the smaller triple on a tie (so the result never depends on which
+/// thread found what).
+pub(crate) fn nearer(a: Option<ArmNearMiss>, b: Option<ArmNearMiss>) -> Option<ArmNearMiss> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(if b.0.total_cmp(&a.0).then(b.1.cmp(&a.1)).is_lt() { b } else { a }),
+        (a, b) => a.or(b),
+    }
+}
+
 pub(crate) struct RestartResult {
     pub candidates: Vec<Candidate>,
     pub stats: SearchStats,
+    /// Of the triples the arm turned down, the one it fell least short of (shortfall, triple,
+    /// fit; the smaller triple on a tie), for saying why when it turned down all of them.
+    pub nearest_miss: Option<ArmNearMiss>,
     /// After each evaluated triple (the first: the start triple; a proposal that repeats a
     /// contact is skipped unevaluated): the best feasible
     /// candidate's (objective, ε) so far, (0, 0) before the first, and the evaluations so far.
@@ -57,6 +72,7 @@ pub(crate) fn run_restart(
     let mut candidates: Vec<Candidate> = Vec::new();
     let mut trace: Vec<(f64, f64, usize)> = Vec::new();
     let mut best = (0.0, 0.0);
+    let mut nearest_miss: Option<ArmNearMiss> = None;
     let mut evaluate = |nodes: [usize; 3], stats: &mut SearchStats| -> Result<f64, PlannerError> {
         let triple = nodes.map(|n| hierarchy.nodes[n].representative);
         let verdict = match cache.get(&triple) {
@@ -67,11 +83,17 @@ pub(crate) fn run_restart(
             None => {
                 let v = objective.evaluate(triple, stats)?;
                 cache.insert(triple, v);
-                if let Verdict::Scored { epsilon, fit, objective, feasible: true } = v {
-                    candidates.push(Candidate { triple, epsilon, fit, objective });
-                    if objective > best.0 {
-                        best = (objective, epsilon);
+                match v {
+                    Verdict::Scored { epsilon, fit, objective, feasible: true, .. } => {
+                        candidates.push(Candidate { triple, epsilon, fit, objective });
+                        if objective > best.0 {
+                            best = (objective, epsilon);
+                        }
                     }
+                    Verdict::Scored { fit, arm_shortfall: Some(shortfall), .. } => {
+                        nearest_miss = nearer(nearest_miss, Some((shortfall, triple, fit)));
+                    }
+                    _ => {}
                 }
                 v
             }
@@ -122,5 +144,5 @@ pub(crate) fn run_restart(
     }
     sort_candidates(&mut candidates);
     candidates.truncate(keep);
-    Ok(RestartResult { candidates, stats, trace })
+    Ok(RestartResult { candidates, stats, nearest_miss, trace })
 }

@@ -45,7 +45,7 @@ pub enum ArmPhase {
     Carry,
 }
 
-/// The first contact [`ArmScene::contact`] found.
+/// A contact [`ArmScene::contact`] or [`ArmScene::deepest_contact`] found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmContact {
     /// The robot link.
@@ -171,16 +171,24 @@ impl ArmScene {
         &self.object_pose
     }
 
-    /// The deepest contact in `phase`: the smallest signed distance (metres) over every pair
+    /// The deepest contact in `phase`: the pair with the smallest signed distance over every pair
     /// [`Self::contact`] checks whose bounding boxes come within `reach` of each other, or `None`
     /// when no pair does. The planner's arm term grades unreachable grasps by it.
-    pub fn deepest_contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, reach: f64) -> Result<Option<f64>, RobotError> {
-        let mut deepest: Option<f64> = None;
-        self.visit_pairs(arm, hand, phase, reach, &mut |_, _, d| {
-            deepest = Some(deepest.map_or(d, |x| x.min(d)));
+    pub fn deepest_contact(
+        &self,
+        arm: &[f64; 6],
+        hand: &HandJoints,
+        phase: ArmPhase,
+        reach: f64,
+    ) -> Result<Option<ArmContact>, RobotError> {
+        let mut deepest: Option<(usize, Other, f64)> = None;
+        self.visit_pairs(arm, hand, phase, reach, &mut |link, with, d| {
+            if deepest.is_none_or(|(_, _, x)| d < x) {
+                deepest = Some((link, with, d));
+            }
             false
         })?;
-        Ok(deepest)
+        Ok(deepest.map(|(link, with, d)| self.named(link, with, d)))
     }
 
     /// The first link whose signed distance to something it must avoid in `phase` is below
@@ -188,19 +196,24 @@ impl ArmScene {
     /// is clear. Errors when a joint is beyond its limits.
     pub fn contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, margin: f64) -> Result<Option<ArmContact>, RobotError> {
         let mut found = None;
-        let name = |link: usize| self.collision.link_names[link].clone();
         self.visit_pairs(arm, hand, phase, margin, &mut |link, with, d| {
             if d < margin {
-                let with = match with {
-                    Other::Obstacle(kind) => kind.name(),
-                    Other::Link(other) => name(other),
-                };
-                found = Some(ArmContact { link: name(link), with, distance: d });
+                found = Some((link, with, d));
                 return true;
             }
             false
         })?;
-        Ok(found)
+        Ok(found.map(|(link, with, d)| self.named(link, with, d)))
+    }
+
+    /// A visited pair, with its names.
+    fn named(&self, link: usize, with: Other, distance: f64) -> ArmContact {
+        let name = |link: usize| self.collision.link_names[link].clone();
+        let with = match with {
+            Other::Obstacle(kind) => kind.name(),
+            Other::Link(other) => name(other),
+        };
+        ArmContact { link: name(link), with, distance }
     }
 
     /// Calls `visit(link, other, signed distance)` for every pair checked in `phase` whose
@@ -309,13 +322,22 @@ impl ArmScene {
     }
 
     /// How far the arm is from reaching `palm` cleanly: over the closed-form configurations, the
-    /// smallest depth (metres, ≥ 0) of the deepest contact in `phase`; `None` when no
-    /// configuration within the joint limits puts the palm there at all.
-    pub fn reach_shortfall(&self, palm: &Isometry3<f64>, hand: &HandJoints, phase: ArmPhase) -> Result<Option<f64>, RobotError> {
-        let mut best: Option<f64> = None;
+    /// one whose deepest contact in `phase` is shallowest, with that contact (`None` when the
+    /// configuration is clear) and its depth (metres, ≥ 0); `None` when no configuration within
+    /// the joint limits puts the palm there at all.
+    pub fn reach_shortfall(
+        &self,
+        palm: &Isometry3<f64>,
+        hand: &HandJoints,
+        phase: ArmPhase,
+    ) -> Result<Option<(f64, Option<ArmContact>)>, RobotError> {
+        let mut best: Option<(f64, Option<ArmContact>)> = None;
         for s in self.arm.ik_solutions(palm, &crate::ArmIkOptions::default())? {
-            let depth = self.deepest_contact(&s.joints, hand, phase, 0.0)?.map_or(0.0, |d| (-d).max(0.0));
-            best = Some(best.map_or(depth, |b| b.min(depth)));
+            let contact = self.deepest_contact(&s.joints, hand, phase, 0.0)?;
+            let depth = contact.as_ref().map_or(0.0, |c| (-c.distance).max(0.0));
+            if best.as_ref().is_none_or(|(b, _)| depth < *b) {
+                best = Some((depth, contact.filter(|_| depth > 0.0)));
+            }
         }
         Ok(best)
     }

@@ -201,7 +201,8 @@ impl GraspResult {
         self.report.arm.ik_branch.clone()
     }
 
-    /// Why the arm does not reach the grasp found, None otherwise.
+    /// Why the arm does not reach the grasp found, or, when it reaches none of the grasps found,
+    /// the deepest contact at the one it came nearest; None otherwise.
     #[getter]
     fn arm_reason(&self) -> Option<String> {
         self.report.arm.reason.clone()
