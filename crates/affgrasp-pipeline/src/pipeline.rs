@@ -178,8 +178,10 @@ impl GraspRun {
                 (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
                     format!("all candidates rejected; the last: {f}")
                 }
-                (outcome @ PlanOutcome::ArmUnreachable { nearest: Some(miss), .. }, _) => format!("{}; the nearest: {miss}", outcome.reason()),
-                (outcome, _) => outcome.reason().to_string(),
+                (outcome, _) => match outcome.arm_miss() {
+                    Some(miss) => format!("{}; the nearest: {miss}", outcome.reason()),
+                    None => outcome.reason().to_string(),
+                },
             },
         }
     }

@@ -5,7 +5,6 @@
 use crate::{GraspRun, View};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_motion::MotionOutcome;
-use affgrasp_planner::PlanOutcome;
 use affgrasp_robot::HandJoints;
 use affgrasp_sim::{PhaseResult, SettleReport};
 use nalgebra::Vector3;
@@ -436,9 +435,7 @@ impl ArmReport {
             planning_s: None,
         };
         if run.grasp().is_none() {
-            if let Some(PlanOutcome::ArmUnreachable { nearest: Some(miss), .. }) = run.plan.as_ref().map(|p| &p.outcome) {
-                report.reason = Some(miss.to_string());
-            }
+            report.reason = run.plan.as_ref().and_then(|p| p.outcome.arm_miss()).map(ToString::to_string);
             return report;
         }
         match &run.motion {

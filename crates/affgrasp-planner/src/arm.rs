@@ -89,13 +89,13 @@ impl ArmTerm {
     /// best configuration, or [`OUT_OF_REACH_SHORTFALL`] when none reaches it.
     pub fn shortfall(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<f64, PlannerError> {
         let palm_pose = self.scene.object_pose() * palm_in_object;
-        Ok(self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)?.map_or(OUT_OF_REACH_SHORTFALL, |(depth, _)| depth))
+        Ok(self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)?.unwrap_or(OUT_OF_REACH_SHORTFALL))
     }
 
     /// Why the arm does not reach the palm at `palm_in_object` with the hand at `hand`.
     pub fn miss(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmMiss, PlannerError> {
         let palm_pose = self.scene.object_pose() * palm_in_object;
-        Ok(match self.scene.reach_shortfall(&palm_pose, hand, ArmPhase::Grasp)? {
+        Ok(match self.scene.reach_shortfall_contact(&palm_pose, hand, ArmPhase::Grasp)? {
             None => ArmMiss::OutOfReach,
             Some((depth, Some(contact))) if depth > -self.margin => ArmMiss::Contact(contact),
             Some(_) => ArmMiss::PreGrasp,

@@ -119,6 +119,15 @@ impl PlanOutcome {
         }
     }
 
+    /// Why the arm reaches none of the grasps found, at the one it came nearest
+    /// ([`PlanOutcome::ArmUnreachable`]'s `nearest`).
+    pub fn arm_miss(&self) -> Option<&ArmMiss> {
+        match self {
+            PlanOutcome::ArmUnreachable { nearest, .. } => nearest.as_ref(),
+            _ => None,
+        }
+    }
+
     /// A short reason for reports: `found`, `no allowed contact region`, ...
     pub fn reason(&self) -> &'static str {
         match self {

@@ -10,6 +10,8 @@
 //! stops on it when the hand closes (the physics check shows that), so such a grasp is not one
 //! the robot can execute. The base and the A1 turret stand on the table by construction.
 
+mod shortfall;
+
 use crate::collision::{signed_distance, CollisionModel, KR5_SDH_ALLOWED_PAIRS};
 use crate::{HandJoints, IkBranch, Kr5Arm, ObjectCollider, RobotError, Workcell};
 use affgrasp_geometry::parry_bridge::isometry_to_parry;
@@ -45,7 +47,7 @@ pub enum ArmPhase {
     Carry,
 }
 
-/// A contact [`ArmScene::contact`] or [`ArmScene::deepest_contact`] found.
+/// A contact [`ArmScene::contact`] or [`ArmScene::reach_shortfall_contact`] found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmContact {
     /// The robot link.
@@ -88,6 +90,9 @@ enum Other {
     Obstacle(Kind),
     Link(usize),
 }
+
+/// A checked pair: the robot link, what it met, their signed distance (metres).
+type Pair = (usize, Other, f64);
 
 #[derive(Clone)]
 struct Obstacle {
@@ -171,16 +176,21 @@ impl ArmScene {
         &self.object_pose
     }
 
-    /// The deepest contact in `phase`: the pair with the smallest signed distance over every pair
+    /// The deepest contact in `phase`: the smallest signed distance (metres) over every pair
     /// [`Self::contact`] checks whose bounding boxes come within `reach` of each other, or `None`
     /// when no pair does. The planner's arm term grades unreachable grasps by it.
-    pub fn deepest_contact(
+    pub fn deepest_contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, reach: f64) -> Result<Option<f64>, RobotError> {
+        Ok(self.deepest_pair(arm, hand, phase, reach)?.map(|(_, _, d)| d))
+    }
+
+    /// [`Self::deepest_contact`]'s pair: (link, what it meets, signed distance).
+    fn deepest_pair(
         &self,
         arm: &[f64; 6],
         hand: &HandJoints,
         phase: ArmPhase,
         reach: f64,
-    ) -> Result<Option<ArmContact>, RobotError> {
+    ) -> Result<Option<(usize, Other, f64)>, RobotError> {
         let mut deepest: Option<(usize, Other, f64)> = None;
         self.visit_pairs(arm, hand, phase, reach, &mut |link, with, d| {
             if deepest.is_none_or(|(_, _, x)| d < x) {
@@ -188,7 +198,7 @@ impl ArmScene {
             }
             false
         })?;
-        Ok(deepest.map(|(link, with, d)| self.named(link, with, d)))
+        Ok(deepest)
     }
 
     /// The first link whose signed distance to something it must avoid in `phase` is below
@@ -319,27 +329,6 @@ impl ArmScene {
             }
         }
         Ok(out)
-    }
-
-    /// How far the arm is from reaching `palm` cleanly: over the closed-form configurations, the
-    /// one whose deepest contact in `phase` is shallowest, with that contact (`None` when the
-    /// configuration is clear) and its depth (metres, ≥ 0); `None` when no configuration within
-    /// the joint limits puts the palm there at all.
-    pub fn reach_shortfall(
-        &self,
-        palm: &Isometry3<f64>,
-        hand: &HandJoints,
-        phase: ArmPhase,
-    ) -> Result<Option<(f64, Option<ArmContact>)>, RobotError> {
-        let mut best: Option<(f64, Option<ArmContact>)> = None;
-        for s in self.arm.ik_solutions(palm, &crate::ArmIkOptions::default())? {
-            let contact = self.deepest_contact(&s.joints, hand, phase, 0.0)?;
-            let depth = contact.as_ref().map_or(0.0, |c| (-c.distance).max(0.0));
-            if best.as_ref().is_none_or(|(b, _)| depth < *b) {
-                best = Some((depth, contact.filter(|_| depth > 0.0)));
-            }
-        }
-        Ok(best)
     }
 }
 

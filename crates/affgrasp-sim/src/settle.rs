@@ -96,7 +96,10 @@ pub(crate) fn simulate(
         match phase.kind {
             // Before closing the drift is the object's motion in the scene (from its start, then
             // from its rest on the table); closing measures it in the palm.
-            PhaseKind::TableSettle | PhaseKind::Approach => recorder = Recorder::new(&world, &hand, object, Frame::World),
+            PhaseKind::TableSettle | PhaseKind::Approach => {
+                recorder = Recorder::new(&world, &hand, object, Frame::World);
+                surface.restart(&world, object);
+            }
             PhaseKind::Close => recorder = Recorder::new(&world, &hand, object, Frame::Palm),
             PhaseKind::Lift | PhaseKind::Hold | PhaseKind::Shake => {}
         }
@@ -104,10 +107,6 @@ pub(crate) fn simulate(
         let in_scene = matches!(phase.kind, PhaseKind::TableSettle | PhaseKind::Approach);
         if phase.kind == PhaseKind::TableSettle {
             set_damping(&mut world, object, params.rest_damping_per_s);
-        }
-
-        if in_scene {
-            surface.restart(&world, object);
         }
         for k in 0..phase.steps {
             let t = (k + 1) as f64 * dt;
