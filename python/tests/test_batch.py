@@ -25,15 +25,16 @@ def pipeline():
 
 
 # Seeds at which the planner's grasp of the generated can (1.1 kg, near what the SDH's drives
-# hold) holds in physics: 0 and 3 of 0–5 since the planner drops the contacts no fingertip reaches
-# above the table (0 and 1 before).
-SEEDS = [0, 3]
+# hold) holds in physics: 1 and 5 of 0–5 since the hold check is part of the search's objective
+# (at the others the search says the drives hold none of its grasps); 0 and 3 before, 0 and 1
+# before the planner dropped the contacts no fingertip reaches above the table.
+SEEDS = [1, 5]
 
 
 @pytest.fixture(scope="module")
 def batch_out(pipeline, tmp_path_factory):
     out = tmp_path_factory.mktemp("batch")
-    report = pipeline.batch(INPUTS, out, tasks="cut,pour", seeds="0,3", threads=2)
+    report = pipeline.batch(INPUTS, out, tasks="cut,pour", seeds="1,5", threads=2)
     return out, report
 
 
@@ -64,7 +65,7 @@ def test_a_rerun_into_the_same_folder_computes_nothing(pipeline, batch_out):
 
 def test_batch_row_is_the_row_batch_wrote(pipeline, batch_out):
     out, _ = batch_out
-    jobs = pipeline.batch_jobs(INPUTS, tasks="cut,pour", seeds="0,3")
+    jobs = pipeline.batch_jobs(INPUTS, tasks="cut,pour", seeds="1,5")
     assert [(j["input"], j["task"], j["seed"]) for j in jobs] == [
         (i, t, s) for i in sorted(INPUTS) for t in ["cut", "pour"] for s in SEEDS
     ]

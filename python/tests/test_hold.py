@@ -57,7 +57,9 @@ def test_a_three_times_heavier_object_is_held_or_refused_with_the_reason(pipelin
         return
     trials = heavy.report()["physics_trials"]
     if not trials:
-        assert "cannot hold the object's" in heavy.reason, heavy.reason
+        # The search found no grasp the finger drives hold (issue #17: the hold is part of its
+        # objective), and the refusal names the drives and the load.
+        assert "finger drives hold the object with none" in heavy.reason and "% of their torque limits" in heavy.reason, heavy.reason
         return
     # Candidates the hold check passed were simulated and none held through the whole protocol:
     # each must still have been lifted, what the hold check promises (lift and carry; the

@@ -49,15 +49,15 @@ fn with_the_arm_checked_only_at_the_end_some_grasps_are_out_of_the_arms_reach() 
     assert!(unreachable > 0, "the search without the arm found only grasps the arm reaches");
 }
 
-/// A screwdriver lying on the table (instance 1, bin 8) for poke: no grasp the arm executes
+/// A screwdriver lying on the table (instance 0, bin 8) for poke: no grasp the arm executes
 /// inside the nominal horizontal D nor inside D tilted by θ; D tilted by 2θ gives one, and it
-/// approaches inside that cone (the half-angle is never widened). (Bin 28 of the same
-/// screwdriver needed 2θ until the planner dropped the contacts no fingertip reaches above the
-/// table; it now finds a grasp at θ.)
+/// approaches inside that cone (the half-angle is never widened). (The scene moved with each
+/// change of the search: instance 1 at bin 28, then bin 8, needed 2θ until the search's
+/// non-closure scores and closing check of issue #17 found a grasp there at θ.)
 #[test]
 fn an_unexecutable_horizontal_approach_is_tilted_down_in_steps_of_theta() {
     let robot = PlannerRobot::new().unwrap();
-    let s = scene(ObjectClass::Screwdriver, Task::Poke, 1, OrientationBin::new(8).unwrap(), 1024, 30.0).unwrap();
+    let s = scene(ObjectClass::Screwdriver, Task::Poke, 0, OrientationBin::new(8).unwrap(), 1024, 30.0).unwrap();
     let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("{:?}", report.outcome));
     assert_eq!(report.approach_tilt_deg, 60.0);

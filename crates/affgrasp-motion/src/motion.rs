@@ -110,9 +110,6 @@ pub enum MotionOutcome {
     Failed(MotionFailure),
 }
 
-/// Steps of the closing check: the hand's flexion moves linearly from open to closed.
-const CLOSING_STEPS: usize = 10;
-
 /// Whether the hand, closing at the grasp from open to closed, meets the table or an obstacle
 /// (the object it closes on does not count): the reason if so.
 fn closing_blocked(
@@ -121,15 +118,8 @@ fn closing_blocked(
     request: &MotionRequest<'_>,
     params: &MotionParams,
 ) -> Result<Option<String>, MotionError> {
-    let (open, closed) = (request.hand_open.to_array(), request.hand_closed.to_array());
-    for k in 1..=CLOSING_STEPS {
-        let s = k as f64 / CLOSING_STEPS as f64;
-        let hand = HandJoints::from_array(std::array::from_fn(|i| open[i] + (closed[i] - open[i]) * s));
-        if let Some(c) = scene.contact(&grasp.joints, &hand, ArmPhase::Grasp, params.line_margin_m)? {
-            return Ok(Some(format!("closing the hand: {} meets the {}", c.link, c.with)));
-        }
-    }
-    Ok(None)
+    let contact = scene.closing_contact(&grasp.joints, (&request.hand_open, &request.hand_closed), params.line_margin_m)?;
+    Ok(contact.map(|c| format!("closing the hand: {} meets the {}", c.link, c.with)))
 }
 
 /// Plans the motion of `request`. The same request and `params.seed` give the same motion on

@@ -169,12 +169,15 @@ impl GraspRun {
                     self.physics_trials.len(),
                     self.physics_trials.last().and_then(|t| t.failed_phase).unwrap_or("no phase")
                 ),
-                (PlanOutcome::AllCandidatesRejected { rejections }, _) if rejections.weak_hold > 0 => format!(
-                    "all candidates rejected; {} of {} because the SDH's fingers cannot hold the object's {:.2} kg while it is lifted and carried",
-                    rejections.weak_hold,
-                    rejections.total(),
-                    self.load.map_or(f64::NAN, |l| l.mass_kg)
-                ),
+                (PlanOutcome::WeakHold { least_load, .. }, _) => {
+                    let mass = self.load.map_or(f64::NAN, |l| l.mass_kg);
+                    let least = if least_load.is_finite() {
+                        format!("the least any needs is {:.0} % of their torque limits", 100.0 * least_load)
+                    } else {
+                        "no contact forces within the friction cones balance it".into()
+                    };
+                    format!("{} ({mass:.2} kg, lifted and carried): {least}", p.outcome.reason())
+                }
                 (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
                     format!("all candidates rejected; the last: {f}")
                 }
@@ -412,7 +415,7 @@ impl Pipeline {
         run.timings.constraints_s = clock.elapsed().as_secs_f64();
 
         let clock = Instant::now();
-        let params = affgrasp_planner::PlannerParams { seed, ..self.config.planner.clone() };
+        let params = affgrasp_planner::PlannerParams { seed, hand_open_rad: self.config.settle.open_rad, ..self.config.planner.clone() };
         let mut physics = physics.then(|| PhysicsInLoop::new(observation, &self.config.settle, self.config.physics_candidates));
         let (report, motion) = self.plan_with_motion(&problem, &params, (robot, &scene), physics.as_mut())?;
         run.approach = report.approach;

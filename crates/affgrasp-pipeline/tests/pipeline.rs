@@ -18,9 +18,8 @@ fn mug() -> affgrasp_geometry::TriMesh {
 fn a_full_view_of_a_mug_is_grasped_for_pouring_and_the_run_repeats_exactly() {
     let p = pipeline();
     let obs = Observation::of_mesh(&mug(), View::full(0), p.config().shell_voxel).unwrap();
-    // Seed 0: a grasp of this mug at the workcell's default spot holds in physics (at seeds 0–7
-    // all but seed 1, whose one candidate the arm reaches fails closing; `bench-grasp` measures
-    // the rates).
+    // Seed 0: a grasp of this mug at the workcell's default spot holds in physics (so it does at
+    // each of seeds 0–5; `bench-grasp` measures the rates).
     let run = p.grasp(&obs, Task::Pour, 0).unwrap();
     assert_eq!(run.classification.class, ObjectClass::Mug);
     let g = run.grasp().unwrap_or_else(|| panic!("no grasp: {}", run.reason()));
@@ -56,12 +55,13 @@ fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candida
     assert!(p.plan(&obs, Task::Pour, 0).unwrap().physics_trials.is_empty(), "planning alone simulates nothing");
 
     // Pads without friction hold nothing: every candidate simulated fails, and the run says so
-    // rather than returning a grasp the check dropped.
+    // rather than returning a grasp the check dropped. Seed 1: the arm reaches two candidates
+    // (at seed 0 only one).
     let mut config = p.config().clone();
     config.settle.friction = 0.01;
     config.physics_candidates = 2;
     let slippery = p.with_config(config).unwrap();
-    let run = slippery.grasp(&obs, Task::Pour, 0).unwrap();
+    let run = slippery.grasp(&obs, Task::Pour, 1).unwrap();
     assert!(run.grasp().is_none() && run.settle.is_none(), "no grasp that failed is returned");
     assert_eq!(run.physics_trials.len(), 2, "{:?}", run.physics_trials);
     assert!(run.physics_trials.iter().all(|t| !t.held));

@@ -10,7 +10,7 @@
 //! travel.
 
 use crate::PlannerError;
-use affgrasp_robot::{ArmConfiguration, ArmContact, ArmPhase, ArmScene, HandJoints};
+use affgrasp_robot::{ArmConfiguration, ArmContact, ArmPhase, ArmScene, HandJoints, Sdh};
 use nalgebra::Isometry3;
 use serde::Serialize;
 use std::fmt;
@@ -55,7 +55,8 @@ pub enum ArmMiss {
     OutOfReach,
     /// At the grasp, the nearest configuration's deepest contact (`distance` < 0: that deep).
     Contact(ArmContact),
-    /// The grasp itself is clear; the pre-grasp retracted along −e, or the way in from it, is not.
+    /// The grasp itself is clear; the hand opened there, its closing, the pre-grasp retracted
+    /// along −e, or the way in from it, is not.
     PreGrasp,
 }
 
@@ -64,7 +65,9 @@ impl fmt::Display for ArmMiss {
         match self {
             ArmMiss::OutOfReach => write!(f, "no arm configuration within the joint limits puts the palm there"),
             ArmMiss::Contact(c) => write!(f, "{} meets {}, {:.1} mm deep", c.link, c.with, -1000.0 * c.distance),
-            ArmMiss::PreGrasp => write!(f, "the grasp is clear, but not the pre-grasp or the straight way in from it"),
+            ArmMiss::PreGrasp => {
+                write!(f, "the grasp is clear, but not the hand opened or closing there, the pre-grasp, or the straight way in from it")
+            }
         }
     }
 }
@@ -77,6 +80,10 @@ pub(crate) struct ArmTerm {
     pub margin: f64,
     /// [`crate::PlannerParams::pregrasp_retreat_m`].
     pub retreat_m: f64,
+    /// The hand, for opening it ([`Sdh::opened`]).
+    pub sdh: Sdh,
+    /// [`crate::PlannerParams::hand_open_rad`].
+    pub open_rad: f64,
 }
 
 /// The shortfall charged (metres) when no arm configuration puts the palm at the grasp at all:
@@ -106,7 +113,8 @@ impl ArmTerm {
     pub fn reach(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmReach, PlannerError> {
         let object_pose = *self.scene.object_pose();
         let palm_pose = object_pose * palm_in_object;
-        let configurations = self.scene.reach_with_pregrasp(&palm_pose, hand, self.margin, (self.retreat_m, &self.home))?;
+        let open = self.sdh.opened(hand, self.open_rad);
+        let configurations = self.scene.reach_with_pregrasp(&palm_pose, (hand, &open), self.margin, (self.retreat_m, &self.home))?;
         Ok(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations })
     }
 }

@@ -2,28 +2,41 @@
 //! triple γ = (finger 1, finger 2, thumb), with the cheap rejections in front of the costly parts.
 
 use crate::arm::ArmTerm;
-use crate::{GraspProblem, PlannerError, PlannerParams};
+use crate::hold::drive_load;
+use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_quality::{epsilon_if_force_closure, Contact};
-use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandFit, Sdh};
+use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandFit};
+use nalgebra::Vector3;
 use std::time::Instant;
 
 /// What one triple scored. Scores order every triple in tiers: feasible force-closure triples
-/// (R ≤ max_residual, ∠(a, e) ≤ θ and, with the arm in the search, reached by the arm without
-/// contact) by O(γ), then infeasible force-closure triples by O(γ),
+/// (R ≤ max_residual, ∠(a, e) ≤ θ, with the arm in the search reached by the arm without
+/// contact, and with the object's load given held by the finger drives) by O(γ), then
+/// infeasible force-closure triples by O(γ),
 /// then non-closure triples, then rejected ones — so the search climbs toward feasible grasps.
+/// Inside the non-closure tiers the score falls with the triple's [`closure_gap`], so that the
+/// search climbs toward contacts whose normals oppose one another instead of walking a plateau.
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Verdict {
     /// Two contacts closer than [`PlannerParams::min_contact_separation`].
     TooClose,
-    /// The friction cones lie in one open half-space: no force closure, found without ε.
-    OpenHalfSpace,
-    /// ε says the grasp is not force closure.
-    NoClosure,
+    /// The friction cones lie in one open half-space: no force closure, found without ε; with
+    /// the triple's [`closure_gap`].
+    OpenHalfSpace { gap: f64 },
+    /// ε says the grasp is not force closure; with the triple's [`closure_gap`].
+    NoClosure { gap: f64 },
     /// Force closure: ε, the hand fit, O(γ), whether the fit meets the residual and
-    /// approach-cone limits (and, with the arm in the search, the arm reaches it), and when the
-    /// arm was what turned it down, how far it fell short ([`ArmTerm::shortfall`]).
-    Scored { epsilon: f64, fit: HandFit, objective: f64, feasible: bool, arm_shortfall: Option<f64> },
+    /// approach-cone limits (and, with the arm in the search, the arm reaches it, and the drives
+    /// hold the load), when the arm was what turned it down, how far it fell short
+    /// ([`ArmTerm::shortfall`]), and the drive load when it was computed ([`drive_load`]).
+    Scored { epsilon: f64, fit: HandFit, objective: f64, feasible: bool, arm_shortfall: Option<f64>, drive_load: Option<f64> },
 }
+
+/// A triple the drives cannot hold has [`PlannerParams::arm_penalty`] times its drive load added
+/// to the denominator of Eq. 5, so that the climb heads for grasps needing less of the drives;
+/// loads beyond this (and contacts that cannot balance the load at all, an infinite load) count
+/// as this.
+const MAX_GRADED_LOAD: f64 = 10.0;
 
 /// Offset between score tiers; O(γ) ≤ ε/α stays far below it (ε < 1, α ≥ 1e-4 → O < 1e4 only
 /// for absurd α, see [`PlannerParams::validate`]).
@@ -33,8 +46,8 @@ impl Verdict {
     pub fn score(&self) -> f64 {
         match self {
             Verdict::TooClose => -4.0 * TIER,
-            Verdict::OpenHalfSpace => -3.0 * TIER,
-            Verdict::NoClosure => -2.0 * TIER,
+            Verdict::OpenHalfSpace { gap } => -3.0 * TIER - gap,
+            Verdict::NoClosure { gap } => -2.0 * TIER - gap,
             Verdict::Scored { objective, feasible: false, .. } => objective - TIER,
             Verdict::Scored { objective, feasible: true, .. } => *objective,
         }
@@ -68,6 +81,16 @@ pub struct SearchStats {
     pub arm_unreachable: usize,
     /// Seconds inside the arm checks.
     pub arm_s: f64,
+    /// Hold checks ([`crate::hold`]) of triples otherwise feasible (the arm reaching them), with
+    /// the object's load given.
+    pub hold_calls: usize,
+    /// Of those, the triples whose finger drives cannot hold the load.
+    pub weak_holds: usize,
+    /// The least drive load of those triples (a fraction of the limits; infinite where the
+    /// contacts cannot balance the load at all), `None` before the first.
+    pub least_weak_load: Option<f64>,
+    /// Seconds inside the hold checks.
+    pub hold_s: f64,
 }
 
 impl SearchStats {
@@ -84,6 +107,13 @@ impl SearchStats {
         self.arm_calls += other.arm_calls;
         self.arm_unreachable += other.arm_unreachable;
         self.arm_s += other.arm_s;
+        self.hold_calls += other.hold_calls;
+        self.weak_holds += other.weak_holds;
+        self.least_weak_load = match (self.least_weak_load, other.least_weak_load) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        self.hold_s += other.hold_s;
     }
 }
 
@@ -91,7 +121,7 @@ pub(crate) struct Objective<'a> {
     pub problem: &'a GraspProblem,
     /// The arm term, when the arm is checked during the search.
     pub arm: Option<&'a ArmTerm>,
-    pub sdh: &'a Sdh,
+    pub robot: &'a PlannerRobot,
     pub params: &'a PlannerParams,
     pub ik_options: FingertipIkOptions,
     /// sin of the friction-cone half-angle atan μ.
@@ -101,10 +131,10 @@ pub(crate) struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
-    pub fn new(problem: &'a GraspProblem, sdh: &'a Sdh, params: &'a PlannerParams, arm: Option<&'a ArmTerm>) -> Self {
+    pub fn new(problem: &'a GraspProblem, robot: &'a PlannerRobot, params: &'a PlannerParams, arm: Option<&'a ArmTerm>) -> Self {
         let sin_cone = problem.quality.friction.atan().sin();
         let cos_tolerance = problem.approach.map_or(-1.0, |a| a.tolerance_deg.to_radians().cos());
-        Objective { problem, arm, sdh, params, ik_options: FingertipIkOptions::default(), sin_cone, cos_tolerance }
+        Objective { problem, arm, robot, params, ik_options: FingertipIkOptions::default(), sin_cone, cos_tolerance }
     }
 
     /// The fingertip targets of a triple, in [`affgrasp_robot::Finger::ALL`] order.
@@ -121,9 +151,10 @@ impl<'a> Objective<'a> {
             stats.too_close += 1;
             return Ok(Verdict::TooClose);
         }
-        if self.cones_in_open_half_space(triple) {
+        let inward = triple.map(|i| -self.problem.normals[i].into_inner());
+        if self.cones_in_open_half_space(&inward) {
             stats.half_space_rejects += 1;
-            return Ok(Verdict::OpenHalfSpace);
+            return Ok(Verdict::OpenHalfSpace { gap: closure_gap(&inward) });
         }
         let contacts = triple.map(|i| Contact::new(p[i], self.problem.normals[i].into_inner()));
         let start = Instant::now();
@@ -132,10 +163,10 @@ impl<'a> Objective<'a> {
         stats.epsilon_s += start.elapsed().as_secs_f64();
         let Some(epsilon) = epsilon.filter(|e| *e > 0.0) else {
             stats.no_closure += 1;
-            return Ok(Verdict::NoClosure);
+            return Ok(Verdict::NoClosure { gap: closure_gap(&inward) });
         };
         let start = Instant::now();
-        let fit = self.sdh.fit_fingertips(&self.targets(triple), &self.ik_options)?;
+        let fit = self.robot.sdh.fit_fingertips(&self.targets(triple), &self.ik_options)?;
         stats.ik_calls += 1;
         stats.ik_s += start.elapsed().as_secs_f64();
         let (misalignment, within_cone) = match &self.problem.approach {
@@ -158,16 +189,28 @@ impl<'a> Objective<'a> {
                 arm_shortfall = Some(arm.shortfall(&fit.palm_pose, &fit.joints)?);
             }
         }
+        let mut load = None;
+        if feasible && self.problem.load.is_some() {
+            let start = Instant::now();
+            load = drive_load(self.problem, self.robot, &fit, &self.targets(triple), self.params.hold_acceleration_g)?;
+            stats.hold_calls += 1;
+            stats.hold_s += start.elapsed().as_secs_f64();
+            if let Some(l) = load.filter(|l| *l > 1.0) {
+                stats.weak_holds += 1;
+                stats.least_weak_load = Some(stats.least_weak_load.map_or(l, |least| least.min(l)));
+                feasible = false;
+            }
+        }
         let arm_penalty = arm_shortfall.map_or(0.0, |s| self.params.arm_penalty + s);
-        let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty);
-        Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall })
+        let hold_penalty = load.filter(|l| *l > 1.0).map_or(0.0, |l| self.params.arm_penalty * l.min(MAX_GRADED_LOAD));
+        let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty + hold_penalty);
+        Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall, drive_load: load })
     }
 
     /// Whether the three friction cones (half-angle atan μ about the inward normals) lie in one
     /// open half-space, tested against the half-space about their mean direction: then no
     /// positive combination of contact forces sums to zero, so the grasp cannot be force closure.
-    fn cones_in_open_half_space(&self, triple: [usize; 3]) -> bool {
-        let inward = triple.map(|i| -self.problem.normals[i].into_inner());
+    fn cones_in_open_half_space(&self, inward: &[Vector3<f64>; 3]) -> bool {
         let sum = inward[0] + inward[1] + inward[2];
         let norm = sum.norm();
         if norm < 1e-9 {
@@ -175,5 +218,37 @@ impl<'a> Objective<'a> {
         }
         let d = sum / norm;
         inward.iter().all(|u| u.dot(&d) > self.sin_cone)
+    }
+}
+
+/// How far three contacts are from pushing against one another: the length of the mean of their
+/// inward unit normals, 0 when the normals balance (as every force-closure triple's nearly do)
+/// and 1 when all three push the same way. Unit-free, in [0, 1], far below a score tier.
+fn closure_gap(inward: &[Vector3<f64>; 3]) -> f64 {
+    ((inward[0] + inward[1] + inward[2]) / 3.0).norm()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The search once walked a plateau among non-closure triples, where every one scored the
+    /// same: on a thin handle nine in ten triples it drew were such, and it rarely reached a
+    /// closure (issue #17). Opposed normals must now score above those that push one way.
+    #[test]
+    fn non_closure_triples_score_higher_the_nearer_their_normals_balance() {
+        let balanced = [Vector3::x(), -Vector3::x(), Vector3::y()];
+        let one_way = [Vector3::x(), Vector3::x(), Vector3::x()];
+        assert!((closure_gap(&one_way) - 1.0).abs() < 1e-12);
+        let s = 3f64.sqrt() / 2.0;
+        let tripod = [Vector3::x(), Vector3::new(-0.5, s, 0.0), Vector3::new(-0.5, -s, 0.0)];
+        assert!(closure_gap(&tripod) < 1e-12);
+        let (near, far) = (closure_gap(&balanced), closure_gap(&one_way));
+        assert!(near < far);
+        for tier in [|gap| Verdict::NoClosure { gap }, |gap| Verdict::OpenHalfSpace { gap }] {
+            assert!(tier(near).score() > tier(far).score());
+        }
+        assert!(Verdict::OpenHalfSpace { gap: 0.0 }.score() < Verdict::NoClosure { gap: 1.0 }.score(), "the tiers stay apart");
+        assert!(Verdict::TooClose.score() < Verdict::OpenHalfSpace { gap: 1.0 }.score());
     }
 }

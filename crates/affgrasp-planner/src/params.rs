@@ -69,6 +69,11 @@ pub struct PlannerParams {
     /// How far back from the grasp along −e the pre-grasp lies (metres): the arm must reach it
     /// too, and the motion comes in from there in a straight line. 0.10 (issue #16 asks ≥ 0.08).
     pub pregrasp_retreat_m: f64,
+    /// How far the hand opens from the grasp before it closes (rad, [`affgrasp_robot::Sdh::opened`]):
+    /// the arm term checks the hand opened at the grasp and at the pre-grasp, and its closing
+    /// sweep, as the motion planner and the physics check then move it. π (every flexion at its
+    /// open limit), the physics check's default; the pipeline passes its physics check's value.
+    pub hand_open_rad: f64,
     /// For an object resting on the table, an approach direction a the arm cannot execute (no
     /// grasp inside D that the arm reaches, or that the hand reaches, or the arm turned down at
     /// least half of the triples the hand could take) is tried again with D tilted down by θ,
@@ -118,6 +123,7 @@ impl Default for PlannerParams {
             arm_check: ArmCheck::InSearch,
             arm_penalty: 0.02,
             pregrasp_retreat_m: 0.10,
+            hand_open_rad: std::f64::consts::PI,
             approach_tilt_steps: 2,
             max_acceptance_attempts: 8,
             hold_acceleration_g: 0.5,
@@ -141,6 +147,7 @@ impl PlannerParams {
             ("min_epsilon", self.min_epsilon),
             ("arm_penalty", self.arm_penalty),
             ("pregrasp_retreat_m", self.pregrasp_retreat_m),
+            ("hand_open_rad", self.hand_open_rad),
             ("hold_acceleration_g", self.hold_acceleration_g),
         ];
         for (name, v) in non_negative {

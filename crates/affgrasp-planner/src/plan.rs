@@ -95,6 +95,16 @@ pub enum PlanOutcome {
         /// Why, at the triple the arm fell least short of.
         nearest: Option<ArmMiss>,
     },
+    /// Force-closure triples the hand reaches inside D (and the arm, with the arm in the search)
+    /// were found, but the SDH's finger drives hold the object's load with none of them
+    /// ([`crate::PlannerParams::hold_acceleration_g`]; only with a load given).
+    WeakHold {
+        /// Triples the hold was checked for.
+        hold_checks: usize,
+        /// The least fraction of the drives' torque limits any of them needs (infinite: no
+        /// contact forces within the friction cones balance the load).
+        least_load: f64,
+    },
     /// Force-closure triples were found, but every one failed a post-optimisation check.
     AllCandidatesRejected {
         /// How many candidates each check rejected.
@@ -137,6 +147,7 @@ impl PlanOutcome {
             PlanOutcome::NoForceClosure => "no force closure",
             PlanOutcome::NoReachableClosure => "no force closure the hand reaches inside D",
             PlanOutcome::ArmUnreachable { .. } => "the arm reaches none of the grasps found without collision from where the object rests",
+            PlanOutcome::WeakHold { .. } => "the SDH's finger drives hold the object with none of the grasps found",
             PlanOutcome::AllCandidatesRejected { .. } => "all candidates rejected",
             PlanOutcome::WallClockCap { .. } => "wall-clock safety cap reached",
         }
@@ -309,7 +320,7 @@ fn plan_in_cone<E: From<PlannerError>>(
     let collider = ObjectCollider::from_mesh(&problem.mesh, Isometry3::identity()).map_err(PlannerError::from)?;
     stats.setup_s = started.elapsed().as_secs_f64();
     let in_search = (params.arm_check == ArmCheck::InSearch).then_some(&arm);
-    let objective = Objective::new(problem, &robot.sdh, params, in_search);
+    let objective = Objective::new(problem, robot, params, in_search);
     let mut nearest_miss: Option<ArmNearMiss> = None;
     for batch in 0..params.max_batches {
         if params.cancel.as_ref().is_some_and(Cancel::is_cancelled) {
@@ -393,6 +404,8 @@ fn plan_in_cone<E: From<PlannerError>>(
     } else if stats.search.arm_calls > 0 && stats.search.arm_unreachable == stats.search.arm_calls {
         let nearest = nearest_miss.map(|(_, _, fit)| arm.miss(&fit.palm_pose, &fit.joints)).transpose()?;
         PlanOutcome::ArmUnreachable { arm_checks: stats.search.arm_calls, nearest }
+    } else if let (true, Some(least_load)) = (stats.search.weak_holds == stats.search.hold_calls, stats.search.least_weak_load) {
+        PlanOutcome::WeakHold { hold_checks: stats.search.hold_calls, least_load }
     } else if stats.search.ik_calls > 0 {
         PlanOutcome::NoReachableClosure
     } else {
@@ -408,7 +421,14 @@ fn arm_term(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot
     let placement = problem.placement.unwrap_or(cell.default_object);
     let object_pose = cell.object_pose_on(&placement, problem.mesh.vertices(), problem.table_z())?;
     let scene = ArmScene::new(&robot.arm, cell, &problem.mesh, object_pose, &problem.obstacles)?;
-    Ok(ArmTerm { scene, home: cell.home_joints_rad, margin: -params.collision_tolerance, retreat_m: params.pregrasp_retreat_m })
+    Ok(ArmTerm {
+        scene,
+        home: cell.home_joints_rad,
+        margin: -params.collision_tolerance,
+        retreat_m: params.pregrasp_retreat_m,
+        sdh: robot.sdh.clone(),
+        open_rad: params.hand_open_rad,
+    })
 }
 
 /// Appends one batch's restart traces to `progress`: at each iteration the best over the

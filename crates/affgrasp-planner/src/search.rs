@@ -22,6 +22,9 @@ pub(crate) struct Candidate {
     pub epsilon: f64,
     pub fit: HandFit,
     pub objective: f64,
+    /// The fraction of the drives' limits holding the load takes, as the search found it
+    /// (`None`: no load given).
+    pub drive_load: Option<f64>,
 }
 
 /// Orders candidates best first; equal objectives by triple, so the order never depends on
@@ -84,8 +87,8 @@ pub(crate) fn run_restart(
                 let v = objective.evaluate(triple, stats)?;
                 cache.insert(triple, v);
                 match v {
-                    Verdict::Scored { epsilon, fit, objective, feasible: true, .. } => {
-                        candidates.push(Candidate { triple, epsilon, fit, objective });
+                    Verdict::Scored { epsilon, fit, objective, feasible: true, drive_load, .. } => {
+                        candidates.push(Candidate { triple, epsilon, fit, objective, drive_load });
                         if objective > best.0 {
                             best = (objective, epsilon);
                         }

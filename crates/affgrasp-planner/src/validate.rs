@@ -1,6 +1,7 @@
 //! Post-optimisation checks of a candidate hand pose: fit residual, approach cone, joint
-//! limits, collisions with the object and the table, and (with the object's weight given) whether
-//! the finger drives hold it ([`crate::ObjectLoad`]).
+//! limits, collisions with the object and the table. Whether the finger drives hold the object's
+//! weight ([`crate::ObjectLoad`]) the search has checked already: only grasps they hold are
+//! feasible there, and the candidate carries its drive load.
 //!
 //! **Pad contact.** The fingertips must touch the object, and the pads span the distal links'
 //! whole inner faces, so the distal links are excluded from the object check (the option the
@@ -16,10 +17,9 @@
 //! unreachable. Before the search the planner has already dropped the contacts where no
 //! fingertip pad keeps its distal link above the table ([`affgrasp_robot::PadFootprint`]).
 
-use crate::hold::drive_load;
 use crate::search::Candidate;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
-use affgrasp_robot::{ContactTarget, ObjectCollider};
+use affgrasp_robot::ObjectCollider;
 use serde::Serialize;
 
 /// Why a candidate was rejected.
@@ -37,9 +37,6 @@ pub enum Rejection {
     PadPenetration,
     /// ε below [`PlannerParams::min_epsilon`].
     LowQuality,
-    /// The finger drives cannot hold the object while the arm lifts and carries it
-    /// ([`PlannerParams::hold_acceleration_g`]).
-    WeakHold,
     /// No arm configuration reaches the grasp without contact (with the arm in the search).
     ArmUnreachable,
     /// The caller's acceptance check turned it down (the pipeline: no collision-free motion).
@@ -61,8 +58,6 @@ pub struct RejectionCounts {
     pub pad_penetration: usize,
     /// ε below [`crate::PlannerParams::min_epsilon`].
     pub low_quality: usize,
-    /// The finger drives cannot hold the object while it is lifted and carried.
-    pub weak_hold: usize,
     /// No arm configuration reaches the grasp without contact.
     pub arm_unreachable: usize,
     /// Turned down by the caller's acceptance check (no collision-free motion).
@@ -78,7 +73,6 @@ impl RejectionCounts {
             Rejection::HandObjectCollision => self.hand_object_collision += 1,
             Rejection::PadPenetration => self.pad_penetration += 1,
             Rejection::LowQuality => self.low_quality += 1,
-            Rejection::WeakHold => self.weak_hold += 1,
             Rejection::ArmUnreachable => self.arm_unreachable += 1,
             Rejection::NotAccepted => self.not_accepted += 1,
         }
@@ -92,7 +86,6 @@ impl RejectionCounts {
             + self.hand_object_collision
             + self.pad_penetration
             + self.low_quality
-            + self.weak_hold
             + self.arm_unreachable
             + self.not_accepted
     }
@@ -164,10 +157,5 @@ pub(crate) fn validate(
         return Ok(Err(Rejection::PadPenetration));
     }
     let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
-    let targets = candidate.triple.map(|i| ContactTarget { position: problem.points[i], normal: problem.normals[i] });
-    let drive_load = drive_load(problem, robot, fit, &targets, params.hold_acceleration_g)?;
-    if drive_load.is_some_and(|s| s > 1.0) {
-        return Ok(Err(Rejection::WeakHold));
-    }
-    Ok(Ok(Clearances { approach_angle_deg, object, pads, table, drive_load }))
+    Ok(Ok(Clearances { approach_angle_deg, object, pads, table, drive_load: candidate.drive_load }))
 }

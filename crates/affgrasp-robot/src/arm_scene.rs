@@ -10,6 +10,7 @@
 //! stops on it when the hand closes (the physics check shows that), so such a grasp is not one
 //! the robot can execute. The base and the A1 turret stand on the table by construction.
 
+mod closing;
 mod shortfall;
 
 use crate::collision::{signed_distance, CollisionModel, KR5_SDH_ALLOWED_PAIRS};
@@ -302,14 +303,16 @@ impl ArmScene {
 const PREGRASP_JUMP_RAD: f64 = 1.0;
 
 impl ArmScene {
-    /// [`Self::reach`], keeping only the configurations from which the arm also reaches the
-    /// pre-grasp `retreat_m` back along the palm normal −e without contact (with `hand`, in
-    /// [`ArmPhase::Approach`]), in about the same posture: a grasp reached only with the wrist
-    /// folded against the base cannot be approached.
+    /// [`Self::reach`] with the closed hand `hand`, keeping only the configurations at which the
+    /// hand opened to `open` is clear too (in [`ArmPhase::Approach`]), from which it closes
+    /// without striking anything ([`Self::closing_contact`]), and from which the arm also
+    /// reaches the pre-grasp `retreat_m` back along the palm normal −e with the hand open and
+    /// without contact, in about the same posture: a grasp reached only with the wrist folded
+    /// against the base cannot be approached.
     pub fn reach_with_pregrasp(
         &self,
         palm: &Isometry3<f64>,
-        hand: &HandJoints,
+        (hand, open): (&HandJoints, &HandJoints),
         margin: f64,
         (retreat_m, seed): (f64, &[f64; 6]),
     ) -> Result<Vec<ArmConfiguration>, RobotError> {
@@ -324,7 +327,10 @@ impl ArmScene {
                 .map(|s| nearest_turns(&s.joints, &c.joints, &limits))
                 .min_by(|a, b| joint_distance(a, &c.joints).total_cmp(&joint_distance(b, &c.joints)));
             let Some(q) = nearest.filter(|q| joint_distance(q, &c.joints) <= PREGRASP_JUMP_RAD) else { continue };
-            if self.contact(&q, hand, ArmPhase::Approach, margin)?.is_none() {
+            let clear = self.contact(&c.joints, open, ArmPhase::Approach, margin)?.is_none()
+                && self.closing_contact(&c.joints, (open, hand), margin)?.is_none()
+                && self.contact(&q, open, ArmPhase::Approach, margin)?.is_none();
+            if clear {
                 out.push(c);
             }
         }

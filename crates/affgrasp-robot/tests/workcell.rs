@@ -74,3 +74,38 @@ fn a_malformed_workcell_file_names_the_problem() {
     text = affgrasp_robot::BUNDLED_WORKCELL_JSON.replace("\"top_z_m\": 0.0,", "");
     assert!(Workcell::from_json_str(&text, "cell.json").unwrap_err().to_string().contains("top_z_m"));
 }
+
+/// The planner's arm term once counted a grasp reached when the hand was clear at the grasp and
+/// the pre-grasp, though the fingers, closing from open, swept lower than either end and struck
+/// the table: the motion planner then refused every such grasp, after the search had spent its
+/// acceptance attempts on them (the real knife, issue #17).
+#[test]
+fn a_grasp_whose_closing_fingers_sweep_through_the_table_is_not_reached_though_both_ends_are_clear() {
+    let cell = Workcell::bundled().unwrap();
+    let arm = Kr5Arm::new().unwrap();
+    let object = small_box();
+    let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+    let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
+    // Palm pointing down, 20 cm beside the object, so low that the straight fingers' tip ends
+    // (0.246 m beyond the palm) lie 3 mm in the table.
+    let down = arm.palm_pose(&cell.home_joints_rad).unwrap().rotation;
+    let palm = Isometry3::from_parts(nalgebra::Translation3::new(0.55, 0.2, cell.table_top_z() + 0.246 - 0.003), down);
+    // Fingers 1 and 2 tilted 0.35 rad out (open) and in (closed), the thumb out in both: the
+    // sweep passes the straight fingers halfway.
+    let hand = |fingers: f64| HandJoints { swivel: 0.0, flexion: [[fingers, 0.0], [fingers, 0.0], [-0.35, 0.0]] };
+    let (open, closed) = (hand(-0.35), hand(0.35));
+    let margin = -0.001;
+    let at_grasp = scene.reach(&palm, &closed, ArmPhase::Grasp, margin, &cell.home_joints_rad).unwrap();
+    assert!(!at_grasp.is_empty(), "the arm should reach the palm pose with the hand closed");
+    for c in &at_grasp {
+        assert_eq!(scene.contact(&c.joints, &open, ArmPhase::Approach, margin).unwrap(), None, "the open hand should be clear");
+        assert!(
+            scene.contact(&c.joints, &hand(0.0), ArmPhase::Grasp, margin).unwrap().is_some(),
+            "the straight fingers should be in the table"
+        );
+        let hit = scene.closing_contact(&c.joints, (&open, &closed), margin).unwrap().expect("the closing sweep should strike the table");
+        assert!(hit.with == "table" && hit.link.contains("distal"), "{hit:?}");
+    }
+    let reached = scene.reach_with_pregrasp(&palm, (&closed, &open), margin, (0.1, &cell.home_joints_rad)).unwrap();
+    assert!(reached.is_empty(), "a grasp whose closing strikes the table is not reached: {reached:?}");
+}
