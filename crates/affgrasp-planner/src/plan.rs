@@ -269,13 +269,14 @@ pub fn plan_with<E: From<PlannerError>>(
 }
 
 /// Whether the arm executes no grasp inside the run's D: the planner's outcome is
-/// `ArmUnreachable` or `NoReachableClosure`, or all candidates were rejected after the arm turned
-/// down at least half of the triples the hand could take.
+/// `ArmUnreachable`, `NoReachableClosure` or `WeakHold` (a grasp the drives cannot hold is not
+/// executed either, and another D may offer one they hold), or all candidates were rejected
+/// after the arm turned down at least half of the triples the hand could take.
 fn unexecutable(report: &PlanReport) -> bool {
     let search = &report.stats.search;
     let arm_bound = search.arm_calls > 0 && 2 * search.arm_unreachable >= search.arm_calls;
     match report.outcome {
-        PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure => true,
+        PlanOutcome::ArmUnreachable { .. } | PlanOutcome::NoReachableClosure | PlanOutcome::WeakHold { .. } => true,
         PlanOutcome::AllCandidatesRejected { .. } => arm_bound,
         _ => false,
     }

@@ -84,6 +84,18 @@ pub struct SettleParams {
     /// The damping lets a tip or a roll happen (only slower) and stills the rocking. 8/s: the
     /// rocking's speed falls by e^−2.4 ≈ 1/11 over the 0.3 s settle.
     pub rest_damping_per_s: f64,
+    /// [`crate::settle_on_table`] only: from the table settle until the hand closes, the object
+    /// falls asleep (rapier stops moving it) once no point of it moves faster than this (m/s)
+    /// for `rest_time_s`, and the hand's first touch wakes it. rapier's contacts never quite
+    /// still a decomposed object: the real wine glass, damped as above, still turned 5–8° on its
+    /// foot while the hand approached 40 cm away, and the pads' targets on its bowl moved by more
+    /// than 2 cm. 0.02 (a point 8 cm from the axis turning 14°/s): the glass and the standing
+    /// bottle rest; a tool tipping off an unstable pose (the knife, the marker) moves faster and
+    /// goes on, as a real one would.
+    pub rest_speed_m_s: f64,
+    /// [`crate::settle_on_table`] only: how long the object must move slower than
+    /// `rest_speed_m_s` to fall asleep (s). 0.1.
+    pub rest_time_s: f64,
     /// [`crate::settle_on_table`] only: the palm's straight approach from the pre-grasp pose to
     /// T, fingers open, along a smoothstep in time (s).
     pub approach_s: f64,
@@ -132,6 +144,8 @@ impl Default for SettleParams {
             frame_interval_s: 1.0 / 30.0,
             table_settle_s: 0.3,
             rest_damping_per_s: 8.0,
+            rest_speed_m_s: 0.02,
+            rest_time_s: 0.1,
             approach_s: 0.5,
             lift_height_m: 0.10,
             lift_s: 1.0,
@@ -166,6 +180,8 @@ impl SettleParams {
             ("max_rotation_deg", self.max_rotation_deg),
             ("frame_interval_s", self.frame_interval_s),
             ("table_settle_s", self.table_settle_s),
+            ("rest_speed_m_s", self.rest_speed_m_s),
+            ("rest_time_s", self.rest_time_s),
             ("approach_s", self.approach_s),
             ("lift_height_m", self.lift_height_m),
             ("lift_s", self.lift_s),

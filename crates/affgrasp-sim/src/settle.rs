@@ -107,6 +107,10 @@ pub(crate) fn simulate(
         let in_scene = matches!(phase.kind, PhaseKind::TableSettle | PhaseKind::Approach);
         if phase.kind == PhaseKind::TableSettle {
             set_damping(&mut world, object, params.rest_damping_per_s);
+            set_rest(&mut world, object, Some(params));
+        }
+        if phase.kind == PhaseKind::Close {
+            set_rest(&mut world, object, None);
         }
         for k in 0..phase.steps {
             let t = (k + 1) as f64 * dt;
@@ -248,6 +252,26 @@ fn frame(world: &PhysicsWorld, hand: &HandBodies, object: RigidBodyHandle, t_s: 
         .map(|(&(body, link_in_body), name)| LinkPose { name: name.clone(), pose: body_pose(world, body) * link_in_body })
         .collect();
     SimFrame { t_s, object: body_pose(world, object), links }
+}
+
+/// With `resting` (from the table settle until the hand closes) the object falls asleep once it
+/// is still ([`SettleParams::rest_speed_m_s`]), and a touch wakes it; without, it is kept awake
+/// and woken.
+fn set_rest(world: &mut PhysicsWorld, object: RigidBodyHandle, resting: Option<&SettleParams>) {
+    if let Some(body) = world.bodies.get_mut(object) {
+        let activation = body.activation_mut();
+        match resting {
+            Some(params) => {
+                activation.normalized_linear_threshold = params.rest_speed_m_s as f32;
+                activation.angular_threshold = RigidBodyActivation::default_angular_threshold();
+                activation.time_until_sleep = params.rest_time_s as f32;
+            }
+            None => {
+                *activation = RigidBodyActivation::cannot_sleep();
+                body.wake_up(true);
+            }
+        }
+    }
 }
 
 /// Sets the damping of the object's linear and angular motion (1/s).

@@ -28,3 +28,23 @@ fn a_standing_bottle_does_not_rock_on_the_table() {
         assert!(phase.max_rotation_deg < 2.0 && phase.max_drift_m < 0.003, "{phase:?}");
     }
 }
+
+/// Regression: rapier's contacts never quite stilled the decomposed real wine glass. Damped
+/// during the settle, it still turned 5–8° on its foot while the hand approached 40 cm away, and
+/// at every grasp on its bowl the pads' targets moved by more than 2 cm, failing `approach`. The
+/// object now falls asleep once it is still, until the hand touches it or closes.
+#[test]
+fn a_wine_glass_rests_while_the_hand_approaches_without_touching_it() {
+    let Some(dir) = shared_meshes::shared_meshes() else { return };
+    let mesh = load_mesh(dir.join("wine_glass/sketchfab-urdfmodels_wine_glass.obj")).unwrap();
+    let (lo, hi) = mesh.aabb();
+    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
+    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
+    let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
+    let report = settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap();
+    let (settle, approach) = (&report.phases[0], &report.phases[1]);
+    assert_eq!((settle.name, approach.name), ("table settle", "approach"));
+    assert!(settle.max_rotation_deg < 2.0, "{settle:?}");
+    assert!(approach.max_rotation_deg < 0.1 && approach.max_drift_m < 1e-4, "{approach:?}");
+}
