@@ -109,10 +109,7 @@ impl SearchStats {
         self.arm_s += other.arm_s;
         self.hold_calls += other.hold_calls;
         self.weak_holds += other.weak_holds;
-        self.least_weak_load = match (self.least_weak_load, other.least_weak_load) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
+        self.least_weak_load = least(self.least_weak_load, other.least_weak_load);
         self.hold_s += other.hold_s;
     }
 }
@@ -165,8 +162,9 @@ impl<'a> Objective<'a> {
             stats.no_closure += 1;
             return Ok(Verdict::NoClosure { gap: closure_gap(&inward) });
         };
+        let targets = self.targets(triple);
         let start = Instant::now();
-        let fit = self.robot.sdh.fit_fingertips(&self.targets(triple), &self.ik_options)?;
+        let fit = self.robot.sdh.fit_fingertips(&targets, &self.ik_options)?;
         stats.ik_calls += 1;
         stats.ik_s += start.elapsed().as_secs_f64();
         let (misalignment, within_cone) = match &self.problem.approach {
@@ -192,17 +190,18 @@ impl<'a> Objective<'a> {
         let mut load = None;
         if feasible && self.problem.load.is_some() {
             let start = Instant::now();
-            load = drive_load(self.problem, self.robot, &fit, &self.targets(triple), self.params.hold_acceleration_g)?;
+            load = drive_load(self.problem, self.robot, &fit, &targets, self.params.hold_acceleration_g)?;
             stats.hold_calls += 1;
             stats.hold_s += start.elapsed().as_secs_f64();
-            if let Some(l) = load.filter(|l| *l > 1.0) {
-                stats.weak_holds += 1;
-                stats.least_weak_load = Some(stats.least_weak_load.map_or(l, |least| least.min(l)));
-                feasible = false;
-            }
+        }
+        let weak_load = load.filter(|l| *l > 1.0);
+        if weak_load.is_some() {
+            stats.weak_holds += 1;
+            stats.least_weak_load = least(stats.least_weak_load, weak_load);
+            feasible = false;
         }
         let arm_penalty = arm_shortfall.map_or(0.0, |s| self.params.arm_penalty + s);
-        let hold_penalty = load.filter(|l| *l > 1.0).map_or(0.0, |l| self.params.arm_penalty * l.min(MAX_GRADED_LOAD));
+        let hold_penalty = weak_load.map_or(0.0, |l| self.params.arm_penalty * l.min(MAX_GRADED_LOAD));
         let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty + hold_penalty);
         Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall, drive_load: load })
     }
@@ -218,6 +217,14 @@ impl<'a> Objective<'a> {
         }
         let d = sum / norm;
         inward.iter().all(|u| u.dot(&d) > self.sin_cone)
+    }
+}
+
+/// The smaller of two optional values (either one when the other is `None`).
+fn least(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
     }
 }
 

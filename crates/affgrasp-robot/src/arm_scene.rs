@@ -327,9 +327,10 @@ impl ArmScene {
                 .map(|s| nearest_turns(&s.joints, &c.joints, &limits))
                 .min_by(|a, b| joint_distance(a, &c.joints).total_cmp(&joint_distance(b, &c.joints)));
             let Some(q) = nearest.filter(|q| joint_distance(q, &c.joints) <= PREGRASP_JUMP_RAD) else { continue };
+            // The ten-step closing sweep last: the single poses are cheaper to rule out.
             let clear = self.contact(&c.joints, open, ArmPhase::Approach, margin)?.is_none()
-                && self.closing_contact(&c.joints, (open, hand), margin)?.is_none()
-                && self.contact(&q, open, ArmPhase::Approach, margin)?.is_none();
+                && self.contact(&q, open, ArmPhase::Approach, margin)?.is_none()
+                && self.closing_contact(&c.joints, (open, hand), margin)?.is_none();
             if clear {
                 out.push(c);
             }

@@ -6,23 +6,27 @@ mod shared_meshes;
 
 use affgrasp_geometry::io::load_mesh;
 use affgrasp_robot::{HandJoints, Sdh};
-use affgrasp_sim::{settle_on_table, SettleParams, TableGrasp};
+use affgrasp_sim::{settle_on_table, SettleParams, SettleReport, TableGrasp};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+/// The whole table protocol on the shared real mesh at `path` (`None` without ../shared), with a
+/// top-down hand 40 cm to the side of it, closing on air: what the object does with no hand near it.
+fn settled_beside_the_hand(path: &str) -> Option<SettleReport> {
+    let mesh = load_mesh(shared_meshes::shared_meshes()?.join(path)).unwrap();
+    let (lo, hi) = mesh.aabb();
+    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
+    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
+    let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
+    Some(settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap())
+}
 
 /// Regression: with the convex decomposition at 20 voxels along the longest side, the bottom of
 /// the standing mustard bottle came out rounded, and the bottle rocked 4–8° on the table with no
 /// hand near it, so that a grasp at mid-height saw its pads' targets swing by 2 cm.
 #[test]
 fn a_standing_bottle_does_not_rock_on_the_table() {
-    let Some(dir) = shared_meshes::shared_meshes() else { return };
-    let mesh = load_mesh(dir.join("bottle/ycb_006_mustard_bottle.obj")).unwrap();
-    let (lo, hi) = mesh.aabb();
-    // A top-down hand 40 cm to the side of the bottle, closing on air.
-    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
-    let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
-    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
-    let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
-    let report = settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap();
+    let Some(report) = settled_beside_the_hand("bottle/ycb_006_mustard_bottle.obj") else { return };
     for phase in &report.phases[..2] {
         assert!(phase.held, "{phase:?}");
         assert!(phase.max_rotation_deg < 2.0 && phase.max_drift_m < 0.003, "{phase:?}");
@@ -35,14 +39,7 @@ fn a_standing_bottle_does_not_rock_on_the_table() {
 /// object now falls asleep once it is still, until the hand touches it or closes.
 #[test]
 fn a_wine_glass_rests_while_the_hand_approaches_without_touching_it() {
-    let Some(dir) = shared_meshes::shared_meshes() else { return };
-    let mesh = load_mesh(dir.join("wine_glass/sketchfab-urdfmodels_wine_glass.obj")).unwrap();
-    let (lo, hi) = mesh.aabb();
-    let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
-    let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
-    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
-    let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
-    let report = settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap();
+    let Some(report) = settled_beside_the_hand("wine_glass/sketchfab-urdfmodels_wine_glass.obj") else { return };
     let (settle, approach) = (&report.phases[0], &report.phases[1]);
     assert_eq!((settle.name, approach.name), ("table settle", "approach"));
     assert!(settle.max_rotation_deg < 2.0, "{settle:?}");
