@@ -6,6 +6,7 @@ use crate::log::{link_entities, FRAME};
 use crate::{GraspRun, PipelineError};
 use affgrasp_log::{Color, Cuboid, FrameTransform, LineKind, McapLogger, Polyline, SceneEntity};
 use affgrasp_motion::{ArmMotion, PathPhase};
+use affgrasp_planner::Grasp;
 use affgrasp_robot::{HandJoints, KinematicModel, Kr5Arm, Sdh, Workcell};
 use nalgebra::{Isometry3, Point3};
 use std::io::{Seek, Write};
@@ -33,8 +34,8 @@ pub(crate) struct LogRobot<'a> {
 }
 
 /// The arm's motion and the planned grasp's hand joints, when the run has both.
-pub(crate) fn motion_of(run: &GraspRun) -> Option<(&ArmMotion, &HandJoints)> {
-    Some((run.arm_motion()?, &run.grasp()?.joints))
+pub(crate) fn motion_of(run: &GraspRun) -> Option<(&ArmMotion, &Grasp)> {
+    Some((run.arm_motion()?, run.grasp()?))
 }
 
 /// Seconds as nanoseconds (negative and NaN as 0, saturating).
@@ -46,7 +47,7 @@ pub(crate) fn to_ns(t_s: f64) -> u64 {
 /// (the hand opened from the grasp, or at zero without one), and `/workcell/table` with the table
 /// in `world` and the links' collision boxes frame-locked to `arm/<link>`.
 pub(crate) fn log_workcell<W: Write + Seek>(log: &mut McapLogger<W>, run: &GraspRun, robot: &LogRobot<'_>) -> Result<(), PipelineError> {
-    let hand = run.grasp().map_or(HandJoints::default(), |g| robot.sdh.opened(&g.joints, robot.open_rad));
+    let hand = run.grasp().map_or(HandJoints::default(), |g| robot.sdh.opened(&g.joints, robot.open_rad, g.arm.opening));
     let poses = robot.arm.link_poses(&robot.workcell.home_joints_rad, &hand)?;
     let mut transforms = vec![FrameTransform { parent: WORLD.into(), child: FRAME.into(), pose: run.object_pose }];
     transforms.extend(arm_transforms(robot.arm.model(), &poses));
@@ -66,12 +67,13 @@ pub(crate) fn log_workcell<W: Write + Seek>(log: &mut McapLogger<W>, run: &Grasp
 }
 
 /// The motion from `start_ns` on: `/tf` with `world` → `arm/<link>` every 1/[`ARM_HZ`] s of the
-/// trajectory and at its end (the hand opened from `closed` before the grasp waypoint, `closed`
-/// from it on), and at `start_ns` `/arm/path` with the palm's path as a line in `world`.
+/// trajectory and at its end (the hand opened from the grasp's joints, as the grasp's
+/// [`affgrasp_planner::ArmReach::opening`] says, before the grasp waypoint, closed from it on),
+/// and at `start_ns` `/arm/path` with the palm's path as a line in `world`.
 pub(crate) fn log_arm_motion<W: Write + Seek>(
     log: &mut McapLogger<W>,
     robot: &LogRobot<'_>,
-    (motion, closed): (&ArmMotion, &HandJoints),
+    (motion, grasp): (&ArmMotion, &Grasp),
     start_ns: u64,
 ) -> Result<(), PipelineError> {
     let trajectory = &motion.trajectory;
@@ -88,7 +90,8 @@ pub(crate) fn log_arm_motion<W: Write + Seek>(
         .iter()
         .position(|l| l.name == PALM_LINK)
         .ok_or_else(|| PipelineError::InvalidInput { name: "arm model", reason: format!("it has no link {PALM_LINK}") })?;
-    let open = robot.sdh.opened(closed, robot.open_rad);
+    let closed = &grasp.joints;
+    let open = robot.sdh.opened(closed, robot.open_rad, grasp.arm.opening);
     let t_grasp = grasp_time(motion);
     let frames = (duration * ARM_HZ).ceil() as usize;
     let mut path = Vec::with_capacity(frames + 1);

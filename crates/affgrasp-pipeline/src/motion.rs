@@ -9,21 +9,22 @@ use affgrasp_sim::TableGrasp;
 use nalgebra::{Isometry3, Translation3};
 
 /// The arm's motion to `grasp` in `scene`, seeded by `seed`; the hand moves in opened by
-/// `open_rad` (as the physics check closes it) and lifts closed.
+/// `open_rad` as the grasp's [`ArmReach::opening`] says (as the physics check closes it) and
+/// lifts closed.
 pub(crate) fn motion_to(
     robot: &PlannerRobot,
     scene: &ArmScene,
     grasp: &Grasp,
     (params, open_rad, seed): (&MotionParams, f64, u64),
 ) -> Result<MotionOutcome, PipelineError> {
-    let ArmReach { palm_pose, configurations, retreat_m, .. } = &grasp.arm;
+    let ArmReach { palm_pose, configurations, retreat_m, opening, .. } = &grasp.arm;
     let request = MotionRequest {
         scene,
         home: robot.workcell.home_joints_rad,
         palm: *palm_pose,
         retreat_m: *retreat_m,
         grasp_configurations: configurations.clone(),
-        hand_open: robot.sdh.opened(&grasp.joints, open_rad),
+        hand_open: robot.sdh.opened(&grasp.joints, open_rad, *opening),
         hand_closed: grasp.joints,
     };
     Ok(plan_motion(&request, &MotionParams { seed, ..params.clone() })?)
@@ -44,8 +45,9 @@ pub(crate) fn arm_scene(
 }
 
 /// The physics check's table and approach for `grasp` (object frame): the table top at the
-/// physical mesh's lowest point, the palm coming in from the pre-grasp back along −e.
+/// physical mesh's lowest point, the palm coming in from the pre-grasp back along −e, the hand
+/// opened as the arm term found clear.
 pub(crate) fn table_grasp(grasp: &Grasp, table_z: f64) -> TableGrasp {
     let back = Translation3::from(-grasp.approach.into_inner() * grasp.arm.retreat_m);
-    TableGrasp { table_z, pregrasp_palm_pose: back * grasp.palm_pose }
+    TableGrasp { table_z, pregrasp_palm_pose: back * grasp.palm_pose, opening: grasp.arm.opening }
 }

@@ -15,7 +15,7 @@ use affgrasp_motion::MotionOutcome;
 use affgrasp_planner::{
     plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerError, PlannerRobot,
 };
-use affgrasp_robot::ObjectPlacement;
+use affgrasp_robot::{ObjectPlacement, Opening};
 use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleParams, SettleReport};
 use affgrasp_voxel::{voxelize, Voxelization};
 use nalgebra::Isometry3;
@@ -133,6 +133,9 @@ pub struct GraspRun {
 pub struct PhysicsTrial {
     /// Its Ferrari–Canny ε.
     pub epsilon: f64,
+    /// How the hand opened on the way in (a grasp the arm reaches with both openings is
+    /// simulated with each until one holds).
+    pub hand_opening: Opening,
     /// Held through the whole protocol.
     pub held: bool,
     /// Lifted off the table and kept in the hand.
@@ -146,6 +149,7 @@ impl PhysicsTrial {
     fn of(grasp: &Grasp, report: &SettleReport) -> Self {
         PhysicsTrial {
             epsilon: grasp.epsilon,
+            hand_opening: grasp.arm.opening,
             held: report.success,
             lifted: report.lift.is_some_and(|l| l.success),
             failed_phase: report.phases.iter().find(|p| !p.held).map(|p| p.name).filter(|_| !report.success),
@@ -463,6 +467,9 @@ impl Pipeline {
             if params.arm_check == ArmCheck::AtEnd {
                 return Ok::<Acceptance, PipelineError>(Acceptance::Take);
             }
+            if physics.as_deref().is_some_and(|p| p.is_beyond_budget(grasp)) {
+                return Ok(Acceptance::Stop);
+            }
             if physics.as_deref().is_some_and(|p| p.is_like_a_failure(grasp)) {
                 return Ok(Acceptance::Refuse);
             }
@@ -518,11 +525,13 @@ fn even_subsample(len: usize, count: usize) -> Vec<usize> {
 struct PhysicsInLoop<'a> {
     observation: &'a Observation,
     settle: &'a SettleParams,
-    /// At most this many candidates are simulated.
+    /// At most this many grasps are simulated (each with every opening the arm reaches it with).
     budget: usize,
+    /// Palm poses (object frame) of the grasps simulated so far.
+    simulated: Vec<Isometry3<f64>>,
     trials: Vec<PhysicsTrial>,
-    /// Palm poses (object frame) of the candidates that did not hold.
-    failed: Vec<Isometry3<f64>>,
+    /// Palm poses (object frame) and hand openings of the candidates that did not hold.
+    failed: Vec<(Isometry3<f64>, Opening)>,
     /// The last candidate's report.
     last: Option<SettleReport>,
     seconds: f64,
@@ -539,39 +548,61 @@ const TABLE_SETTLE: &str = "table settle";
 
 impl<'a> PhysicsInLoop<'a> {
     fn new(observation: &'a Observation, settle: &'a SettleParams, budget: usize) -> Self {
-        PhysicsInLoop { observation, settle, budget, trials: Vec::new(), failed: Vec::new(), last: None, seconds: 0.0 }
+        PhysicsInLoop {
+            observation,
+            settle,
+            budget,
+            simulated: Vec::new(),
+            trials: Vec::new(),
+            failed: Vec::new(),
+            last: None,
+            seconds: 0.0,
+        }
     }
 
-    /// Whether `grasp` is nearly the pose of a candidate that did not hold (it is turned down
-    /// unsimulated).
+    /// Whether `grasp` is another grasp than those simulated, with the budget of grasps spent.
+    fn is_beyond_budget(&self, grasp: &Grasp) -> bool {
+        self.simulated.len() >= self.budget && !self.simulated.contains(&grasp.palm_pose)
+    }
+
+    /// Whether `grasp` is nearly the pose of a candidate that did not hold, opened the same way
+    /// (it is turned down unsimulated).
     fn is_like_a_failure(&self, grasp: &Grasp) -> bool {
-        self.failed.iter().any(|f| {
+        self.failed.iter().filter(|(_, opening)| *opening == grasp.arm.opening).any(|(f, _)| {
             let apart = (f.translation.vector - grasp.palm_pose.translation.vector).norm();
             let turn = f.rotation.angle_to(&grasp.palm_pose.rotation).to_degrees();
             apart < SIMILAR_PALM_M && turn < SIMILAR_PALM_DEG
         })
     }
 
-    /// Simulates `grasp`: take it when it held; stop the planner when the budget is spent or the
-    /// object does not rest on the table by itself (no grasp changes that); else the next.
+    /// Simulates `grasp`: take it when it held; stop the planner when the budget is spent (its
+    /// last grasp tried with its last opening; another grasp offered after it stops the planner
+    /// unsimulated, [`Self::is_beyond_budget`]) or the object does not rest on the table by
+    /// itself (no grasp changes that); else the next.
     fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Acceptance, PipelineError> {
         let clock = Instant::now();
         let mesh = &self.observation.physical_mesh;
         // The physical mesh rests on its lowest point, or on a scene's table (z = 0) below it.
         let lowest = mesh.aabb().0.z;
         let table = table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)));
+        if !self.simulated.contains(&grasp.palm_pose) {
+            self.simulated.push(grasp.palm_pose);
+        }
         let report = settle_on_table(&robot.sdh, mesh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
         self.seconds += clock.elapsed().as_secs_f64();
         let trial = PhysicsTrial::of(grasp, &report);
         let verdict = if trial.held {
             Acceptance::Take
-        } else if trial.failed_phase == Some(TABLE_SETTLE) || self.trials.len() + 1 >= self.budget {
+        } else if trial.failed_phase == Some(TABLE_SETTLE)
+            || (self.simulated.len() >= self.budget && Opening::LADDER.last() == Some(&grasp.arm.opening))
+        {
+            // The last grasp of the budget with its last opening: no other variant follows.
             Acceptance::Stop
         } else {
             Acceptance::Refuse
         };
         if !trial.held {
-            self.failed.push(grasp.palm_pose);
+            self.failed.push((grasp.palm_pose, grasp.arm.opening));
         }
         self.trials.push(trial);
         self.last = Some(report);

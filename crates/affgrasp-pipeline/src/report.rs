@@ -5,14 +5,14 @@
 use crate::{GraspRun, View};
 use affgrasp_core::{ObjectClass, Task};
 use affgrasp_motion::MotionOutcome;
-use affgrasp_robot::HandJoints;
+use affgrasp_robot::{HandJoints, Opening};
 use affgrasp_sim::{PhaseResult, SettleReport};
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 6;
+pub const GRASP_REPORT_VERSION: u32 = 7;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -182,6 +182,10 @@ pub struct ArmReport {
     pub reason: Option<String>,
     /// The closed-form IK branch at the grasp, e.g. `front/elbow-up/wrist-positive`.
     pub ik_branch: Option<String>,
+    /// How the hand opens on the way in and closes from (with a grasp): `full` (every flexion
+    /// joint) or `distal` (the fingertips only, the proximal links at their grasp values), the
+    /// first of the two with which the opened hand, its closing and the pre-grasp are clear.
+    pub hand_opening: Option<Opening>,
     /// A1 … A6 at the grasp (radians).
     pub joints: Option<[f64; 6]>,
     /// The timed waypoints from home to the lifted object.
@@ -428,16 +432,18 @@ impl ArmReport {
             reachable: false,
             reason: None,
             ik_branch: None,
+            hand_opening: None,
             joints: None,
             path: Vec::new(),
             path_length_rad: None,
             duration_s: None,
             planning_s: None,
         };
-        if run.grasp().is_none() {
+        let Some(grasp) = run.grasp() else {
             report.reason = run.plan.as_ref().and_then(|p| p.outcome.arm_miss()).map(ToString::to_string);
             return report;
-        }
+        };
+        report.hand_opening = Some(grasp.arm.opening);
         match &run.motion {
             None => report.reason = Some("no arm configuration reaches the grasp without collision".into()),
             Some(MotionOutcome::Failed(f)) => report.reason = Some(f.to_string()),

@@ -10,7 +10,7 @@
 //! travel.
 
 use crate::PlannerError;
-use affgrasp_robot::{ArmConfiguration, ArmContact, ArmPhase, ArmScene, HandJoints, Sdh};
+use affgrasp_robot::{ArmConfiguration, ArmContact, ArmPhase, ArmScene, HandJoints, Opening, Sdh};
 use nalgebra::Isometry3;
 use serde::Serialize;
 use std::fmt;
@@ -39,6 +39,9 @@ pub struct ArmReach {
     /// the arm reaches the pre-grasp too, nearest the home configuration first; empty when the
     /// arm cannot reach the grasp.
     pub configurations: Vec<ArmConfiguration>,
+    /// How the hand opens on the way in: one of [`Opening::LADDER`] with which the opened hand,
+    /// its closing and the pre-grasp are clear ([`Opening::Full`] when none is).
+    pub opening: Opening,
 }
 
 impl ArmReach {
@@ -109,12 +112,86 @@ impl ArmTerm {
         })
     }
 
-    /// The arm's answer for the palm at `palm_in_object` (object frame) with the hand at `hand`.
+    /// The arm's answer for the palm at `palm_in_object` (object frame) with the hand at `hand`,
+    /// opened in turn as [`Opening::LADDER`] lists until one opening is clear.
     pub fn reach(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmReach, PlannerError> {
+        for opening in Opening::LADDER {
+            let reach = self.reach_opened(palm_in_object, hand, opening)?;
+            if reach.reachable() {
+                return Ok(reach);
+            }
+        }
+        self.reach_opened(palm_in_object, hand, Opening::Full).map(|r| ArmReach { configurations: Vec::new(), ..r })
+    }
+
+    /// The arm's answers for every opening of [`Opening::LADDER`] with which it reaches the grasp,
+    /// in that order: the hand closes differently from each, and the physics check may hold the
+    /// object with one and not the other.
+    pub fn reach_each(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<Vec<ArmReach>, PlannerError> {
+        let mut out = Vec::new();
+        for opening in Opening::LADDER {
+            let reach = self.reach_opened(palm_in_object, hand, opening)?;
+            if reach.reachable() {
+                out.push(reach);
+            }
+        }
+        Ok(out)
+    }
+
+    fn reach_opened(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints, opening: Opening) -> Result<ArmReach, PlannerError> {
         let object_pose = *self.scene.object_pose();
         let palm_pose = object_pose * palm_in_object;
-        let open = self.sdh.opened(hand, self.open_rad);
+        let open = self.sdh.opened(hand, self.open_rad, opening);
         let configurations = self.scene.reach_with_pregrasp(&palm_pose, (hand, &open), self.margin, (self.retreat_m, &self.home))?;
-        Ok(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations })
+        Ok(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations, opening })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use affgrasp_geometry::TriMesh;
+    use affgrasp_robot::{Kr5Arm, Workcell};
+    use nalgebra::Translation3;
+
+    /// The hand pointing down beside a small box, its fingers leaning in, `height_m` above where
+    /// the straight fingers' tips would touch the table; the arm term and the palm in the
+    /// object frame.
+    fn leaning_pinch(height_m: f64) -> (ArmTerm, Isometry3<f64>, HandJoints) {
+        let cell = Workcell::bundled().unwrap();
+        let arm = Kr5Arm::new().unwrap();
+        let object = TriMesh::cuboid([0.03, 0.03, 0.05]).unwrap();
+        let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+        let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
+        let down = arm.palm_pose(&cell.home_joints_rad).unwrap().rotation;
+        let palm = Isometry3::from_parts(Translation3::new(0.55, 0.2, cell.table_top_z() + 0.246 + height_m), down);
+        let closed = HandJoints { swivel: 0.0, flexion: [[0.35, 0.0], [0.35, 0.0], [-0.35, 0.0]] };
+        let term = ArmTerm {
+            scene,
+            home: cell.home_joints_rad,
+            margin: -0.001,
+            retreat_m: 0.1,
+            sdh: Sdh::new().unwrap(),
+            open_rad: std::f64::consts::PI,
+        };
+        (term, pose.inverse() * palm, closed)
+    }
+
+    /// Fully opened, fingers that lean in at the grasp swing through vertical on the way in and
+    /// strike the table 3 mm below their straight tips; opened at the distal joints only they
+    /// close clear, so the arm term offers that opening (issue #17, the pinch of a tool lying
+    /// on the table), and offers both where both are clear.
+    #[test]
+    fn a_grasp_whose_full_opening_strikes_the_table_is_reached_opened_at_the_distal_joints() {
+        let (term, palm, closed) = leaning_pinch(-0.003);
+        let reach = term.reach(&palm, &closed).unwrap();
+        assert!(reach.reachable() && reach.opening == Opening::Distal, "{:?}", reach.opening);
+        let each: Vec<Opening> = term.reach_each(&palm, &closed).unwrap().iter().map(|r| r.opening).collect();
+        assert_eq!(each, [Opening::Distal]);
+
+        let (term, palm, closed) = leaning_pinch(0.03);
+        let each: Vec<Opening> = term.reach_each(&palm, &closed).unwrap().iter().map(|r| r.opening).collect();
+        assert_eq!(each, Opening::LADDER, "3 cm higher both openings close clear, the full one first");
+        assert_eq!(term.reach(&palm, &closed).unwrap().opening, Opening::Full);
     }
 }

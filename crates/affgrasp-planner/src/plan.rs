@@ -363,40 +363,47 @@ fn plan_in_cone<E: From<PlannerError>>(
             };
             let arm_start = Instant::now();
             let fit = &candidate.fit;
-            let reach = arm.reach(&fit.palm_pose, &fit.joints)?;
-            if params.arm_check == ArmCheck::InSearch && !reach.reachable() {
-                stats.arm_s += arm_start.elapsed().as_secs_f64();
+            let reaches = match params.arm_check {
+                ArmCheck::InSearch => arm.reach_each(&fit.palm_pose, &fit.joints)?,
+                ArmCheck::AtEnd => vec![arm.reach(&fit.palm_pose, &fit.joints)?],
+            };
+            stats.arm_s += arm_start.elapsed().as_secs_f64();
+            if reaches.is_empty() {
                 stats.rejections.count(Rejection::ArmUnreachable);
                 continue;
             }
-            let grasp = Grasp {
-                contacts: candidate.triple,
-                targets: objective.targets(candidate.triple),
-                joints: fit.joints,
-                palm_pose: fit.palm_pose,
-                approach: fit.approach(),
-                approach_angle_deg: clearances.approach_angle_deg,
-                epsilon: candidate.epsilon,
-                residual: fit.residual,
-                objective: candidate.objective,
-                object_clearance: clearances.object,
-                pad_clearance: clearances.pads,
-                table_clearance: clearances.table,
-                drive_load: clearances.drive_load,
-                arm: reach,
-            };
-            let verdict = accept(&grasp)?;
-            stats.arm_s += arm_start.elapsed().as_secs_f64();
-            if verdict == Acceptance::Take {
-                return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
-            }
-            stats.rejections.count(Rejection::NotAccepted);
-            if verdict == Acceptance::Stop {
-                let (report, _) = finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress)?;
-                return Ok((report, true));
-            }
-            if stats.rejections.not_accepted >= params.max_acceptance_attempts {
-                return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
+            // Each opening the arm reaches the grasp with is offered in turn.
+            for reach in reaches {
+                let arm_start = Instant::now();
+                let grasp = Grasp {
+                    contacts: candidate.triple,
+                    targets: objective.targets(candidate.triple),
+                    joints: fit.joints,
+                    palm_pose: fit.palm_pose,
+                    approach: fit.approach(),
+                    approach_angle_deg: clearances.approach_angle_deg,
+                    epsilon: candidate.epsilon,
+                    residual: fit.residual,
+                    objective: candidate.objective,
+                    object_clearance: clearances.object,
+                    pad_clearance: clearances.pads,
+                    table_clearance: clearances.table,
+                    drive_load: clearances.drive_load,
+                    arm: reach,
+                };
+                let verdict = accept(&grasp)?;
+                stats.arm_s += arm_start.elapsed().as_secs_f64();
+                if verdict == Acceptance::Take {
+                    return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
+                }
+                stats.rejections.count(Rejection::NotAccepted);
+                if verdict == Acceptance::Stop {
+                    let (report, _) = finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress)?;
+                    return Ok((report, true));
+                }
+                if stats.rejections.not_accepted >= params.max_acceptance_attempts {
+                    return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
+                }
             }
         }
     }

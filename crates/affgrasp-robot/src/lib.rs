@@ -4,6 +4,7 @@ mod best_k;
 mod error;
 mod load;
 pub mod model;
+mod opening;
 pub mod shapes;
 
 pub use error::RobotError;
@@ -15,6 +16,7 @@ mod pad_footprint;
 pub mod sdh;
 
 pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
+pub use opening::Opening;
 pub use pad_footprint::PadFootprint;
 pub use sdh::{Finger, FingertipContact, FlexionLoad, HandJoints, Sdh};
 mod arm_scene;

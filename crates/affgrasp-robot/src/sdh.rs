@@ -2,6 +2,7 @@
 //! closed-form finger kinematics read off the URDF (used thousands of times per planning run).
 
 use crate::model::{JointKind, JointLimits, KinematicModel};
+use crate::Opening;
 use crate::RobotError;
 use nalgebra::{Isometry3, Point3, Unit, UnitQuaternion, Vector3};
 
@@ -312,13 +313,14 @@ impl Sdh {
         q
     }
 
-    /// The hand opened from `joints` before it closes on an object: every flexion joint moved
-    /// `open_rad` toward open, stopping at its open limit; the swivel unchanged. The motion
-    /// planner moves the hand in like this and the physics check closes it from here.
-    pub fn opened(&self, joints: &HandJoints, open_rad: f64) -> HandJoints {
+    /// The hand opened from `joints` before it closes on an object: every flexion joint that
+    /// `opening` opens moved `open_rad` toward open, stopping at its open limit; the others and
+    /// the swivel unchanged. The motion planner moves the hand in like this and the physics
+    /// check closes it from here.
+    pub fn opened(&self, joints: &HandJoints, open_rad: f64, opening: Opening) -> HandJoints {
         let mut out = *joints;
         for (i, finger) in self.fingers.iter().enumerate() {
-            for k in 0..2 {
+            for k in (0..2).filter(|&k| opening.opens(k)) {
                 out.flexion[i][k] = (joints.flexion[i][k] - open_rad).max(finger.limits[k].lower);
             }
         }

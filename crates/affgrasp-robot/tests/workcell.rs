@@ -1,7 +1,7 @@
 //! The bundled workcell: its description, object placements, and the arm scene's collision rules.
 
 use affgrasp_geometry::TriMesh;
-use affgrasp_robot::{ArmPhase, ArmScene, BoxObstacle, HandJoints, Kr5Arm, ObjectPlacement, Workcell};
+use affgrasp_robot::{ArmPhase, ArmScene, BoxObstacle, HandJoints, Kr5Arm, ObjectPlacement, Opening, Sdh, Workcell};
 use nalgebra::{Isometry3, Vector3};
 
 fn small_box() -> TriMesh {
@@ -108,4 +108,36 @@ fn a_grasp_whose_closing_fingers_sweep_through_the_table_is_not_reached_though_b
     }
     let reached = scene.reach_with_pregrasp(&palm, (&closed, &open), margin, (0.1, &cell.home_joints_rad)).unwrap();
     assert!(reached.is_empty(), "a grasp whose closing strikes the table is not reached: {reached:?}");
+}
+
+/// The same grasp as above opened only at the distal joints ([`Opening::Distal`]): the proximal
+/// links stay leaning in, so the distal joints stay where they grasp, and the fingertips turn
+/// about them without passing as low as the straight fingers: the arm reaches it (issue #17,
+/// the real marker's pinch).
+#[test]
+fn the_same_grasp_opened_at_the_distal_joints_only_closes_clear_of_the_table() {
+    let cell = Workcell::bundled().unwrap();
+    let arm = Kr5Arm::new().unwrap();
+    let sdh = Sdh::new().unwrap();
+    let object = small_box();
+    let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+    let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
+    let down = arm.palm_pose(&cell.home_joints_rad).unwrap().rotation;
+    let palm = Isometry3::from_parts(nalgebra::Translation3::new(0.55, 0.2, cell.table_top_z() + 0.246 - 0.003), down);
+    let closed = HandJoints { swivel: 0.0, flexion: [[0.35, 0.0], [0.35, 0.0], [-0.35, 0.0]] };
+    let margin = -0.001;
+    let full = sdh.opened(&closed, std::f64::consts::PI, Opening::Full);
+    let distal = sdh.opened(&closed, std::f64::consts::PI, Opening::Distal);
+    for f in 0..3 {
+        assert_eq!(distal.flexion[f][0], closed.flexion[f][0], "the proximal joints stay");
+        assert!(distal.flexion[f][1] < closed.flexion[f][1] - 1.0, "the distal joints open");
+        assert!(full.flexion[f][0] < closed.flexion[f][0] - 0.3, "a full opening opens the proximal joints too");
+    }
+    let retreat = (0.1, &cell.home_joints_rad);
+    assert!(
+        scene.reach_with_pregrasp(&palm, (&closed, &full), margin, retreat).unwrap().is_empty(),
+        "fully opened, the closing strikes the table"
+    );
+    let reached = scene.reach_with_pregrasp(&palm, (&closed, &distal), margin, retreat).unwrap();
+    assert!(!reached.is_empty(), "opened at the distal joints, the hand closes clear of the table");
 }

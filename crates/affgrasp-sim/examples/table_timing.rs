@@ -4,7 +4,7 @@
 //! `cargo run --release -p affgrasp-sim --example table_timing`
 
 use affgrasp_geometry::TriMesh;
-use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_robot::{HandJoints, Opening, Sdh};
 use affgrasp_sim::{settle, settle_on_table, SettleParams, TableGrasp};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use std::time::Instant;
@@ -16,7 +16,8 @@ fn main() {
     let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
     let palm = Isometry3::from_parts(Translation3::new(0.0095, 0.0, 0.2315), down);
     let joints = HandJoints { swivel: 0.0, flexion: [[-0.0116, 0.0116]; 3] };
-    let table = TableGrasp { table_z: mesh.aabb().0.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
+    let table =
+        TableGrasp { table_z: mesh.aabb().0.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm, opening: Opening::Full };
     let params = SettleParams::default();
     let runs = 5;
     for name in ["settle", "settle_on_table"] {

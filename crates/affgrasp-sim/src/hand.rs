@@ -11,7 +11,7 @@
 
 use crate::{SettleParams, SimError};
 use affgrasp_geometry::parry_bridge::isometry_to_parry;
-use affgrasp_robot::{Finger, HandJoints, JointKind, Sdh};
+use affgrasp_robot::{Finger, HandJoints, JointKind, Opening, Sdh};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
@@ -57,19 +57,19 @@ fn align_x(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
         .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI))
 }
 
-/// Builds the hand with its palm at `palm_pose` (T, or the pre-grasp pose) with the swivel at its planned value and the flexion joints
-/// open, into `world`.
+/// Builds the hand with its palm at `palm_pose` (T, or the pre-grasp pose) with the swivel at its
+/// planned value and the flexion joints open as `opening` says, into `world`.
 pub(crate) fn build_hand(
     world: &mut PhysicsWorld,
     sdh: &Sdh,
     palm_pose: &Isometry3<f64>,
-    joints: &HandJoints,
+    (joints, opening): (&HandJoints, Opening),
     params: &SettleParams,
 ) -> Result<HandBodies, SimError> {
     let model = sdh.model();
     // Planned values of every joint (mimic included); this also checks the limits.
     let planned = model.joint_values(&sdh.model_q(joints))?;
-    let open = sdh.opened(joints, params.open_rad);
+    let open = sdh.opened(joints, params.open_rad, opening);
     let mut flexion_joints = Vec::with_capacity(6);
     for finger in Finger::ALL {
         for (k, name) in flexion_joint_names(finger).into_iter().enumerate() {

@@ -12,7 +12,7 @@ use crate::table::{insert_table, palm_below_table};
 use crate::{SettleParams, SimError, TableGrasp};
 use affgrasp_geometry::parry_bridge::{isometry_to_parry, vector_to_parry};
 use affgrasp_geometry::TriMesh;
-use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_robot::{HandJoints, Opening, Sdh};
 use nalgebra::{Isometry3, Translation3};
 use rapier3d::prelude::*;
 
@@ -73,7 +73,8 @@ pub(crate) fn simulate(
     }
     // With a table the hand waits at the pre-grasp pose; the approach brings it to T.
     let start_pose = table.map_or(*palm_pose, |t| t.pregrasp_palm_pose);
-    let hand = build_hand(&mut world, sdh, &start_pose, joints, params)?;
+    let opening = table.map_or(Opening::Full, |t| t.opening);
+    let hand = build_hand(&mut world, sdh, &start_pose, (joints, opening), params)?;
     let object_mass_kg = object_shape.volume * object_shape.density(params);
 
     let frame_every = ((params.frame_interval_s / dt).round() as usize).max(1);

@@ -5,7 +5,7 @@ use crate::hand::{HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
 use crate::settle::{check_finite, check_finite_pose, simulate};
 use crate::{SettleParams, SettleReport, SimError};
 use affgrasp_geometry::TriMesh;
-use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_robot::{HandJoints, Opening, Sdh};
 use nalgebra::Isometry3;
 use rapier3d::prelude::*;
 
@@ -28,6 +28,9 @@ pub struct TableGrasp {
     pub table_z: f64,
     /// The palm's pose (object frame) at the start of the approach: the pre-grasp, retracted from T along −e.
     pub pregrasp_palm_pose: Isometry3<f64>,
+    /// Which flexion joints are open on the way in (by [`SettleParams::open_rad`]): the fingers
+    /// close from there.
+    pub opening: Opening,
 }
 
 /// Simulates the grasp (`palm_pose` = T and `joints` = φ in the object frame, as for

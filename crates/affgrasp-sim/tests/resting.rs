@@ -5,7 +5,7 @@
 mod shared_meshes;
 
 use affgrasp_geometry::io::load_mesh;
-use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_robot::{HandJoints, Opening, Sdh};
 use affgrasp_sim::{settle_on_table, SettleParams, SettleReport, TableGrasp};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
@@ -16,7 +16,7 @@ fn settled_beside_the_hand(path: &str) -> Option<SettleReport> {
     let (lo, hi) = mesh.aabb();
     let down = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
     let palm = Isometry3::from_parts(Translation3::new(hi.x + 0.4, 0.0, hi.z + 0.25), down);
-    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm };
+    let table = TableGrasp { table_z: lo.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm, opening: Opening::Full };
     let joints = HandJoints { swivel: 0.0, flexion: [[0.0, 0.0]; 3] };
     Some(settle_on_table(&Sdh::new().unwrap(), &mesh, &palm, &joints, &table, &SettleParams::default()).unwrap())
 }

@@ -3,7 +3,7 @@
 //! table inputs are typed errors.
 
 use affgrasp_geometry::TriMesh;
-use affgrasp_robot::{HandJoints, Sdh};
+use affgrasp_robot::{HandJoints, Opening, Sdh};
 use affgrasp_sim::{settle, settle_on_table, SettleParams, SettleReport, SimError, TableGrasp};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
@@ -23,7 +23,7 @@ fn pinch() -> (Isometry3<f64>, HandJoints) {
 
 /// The table under `mesh` and a pre-grasp 10 cm above `palm` (back along the approach axis).
 fn table_for(mesh: &TriMesh, palm: &Isometry3<f64>) -> TableGrasp {
-    TableGrasp { table_z: mesh.aabb().0.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm }
+    TableGrasp { table_z: mesh.aabb().0.z, pregrasp_palm_pose: Translation3::new(0.0, 0.0, 0.1) * palm, opening: Opening::Full }
 }
 
 fn run(palm: &Isometry3<f64>, joints: &HandJoints, table: &TableGrasp) -> Result<SettleReport, SimError> {

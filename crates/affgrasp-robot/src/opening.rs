@@ -1,0 +1,43 @@
+//! How the SDH opens before it closes on an object: the hand comes in open along its approach and
+//! closes at the grasp, so the opened hand, and every pose between open and closed, must be clear.
+
+use serde::Serialize;
+
+/// Which flexion joints open ([`crate::Sdh::opened`]).
+///
+/// With [`Opening::Full`] a finger whose proximal link leans in at the grasp swings through
+/// vertical on its way in, lower than where it closes: a fingertip pinching a tool lying on the
+/// table strikes the table top (the real marker's thumb by 3–13 mm, issue #17). With
+/// [`Opening::Distal`] the proximal links stay at their grasp values, so the distal joints stay
+/// where they grasp, and only the fingertips turn outward about them: a fingertip dips below
+/// where it closes only by the turn of its 29 mm-thick box (1.5 mm for one that closes pointing
+/// straight down).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Opening {
+    /// Every flexion joint opens: the fingers swing wide, clear of a body they wrap.
+    Full,
+    /// Only the distal joints open: the pinch of a thin part near the table.
+    Distal,
+}
+
+impl Opening {
+    /// The openings tried for a grasp, in order: the wide one first.
+    pub const LADDER: [Opening; 2] = [Opening::Full, Opening::Distal];
+
+    /// Whether flexion joint `k` (0 proximal, 1 distal) opens.
+    pub(crate) fn opens(self, k: usize) -> bool {
+        match self {
+            Opening::Full => true,
+            Opening::Distal => k == 1,
+        }
+    }
+
+    /// The name used in reports ("full", "distal").
+    pub fn name(self) -> &'static str {
+        match self {
+            Opening::Full => "full",
+            Opening::Distal => "distal",
+        }
+    }
+}
