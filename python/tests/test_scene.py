@@ -19,6 +19,7 @@ def test_a_can_seen_from_one_side_is_cut_out_of_the_table_completed_and_grasped(
     doc = r.report()
     assert doc["scene"]["objects"] == 1 and abs(doc["scene"]["object_points"] - seen) <= seen // 100, (doc["scene"], seen)
     assert abs(doc["scene"]["table_z_m"]) < 1e-3, "the table found within a millimetre"
+    assert doc["scene"]["completion"]["kind"] == "revolved"
     axis = doc["scene"]["completion"]["axis_xy_m"]
     centroid = doc["scene"]["object_centroid_m"]
     # The axis in the object frame: the can's true axis (0.55, 0.05) minus the centroid's x, y.

@@ -15,7 +15,7 @@ use affgrasp_constraints::afforded_tasks;
 use affgrasp_core::{ObjectClass, OrientationBin};
 use affgrasp_geometry::io::load_mesh;
 use affgrasp_geometry::{Intrinsics, Point, SensorNoise, TriMesh};
-use affgrasp_pipeline::{sorted_json, GraspReport, GraspRequest, Observation, Pipeline, View};
+use affgrasp_pipeline::{sorted_json, Completion, GraspReport, GraspRequest, Observation, Pipeline, View};
 use affgrasp_planner::ArmCheck;
 use affgrasp_scene::{render_table_scene, segmentation_iou, CameraView, Pick, TableTop};
 use serde::Serialize;
@@ -220,7 +220,11 @@ impl Report for SceneBenchReport {
                 r.object_points,
                 r.iou,
                 r.run.report.class,
-                if r.run.report.scene.as_ref().is_some_and(|s| s.completion.is_some()) { "revolved" } else { "no" },
+                match r.run.report.scene.as_ref().and_then(|s| s.completion) {
+                    Some(Completion::Revolved { .. }) => "revolved",
+                    Some(Completion::Mirrored { .. }) => "mirrored",
+                    None => "no",
+                },
                 if r.run.report.found { "yes" } else { "no" },
                 r.run.report.reason
             );

@@ -8,10 +8,18 @@
 //! points are revolved about it in [`REVOLVED_COPIES`] steps. A mug's body is such a surface too:
 //! it is revolved the same way, and what stands out of it (the handle: points further from the
 //! axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it was seen.
-//! Other classes are not
-//! completed: mirroring the tools about the vertical plane along their footprint's long axis was
-//! measured (docs/sensor.md) and made the class read on the completed cloud worse (93 → 77 % of
-//! the scenes) without one more grasp found.
+//!
+//! A tool lying on the table, seen from one side, has its far side hidden; the knife, pen,
+//! screwdriver and spoon, and the pan, are mirror-symmetric about the vertical plane along their
+//! long axis, part for part (their handle's far half is handle). That plane is the footprint's
+//! long axis (the principal axis of the seen points' x, y), moved across to the median of the
+//! slices' ridges: in each 1 cm slice across the long axis, the middle of the points within 2 mm of
+//! the slice's top (the top is seen whole from above; the sides only on the camera's side). The
+//! seen points are mirrored about it. The hammer is not: lying on its side, its head's striking
+//! face (the part that pounds) lies on one side of that plane and the claw on the other, so the
+//! mirror would put the face's label on the claw (measured: two of the three hammer scenes then
+//! took contacts on the true face). The CO-CNN reads the class and orientation on the cloud as
+//! seen, before any completion (docs/sensor.md).
 //!
 //! Completed points carry the index of the seen point they were made from, so detection's
 //! scores and the ground truth follow them.
@@ -30,13 +38,24 @@ const SLICE_MIN_POINTS: usize = 30;
 /// Side points: their normal at most this far (as |n_z|) from horizontal.
 const SIDE_MAX_NZ: f64 = 0.7;
 
-/// How the hidden side was completed: revolved about a vertical axis.
+/// How the hidden side was completed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Completion {
-    /// The axis through (x, y) of the object frame (metres).
-    pub axis_xy_m: [f64; 2],
-    /// Copies of the seen points around it, the seen ones included.
-    pub copies: usize,
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Completion {
+    /// Revolved about a vertical axis (bottle, can, wine glass, a mug's body).
+    Revolved {
+        /// The axis through (x, y) of the object frame (metres).
+        axis_xy_m: [f64; 2],
+        /// Copies of the seen points around it, the seen ones included.
+        copies: usize,
+    },
+    /// Mirrored about a vertical plane along the long axis (knife, pen, screwdriver, spoon, pan).
+    Mirrored {
+        /// A point of the plane, (x, y) of the object frame (metres).
+        point_xy_m: [f64; 2],
+        /// The plane's horizontal unit normal (x, y).
+        normal_xy: [f64; 2],
+    },
 }
 
 /// The completed cloud: every point (the seen ones first), its normal, and the seen point each
@@ -48,14 +67,23 @@ pub(crate) struct Completed {
     pub(crate) completion: Completion,
 }
 
-/// Completes the seen `points` (with outward `normals`) of a `class` object standing on the
-/// table; `None` for a class without a body of revolution, or when no axis is found.
+/// Points of a slice across the long axis that its ridge is read from.
+const RIDGE_MIN_POINTS: usize = 10;
+/// The ridge: the points this close (metres) to their slice's top.
+const RIDGE_DEPTH_M: f64 = 0.002;
+
+/// Completes the seen `points` (with outward `normals`) of a `class` object resting on the
+/// table; `None` for the hammer, or when no axis or plane is found.
 pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass) -> Option<Completed> {
     if points.len() < SLICE_MIN_POINTS {
         return None;
     }
-    if !(class.is_rotationally_symmetric() || class == ObjectClass::Mug) {
-        return None;
+    match class {
+        ObjectClass::Knife | ObjectClass::Pen | ObjectClass::Screwdriver | ObjectClass::Spoon | ObjectClass::Pan => {
+            return mirrored(points, normals)
+        }
+        ObjectClass::Hammer => return None,
+        _ => {}
     }
     let axis = vertical_axis(points, normals).filter(|axis| plausible_axis(points, axis))?;
     let centre = Vector::new(axis.x, axis.y, 0.0);
@@ -64,7 +92,7 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
         points: Vec::new(),
         normals: Vec::new(),
         source: Vec::new(),
-        completion: Completion { axis_xy_m: [axis.x, axis.y], copies: REVOLVED_COPIES },
+        completion: Completion::Revolved { axis_xy_m: [axis.x, axis.y], copies: REVOLVED_COPIES },
     };
     for k in 0..REVOLVED_COPIES {
         let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / REVOLVED_COPIES as f64);
@@ -77,6 +105,53 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
             out.normals.push(turn * n);
             out.source.push(i);
         }
+    }
+    Some(out)
+}
+
+/// The seen points and their mirror images about the vertical plane along the long axis through
+/// the median ridge (see the module documentation).
+fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
+    let mean = points.iter().map(|p| Vector2::new(p.x, p.y)).sum::<Vector2<f64>>() / points.len() as f64;
+    let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
+    for p in points {
+        let (u, v) = (p.x - mean.x, p.y - mean.y);
+        sxx += u * u;
+        sxy += u * v;
+        syy += v * v;
+    }
+    let angle = 0.5 * (2.0 * sxy).atan2(sxx - syy);
+    let long = Vector2::new(angle.cos(), angle.sin());
+    let across = Vector2::new(-long.y, long.x);
+    let mut slices: std::collections::BTreeMap<i64, Vec<(f64, f64)>> = std::collections::BTreeMap::new();
+    for p in points {
+        let q = Vector2::new(p.x, p.y) - mean;
+        slices.entry((q.dot(&long) / SLICE_M).floor() as i64).or_default().push((q.dot(&across), p.z));
+    }
+    let mut ridges: Vec<f64> = slices
+        .values()
+        .filter(|s| s.len() >= RIDGE_MIN_POINTS)
+        .map(|s| {
+            let top = s.iter().map(|&(_, z)| z).fold(f64::NEG_INFINITY, f64::max);
+            median(&mut s.iter().filter(|&&(_, z)| z >= top - RIDGE_DEPTH_M).map(|&(a, _)| a).collect::<Vec<_>>())
+        })
+        .collect();
+    if ridges.is_empty() {
+        return None;
+    }
+    let on_plane = mean + across * median(&mut ridges);
+    let normal = Vector::new(across.x, across.y, 0.0);
+    let origin = Vector::new(on_plane.x, on_plane.y, 0.0);
+    let mut out = Completed {
+        points: points.to_vec(),
+        normals: normals.to_vec(),
+        source: (0..points.len()).collect(),
+        completion: Completion::Mirrored { point_xy_m: [on_plane.x, on_plane.y], normal_xy: [across.x, across.y] },
+    };
+    for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+        out.points.push(Point::from(p.coords - normal * (2.0 * (p.coords - origin).dot(&normal))));
+        out.normals.push(n - normal * (2.0 * n.dot(&normal)));
+        out.source.push(i);
     }
     Some(out)
 }
@@ -189,7 +264,7 @@ mod tests {
     fn a_seen_half_cylinder_is_revolved_about_its_true_axis_into_a_whole_one() {
         let (points, normals) = half_cylinder();
         let c = complete(&points, &normals, ObjectClass::Can).unwrap();
-        let axis_xy_m = c.completion.axis_xy_m;
+        let Completion::Revolved { axis_xy_m, .. } = c.completion else { panic!("{:?}", c.completion) };
         assert!((axis_xy_m[0] - 0.01).abs() < 1e-6 && (axis_xy_m[1] - 0.02).abs() < 1e-6, "{axis_xy_m:?}");
         assert_eq!(c.points.len(), REVOLVED_COPIES * points.len());
         assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back is there");
@@ -213,7 +288,8 @@ mod tests {
             }
         }
         let c = complete(&points, &normals, ObjectClass::Mug).unwrap();
-        assert!((c.completion.axis_xy_m[0] - 0.01).abs() < 1e-3 && (c.completion.axis_xy_m[1] - 0.02).abs() < 1e-3, "{:?}", c.completion);
+        let Completion::Revolved { axis_xy_m, .. } = c.completion else { panic!("{:?}", c.completion) };
+        assert!((axis_xy_m[0] - 0.01).abs() < 1e-3 && (axis_xy_m[1] - 0.02).abs() < 1e-3, "{:?}", c.completion);
         assert_eq!(c.points.len(), REVOLVED_COPIES * body + 100, "the handle once, the body in every copy");
         assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back of the body is there");
         assert!(
@@ -238,8 +314,52 @@ mod tests {
         assert!(complete(&points, &normals, ObjectClass::Can).is_none(), "but it is no axis of what was seen");
     }
 
+    /// The half a camera sees of a rod of radius 1 cm lying along the direction 30° from x through
+    /// (0.01, 0.02, 0.01), 10 cm long, with its outward normals.
+    fn seen_rod() -> (Vec<Point>, Vec<Vector>) {
+        let (long, across) = (Vector::new(0.866, 0.5, 0.0), Vector::new(-0.5, 0.866, 0.0));
+        let centre = Vector::new(0.01, 0.02, 0.01);
+        let (mut points, mut normals) = (Vec::new(), Vec::new());
+        for k in 0..48 {
+            // What a camera 40° up on the −across side sees: from 50° (the far side of the top)
+            // round the near side to 230° (under it).
+            let a = (50.0 + 180.0 * k as f64 / 48.0).to_radians();
+            let n = across * a.cos() + Vector::z() * a.sin();
+            for s in 0..50 {
+                points.push(Point::from(centre + long * (s as f64 * 0.002 - 0.05) + n * 0.01));
+                normals.push(n);
+            }
+        }
+        (points, normals)
+    }
+
     #[test]
-    fn a_tool_is_not_completed() {
+    fn a_tool_seen_from_one_side_is_mirrored_about_the_vertical_plane_along_its_axis() {
+        let (points, normals) = seen_rod();
+        let c = complete(&points, &normals, ObjectClass::Pen).unwrap();
+        let Completion::Mirrored { point_xy_m, normal_xy } = c.completion else { panic!("{:?}", c.completion) };
+        assert!((normal_xy[0] * 0.866 + normal_xy[1] * 0.5).abs() < 1e-3, "the plane holds the long axis: {normal_xy:?}");
+        let off = ((point_xy_m[0] - 0.01) * normal_xy[0] + (point_xy_m[1] - 0.02) * normal_xy[1]).abs();
+        assert!(off < 1e-3, "the plane through the rod's axis, {off} m off");
+        assert_eq!(c.points.len(), 2 * points.len());
+        let across = Vector::new(-0.5, 0.866, 0.0);
+        let rel = |p: &Point| (p.coords - Vector::new(0.01, 0.02, 0.01)).dot(&across);
+        assert!(c.points.iter().any(|p| rel(p) > 0.009), "the hidden far side is there");
+        assert!(
+            c.points.iter().zip(&c.normals).all(|(p, n)| {
+                let d = p.coords - Vector::new(0.01, 0.02, 0.01);
+                let radial = d - Vector::new(0.866, 0.5, 0.0) * d.dot(&Vector::new(0.866, 0.5, 0.0));
+                (radial.norm() - 0.01).abs() < 2e-3 && n.dot(&radial) > 0.0
+            }),
+            "every point on the rod, its normal outward"
+        );
+        assert!(c.source.iter().all(|&s| s < points.len()));
+    }
+
+    /// Lying on its side, a hammer's head has its striking face on one side of the plane along
+    /// its handle and the claw on the other: mirrored, the face's label would land on the claw.
+    #[test]
+    fn a_hammer_is_not_completed() {
         let (points, normals) = half_cylinder();
         assert!(complete(&points, &normals, ObjectClass::Hammer).is_none());
     }

@@ -69,7 +69,9 @@ fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it
     let (seen, segmented) =
         Observation::of_scene(&rendered.points, Some(&camera), Pick::Largest, pipeline.config().shell_voxel, 0).unwrap();
     let completed = pipeline.completed(&seen).unwrap();
-    let Some(Completion { axis_xy_m, .. }) = completed.scene.as_ref().unwrap().completion else { panic!("{:?}", completed.scene) };
+    let Some(Completion::Revolved { axis_xy_m, .. }) = completed.scene.as_ref().unwrap().completion else {
+        panic!("{:?}", completed.scene)
+    };
     // The can's true axis (the centre of its bounding box in the world) in the scene's object frame.
     let (lo, hi) = world.aabb();
     let c = segmented.object().centroid;
@@ -120,4 +122,44 @@ fn a_scene_runs_log_shows_the_scene_in_the_world_with_each_points_role_and_the_t
     let plane = plane.expect("/scene/table_plane is logged");
     let z = plane["entities"][0]["cubes"][0]["pose"]["position"]["z"].as_f64().unwrap();
     assert!((z - segmented.table_z_m()).abs() < 0.005, "the plane drawn at the table found: {z}");
+}
+
+const SCREWDRIVER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/examples/screwdriver.ply");
+
+/// A tool lying on the table, seen from one side, is mirrored about the vertical plane along its
+/// long axis: the plane passes through the tool's true axis, and the far side the camera does not
+/// see is there (issue #19).
+#[test]
+fn a_screwdriver_seen_from_one_side_is_mirrored_about_the_plane_through_its_axis() {
+    let pipeline = Pipeline::bundled().unwrap();
+    let mesh = load_mesh(std::path::Path::new(SCREWDRIVER)).unwrap();
+    let cell = &pipeline.robot().workcell;
+    let placement = ObjectPlacement::new(0.55, 0.0, 30.0);
+    let pose = cell.object_pose(&placement, mesh.vertices()).unwrap();
+    let world = TriMesh::new(mesh.vertices().iter().map(|v| pose * v).collect(), mesh.faces().to_vec()).unwrap();
+    let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
+    let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 180.0 };
+    let rendered =
+        render_table_scene(&world, &table, &view, &Intrinsics::structured_light_vga(), &SensorNoise::structured_light(), 3).unwrap();
+    let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
+    let (seen, segmented) =
+        Observation::of_scene(&rendered.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, 0).unwrap();
+    let completed = pipeline.completed(&seen).unwrap();
+    let Some(Completion::Mirrored { point_xy_m, normal_xy }) = completed.scene.as_ref().unwrap().completion else {
+        panic!("{:?}", completed.scene)
+    };
+    // The screwdriver's long axis is the nominal frame's x, turned by the placement's 30°.
+    let long = [30f64.to_radians().cos(), 30f64.to_radians().sin()];
+    assert!((normal_xy[0] * long[0] + normal_xy[1] * long[1]).abs() < 0.1, "the plane holds the long axis: {normal_xy:?}");
+    // The true axis passes through the mesh's bounding-box centre (its frame's origin, the
+    // generator's), which lies at the pose's x, y in the world.
+    let c = segmented.object().centroid;
+    let truth = [pose.translation.x - c.x, pose.translation.y - c.y];
+    let off = ((point_xy_m[0] - truth[0]) * normal_xy[0] + (point_xy_m[1] - truth[1]) * normal_xy[1]).abs();
+    assert!(off < 0.003, "the plane {off} m off the true axis");
+    assert_eq!(completed.cloud.len(), 2 * seen.cloud.len());
+    let across = |p: &nalgebra::Point3<f64>| (p.x - truth[0]) * normal_xy[0] + (p.y - truth[1]) * normal_xy[1];
+    let (seen_lo, seen_hi) = seen.cloud.points().iter().map(across).fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+    let (lo, hi) = completed.cloud.points().iter().map(across).fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+    assert!(lo < seen_lo - 0.002 || hi > seen_hi + 0.002, "the hidden side is there: seen {seen_lo}..{seen_hi}, completed {lo}..{hi}");
 }
