@@ -53,21 +53,33 @@ fn placement_of(scene: &affgrasp_scene::SegmentedScene) -> ObjectPlacement {
 
 const CAN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/examples/can.ply");
 
-#[test]
-fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it_stands() {
-    let pipeline = Pipeline::bundled().unwrap();
-    let mesh = load_mesh(std::path::Path::new(CAN)).unwrap();
+/// The mesh at `path` resting at `placement` on the workcell's table, seen from `view` by the
+/// structured-light sensor and cut out of the scene (the largest object): the observation, the
+/// segmentation, the mesh in the world and its pose.
+fn seen_on_table(
+    pipeline: &Pipeline,
+    path: &str,
+    placement: &ObjectPlacement,
+    view: &CameraView,
+) -> (Observation, affgrasp_scene::SegmentedScene, TriMesh, nalgebra::Isometry3<f64>) {
+    let mesh = load_mesh(std::path::Path::new(path)).unwrap();
     let cell = &pipeline.robot().workcell;
-    let placement = ObjectPlacement::new(0.55, 0.05, 30.0);
-    let pose = cell.object_pose(&placement, mesh.vertices()).unwrap();
+    let pose = cell.object_pose(placement, mesh.vertices()).unwrap();
     let world = TriMesh::new(mesh.vertices().iter().map(|v| pose * v).collect(), mesh.faces().to_vec()).unwrap();
     let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
-    let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 200.0 };
     let rendered =
-        render_table_scene(&world, &table, &view, &Intrinsics::structured_light_vga(), &SensorNoise::structured_light(), 3).unwrap();
+        render_table_scene(&world, &table, view, &Intrinsics::structured_light_vga(), &SensorNoise::structured_light(), 3).unwrap();
     let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
     let (seen, segmented) =
         Observation::of_scene(&rendered.points, Some(&camera), Pick::Largest, pipeline.config().shell_voxel, 0).unwrap();
+    (seen, segmented, world, pose)
+}
+
+#[test]
+fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it_stands() {
+    let pipeline = Pipeline::bundled().unwrap();
+    let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 200.0 };
+    let (seen, segmented, world, _) = seen_on_table(&pipeline, CAN, &ObjectPlacement::new(0.55, 0.05, 30.0), &view);
     let completed = pipeline.completed(&seen).unwrap();
     let Some(Completion::Revolved { axis_xy_m, .. }) = completed.scene.as_ref().unwrap().completion else {
         panic!("{:?}", completed.scene)
@@ -132,18 +144,8 @@ const SCREWDRIVER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/exa
 #[test]
 fn a_screwdriver_seen_from_one_side_is_mirrored_about_the_plane_through_its_axis() {
     let pipeline = Pipeline::bundled().unwrap();
-    let mesh = load_mesh(std::path::Path::new(SCREWDRIVER)).unwrap();
-    let cell = &pipeline.robot().workcell;
-    let placement = ObjectPlacement::new(0.55, 0.0, 30.0);
-    let pose = cell.object_pose(&placement, mesh.vertices()).unwrap();
-    let world = TriMesh::new(mesh.vertices().iter().map(|v| pose * v).collect(), mesh.faces().to_vec()).unwrap();
-    let table = TableTop { center_xy_m: cell.table.center_xy_m, size_xy_m: cell.table.size_xy_m, top_z_m: cell.table.top_z_m };
     let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 180.0 };
-    let rendered =
-        render_table_scene(&world, &table, &view, &Intrinsics::structured_light_vga(), &SensorNoise::structured_light(), 3).unwrap();
-    let camera = nalgebra::Point3::from(rendered.pose.translation.vector);
-    let (seen, segmented) =
-        Observation::of_scene(&rendered.points, Some(&camera), Pick::Nearest, pipeline.config().shell_voxel, 0).unwrap();
+    let (seen, segmented, _, pose) = seen_on_table(&pipeline, SCREWDRIVER, &ObjectPlacement::new(0.55, 0.0, 30.0), &view);
     let completed = pipeline.completed(&seen).unwrap();
     let Some(Completion::Mirrored { point_xy_m, normal_xy }) = completed.scene.as_ref().unwrap().completion else {
         panic!("{:?}", completed.scene)

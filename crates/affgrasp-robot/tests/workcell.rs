@@ -79,17 +79,22 @@ fn a_malformed_workcell_file_names_the_problem() {
 /// the pre-grasp, though the fingers, closing from open, swept lower than either end and struck
 /// the table: the motion planner then refused every such grasp, after the search had spent its
 /// acceptance attempts on them (the real knife, issue #17).
-#[test]
-fn a_grasp_whose_closing_fingers_sweep_through_the_table_is_not_reached_though_both_ends_are_clear() {
+/// The workcell with a small box at its spot, and the palm pointing down 20 cm beside it, so low
+/// that the straight fingers' tip ends (0.246 m beyond the palm) lie 3 mm in the table.
+fn palm_low_beside_a_box() -> (Workcell, ArmScene, Isometry3<f64>) {
     let cell = Workcell::bundled().unwrap();
     let arm = Kr5Arm::new().unwrap();
     let object = small_box();
     let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
     let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
-    // Palm pointing down, 20 cm beside the object, so low that the straight fingers' tip ends
-    // (0.246 m beyond the palm) lie 3 mm in the table.
     let down = arm.palm_pose(&cell.home_joints_rad).unwrap().rotation;
     let palm = Isometry3::from_parts(nalgebra::Translation3::new(0.55, 0.2, cell.table_top_z() + 0.246 - 0.003), down);
+    (cell, scene, palm)
+}
+
+#[test]
+fn a_grasp_whose_closing_fingers_sweep_through_the_table_is_not_reached_though_both_ends_are_clear() {
+    let (cell, scene, palm) = palm_low_beside_a_box();
     // Fingers 1 and 2 tilted 0.35 rad out (open) and in (closed), the thumb out in both: the
     // sweep passes the straight fingers halfway.
     let hand = |fingers: f64| HandJoints { swivel: 0.0, flexion: [[fingers, 0.0], [fingers, 0.0], [-0.35, 0.0]] };
@@ -116,14 +121,8 @@ fn a_grasp_whose_closing_fingers_sweep_through_the_table_is_not_reached_though_b
 /// the real marker's pinch).
 #[test]
 fn the_same_grasp_opened_at_the_distal_joints_only_closes_clear_of_the_table() {
-    let cell = Workcell::bundled().unwrap();
-    let arm = Kr5Arm::new().unwrap();
+    let (cell, scene, palm) = palm_low_beside_a_box();
     let sdh = Sdh::new().unwrap();
-    let object = small_box();
-    let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
-    let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
-    let down = arm.palm_pose(&cell.home_joints_rad).unwrap().rotation;
-    let palm = Isometry3::from_parts(nalgebra::Translation3::new(0.55, 0.2, cell.table_top_z() + 0.246 - 0.003), down);
     let closed = HandJoints { swivel: 0.0, flexion: [[0.35, 0.0], [0.35, 0.0], [-0.35, 0.0]] };
     let margin = -0.001;
     let full = sdh.opened(&closed, std::f64::consts::PI, Opening::Full);
