@@ -115,35 +115,46 @@ impl ArmTerm {
     /// The arm's answer for the palm at `palm_in_object` (object frame) with the hand at `hand`,
     /// opened in turn as [`Opening::LADDER`] lists until one opening is clear.
     pub fn reach(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<ArmReach, PlannerError> {
-        for opening in Opening::LADDER {
-            let reach = self.reach_opened(palm_in_object, hand, opening)?;
-            if reach.reachable() {
-                return Ok(reach);
-            }
-        }
-        self.reach_opened(palm_in_object, hand, Opening::Full).map(|r| ArmReach { configurations: Vec::new(), ..r })
+        let mut reaches = self.reaches(palm_in_object, hand, true)?;
+        Ok(if reaches.is_empty() { self.unreached(palm_in_object) } else { reaches.swap_remove(0) })
     }
 
     /// The arm's answers for every opening of [`Opening::LADDER`] with which it reaches the grasp,
     /// in that order: the hand closes differently from each, and the physics check may hold the
     /// object with one and not the other.
     pub fn reach_each(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints) -> Result<Vec<ArmReach>, PlannerError> {
+        self.reaches(palm_in_object, hand, false)
+    }
+
+    /// The reaching answers, in [`Opening::LADDER`] order (only the first with `first_only`):
+    /// the arm's configurations at the grasp and the pre-grasp are found once, and each opening
+    /// only checks the opened hand and its closing there.
+    fn reaches(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints, first_only: bool) -> Result<Vec<ArmReach>, PlannerError> {
+        let object_pose = *self.scene.object_pose();
+        let palm_pose = object_pose * palm_in_object;
+        let approaches = self.scene.grasp_approaches(&palm_pose, hand, self.margin, (self.retreat_m, &self.home))?;
         let mut out = Vec::new();
+        if approaches.is_empty() {
+            return Ok(out);
+        }
         for opening in Opening::LADDER {
-            let reach = self.reach_opened(palm_in_object, hand, opening)?;
-            if reach.reachable() {
-                out.push(reach);
+            let open = self.sdh.opened(hand, self.open_rad, opening);
+            let configurations = self.scene.clear_opened(&approaches, (hand, &open), self.margin)?;
+            if !configurations.is_empty() {
+                out.push(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations, opening });
+                if first_only {
+                    break;
+                }
             }
         }
         Ok(out)
     }
 
-    fn reach_opened(&self, palm_in_object: &Isometry3<f64>, hand: &HandJoints, opening: Opening) -> Result<ArmReach, PlannerError> {
+    /// The answer for a grasp the arm reaches with no opening.
+    fn unreached(&self, palm_in_object: &Isometry3<f64>) -> ArmReach {
         let object_pose = *self.scene.object_pose();
         let palm_pose = object_pose * palm_in_object;
-        let open = self.sdh.opened(hand, self.open_rad, opening);
-        let configurations = self.scene.reach_with_pregrasp(&palm_pose, (hand, &open), self.margin, (self.retreat_m, &self.home))?;
-        Ok(ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations, opening })
+        ArmReach { object_pose, palm_pose, retreat_m: self.retreat_m, configurations: Vec::new(), opening: Opening::Full }
     }
 }
 

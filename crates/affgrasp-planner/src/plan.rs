@@ -374,7 +374,7 @@ fn plan_in_cone<E: From<PlannerError>>(
             }
             // Each opening the arm reaches the grasp with is offered in turn.
             for reach in reaches {
-                let arm_start = Instant::now();
+                let accept_start = Instant::now();
                 let grasp = Grasp {
                     contacts: candidate.triple,
                     targets: objective.targets(candidate.triple),
@@ -392,7 +392,7 @@ fn plan_in_cone<E: From<PlannerError>>(
                     arm: reach,
                 };
                 let verdict = accept(&grasp)?;
-                stats.arm_s += arm_start.elapsed().as_secs_f64();
+                stats.arm_s += accept_start.elapsed().as_secs_f64();
                 if verdict == Acceptance::Take {
                     return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
                 }

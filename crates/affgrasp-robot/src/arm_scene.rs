@@ -302,20 +302,28 @@ impl ArmScene {
 /// the arm's joints move by a few tenths of a radian; a larger jump is another branch.
 const PREGRASP_JUMP_RAD: f64 = 1.0;
 
+/// A configuration that puts the palm at the grasp without contact with the hand closed, and
+/// the pre-grasp configuration the arm comes in from, in about the same posture.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GraspApproach {
+    /// At the grasp.
+    pub grasp: ArmConfiguration,
+    /// At the pre-grasp (A1 … A6, radians).
+    pub pregrasp: [f64; 6],
+}
+
 impl ArmScene {
-    /// [`Self::reach`] with the closed hand `hand`, keeping only the configurations at which the
-    /// hand opened to `open` is clear too (in [`ArmPhase::Approach`]), from which it closes
-    /// without striking anything ([`Self::closing_contact`]), and from which the arm also
-    /// reaches the pre-grasp `retreat_m` back along the palm normal −e with the hand open and
-    /// without contact, in about the same posture: a grasp reached only with the wrist folded
-    /// against the base cannot be approached.
-    pub fn reach_with_pregrasp(
+    /// [`Self::reach`] with the closed hand `hand`, each configuration paired with the one that
+    /// reaches the pre-grasp `retreat_m` back along the palm normal −e in about the same posture
+    /// (a grasp reached only with the wrist folded against the base cannot be approached); the
+    /// open hand is not checked yet ([`Self::clear_opened`]).
+    pub fn grasp_approaches(
         &self,
         palm: &Isometry3<f64>,
-        (hand, open): (&HandJoints, &HandJoints),
+        hand: &HandJoints,
         margin: f64,
         (retreat_m, seed): (f64, &[f64; 6]),
-    ) -> Result<Vec<ArmConfiguration>, RobotError> {
+    ) -> Result<Vec<GraspApproach>, RobotError> {
         let e = palm.rotation * Vector3::z();
         let pregrasp = nalgebra::Translation3::from(-e * retreat_m) * palm;
         let solutions = self.arm.ik_solutions(&pregrasp, &crate::ArmIkOptions::default())?;
@@ -326,16 +334,46 @@ impl ArmScene {
                 .iter()
                 .map(|s| nearest_turns(&s.joints, &c.joints, &limits))
                 .min_by(|a, b| joint_distance(a, &c.joints).total_cmp(&joint_distance(b, &c.joints)));
-            let Some(q) = nearest.filter(|q| joint_distance(q, &c.joints) <= PREGRASP_JUMP_RAD) else { continue };
-            // The ten-step closing sweep last: the single poses are cheaper to rule out.
-            let clear = self.contact(&c.joints, open, ArmPhase::Approach, margin)?.is_none()
-                && self.contact(&q, open, ArmPhase::Approach, margin)?.is_none()
-                && self.closing_contact(&c.joints, (open, hand), margin)?.is_none();
-            if clear {
-                out.push(c);
+            if let Some(q) = nearest.filter(|q| joint_distance(q, &c.joints) <= PREGRASP_JUMP_RAD) {
+                out.push(GraspApproach { grasp: c, pregrasp: q });
             }
         }
         Ok(out)
+    }
+
+    /// The grasp configurations of `approaches` at which the hand opened to `open` is clear too
+    /// (in [`ArmPhase::Approach`]), at the grasp and at the pre-grasp, and from which it closes
+    /// to `hand` without striking anything ([`Self::closing_contact`]).
+    pub fn clear_opened(
+        &self,
+        approaches: &[GraspApproach],
+        (hand, open): (&HandJoints, &HandJoints),
+        margin: f64,
+    ) -> Result<Vec<ArmConfiguration>, RobotError> {
+        let mut out = Vec::new();
+        for a in approaches {
+            // The ten-step closing sweep last: the single poses are cheaper to rule out.
+            let clear = self.contact(&a.grasp.joints, open, ArmPhase::Approach, margin)?.is_none()
+                && self.contact(&a.pregrasp, open, ArmPhase::Approach, margin)?.is_none()
+                && self.closing_contact(&a.grasp.joints, (open, hand), margin)?.is_none();
+            if clear {
+                out.push(a.grasp);
+            }
+        }
+        Ok(out)
+    }
+
+    /// [`Self::grasp_approaches`] then [`Self::clear_opened`]: the configurations that reach the
+    /// grasp with the closed hand `hand` and the pre-grasp, and are clear with the hand opened to
+    /// `open` and while it closes.
+    pub fn reach_with_pregrasp(
+        &self,
+        palm: &Isometry3<f64>,
+        (hand, open): (&HandJoints, &HandJoints),
+        margin: f64,
+        retreat: (f64, &[f64; 6]),
+    ) -> Result<Vec<ArmConfiguration>, RobotError> {
+        self.clear_opened(&self.grasp_approaches(palm, hand, margin, retreat)?, (hand, open), margin)
     }
 }
 

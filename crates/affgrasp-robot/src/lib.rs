@@ -25,7 +25,7 @@ pub mod kr5;
 mod kr5_closed_form;
 pub mod workcell;
 
-pub use arm_scene::{joint_distance, nearest_turns, ArmConfiguration, ArmContact, ArmPhase, ArmScene, BoxObstacle};
+pub use arm_scene::{joint_distance, nearest_turns, ArmConfiguration, ArmContact, ArmPhase, ArmScene, BoxObstacle, GraspApproach};
 pub use collision::{CollisionModel, ObjectCollider, Proximity};
 pub use kr5::{ArmIkOptions, ArmIkOutcome, ArmIkSolution, Kr5Arm};
 pub use kr5_closed_form::IkBranch;

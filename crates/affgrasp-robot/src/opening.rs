@@ -32,12 +32,4 @@ impl Opening {
             Opening::Distal => k == 1,
         }
     }
-
-    /// The name used in reports ("full", "distal").
-    pub fn name(self) -> &'static str {
-        match self {
-            Opening::Full => "full",
-            Opening::Distal => "distal",
-        }
-    }
 }
