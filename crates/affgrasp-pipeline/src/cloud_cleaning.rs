@@ -17,6 +17,11 @@
 //!    grid and the normals see what a clean scan would. The normals of a smoothed cloud are
 //!    fitted over the same neighbourhoods. A clean cloud is left as it is.
 //!
+//! Every neighbourhood of a radius spans that radius however dense the cloud is: where more
+//! than [`SMOOTH_MAX_NEIGHBOURS`] points lie in it, an even spread of that many over the
+//! distances is used, not the nearest (which would span a radius shrinking with the density, and
+//! read a dense scan's noise as a fraction of what it is).
+//!
 //! A cloud of more than [`MAX_CLEANED_POINTS`] is first thinned evenly to that many (every
 //! n/[`MAX_CLEANED_POINTS`]-th point in file order), so that cleaning costs the same for a 5 M-point
 //! scan as for a 250 000-point one: the stages after it need far fewer (a 50³ grid, 1024 planner
@@ -44,7 +49,7 @@ const NOISE_REFINEMENTS: usize = 4;
 pub const SMOOTH_ABOVE: f64 = 0.4e-3;
 /// Radius of the smoothing neighbourhoods in units of σ̂.
 pub const SMOOTH_RADIUS_SIGMAS: f64 = 3.0;
-/// At most this many neighbours per smoothing plane.
+/// At most this many neighbours per plane fit (an even spread of those within the radius).
 pub const SMOOTH_MAX_NEIGHBOURS: usize = 128;
 /// Smoothing passes.
 const SMOOTH_PASSES: usize = 2;
@@ -238,6 +243,23 @@ mod tests {
         let before = rms_off_sphere(&seen, 0.04);
         let after = rms_off_sphere(&c.points, 0.04);
         assert!(after < before / 3.0, "rms off the sphere {before} → {after}");
+    }
+
+    /// Regression: the neighbourhoods were the 128 nearest points, whose extent shrinks as the
+    /// cloud gets denser; 4 mm of noise read as 2.0 mm on a 60 000-point sphere and as 2.7 mm
+    /// on a 20 000-point one, and a 100 000-point scan's smoothing left 2.5 of the 4 mm.
+    #[test]
+    fn regression_the_noise_estimate_and_the_smoothing_do_not_weaken_as_the_cloud_gets_denser() {
+        let cleaned = |n: usize| {
+            let (clean, _) = sphere(n, 0.04, 10);
+            let seen = noisy(&clean, 4e-3, 11);
+            let c = clean_cloud(&seen);
+            (c.report.noise_estimate_mm, rms_off_sphere(&seen, 0.04), rms_off_sphere(&c.points, 0.04))
+        };
+        let (sparse, _, _) = cleaned(20_000);
+        let (dense, before, after) = cleaned(60_000);
+        assert!(dense > 0.8 * sparse && dense > 2.5, "σ̂ {sparse:.2} mm on 20 000 points, {dense:.2} mm on 60 000");
+        assert!(after < before / 3.0, "rms off the sphere {before} → {after} on 60 000 points");
     }
 
     #[test]

@@ -146,8 +146,11 @@ impl<'a> NeighbourGrid<'a> {
         }
     }
 
-    /// The points within `radius` of `p`, nearest first (ties by index), at least the `min`
-    /// nearest and at most the `max` nearest.
+    /// The points within `radius` of `p`, nearest first (ties by index): at least the `min`
+    /// nearest, and where more than `max` lie in the ball, `max` of them spread evenly over it
+    /// (every (n/`max`)-th by distance), so that the neighbourhood spans the whole radius however
+    /// dense the cloud is. The `max` nearest would span a radius that shrinks with the density,
+    /// and a noise estimate or smoothing over them would shrink with it.
     pub(crate) fn within(&self, p: &Point, radius: f64, min: usize, max: usize) -> Vec<usize> {
         let r2 = radius * radius;
         let rings = (radius / self.cell).ceil().min(i64::MAX as f64) as i64;
@@ -187,11 +190,11 @@ impl<'a> NeighbourGrid<'a> {
         if found.len() < min {
             return self.nearest(p, min);
         }
-        if found.len() > max {
-            found.select_nth_unstable_by(max - 1, nearer);
-            found.truncate(max);
-        }
         found.sort_by(nearer);
+        let n = found.len();
+        if n > max {
+            return (0..max).map(|k| found[k * n / max].1).collect();
+        }
         found.into_iter().map(|(_, i)| i).collect()
     }
 }
@@ -237,6 +240,16 @@ mod tests {
         all.into_iter().take(k).map(|(_, i)| i).collect()
     }
 
+    /// What `within` answers, by a scan of every point.
+    fn brute_within(points: &[Point], p: &Point, r: f64, min: usize, max: usize) -> Vec<usize> {
+        let inside: Vec<usize> = brute_nearest(points, p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).collect();
+        match inside.len() {
+            n if n < min => brute_nearest(points, p, min),
+            n if n > max => (0..max).map(|k| inside[k * n / max]).collect(),
+            _ => inside,
+        }
+    }
+
     fn cloud(seed: u64, n: usize, scale: f64) -> Vec<Point> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         (0..n).map(|_| Point::new(rng.random::<f64>() * scale, rng.random::<f64>() * scale, rng.random::<f64>() * 0.01 * scale)).collect()
@@ -249,11 +262,9 @@ mod tests {
         let grid = NeighbourGrid::new(&points);
         for p in points.iter().step_by(97).chain([&Point::new(5.0, 5.0, 5.0), &Point::new(-1.0, 2.0, 0.5)]) {
             assert_eq!(grid.nearest(p, 9), brute_nearest(&points, p, 9));
-            let r = 0.006;
-            let inside: Vec<usize> =
-                brute_nearest(&points, p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(40).collect();
-            let expected = if inside.len() < 5 { brute_nearest(&points, p, 5) } else { inside };
-            assert_eq!(grid.within(p, r, 5, 40), expected);
+            for (r, max) in [(0.006, 40), (0.012, 40)] {
+                assert_eq!(grid.within(p, r, 5, max), brute_within(&points, p, r, 5, max), "r = {r}");
+            }
         }
     }
 
@@ -283,10 +294,7 @@ mod tests {
         for _ in 0..300 {
             let p = Point::new(rng.random::<f64>() * 0.08, rng.random::<f64>() * 0.08, rng.random::<f64>() * 0.002);
             let r = 0.0005 + rng.random::<f64>() * 0.02;
-            let inside: Vec<usize> =
-                brute_nearest(&points, &p, points.len()).into_iter().filter(|&i| (points[i] - p).norm() <= r).take(200).collect();
-            let expected = if inside.len() < 3 { brute_nearest(&points, &p, 3) } else { inside };
-            assert_eq!(grid.within(&p, r, 3, 200), expected, "r = {r}");
+            assert_eq!(grid.within(&p, r, 3, 200), brute_within(&points, &p, r, 3, 200), "r = {r}");
         }
     }
 
@@ -300,6 +308,22 @@ mod tests {
         assert!(grid.cells.len() > 1000, "{} cells", grid.cells.len());
         for p in points.iter().step_by(1999) {
             assert_eq!(grid.nearest(p, 9), brute_nearest(&points, p, 9));
+        }
+    }
+
+    /// Regression: `within` kept the `max` nearest of the ball, whose extent shrinks as the cloud
+    /// gets denser; on a 100 000-point scan the noise estimate over them read 4 mm of noise as
+    /// 1.7 mm and the smoothing left most of it.
+    #[test]
+    fn regression_within_a_dense_cloud_spans_the_whole_radius() {
+        let points = cloud(6, 40_000, 0.1);
+        let grid = NeighbourGrid::new(&points);
+        let (r, max) = (0.01, 128);
+        for p in points.iter().step_by(4999) {
+            let ids = grid.within(p, r, 16, max);
+            assert_eq!(ids.len(), max);
+            let farthest = ids.iter().map(|&i| (points[i] - p).norm()).fold(0.0, f64::max);
+            assert!(farthest > 0.95 * r && farthest <= r, "the farthest of {max} lies {farthest} from p");
         }
     }
 
