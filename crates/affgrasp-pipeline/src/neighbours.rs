@@ -190,7 +190,8 @@ impl<'a> NeighbourGrid<'a> {
         if found.len() < min {
             return self.nearest(p, min);
         }
-        found.sort_by(nearer);
+        // The order is total (distance, then index), so an unstable sort is deterministic.
+        found.sort_unstable_by(nearer);
         let n = found.len();
         if n > max {
             return (0..max).map(|k| found[k * n / max].1).collect();
