@@ -17,7 +17,8 @@ pub fn estimate_normals(points: &[Point], viewpoint: Option<&Point>) -> Result<V
 }
 
 /// [`estimate_normals`] with each plane fitted to the neighbours within `radius` (at least the
-/// `NEIGHBOURS` nearest, at most [`SMOOTH_MAX_NEIGHBOURS`]): wider planes for a noisy cloud.
+/// `NEIGHBOURS` nearest, at most [`SMOOTH_MAX_NEIGHBOURS`] spread over the radius): wider planes
+/// for a noisy cloud.
 pub(crate) fn normals_within(points: &[Point], viewpoint: Option<&Point>, radius: f64) -> Result<Vec<Vector>, PipelineError> {
     if points.len() < 4 {
         return Err(PipelineError::Points { reason: format!("need at least 4 points to estimate normals, got {}", points.len()) });
