@@ -131,6 +131,9 @@ pub struct GraspRun {
 /// One candidate grasp checked in physics (simulation in the loop).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PhysicsTrial {
+    /// Which grasp it simulated: 0 for the first, counted in the planner's order (a grasp
+    /// simulated with both openings has two trials with one number).
+    pub candidate: usize,
     /// Its Ferrari–Canny ε.
     pub epsilon: f64,
     /// How the hand opened on the way in (a grasp the arm reaches with both openings is
@@ -146,8 +149,9 @@ pub struct PhysicsTrial {
 }
 
 impl PhysicsTrial {
-    fn of(grasp: &Grasp, report: &SettleReport) -> Self {
+    fn of(candidate: usize, grasp: &Grasp, report: &SettleReport) -> Self {
         PhysicsTrial {
+            candidate,
             epsilon: grasp.epsilon,
             hand_opening: grasp.arm.opening,
             held: report.success,
@@ -169,7 +173,8 @@ impl GraspRun {
             None => format!("the detected class {} does not afford {}", self.classification.class, self.task),
             Some(p) => match (&p.outcome, &self.motion) {
                 (outcome, _) if outcome.grasp().is_none() && !self.physics_trials.is_empty() => format!(
-                    "no grasp held: none of the {} candidates the arm reaches held in the physics check (the last failed at {})",
+                    "no grasp held: none of the {} candidates the arm reaches held in the physics check, in {} simulations (the last failed at {})",
+                    self.physics_trials.last().map_or(0, |t| t.candidate + 1),
                     self.physics_trials.len(),
                     self.physics_trials.last().and_then(|t| t.failed_phase).unwrap_or("no phase")
                 ),
@@ -310,7 +315,8 @@ impl Pipeline {
     /// arm reaches along a planned motion is simulated in the planner's order until one holds,
     /// at most [`PipelineConfig::physics_candidates`] of them, skipping candidates nearly the
     /// pose of one that failed: the first that holds is returned; when none does, no grasp, and
-    /// [`GraspRun::physics_trials`] says how each failed (it lists every candidate simulated).
+    /// [`GraspRun::physics_trials`] says how each failed (it lists every simulation, numbered by
+    /// the candidate it simulated).
     /// An object that does not rest on the table by itself ends the trials at once. With the
     /// arm checked only at the end (the ablation), the returned grasp alone is simulated.
     pub fn grasp(&self, observation: &Observation, task: Task, seed: u64) -> Result<GraspRun, PipelineError> {
@@ -585,12 +591,16 @@ impl<'a> PhysicsInLoop<'a> {
         // The physical mesh rests on its lowest point, or on a scene's table (z = 0) below it.
         let lowest = mesh.aabb().0.z;
         let table = table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)));
-        if !self.simulated.contains(&grasp.palm_pose) {
-            self.simulated.push(grasp.palm_pose);
-        }
+        let candidate = match self.simulated.iter().position(|p| *p == grasp.palm_pose) {
+            Some(k) => k,
+            None => {
+                self.simulated.push(grasp.palm_pose);
+                self.simulated.len() - 1
+            }
+        };
         let report = settle_on_table(&robot.sdh, mesh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
         self.seconds += clock.elapsed().as_secs_f64();
-        let trial = PhysicsTrial::of(grasp, &report);
+        let trial = PhysicsTrial::of(candidate, grasp, &report);
         let verdict = if trial.held {
             Acceptance::Take
         } else if trial.failed_phase == Some(TABLE_SETTLE)

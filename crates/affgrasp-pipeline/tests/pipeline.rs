@@ -47,7 +47,9 @@ fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candida
     let obs = Observation::of_mesh(&mug(), View::full(0), p.config().shell_voxel).unwrap();
     let run = p.grasp(&obs, Task::Pour, 0).unwrap();
     let trials = &run.physics_trials;
-    assert!(!trials.is_empty() && trials.len() <= p.config().physics_candidates, "{trials:?}");
+    assert!(!trials.is_empty() && trials.len() <= 2 * p.config().physics_candidates, "each candidate with each opening: {trials:?}");
+    assert!(trials.windows(2).all(|w| w[1].candidate == w[0].candidate || w[1].candidate == w[0].candidate + 1), "{trials:?}");
+    assert!(trials[0].candidate == 0 && trials.last().unwrap().candidate < p.config().physics_candidates, "{trials:?}");
     let (last, before) = trials.split_last().unwrap();
     assert!(last.held && last.failed_phase.is_none(), "the grasp returned is the one that held: {trials:?}");
     assert!(before.iter().all(|t| !t.held && t.failed_phase.is_some()), "every earlier one failed, and says where: {trials:?}");
@@ -56,14 +58,20 @@ fn simulation_in_the_loop_returns_only_a_grasp_that_held_and_lists_every_candida
 
     // Pads without friction hold nothing: every candidate simulated fails, and the run says so
     // rather than returning a grasp the check dropped. Seed 1: the arm reaches two candidates
-    // (at seed 0 only one).
+    // (at seed 0 only one), each with both openings.
     let mut config = p.config().clone();
     config.settle.friction = 0.01;
     config.physics_candidates = 2;
     let slippery = p.with_config(config).unwrap();
     let run = slippery.grasp(&obs, Task::Pour, 1).unwrap();
     assert!(run.grasp().is_none() && run.settle.is_none(), "no grasp that failed is returned");
-    assert_eq!(run.physics_trials.len(), 2, "{:?}", run.physics_trials);
+    let simulated: Vec<usize> = run.physics_trials.iter().map(|t| t.candidate).collect();
+    assert!(
+        simulated.first() == Some(&0) && simulated.last() == Some(&1),
+        "the budget of two candidates is spent: {:?}",
+        run.physics_trials
+    );
+    assert!(simulated.len() <= 4, "each with at most its two openings: {:?}", run.physics_trials);
     assert!(run.physics_trials.iter().all(|t| !t.held));
     let reason = run.reason();
     assert!(reason.contains("none of the 2 candidates") && reason.contains("physics"), "{reason}");

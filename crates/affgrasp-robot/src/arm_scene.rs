@@ -205,16 +205,28 @@ impl ArmScene {
     /// The first link whose signed distance to something it must avoid in `phase` is below
     /// `margin` (metres; negative allows that much penetration), or `None` when the configuration
     /// is clear. Errors when a joint is beyond its limits.
+    ///
+    /// Two of the hand's own links are held to `margin` only where it allows penetration: they
+    /// keep their distance wherever the arm moves the hand, so a clearance margin (the transit's)
+    /// between them guards against nothing, and would turn down at home a hand shape that was
+    /// clear at the grasp.
     pub fn contact(&self, arm: &[f64; 6], hand: &HandJoints, phase: ArmPhase, margin: f64) -> Result<Option<ArmContact>, RobotError> {
         let mut found = None;
         self.visit_pairs(arm, hand, phase, margin, &mut |link, with, d| {
-            if d < margin {
+            let threshold = if self.within_hand(link, with) { margin.min(0.0) } else { margin };
+            if d < threshold {
                 found = Some((link, with, d));
                 return true;
             }
             false
         })?;
         Ok(found.map(|(link, with, d)| self.named(link, with, d)))
+    }
+
+    /// Whether a visited pair is two links of the hand.
+    fn within_hand(&self, link: usize, with: Other) -> bool {
+        let hand = |l: usize| matches!(self.roles[l], Role::HandBody | Role::HandDistal);
+        matches!(with, Other::Link(other) if hand(link) && hand(other))
     }
 
     /// A visited pair, with its names.
@@ -428,5 +440,56 @@ impl Kind {
             Kind::Obstacle(i) => format!("obstacle {i}"),
             Kind::Object => "object".into(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The transit's 5 mm clearance margin once held the hand's own links apart too, so that a
+    /// hand shape clear at the grasp was turned down at home ("the home configuration is in
+    /// collision: sdh_finger_1_proximal meets the sdh_thumb_proximal", issue #16). Hand shapes
+    /// over a grid of swivel and flexion values: those with two hand links nearer than the
+    /// margin but apart are clear, those with two hand links overlapping are not.
+    #[test]
+    fn regression_the_transit_margin_does_not_hold_the_hands_own_links_apart() {
+        let cell = Workcell::bundled().unwrap();
+        let arm = Kr5Arm::new().unwrap();
+        let object = TriMesh::cuboid([0.03, 0.03, 0.05]).unwrap();
+        let pose = cell.object_pose(&cell.default_object, object.vertices()).unwrap();
+        let scene = ArmScene::new(&arm, &cell, &object, pose, &[]).unwrap();
+        let home = cell.home_joints_rad;
+        let margin = 0.005;
+        let (mut near, mut overlapping) = (0, 0);
+        for swivel in (0..=15).map(|k| f64::from(k) * 0.1) {
+            for finger in (-6..=6).map(|k| f64::from(k) * 0.25) {
+                for thumb in (-6..=6).map(|k| f64::from(k) * 0.25) {
+                    let hand = HandJoints { swivel, flexion: [[finger, 0.3], [finger, 0.3], [thumb, 0.3]] };
+                    // The least distance between two hand links, and between anything else.
+                    let (mut own, mut rest) = (f64::INFINITY, f64::INFINITY);
+                    scene
+                        .visit_pairs(&home, &hand, ArmPhase::Transit, margin, &mut |link, with, d| {
+                            let least = if scene.within_hand(link, with) { &mut own } else { &mut rest };
+                            *least = least.min(d);
+                            false
+                        })
+                        .unwrap();
+                    if rest < margin {
+                        continue;
+                    }
+                    let contact = scene.contact(&home, &hand, ArmPhase::Transit, margin).unwrap();
+                    if own < 0.0 {
+                        overlapping += 1;
+                        let c = contact.expect("overlapping hand links are a contact");
+                        assert!(c.link.starts_with("sdh_") && c.with.starts_with("sdh_"), "{c:?}");
+                    } else {
+                        near += usize::from(own < margin);
+                        assert_eq!(contact, None, "swivel {swivel}, flexion {finger} / thumb {thumb}: hand links {own} m apart");
+                    }
+                }
+            }
+        }
+        assert!(near > 0 && overlapping > 0, "the grid must hold both kinds: {near} near, {overlapping} overlapping");
     }
 }
