@@ -65,4 +65,6 @@ def test_a_three_times_heavier_object_is_held_or_refused_with_the_reason(pipelin
     # each must still have been lifted, what the hold check promises (lift and carry; the
     # protocol's sideways gravity holds are the physics check's), and the run says why.
     assert all(t["lifted"] for t in trials), f"a grasp the hold check passes must not be dropped by the lift: {trials}"
-    assert f"none of the {len(trials)} candidates" in heavy.reason and "physics" in heavy.reason, heavy.reason
+    candidates = trials[-1]["candidate"] + 1
+    assert f"none of the {candidates} candidates" in heavy.reason and f"in {len(trials)} simulations" in heavy.reason, heavy.reason
+    assert [t["candidate"] for t in trials] == sorted(t["candidate"] for t in trials), f"in the planner's order: {trials}"

@@ -2,12 +2,18 @@
 //! al., *Mind the gap — robotic grasping under incomplete observation*, ICRA 2011): a camera sees
 //! the front of an object on a table, and a three-finger grasp needs contacts on the back too.
 //!
-//! A rotationally symmetric class (bottle, can, wine glass) stands on the table about a vertical
-//! axis: its axis is the median centre of circles fitted to horizontal slices of its side points
-//! (each fitted twice, the second time without the points off the first circle), and the seen
-//! points are revolved about it in [`REVOLVED_COPIES`] steps. A mug's body is such a surface too:
-//! it is revolved the same way, and what stands out of it (the handle: points further from the
-//! axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it was seen.
+//! A bottle, can or wine glass stands on the table about a vertical axis, and its cross-section
+//! is symmetric about that axis's point — a circle, but also a mustard bottle's oval, 95 by
+//! 58 mm, which revolving would make a round bottle 95 mm across, on whose hidden side the fingers
+//! close on air. Its axis is the median centre of ellipses fitted to horizontal slices of its side
+//! points ([`crate::ellipse_fit`]; each fitted twice, the second time without the points off the
+//! first ellipse), and the seen points are turned half a turn about it ([`HALF_TURN_COPIES`]),
+//! which completes any such cross-section exactly; an ellipse fitted to an arc of a circle is
+//! that circle. A mug is round, and its handle makes it asymmetric: its axis is the median centre
+//! of circles fitted to the slices the same way, the seen points of its body are revolved about
+//! it in [`REVOLVED_COPIES`] steps, and what stands out of the body (the handle: points further
+//! from the axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it
+//! was seen.
 //!
 //! A tool lying on the table, seen from one side, has its far side hidden; the knife, pen,
 //! screwdriver and spoon, and the pan, are mirror-symmetric about the vertical plane along their
@@ -24,13 +30,16 @@
 //! Completed points carry the index of the seen point they were made from, so detection's
 //! scores and the ground truth follow them.
 
+use crate::ellipse_fit::fit_ellipse;
 use affgrasp_core::ObjectClass;
 use affgrasp_geometry::{Point, Vector};
 use nalgebra::{Matrix2, Rotation3, Vector2};
 use serde::Serialize;
 
-/// Copies of the seen points around a symmetric object's axis (the seen ones included).
+/// Copies of a mug's seen points around its axis (the seen ones included).
 pub const REVOLVED_COPIES: usize = 8;
+/// Copies of a bottle's, can's or wine glass's seen points: the seen ones and their half turn.
+pub const HALF_TURN_COPIES: usize = 2;
 /// Height of the slices whose circles locate the axis (metres).
 const SLICE_M: f64 = 0.01;
 /// A slice needs this many side points for its circle.
@@ -42,7 +51,8 @@ const SIDE_MAX_NZ: f64 = 0.7;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Completion {
-    /// Revolved about a vertical axis (bottle, can, wine glass, a mug's body).
+    /// Turned about a vertical axis: half a turn for a bottle, can or wine glass
+    /// ([`HALF_TURN_COPIES`]), revolved for a mug's body ([`REVOLVED_COPIES`]).
     Revolved {
         /// The axis through (x, y) of the object frame (metres).
         axis_xy_m: [f64; 2],
@@ -83,7 +93,11 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
             return mirrored(points, normals)
         }
         ObjectClass::Hammer => return None,
-        _ => {}
+        ObjectClass::Bottle | ObjectClass::Can | ObjectClass::WineGlass => {
+            let centre = ellipse_axis(points, normals).filter(|c| plausible_axis(points, c))?;
+            return Some(half_turned(points, normals, centre));
+        }
+        ObjectClass::Mug => {}
     }
     let axis = vertical_axis(points, normals).filter(|axis| plausible_axis(points, axis))?;
     let centre = Vector::new(axis.x, axis.y, 0.0);
@@ -107,6 +121,51 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
         }
     }
     Some(out)
+}
+
+/// The seen points and their copies turned half a turn about the vertical axis through `centre`.
+fn half_turned(points: &[Point], normals: &[Vector], centre: Vector2<f64>) -> Completed {
+    let c = Vector::new(centre.x, centre.y, 0.0);
+    let turned = |v: &Vector| Vector::new(-v.x, -v.y, v.z);
+    let mut out = Completed {
+        points: points.to_vec(),
+        normals: normals.to_vec(),
+        source: (0..points.len()).collect(),
+        completion: Completion::Revolved { axis_xy_m: [centre.x, centre.y], copies: HALF_TURN_COPIES },
+    };
+    for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+        out.points.push(Point::from(turned(&(p.coords - c)) + c));
+        out.normals.push(turned(n));
+        out.source.push(i);
+    }
+    out
+}
+
+/// The seen points' side slices (10 mm high, each with [`SLICE_MIN_POINTS`] side points or more).
+fn side_slices(points: &[Point], normals: &[Vector]) -> Vec<Vec<Vector2<f64>>> {
+    let mut slices: std::collections::BTreeMap<i64, Vec<Vector2<f64>>> = std::collections::BTreeMap::new();
+    for (p, n) in points.iter().zip(normals) {
+        if n.z.abs() <= SIDE_MAX_NZ {
+            slices.entry((p.z / SLICE_M).floor() as i64).or_default().push(Vector2::new(p.x, p.y));
+        }
+    }
+    slices.into_values().filter(|s| s.len() >= SLICE_MIN_POINTS).collect()
+}
+
+/// The median centre of the ellipses fitted to the side slices (each fitted twice, the second
+/// time without the points off the first ellipse: a label, a spout).
+fn ellipse_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for slice in side_slices(points, normals) {
+        let Some(first) = fit_ellipse(&slice) else { continue };
+        let size = median(&mut slice.iter().map(|q| (q - first.centre).norm()).collect::<Vec<_>>());
+        let near: Vec<Vector2<f64>> = slice.iter().copied().filter(|q| first.distance(q) <= body_tolerance(size)).collect();
+        if let Some(e) = (near.len() >= SLICE_MIN_POINTS).then(|| fit_ellipse(&near)).flatten() {
+            xs.push(e.centre.x);
+            ys.push(e.centre.y);
+        }
+    }
+    (!xs.is_empty()).then(|| Vector2::new(median(&mut xs), median(&mut ys)))
 }
 
 /// The seen points and their mirror images about the vertical plane along the long axis through
@@ -158,17 +217,11 @@ fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
 
 /// The median centre of the circles fitted to the side points of each horizontal slice.
 fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
-    let mut slices: std::collections::BTreeMap<i64, Vec<Vector2<f64>>> = std::collections::BTreeMap::new();
-    for (p, n) in points.iter().zip(normals) {
-        if n.z.abs() <= SIDE_MAX_NZ {
-            slices.entry((p.z / SLICE_M).floor() as i64).or_default().push(Vector2::new(p.x, p.y));
-        }
-    }
     let mut xs = Vec::new();
     let mut ys = Vec::new();
-    for slice in slices.values().filter(|s| s.len() >= SLICE_MIN_POINTS) {
+    for slice in side_slices(points, normals) {
         // Fit, drop what lies off the circle (a handle), fit again.
-        let Some(first) = circle_centre(slice) else { continue };
+        let Some(first) = circle_centre(&slice) else { continue };
         let radius = median(&mut slice.iter().map(|q| (q - first).norm()).collect::<Vec<_>>());
         let near: Vec<Vector2<f64>> =
             slice.iter().copied().filter(|q| ((q - first).norm() - radius).abs() <= body_tolerance(radius)).collect();
@@ -261,12 +314,12 @@ mod tests {
     }
 
     #[test]
-    fn a_seen_half_cylinder_is_revolved_about_its_true_axis_into_a_whole_one() {
+    fn a_seen_half_cylinder_is_turned_about_its_true_axis_into_a_whole_one() {
         let (points, normals) = half_cylinder();
         let c = complete(&points, &normals, ObjectClass::Can).unwrap();
-        let Completion::Revolved { axis_xy_m, .. } = c.completion else { panic!("{:?}", c.completion) };
+        let Completion::Revolved { axis_xy_m, copies } = c.completion else { panic!("{:?}", c.completion) };
         assert!((axis_xy_m[0] - 0.01).abs() < 1e-6 && (axis_xy_m[1] - 0.02).abs() < 1e-6, "{axis_xy_m:?}");
-        assert_eq!(c.points.len(), REVOLVED_COPIES * points.len());
+        assert_eq!((copies, c.points.len()), (HALF_TURN_COPIES, HALF_TURN_COPIES * points.len()));
         assert!(c.points.iter().any(|p| p.y > 0.045), "the hidden back is there");
         assert!(c
             .points
@@ -274,6 +327,43 @@ mod tests {
             .zip(&c.normals)
             .all(|(p, n)| ((p.x - 0.01).hypot(p.y - 0.02) - 0.03).abs() < 1e-9 && n.dot(&Vector::new(p.x - 0.01, p.y - 0.02, 0.0)) > 0.0));
         assert!(c.source.iter().all(|&s| s < points.len()));
+    }
+
+    /// The mustard bottle's case: the front (y < 0) of an elliptic cylinder 95 by 58 mm about
+    /// (0.01, 0.02), its long axis 30° from x, 10 cm tall, with its outward normals. Revolved, its
+    /// thin side would come out 95 mm across.
+    #[test]
+    fn regression_an_oval_bottle_is_completed_as_the_oval_it_is_not_revolved_round() {
+        let (a, b, turn) = (0.0475, 0.029, 30f64.to_radians());
+        let (s, c) = turn.sin_cos();
+        let (mut points, mut normals) = (Vec::new(), Vec::new());
+        for k in 0..120 {
+            let t = std::f64::consts::TAU * k as f64 / 120.0;
+            let (x, y) = (a * t.cos(), b * t.sin());
+            let (nx, ny) = (t.cos() / a, t.sin() / b);
+            let p = Vector2::new(0.01 + c * x - s * y, 0.02 + s * x + c * y);
+            let n = Vector2::new(c * nx - s * ny, s * nx + c * ny).normalize();
+            if n.y > 0.0 {
+                continue;
+            }
+            for h in 0..40 {
+                points.push(Point::new(p.x, p.y, h as f64 * 0.0025));
+                normals.push(Vector::new(n.x, n.y, 0.0));
+            }
+        }
+        let done = complete(&points, &normals, ObjectClass::Bottle).unwrap();
+        let Completion::Revolved { axis_xy_m, copies } = done.completion else { panic!("{:?}", done.completion) };
+        assert!((axis_xy_m[0] - 0.01).abs() < 1e-6 && (axis_xy_m[1] - 0.02).abs() < 1e-6, "{axis_xy_m:?}");
+        assert_eq!(copies, HALF_TURN_COPIES);
+        // Every completed point lies on the oval, its normal outward.
+        let on_oval = |p: &Point| {
+            let (u, v) = (p.x - 0.01, p.y - 0.02);
+            let (x, y) = (c * u + s * v, -s * u + c * v);
+            ((x / a).powi(2) + (y / b).powi(2) - 1.0).abs() < 1e-9
+        };
+        assert!(done.points.iter().all(on_oval));
+        assert!(done.points.iter().zip(&done.normals).all(|(p, n)| n.dot(&Vector::new(p.x - 0.01, p.y - 0.02, 0.0)) > 0.0));
+        assert!(done.points.iter().any(|p| p.y > 0.02 + 0.9 * (a * s).hypot(b * c)), "the hidden back is there");
     }
 
     #[test]

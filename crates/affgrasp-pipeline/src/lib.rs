@@ -5,6 +5,7 @@ mod class_prior;
 mod cloud_cleaning;
 mod completion;
 mod config;
+mod ellipse_fit;
 mod error;
 mod log;
 mod log_arm;
@@ -26,7 +27,7 @@ pub use cloud_cleaning::{
     CloudCleaning, MAX_CLEANED_POINTS, NOISE_NEIGHBOURS, NOISE_STRIDE, OUTLIER_FACTOR, OUTLIER_NEIGHBOURS, SMOOTH_ABOVE,
     SMOOTH_MAX_NEIGHBOURS, SMOOTH_RADIUS_SIGMAS,
 };
-pub use completion::{Completion, REVOLVED_COPIES};
+pub use completion::{Completion, HALF_TURN_COPIES, REVOLVED_COPIES};
 pub use config::{ClassCalibrationFile, PipelineConfig, ThresholdFile, CLASS_CALIBRATION_FILE, THRESHOLD_FILE};
 pub use error::PipelineError;
 pub use log::{log_run, settle_start_ns};

@@ -4,7 +4,7 @@
 use affgrasp_core::Task;
 use affgrasp_geometry::io::load_mesh;
 use affgrasp_geometry::{Intrinsics, SensorNoise, TriMesh};
-use affgrasp_pipeline::{Completion, Observation, Pipeline, REVOLVED_COPIES};
+use affgrasp_pipeline::{Completion, Observation, Pipeline, HALF_TURN_COPIES};
 use affgrasp_robot::ObjectPlacement;
 use affgrasp_scene::{render_table_scene, segmentation_iou, CameraView, Pick, RenderedScene, TableTop};
 
@@ -76,7 +76,7 @@ fn seen_on_table(
 }
 
 #[test]
-fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it_stands() {
+fn a_can_seen_from_one_side_is_turned_about_its_true_axis_and_grasped_where_it_stands() {
     let pipeline = Pipeline::bundled().unwrap();
     let view = CameraView { distance_m: 0.7, elevation_deg: 40.0, azimuth_deg: 200.0 };
     let (seen, segmented, world, _) = seen_on_table(&pipeline, CAN, &ObjectPlacement::new(0.55, 0.05, 30.0), &view);
@@ -90,7 +90,7 @@ fn a_can_seen_from_one_side_is_revolved_about_its_true_axis_and_grasped_where_it
     let truth = [(lo.x + hi.x) / 2.0 - c.x, (lo.y + hi.y) / 2.0 - c.y];
     let off = (axis_xy_m[0] - truth[0]).hypot(axis_xy_m[1] - truth[1]);
     assert!(off < 0.005, "axis {axis_xy_m:?} vs {truth:?}: {off} m off");
-    assert_eq!(completed.cloud.len(), REVOLVED_COPIES * seen.cloud.len());
+    assert_eq!(completed.cloud.len(), HALF_TURN_COPIES * seen.cloud.len());
     let run = pipeline.grasp(&completed, Task::Pour, 0).unwrap();
     assert!(run.grasp().is_some(), "{}", run.reason());
     assert!(run.settle.as_ref().is_some_and(|s| s.success), "held in the physics check");
