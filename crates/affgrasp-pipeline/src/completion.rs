@@ -30,7 +30,7 @@
 //! Completed points carry the index of the seen point they were made from, so detection's
 //! scores and the ground truth follow them.
 
-use crate::ellipse_fit::fit_ellipse;
+use crate::ellipse_fit::{fit_ellipse, Ellipse};
 use affgrasp_core::ObjectClass;
 use affgrasp_geometry::{Point, Vector};
 use nalgebra::{Matrix2, Rotation3, Vector2};
@@ -94,24 +94,28 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
         }
         ObjectClass::Hammer => return None,
         ObjectClass::Bottle | ObjectClass::Can | ObjectClass::WineGlass => {
-            let centre = ellipse_axis(points, normals).filter(|c| plausible_axis(points, c))?;
-            return Some(half_turned(points, normals, centre));
+            let axis = median_axis::<Ellipse>(points, normals).filter(|c| plausible_axis(points, c))?;
+            return Some(revolved(points, normals, axis, HALF_TURN_COPIES, &vec![true; points.len()]));
         }
         ObjectClass::Mug => {}
     }
-    let axis = vertical_axis(points, normals).filter(|axis| plausible_axis(points, axis))?;
+    let axis = median_axis::<Circle>(points, normals).filter(|axis| plausible_axis(points, axis))?;
+    Some(revolved(points, normals, axis, REVOLVED_COPIES, &on_the_body(points, normals, &axis)))
+}
+
+/// The seen points and `copies` − 1 copies of them turned evenly about the vertical axis through
+/// `axis`; a point off the body (a mug's handle) is kept where it was seen, once.
+fn revolved(points: &[Point], normals: &[Vector], axis: Vector2<f64>, copies: usize, on_body: &[bool]) -> Completed {
     let centre = Vector::new(axis.x, axis.y, 0.0);
-    let on_body = on_the_body(points, normals, &axis);
     let mut out = Completed {
         points: Vec::new(),
         normals: Vec::new(),
         source: Vec::new(),
-        completion: Completion::Revolved { axis_xy_m: [axis.x, axis.y], copies: REVOLVED_COPIES },
+        completion: Completion::Revolved { axis_xy_m: [axis.x, axis.y], copies },
     };
-    for k in 0..REVOLVED_COPIES {
-        let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / REVOLVED_COPIES as f64);
+    for k in 0..copies {
+        let turn = Rotation3::from_axis_angle(&Vector::z_axis(), std::f64::consts::TAU * k as f64 / copies as f64);
         for (i, (p, n)) in points.iter().zip(normals).enumerate() {
-            // What stands out of the body (a mug's handle) is kept where it was seen, once.
             if k > 0 && !on_body[i] {
                 continue;
             }
@@ -119,24 +123,6 @@ pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass)
             out.normals.push(turn * n);
             out.source.push(i);
         }
-    }
-    Some(out)
-}
-
-/// The seen points and their copies turned half a turn about the vertical axis through `centre`.
-fn half_turned(points: &[Point], normals: &[Vector], centre: Vector2<f64>) -> Completed {
-    let c = Vector::new(centre.x, centre.y, 0.0);
-    let turned = |v: &Vector| Vector::new(-v.x, -v.y, v.z);
-    let mut out = Completed {
-        points: points.to_vec(),
-        normals: normals.to_vec(),
-        source: (0..points.len()).collect(),
-        completion: Completion::Revolved { axis_xy_m: [centre.x, centre.y], copies: HALF_TURN_COPIES },
-    };
-    for (i, (p, n)) in points.iter().zip(normals).enumerate() {
-        out.points.push(Point::from(turned(&(p.coords - c)) + c));
-        out.normals.push(turned(n));
-        out.source.push(i);
     }
     out
 }
@@ -152,17 +138,53 @@ fn side_slices(points: &[Point], normals: &[Vector]) -> Vec<Vec<Vector2<f64>>> {
     slices.into_values().filter(|s| s.len() >= SLICE_MIN_POINTS).collect()
 }
 
-/// The median centre of the ellipses fitted to the side slices (each fitted twice, the second
-/// time without the points off the first ellipse: a label, a spout).
-fn ellipse_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
+/// A slice's cross-section fitted by least squares: a circle (a mug's body) or an ellipse.
+trait SectionFit: Sized {
+    fn fit(points: &[Vector2<f64>]) -> Option<Self>;
+    fn centre(&self) -> Vector2<f64>;
+    /// How far `q` lies off the fitted curve, in a slice whose points lie a median `size` from
+    /// its centre.
+    fn off(&self, q: &Vector2<f64>, size: f64) -> f64;
+}
+
+/// Kåsa's circle ([`circle_centre`]); its radius is the slice's median distance from the centre.
+struct Circle(Vector2<f64>);
+
+impl SectionFit for Circle {
+    fn fit(points: &[Vector2<f64>]) -> Option<Self> {
+        circle_centre(points).map(Circle)
+    }
+    fn centre(&self) -> Vector2<f64> {
+        self.0
+    }
+    fn off(&self, q: &Vector2<f64>, size: f64) -> f64 {
+        ((q - self.0).norm() - size).abs()
+    }
+}
+
+impl SectionFit for Ellipse {
+    fn fit(points: &[Vector2<f64>]) -> Option<Self> {
+        fit_ellipse(points)
+    }
+    fn centre(&self) -> Vector2<f64> {
+        self.centre
+    }
+    fn off(&self, q: &Vector2<f64>, _: f64) -> f64 {
+        self.distance(q)
+    }
+}
+
+/// The median centre of the sections fitted to the side slices, each fitted twice: the second
+/// time without the points off the first fit by more than [`body_tolerance`] (a handle, a label).
+fn median_axis<S: SectionFit>(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     for slice in side_slices(points, normals) {
-        let Some(first) = fit_ellipse(&slice) else { continue };
-        let size = median(&mut slice.iter().map(|q| (q - first.centre).norm()).collect::<Vec<_>>());
-        let near: Vec<Vector2<f64>> = slice.iter().copied().filter(|q| first.distance(q) <= body_tolerance(size)).collect();
-        if let Some(e) = (near.len() >= SLICE_MIN_POINTS).then(|| fit_ellipse(&near)).flatten() {
-            xs.push(e.centre.x);
-            ys.push(e.centre.y);
+        let Some(first) = S::fit(&slice) else { continue };
+        let size = median(&mut slice.iter().map(|q| (q - first.centre()).norm()).collect::<Vec<_>>());
+        let near: Vec<Vector2<f64>> = slice.iter().copied().filter(|q| first.off(q, size) <= body_tolerance(size)).collect();
+        if let Some(fitted) = (near.len() >= SLICE_MIN_POINTS).then(|| S::fit(&near)).flatten() {
+            xs.push(fitted.centre().x);
+            ys.push(fitted.centre().y);
         }
     }
     (!xs.is_empty()).then(|| Vector2::new(median(&mut xs), median(&mut ys)))
@@ -213,27 +235,6 @@ fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
         out.source.push(i);
     }
     Some(out)
-}
-
-/// The median centre of the circles fitted to the side points of each horizontal slice.
-fn vertical_axis(points: &[Point], normals: &[Vector]) -> Option<Vector2<f64>> {
-    let mut xs = Vec::new();
-    let mut ys = Vec::new();
-    for slice in side_slices(points, normals) {
-        // Fit, drop what lies off the circle (a handle), fit again.
-        let Some(first) = circle_centre(&slice) else { continue };
-        let radius = median(&mut slice.iter().map(|q| (q - first).norm()).collect::<Vec<_>>());
-        let near: Vec<Vector2<f64>> =
-            slice.iter().copied().filter(|q| ((q - first).norm() - radius).abs() <= body_tolerance(radius)).collect();
-        if let Some(c) = (near.len() >= SLICE_MIN_POINTS).then(|| circle_centre(&near)).flatten() {
-            xs.push(c.x);
-            ys.push(c.y);
-        }
-    }
-    if xs.is_empty() {
-        return None;
-    }
-    Some(Vector2::new(median(&mut xs), median(&mut ys)))
 }
 
 /// Whether `axis` is one the seen points can have come from: inside their xy bounding box grown
@@ -400,7 +401,7 @@ mod tests {
                 normals.push(n);
             }
         }
-        assert!(vertical_axis(&points, &normals).is_some_and(|a| a.y > 4.0), "the slices fit the far centre");
+        assert!(median_axis::<Circle>(&points, &normals).is_some_and(|a| a.y > 4.0), "the slices fit the far centre");
         assert!(complete(&points, &normals, ObjectClass::Can).is_none(), "but it is no axis of what was seen");
     }
 
