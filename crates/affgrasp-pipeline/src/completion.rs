@@ -21,11 +21,15 @@
 //! long axis (the principal axis of the seen points' x, y), moved across to the median of the
 //! slices' ridges: in each 1 cm slice across the long axis, the middle of the points within 2 mm of
 //! the slice's top (the top is seen whole from above; the sides only on the camera's side). The
-//! seen points are mirrored about it. The hammer is not: lying on its side, its head's striking
-//! face (the part that pounds) lies on one side of that plane and the claw on the other, so the
-//! mirror would put the face's label on the claw (measured: two of the three hammer scenes then
-//! took contacts on the true face). The CO-CNN reads the class and orientation on the cloud as
-//! seen, before any completion (docs/sensor.md).
+//! seen points are mirrored about it. A hammer's handle is too, but not its head: lying on its
+//! side, the head's striking face (the part that pounds) lies on one side of that plane and the
+//! claw on the other, so mirroring the head would put the face's label on the claw and the
+//! claw's on the hidden half of the face (measured: two of the three hammer scenes then took
+//! contacts on the true face). The head is the slices across the long axis more than
+//! [`HEAD_WIDTH_RATIO`] times as wide as the median slice (the handle; a claw hammer's head is
+//! three to five times as long as its handle is wide); their points are kept once, as seen. The
+//! CO-CNN reads the class and orientation on the cloud as seen, before any completion
+//! (docs/sensor.md).
 //!
 //! Completed points carry the index of the seen point they were made from, so detection's
 //! scores and the ground truth follow them.
@@ -59,7 +63,8 @@ pub enum Completion {
         /// Copies of the seen points around it, the seen ones included.
         copies: usize,
     },
-    /// Mirrored about a vertical plane along the long axis (knife, pen, screwdriver, spoon, pan).
+    /// Mirrored about a vertical plane along the long axis (knife, pen, screwdriver, spoon, pan,
+    /// and a hammer's handle).
     Mirrored {
         /// A point of the plane, (x, y) of the object frame (metres).
         point_xy_m: [f64; 2],
@@ -79,20 +84,22 @@ pub(crate) struct Completed {
 
 /// Points of a slice across the long axis that its ridge is read from.
 const RIDGE_MIN_POINTS: usize = 10;
+/// A hammer's slice this much wider than the median slice (its handle) is its head.
+const HEAD_WIDTH_RATIO: f64 = 2.0;
 /// The ridge: the points this close (metres) to their slice's top.
 const RIDGE_DEPTH_M: f64 = 0.002;
 
 /// Completes the seen `points` (with outward `normals`) of a `class` object resting on the
-/// table; `None` for the hammer, or when no axis or plane is found.
+/// table; `None` when no axis or plane is found.
 pub(crate) fn complete(points: &[Point], normals: &[Vector], class: ObjectClass) -> Option<Completed> {
     if points.len() < SLICE_MIN_POINTS {
         return None;
     }
     match class {
         ObjectClass::Knife | ObjectClass::Pen | ObjectClass::Screwdriver | ObjectClass::Spoon | ObjectClass::Pan => {
-            return mirrored(points, normals)
+            return mirrored(points, normals, false)
         }
-        ObjectClass::Hammer => return None,
+        ObjectClass::Hammer => return mirrored(points, normals, true),
         ObjectClass::Bottle | ObjectClass::Can | ObjectClass::WineGlass => {
             let axis = median_axis::<Ellipse>(points, normals).filter(|c| plausible_axis(points, c))?;
             return Some(revolved(points, normals, axis, HALF_TURN_COPIES, &vec![true; points.len()]));
@@ -191,8 +198,9 @@ fn median_axis<S: SectionFit>(points: &[Point], normals: &[Vector]) -> Option<Ve
 }
 
 /// The seen points and their mirror images about the vertical plane along the long axis through
-/// the median ridge (see the module documentation).
-fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
+/// the median ridge (see the module documentation); with `keep_head`, a hammer's, the points of
+/// slices wider than [`HEAD_WIDTH_RATIO`] times the median are not mirrored.
+fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Completed> {
     let mean = points.iter().map(|p| Vector2::new(p.x, p.y)).sum::<Vector2<f64>>() / points.len() as f64;
     let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
     for p in points {
@@ -220,6 +228,17 @@ fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
     if ridges.is_empty() {
         return None;
     }
+    let slice_of = |p: &Point| ((Vector2::new(p.x, p.y) - mean).dot(&long) / SLICE_M).floor() as i64;
+    let widths: std::collections::BTreeMap<i64, f64> = slices
+        .iter()
+        .filter(|(_, s)| s.len() >= RIDGE_MIN_POINTS)
+        .map(|(&k, s)| {
+            let (lo, hi) = s.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(a, _)| (lo.min(a), hi.max(a)));
+            (k, hi - lo)
+        })
+        .collect();
+    let handle_width = median(&mut widths.values().copied().collect::<Vec<_>>());
+    let mirror_it = |p: &Point| !keep_head || widths.get(&slice_of(p)).is_none_or(|&w| w <= HEAD_WIDTH_RATIO * handle_width);
     let on_plane = mean + across * median(&mut ridges);
     let normal = Vector::new(across.x, across.y, 0.0);
     let origin = Vector::new(on_plane.x, on_plane.y, 0.0);
@@ -230,6 +249,9 @@ fn mirrored(points: &[Point], normals: &[Vector]) -> Option<Completed> {
         completion: Completion::Mirrored { point_xy_m: [on_plane.x, on_plane.y], normal_xy: [across.x, across.y] },
     };
     for (i, (p, n)) in points.iter().zip(normals).enumerate() {
+        if !mirror_it(p) {
+            continue;
+        }
         out.points.push(Point::from(p.coords - normal * (2.0 * (p.coords - origin).dot(&normal))));
         out.normals.push(n - normal * (2.0 * n.dot(&normal)));
         out.source.push(i);
@@ -448,10 +470,34 @@ mod tests {
     }
 
     /// Lying on its side, a hammer's head has its striking face on one side of the plane along
-    /// its handle and the claw on the other: mirrored, the face's label would land on the claw.
+    /// its handle and the claw on the other: mirrored whole, the face's label landed on the
+    /// claw and the claw's on the hidden half of the face, where the planner then put contacts.
     #[test]
-    fn a_hammer_is_not_completed() {
-        let (points, normals) = half_cylinder();
-        assert!(complete(&points, &normals, ObjectClass::Hammer).is_none());
+    fn regression_a_hammers_handle_is_mirrored_and_its_head_kept_as_seen() {
+        let (mut points, mut normals) = seen_rod();
+        let handle = points.len();
+        // The head's top at one end of the handle: 2.4 cm along it, from 6 cm on one side of
+        // the axis (the claw) to 3 cm on the other (the face).
+        let (long, across) = (Vector::new(0.866, 0.5, 0.0), Vector::new(-0.5, 0.866, 0.0));
+        for s in 0..12 {
+            for t in 0..45 {
+                let at = Vector::new(0.01, 0.02, 0.02) + long * (0.052 + s as f64 * 0.002) + across * (t as f64 * 0.002 - 0.06);
+                points.push(Point::from(at));
+                normals.push(Vector::z());
+            }
+        }
+        let c = complete(&points, &normals, ObjectClass::Hammer).unwrap();
+        let Completion::Mirrored { point_xy_m, normal_xy } = c.completion else { panic!("{:?}", c.completion) };
+        let off = ((point_xy_m[0] - 0.01) * normal_xy[0] + (point_xy_m[1] - 0.02) * normal_xy[1]).abs();
+        // The head's footprint turns the principal axis a little off the handle's.
+        assert!(off < 2e-3, "the plane through the handle's axis, {off} m off");
+        assert!(c.source[points.len()..].iter().all(|&s| s < handle), "the head's points are kept once, as seen");
+        // The slice shared with the head is the head's (and the slices run along the footprint's
+        // principal axis, a little off the handle's); every handle point further from the head
+        // has its mirror image.
+        let along = |p: &Point| (p.coords - Vector::new(0.01, 0.02, 0.0)).dot(&long);
+        let mirrored: std::collections::BTreeSet<usize> = c.source[points.len()..].iter().copied().collect();
+        assert!((0..handle).filter(|&i| along(&points[i]) < 0.052 - 1.5 * SLICE_M).all(|i| mirrored.contains(&i)));
+        assert!(mirrored.len() > handle * 3 / 4, "{} of {handle} handle points mirrored", mirrored.len());
     }
 }
