@@ -6,11 +6,12 @@
 //! is symmetric about that axis's point — a circle, but also a mustard bottle's oval, 95 by
 //! 58 mm, which revolving would make a round bottle 95 mm across, on whose hidden side the fingers
 //! close on air. Its axis is the median centre of ellipses fitted to horizontal slices of its side
-//! points ([`crate::ellipse_fit`]; each fitted twice, the second time without the points off the
-//! first ellipse), and the seen points are turned half a turn about it ([`HALF_TURN_COPIES`]),
-//! which completes any such cross-section exactly; an ellipse fitted to an arc of a circle is
-//! that circle. A mug is round, and its handle makes it asymmetric: its axis is the median centre
-//! of circles fitted to the slices the same way, the seen points of its body are revolved about
+//! points ([`crate::ellipse_fit`]: the algebraic ellipse refined to the points' least Sampson
+//! distances; each slice fitted twice, the second time without the points off the first
+//! ellipse), and the seen points are turned half a turn about it ([`HALF_TURN_COPIES`]), which
+//! completes any such cross-section exactly; an ellipse fitted to an arc of a circle is that
+//! circle. A mug is round, and its handle makes it asymmetric: its axis is the median centre of
+//! geometric circles ([`crate::circle_fit`]) fitted to the slices the same way, the seen points of its body are revolved about
 //! it in [`REVOLVED_COPIES`] steps, and what stands out of the body (the handle: points further
 //! from the axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it
 //! was seen.
@@ -34,10 +35,11 @@
 //! Completed points carry the index of the seen point they were made from, so detection's
 //! scores and the ground truth follow them.
 
+use crate::circle_fit::fit_circle;
 use crate::ellipse_fit::{fit_ellipse, Ellipse};
 use affgrasp_core::ObjectClass;
 use affgrasp_geometry::{Point, Vector};
-use nalgebra::{Matrix2, Rotation3, Vector2};
+use nalgebra::{Rotation3, Vector2};
 use serde::Serialize;
 
 /// Copies of a mug's seen points around its axis (the seen ones included).
@@ -154,12 +156,13 @@ trait SectionFit: Sized {
     fn off(&self, q: &Vector2<f64>, size: f64) -> f64;
 }
 
-/// Kåsa's circle ([`circle_centre`]); its radius is the slice's median distance from the centre.
+/// The geometric circle ([`fit_circle`]); its radius is the slice's median distance from the
+/// centre.
 struct Circle(Vector2<f64>);
 
 impl SectionFit for Circle {
     fn fit(points: &[Vector2<f64>]) -> Option<Self> {
-        circle_centre(points).map(Circle)
+        fit_circle(points).map(|(centre, _)| Circle(centre))
     }
     fn centre(&self) -> Vector2<f64> {
         self.0
@@ -288,27 +291,6 @@ fn on_the_body(points: &[Point], normals: &[Vector], axis: &Vector2<f64>) -> Vec
     }
     let radius: std::collections::BTreeMap<i64, f64> = radii.into_iter().map(|(k, mut r)| (k, median(&mut r))).collect();
     points.iter().map(|p| radius.get(&slice(p)).is_none_or(|&r| distance(p) <= r + body_tolerance(r))).collect()
-}
-
-/// The centre of the least-squares circle through `q` (Kåsa's algebraic fit), when defined.
-fn circle_centre(q: &[Vector2<f64>]) -> Option<Vector2<f64>> {
-    // x² + y² + D x + E y + F = 0, solved in the least-squares sense.
-    let mean = q.iter().sum::<Vector2<f64>>() / q.len() as f64;
-    let (mut suu, mut suv, mut svv, mut suuu, mut svvv, mut suvv, mut svuu) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    for p in q {
-        let (u, v) = (p.x - mean.x, p.y - mean.y);
-        suu += u * u;
-        suv += u * v;
-        svv += v * v;
-        suuu += u * u * u;
-        svvv += v * v * v;
-        suvv += u * v * v;
-        svuu += v * u * u;
-    }
-    let a = Matrix2::new(suu, suv, suv, svv);
-    let b = Vector2::new(suuu + suvv, svvv + svuu) / 2.0;
-    let c = a.try_inverse()? * b;
-    c.iter().all(|v| v.is_finite()).then(|| mean + c)
 }
 
 fn median(v: &mut [f64]) -> f64 {

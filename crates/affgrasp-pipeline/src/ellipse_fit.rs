@@ -3,34 +3,102 @@
 //! whatever the points (Fitzgibbon, Pilu and Fisher, *Direct least square fitting of ellipses*,
 //! TPAMI 1999), solved in the numerically stable form of Halíř and Flusser (WSCG 1998). Fitted to
 //! an arc it still closes the ellipse, so the seen front of an oval bottle gives its centre.
+//!
+//! The algebraic fit is pulled toward small ellipses, and on the arc a camera sees that pull
+//! moves the centre toward the camera: with 0.5 mm of noise on 300 points of a 33 mm circle,
+//! the centre came out a median 3.4 mm off on a 150° arc and 11 mm on a 120° one (a numpy
+//! simulation, 50 draws). So the algebraic ellipse only starts a Levenberg–Marquardt descent on
+//! the points' Sampson distances (their first-order geometric distances), which brings those
+//! medians to 0.8 and 1.5 mm, the way geometric fits do (Zhang, *Parameter estimation
+//! techniques: a tutorial with application to conic fitting*, 1997).
 
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
 
 /// An ellipse fitted by [`fit_ellipse`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Ellipse {
     /// Its centre.
     pub centre: Vector2<f64>,
-    /// The conic's coefficients (a, b, c, d, e, f) in the points' own coordinates moved to
-    /// `origin` and divided by `scale`.
-    conic: [f64; 6],
-    origin: Vector2<f64>,
-    scale: f64,
+    /// Its semi-axes, along its own x and y.
+    semi_axes: Vector2<f64>,
+    /// The turn of its own x from the points' x (radians).
+    turn: f64,
 }
 
 impl Ellipse {
     /// The point's distance from the ellipse to first order (the Sampson distance: the conic's
     /// value over its gradient's length).
     pub fn distance(&self, p: &Vector2<f64>) -> f64 {
-        let q = (p - self.origin) / self.scale;
-        let [a, b, c, d, e, f] = self.conic;
-        let value = a * q.x * q.x + b * q.x * q.y + c * q.y * q.y + d * q.x + e * q.y + f;
-        let gradient = Vector2::new(2.0 * a * q.x + b * q.y + d, b * q.x + 2.0 * c * q.y + e);
-        self.scale * value.abs() / gradient.norm().max(f64::MIN_POSITIVE)
+        sampson(&self.parameters(), p).abs()
+    }
+
+    fn parameters(&self) -> Parameters {
+        Parameters::new(self.centre.x, self.centre.y, self.semi_axes.x, self.semi_axes.y, self.turn)
     }
 }
 
-/// The ellipse through `points` (at least 6), when one is defined.
+/// (centre x, centre y, semi-axis x, semi-axis y, turn).
+type Parameters = SVector<f64, 5>;
+
+/// The signed Sampson distance of `p` from the ellipse of `e`: u²/a² + v²/b² − 1 over its
+/// gradient's length, with (u, v) the point in the ellipse's own frame.
+fn sampson(e: &Parameters, p: &Vector2<f64>) -> f64 {
+    let (s, c) = e[4].sin_cos();
+    let d = p - Vector2::new(e[0], e[1]);
+    let (u, v) = (c * d.x + s * d.y, -s * d.x + c * d.y);
+    let (a2, b2) = (e[2] * e[2], e[3] * e[3]);
+    let value = u * u / a2 + v * v / b2 - 1.0;
+    let gradient = 2.0 * (u * u / (a2 * a2) + v * v / (b2 * b2)).sqrt();
+    value / gradient.max(f64::MIN_POSITIVE)
+}
+
+/// Levenberg–Marquardt steps of the refinement.
+const REFINE_ITERATIONS: usize = 40;
+/// A refined ellipse with a semi-axis this many times the points' RMS spread is not taken: the
+/// descent ran off along a nearly straight slice.
+const MAX_SEMI_AXIS_SPREADS: f64 = 10.0;
+
+/// `start` moved to the least sum of the points' squared Sampson distances (numeric Jacobian,
+/// central differences); `None` when the descent leaves the ellipses of the points' size.
+fn refined(start: Parameters, points: &[Vector2<f64>], spread: f64) -> Option<Parameters> {
+    let cost = |e: &Parameters| points.iter().map(|p| sampson(e, p).powi(2)).sum::<f64>();
+    let (mut e, mut current, mut damping) = (start, cost(&start), 1e-3);
+    for _ in 0..REFINE_ITERATIONS {
+        let (mut normal, mut gradient) = (SMatrix::<f64, 5, 5>::zeros(), Parameters::zeros());
+        for p in points {
+            let mut row = Parameters::zeros();
+            for k in 0..5 {
+                let h = 1e-6 * spread.max(e[k].abs());
+                let (mut up, mut down) = (e, e);
+                up[k] += h;
+                down[k] -= h;
+                row[k] = (sampson(&up, p) - sampson(&down, p)) / (2.0 * h);
+            }
+            normal += row * row.transpose();
+            gradient += row * sampson(&e, p);
+        }
+        let mut improved = false;
+        while damping < 1e10 {
+            let damped = normal + SMatrix::<f64, 5, 5>::from_diagonal(&normal.diagonal()) * damping;
+            let Some(step) = damped.cholesky().map(|c| c.solve(&-gradient)) else { break };
+            let next = e + step;
+            let next_cost = cost(&next);
+            if next_cost < current {
+                (e, current, damping, improved) = (next, next_cost, damping / 3.0, true);
+                break;
+            }
+            damping *= 4.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    let sane = e.iter().all(|v| v.is_finite()) && (e[2].abs().max(e[3].abs()) <= MAX_SEMI_AXIS_SPREADS * spread);
+    sane.then(|| Parameters::new(e[0], e[1], e[2].abs(), e[3].abs(), e[4]))
+}
+
+/// The ellipse through `points` (at least 6), when one is defined: the algebraic fit, refined
+/// (see the module documentation; the algebraic one where the refinement runs off).
 pub(crate) fn fit_ellipse(points: &[Vector2<f64>]) -> Option<Ellipse> {
     if points.len() < 6 {
         return None;
@@ -62,9 +130,19 @@ pub(crate) fn fit_ellipse(points: &[Vector2<f64>]) -> Option<Ellipse> {
         .find(|v| 4.0 * v.x * v.z - v.y * v.y > 0.0)?;
     let linear = t * quadratic;
     let conic = [quadratic.x, quadratic.y, quadratic.z, linear.x, linear.y, linear.z];
-    let [a, b, c, d, e, _] = conic;
+    let [a, b, c, d, e, f] = conic;
     let centre = Matrix2::new(2.0 * a, b, b, 2.0 * c).try_inverse()? * Vector2::new(-d, -e);
-    centre.iter().all(|v| v.is_finite()).then_some(Ellipse { centre: origin + centre * scale, conic, origin, scale })
+    // (q − centre)ᵀ A (q − centre) = −(the conic's value at the centre): the semi-axes and turn.
+    let at_centre = a * centre.x * centre.x + b * centre.x * centre.y + c * centre.y * centre.y + d * centre.x + e * centre.y + f;
+    let eigen = Matrix2::new(a, b / 2.0, b / 2.0, c).symmetric_eigen();
+    let semi_axes = eigen.eigenvalues.map(|l| (-at_centre / l).sqrt());
+    let turn = eigen.eigenvectors[(1, 0)].atan2(eigen.eigenvectors[(0, 0)]);
+    let start = Parameters::new(origin.x + centre.x * scale, origin.y + centre.y * scale, semi_axes.x * scale, semi_axes.y * scale, turn);
+    if !start.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let e = refined(start, points, scale).unwrap_or(start);
+    Some(Ellipse { centre: Vector2::new(e[0], e[1]), semi_axes: Vector2::new(e[2], e[3]), turn: e[4] })
 }
 
 /// A unit vector `v` with `m v` = 0 for a rank-2 matrix: the longest cross product of two rows.
@@ -79,6 +157,8 @@ fn null_vector(m: &Matrix3<f64>) -> Option<Vector3<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
 
     /// Points of the ellipse with semi-axes `a` ≥ `b` about `centre`, its major axis at `turn`
     /// (radians), over the angles `from` to `to` (radians, in its own frame).
@@ -122,6 +202,32 @@ mod tests {
         }
         let e = fit_ellipse(&points).unwrap();
         assert!((e.centre - centre).norm() < 0.004, "{:?}", e.centre - centre);
+    }
+
+    /// The algebraic fit alone put the centre of a noisy seen part of an oval a median 4.3 mm
+    /// toward the camera.
+    #[test]
+    fn regression_the_centre_of_a_noisy_seen_oval_is_not_pulled_toward_the_camera() {
+        let centre = Vector2::new(0.02, -0.01);
+        let mut errors: Vec<f64> = (0..20u64)
+            .map(|seed| {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                let turn = rng.random_range(0.0..std::f64::consts::PI);
+                // 300 points of a 150° arc facing a camera on −x, 0.5 mm of noise across it.
+                let points: Vec<_> = (0..300)
+                    .map(|_| {
+                        let t = std::f64::consts::PI + rng.random_range(-75f64..75.0).to_radians();
+                        let p = arc(centre, (0.0475, 0.029), turn, (t, t))[0];
+                        // The sum of four uniform draws, σ = 0.5 mm.
+                        let noise: f64 = (0..4).map(|_| rng.random_range(-0.000435..0.000435)).sum();
+                        p + (p - centre).normalize() * noise
+                    })
+                    .collect();
+                (fit_ellipse(&points).unwrap().centre - centre).norm()
+            })
+            .collect();
+        errors.sort_by(f64::total_cmp);
+        assert!(errors[10] < 0.002, "the centre a median {:.2} mm off", errors[10] * 1e3);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 mod bundled;
+mod circle_fit;
 mod class_prior;
 mod cloud_cleaning;
 mod completion;
