@@ -11,8 +11,8 @@
 //! ellipse), and the seen points are turned half a turn about it ([`HALF_TURN_COPIES`]), which
 //! completes any such cross-section exactly; an ellipse fitted to an arc of a circle is that
 //! circle. A mug is round, and its handle makes it asymmetric: its axis is the median centre of
-//! geometric circles ([`crate::circle_fit`]) fitted to the slices the same way, the seen points of its body are revolved about
-//! it in [`REVOLVED_COPIES`] steps, and what stands out of the body (the handle: points further
+//! geometric circles ([`crate::circle_fit`]) fitted to the slices the same way, the seen points
+//! of its body are revolved about it in [`REVOLVED_COPIES`] steps, and what stands out of the body (the handle: points further
 //! from the axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it
 //! was seen.
 //!
