@@ -12,9 +12,9 @@
 //! completes any such cross-section exactly; an ellipse fitted to an arc of a circle is that
 //! circle. A mug is round, and its handle makes it asymmetric: its axis is the median centre of
 //! geometric circles ([`crate::circle_fit`]) fitted to the slices the same way, the seen points
-//! of its body are revolved about it in [`REVOLVED_COPIES`] steps, and what stands out of the body (the handle: points further
-//! from the axis than their slice's body radius by 15 %, at least 4 mm) is kept once, where it
-//! was seen.
+//! of its body are revolved about it in [`REVOLVED_COPIES`] steps, and what stands out of the
+//! body (the handle: points further from the axis than their slice's body radius by 15 %, at
+//! least 4 mm) is kept once, where it was seen.
 //!
 //! A tool lying on the table, seen from one side, has its far side hidden; the knife, pen,
 //! screwdriver and spoon, and the pan, are mirror-symmetric about the vertical plane along their
