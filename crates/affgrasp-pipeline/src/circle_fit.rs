@@ -5,6 +5,7 @@
 //! the camera, as the algebraic ellipse is ([`crate::ellipse_fit`]), though less: 1.1 mm (the
 //! median over 20 draws) on a 120° arc of a 33 mm circle with 1 mm of noise, 0.3 mm geometric.
 
+use crate::levenberg_marquardt::descend;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 /// Levenberg–Marquardt steps of the descent.
@@ -18,9 +19,7 @@ pub(crate) fn fit_circle(q: &[Vector2<f64>]) -> Option<(Vector2<f64>, f64)> {
     let start = kasa_centre(q)?;
     let radius = |c: &Vector2<f64>| q.iter().map(|p| (p - c).norm()).sum::<f64>() / q.len() as f64;
     let cost = |c: &Vector3<f64>| q.iter().map(|p| ((p - c.xy()).norm() - c.z).powi(2)).sum::<f64>();
-    let mut c = Vector3::new(start.x, start.y, radius(&start));
-    let (mut current, mut damping) = (cost(&c), 1e-3);
-    for _ in 0..ITERATIONS {
+    let normal_equations = |c: &Vector3<f64>| {
         let (mut normal, mut gradient) = (Matrix3::zeros(), Vector3::zeros());
         for p in q {
             let d = p - c.xy();
@@ -29,22 +28,9 @@ pub(crate) fn fit_circle(q: &[Vector2<f64>]) -> Option<(Vector2<f64>, f64)> {
             normal += row * row.transpose();
             gradient += row * (rho - c.z);
         }
-        let mut improved = false;
-        while damping < 1e10 {
-            let damped = normal + Matrix3::from_diagonal(&normal.diagonal()) * damping;
-            let Some(step) = damped.cholesky().map(|ch| ch.solve(&-gradient)) else { break };
-            let next = c + step;
-            let next_cost = cost(&next);
-            if next_cost < current {
-                (c, current, damping, improved) = (next, next_cost, damping / 3.0, true);
-                break;
-            }
-            damping *= 4.0;
-        }
-        if !improved {
-            break;
-        }
-    }
+        (normal, gradient)
+    };
+    let c = descend(Vector3::new(start.x, start.y, radius(&start)), ITERATIONS, cost, normal_equations);
     (c.iter().all(|v| v.is_finite()) && c.z > 0.0).then(|| (c.xy(), c.z))
 }
 

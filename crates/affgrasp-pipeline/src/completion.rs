@@ -232,16 +232,7 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
         return None;
     }
     let slice_of = |p: &Point| ((Vector2::new(p.x, p.y) - mean).dot(&long) / SLICE_M).floor() as i64;
-    let widths: std::collections::BTreeMap<i64, f64> = slices
-        .iter()
-        .filter(|(_, s)| s.len() >= RIDGE_MIN_POINTS)
-        .map(|(&k, s)| {
-            let (lo, hi) = s.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(a, _)| (lo.min(a), hi.max(a)));
-            (k, hi - lo)
-        })
-        .collect();
-    let handle_width = median(&mut widths.values().copied().collect::<Vec<_>>());
-    let mirror_it = |p: &Point| !keep_head || widths.get(&slice_of(p)).is_none_or(|&w| w <= HEAD_WIDTH_RATIO * handle_width);
+    let head = if keep_head { head_slices(&slices) } else { std::collections::BTreeSet::new() };
     let on_plane = mean + across * median(&mut ridges);
     let normal = Vector::new(across.x, across.y, 0.0);
     let origin = Vector::new(on_plane.x, on_plane.y, 0.0);
@@ -252,7 +243,7 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
         completion: Completion::Mirrored { point_xy_m: [on_plane.x, on_plane.y], normal_xy: [across.x, across.y] },
     };
     for (i, (p, n)) in points.iter().zip(normals).enumerate() {
-        if !mirror_it(p) {
+        if head.contains(&slice_of(p)) {
             continue;
         }
         out.points.push(Point::from(p.coords - normal * (2.0 * (p.coords - origin).dot(&normal))));
@@ -260,6 +251,25 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
         out.source.push(i);
     }
     Some(out)
+}
+
+/// The slices across the long axis (keyed as in [`mirrored`]; (across, z) of their points) of a
+/// hammer's head: those of at least [`RIDGE_MIN_POINTS`] points, more than [`HEAD_WIDTH_RATIO`]
+/// times as wide across as the median of them (the handle's).
+fn head_slices(slices: &std::collections::BTreeMap<i64, Vec<(f64, f64)>>) -> std::collections::BTreeSet<i64> {
+    let widths: Vec<(i64, f64)> = slices
+        .iter()
+        .filter(|(_, s)| s.len() >= RIDGE_MIN_POINTS)
+        .map(|(&k, s)| {
+            let (lo, hi) = s.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(a, _)| (lo.min(a), hi.max(a)));
+            (k, hi - lo)
+        })
+        .collect();
+    if widths.is_empty() {
+        return std::collections::BTreeSet::new();
+    }
+    let handle = median(&mut widths.iter().map(|&(_, w)| w).collect::<Vec<_>>());
+    widths.into_iter().filter(|&(_, w)| w > HEAD_WIDTH_RATIO * handle).map(|(k, _)| k).collect()
 }
 
 /// Whether `axis` is one the seen points can have come from: inside their xy bounding box grown

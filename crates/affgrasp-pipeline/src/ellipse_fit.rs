@@ -12,6 +12,7 @@
 //! medians to 0.8 and 1.5 mm, the way geometric fits do (Zhang, *Parameter estimation
 //! techniques: a tutorial with application to conic fitting*, 1997).
 
+use crate::levenberg_marquardt::descend;
 use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
 
 /// An ellipse fitted by [`fit_ellipse`].
@@ -62,37 +63,23 @@ const MAX_SEMI_AXIS_SPREADS: f64 = 10.0;
 /// central differences); `None` when the descent leaves the ellipses of the points' size.
 fn refined(start: Parameters, points: &[Vector2<f64>], spread: f64) -> Option<Parameters> {
     let cost = |e: &Parameters| points.iter().map(|p| sampson(e, p).powi(2)).sum::<f64>();
-    let (mut e, mut current, mut damping) = (start, cost(&start), 1e-3);
-    for _ in 0..REFINE_ITERATIONS {
+    let normal_equations = |e: &Parameters| {
         let (mut normal, mut gradient) = (SMatrix::<f64, 5, 5>::zeros(), Parameters::zeros());
         for p in points {
             let mut row = Parameters::zeros();
             for k in 0..5 {
                 let h = 1e-6 * spread.max(e[k].abs());
-                let (mut up, mut down) = (e, e);
+                let (mut up, mut down) = (*e, *e);
                 up[k] += h;
                 down[k] -= h;
                 row[k] = (sampson(&up, p) - sampson(&down, p)) / (2.0 * h);
             }
             normal += row * row.transpose();
-            gradient += row * sampson(&e, p);
+            gradient += row * sampson(e, p);
         }
-        let mut improved = false;
-        while damping < 1e10 {
-            let damped = normal + SMatrix::<f64, 5, 5>::from_diagonal(&normal.diagonal()) * damping;
-            let Some(step) = damped.cholesky().map(|c| c.solve(&-gradient)) else { break };
-            let next = e + step;
-            let next_cost = cost(&next);
-            if next_cost < current {
-                (e, current, damping, improved) = (next, next_cost, damping / 3.0, true);
-                break;
-            }
-            damping *= 4.0;
-        }
-        if !improved {
-            break;
-        }
-    }
+        (normal, gradient)
+    };
+    let e = descend(start, REFINE_ITERATIONS, cost, normal_equations);
     let sane = e.iter().all(|v| v.is_finite()) && (e[2].abs().max(e[3].abs()) <= MAX_SEMI_AXIS_SPREADS * spread);
     sane.then(|| Parameters::new(e[0], e[1], e[2].abs(), e[3].abs(), e[4]))
 }

@@ -8,6 +8,7 @@ mod completion;
 mod config;
 mod ellipse_fit;
 mod error;
+mod levenberg_marquardt;
 mod log;
 mod log_arm;
 mod log_scene;
