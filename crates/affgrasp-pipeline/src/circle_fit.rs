@@ -3,7 +3,8 @@
 //! analysis*, IEEE TIM 1976) starts a Levenberg–Marquardt descent on those distances: on the
 //! arc of a round body a camera sees, the algebraic circle is pulled small and its centre toward
 //! the camera, as the algebraic ellipse is ([`crate::ellipse_fit`]), though less: 1.1 mm (the
-//! median over 20 draws) on a 120° arc of a 33 mm circle with 1 mm of noise, 0.3 mm geometric.
+//! median over 20 draws) on a 120° arc of a circle of 33 mm radius with 1 mm of noise, 0.3 mm
+//! geometric.
 
 use crate::levenberg_marquardt::descend;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};

@@ -5,12 +5,13 @@
 //! an arc it still closes the ellipse, so the seen front of an oval bottle gives its centre.
 //!
 //! The algebraic fit is pulled toward small ellipses, and on the arc a camera sees that pull
-//! moves the centre toward the camera: with 0.5 mm of noise on 300 points of a 33 mm circle,
-//! the centre came out a median 3.4 mm off on a 150° arc and 11 mm on a 120° one (a numpy
-//! simulation, 50 draws). So the algebraic ellipse only starts a Levenberg–Marquardt descent on
-//! the points' Sampson distances (their first-order geometric distances), which brings those
-//! medians to 0.8 and 1.5 mm, the way geometric fits do (Zhang, *Parameter estimation
-//! techniques: a tutorial with application to conic fitting*, 1997).
+//! moves the centre toward the camera: with 0.5 mm of noise on 300 points of a circle of 33 mm
+//! radius, the centre came out a median 3.4 mm off on a 150° arc and 11 mm on a 120° one (a
+//! numpy simulation, 50 draws: `docs/sensor/section_fit_bias.py`). So the algebraic ellipse only
+//! starts a Levenberg–Marquardt descent on the points' Sampson distances (their first-order
+//! geometric distances), which brings those medians to 0.8 and 1.5 mm, the way geometric fits do
+//! (Zhang, *Parameter estimation techniques: a tutorial with application to conic fitting*,
+//! 1997).
 
 use crate::levenberg_marquardt::descend;
 use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
