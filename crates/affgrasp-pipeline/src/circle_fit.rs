@@ -18,7 +18,6 @@ pub(crate) fn fit_circle(q: &[Vector2<f64>]) -> Option<(Vector2<f64>, f64)> {
         return None;
     }
     let start = kasa_centre(q)?;
-    let radius = |c: &Vector2<f64>| q.iter().map(|p| (p - c).norm()).sum::<f64>() / q.len() as f64;
     let cost = |c: &Vector3<f64>| q.iter().map(|p| ((p - c.xy()).norm() - c.z).powi(2)).sum::<f64>();
     let normal_equations = |c: &Vector3<f64>| {
         let (mut normal, mut gradient) = (Matrix3::zeros(), Vector3::zeros());
@@ -31,7 +30,8 @@ pub(crate) fn fit_circle(q: &[Vector2<f64>]) -> Option<(Vector2<f64>, f64)> {
         }
         (normal, gradient)
     };
-    let c = descend(Vector3::new(start.x, start.y, radius(&start)), ITERATIONS, cost, normal_equations);
+    let mean_radius = q.iter().map(|p| (p - start).norm()).sum::<f64>() / q.len() as f64;
+    let c = descend(Vector3::new(start.x, start.y, mean_radius), ITERATIONS, cost, normal_equations);
     (c.iter().all(|v| v.is_finite()) && c.z > 0.0).then(|| (c.xy(), c.z))
 }
 

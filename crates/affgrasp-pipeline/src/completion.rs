@@ -177,7 +177,7 @@ impl SectionFit for Ellipse {
         fit_ellipse(points)
     }
     fn centre(&self) -> Vector2<f64> {
-        self.centre
+        Ellipse::centre(self)
     }
     fn off(&self, q: &Vector2<f64>, _: f64) -> f64 {
         self.distance(q)
@@ -215,10 +215,11 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
     let angle = 0.5 * (2.0 * sxy).atan2(sxx - syy);
     let long = Vector2::new(angle.cos(), angle.sin());
     let across = Vector2::new(-long.y, long.x);
+    // Each point's slice across the long axis, and the slices' (across, z).
+    let keys: Vec<i64> = points.iter().map(|p| ((Vector2::new(p.x, p.y) - mean).dot(&long) / SLICE_M).floor() as i64).collect();
     let mut slices: std::collections::BTreeMap<i64, Vec<(f64, f64)>> = std::collections::BTreeMap::new();
-    for p in points {
-        let q = Vector2::new(p.x, p.y) - mean;
-        slices.entry((q.dot(&long) / SLICE_M).floor() as i64).or_default().push((q.dot(&across), p.z));
+    for (p, &key) in points.iter().zip(&keys) {
+        slices.entry(key).or_default().push(((Vector2::new(p.x, p.y) - mean).dot(&across), p.z));
     }
     let mut ridges: Vec<f64> = slices
         .values()
@@ -231,7 +232,6 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
     if ridges.is_empty() {
         return None;
     }
-    let slice_of = |p: &Point| ((Vector2::new(p.x, p.y) - mean).dot(&long) / SLICE_M).floor() as i64;
     let head = if keep_head { head_slices(&slices) } else { std::collections::BTreeSet::new() };
     let on_plane = mean + across * median(&mut ridges);
     let normal = Vector::new(across.x, across.y, 0.0);
@@ -243,7 +243,7 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
         completion: Completion::Mirrored { point_xy_m: [on_plane.x, on_plane.y], normal_xy: [across.x, across.y] },
     };
     for (i, (p, n)) in points.iter().zip(normals).enumerate() {
-        if head.contains(&slice_of(p)) {
+        if head.contains(&keys[i]) {
             continue;
         }
         out.points.push(Point::from(p.coords - normal * (2.0 * (p.coords - origin).dot(&normal))));

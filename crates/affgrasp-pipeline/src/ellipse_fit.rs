@@ -16,26 +16,20 @@
 use crate::levenberg_marquardt::descend;
 use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
 
-/// An ellipse fitted by [`fit_ellipse`].
+/// An ellipse fitted by [`fit_ellipse`]: its [`Parameters`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Ellipse {
-    /// Its centre.
-    pub centre: Vector2<f64>,
-    /// Its semi-axes, along its own x and y.
-    semi_axes: Vector2<f64>,
-    /// The turn of its own x from the points' x (radians).
-    turn: f64,
-}
+pub(crate) struct Ellipse(Parameters);
 
 impl Ellipse {
+    /// Its centre.
+    pub fn centre(&self) -> Vector2<f64> {
+        Vector2::new(self.0[0], self.0[1])
+    }
+
     /// The point's distance from the ellipse to first order (the Sampson distance: the conic's
     /// value over its gradient's length).
     pub fn distance(&self, p: &Vector2<f64>) -> f64 {
-        sampson(&self.parameters(), p).abs()
-    }
-
-    fn parameters(&self) -> Parameters {
-        Parameters::new(self.centre.x, self.centre.y, self.semi_axes.x, self.semi_axes.y, self.turn)
+        sampson(&self.0, p).abs()
     }
 }
 
@@ -130,7 +124,7 @@ pub(crate) fn fit_ellipse(points: &[Vector2<f64>]) -> Option<Ellipse> {
         return None;
     }
     let e = refined(start, points, scale).unwrap_or(start);
-    Some(Ellipse { centre: Vector2::new(e[0], e[1]), semi_axes: Vector2::new(e[2], e[3]), turn: e[4] })
+    Some(Ellipse(e))
 }
 
 /// A unit vector `v` with `m v` = 0 for a rank-2 matrix: the longest cross product of two rows.
@@ -166,7 +160,7 @@ mod tests {
         let centre = Vector2::new(0.01, -0.02);
         // The mustard bottle's cross-section, 95 by 58 mm, turned 40°: the half a camera sees.
         let e = fit_ellipse(&arc(centre, (0.0475, 0.029), 0.7, (-1.2, 1.9))).unwrap();
-        assert!((e.centre - centre).norm() < 1e-9, "{:?}", e.centre);
+        assert!((e.centre() - centre).norm() < 1e-9, "{:?}", e.centre());
         assert!(arc(centre, (0.0475, 0.029), 0.7, (2.0, 4.0)).iter().all(|p| e.distance(p) < 1e-9), "the hidden half is on it");
         // 1 cm beyond the end of the major axis.
         let off = centre + Vector2::new(0.7f64.cos(), 0.7f64.sin()) * 0.0575;
@@ -176,7 +170,7 @@ mod tests {
     #[test]
     fn an_arc_of_a_circle_fits_that_circle() {
         let e = fit_ellipse(&arc(Vector2::new(0.3, 0.1), (0.033, 0.033), 0.0, (0.5, 3.5))).unwrap();
-        assert!((e.centre - Vector2::new(0.3, 0.1)).norm() < 1e-9, "{e:?}");
+        assert!((e.centre() - Vector2::new(0.3, 0.1)).norm() < 1e-9, "{e:?}");
         assert!(arc(Vector2::new(0.3, 0.1), (0.033, 0.033), 0.0, (3.6, 6.7)).iter().all(|p| e.distance(p) < 1e-9));
     }
 
@@ -189,7 +183,7 @@ mod tests {
             *p += (*p - centre).normalize() * 0.001 * (k as f64 * 2.4).sin();
         }
         let e = fit_ellipse(&points).unwrap();
-        assert!((e.centre - centre).norm() < 0.004, "{:?}", e.centre - centre);
+        assert!((e.centre() - centre).norm() < 0.004, "{:?}", e.centre() - centre);
     }
 
     /// The algebraic fit alone put the centre of a noisy seen part of an oval a median 4.3 mm
@@ -211,7 +205,7 @@ mod tests {
                         p + (p - centre).normalize() * noise
                     })
                     .collect();
-                (fit_ellipse(&points).unwrap().centre - centre).norm()
+                (fit_ellipse(&points).unwrap().centre() - centre).norm()
             })
             .collect();
         errors.sort_by(f64::total_cmp);
