@@ -109,7 +109,9 @@ pub struct PipelineConfig {
     /// returns none when none holds. Each candidate turned down also counts against the
     /// planner's [`PlannerParams::max_acceptance_attempts`].
     pub physics_candidates: usize,
-    /// For a part the fingers must avoid (ψ = −1): when A_t at ε covers so much of the object
+    /// For a part the fingers must avoid (ψ = −1), A_t starts at ε_t or 0.5, whichever is lower
+    /// (a point more likely on the part than off it is avoided; see the crate's README). When
+    /// A_t there covers so much of the object
     /// that less than this fraction of the planner's points is left to hold, the threshold for
     /// A_t is raised in steps of 0.1 until it is not (or reaches 0.95). ε_t is chosen for
     /// detection quality over all voxels; a low ε that marks a whole pan as "support" would leave

@@ -9,11 +9,21 @@
 //! the part to avoid and the part to hold are both there (see
 //! [`PipelineConfig::min_allowed_fraction`](crate::PipelineConfig::min_allowed_fraction) and
 //! [`PipelineConfig::min_avoided_fraction`](crate::PipelineConfig::min_avoided_fraction)).
+//!
+//! **Even odds.** The move starts from ε or [`EVEN_ODDS`], whichever is lower. ε is chosen for
+//! F1, which weighs a missed affording voxel and a false one alike; the constraint does not: a
+//! finger on a blade breaks the task, a finger kept off some of the handle only narrows the
+//! choice. A point whose score says it lies more likely on the part to avoid than off it is
+//! avoided, whatever ε the detection chose.
 
 /// Bounds of the search: ε never leaves `[LOWEST, HIGHEST]` (a point "affords" when its score is
 /// above ε, so 0 would mark every point with any score at all).
 const LOWEST: f32 = 0.1;
 const HIGHEST: f32 = 0.95;
+
+/// The score above which a point lies more likely on the part to avoid than off it (the scores
+/// are probabilities: the class-corrected window votes, see `affgrasp_detect::ClassPrior`).
+const EVEN_ODDS: f32 = 0.5;
 
 /// The fractions of the planner's points that must stay on each side of ε.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,14 +37,15 @@ pub(crate) struct AvoidFractions {
 /// ε for a ψ = −1 pair, from the task scores of the planner's points: raised while fewer than
 /// `fractions.allowed` of them are left to hold (up to 0.95), otherwise lowered while fewer than
 /// `fractions.avoided` afford the task (down to 0.1, and never so far that the hand would lose
-/// what it needs to hold). Starts from `epsilon` and returns it when both hold already.
+/// what it needs to hold). Starts from the lower of `epsilon` and [`EVEN_ODDS`], and returns that
+/// when both hold already.
 pub(crate) fn avoid_threshold(scores: &[f32], epsilon: f32, fractions: AvoidFractions) -> f32 {
     let needed = |fraction: f64| (fraction * scores.len() as f64).ceil() as usize;
     let allowed_at = |eps: f32| scores.iter().filter(|&&s| s <= eps).count();
     let (need_allowed, need_avoided) = (needed(fractions.allowed), needed(fractions.avoided));
     let step = |eps: f32, by: f32| ((eps * 10.0).round() + by) / 10.0;
 
-    let mut eps = epsilon;
+    let mut eps = epsilon.min(EVEN_ODDS);
     if allowed_at(eps) < need_allowed {
         while allowed_at(eps) < need_allowed && eps < HIGHEST {
             eps = step(eps, 1.0).min(HIGHEST);
@@ -64,7 +75,20 @@ mod tests {
 
     #[test]
     fn a_detection_with_both_parts_keeps_the_chosen_epsilon() {
-        assert_eq!(avoid_threshold(&scores(100, 40, 0.9, 0.1), 0.6, FRACTIONS), 0.6);
+        assert_eq!(avoid_threshold(&scores(100, 40, 0.9, 0.1), 0.4, FRACTIONS), 0.4);
+    }
+
+    /// The scanned knife of `../shared/meshes`: the AFF-CNN's cut score falls from the blade's
+    /// tip (0.85) to where the blade meets the handle (0.5–0.7), below ε_cut = 0.7 chosen for
+    /// F1 on generated objects. The blade's tip alone was enough avoided part, so ε stayed, and
+    /// the hand held the blade at its base in 3 of 8 runs of `bench-grasp`.
+    #[test]
+    fn regression_a_blade_base_scoring_between_even_odds_and_epsilon_is_avoided() {
+        // 30 tip points at 0.85, 30 base points at 0.6, 40 handle points at 0.1.
+        let s: Vec<f32> = (0..100).map(|i| [0.85, 0.6, 0.1][(i >= 30) as usize + (i >= 60) as usize]).collect();
+        let eps = avoid_threshold(&s, 0.7, FRACTIONS);
+        assert_eq!(eps, EVEN_ODDS);
+        assert_eq!(s.iter().filter(|&&x| x > eps).count(), 60, "the base is avoided with the tip");
     }
 
     #[test]
