@@ -190,6 +190,7 @@ impl GraspRun {
                 (PlanOutcome::AllCandidatesRejected { .. }, Some(MotionOutcome::Failed(f))) => {
                     format!("all candidates rejected; the last: {f}")
                 }
+                (PlanOutcome::AllCandidatesRejected { rejections }, _) => format!("{} ({rejections})", p.outcome.reason()),
                 (outcome, _) => match outcome.arm_miss() {
                     Some(miss) => format!("{}; the nearest: {miss}", outcome.reason()),
                     None => outcome.reason().to_string(),

@@ -21,6 +21,7 @@ use crate::search::Candidate;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_robot::ObjectCollider;
 use serde::Serialize;
+use std::fmt;
 
 /// Why a candidate was rejected.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -91,6 +92,30 @@ impl RejectionCounts {
     }
 }
 
+/// The non-zero counts, largest first (ties in declaration order), e.g. `pad too deep in the
+/// object: 5, palm or proximal link in the object: 2`; `none` when nothing was rejected.
+impl fmt::Display for RejectionCounts {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut counts = [
+            (self.residual, "fingertip IK residual over the limit"),
+            (self.approach_angle, "approach outside D"),
+            (self.joint_limits, "hand joint past its limits"),
+            (self.hand_object_collision, "palm or proximal link in the object"),
+            (self.pad_penetration, "pad too deep in the object"),
+            (self.low_quality, "ε too low"),
+            (self.arm_unreachable, "out of the arm's collision-free reach"),
+            (self.not_accepted, "turned down by the motion or physics check"),
+        ];
+        counts.sort_by(|a, b| b.0.cmp(&a.0));
+        let listed: Vec<String> = counts.iter().filter(|(n, _)| *n > 0).map(|(n, what)| format!("{what}: {n}")).collect();
+        if listed.is_empty() {
+            f.write_str("none")
+        } else {
+            f.write_str(&listed.join(", "))
+        }
+    }
+}
+
 /// The clearances of an accepted hand pose (metres, negative = penetration).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Clearances {
@@ -158,4 +183,23 @@ pub(crate) fn validate(
     }
     let table = hand.table_distance(&poses, problem.table_z, &[])?.map_or(f64::INFINITY, |p| p.distance);
     Ok(Ok(Clearances { approach_angle_deg, object, pads, table, drive_load: candidate.drive_load }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejection_counts_read_largest_first_and_skip_the_zeros() {
+        let mut counts = RejectionCounts::default();
+        assert_eq!(counts.to_string(), "none");
+        for r in [Rejection::HandObjectCollision, Rejection::PadPenetration, Rejection::PadPenetration, Rejection::Residual] {
+            counts.count(r);
+        }
+        assert_eq!(
+            counts.to_string(),
+            "pad too deep in the object: 2, fingertip IK residual over the limit: 1, palm or proximal link in the object: 1"
+        );
+        assert_eq!(counts.total(), 4);
+    }
 }
