@@ -106,7 +106,7 @@ impl fmt::Display for RejectionCounts {
             (self.arm_unreachable, "out of the arm's collision-free reach"),
             (self.not_accepted, "turned down by the motion or physics check"),
         ];
-        counts.sort_by(|a, b| b.0.cmp(&a.0));
+        counts.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
         let listed: Vec<String> = counts.iter().filter(|(n, _)| *n > 0).map(|(n, what)| format!("{what}: {n}")).collect();
         if listed.is_empty() {
             f.write_str("none")
