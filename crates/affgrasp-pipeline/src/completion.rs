@@ -216,10 +216,13 @@ fn mirrored(points: &[Point], normals: &[Vector], keep_head: bool) -> Option<Com
     let long = Vector2::new(angle.cos(), angle.sin());
     let across = Vector2::new(-long.y, long.x);
     // Each point's slice across the long axis, and the slices' (across, z).
-    let keys: Vec<i64> = points.iter().map(|p| ((Vector2::new(p.x, p.y) - mean).dot(&long) / SLICE_M).floor() as i64).collect();
+    let mut keys = Vec::with_capacity(points.len());
     let mut slices: std::collections::BTreeMap<i64, Vec<(f64, f64)>> = std::collections::BTreeMap::new();
-    for (p, &key) in points.iter().zip(&keys) {
-        slices.entry(key).or_default().push(((Vector2::new(p.x, p.y) - mean).dot(&across), p.z));
+    for p in points {
+        let q = Vector2::new(p.x, p.y) - mean;
+        let key = (q.dot(&long) / SLICE_M).floor() as i64;
+        keys.push(key);
+        slices.entry(key).or_default().push((q.dot(&across), p.z));
     }
     let mut ridges: Vec<f64> = slices
         .values()

@@ -81,22 +81,12 @@ impl RejectionCounts {
 
     /// Candidates rejected in all.
     pub fn total(&self) -> usize {
-        self.residual
-            + self.approach_angle
-            + self.joint_limits
-            + self.hand_object_collision
-            + self.pad_penetration
-            + self.low_quality
-            + self.arm_unreachable
-            + self.not_accepted
+        self.labelled().iter().map(|(n, _)| n).sum()
     }
-}
 
-/// The non-zero counts, largest first (ties in declaration order), e.g. `pad too deep in the
-/// object: 5, palm or proximal link in the object: 2`; `none` when nothing was rejected.
-impl fmt::Display for RejectionCounts {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut counts = [
+    /// Every count with what it counts, in declaration order.
+    fn labelled(&self) -> [(usize, &'static str); 8] {
+        [
             (self.residual, "fingertip IK residual over the limit"),
             (self.approach_angle, "approach outside D"),
             (self.joint_limits, "hand joint past its limits"),
@@ -105,7 +95,15 @@ impl fmt::Display for RejectionCounts {
             (self.low_quality, "ε too low"),
             (self.arm_unreachable, "out of the arm's collision-free reach"),
             (self.not_accepted, "turned down by the motion or physics check"),
-        ];
+        ]
+    }
+}
+
+/// The non-zero counts, largest first (ties in declaration order), e.g. `pad too deep in the
+/// object: 5, palm or proximal link in the object: 2`; `none` when nothing was rejected.
+impl fmt::Display for RejectionCounts {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut counts = self.labelled();
         counts.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
         let listed: Vec<String> = counts.iter().filter(|(n, _)| *n > 0).map(|(n, what)| format!("{what}: {n}")).collect();
         if listed.is_empty() {
