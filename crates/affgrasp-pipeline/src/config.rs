@@ -102,7 +102,9 @@ pub struct PipelineConfig {
     /// Edge of the voxel shell that stands in for the surface when only points are known
     /// (metres; see [`crate::voxel_shell`]).
     pub shell_voxel: f64,
-    /// The physics check of [`crate::Pipeline::grasp`].
+    /// The physics check of [`crate::Pipeline::grasp`]. The default stops each simulation at its
+    /// first failed phase ([`SettleParams::stop_at_first_failure`]): a candidate that fails is
+    /// turned down and its report is not returned, so the rest of its run would only cost time.
     pub settle: SettleParams,
     /// Simulation in the loop: [`crate::Pipeline::grasp`] simulates the candidates the arm
     /// reaches, in the planner's order, until one holds, at most this many (at least 1), and
@@ -142,7 +144,7 @@ impl Default for PipelineConfig {
             approach_tolerance_deg: ApproachConstraint::DEFAULT_TOLERANCE_DEG,
             planner: PlannerParams::default(),
             shell_voxel: 0.004,
-            settle: SettleParams::default(),
+            settle: SettleParams { stop_at_first_failure: true, ..SettleParams::default() },
             physics_candidates: 3,
             motion: MotionParams::default(),
             constrained: true,

@@ -1,8 +1,9 @@
 //! Physics check of a planned grasp (issue #7): does the grasp hold the object?
 //!
-//! [`settle`] builds a rapier world with the object as a dynamic body (a coarse VHACD convex
-//! decomposition of its mesh, mass from [`SettleParams::density`] or [`SettleParams::mass_kg`],
-//! the same as [`object_mass`] reports) and the Schunk SDH as a
+//! [`settle`] builds a rapier world with the object as a dynamic body (the hand touches convex
+//! pieces cut from its surface; a coarse VHACD convex decomposition of its mesh gives its mass,
+//! from [`SettleParams::density`] or [`SettleParams::mass_kg`], the same as [`object_mass`]
+//! reports, and rests it on the table) and the Schunk SDH as a
 //! kinematic palm at the planned pose T with motorised revolute finger joints along the URDF
 //! axes. The fingers start open, close along the planned configuration with gravity off and
 //! squeeze with bounded torque; then gravity acts along ±x, ±y, ±z in turn and the palm shakes.
@@ -17,6 +18,7 @@
 //!
 //! Friction is μ = 0.5 everywhere, the μ the quality crate scores ε with.
 
+mod contact_shape;
 mod error;
 mod hand;
 mod object;

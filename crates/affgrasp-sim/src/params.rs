@@ -114,6 +114,11 @@ pub struct SettleParams {
     pub lift_max_drift_m: f64,
     /// ... and turn at most this much relative to the palm (degrees).
     pub lift_max_rotation_deg: f64,
+    /// End the run at the first phase that fails, and end a lift, hold or shake as soon as its
+    /// drift or rotation passes the limit that fails it: the report then lists the phases up to
+    /// that one, and `success` is what the whole run would have given. `false`: every phase is
+    /// run and reported, for a diagnosis of which directions hold.
+    pub stop_at_first_failure: bool,
 }
 
 impl Default for SettleParams {
@@ -153,6 +158,7 @@ impl Default for SettleParams {
             lift_min_rise_m: 0.08,
             lift_max_drift_m: 0.02,
             lift_max_rotation_deg: 15.0,
+            stop_at_first_failure: false,
         }
     }
 }

@@ -94,8 +94,11 @@ pub struct SettleReport {
     pub finger_forces_n: [f64; 3],
     /// Object mass from the density over the decomposition's volume (kg).
     pub object_mass_kg: f64,
-    /// Number of convex parts of the object's collider.
+    /// Number of convex parts of the decomposition that gives the object its mass.
     pub convex_parts: usize,
+    /// Number of convex pieces of the surface that the hand and the table touch (the object's
+    /// collider).
+    pub contact_pieces: usize,
     /// Physics steps taken.
     pub steps: usize,
     /// [`crate::settle_on_table`]: the lift; `None` for [`crate::settle`].

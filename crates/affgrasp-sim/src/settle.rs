@@ -2,6 +2,7 @@
 //! table ([`crate::settle_on_table`]) the object first settles on it, the palm approaches, and
 //! the hand lifts the object before the holds.
 
+use crate::contact_shape::contact_shape;
 use crate::hand::{build_hand, HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
 use crate::object::decompose;
 use crate::recorder::{body_pose, observe, Frame, Recorder};
@@ -58,16 +59,19 @@ pub(crate) fn simulate(
     world.integration_parameters.dt = dt as f32;
     world.integration_parameters.num_solver_iterations = params.solver_iterations;
 
-    let object = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false));
-    let object_filter = if table.is_some() { HAND_GROUP | TABLE_GROUP } else { HAND_GROUP };
-    let object_collider = world.insert_collider(
-        ColliderBuilder::new(object_shape.shape.clone())
-            .density(object_shape.density(params) as f32)
-            .friction(params.friction as f32)
-            .restitution(0.0)
-            .collision_groups(InteractionGroups::new(OBJECT_GROUP, object_filter, InteractionTestMode::And)),
-        Some(object),
-    );
+    // The hulls give the object its mass and rest it on the table, as the planner's hold check
+    // and the table protocol were measured with; the hand touches the surface's own pieces.
+    let mass = object_shape.shape.mass_properties(object_shape.density(params) as f32);
+    let object = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false).additional_mass_properties(mass));
+    let contact = contact_shape(mesh)?;
+    let object_collider = world.insert_collider(massless_collider(contact.shape, HAND_GROUP, params), Some(object));
+    if table.is_some() {
+        world.insert_collider(massless_collider(object_shape.shape.clone(), TABLE_GROUP, params), Some(object));
+    }
+    // rapier folds the added mass in at the first step; the drift's reference needs it now.
+    if let Some(body) = world.bodies.get_mut(object) {
+        body.recompute_mass_properties_from_colliders(&world.colliders);
+    }
     if let Some(table) = table {
         insert_table(&mut world, mesh, table.table_z, params);
     }
@@ -137,6 +141,9 @@ pub(crate) fn simulate(
                 frames.push(frame(&world, &hand, object, step as f64 * dt));
                 next_frame += frame_every;
             }
+            if params.stop_at_first_failure && has_failed(phase.kind, recorder.phase_max(), params) {
+                break;
+            }
         }
         let (drift, rotation) = recorder.phase_max();
         let within = drift <= params.max_drift_m && rotation <= params.max_rotation_deg;
@@ -168,6 +175,9 @@ pub(crate) fn simulate(
             }
             PhaseKind::Hold | PhaseKind::Shake => results.push(recorder.phase_result(phase.name, within)),
         }
+        if params.stop_at_first_failure && results.last().is_some_and(|r| !r.held) {
+            break;
+        }
     }
     if step + frame_every != next_frame {
         frames.push(frame(&world, &hand, object, step as f64 * dt));
@@ -184,11 +194,31 @@ pub(crate) fn simulate(
         finger_forces_n,
         object_mass_kg,
         convex_parts: object_shape.parts,
+        contact_pieces: contact.pieces,
         steps: step,
         lift,
         palm_table_penetration_m: penetration,
         frames,
     })
+}
+
+/// A massless collider of the object (its body carries the hulls' mass) that touches only `with`.
+fn massless_collider(shape: SharedShape, with: Group, params: &SettleParams) -> ColliderBuilder {
+    ColliderBuilder::new(shape).density(0.0).friction(params.friction as f32).restitution(0.0).collision_groups(InteractionGroups::new(
+        OBJECT_GROUP,
+        with,
+        InteractionTestMode::And,
+    ))
+}
+
+/// Whether a phase of `kind` whose largest drift and rotation so far are `(drift, rotation)`
+/// has already failed, whatever follows: a lift, hold or shake fails on its largest values.
+fn has_failed(kind: PhaseKind, (drift, rotation): (f64, f64), params: &SettleParams) -> bool {
+    match kind {
+        PhaseKind::Lift => drift > params.lift_max_drift_m || rotation > params.lift_max_rotation_deg,
+        PhaseKind::Hold | PhaseKind::Shake => drift > params.max_drift_m || rotation > params.max_rotation_deg,
+        PhaseKind::TableSettle | PhaseKind::Approach | PhaseKind::Close => false,
+    }
 }
 
 /// Rejects a non-finite pose; `what` names it in the error.

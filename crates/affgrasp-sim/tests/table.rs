@@ -183,3 +183,23 @@ fn bad_table_inputs_are_typed_errors() {
         }
     }
 }
+
+#[test]
+fn stopping_at_the_first_failure_keeps_the_verdict_and_ends_at_the_failed_phase() {
+    let (palm, joints) = pinch();
+    // The miss of the test above fails at `close`; stopped there, the run reports the phases up
+    // to it exactly as the full run does, and takes fewer steps.
+    let aside = Translation3::new(0.3, 0.0, 0.0) * palm;
+    let table = table_for(&small_box(), &aside);
+    let full = run(&aside, &joints, &table).unwrap();
+    let params = SettleParams { stop_at_first_failure: true, ..SettleParams::default() };
+    let stopped = settle_on_table(&Sdh::new().unwrap(), &small_box(), &aside, &joints, &table, &params).unwrap();
+    assert!(!stopped.success && !full.success);
+    assert_eq!(names(&stopped), TABLE_PHASES[..3]);
+    assert_eq!(stopped.phases, full.phases[..3]);
+    assert!(stopped.steps < full.steps / 2, "{} of {} steps", stopped.steps, full.steps);
+    // A grasp that holds runs every phase either way.
+    let table = table_for(&small_box(), &palm);
+    let held = settle_on_table(&Sdh::new().unwrap(), &small_box(), &palm, &joints, &table, &params).unwrap();
+    assert_eq!(held, run(&palm, &joints, &table).unwrap());
+}
