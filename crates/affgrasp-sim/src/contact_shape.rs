@@ -2,17 +2,18 @@
 //!
 //! The coarse VHACD decomposition ([`crate::object`]) gives the object its mass and rests it on
 //! the table, but its few large hulls bridge the surface by millimetres (3.8 mm past the real
-//! knife's), and their faces, not the surface's, set the normals at the pads. The hand touches a
-//! collider that follows the surface instead: the mesh's triangles, split to at most [`PIECE_CELL_M`] along an edge, are
-//! binned by centroid into cubes of that side, and each cube's piece is the convex hull of its
-//! triangles' corners and of the same corners moved inward along the surface normal by
-//! [`PIECE_DEPTH_M`] (or by half the object's thickness there, where it is thinner, so that a
-//! piece never pokes out of the far side of a thin blade). The outside of every piece is the
-//! surface itself wherever the surface is convex over a cube; concave over a cube it bridges by
-//! the sagitta (1.4 mm for a 20 mm cube on a 35 mm radius: a mug's inside). The pieces are solid to their depth,
-//! so a pad pressing into a hollow scan cannot fall through its shell, and convex, so rapier's
-//! contacts with them cost a few GJK queries per pad rather than one per triangle of a
-//! 16 000-triangle scan.
+//! knife's), and their faces, not the surface's, set the normals at the pads. The hand touches
+//! a collider that follows the surface instead: the mesh's triangles, split to at most
+//! [`PIECE_CELL_M`] along an edge, are binned by centroid into cubes of that side, and each
+//! cube's piece is the convex hull of its triangles' corners and of the same corners moved
+//! inward along the vertex normal by [`PIECE_DEPTH_M`] (or by half the object's thickness
+//! there, where it is thinner, so that a piece never pokes out of the far side of a thin blade).
+//! The outside of every piece is the surface itself wherever the surface is convex over a cube;
+//! concave over a cube it bridges by the sagitta (1.4 mm for a 20 mm cube on a 35 mm radius: a
+//! mug's inside). The pieces are solid to their depth, so a pad pressing into a hollow scan
+//! cannot fall through its shell, and convex and few, so rapier makes a few contacts per link
+//! rather than one per triangle of a 16 000-triangle scan (measured in `docs/sim.md`: a plain
+//! triangle-mesh collider costs 3–9 times the time per simulation).
 
 use crate::SimError;
 use affgrasp_geometry::parry_bridge::{point_to_parry, trimesh_to_parry, vector_to_parry};
@@ -24,7 +25,7 @@ use std::collections::BTreeMap;
 
 /// Side of the cubes that group the surface into pieces, and the longest edge a triangle keeps
 /// before it is split (m). Measured in `docs/sim.md`: 10 mm holds a few more grasps, but the
-/// contacts of its twice as many pieces make the longest run 4.7 s, over the 3 s target.
+/// contacts of its twice as many pieces make the longest run 4.7 s (2.7–3.5 s at 20 mm).
 pub(crate) const PIECE_CELL_M: f64 = 0.02;
 
 /// How deep below the surface a piece reaches where the object is thick (m): several times the

@@ -96,8 +96,8 @@ pub struct SettleReport {
     pub object_mass_kg: f64,
     /// Number of convex parts of the decomposition that gives the object its mass.
     pub convex_parts: usize,
-    /// Number of convex pieces of the surface that the hand and the table touch (the object's
-    /// collider).
+    /// Number of convex pieces of the surface that the hand touches (the object's collider
+    /// against the hand; the table meets the decomposition's parts).
     pub contact_pieces: usize,
     /// Physics steps taken.
     pub steps: usize,
