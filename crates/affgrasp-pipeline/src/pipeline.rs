@@ -16,7 +16,7 @@ use affgrasp_planner::{
     plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerError, PlannerRobot,
 };
 use affgrasp_robot::{ObjectPlacement, Opening};
-use affgrasp_sim::{object_mass, settle_on_table, ObjectMass, SettleParams, SettleReport};
+use affgrasp_sim::{object_mass, ObjectMass, SettleParams, SettleReport, SimObject};
 use affgrasp_voxel::{voxelize, Voxelization};
 use nalgebra::Isometry3;
 use serde::Serialize;
@@ -531,6 +531,9 @@ fn even_subsample(len: usize, count: usize) -> Vec<usize> {
 /// The physics check inside the planner's acceptance of candidates ([`Pipeline::grasp`]).
 struct PhysicsInLoop<'a> {
     observation: &'a Observation,
+    /// The observation's physical mesh prepared for simulation, built at the first candidate
+    /// and kept for the others.
+    object: Option<SimObject>,
     settle: &'a SettleParams,
     /// At most this many grasps are simulated (each with every opening the arm reaches it with).
     budget: usize,
@@ -557,6 +560,7 @@ impl<'a> PhysicsInLoop<'a> {
     fn new(observation: &'a Observation, settle: &'a SettleParams, budget: usize) -> Self {
         PhysicsInLoop {
             observation,
+            object: None,
             settle,
             budget,
             simulated: Vec::new(),
@@ -599,7 +603,11 @@ impl<'a> PhysicsInLoop<'a> {
                 self.simulated.len() - 1
             }
         };
-        let report = settle_on_table(&robot.sdh, mesh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
+        let object = match &mut self.object {
+            Some(object) => object,
+            unbuilt => unbuilt.insert(SimObject::new(mesh, self.settle)?),
+        };
+        let report = object.settle_on_table(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
         self.seconds += clock.elapsed().as_secs_f64();
         let trial = PhysicsTrial::of(candidate, grasp, &report);
         let verdict = if trial.held {

@@ -53,16 +53,18 @@ pub(crate) fn contact_shape(mesh: &TriMesh) -> Result<ContactShape, SimError> {
         let below = face.map(|v| inward[v as usize]);
         let longest = (0..3).map(|i| (corners[(i + 1) % 3] - corners[i]).norm()).fold(0.0, f64::max);
         let splits = ((longest / PIECE_CELL_M).ceil() as usize).max(1);
-        let below_split = match below {
+        // The inward corners split alike, sub-triangle for sub-triangle (none where a corner has no inward point).
+        let mut below_split = match below {
             [Some(a), Some(b), Some(c)] => Some(subdivide([a, b, c], splits)),
             _ => None,
         };
-        let mut below_split = below_split.into_iter().flatten();
         for sub in subdivide(corners, splits) {
             let centroid = Point::from((sub[0].coords + sub[1].coords + sub[2].coords) / 3.0);
             let cell = cells.entry(centroid.coords.map(|c| (c / PIECE_CELL_M).floor() as i64).into()).or_default();
             cell.extend(sub);
-            cell.extend(below_split.next().into_iter().flatten());
+            if let Some(below_sub) = below_split.as_mut().and_then(Iterator::next) {
+                cell.extend(below_sub);
+            }
         }
     }
     let parts: Vec<(Pose, SharedShape)> = cells

@@ -31,7 +31,7 @@ mod surface_motion;
 mod table;
 
 pub use error::SimError;
-pub use object::{object_mass, ObjectMass};
+pub use object::{object_mass, ObjectMass, SimObject};
 pub use params::SettleParams;
 pub use report::{LiftResult, LinkPose, PhaseResult, SettleReport, SimFrame};
 pub use settle::settle;

@@ -1,8 +1,10 @@
-//! The object's collision shape: a coarse VHACD convex decomposition of its mesh.
+//! The simulated object ([`SimObject`]): a coarse VHACD convex decomposition of its mesh for its
+//! mass and the table, and the contact pieces of its surface for the hand.
 
+use crate::contact_shape::{contact_shape, ContactShape};
 use crate::{SettleParams, SimError};
 use affgrasp_geometry::parry_bridge::point_to_parry;
-use affgrasp_geometry::TriMesh;
+use affgrasp_geometry::{Point, TriMesh};
 use nalgebra::Point3;
 use parry3d::shape::SharedShape;
 use parry3d::transformation::vhacd::VHACDParameters;
@@ -39,6 +41,61 @@ impl ObjectShape {
             volume_m3: self.volume,
             density_kg_m3: density,
         }
+    }
+}
+
+/// An object prepared for the physics check: both of its collision shapes, built once and
+/// simulated under any number of grasps ([`Self::settle`], [`Self::settle_on_table`]).
+///
+/// The shapes cost 60–130 ms on a 16 000-triangle scan (the decomposition 40–90 ms, the
+/// contact pieces 20–35 ms); a pipeline that simulates several candidates of one object builds
+/// them once. The decomposition follows the [`SettleParams`] it was prepared with; simulating
+/// with another `decomposition_resolution` or `max_convex_parts` is an error, while the density,
+/// the mass override and every other parameter may differ between simulations.
+pub struct SimObject {
+    pub(crate) shape: ObjectShape,
+    pub(crate) contact: ContactShape,
+    /// The mesh's bounding box (object frame): where the table goes.
+    pub(crate) aabb: (Point, Point),
+    /// `(decomposition_resolution, max_convex_parts)` of the decomposition.
+    decomposition: (u32, u32),
+}
+
+impl SimObject {
+    /// Decomposes `mesh` (VHACD at `params`' resolution and part limit) and cuts its surface
+    /// into contact pieces. Errors: invalid `params`, a mesh without volume
+    /// ([`SimError::DegenerateMesh`]), or a decomposition that yields nothing usable.
+    pub fn new(mesh: &TriMesh, params: &SettleParams) -> Result<Self, SimError> {
+        params.validate()?;
+        Ok(SimObject {
+            shape: decompose(mesh, params)?,
+            contact: contact_shape(mesh)?,
+            aabb: mesh.aabb(),
+            decomposition: (params.decomposition_resolution, params.max_convex_parts),
+        })
+    }
+
+    /// The object's mass, centre of mass and inertia under `params`' density or mass override.
+    pub fn mass(&self, params: &SettleParams) -> ObjectMass {
+        self.shape.mass(params)
+    }
+
+    /// Rejects `params` whose decomposition settings differ from those the object was built with.
+    pub(crate) fn check_params(&self, params: &SettleParams) -> Result<(), SimError> {
+        let (resolution, parts) = self.decomposition;
+        let mismatch = |name, built: u32, given: u32| SimError::InvalidParam {
+            name,
+            reason: format!(
+                "the object was decomposed with {built}, the simulation asks for {given}; prepare the object with these parameters"
+            ),
+        };
+        if params.decomposition_resolution != resolution {
+            return Err(mismatch("decomposition_resolution", resolution, params.decomposition_resolution));
+        }
+        if params.max_convex_parts != parts {
+            return Err(mismatch("max_convex_parts", parts, params.max_convex_parts));
+        }
+        Ok(())
     }
 }
 

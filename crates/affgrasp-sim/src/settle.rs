@@ -2,9 +2,8 @@
 //! table ([`crate::settle_on_table`]) the object first settles on it, the palm approaches, and
 //! the hand lifts the object before the holds.
 
-use crate::contact_shape::contact_shape;
 use crate::hand::{build_hand, HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
-use crate::object::decompose;
+use crate::object::SimObject;
 use crate::recorder::{body_pose, observe, Frame, Recorder};
 use crate::report::{LiftResult, LinkPose, SettleReport, SimFrame};
 use crate::schedule::{approach_pose, flexion_target, lift_offset, phases, shake_offset, table_phases, PhaseKind};
@@ -22,13 +21,8 @@ use rapier3d::prelude::*;
 const CONTACT_FORCE_N: f64 = 0.01;
 
 /// Simulates the grasp (`palm_pose` = T and `joints` = φ, both in the object frame, as the
-/// planner returns them) on the object `mesh` and reports whether it holds.
-///
-/// The object frame is the world frame; the object starts at rest at the identity pose. The
-/// palm is kinematic at T; the fingers start open (swivel at its planned value), close along
-/// the planned configuration with gravity off, squeeze, and then gravity acts along ±x, ±y, ±z
-/// in turn for `hold_s` each, followed by a shake of the palm with gravity along −z. rapier runs
-/// single-threaded, so the same inputs give a bit-identical report.
+/// planner returns them) on the object `mesh` and reports whether it holds: [`SimObject::settle`]
+/// on the object prepared from `mesh` (prepare it once to simulate several grasps).
 pub fn settle(
     sdh: &Sdh,
     mesh: &TriMesh,
@@ -36,22 +30,43 @@ pub fn settle(
     joints: &HandJoints,
     params: &SettleParams,
 ) -> Result<SettleReport, SimError> {
-    params.validate()?;
-    check_finite(palm_pose, joints)?;
-    simulate(sdh, mesh, palm_pose, joints, None, params)
+    SimObject::new(mesh, params)?.settle(sdh, palm_pose, joints, params)
 }
 
-/// Both protocols: without `table` [`settle`]'s, with it [`crate::settle_on_table`]'s (inputs
-/// already checked).
+impl SimObject {
+    /// Simulates the grasp (`palm_pose` = T and `joints` = φ, both in the object frame, as the
+    /// planner returns them) on this object and reports whether it holds.
+    ///
+    /// The object frame is the world frame; the object starts at rest at the identity pose. The
+    /// palm is kinematic at T; the fingers start open (swivel at its planned value), close along
+    /// the planned configuration with gravity off, squeeze, and then gravity acts along ±x, ±y,
+    /// ±z in turn for `hold_s` each, followed by a shake of the palm with gravity along −z.
+    /// rapier runs single-threaded, so the same inputs give a bit-identical report.
+    pub fn settle(
+        &self,
+        sdh: &Sdh,
+        palm_pose: &Isometry3<f64>,
+        joints: &HandJoints,
+        params: &SettleParams,
+    ) -> Result<SettleReport, SimError> {
+        params.validate()?;
+        self.check_params(params)?;
+        check_finite(palm_pose, joints)?;
+        simulate(sdh, self, palm_pose, joints, None, params)
+    }
+}
+
+/// Both protocols: without `table` [`SimObject::settle`]'s, with it
+/// [`SimObject::settle_on_table`]'s (inputs already checked).
 pub(crate) fn simulate(
     sdh: &Sdh,
-    mesh: &TriMesh,
+    sim_object: &SimObject,
     palm_pose: &Isometry3<f64>,
     joints: &HandJoints,
     table: Option<&TableGrasp>,
     params: &SettleParams,
 ) -> Result<SettleReport, SimError> {
-    let object_shape = decompose(mesh, params)?;
+    let SimObject { shape: object_shape, contact, aabb, .. } = sim_object;
     let dt = params.timestep_s;
 
     let mut world = PhysicsWorld::new();
@@ -63,8 +78,7 @@ pub(crate) fn simulate(
     // and the table protocol were measured with; the hand touches the surface's own pieces.
     let mass = object_shape.shape.mass_properties(object_shape.density(params) as f32);
     let object = world.insert_body(RigidBodyBuilder::dynamic().can_sleep(false).additional_mass_properties(mass));
-    let contact = contact_shape(mesh)?;
-    let object_collider = world.insert_collider(massless_collider(contact.shape, HAND_GROUP, params), Some(object));
+    let object_collider = world.insert_collider(massless_collider(contact.shape.clone(), HAND_GROUP, params), Some(object));
     if table.is_some() {
         world.insert_collider(massless_collider(object_shape.shape.clone(), TABLE_GROUP, params), Some(object));
     }
@@ -73,7 +87,7 @@ pub(crate) fn simulate(
         body.recompute_mass_properties_from_colliders(&world.colliders);
     }
     if let Some(table) = table {
-        insert_table(&mut world, mesh, table.table_z, params);
+        insert_table(&mut world, aabb, table.table_z, params);
     }
     // With a table the hand waits at the pre-grasp pose; the approach brings it to T.
     let start_pose = table.map_or(*palm_pose, |t| t.pregrasp_palm_pose);
@@ -146,7 +160,7 @@ pub(crate) fn simulate(
             }
         }
         let (drift, rotation) = recorder.phase_max();
-        let within = drift <= params.max_drift_m && rotation <= params.max_rotation_deg;
+        let failed = has_failed(phase.kind, (drift, rotation), params);
         match phase.kind {
             PhaseKind::TableSettle => {
                 set_damping(&mut world, object, 0.0);
@@ -168,12 +182,11 @@ pub(crate) fn simulate(
             PhaseKind::Lift => {
                 base = lift_offset(params.lift_s, params) * base;
                 let raised_m = observe(&world, &hand, object, Frame::World).0.z - rest_height;
-                let success =
-                    raised_m >= params.lift_min_rise_m && drift <= params.lift_max_drift_m && rotation <= params.lift_max_rotation_deg;
+                let success = raised_m >= params.lift_min_rise_m && !failed;
                 lift = Some(LiftResult { success, raised_m, max_drift_m: drift, max_rotation_deg: rotation });
                 results.push(recorder.phase_result(phase.name, success));
             }
-            PhaseKind::Hold | PhaseKind::Shake => results.push(recorder.phase_result(phase.name, within)),
+            PhaseKind::Hold | PhaseKind::Shake => results.push(recorder.phase_result(phase.name, !failed)),
         }
         if params.stop_at_first_failure && results.last().is_some_and(|r| !r.held) {
             break;
@@ -212,7 +225,9 @@ fn massless_collider(shape: SharedShape, with: Group, params: &SettleParams) -> 
 }
 
 /// Whether a phase of `kind` whose largest drift and rotation so far are `(drift, rotation)`
-/// has already failed, whatever follows: a lift, hold or shake fails on its largest values.
+/// has failed, whatever follows: a lift, hold or shake fails on its largest values (a lift also
+/// fails when it does not rise far enough, which only its end tells). The other phases are judged
+/// at their end, on other measures.
 fn has_failed(kind: PhaseKind, (drift, rotation): (f64, f64), params: &SettleParams) -> bool {
     match kind {
         PhaseKind::Lift => drift > params.lift_max_drift_m || rotation > params.lift_max_rotation_deg,

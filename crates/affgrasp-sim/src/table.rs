@@ -2,9 +2,10 @@
 //! approach from a pre-grasp pose, and a lift after closing.
 
 use crate::hand::{HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
+use crate::object::SimObject;
 use crate::settle::{check_finite, check_finite_pose, simulate};
 use crate::{SettleParams, SettleReport, SimError};
-use affgrasp_geometry::TriMesh;
+use affgrasp_geometry::{Point, TriMesh};
 use affgrasp_robot::{HandJoints, Opening, Sdh};
 use nalgebra::Isometry3;
 use rapier3d::prelude::*;
@@ -33,22 +34,9 @@ pub struct TableGrasp {
     pub opening: Opening,
 }
 
-/// Simulates the grasp (`palm_pose` = T and `joints` = φ in the object frame, as for
-/// [`crate::settle`]) picked from a table and reports whether it holds.
-///
-/// The object frame is the world frame, z up. A static table whose top is at
-/// `table.table_z` lies under the object, which starts at the identity pose and settles on it
-/// under gravity (−z) for `table_settle_s`, while the open hand waits at
-/// `table.pregrasp_palm_pose`. The kinematic palm then moves straight to T over `approach_s`
-/// (fingers open), the fingers close as in [`crate::settle`] but with gravity on, the palm lifts
-/// by `lift_height_m` and holds, and finally gravity turns along ±x, ±y, ±z and the palm shakes,
-/// as in [`crate::settle`]. The finger links and the object collide with the table; the
-/// kinematic palm does not (its depth below the table top is reported). The report's `lift`
-/// holds the lift's outcome, and `success` needs every phase, the lift included.
-///
-/// Errors: everything [`crate::settle`] rejects, a non-finite `table_z` or pre-grasp pose
-/// ([`SimError::NonFinite`]), and a table top more than 1 mm above or 1 cm below the mesh's
-/// lowest vertex ([`SimError::InvalidTable`]).
+/// Simulates the grasp (`palm_pose` = T and `joints` = φ in the object frame) on `mesh`
+/// picked from a table: [`SimObject::settle_on_table`] on the object prepared from `mesh`
+/// (prepare it once to simulate several grasps).
 pub fn settle_on_table(
     sdh: &Sdh,
     mesh: &TriMesh,
@@ -57,19 +45,51 @@ pub fn settle_on_table(
     table: &TableGrasp,
     params: &SettleParams,
 ) -> Result<SettleReport, SimError> {
-    params.validate()?;
-    params.check_step_count(params.table_total_s())?;
-    check_finite(palm_pose, joints)?;
-    check_table(mesh, table)?;
-    simulate(sdh, mesh, palm_pose, joints, Some(table), params)
+    SimObject::new(mesh, params)?.settle_on_table(sdh, palm_pose, joints, table, params)
 }
 
-fn check_table(mesh: &TriMesh, table: &TableGrasp) -> Result<(), SimError> {
+impl SimObject {
+    /// Simulates the grasp (`palm_pose` = T and `joints` = φ in the object frame, as for
+    /// [`SimObject::settle`]) picked from a table and reports whether it holds.
+    ///
+    /// The object frame is the world frame, z up. A static table whose top is at
+    /// `table.table_z` lies under the object, which starts at the identity pose and settles on it
+    /// under gravity (−z) for `table_settle_s`, while the open hand waits at
+    /// `table.pregrasp_palm_pose`. The kinematic palm then moves straight to T over `approach_s`
+    /// (fingers open), the fingers close as in [`SimObject::settle`] but with gravity on, the
+    /// palm lifts by `lift_height_m` and holds, and finally gravity turns along ±x, ±y, ±z and the
+    /// palm shakes, as in [`SimObject::settle`]. The finger links and the object collide with the
+    /// table; the kinematic palm does not (its depth below the table top is reported). The
+    /// report's `lift` holds the lift's outcome, and `success` needs every phase, the lift
+    /// included.
+    ///
+    /// Errors: everything [`SimObject::settle`] rejects, a non-finite `table_z` or pre-grasp
+    /// pose ([`SimError::NonFinite`]), and a table top more than 1 mm above or 1 cm below the
+    /// mesh's lowest vertex ([`SimError::InvalidTable`]).
+    pub fn settle_on_table(
+        &self,
+        sdh: &Sdh,
+        palm_pose: &Isometry3<f64>,
+        joints: &HandJoints,
+        table: &TableGrasp,
+        params: &SettleParams,
+    ) -> Result<SettleReport, SimError> {
+        params.validate()?;
+        self.check_params(params)?;
+        params.check_step_count(params.table_total_s())?;
+        check_finite(palm_pose, joints)?;
+        check_table(self.aabb.0.z, table)?;
+        simulate(sdh, self, palm_pose, joints, Some(table), params)
+    }
+}
+
+/// Rejects a non-finite table or pre-grasp pose, and a table top away from the object's lowest
+/// point `lowest`.
+fn check_table(lowest: f64, table: &TableGrasp) -> Result<(), SimError> {
     if !table.table_z.is_finite() {
         return Err(SimError::NonFinite { what: "table height", detail: format!("table_z = {}", table.table_z) });
     }
     check_finite_pose(&table.pregrasp_palm_pose, "pre-grasp palm pose")?;
-    let lowest = mesh.aabb().0.z;
     if table.table_z > lowest + TABLE_ABOVE_OBJECT_M || table.table_z < lowest - TABLE_BELOW_OBJECT_M {
         return Err(SimError::InvalidTable {
             reason: format!(
@@ -82,10 +102,9 @@ fn check_table(mesh: &TriMesh, table: &TableGrasp) -> Result<(), SimError> {
     Ok(())
 }
 
-/// Inserts the static table: a 1.5 m × 1.5 m × 5 cm cuboid centred under the mesh's bounding
-/// box with its top face at `table_z`, colliding with the hand's fingers and the object.
-pub(crate) fn insert_table(world: &mut PhysicsWorld, mesh: &TriMesh, table_z: f64, params: &SettleParams) {
-    let (lo, hi) = mesh.aabb();
+/// Inserts the static table: a 1.5 m × 1.5 m × 5 cm cuboid centred under the object's bounding
+/// box `(lo, hi)` with its top face at `table_z`, colliding with the hand's fingers and the object.
+pub(crate) fn insert_table(world: &mut PhysicsWorld, (lo, hi): &(Point, Point), table_z: f64, params: &SettleParams) {
     let centre = [0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y), table_z - TABLE_HALF_THICKNESS_M].map(|v| v as f32);
     let half = [TABLE_HALF_SIDE_M, TABLE_HALF_SIDE_M, TABLE_HALF_THICKNESS_M].map(|v| v as f32);
     world.insert_collider(

@@ -1,10 +1,10 @@
 //! The table protocol (`settle_on_table`): the object rests on the table and stays there when the
 //! hand misses it; a top-down pinch of a small box lifts it; the run repeats bit for bit; bad
-//! table inputs are typed errors.
+//! table inputs are typed errors; an object prepared once ([`SimObject`]) simulates as a fresh one.
 
 use affgrasp_geometry::TriMesh;
 use affgrasp_robot::{HandJoints, Opening, Sdh};
-use affgrasp_sim::{settle, settle_on_table, SettleParams, SettleReport, SimError, TableGrasp};
+use affgrasp_sim::{settle, settle_on_table, SettleParams, SettleReport, SimError, SimObject, TableGrasp};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion, Vector3};
 
 /// A 3 × 10 × 6 cm box at the origin (90 g at the default density).
@@ -202,4 +202,51 @@ fn stopping_at_the_first_failure_keeps_the_verdict_and_ends_at_the_failed_phase(
     let table = table_for(&small_box(), &palm);
     let held = settle_on_table(&Sdh::new().unwrap(), &small_box(), &palm, &joints, &table, &params).unwrap();
     assert_eq!(held, run(&palm, &joints, &table).unwrap());
+}
+
+#[test]
+fn an_object_prepared_once_simulates_every_grasp_as_a_fresh_one_does() {
+    let sdh = Sdh::new().unwrap();
+    let params = SettleParams::default();
+    let object = SimObject::new(&small_box(), &params).unwrap();
+    let (palm, joints) = pinch();
+    let aside = Translation3::new(0.3, 0.0, 0.0) * palm;
+    // Two grasps in turn on the same object, a heavier copy of it, and the protocol without a table.
+    for palm in [palm, aside, palm] {
+        let table = table_for(&small_box(), &palm);
+        assert_eq!(object.settle_on_table(&sdh, &palm, &joints, &table, &params).unwrap(), run(&palm, &joints, &table).unwrap());
+    }
+    let heavy = SettleParams { density: 3.0 * params.density, ..params };
+    let table = table_for(&small_box(), &palm);
+    assert_eq!(
+        object.settle_on_table(&sdh, &palm, &joints, &table, &heavy).unwrap(),
+        settle_on_table(&sdh, &small_box(), &palm, &joints, &table, &heavy).unwrap()
+    );
+    // rapier's mass is f32: three times the density is three times the mass to its precision.
+    let (heavy_kg, kg) = (object.mass(&heavy).mass_kg, object.mass(&params).mass_kg);
+    assert!((heavy_kg / kg - 3.0).abs() < 1.0e-6, "{heavy_kg} vs {kg} kg");
+    assert_eq!(object.settle(&sdh, &palm, &joints, &params).unwrap(), settle(&sdh, &small_box(), &palm, &joints, &params).unwrap());
+}
+
+#[test]
+fn simulating_with_another_decomposition_than_the_object_was_prepared_with_is_an_error() {
+    let sdh = Sdh::new().unwrap();
+    let params = SettleParams::default();
+    let object = SimObject::new(&small_box(), &params).unwrap();
+    let (palm, joints) = pinch();
+    let table = table_for(&small_box(), &palm);
+    let cases = [
+        ("decomposition_resolution", SettleParams { decomposition_resolution: 2 * params.decomposition_resolution, ..params }),
+        ("max_convex_parts", SettleParams { max_convex_parts: params.max_convex_parts + 1, ..params }),
+    ];
+    for (name, other) in cases {
+        match object.settle_on_table(&sdh, &palm, &joints, &table, &other) {
+            Err(SimError::InvalidParam { name: got, reason }) => {
+                assert_eq!(got, name);
+                assert!(reason.contains("prepare"), "{reason}");
+            }
+            other => panic!("{name}: expected InvalidParam, got {other:?}"),
+        }
+        assert!(matches!(object.settle(&sdh, &palm, &joints, &other), Err(SimError::InvalidParam { name: got, .. }) if got == name));
+    }
 }
