@@ -117,17 +117,52 @@ pub fn objects_on_table(points: &[Point], plane: &TablePlane, params: &SegmentPa
     let mut clusters: Vec<Cluster> = groups
         .into_values()
         .filter(|g| g.len() >= params.min_points)
-        .map(|indices| {
-            let centroid = Point::from(indices.iter().map(|&i| points[i].coords).sum::<Vector>() / indices.len() as f64);
-            Cluster { indices, centroid }
-        })
+        .map(|indices| Cluster { centroid: centroid(points, &indices), indices })
         .collect();
     if clusters.is_empty() {
         return Err(SceneError::NoObject { above: ids.len(), min_points: params.min_points });
     }
-    clusters.sort_by(|a, b| b.indices.len().cmp(&a.indices.len()).then(a.indices[0].cmp(&b.indices[0])));
+    sort_largest_first(&mut clusters);
+    let mut clusters = join_overlapping(points, clusters);
     add_bases(points, plane, params, above, &mut clusters);
     Ok(clusters)
+}
+
+fn centroid(points: &[Point], indices: &[usize]) -> Point {
+    Point::from(indices.iter().map(|&i| points[i].coords).sum::<Vector>() / indices.len() as f64)
+}
+
+/// Largest first; ties: the one with the lowest first index (every cluster's indices ascending).
+fn sort_largest_first(clusters: &mut [Cluster]) {
+    clusters.sort_by(|a, b| b.indices.len().cmp(&a.indices.len()).then(a.indices[0].cmp(&b.indices[0])));
+}
+
+/// Joins clusters of which one's footprint holds the other's centroid (seen from above, within
+/// [`FOOTPRINT_MARGIN_M`]) into one object. A camera above the table cannot see what an object
+/// hides under itself: a wine glass seen from 40–60° shows its bowl and its foot but not the stem
+/// between them, and the foot, more than a cluster radius from the bowl's points, came out as an
+/// object of its own under the bowl (a sixth of the glass's points; IoU 0.77). Objects standing
+/// side by side do not hold each other's centre; an object put inside another (a spoon in a pan)
+/// joins it.
+fn join_overlapping(points: &[Point], clusters: Vec<Cluster>) -> Vec<Cluster> {
+    let hull = |c: &Cluster| convex_hull_xy(&c.indices.iter().map(|&i| &points[i]).collect::<Vec<_>>());
+    let holds = |hull: &[[f64; 2]], p: &Point| inside(hull, p.x, p.y, FOOTPRINT_MARGIN_M);
+    let mut joined: Vec<(Cluster, Vec<[f64; 2]>)> = Vec::with_capacity(clusters.len());
+    for cluster in clusters {
+        let own = hull(&cluster);
+        match joined.iter_mut().find(|(other, other_hull)| holds(other_hull, &cluster.centroid) || holds(&own, &other.centroid)) {
+            Some((other, other_hull)) => {
+                other.indices.extend(cluster.indices);
+                other.indices.sort_unstable();
+                other.centroid = centroid(points, &other.indices);
+                *other_hull = hull(other);
+            }
+            None => joined.push((cluster, own)),
+        }
+    }
+    let mut clusters: Vec<Cluster> = joined.into_iter().map(|(c, _)| c).collect();
+    sort_largest_first(&mut clusters);
+    clusters
 }
 
 /// How far outside the convex hull of an object's points its footprint reaches (metres).
@@ -149,8 +184,7 @@ fn add_bases(points: &[Point], plane: &TablePlane, params: &SegmentParams, above
         if !base.is_empty() {
             cluster.indices.extend(base);
             cluster.indices.sort_unstable();
-            cluster.centroid =
-                Point::from(cluster.indices.iter().map(|&i| points[i].coords).sum::<Vector>() / cluster.indices.len() as f64);
+            cluster.centroid = centroid(points, &cluster.indices);
         }
     }
 }
@@ -228,6 +262,33 @@ mod tests {
         assert!(pick_object(&clusters, Pick::Nearest).indices.iter().all(|&i| (3000..9000).contains(&i)));
         let near_first = pick_object(&clusters, Pick::Near(Point::new(0.62, 0.02, 0.0)));
         assert!(near_first.indices.iter().all(|&i| i < 3000) && near_first.indices.len() > 2500);
+    }
+
+    #[test]
+    fn a_glass_whose_stem_the_camera_cannot_see_is_one_object_with_its_foot() {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        // A bowl 8 cm wide from 6 to 14 cm up, and a foot ring 7 cm wide 5–8 mm up under it,
+        // nothing seen between them; beside them a block standing clear of the bowl.
+        let ring = |rng: &mut ChaCha8Rng, radius: f64| {
+            let (a, r): (f64, f64) = (rng.random_range(0.0..std::f64::consts::TAU), rng.random_range(0.5 * radius..radius));
+            (0.5 + r * a.cos(), r * a.sin())
+        };
+        let mut points: Vec<Point> = (0..4000)
+            .map(|_| {
+                let (x, y) = ring(&mut rng, 0.04);
+                Point::new(x, y, rng.random_range(0.06..0.14))
+            })
+            .collect();
+        points.extend((0..1500).map(|_| {
+            let (x, y) = ring(&mut rng, 0.035);
+            Point::new(x, y, rng.random_range(0.005..0.008))
+        }));
+        points.extend(block(&mut rng, 0.6, 0.0, 0.04, 2000));
+        let clusters = objects_on_table(&points, &level_table(), &SegmentParams::default()).unwrap();
+        assert_eq!(clusters.len(), 2, "{:?}", clusters.iter().map(|c| c.indices.len()).collect::<Vec<_>>());
+        assert!(clusters[0].indices.iter().copied().eq(0..5500), "the glass is its bowl and its foot");
+        let block_points = &clusters[1].indices;
+        assert!(block_points.iter().all(|i| (5500..7500).contains(i)) && block_points.len() > 1700, "the block beside it stands alone");
     }
 
     #[test]
