@@ -61,7 +61,8 @@ pub struct StageTimings {
     pub detect_s: f64,
     /// The CO-CNN (lines 12–13).
     pub classify_s: f64,
-    /// A_t, O_t and D (lines 9–11, 14–15).
+    /// A_t, O_t and D (lines 9–11, 14–15), and the object's decomposition for its load and,
+    /// with the physics check, its preparation for simulation.
     pub constraints_s: f64,
     /// The planner (line 16), the arm's motion planning included.
     pub plan_s: f64,
@@ -416,7 +417,13 @@ impl Pipeline {
         })?;
         let points: Vec<Point> = run.planner_points.iter().map(|&i| cloud.points()[i]).collect();
         let point_normals = run.planner_points.iter().map(|&i| normals[i]).collect();
-        let load = object_mass(&observation.collision_mesh, &self.config.settle)?;
+        let object = physics.then(|| SimObject::new(&observation.physical_mesh, &self.config.settle)).transpose()?;
+        // The load is the collision surface's, what the robot knows of the object; for a full
+        // view that is the mesh the physics check holds, already decomposed.
+        let load = match &object {
+            Some(object) if observation.physical_mesh == observation.collision_mesh => object.mass(&self.config.settle),
+            _ => object_mass(&observation.collision_mesh, &self.config.settle)?,
+        };
         run.load = Some(load);
         let problem = GraspProblem::new(points, point_normals, run.allowed.clone(), approach, observation.collision_mesh.clone())?
             .with_placement(placement)
@@ -427,7 +434,7 @@ impl Pipeline {
 
         let clock = Instant::now();
         let params = affgrasp_planner::PlannerParams { seed, hand_open_rad: self.config.settle.open_rad, ..self.config.planner.clone() };
-        let mut physics = physics.then(|| PhysicsInLoop::new(observation, &self.config.settle, self.config.physics_candidates));
+        let mut physics = object.map(|object| PhysicsInLoop::new(observation, object, &self.config.settle, self.config.physics_candidates));
         let (report, motion) = self.plan_with_motion(&problem, &params, (robot, &scene), physics.as_mut())?;
         run.approach = report.approach;
         run.approach_tilt_deg = report.approach_tilt_deg;
@@ -531,9 +538,8 @@ fn even_subsample(len: usize, count: usize) -> Vec<usize> {
 /// The physics check inside the planner's acceptance of candidates ([`Pipeline::grasp`]).
 struct PhysicsInLoop<'a> {
     observation: &'a Observation,
-    /// The observation's physical mesh prepared for simulation, built at the first candidate
-    /// and kept for the others.
-    object: Option<SimObject>,
+    /// The observation's physical mesh prepared for simulation, once for every candidate.
+    object: SimObject,
     settle: &'a SettleParams,
     /// At most this many grasps are simulated (each with every opening the arm reaches it with).
     budget: usize,
@@ -557,10 +563,10 @@ const SIMILAR_PALM_DEG: f64 = 20.0;
 const TABLE_SETTLE: &str = "table settle";
 
 impl<'a> PhysicsInLoop<'a> {
-    fn new(observation: &'a Observation, settle: &'a SettleParams, budget: usize) -> Self {
+    fn new(observation: &'a Observation, object: SimObject, settle: &'a SettleParams, budget: usize) -> Self {
         PhysicsInLoop {
             observation,
-            object: None,
+            object,
             settle,
             budget,
             simulated: Vec::new(),
@@ -592,9 +598,8 @@ impl<'a> PhysicsInLoop<'a> {
     /// itself (no grasp changes that); else the next.
     fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Acceptance, PipelineError> {
         let clock = Instant::now();
-        let mesh = &self.observation.physical_mesh;
         // The physical mesh rests on its lowest point, or on a scene's table (z = 0) below it.
-        let lowest = mesh.aabb().0.z;
+        let lowest = self.observation.physical_mesh.aabb().0.z;
         let table = table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)));
         let candidate = match self.simulated.iter().position(|p| *p == grasp.palm_pose) {
             Some(k) => k,
@@ -603,11 +608,7 @@ impl<'a> PhysicsInLoop<'a> {
                 self.simulated.len() - 1
             }
         };
-        let object = match &mut self.object {
-            Some(object) => object,
-            unbuilt => unbuilt.insert(SimObject::new(mesh, self.settle)?),
-        };
-        let report = object.settle_on_table(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
+        let report = self.object.settle_on_table(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
         self.seconds += clock.elapsed().as_secs_f64();
         let trial = PhysicsTrial::of(candidate, grasp, &report);
         let verdict = if trial.held {

@@ -99,6 +99,18 @@ impl SimObject {
     }
 }
 
+/// The shapes' sizes rather than their geometry (thousands of points on a scan).
+impl std::fmt::Debug for SimObject {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SimObject")
+            .field("convex_parts", &self.shape.parts)
+            .field("contact_pieces", &self.contact.pieces)
+            .field("aabb", &self.aabb)
+            .field("decomposition", &self.decomposition)
+            .finish()
+    }
+}
+
 /// The object's mass properties as the physics check simulates them: uniform density over the
 /// convex decomposition of its mesh (object frame).
 #[derive(Debug, Clone, Copy, PartialEq)]
