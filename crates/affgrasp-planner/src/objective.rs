@@ -5,8 +5,8 @@ use crate::arm::ArmTerm;
 use crate::hold::drive_load;
 use crate::{GraspProblem, PlannerError, PlannerParams, PlannerRobot};
 use affgrasp_quality::{epsilon_if_force_closure, Contact};
-use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandFit};
-use nalgebra::Vector3;
+use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandFit, RobotError};
+use nalgebra::{Isometry3, Vector3};
 use std::time::Instant;
 
 /// What one triple scored. Scores order every triple in tiers: feasible force-closure triples
@@ -164,7 +164,7 @@ impl<'a> Objective<'a> {
         };
         let targets = self.targets(triple);
         let start = Instant::now();
-        let fit = self.robot.sdh.fit_fingertips(&targets, &self.ik_options)?;
+        let fit = self.robot.sdh.fit_fingertips_accepting(&targets, &self.ik_options, &mut |fit| self.clear_of_itself(fit))?.fit;
         stats.ik_calls += 1;
         stats.ik_s += start.elapsed().as_secs_f64();
         let (misalignment, within_cone) = match &self.problem.approach {
@@ -204,6 +204,15 @@ impl<'a> Objective<'a> {
         let hold_penalty = weak_load.map_or(0.0, |l| self.params.arm_penalty * l.min(MAX_GRADED_LOAD));
         let objective = epsilon / (fit.residual + misalignment + self.params.alpha + arm_penalty + hold_penalty);
         Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall, drive_load: load })
+    }
+
+    /// Whether the fitted hand keeps its links out of one another (to within
+    /// [`PlannerParams::collision_tolerance`], as the arm's check at the grasp holds them): a hand
+    /// through itself is a grasp no arm executes, so the fingertip IK is asked for another shape.
+    fn clear_of_itself(&self, fit: &HandFit) -> Result<bool, RobotError> {
+        let poses = self.robot.sdh.link_poses(&Isometry3::identity(), &fit.joints)?;
+        let nearest = self.robot.hand_collision.self_collision(&poses)?;
+        Ok(nearest.is_none_or(|p| p.distance >= -self.params.collision_tolerance))
     }
 
     /// Whether the three friction cones (half-angle atan μ about the inward normals) lie in one

@@ -111,10 +111,37 @@ struct Problem<'a> {
     weight: f64,
 }
 
+/// A fit and whether the caller's check took it ([`Sdh::fit_fingertips_accepting`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckedFit {
+    /// The best fit the check took, or the best of all where it took none.
+    pub fit: HandFit,
+    /// Whether the check took `fit`.
+    pub accepted: bool,
+}
+
 impl Sdh {
     /// Fits the hand to three targets, in [`Finger::ALL`] order (finger 1, finger 2, thumb).
     /// Deterministic: the same targets and options always give the same fit.
     pub fn fit_fingertips(&self, targets: &[ContactTarget; 3], options: &FingertipIkOptions) -> Result<HandFit, RobotError> {
+        Ok(self.fit_fingertips_accepting(targets, options, &mut |_| Ok(true))?.fit)
+    }
+
+    /// [`Self::fit_fingertips`] for the fits `accept` takes (e.g. a hand clear of itself): the
+    /// starts are refined in turn, as there, until one fits well **and** is taken, and the best
+    /// fit taken is returned; where `accept` takes none, the best fit of all, marked so.
+    ///
+    /// The same targets often have several hand shapes that fit them (the starts of the palm
+    /// axes' sign choices and scanned orientations refine to different shapes); on a thin part
+    /// lying on the table the best-fitting one can put one finger's distal link through
+    /// another's while another start fits nearly as well without. `accept` is asked only about fits better than the best taken
+    /// so far. Deterministic as [`Self::fit_fingertips`] where `accept` is.
+    pub fn fit_fingertips_accepting(
+        &self,
+        targets: &[ContactTarget; 3],
+        options: &FingertipIkOptions,
+        accept: &mut dyn FnMut(&HandFit) -> Result<bool, RobotError>,
+    ) -> Result<CheckedFit, RobotError> {
         let finite = targets.iter().all(|t| t.position.coords.iter().chain(t.normal.iter()).all(|v| v.is_finite()));
         if !finite {
             return Err(RobotError::InvalidInput { name: "targets", reason: "a contact position or normal is not finite".into() });
@@ -137,36 +164,55 @@ impl Sdh {
         let mut starts = start::Starts::new();
         thumb_plane::exact_hypotheses(&problem.positions, &problem.normals, |planes| problem.offer_starts(planes, &mut starts));
         let good_enough = 3.0 * GOOD_FIT * GOOD_FIT;
-        let mut best: BestK<FitState, 1> = BestK::new();
+        let mut best = Fits { all: BestK::new(), accepted: None };
         let mut iterations = 0;
-        let mut refine = |start: &FitState, best: &mut BestK<FitState, 1>| {
+        // Refines a start; `true` once a fit good enough has been taken.
+        let mut refine = |start: &FitState, best: &mut Fits| -> Result<bool, RobotError> {
             let (state, used) = problem.refine(*start, options);
             iterations += used;
             let cost = problem.cost(&state);
-            best.push(cost, state);
-            cost <= good_enough
+            best.all.push(cost, state);
+            if best.accepted.is_some_and(|(taken, _)| cost >= taken) || cost.is_nan() {
+                return Ok(false);
+            }
+            if accept(&problem.report(&state, iterations))? {
+                best.accepted = Some((cost, state));
+                return Ok(cost <= good_enough);
+            }
+            Ok(false)
         };
         let near_exact = starts.iter().next().filter(|(cost, _)| *cost <= 3.0 * NEAR_EXACT_START * NEAR_EXACT_START);
+        let mut done = false;
         if let Some((_, start)) = near_exact {
-            if refine(start, &mut best) {
-                if let Some((_, state)) = best.first() {
-                    return Ok(problem.report(state, iterations));
+            done = refine(start, &mut best)?;
+        }
+        if !done {
+            // Otherwise scan palm orientations, and refine the best starts of both kinds.
+            thumb_plane::scanned_hypotheses(&problem.normals[Finger::Thumb.index()], |planes| problem.offer_starts(planes, &mut starts));
+            for (_, start) in starts.iter() {
+                if refine(start, &mut best)? {
+                    break;
                 }
             }
         }
-        // Otherwise scan palm orientations, and refine the best starts of both kinds.
-        thumb_plane::scanned_hypotheses(&problem.normals[Finger::Thumb.index()], |planes| problem.offer_starts(planes, &mut starts));
-        for (_, start) in starts.iter() {
-            if refine(start, &mut best) {
-                break;
+        let (state, accepted) = match (best.accepted, best.all.first()) {
+            (Some((_, state)), _) => (state, true),
+            (None, Some((_, state))) => (*state, false),
+            (None, None) => {
+                return Err(RobotError::InvalidInput {
+                    name: "targets",
+                    reason: "the fit produced no finite cost (targets too far out of numeric range)".into(),
+                })
             }
-        }
-        let (_, state) = best.first().ok_or_else(|| RobotError::InvalidInput {
-            name: "targets",
-            reason: "the fit produced no finite cost (targets too far out of numeric range)".into(),
-        })?;
-        Ok(problem.report(state, iterations))
+        };
+        Ok(CheckedFit { fit: problem.report(&state, iterations), accepted })
     }
+}
+
+/// The fits refined so far: the best of all, and the best the caller's check took.
+struct Fits {
+    all: BestK<FitState, 1>,
+    accepted: Option<(f64, FitState)>,
 }
 
 impl Problem<'_> {

@@ -15,7 +15,7 @@ pub mod fingertip_ik;
 mod pad_footprint;
 pub mod sdh;
 
-pub use fingertip_ik::{ContactTarget, FingertipIkOptions, HandFit};
+pub use fingertip_ik::{CheckedFit, ContactTarget, FingertipIkOptions, HandFit};
 pub use opening::Opening;
 pub use pad_footprint::PadFootprint;
 pub use sdh::{Finger, FingertipContact, FlexionLoad, HandJoints, Sdh};

@@ -1,7 +1,8 @@
 //! Fingertip IK: round trips from forward kinematics, impossible contacts, determinism.
 
+use affgrasp_robot::collision::SDH_ALLOWED_PAIRS;
 use affgrasp_robot::fingertip_ik::targets_from_hand;
-use affgrasp_robot::{ContactTarget, FingertipIkOptions, HandJoints, RobotError, Sdh};
+use affgrasp_robot::{CollisionModel, ContactTarget, FingertipIkOptions, HandJoints, RobotError, Sdh};
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -215,4 +216,62 @@ fn non_finite_targets_are_rejected() {
     let t = ContactTarget { position: Point3::new(f64::NAN, 0.0, 0.0), normal: n };
     let err = sdh.fit_fingertips(&[t, t, t], &FingertipIkOptions::default()).unwrap_err();
     assert!(matches!(err, RobotError::InvalidInput { name: "targets", .. }));
+}
+
+/// The planner's default limit on the residual R of a feasible grasp (metres).
+const PLANNER_MAX_RESIDUAL: f64 = 0.005;
+
+/// Whether the hand at `joints` keeps its links out of one another.
+fn clear_of_itself(sdh: &Sdh, collision: &CollisionModel, joints: &HandJoints) -> bool {
+    let poses = sdh.link_poses(&Isometry3::identity(), joints).unwrap();
+    collision.self_collision(&poses).unwrap().is_none_or(|p| p.distance >= 0.0)
+}
+
+/// The same three contacts are often fitted by several hand shapes; on the knife's and the
+/// screwdriver's blades lying on the table the best-fitting one put one finger's distal link
+/// through another's (10–26 mm deep, issue #17) while another fitted nearly as well without.
+/// Contacts made by a hand clear of itself, moved by up to 4 mm and 0.2 in their normals as a
+/// real surface's are, must then be fitted by a hand clear of itself in a good share of cases
+/// (the starts the fit refines do not always hold such a shape), and where
+/// the plain fit is clear (or none is found), the check must change nothing.
+#[test]
+fn contacts_made_by_a_hand_clear_of_itself_are_fitted_by_one_when_asked() {
+    let sdh = Sdh::new().unwrap();
+    let collision = CollisionModel::new(sdh.model(), &SDH_ALLOWED_PAIRS);
+    let options = FingertipIkOptions::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut trials, mut through_itself, mut rescued, mut usable) = (0, 0, 0, 0);
+    while trials < 300 {
+        let (pose, joints) = random_grasp(&mut rng);
+        if !clear_of_itself(&sdh, &collision, &joints) {
+            continue;
+        }
+        trials += 1;
+        let targets = targets_from_hand(&sdh, &pose, &joints).map(|t| ContactTarget {
+            position: t.position + Vector3::from_fn(|_, _| rng.random_range(-0.004..0.004)),
+            normal: Unit::new_normalize(t.normal.into_inner() + Vector3::from_fn(|_, _| rng.random_range(-0.2..0.2))),
+        });
+        let plain = sdh.fit_fingertips(&targets, &options).unwrap();
+        let checked =
+            sdh.fit_fingertips_accepting(&targets, &options, &mut |fit| Ok(clear_of_itself(&sdh, &collision, &fit.joints))).unwrap();
+        assert_eq!(checked.accepted, clear_of_itself(&sdh, &collision, &checked.fit.joints));
+        if clear_of_itself(&sdh, &collision, &plain.joints) {
+            assert!(checked.accepted && checked.fit.joints == plain.joints && checked.fit.palm_pose == plain.palm_pose);
+            continue;
+        }
+        through_itself += 1;
+        if checked.accepted {
+            rescued += 1;
+            if checked.fit.residual <= PLANNER_MAX_RESIDUAL {
+                usable += 1;
+            }
+        } else {
+            assert!(checked.fit.residual <= plain.residual + 1e-12, "none taken: the best fit of all the starts refined");
+        }
+    }
+    println!("{through_itself}/{trials} best fits through themselves; {rescued} fitted clear instead, {usable} of them within 5 mm");
+    assert!(through_itself >= 60, "the case this pins must occur ({through_itself}/{trials})");
+    // Measured: 121 of 300 through themselves, 24 fitted clear, 21 of them within 5 mm.
+    assert!(6 * rescued >= through_itself, "{rescued} of {through_itself} fitted clear of itself (at least a sixth)");
+    assert!(8 * usable >= through_itself, "{usable} of {through_itself} fitted clear within the planner's 5 mm (at least an eighth)");
 }
