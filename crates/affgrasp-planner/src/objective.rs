@@ -164,16 +164,10 @@ impl<'a> Objective<'a> {
         };
         let targets = self.targets(triple);
         let start = Instant::now();
-        let fit = self.robot.sdh.fit_fingertips_accepting(&targets, &self.ik_options, &mut |fit| self.clear_of_itself(fit))?.fit;
+        let fit = self.robot.sdh.fit_fingertips_accepting(&targets, &self.ik_options, &mut |fit| self.usable(fit))?.fit;
         stats.ik_calls += 1;
         stats.ik_s += start.elapsed().as_secs_f64();
-        let (misalignment, within_cone) = match &self.problem.approach {
-            Some(a) => {
-                let cos = a.alignment(&fit.approach());
-                (self.params.beta * (1.0 - cos), cos >= self.cos_tolerance)
-            }
-            None => (0.0, true),
-        };
+        let (misalignment, within_cone) = self.approach_terms(&fit);
         let mut feasible = within_cone && fit.residual <= self.params.max_residual;
         let mut arm_shortfall = None;
         if let (true, Some(arm)) = (feasible, self.arm) {
@@ -206,10 +200,28 @@ impl<'a> Objective<'a> {
         Ok(Verdict::Scored { epsilon, fit, objective, feasible, arm_shortfall, drive_load: load })
     }
 
-    /// Whether the fitted hand keeps its links out of one another (to within
-    /// [`PlannerParams::collision_tolerance`], as the arm's check at the grasp holds them): a hand
-    /// through itself is a grasp no arm executes, so the fingertip IK is asked for another shape.
-    fn clear_of_itself(&self, fit: &HandFit) -> Result<bool, RobotError> {
+    /// The misalignment term β(1 − a·e) of Eq. 5 and whether e lies inside the approach cone D.
+    fn approach_terms(&self, fit: &HandFit) -> (f64, bool) {
+        match &self.problem.approach {
+            Some(a) => {
+                let cos = a.alignment(&fit.approach());
+                (self.params.beta * (1.0 - cos), cos >= self.cos_tolerance)
+            }
+            None => (0.0, true),
+        }
+    }
+
+    /// Whether the fingertip IK should settle for `fit`: it meets the residual and approach-cone
+    /// limits and the hand keeps its links out of one another (to within
+    /// [`PlannerParams::collision_tolerance`], as the arm's check at the grasp holds them). A hand
+    /// through itself is a grasp no arm executes, so the IK is asked for another shape; where it
+    /// has none that meets the limits, it returns its best fit, and the arm's check charges the
+    /// collision as before — a clear fit outside the limits would escape that charge and draw
+    /// the search toward grasps it can never use.
+    fn usable(&self, fit: &HandFit) -> Result<bool, RobotError> {
+        if fit.residual > self.params.max_residual || !self.approach_terms(fit).1 {
+            return Ok(false);
+        }
         let poses = self.robot.sdh.link_poses(&Isometry3::identity(), &fit.joints)?;
         let nearest = self.robot.hand_collision.self_collision(&poses)?;
         Ok(nearest.is_none_or(|p| p.distance >= -self.params.collision_tolerance))
