@@ -243,7 +243,7 @@ fn grasp_prints_the_versioned_document_and_writes_a_log() {
     for key in GRASP_KEYS {
         assert!(d.get(key).is_some(), "missing {key}: {d}");
     }
-    assert_eq!(d["version"], 7);
+    assert_eq!(d["version"], 8);
     assert!(["full", "distal"].contains(&d["arm"]["hand_opening"].as_str().unwrap_or_default()), "the grasp says how the hand opens: {d}");
     assert!(d["class_uncertain"].is_boolean() && d["runner_up_class"] != d["class"], "{d}");
     assert_eq!(d["orientation_candidates"].as_array().map(Vec::len), Some(2), "a mug has an orientation: {d}");

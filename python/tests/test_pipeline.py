@@ -258,7 +258,7 @@ def plain_floats(x):
 def assert_result_is_its_report(r, physics):
     doc = r.report()
     assert doc == json.loads(r.to_json())
-    assert doc["version"] == 7 and doc["task"] == r.task and doc["class"] == r.class_name
+    assert doc["version"] == 8 and doc["task"] == r.task and doc["class"] == r.class_name
     runner_up, runner_up_p = r.classification.runner_up
     assert doc["runner_up_class"] == runner_up and plain_floats(doc["runner_up_probability"]) == plain_floats(runner_up_p)
     assert doc["class_uncertain"] == (doc["class_probability"] < 0.8)
@@ -269,7 +269,7 @@ def assert_result_is_its_report(r, physics):
     arm = doc["arm"]
     assert (arm["object_pose"]["x_m"], arm["object_pose"]["y_m"], arm["object_pose"]["yaw_deg"]) == r.object_pose
     assert arm["ik_branch"] == r.ik_branch and arm["duration_s"] == r.arm_duration_s
-    assert arm["hand_opening"] in (None, "full", "distal") and (arm["hand_opening"] is None) == (doc["grasp"] is None)
+    assert arm["hand_opening"] in (None, "full", "distal", "narrow") and (arm["hand_opening"] is None) == (doc["grasp"] is None)
     assert [[p["t"], *p["joints"]] for p in arm["path"]] == r.arm_path.tolist()
     for key in ("found", "reason", "orientation_bin", "epsilon", "contacts_in_allowed_region", "approach_error_deg", "arm_reachable"):
         assert doc[key] == getattr(r, key), key
@@ -294,7 +294,7 @@ def assert_result_is_its_report(r, physics):
         assert doc["load"]["mass_kg"] == r.mass_kg and tuple(doc["load"]["center_of_mass_m"]) == r.center_of_mass
     trials = doc["physics_trials"]
     assert trials == [] if not physics else (not r.found or trials[-1]["held"]), trials
-    assert all(t["hand_opening"] in ("full", "distal") for t in trials), trials
+    assert all(t["hand_opening"] in ("full", "distal", "narrow") for t in trials), trials
     s = r.settle
     if physics and r.found:
         assert {k: doc["settle"][k] for k in ("success", "drift_m", "rotation_deg", "fingers_in_contact", "object_mass_kg")} == \

@@ -133,12 +133,12 @@ pub struct GraspRun {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PhysicsTrial {
     /// Which grasp it simulated: 0 for the first, counted in the planner's order (a grasp
-    /// simulated with both openings has two trials with one number).
+    /// simulated with several openings has a trial for each, with one number).
     pub candidate: usize,
     /// Its Ferrari–Canny ε.
     pub epsilon: f64,
-    /// How the hand opened on the way in (a grasp the arm reaches with both openings is
-    /// simulated with each until one holds).
+    /// How the hand opened on the way in (a grasp the arm reaches with several openings is
+    /// simulated with each in [`Opening::LADDER`] order until one holds).
     pub hand_opening: Opening,
     /// Held through the whole protocol.
     pub held: bool,

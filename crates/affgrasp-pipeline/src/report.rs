@@ -12,7 +12,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Version of [`GraspReport`]'s JSON (bumped on any change of its keys or their meaning).
-pub const GRASP_REPORT_VERSION: u32 = 7;
+pub const GRASP_REPORT_VERSION: u32 = 8;
 
 /// `value` as JSON with its keys in sorted order (through a `serde_json::Value`), one line or
 /// pretty: every report affgrasp writes is serialised this way, so documents diff stably and
@@ -183,8 +183,10 @@ pub struct ArmReport {
     /// The closed-form IK branch at the grasp, e.g. `front/elbow-up/wrist-positive`.
     pub ik_branch: Option<String>,
     /// How the hand opens on the way in and closes from (with a grasp): `full` (every flexion
-    /// joint) or `distal` (the fingertips only, the proximal links at their grasp values), the
-    /// first of the two with which the opened hand, its closing and the pre-grasp are clear.
+    /// joint), `distal` (the fingertips only, the proximal links at their grasp values) or
+    /// `narrow` (the fingertips turned out 20°): the first of [`Opening::LADDER`] with which the
+    /// opened hand, its closing and the pre-grasp are clear (with physics in the loop, the first
+    /// of those with which the grasp held).
     pub hand_opening: Option<Opening>,
     /// A1 … A6 at the grasp (radians).
     pub joints: Option<[f64; 6]>,

@@ -191,18 +191,19 @@ mod tests {
     /// Fully opened, fingers that lean in at the grasp swing through vertical on the way in and
     /// strike the table 3 mm below their straight tips; opened at the distal joints only they
     /// close clear, so the arm term offers that opening (issue #17, the pinch of a tool lying
-    /// on the table), and offers both where both are clear.
+    /// on the table), or with the distal joints turned out only a little ([`Opening::Narrow`]),
+    /// and offers every opening where all are clear.
     #[test]
     fn a_grasp_whose_full_opening_strikes_the_table_is_reached_opened_at_the_distal_joints() {
         let (term, palm, closed) = leaning_pinch(-0.003);
         let reach = term.reach(&palm, &closed).unwrap();
         assert!(reach.reachable() && reach.opening == Opening::Distal, "{:?}", reach.opening);
         let each: Vec<Opening> = term.reach_each(&palm, &closed).unwrap().iter().map(|r| r.opening).collect();
-        assert_eq!(each, [Opening::Distal]);
+        assert_eq!(each, [Opening::Distal, Opening::Narrow]);
 
         let (term, palm, closed) = leaning_pinch(0.03);
         let each: Vec<Opening> = term.reach_each(&palm, &closed).unwrap().iter().map(|r| r.opening).collect();
-        assert_eq!(each, Opening::LADDER, "3 cm higher both openings close clear, the full one first");
+        assert_eq!(each, Opening::LADDER, "3 cm higher every opening closes clear, the full one first");
         assert_eq!(term.reach(&palm, &closed).unwrap().opening, Opening::Full);
     }
 }

@@ -314,14 +314,16 @@ impl Sdh {
     }
 
     /// The hand opened from `joints` before it closes on an object: every flexion joint that
-    /// `opening` opens moved `open_rad` toward open, stopping at its open limit; the others and
+    /// `opening` opens moved `open_rad` toward open ([`Opening::NARROW_OPEN_RAD`] at most for
+    /// [`Opening::Narrow`]), stopping at its open limit; the others and
     /// the swivel unchanged. The motion planner moves the hand in like this and the physics
     /// check closes it from here.
     pub fn opened(&self, joints: &HandJoints, open_rad: f64, opening: Opening) -> HandJoints {
         let mut out = *joints;
+        let turn = opening.turn_rad(open_rad);
         for (i, finger) in self.fingers.iter().enumerate() {
             for k in (0..2).filter(|&k| opening.opens(k)) {
-                out.flexion[i][k] = (joints.flexion[i][k] - open_rad).max(finger.limits[k].lower);
+                out.flexion[i][k] = (joints.flexion[i][k] - turn).max(finger.limits[k].lower);
             }
         }
         out

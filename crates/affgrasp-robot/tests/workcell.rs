@@ -140,3 +140,21 @@ fn the_same_grasp_opened_at_the_distal_joints_only_closes_clear_of_the_table() {
     let reached = scene.reach_with_pregrasp(&palm, (&closed, &distal), margin, retreat).unwrap();
     assert!(!reached.is_empty(), "opened at the distal joints, the hand closes clear of the table");
 }
+
+/// [`Opening::Narrow`] turns only the distal joints, by 20°: every pad stands about 2 cm back from
+/// where it closes, straight back along its own normal, and the proximal links stay.
+#[test]
+fn a_narrow_opening_stands_the_pads_just_off_where_they_close() {
+    let sdh = Sdh::new().unwrap();
+    let closed = HandJoints { swivel: 0.3, flexion: [[0.35, 0.4], [0.35, 0.4], [-0.35, 0.4]] };
+    let narrow = sdh.opened(&closed, std::f64::consts::PI, Opening::Narrow);
+    let (at, from) = (sdh.contact_frames(&closed).unwrap(), sdh.contact_frames(&narrow).unwrap());
+    for f in 0..3 {
+        assert_eq!(narrow.flexion[f][0], closed.flexion[f][0], "the proximal joints stay");
+        assert!((closed.flexion[f][1] - narrow.flexion[f][1] - Opening::NARROW_OPEN_RAD).abs() < 1e-12);
+        let moved = from[f].translation.vector - at[f].translation.vector;
+        let back = -moved.dot(&(at[f].rotation * nalgebra::Vector3::z()));
+        assert!((0.015..0.03).contains(&back) && back > 0.95 * moved.norm(), "finger {f}: {back} m back of {} m", moved.norm());
+    }
+    assert_eq!(sdh.opened(&closed, 0.1, Opening::Narrow).flexion[0][1], closed.flexion[0][1] - 0.1, "a smaller open_rad is kept");
+}
