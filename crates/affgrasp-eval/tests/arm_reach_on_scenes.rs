@@ -49,15 +49,16 @@ fn with_the_arm_checked_only_at_the_end_some_grasps_are_out_of_the_arms_reach() 
     assert!(unreachable > 0, "the search without the arm found only grasps the arm reaches");
 }
 
-/// A screwdriver lying on the table (instance 0, bin 8) for poke: no grasp the arm executes
+/// A screwdriver lying on the table (instance 0, bin 10) for poke: no grasp the arm executes
 /// inside the nominal horizontal D nor inside D tilted by θ; D tilted by 2θ gives one, and it
 /// approaches inside that cone (the half-angle is never widened). (The scene moved with each
-/// change of the search: instance 1 at bin 28, then bin 8, needed 2θ until the search's
-/// non-closure scores and closing check of issue #17 found a grasp there at θ.)
+/// change of the search: instance 1 at bin 28 needed 2θ until the search's non-closure scores
+/// and closing check of issue #17 found a grasp there at θ, then bin 8 until the fingertip fit
+/// that asks for a hand clear of itself did.)
 #[test]
 fn an_unexecutable_horizontal_approach_is_tilted_down_in_steps_of_theta() {
     let robot = PlannerRobot::new().unwrap();
-    let s = scene(ObjectClass::Screwdriver, Task::Poke, 0, OrientationBin::new(8).unwrap(), 1024, 30.0).unwrap();
+    let s = scene(ObjectClass::Screwdriver, Task::Poke, 0, OrientationBin::new(10).unwrap(), 1024, 30.0).unwrap();
     let report = plan(&s.problem, &PlannerParams::default(), &robot).unwrap();
     let grasp = report.outcome.grasp().unwrap_or_else(|| panic!("{:?}", report.outcome));
     assert_eq!(report.approach_tilt_deg, 60.0);
@@ -73,12 +74,14 @@ fn an_unexecutable_horizontal_approach_is_tilted_down_in_steps_of_theta() {
 
 /// When the arm reaches none of the grasps found, the outcome says why at the one it came
 /// nearest: that grasp's deepest contact (link, what it meets, how deep). The generated knife
-/// (instance 0, bin 18) lying flat has no fingertip grasp the arm executes above the table.
+/// (instance 0, bin 16) lying flat has no fingertip grasp the arm executes above the table. (At
+/// bin 18, since the fingertip fit asks for a hand clear of itself, the nearest grasp is clear
+/// and only its pre-grasp is not, which names no contact.)
 #[test]
 fn an_unreachable_outcome_names_the_deepest_contact_of_the_nearest_grasp() {
     let robot = PlannerRobot::new().unwrap();
     let params = PlannerParams::default();
-    let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::new(18).unwrap(), 1024, 30.0).unwrap();
+    let s = scene(ObjectClass::Knife, Task::Cut, 0, OrientationBin::new(16).unwrap(), 1024, 30.0).unwrap();
     let report = plan(&s.problem, &params, &robot).unwrap();
     let PlanOutcome::ArmUnreachable { nearest: Some(ArmMiss::Contact(contact)), .. } = &report.outcome else {
         panic!("{:?}", report.outcome)

@@ -134,8 +134,9 @@ impl Sdh {
     /// The same targets often have several hand shapes that fit them (the starts of the palm
     /// axes' sign choices and scanned orientations refine to different shapes); on a thin part
     /// lying on the table the best-fitting one can put one finger's distal link through
-    /// another's while another start fits nearly as well without. `accept` is asked only about fits better than the best taken
-    /// so far. Deterministic as [`Self::fit_fingertips`] where `accept` is.
+    /// another's while another start fits nearly as well without. `accept` is asked only about
+    /// fits better than the best taken so far. Deterministic as [`Self::fit_fingertips`] where
+    /// `accept` is.
     pub fn fit_fingertips_accepting(
         &self,
         targets: &[ContactTarget; 3],

@@ -11,9 +11,9 @@ use serde::Serialize;
 /// [`Opening::Distal`] the proximal links stay at their grasp values, so the distal joints stay
 /// where they grasp, and only the fingertips turn outward about them: a fingertip dips below
 /// where it closes only by the turn of its 29 mm-thick box (1.5 mm for one that closes pointing
-/// straight down). [`Opening::Narrow`] turns the fingertips out only a little: the closing is
-/// short, and a light tool that a long sweep of the pads pushes across the table is closed on
-/// where it lies.
+/// straight down). [`Opening::Narrow`] turns the fingertips out only a little, so the hand
+/// closes over a short way; tried last, it holds some grasps that the wider openings dropped in
+/// the physics check (`docs/results.md`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Opening {
