@@ -214,6 +214,25 @@ fn the_same_seed_gives_the_same_grasp_document_at_one_and_two_threads_and_under_
     assert_eq!(two, loaded, "idle vs loaded machine");
 }
 
+#[test]
+fn openings_simulated_side_by_side_give_the_document_of_one_after_another() {
+    // The bundled can at seed 2: its first grasp fails with the full and the distal opening and
+    // holds with the narrow one, so at two threads the distal opening is simulated beside the
+    // full one and the narrow one after them.
+    let args = ["grasp", "../../assets/examples/can.ply", "--task", "pour", "--seed", "2", "--json"];
+    let one = grasp_document_without_timings(&args, "1");
+    let two = grasp_document_without_timings(&args, "2");
+    assert_eq!(one, two, "1 vs 2 threads");
+    let d: serde_json::Value = serde_json::from_str(&two).unwrap();
+    let trials: Vec<(u64, &str, bool)> = d["physics_trials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| (t["candidate"].as_u64().unwrap(), t["hand_opening"].as_str().unwrap(), t["held"].as_bool().unwrap()))
+        .collect();
+    assert_eq!(trials, [(0, "full", false), (0, "distal", false), (0, "narrow", true)], "the scene this test needs");
+}
+
 /// The keys the grasp JSON document promises (docs/grasp-json.md).
 const GRASP_KEYS: [&str; 13] = [
     "version",

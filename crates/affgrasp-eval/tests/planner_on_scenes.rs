@@ -2,7 +2,8 @@
 
 use affgrasp_core::{ObjectClass, OrientationBin, Task};
 use affgrasp_eval::scenes::scene;
-use affgrasp_planner::{plan, ArmCheck, PlanOutcome, PlannerParams, PlannerRobot};
+use affgrasp_planner::{plan, plan_with, Acceptance, ArmCheck, PlanOutcome, PlannerError, PlannerParams, PlannerRobot};
+use affgrasp_robot::Opening;
 use nalgebra::Vector3;
 
 const POINTS: usize = 1024;
@@ -111,4 +112,43 @@ fn another_seed_explores_differently() {
     let b = run(2);
     assert_ne!(a.stats.search.evaluations + a.stats.search.cache_hits, 0);
     assert!(a.outcome != b.outcome || a.stats.search != b.stats.search, "seeds 1 and 2 searched identically");
+}
+
+/// The caller's check is offered one candidate at a time with every opening the arm reaches it
+/// with, in the ladder's order; each grasp it turns down counts, and no offer holds more grasps
+/// than the refusals left.
+#[test]
+fn the_acceptance_check_is_offered_each_candidate_with_its_openings_and_every_refusal_counts() {
+    let robot = PlannerRobot::new().unwrap();
+    let s = scene(ObjectClass::Pan, Task::Support, 0, bin(9), POINTS, THETA_DEG).unwrap();
+    for max in [1, 8] {
+        let params = PlannerParams { max_acceptance_attempts: max, approach_tilt_steps: 0, ..PlannerParams::default() };
+        let mut offers: Vec<Vec<Opening>> = Vec::new();
+        let report = plan_with(&s.problem, &params, &robot, |offer| {
+            assert!(!offer.is_empty() && offer.iter().all(|g| g.palm_pose == offer[0].palm_pose), "one candidate an offer");
+            offers.push(offer.iter().map(|g| g.arm.opening).collect());
+            Ok::<Acceptance, PlannerError>(Acceptance::Refuse)
+        })
+        .unwrap();
+        for openings in &offers {
+            let rungs: Vec<usize> = openings.iter().map(|o| Opening::LADDER.iter().position(|l| l == o).unwrap()).collect();
+            assert!(rungs.windows(2).all(|w| w[0] < w[1]), "in the ladder's order: {openings:?}");
+        }
+        let offered: usize = offers.iter().map(Vec::len).sum();
+        let PlanOutcome::AllCandidatesRejected { rejections } = report.outcome else { panic!("{:?}", report.outcome) };
+        assert_eq!(rejections.not_accepted, offered, "every grasp turned down counts");
+        assert_eq!(offered, max, "the run ends when the refusals are spent, the last offer cut to fit: {offers:?}");
+    }
+    // Taking the last grasp of the first offer counts the ones before it; a grasp past the offer is an error.
+    let params = PlannerParams { approach_tilt_steps: 0, ..PlannerParams::default() };
+    let mut first_len = 0;
+    let report = plan_with(&s.problem, &params, &robot, |offer| {
+        first_len = offer.len();
+        Ok::<Acceptance, PlannerError>(Acceptance::Take(offer.len() - 1))
+    })
+    .unwrap();
+    assert!(report.outcome.grasp().is_some());
+    assert_eq!(report.stats.rejections.not_accepted, first_len - 1);
+    let err = plan_with(&s.problem, &params, &robot, |offer| Ok::<Acceptance, PlannerError>(Acceptance::Take(offer.len()))).unwrap_err();
+    assert!(matches!(err, PlannerError::InvalidInput { name: "accept", .. }), "{err}");
 }

@@ -16,9 +16,10 @@ use affgrasp_planner::{
     plan_with, Acceptance, ArmCheck, Grasp, GraspProblem, ObjectLoad, PlanOutcome, PlanReport, PlannerError, PlannerRobot,
 };
 use affgrasp_robot::{ObjectPlacement, Opening};
-use affgrasp_sim::{object_mass, ObjectMass, SettleParams, SettleReport, SimObject};
+use affgrasp_sim::{object_mass, ObjectMass, SettleParams, SettleReport, SimObject, TableGrasp};
 use affgrasp_voxel::{voxelize, Voxelization};
 use nalgebra::Isometry3;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
@@ -473,28 +474,15 @@ impl Pipeline {
     ) -> Result<(PlanReport, Option<MotionOutcome>), PipelineError> {
         let motion_params = (&self.config.motion, self.config.settle.open_rad, params.seed);
         let mut last = None;
-        let report = plan_with(problem, params, robot, |grasp| {
+        let report = plan_with(problem, params, robot, |offer| {
             // A candidate's motion and physics take a while: a raised stop flag ends the run here too.
             if params.cancel.as_ref().is_some_and(Cancel::is_cancelled) {
                 return Err(PipelineError::Planner(PlannerError::Cancelled));
             }
             if params.arm_check == ArmCheck::AtEnd {
-                return Ok::<Acceptance, PipelineError>(Acceptance::Take);
+                return Ok::<Acceptance, PipelineError>(Acceptance::Take(0));
             }
-            if physics.as_deref().is_some_and(|p| p.is_beyond_budget(grasp)) {
-                return Ok(Acceptance::Stop);
-            }
-            if physics.as_deref().is_some_and(|p| p.is_like_a_failure(grasp)) {
-                return Ok(Acceptance::Refuse);
-            }
-            let outcome = motion_to(robot, scene, grasp, motion_params)?;
-            let planned = matches!(outcome, MotionOutcome::Planned(_));
-            last = Some(outcome);
-            match (planned, physics.as_deref_mut()) {
-                (true, Some(physics)) => physics.check(robot, grasp),
-                (true, None) => Ok(Acceptance::Take),
-                (false, _) => Ok(Acceptance::Refuse),
-            }
+            judge_offer(offer, physics.as_deref_mut(), &mut last, |grasp| motion_to(robot, scene, grasp, motion_params), robot)
         })?;
         if let (ArmCheck::AtEnd, Some(g)) = (params.arm_check, report.outcome.grasp()) {
             if g.arm.reachable() {
@@ -592,15 +580,37 @@ impl<'a> PhysicsInLoop<'a> {
         })
     }
 
-    /// Simulates `grasp`: take it when it held; stop the planner when the budget is spent (its
-    /// last grasp tried with its last opening; another grasp offered after it stops the planner
-    /// unsimulated, [`Self::is_beyond_budget`]) or the object does not rest on the table by
-    /// itself (no grasp changes that); else the next.
-    fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Acceptance, PipelineError> {
+    /// Simulates `grasp` and records the result ([`Self::record`]).
+    fn check(&mut self, robot: &PlannerRobot, grasp: &Grasp) -> Result<Verdict, PipelineError> {
         let clock = Instant::now();
-        // The physical mesh rests on its lowest point, or on a scene's table (z = 0) below it.
+        let report = self.simulate(robot, grasp)?;
+        self.seconds += clock.elapsed().as_secs_f64();
+        Ok(self.record(grasp, report))
+    }
+
+    /// The physics check of `grasp`, on the table, changing nothing (simulations run side by side).
+    fn simulate(&self, robot: &PlannerRobot, grasp: &Grasp) -> Result<SettleReport, PipelineError> {
+        Ok(self.object.settle_on_table(&robot.sdh, &grasp.palm_pose, &grasp.joints, &self.table(grasp), self.settle)?)
+    }
+
+    /// [`Self::simulate`], given up (`Ok(None)`) once `stop` is raised.
+    fn simulate_unless(&self, robot: &PlannerRobot, grasp: &Grasp, stop: &Cancel) -> Result<Option<SettleReport>, PipelineError> {
+        let table = self.table(grasp);
+        Ok(self.object.settle_on_table_unless(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle, stop)?)
+    }
+
+    /// The table and the pre-grasp of `grasp`: the physical mesh rests on its lowest point, or on
+    /// a scene's table (z = 0) below it.
+    fn table(&self, grasp: &Grasp) -> TableGrasp {
         let lowest = self.observation.physical_mesh.aabb().0.z;
-        let table = table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)));
+        table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)))
+    }
+
+    /// Records `grasp`'s simulation: take it when it held; stop the planner when the budget is
+    /// spent (its last grasp tried with its last opening; another grasp offered after it stops
+    /// the planner unsimulated, [`Self::is_beyond_budget`]) or the object does not rest on the
+    /// table by itself (no grasp changes that); else the next.
+    fn record(&mut self, grasp: &Grasp, report: SettleReport) -> Verdict {
         let candidate = match self.simulated.iter().position(|p| *p == grasp.palm_pose) {
             Some(k) => k,
             None => {
@@ -608,24 +618,144 @@ impl<'a> PhysicsInLoop<'a> {
                 self.simulated.len() - 1
             }
         };
-        let report = self.object.settle_on_table(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle)?;
-        self.seconds += clock.elapsed().as_secs_f64();
         let trial = PhysicsTrial::of(candidate, grasp, &report);
         let verdict = if trial.held {
-            Acceptance::Take
+            Verdict::Take
         } else if trial.failed_phase == Some(TABLE_SETTLE)
             || (self.simulated.len() >= self.budget && Opening::LADDER.last() == Some(&grasp.arm.opening))
         {
             // The last grasp of the budget with its last opening: no other variant follows.
-            Acceptance::Stop
+            Verdict::Stop
         } else {
-            Acceptance::Refuse
+            Verdict::Refuse
         };
         if !trial.held {
             self.failed.push((grasp.palm_pose, grasp.arm.opening));
         }
         self.trials.push(trial);
         self.last = Some(report);
-        Ok(verdict)
+        verdict
+    }
+}
+
+/// What the physics check says of one grasp.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    /// It held: take it.
+    Take,
+    /// It did not: try the next.
+    Refuse,
+    /// It did not, and no other grasp will be simulated.
+    Stop,
+}
+
+/// The acceptance check of one offer of the planner (a candidate with each opening the arm
+/// reaches it with), judged grasp by grasp in order exactly as if they came one at a time: a
+/// grasp past the physics budget stops the planner, one like a grasp that did not hold is
+/// turned down unsimulated, one without a collision-free `motion` is turned down, and the first
+/// that holds (or, without `physics`, the first with a motion) is taken. `last` ends as the
+/// motion of the last grasp judged.
+///
+/// Only the speed differs from one at a time: while a grasp is simulated, the next ones the
+/// order may come to have their motions planned and are simulated alongside, as many at once
+/// as rayon has threads (rapier runs single-threaded), and given up the moment the grasp
+/// before them holds; what the order does not come to is discarded. The verdict, the trials
+/// and the report are the same at every thread count.
+fn judge_offer(
+    offer: &[Grasp],
+    mut physics: Option<&mut PhysicsInLoop<'_>>,
+    last: &mut Option<MotionOutcome>,
+    motion: impl Fn(&Grasp) -> Result<MotionOutcome, PipelineError> + Sync,
+    robot: &PlannerRobot,
+) -> Result<Acceptance, PipelineError> {
+    let mut ahead: Vec<Option<Ahead>> = offer.iter().map(|_| None).collect();
+    for (i, grasp) in offer.iter().enumerate() {
+        if let Some(p) = physics.as_deref() {
+            if p.is_beyond_budget(grasp) {
+                return Ok(Acceptance::Stop(i));
+            }
+            if p.is_like_a_failure(grasp) {
+                continue;
+            }
+        }
+        let worked_out = match ahead[i].take() {
+            Some(a) => a,
+            None => {
+                let outcome = motion(grasp)?;
+                match (&outcome, physics.as_deref_mut()) {
+                    (MotionOutcome::Planned(_), Some(p)) => {
+                        // The grasps after this one that the order may come to: later grasps
+                        // only add to what was simulated and what failed.
+                        let next: Vec<usize> = (i + 1..offer.len())
+                            .filter(|&k| !p.is_beyond_budget(&offer[k]) && !p.is_like_a_failure(&offer[k]))
+                            .take(rayon::current_num_threads().saturating_sub(1))
+                            .collect();
+                        let clock = Instant::now();
+                        let shared: &PhysicsInLoop<'_> = p;
+                        // Raised once this grasp holds (or errs): the order then comes to none after it.
+                        let moot = Cancel::new();
+                        let (report, others) = rayon::join(
+                            || {
+                                let report = shared.simulate(robot, grasp);
+                                if report.as_ref().map_or(true, |r| r.success) {
+                                    moot.cancel();
+                                }
+                                report
+                            },
+                            || next.par_iter().map(|&k| Ahead::work_out(&offer[k], &motion, shared, robot, &moot)).collect::<Vec<_>>(),
+                        );
+                        p.seconds += clock.elapsed().as_secs_f64();
+                        for (k, a) in next.into_iter().zip(others) {
+                            ahead[k] = a;
+                        }
+                        Ahead { motion: Ok(outcome), report: Some(report) }
+                    }
+                    _ => Ahead { motion: Ok(outcome), report: None },
+                }
+            }
+        };
+        let outcome = worked_out.motion?;
+        let planned = matches!(outcome, MotionOutcome::Planned(_));
+        *last = Some(outcome);
+        if !planned {
+            continue;
+        }
+        let Some(p) = physics.as_deref_mut() else { return Ok(Acceptance::Take(i)) };
+        let report = worked_out.report.expect("a planned grasp is simulated with its motion")?;
+        match p.record(grasp, report) {
+            Verdict::Take => return Ok(Acceptance::Take(i)),
+            Verdict::Stop => return Ok(Acceptance::Stop(i)),
+            Verdict::Refuse => {}
+        }
+    }
+    Ok(Acceptance::Refuse)
+}
+
+/// A grasp's motion and, when it has one, its simulation, worked out before the order comes to
+/// it; errors are kept until then (the order may never come to it).
+struct Ahead {
+    motion: Result<MotionOutcome, PipelineError>,
+    report: Option<Result<SettleReport, PipelineError>>,
+}
+
+impl Ahead {
+    /// `grasp`'s motion and simulation, or `None` when `moot` was raised first (the order will
+    /// not come to it).
+    fn work_out(
+        grasp: &Grasp,
+        motion: &(impl Fn(&Grasp) -> Result<MotionOutcome, PipelineError> + Sync),
+        physics: &PhysicsInLoop<'_>,
+        robot: &PlannerRobot,
+        moot: &Cancel,
+    ) -> Option<Self> {
+        if moot.is_cancelled() {
+            return None;
+        }
+        let motion = motion(grasp);
+        let report = match motion {
+            Ok(MotionOutcome::Planned(_)) => Some(physics.simulate_unless(robot, grasp, moot).transpose()?),
+            _ => None,
+        };
+        Some(Ahead { motion, report })
     }
 }

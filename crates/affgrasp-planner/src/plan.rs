@@ -50,18 +50,21 @@ pub struct Grasp {
     pub arm: ArmReach,
 }
 
-/// The caller's verdict on a validated grasp in [`plan_with`].
+/// The caller's verdict on the grasps [`plan_with`] offers it together: one validated candidate
+/// with each opening the arm reaches it with, in [`affgrasp_robot::Opening::LADDER`] order. The
+/// caller may check them side by side (the pipeline simulates them in parallel), but judges
+/// them as if one after another: each grasp before the one it takes or stops at counts as
+/// turned down ([`Rejection::NotAccepted`](crate::Rejection::NotAccepted)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Acceptance {
-    /// Take it: the run ends with this grasp.
-    Take,
-    /// Turn it down and validate the next candidate (counted as
-    /// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted)).
+    /// Take the grasp at this index of the offer: the run ends with it.
+    Take(usize),
+    /// Turn every grasp of the offer down and validate the next candidate.
     Refuse,
-    /// Turn it down and end the run without trying more candidates or tilting D: the caller will
-    /// take none (the pipeline's physics check has spent its budget). The run ends as
-    /// [`PlanOutcome::AllCandidatesRejected`].
-    Stop,
+    /// Turn down the grasps up to this index and end the run without trying more candidates or
+    /// tilting D: the caller will take none (the pipeline's physics check has spent its
+    /// budget). The run ends as [`PlanOutcome::AllCandidatesRejected`].
+    Stop(usize),
 }
 
 /// What a planning run produced.
@@ -220,14 +223,15 @@ pub struct PlanReport {
 /// [`PlannerParams::max_batches`]), unless the wall-clock safety cap stops it (checked only
 /// between batches, reported as [`PlanOutcome::WallClockCap`]).
 pub fn plan(problem: &GraspProblem, params: &PlannerParams, robot: &PlannerRobot) -> Result<PlanReport, PlannerError> {
-    plan_with(problem, params, robot, |_| Ok::<Acceptance, PlannerError>(Acceptance::Take))
+    plan_with(problem, params, robot, |_| Ok::<Acceptance, PlannerError>(Acceptance::Take(0)))
 }
 
-/// [`plan`] with a last check of each validated grasp by the caller: `accept` says whether the
-/// grasp is taken ([`Acceptance`]; the pipeline plans the arm's motion there and simulates the
-/// grasp). A grasp turned down counts as
-/// [`Rejection::NotAccepted`](crate::Rejection::NotAccepted) and the next candidate is validated;
-/// after [`PlannerParams::max_acceptance_attempts`] refusals, or at [`Acceptance::Stop`], the run
+/// [`plan`] with a last check of the validated grasps by the caller: `accept` is offered each
+/// candidate with every opening the arm reaches it with and says which grasp is taken
+/// ([`Acceptance`]; the pipeline plans the arm's motion there and simulates the grasp). A grasp
+/// turned down counts as [`Rejection::NotAccepted`](crate::Rejection::NotAccepted) and the next
+/// candidate is validated; after [`PlannerParams::max_acceptance_attempts`] refusals (an offer
+/// never holds more grasps than are left of them), or at [`Acceptance::Stop`], the run
 /// ends as [`PlanOutcome::AllCandidatesRejected`]. When the arm executes no grasp inside D (outcome
 /// [`PlanOutcome::ArmUnreachable`] or [`PlanOutcome::NoReachableClosure`], or all candidates
 /// rejected after the arm turned down at least half of the triples the hand could take), the
@@ -238,7 +242,7 @@ pub fn plan_with<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
-    mut accept: impl FnMut(&Grasp) -> Result<Acceptance, E>,
+    mut accept: impl FnMut(&[Grasp]) -> Result<Acceptance, E>,
 ) -> Result<PlanReport, E> {
     let (mut first, stopped) = plan_in_cone(problem, params, robot, &mut accept)?;
     let Some(nominal) = problem.approach.filter(|_| !stopped) else { return Ok(first) };
@@ -287,7 +291,7 @@ fn plan_in_cone<E: From<PlannerError>>(
     problem: &GraspProblem,
     params: &PlannerParams,
     robot: &PlannerRobot,
-    accept: &mut impl FnMut(&Grasp) -> Result<Acceptance, E>,
+    accept: &mut impl FnMut(&[Grasp]) -> Result<Acceptance, E>,
 ) -> Result<(PlanReport, bool), E> {
     params.validate()?;
     let started = Instant::now();
@@ -372,10 +376,13 @@ fn plan_in_cone<E: From<PlannerError>>(
                 stats.rejections.count(Rejection::ArmUnreachable);
                 continue;
             }
-            // Each opening the arm reaches the grasp with is offered in turn.
-            for reach in reaches {
-                let accept_start = Instant::now();
-                let grasp = Grasp {
+            // Every opening the arm reaches the grasp with is offered at once, as many as the
+            // refusals left allow.
+            let room = params.max_acceptance_attempts - stats.rejections.not_accepted;
+            let offer: Vec<Grasp> = reaches
+                .into_iter()
+                .take(room)
+                .map(|reach| Grasp {
                     contacts: candidate.triple,
                     targets: objective.targets(candidate.triple),
                     joints: fit.joints,
@@ -390,20 +397,33 @@ fn plan_in_cone<E: From<PlannerError>>(
                     table_clearance: clearances.table,
                     drive_load: clearances.drive_load,
                     arm: reach,
-                };
-                let verdict = accept(&grasp)?;
-                stats.arm_s += accept_start.elapsed().as_secs_f64();
-                if verdict == Acceptance::Take {
-                    return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
+                })
+                .collect();
+            let accept_start = Instant::now();
+            let verdict = accept(&offer)?;
+            stats.arm_s += accept_start.elapsed().as_secs_f64();
+            if let Acceptance::Take(i) | Acceptance::Stop(i) = verdict {
+                if i >= offer.len() {
+                    let reason = format!("chose grasp {i} of an offer of {}", offer.len());
+                    return Err(PlannerError::InvalidInput { name: "accept", reason }.into());
                 }
-                stats.rejections.count(Rejection::NotAccepted);
-                if verdict == Acceptance::Stop {
-                    let (report, _) = finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress)?;
-                    return Ok((report, true));
-                }
-                if stats.rejections.not_accepted >= params.max_acceptance_attempts {
-                    return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
-                }
+            }
+            let refused = match verdict {
+                Acceptance::Take(i) => i,
+                Acceptance::Stop(i) => i + 1,
+                Acceptance::Refuse => offer.len(),
+            };
+            (0..refused).for_each(|_| stats.rejections.count(Rejection::NotAccepted));
+            if let Acceptance::Take(i) = verdict {
+                let grasp = offer.into_iter().nth(i).expect("checked above");
+                return finish(PlanOutcome::Found(Box::new(grasp)), stats, progress);
+            }
+            if let Acceptance::Stop(_) = verdict {
+                let (report, _) = finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress)?;
+                return Ok((report, true));
+            }
+            if stats.rejections.not_accepted >= params.max_acceptance_attempts {
+                return finish(PlanOutcome::AllCandidatesRejected { rejections: stats.rejections }, stats, progress);
             }
         }
     }

@@ -10,6 +10,7 @@ use crate::schedule::{approach_pose, flexion_target, lift_offset, phases, shake_
 use crate::surface_motion::SurfaceMotion;
 use crate::table::{insert_table, palm_below_table};
 use crate::{SettleParams, SimError, TableGrasp};
+use affgrasp_core::Cancel;
 use affgrasp_geometry::parry_bridge::{isometry_to_parry, vector_to_parry};
 use affgrasp_geometry::TriMesh;
 use affgrasp_robot::{HandJoints, Opening, Sdh};
@@ -52,12 +53,12 @@ impl SimObject {
         params.validate()?;
         self.check_params(params)?;
         check_finite(palm_pose, joints)?;
-        simulate(sdh, self, palm_pose, joints, None, params)
+        Ok(simulate(sdh, self, palm_pose, joints, None, params, None)?.expect("only a raised stop ends a run early"))
     }
 }
 
 /// Both protocols: without `table` [`SimObject::settle`]'s, with it
-/// [`SimObject::settle_on_table`]'s (inputs already checked).
+/// [`SimObject::settle_on_table`]'s (inputs already checked); `None` once `stop` is raised.
 pub(crate) fn simulate(
     sdh: &Sdh,
     sim_object: &SimObject,
@@ -65,7 +66,8 @@ pub(crate) fn simulate(
     joints: &HandJoints,
     table: Option<&TableGrasp>,
     params: &SettleParams,
-) -> Result<SettleReport, SimError> {
+    stop: Option<&Cancel>,
+) -> Result<Option<SettleReport>, SimError> {
     let SimObject { shape: object_shape, contact, aabb, .. } = sim_object;
     let dt = params.timestep_s;
 
@@ -132,6 +134,9 @@ pub(crate) fn simulate(
             set_rest(&mut world, object, None);
         }
         for k in 0..phase.steps {
+            if stop.is_some_and(Cancel::is_cancelled) {
+                return Ok(None);
+            }
             let t = (k + 1) as f64 * dt;
             match phase.kind {
                 PhaseKind::Close => drive_fingers(&mut world, &hand, t, params),
@@ -198,7 +203,7 @@ pub(crate) fn simulate(
     let after_close = results.iter().position(|r| r.name == "close").map_or(0, |i| i + 1);
     let drift_m = results.iter().skip(after_close).map(|r| r.max_drift_m).fold(0.0, f64::max);
     let rotation_deg = results.iter().skip(after_close).map(|r| r.max_rotation_deg).fold(0.0, f64::max);
-    Ok(SettleReport {
+    Ok(Some(SettleReport {
         success: results.iter().all(|r| r.held),
         drift_m,
         rotation_deg,
@@ -212,7 +217,7 @@ pub(crate) fn simulate(
         lift,
         palm_table_penetration_m: penetration,
         frames,
-    })
+    }))
 }
 
 /// A massless collider of the object (its body carries the hulls' mass) that touches only `with`.

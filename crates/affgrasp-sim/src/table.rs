@@ -5,6 +5,7 @@ use crate::hand::{HandBodies, HAND_GROUP, OBJECT_GROUP, TABLE_GROUP};
 use crate::object::SimObject;
 use crate::settle::{check_finite, check_finite_pose, simulate};
 use crate::{SettleParams, SettleReport, SimError};
+use affgrasp_core::Cancel;
 use affgrasp_geometry::{Point, TriMesh};
 use affgrasp_robot::{HandJoints, Opening, Sdh};
 use nalgebra::Isometry3;
@@ -74,12 +75,40 @@ impl SimObject {
         table: &TableGrasp,
         params: &SettleParams,
     ) -> Result<SettleReport, SimError> {
+        Ok(self.table_run(sdh, palm_pose, joints, table, params, None)?.expect("only a raised stop ends a run early"))
+    }
+
+    /// [`Self::settle_on_table`], given up (`Ok(None)`) at the first step after another thread
+    /// raises `stop`: a simulation run ahead of need, side by side with one whose outcome may
+    /// make it moot. A simulation that runs to its end is the same, bit for bit, whatever else
+    /// runs beside it.
+    pub fn settle_on_table_unless(
+        &self,
+        sdh: &Sdh,
+        palm_pose: &Isometry3<f64>,
+        joints: &HandJoints,
+        table: &TableGrasp,
+        params: &SettleParams,
+        stop: &Cancel,
+    ) -> Result<Option<SettleReport>, SimError> {
+        self.table_run(sdh, palm_pose, joints, table, params, Some(stop))
+    }
+
+    fn table_run(
+        &self,
+        sdh: &Sdh,
+        palm_pose: &Isometry3<f64>,
+        joints: &HandJoints,
+        table: &TableGrasp,
+        params: &SettleParams,
+        stop: Option<&Cancel>,
+    ) -> Result<Option<SettleReport>, SimError> {
         params.validate()?;
         self.check_params(params)?;
         params.check_step_count(params.table_total_s())?;
         check_finite(palm_pose, joints)?;
         check_table(self.aabb.0.z, table)?;
-        simulate(sdh, self, palm_pose, joints, Some(table), params)
+        simulate(sdh, self, palm_pose, joints, Some(table), params, stop)
     }
 }
 

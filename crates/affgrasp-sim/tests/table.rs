@@ -1,7 +1,9 @@
 //! The table protocol (`settle_on_table`): the object rests on the table and stays there when the
 //! hand misses it; a top-down pinch of a small box lifts it; the run repeats bit for bit; bad
-//! table inputs are typed errors; an object prepared once ([`SimObject`]) simulates as a fresh one.
+//! table inputs are typed errors; an object prepared once ([`SimObject`]) simulates as a fresh one;
+//! a run given up by a raised stop flag reports nothing, one left to run is unchanged.
 
+use affgrasp_core::Cancel;
 use affgrasp_geometry::TriMesh;
 use affgrasp_robot::{HandJoints, Opening, Sdh};
 use affgrasp_sim::{settle, settle_on_table, SettleParams, SettleReport, SimError, SimObject, TableGrasp};
@@ -249,4 +251,23 @@ fn simulating_with_another_decomposition_than_the_object_was_prepared_with_is_an
         }
         assert!(matches!(object.settle(&sdh, &palm, &joints, &other), Err(SimError::InvalidParam { name: got, .. }) if got == name));
     }
+}
+
+#[test]
+fn a_run_stopped_by_its_flag_reports_nothing_and_one_left_to_run_is_the_same_bit_for_bit() {
+    let sdh = Sdh::new().unwrap();
+    let params = SettleParams::default();
+    let object = SimObject::new(&small_box(), &params).unwrap();
+    let (palm, joints) = pinch();
+    let table = table_for(&small_box(), &palm);
+    let stop = Cancel::new();
+    let left_to_run = object.settle_on_table_unless(&sdh, &palm, &joints, &table, &params, &stop).unwrap();
+    let report = object.settle_on_table(&sdh, &palm, &joints, &table, &params).unwrap();
+    assert!(report.success, "{report:#?}");
+    assert_eq!(format!("{:?}", left_to_run), format!("{:?}", Some(report)), "bit for bit, frames included");
+    stop.cancel();
+    assert_eq!(object.settle_on_table_unless(&sdh, &palm, &joints, &table, &params, &stop).unwrap(), None);
+    // Bad inputs are still errors, stopped or not.
+    let bad = TableGrasp { table_z: f64::NAN, ..table };
+    assert!(matches!(object.settle_on_table_unless(&sdh, &palm, &joints, &bad, &params, &stop), Err(SimError::NonFinite { .. })));
 }
