@@ -525,7 +525,6 @@ fn even_subsample(len: usize, count: usize) -> Vec<usize> {
 
 /// The physics check inside the planner's acceptance of candidates ([`Pipeline::grasp`]).
 struct PhysicsInLoop<'a> {
-    observation: &'a Observation,
     /// The observation's physical mesh prepared for simulation, once for every candidate.
     object: SimObject,
     settle: &'a SettleParams,
@@ -539,6 +538,9 @@ struct PhysicsInLoop<'a> {
     /// The last candidate's report.
     last: Option<SettleReport>,
     seconds: f64,
+    /// Where the table top lies (object frame): the physical mesh rests on its lowest point, or
+    /// on a scene's table (z = 0) below it.
+    table_z: f64,
 }
 
 /// A candidate whose palm lies within this distance (metres) …
@@ -552,8 +554,9 @@ const TABLE_SETTLE: &str = "table settle";
 
 impl<'a> PhysicsInLoop<'a> {
     fn new(observation: &'a Observation, object: SimObject, settle: &'a SettleParams, budget: usize) -> Self {
+        let lowest = observation.physical_mesh.aabb().0.z;
         PhysicsInLoop {
-            observation,
+            table_z: observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)),
             object,
             settle,
             budget,
@@ -599,11 +602,9 @@ impl<'a> PhysicsInLoop<'a> {
         Ok(self.object.settle_on_table_unless(&robot.sdh, &grasp.palm_pose, &grasp.joints, &table, self.settle, stop)?)
     }
 
-    /// The table and the pre-grasp of `grasp`: the physical mesh rests on its lowest point, or on
-    /// a scene's table (z = 0) below it.
+    /// The table and the pre-grasp of `grasp`.
     fn table(&self, grasp: &Grasp) -> TableGrasp {
-        let lowest = self.observation.physical_mesh.aabb().0.z;
-        table_grasp(grasp, self.observation.table_top_z_m.map_or(lowest, |_| lowest.min(0.0)))
+        table_grasp(grasp, self.table_z)
     }
 
     /// Records `grasp`'s simulation: take it when it held; stop the planner when the budget is

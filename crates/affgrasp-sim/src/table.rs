@@ -75,7 +75,8 @@ impl SimObject {
         table: &TableGrasp,
         params: &SettleParams,
     ) -> Result<SettleReport, SimError> {
-        Ok(self.table_run(sdh, palm_pose, joints, table, params, None)?.expect("only a raised stop ends a run early"))
+        let never = Cancel::new();
+        Ok(self.settle_on_table_unless(sdh, palm_pose, joints, table, params, &never)?.expect("only a raised stop ends a run early"))
     }
 
     /// [`Self::settle_on_table`], given up (`Ok(None)`) at the first step after another thread
@@ -91,24 +92,12 @@ impl SimObject {
         params: &SettleParams,
         stop: &Cancel,
     ) -> Result<Option<SettleReport>, SimError> {
-        self.table_run(sdh, palm_pose, joints, table, params, Some(stop))
-    }
-
-    fn table_run(
-        &self,
-        sdh: &Sdh,
-        palm_pose: &Isometry3<f64>,
-        joints: &HandJoints,
-        table: &TableGrasp,
-        params: &SettleParams,
-        stop: Option<&Cancel>,
-    ) -> Result<Option<SettleReport>, SimError> {
         params.validate()?;
         self.check_params(params)?;
         params.check_step_count(params.table_total_s())?;
         check_finite(palm_pose, joints)?;
         check_table(self.aabb.0.z, table)?;
-        simulate(sdh, self, palm_pose, joints, Some(table), params, stop)
+        simulate(sdh, self, palm_pose, joints, Some(table), params, Some(stop))
     }
 }
 
